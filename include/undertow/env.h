@@ -1,0 +1,174 @@
+/*
+ * Undertow environment plugin interface (C99 and C++).
+ *
+ * Every Undertow plugin library (libundertow_<name>.so) exports the same
+ * fixed set of entry points declared here, so a host can dlopen any plugin
+ * and call it. A capability a plugin lacks is answered with ENV_ERROR.
+ *
+ * Frames and units (SI throughout):
+ *   world  ENU: x east, y north, z up; z = 0 is the mean free surface and
+ *          water lies at z < 0. Positions in m.
+ *   body   FLU: x forward, y left, z up, origin at the body reference point.
+ *   time   t in s since the model epoch (configuration key "epoch").
+ *   orientation: unit quaternion (w, x, y, z) rotating body vectors into the
+ *          world frame.
+ * See docs/abi.md for the threading and ownership rule of every function.
+ */
+#ifndef UNDERTOW_ENV_H
+#define UNDERTOW_ENV_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(_WIN32)
+#define ENV_EXPORT __declspec(dllexport)
+#else
+#define ENV_EXPORT __attribute__((visibility("default")))
+#endif
+
+/* ---- Versions --------------------------------------------------------- */
+
+/* An interface version is (major << 16) | minor. A minor version only adds
+ * entry points, capability bits or struct fields at the end; a major version
+ * may break. A plugin that implements 1.N also serves every 1.M with M < N. */
+#define ENV_MAKE_VERSION(major, minor) ((uint32_t)(((uint32_t)(major) << 16) | (uint32_t)(minor)))
+#define ENV_VERSION_MAJOR(v) ((uint32_t)(v) >> 16)
+#define ENV_VERSION_MINOR(v) ((uint32_t)(v)&0xFFFFu)
+
+#define ENV_INTERFACE_VERSION_MAJOR 1
+#define ENV_INTERFACE_VERSION_MINOR 1
+#define ENV_INTERFACE_VERSION \
+    ENV_MAKE_VERSION(ENV_INTERFACE_VERSION_MAJOR, ENV_INTERFACE_VERSION_MINOR)
+
+/* ---- Status ----------------------------------------------------------- */
+
+/* Ordered by severity, as in FMI 3. */
+typedef int32_t env_status;
+#define ENV_OK 0      /* all results valid */
+#define ENV_WARNING 1 /* results valid; a message explains a concern */
+#define ENV_DISCARD 2 /* some results are NaN (documented per function) */
+#define ENV_ERROR 3   /* call failed; outputs untouched or NaN; model usable */
+#define ENV_FATAL 4   /* model unusable; only env_destroy is allowed */
+
+/* Capability bits reported in env_plugin_info.capabilities. */
+#define ENV_CAP_CURRENTS 0x1u         /* env_current_eval works (1.0) */
+#define ENV_CAP_WAVES 0x2u            /* env_wave_eval works (1.0) */
+#define ENV_CAP_CURRENT_GRADIENT 0x4u /* env_current_gradient works (1.1) */
+
+/* ---- Handshake -------------------------------------------------------- */
+
+/* Filled by the host. struct_size = sizeof(env_loader_info). */
+typedef struct env_loader_info {
+    uint32_t struct_size;
+    uint32_t min_version; /* oldest interface version the host accepts */
+    uint32_t max_version; /* newest interface version the host knows */
+    uint32_t reserved0;   /* zero */
+    const char *host_name; /* may be NULL; used in log messages only */
+} env_loader_info;
+
+/* Filled by the plugin. The host sets struct_size = sizeof(env_plugin_info)
+ * before the call; the plugin writes no more than struct_size bytes. The
+ * strings are static and live as long as the library stays loaded. */
+typedef struct env_plugin_info {
+    uint32_t struct_size;
+    uint32_t version;      /* chosen interface version, within the offered range */
+    uint32_t capabilities; /* ENV_CAP_* bits */
+    uint32_t reserved0;
+    const char *plugin_id;      /* e.g. "undertow.vortex" */
+    const char *plugin_version; /* e.g. "0.3.0" */
+    const char *description;    /* one line */
+} env_plugin_info;
+
+/* ---- Host callbacks --------------------------------------------------- */
+
+typedef void (*env_log_fn)(void *user, env_status level, const char *message);
+
+/* Optional, borrowed for the duration of env_create and kept by pointer
+ * value only: the plugin copies the fields it needs. */
+typedef struct env_host_callbacks {
+    uint32_t struct_size; /* sizeof(env_host_callbacks) */
+    uint32_t reserved0;
+    void *user;        /* passed back to log unchanged */
+    env_log_fn log;    /* may be NULL; may be called from any thread that
+                          calls into the model */
+} env_host_callbacks;
+
+/* ---- Body state for wave loads ---------------------------------------- */
+
+typedef struct env_body_state {
+    uint32_t struct_size; /* sizeof(env_body_state) */
+    uint32_t reserved0;
+    double position[3];    /* body origin, world ENU, m */
+    double orientation[4]; /* unit quaternion w x y z, body FLU -> world ENU */
+    double linear_velocity[3];  /* body FLU, m/s, relative to the ground */
+    double angular_velocity[3]; /* body FLU, rad/s */
+} env_body_state;
+
+/* ---- Entry points (interface 1.0) ------------------------------------- */
+
+typedef struct env_model env_model; /* opaque, one per env_create */
+
+/* Negotiate the interface. Returns ENV_OK and fills info, or ENV_ERROR when
+ * no version in [loader->min_version, loader->max_version] is served.
+ * Thread-safe; no model needed. */
+ENV_EXPORT env_status env_get_info(const env_loader_info *loader, env_plugin_info *info);
+typedef env_status (*env_get_info_TYPE)(const env_loader_info *, env_plugin_info *);
+
+/* Build a model from a configuration: a JSON object, or an SDF <plugin>
+ * element (a string whose first non-blank character is '<'). "{}" gives
+ * every documented default. On failure *out_model is NULL and
+ * env_last_error(NULL) tells why. Thread-safe. */
+ENV_EXPORT env_status env_create(const char *config, const env_host_callbacks *host,
+                                 env_model **out_model);
+typedef env_status (*env_create_TYPE)(const char *, const env_host_callbacks *, env_model **);
+
+/* Free a model. NULL is a no-op. No other call on the model may be running. */
+ENV_EXPORT void env_destroy(env_model *model);
+typedef void (*env_destroy_TYPE)(env_model *);
+
+/* The message of the calling thread's most recent failed or warned call on
+ * model (model NULL: the calling thread's last env_create failure). Never
+ * NULL; "" when there is none. Valid until this thread's next call on the
+ * same model. */
+ENV_EXPORT const char *env_last_error(const env_model *model);
+typedef const char *(*env_last_error_TYPE)(const env_model *);
+
+/* Current velocity at n points.
+ *   xyz: 3n doubles, interleaved x0 y0 z0 x1 ..., world ENU, m (borrowed).
+ *   uvw: 3n doubles, caller-owned, written with velocity in world ENU, m/s.
+ * n = 0 with NULL buffers is ENV_OK. A point above the surface (z > 0) gets
+ * the surface value, status ENV_OK. A non-finite coordinate gives NaN for
+ * that point and ENV_DISCARD, the other points are evaluated. Non-finite t
+ * is ENV_ERROR. Safe to call from many threads on one model at once. */
+ENV_EXPORT env_status env_current_eval(env_model *model, double t, size_t n, const double *xyz,
+                                       double *uvw);
+typedef env_status (*env_current_eval_TYPE)(env_model *, double, size_t, const double *,
+                                            double *);
+
+/* Wave load on a body at time t.
+ *   wrench: Fx Fy Fz Mx My Mz written in body FLU, N and N m, moments about
+ *   the body origin.
+ * Safe to call from many threads on one model at once. */
+ENV_EXPORT env_status env_wave_eval(env_model *model, double t, const env_body_state *body,
+                                    double wrench[6]);
+typedef env_status (*env_wave_eval_TYPE)(env_model *, double, const env_body_state *, double *);
+
+/* ---- Entry points added in interface 1.1 ------------------------------- */
+
+/* Horizontal velocity gradient at n points, analytic.
+ *   grad: 4n doubles, caller-owned: du/dx du/dy dv/dx dv/dy per point, world
+ *   ENU, 1/s. Same point rules as env_current_eval. Thread-safe. */
+ENV_EXPORT env_status env_current_gradient(env_model *model, double t, size_t n,
+                                           const double *xyz, double *grad);
+typedef env_status (*env_current_gradient_TYPE)(env_model *, double, size_t, const double *,
+                                                double *);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* UNDERTOW_ENV_H */

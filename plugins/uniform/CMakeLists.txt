@@ -1,0 +1,1 @@
+undertow_add_plugin(uniform plugin.cpp)

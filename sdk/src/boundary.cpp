@@ -1,0 +1,301 @@
+// The one place where C calls become C++ calls: argument checks, the
+// exception guard and the per-thread error messages of env_last_error.
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "undertow/sdk/plugin.hpp"
+
+struct env_model {
+    uint64_t uid;
+    std::unique_ptr<undertow::Model> model;
+    undertow::Logger log;
+};
+
+namespace undertow {
+
+namespace {
+
+std::atomic<uint64_t> g_next_uid{1};
+
+// Messages are kept per thread so that concurrent evals on one model never
+// race on a shared string; a handful of models per thread is enough for the
+// "what went wrong just now" question the function answers.
+struct ErrorSlots {
+    static constexpr size_t kSlots = 16;
+    std::string create_error;
+    uint64_t uid[kSlots] = {};
+    std::string message[kSlots];
+    size_t next = 0;
+    std::string pending;
+    bool has_pending = false;
+
+    void set(uint64_t id, std::string msg) {
+        for (size_t i = 0; i < kSlots; ++i)
+            if (uid[i] == id) {
+                message[i] = std::move(msg);
+                return;
+            }
+        uid[next] = id;
+        message[next] = std::move(msg);
+        next = (next + 1) % kSlots;
+    }
+    const char *get(uint64_t id) const {
+        for (size_t i = 0; i < kSlots; ++i)
+            if (uid[i] == id) return message[i].c_str();
+        return "";
+    }
+};
+
+ErrorSlots &slots() {
+    thread_local ErrorSlots s;
+    return s;
+}
+
+void set_model_error(const env_model *m, const std::string &msg) noexcept {
+    try {
+        if (m)
+            slots().set(m->uid, msg);
+        else
+            slots().create_error = msg;
+    } catch (...) {
+    }
+}
+
+env_status fail(const env_model *m, env_status st, const std::string &msg) noexcept {
+    set_model_error(m, msg);
+    return st;
+}
+
+// Runs an eval body with the guard: exceptions become statuses, and a
+// message the model reported goes to env_last_error.
+template <class Fn> env_status guarded(const env_model *m, const char *what, Fn &&fn) noexcept {
+    try {
+        slots().has_pending = false;
+        env_status st = fn();
+        if (st != ENV_OK) {
+            ErrorSlots &s = slots();
+            set_model_error(m, s.has_pending ? s.pending
+                                             : std::string(what) + " returned status " +
+                                                   std::to_string(st));
+        }
+        return st;
+    } catch (const Error &e) {
+        return fail(m, e.status(), std::string(what) + ": " + e.what());
+    } catch (const std::bad_alloc &) {
+        return fail(m, ENV_ERROR, std::string(what) + ": out of memory");
+    } catch (const std::exception &e) {
+        return fail(m, ENV_ERROR, std::string(what) + ": " + e.what());
+    } catch (...) {
+        return fail(m, ENV_ERROR, std::string(what) + ": unknown exception");
+    }
+}
+
+// Shared by the point-wise evals: checks the call, then hands the model only
+// finite points; points with a non-finite coordinate get NaN and DISCARD.
+template <class Eval>
+env_status pointwise(env_model *model, const char *what, double t, size_t n, const double *xyz,
+                     double *out, size_t out_stride, Eval &&eval) noexcept {
+    if (!model) return fail(nullptr, ENV_ERROR, std::string(what) + ": model is NULL");
+    if (n == 0) return ENV_OK;
+    if (n > std::numeric_limits<size_t>::max() / 8)
+        return fail(model, ENV_ERROR, std::string(what) + ": n = " + std::to_string(n) +
+                                          " points overflows the buffer size");
+    if (!xyz) return fail(model, ENV_ERROR, std::string(what) + ": xyz is NULL with n > 0");
+    if (!out) return fail(model, ENV_ERROR, std::string(what) + ": output buffer is NULL with n > 0");
+    if (!std::isfinite(t))
+        return fail(model, ENV_ERROR, std::string(what) + ": time t is not finite");
+    return guarded(model, what, [&]() -> env_status {
+        size_t bad = 0, first_bad = 0;
+        for (size_t i = 0; i < 3 * n; ++i)
+            if (!std::isfinite(xyz[i])) {
+                if (bad++ == 0) first_bad = i / 3;
+            }
+        if (bad == 0)
+            return eval(t, std::span<const double>(xyz, 3 * n), std::span<double>(out, out_stride * n));
+        std::vector<double> good_xyz;
+        std::vector<size_t> index;
+        for (size_t p = 0; p < n; ++p) {
+            const double *q = xyz + 3 * p;
+            if (std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2])) {
+                good_xyz.insert(good_xyz.end(), q, q + 3);
+                index.push_back(p);
+            } else {
+                for (size_t k = 0; k < out_stride; ++k)
+                    out[out_stride * p + k] = std::numeric_limits<double>::quiet_NaN();
+            }
+        }
+        std::vector<double> good_out(out_stride * index.size());
+        env_status st = ENV_OK;
+        if (!index.empty()) st = eval(t, good_xyz, good_out);
+        for (size_t j = 0; j < index.size(); ++j)
+            std::memcpy(out + out_stride * index[j], good_out.data() + out_stride * j,
+                        out_stride * sizeof(double));
+        if (st >= ENV_DISCARD) return st;
+        report(std::to_string(n - index.size()) + " of " + std::to_string(n) +
+               " points have a non-finite coordinate (first at index " +
+               std::to_string(first_bad) + "); their output is NaN");
+        return ENV_DISCARD;
+    });
+}
+
+bool finite_all(const double *v, size_t n) {
+    for (size_t i = 0; i < n; ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
+
+} // namespace
+
+void report(const std::string &message) {
+    ErrorSlots &s = slots();
+    s.pending = message;
+    s.has_pending = true;
+}
+
+env_status Model::current(double, std::span<const double>, std::span<double>) const {
+    throw Error(ENV_ERROR, "this plugin has no currents (capability ENV_CAP_CURRENTS not set)");
+}
+env_status Model::current_gradient(double, std::span<const double>, std::span<double>) const {
+    throw Error(ENV_ERROR,
+                "this plugin has no current gradient (capability ENV_CAP_CURRENT_GRADIENT not set)");
+}
+env_status Model::wave(double, const env_body_state &, double *) const {
+    throw Error(ENV_ERROR, "this plugin has no wave loads (capability ENV_CAP_WAVES not set)");
+}
+
+namespace boundary {
+
+env_status get_info(const PluginDescription &d, const env_loader_info *loader,
+                    env_plugin_info *info) noexcept {
+    if (!loader) return fail(nullptr, ENV_ERROR, "env_get_info: loader is NULL");
+    if (!info) return fail(nullptr, ENV_ERROR, "env_get_info: info is NULL");
+    if (loader->struct_size < offsetof(env_loader_info, reserved0))
+        return fail(nullptr, ENV_ERROR,
+                    "env_get_info: loader->struct_size " + std::to_string(loader->struct_size) +
+                        " is too small");
+    if (info->struct_size < offsetof(env_plugin_info, plugin_id))
+        return fail(nullptr, ENV_ERROR,
+                    "env_get_info: info->struct_size " + std::to_string(info->struct_size) +
+                        " is too small");
+    const uint32_t lo = loader->min_version, hi = loader->max_version;
+    // A plugin of interface M.m serves every M.0 .. M.m; answer the newest
+    // of those that the host accepts.
+    const uint32_t mine = d.interface_version;
+    const uint32_t oldest = ENV_MAKE_VERSION(ENV_VERSION_MAJOR(mine), 0);
+    uint32_t chosen = hi < mine ? hi : mine;
+    if (lo > hi || chosen < lo || chosen < oldest) chosen = 0;
+    if (chosen == 0)
+        return fail(nullptr, ENV_ERROR,
+                    "env_get_info: plugin " + std::string(d.id) + " serves interface " +
+                        std::to_string(ENV_VERSION_MAJOR(d.interface_version)) + ".0-" +
+                        std::to_string(ENV_VERSION_MAJOR(d.interface_version)) + "." +
+                        std::to_string(ENV_VERSION_MINOR(d.interface_version)) +
+                        ", outside the offered range " + std::to_string(ENV_VERSION_MAJOR(lo)) +
+                        "." + std::to_string(ENV_VERSION_MINOR(lo)) + "-" +
+                        std::to_string(ENV_VERSION_MAJOR(hi)) + "." +
+                        std::to_string(ENV_VERSION_MINOR(hi)));
+    env_plugin_info out{};
+    out.struct_size = sizeof(env_plugin_info);
+    out.version = chosen;
+    out.capabilities = d.capabilities;
+    if (ENV_VERSION_MINOR(chosen) < 1) out.capabilities &= ~ENV_CAP_CURRENT_GRADIENT;
+    out.plugin_id = d.id;
+    out.plugin_version = d.version;
+    out.description = d.description;
+    size_t n = info->struct_size < sizeof(out) ? info->struct_size : sizeof(out);
+    uint32_t caller_size = info->struct_size;
+    std::memcpy(info, &out, n);
+    info->struct_size = caller_size < sizeof(out) ? caller_size : static_cast<uint32_t>(sizeof(out));
+    return ENV_OK;
+}
+
+env_status create(ModelFactory factory, const char *config, const env_host_callbacks *host,
+                  env_model **out) noexcept {
+    if (!out) return fail(nullptr, ENV_ERROR, "env_create: out_model is NULL");
+    *out = nullptr;
+    if (!config) return fail(nullptr, ENV_ERROR, "env_create: config is NULL (pass \"{}\" for defaults)");
+    if (host && host->struct_size != 0 && host->struct_size < offsetof(env_host_callbacks, user))
+        return fail(nullptr, ENV_ERROR, "env_create: host->struct_size is too small");
+    try {
+        Logger log(host);
+        Config cfg = Config::parse(config);
+        std::unique_ptr<Model> model = factory(cfg, log);
+        cfg.check_all_keys_used();
+        for (const std::string &note : cfg.notes()) log.info(note);
+        auto *m = new env_model{g_next_uid.fetch_add(1), std::move(model), log};
+        *out = m;
+        return ENV_OK;
+    } catch (const Error &e) {
+        return fail(nullptr, e.status() < ENV_ERROR ? ENV_ERROR : e.status(),
+                    std::string("env_create: ") + e.what());
+    } catch (const std::bad_alloc &) {
+        return fail(nullptr, ENV_ERROR, "env_create: out of memory");
+    } catch (const std::exception &e) {
+        return fail(nullptr, ENV_ERROR, std::string("env_create: ") + e.what());
+    } catch (...) {
+        return fail(nullptr, ENV_ERROR, "env_create: unknown exception");
+    }
+}
+
+void destroy(env_model *model) noexcept {
+    try {
+        delete model;
+    } catch (...) {
+    }
+}
+
+const char *last_error(const env_model *model) noexcept {
+    try {
+        if (!model) return slots().create_error.c_str();
+        return slots().get(model->uid);
+    } catch (...) {
+        return "";
+    }
+}
+
+env_status current_eval(env_model *model, double t, size_t n, const double *xyz,
+                        double *uvw) noexcept {
+    return pointwise(model, "env_current_eval", t, n, xyz, uvw, 3,
+                     [&](double tt, std::span<const double> p, std::span<double> o) {
+                         return model->model->current(tt, p, o);
+                     });
+}
+
+env_status current_gradient(env_model *model, double t, size_t n, const double *xyz,
+                            double *grad) noexcept {
+    return pointwise(model, "env_current_gradient", t, n, xyz, grad, 4,
+                     [&](double tt, std::span<const double> p, std::span<double> o) {
+                         return model->model->current_gradient(tt, p, o);
+                     });
+}
+
+env_status wave_eval(env_model *model, double t, const env_body_state *body,
+                     double *wrench) noexcept {
+    if (!model) return fail(nullptr, ENV_ERROR, "env_wave_eval: model is NULL");
+    if (!body) return fail(model, ENV_ERROR, "env_wave_eval: body is NULL");
+    if (!wrench) return fail(model, ENV_ERROR, "env_wave_eval: wrench is NULL");
+    if (body->struct_size < sizeof(env_body_state))
+        return fail(model, ENV_ERROR,
+                    "env_wave_eval: body->struct_size " + std::to_string(body->struct_size) +
+                        " is smaller than sizeof(env_body_state) = " +
+                        std::to_string(sizeof(env_body_state)));
+    if (!std::isfinite(t)) return fail(model, ENV_ERROR, "env_wave_eval: time t is not finite");
+    if (!finite_all(body->position, 3) || !finite_all(body->orientation, 4) ||
+        !finite_all(body->linear_velocity, 3) || !finite_all(body->angular_velocity, 3))
+        return fail(model, ENV_ERROR, "env_wave_eval: body state has a non-finite field");
+    const double *q = body->orientation;
+    double qn = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+    if (std::fabs(qn - 1.0) > 1e-6)
+        return fail(model, ENV_ERROR,
+                    "env_wave_eval: orientation is not a unit quaternion (|q|^2 = " +
+                        std::to_string(qn) + ")");
+    return guarded(model, "env_wave_eval", [&]() { return model->model->wave(t, *body, wrench); });
+}
+
+} // namespace boundary
+} // namespace undertow

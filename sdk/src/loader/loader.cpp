@@ -1,0 +1,354 @@
+// libundertow: finds, checks and opens plugin libraries, then forwards calls.
+#include "undertow/loader.h"
+
+#include <dlfcn.h>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cctype>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "elf_check.hpp"
+
+struct undertow_plugin {
+    std::atomic<int> refs{1};
+    void *handle = nullptr;
+    std::string path;
+    env_plugin_info info{};
+    env_get_info_TYPE get_info = nullptr;
+    env_create_TYPE create = nullptr;
+    env_destroy_TYPE destroy = nullptr;
+    env_last_error_TYPE last_error = nullptr;
+    env_current_eval_TYPE current_eval = nullptr;
+    env_wave_eval_TYPE wave_eval = nullptr;
+    env_current_gradient_TYPE current_gradient = nullptr; // interface >= 1.1
+};
+
+struct undertow_env {
+    undertow_plugin *plugin;
+    env_model *model;
+};
+
+namespace {
+
+std::string &loader_error() {
+    thread_local std::string message;
+    return message;
+}
+
+env_status fail(const std::string &msg) {
+    try {
+        loader_error() = msg;
+    } catch (...) {
+    }
+    return ENV_ERROR;
+}
+
+void release(undertow_plugin *p) {
+    if (p && p->refs.fetch_sub(1) == 1) {
+        if (p->handle) dlclose(p->handle);
+        delete p;
+    }
+}
+
+std::string own_directory() {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void *>(&undertow_plugin_open), &info) && info.dli_fname) {
+        std::string f = info.dli_fname;
+        size_t slash = f.rfind('/');
+        if (slash != std::string::npos) return f.substr(0, slash);
+    }
+    return ".";
+}
+
+bool file_exists(const std::string &p) { return access(p.c_str(), R_OK) == 0; }
+
+bool looks_like_path(const std::string &s) {
+    return s.find('/') != std::string::npos ||
+           (s.size() > 3 && s.compare(s.size() - 3, 3, ".so") == 0);
+}
+
+bool valid_name(const std::string &s) {
+    if (s.empty() || s.size() > 128) return false;
+    for (char c : s)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+    return true;
+}
+
+// Resolves a plugin name through UNDERTOW_PLUGIN_PATH, then plugins/ beside
+// this library (the build tree) and undertow/plugins/ (an install tree).
+bool resolve(const std::string &name, std::string &out, std::string &tried) {
+    std::vector<std::string> dirs;
+    if (const char *env = std::getenv("UNDERTOW_PLUGIN_PATH")) {
+        std::string s = env;
+        size_t start = 0;
+        while (start <= s.size()) {
+            size_t colon = s.find(':', start);
+            std::string d = s.substr(start, colon == std::string::npos ? std::string::npos
+                                                                       : colon - start);
+            if (!d.empty()) dirs.push_back(d);
+            if (colon == std::string::npos) break;
+            start = colon + 1;
+        }
+    }
+    std::string own = own_directory();
+    dirs.push_back(own + "/plugins");
+    dirs.push_back(own + "/undertow/plugins");
+    for (const std::string &d : dirs) {
+        std::string candidate = d + "/libundertow_" + name + ".so";
+        tried += (tried.empty() ? "" : ", ") + candidate;
+        if (file_exists(candidate)) {
+            out = candidate;
+            return true;
+        }
+    }
+    return false;
+}
+
+template <class T> bool bind(void *handle, const char *symbol, T &out, std::string &missing) {
+    dlerror();
+    void *p = dlsym(handle, symbol);
+    if (!p) {
+        missing += (missing.empty() ? "" : ", ") + std::string(symbol);
+        return false;
+    }
+    out = reinterpret_cast<T>(p);
+    return true;
+}
+
+env_status open_plugin(const char *name_or_path, undertow_plugin **out) {
+    if (!out) return fail("undertow_plugin_open: out is NULL");
+    *out = nullptr;
+    if (!name_or_path) return fail("undertow_plugin_open: name_or_path is NULL");
+    std::string request = name_or_path;
+    std::string path;
+    if (looks_like_path(request)) {
+        path = request;
+    } else {
+        if (!valid_name(request))
+            return fail("undertow_plugin_open: \"" + request +
+                        "\" is neither a path nor a plugin name (letters, digits, '_' and '-')");
+        std::string tried;
+        if (!resolve(request, path, tried))
+            return fail("undertow_plugin_open: no plugin named \"" + request + "\"; looked for " +
+                        tried + " (set UNDERTOW_PLUGIN_PATH to add folders)");
+    }
+    std::string why;
+    if (!undertow::loader::check_elf_file(path, why))
+        return fail("undertow_plugin_open: " + path + ": " + why);
+
+    void *handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+        const char *e = dlerror();
+        return fail("undertow_plugin_open: dlopen failed: " + std::string(e ? e : "unknown error"));
+    }
+    auto *p = new undertow_plugin;
+    p->handle = handle;
+    p->path = path;
+    std::string missing;
+    bind(handle, "env_get_info", p->get_info, missing);
+    bind(handle, "env_create", p->create, missing);
+    bind(handle, "env_destroy", p->destroy, missing);
+    bind(handle, "env_last_error", p->last_error, missing);
+    bind(handle, "env_current_eval", p->current_eval, missing);
+    bind(handle, "env_wave_eval", p->wave_eval, missing);
+    if (!missing.empty()) {
+        release(p);
+        return fail("undertow_plugin_open: " + path + " is not an Undertow plugin: missing " +
+                    missing);
+    }
+
+    env_loader_info loader{};
+    loader.struct_size = sizeof(loader);
+    loader.min_version = ENV_MAKE_VERSION(ENV_INTERFACE_VERSION_MAJOR, 0);
+    loader.max_version = ENV_INTERFACE_VERSION;
+    loader.host_name = "libundertow";
+    env_plugin_info info{};
+    info.struct_size = sizeof(info);
+    env_status st = ENV_FATAL;
+    try {
+        st = p->get_info(&loader, &info);
+    } catch (...) {
+        release(p);
+        return fail("undertow_plugin_open: " + path + ": env_get_info threw an exception");
+    }
+    if (st != ENV_OK) {
+        const char *why_plugin = nullptr;
+        try {
+            why_plugin = p->last_error(nullptr);
+        } catch (...) {
+        }
+        std::string msg = "undertow_plugin_open: " + path + " refused the handshake (status " +
+                          std::to_string(st) + ")";
+        if (why_plugin && *why_plugin) msg += ": " + std::string(why_plugin);
+        release(p);
+        return fail(msg);
+    }
+    if (info.version < loader.min_version || info.version > loader.max_version) {
+        std::string msg = "undertow_plugin_open: " + path + " answered interface version " +
+                          std::to_string(ENV_VERSION_MAJOR(info.version)) + "." +
+                          std::to_string(ENV_VERSION_MINOR(info.version)) +
+                          ", outside the offered range 1.0-" +
+                          std::to_string(ENV_INTERFACE_VERSION_MAJOR) + "." +
+                          std::to_string(ENV_INTERFACE_VERSION_MINOR);
+        release(p);
+        return fail(msg);
+    }
+    if (!info.plugin_id || !info.plugin_version) {
+        release(p);
+        return fail("undertow_plugin_open: " + path + " answered without an id or version");
+    }
+    if (ENV_VERSION_MINOR(info.version) >= 1) {
+        std::string missing11;
+        if (!bind(handle, "env_current_gradient", p->current_gradient, missing11)) {
+            release(p);
+            return fail("undertow_plugin_open: " + path +
+                        " claims interface 1.1 but does not export env_current_gradient");
+        }
+    }
+    p->info = info;
+    *out = p;
+    return ENV_OK;
+}
+
+} // namespace
+
+extern "C" {
+
+ENV_EXPORT env_status undertow_plugin_open(const char *name_or_path, undertow_plugin **out) {
+    try {
+        return open_plugin(name_or_path, out);
+    } catch (const std::bad_alloc &) {
+        return fail("undertow_plugin_open: out of memory");
+    } catch (...) {
+        return fail("undertow_plugin_open: unexpected exception");
+    }
+}
+
+ENV_EXPORT const env_plugin_info *undertow_plugin_get_info(const undertow_plugin *plugin) {
+    return plugin ? &plugin->info : nullptr;
+}
+
+ENV_EXPORT const char *undertow_plugin_path(const undertow_plugin *plugin) {
+    return plugin ? plugin->path.c_str() : "";
+}
+
+ENV_EXPORT void undertow_plugin_close(undertow_plugin *plugin) { release(plugin); }
+
+ENV_EXPORT env_status undertow_env_create(undertow_plugin *plugin, const char *config,
+                                          const env_host_callbacks *host, undertow_env **out) {
+    if (!out) return fail("undertow_env_create: out is NULL");
+    *out = nullptr;
+    if (!plugin) return fail("undertow_env_create: plugin is NULL");
+    env_model *model = nullptr;
+    env_status st = ENV_FATAL;
+    try {
+        st = plugin->create(config, host, &model);
+    } catch (...) {
+        return fail("undertow_env_create: " + plugin->path + ": env_create threw an exception");
+    }
+    if (st >= ENV_DISCARD || !model) {
+        std::string why;
+        try {
+            const char *m = plugin->last_error(nullptr);
+            why = m ? m : "";
+        } catch (...) {
+        }
+        if (model) {
+            try {
+                plugin->destroy(model);
+            } catch (...) {
+            }
+        }
+        return fail(why.empty() ? "undertow_env_create: env_create failed with status " +
+                                      std::to_string(st)
+                                : why);
+    }
+    try {
+        auto *e = new undertow_env{plugin, model};
+        plugin->refs.fetch_add(1);
+        *out = e;
+    } catch (...) {
+        plugin->destroy(model);
+        return fail("undertow_env_create: out of memory");
+    }
+    return st;
+}
+
+ENV_EXPORT env_status undertow_env_open(const char *name_or_path, const char *config,
+                                        const env_host_callbacks *host, undertow_env **out) {
+    if (!out) return fail("undertow_env_open: out is NULL");
+    *out = nullptr;
+    undertow_plugin *plugin = nullptr;
+    env_status st = undertow_plugin_open(name_or_path, &plugin);
+    if (st != ENV_OK) return st;
+    st = undertow_env_create(plugin, config, host, out);
+    undertow_plugin_close(plugin);
+    return st;
+}
+
+ENV_EXPORT void undertow_env_destroy(undertow_env *env) {
+    if (!env) return;
+    try {
+        env->plugin->destroy(env->model);
+    } catch (...) {
+    }
+    release(env->plugin);
+    delete env;
+}
+
+ENV_EXPORT const undertow_plugin *undertow_env_plugin(const undertow_env *env) {
+    return env ? env->plugin : nullptr;
+}
+
+ENV_EXPORT env_model *undertow_env_model(undertow_env *env) { return env ? env->model : nullptr; }
+
+ENV_EXPORT env_status undertow_env_current_eval(undertow_env *env, double t, size_t n,
+                                                const double *xyz, double *uvw) {
+    if (!env) return fail("undertow_env_current_eval: env is NULL");
+    try {
+        return env->plugin->current_eval(env->model, t, n, xyz, uvw);
+    } catch (...) {
+        return fail("undertow_env_current_eval: the plugin threw an exception");
+    }
+}
+
+ENV_EXPORT env_status undertow_env_current_gradient(undertow_env *env, double t, size_t n,
+                                                    const double *xyz, double *grad) {
+    if (!env) return fail("undertow_env_current_gradient: env is NULL");
+    if (!env->plugin->current_gradient)
+        return fail("undertow_env_current_gradient: plugin serves interface 1.0, which has no "
+                    "gradient");
+    try {
+        return env->plugin->current_gradient(env->model, t, n, xyz, grad);
+    } catch (...) {
+        return fail("undertow_env_current_gradient: the plugin threw an exception");
+    }
+}
+
+ENV_EXPORT env_status undertow_env_wave_eval(undertow_env *env, double t,
+                                             const env_body_state *body, double wrench[6]) {
+    if (!env) return fail("undertow_env_wave_eval: env is NULL");
+    try {
+        return env->plugin->wave_eval(env->model, t, body, wrench);
+    } catch (...) {
+        return fail("undertow_env_wave_eval: the plugin threw an exception");
+    }
+}
+
+ENV_EXPORT const char *undertow_last_error(const undertow_env *env) {
+    if (!env) return loader_error().c_str();
+    try {
+        const char *m = env->plugin->last_error(env->model);
+        if (m && *m) return m;
+    } catch (...) {
+    }
+    return loader_error().c_str();
+}
+
+} // extern "C"

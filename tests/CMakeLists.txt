@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Paths the tests need, passed as definitions so no test guesses a layout.
+set(UNDERTOW_TEST_DEFS
+  UNDERTOW_PLUGIN_DIR="${UNDERTOW_PLUGIN_DIR}"
+  UNDERTOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  UNDERTOW_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/abi/bad_plugins")
+
+function(undertow_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main Threads::Threads)
+  target_compile_definitions(${name} PRIVATE ${UNDERTOW_TEST_DEFS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(abi)
+add_subdirectory(integration)
+if(UNDERTOW_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,5 @@
+undertow_add_gtest(sdk_config_test config_test.cpp sdf_config_test.cpp)
+target_link_libraries(sdk_config_test PRIVATE undertow_plugin_sdk)
+
+undertow_add_gtest(frames_test frames_test.cpp)
+target_link_libraries(frames_test PRIVATE undertow_headers Eigen3::Eigen)
