@@ -5,3 +5,7 @@ add_dependencies(loader_test undertow_uniform version_out_of_range throws_everyw
 undertow_add_gtest(uniform_plugin_test uniform_plugin_test.cpp)
 target_link_libraries(uniform_plugin_test PRIVATE undertow)
 add_dependencies(uniform_plugin_test undertow_uniform)
+
+undertow_add_gtest(concurrency_test concurrency_test.cpp)
+target_link_libraries(concurrency_test PRIVATE undertow)
+add_dependencies(concurrency_test undertow_uniform)

@@ -1,0 +1,75 @@
+// Several threads evaluate one model while others create and destroy their
+// own; every thread must see the same numbers. Run under ThreadSanitizer in CI.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "undertow/loader.h"
+
+#ifndef UNDERTOW_CONCURRENCY_PLUGIN
+#define UNDERTOW_CONCURRENCY_PLUGIN "uniform"
+#endif
+
+namespace {
+
+struct Case {
+    const char *plugin;
+    const char *config;
+};
+
+void hammer(const Case &c) {
+    undertow_env *shared = nullptr;
+    ASSERT_EQ(undertow_env_open(c.plugin, c.config, nullptr, &shared), ENV_OK)
+        << undertow_last_error(nullptr);
+    const size_t n = 257;
+    std::vector<double> xyz(3 * n);
+    for (size_t i = 0; i < n; ++i) {
+        xyz[3 * i] = -900.0 + 7.0 * static_cast<double>(i);
+        xyz[3 * i + 1] = 400.0 - 3.0 * static_cast<double>(i);
+        xyz[3 * i + 2] = -0.37 * static_cast<double>(i);
+    }
+    std::vector<double> ref(3 * n);
+    ASSERT_EQ(undertow_env_current_eval(shared, 30.0, n, xyz.data(), ref.data()), ENV_OK);
+
+    std::atomic<int> mismatches{0}, failures{0};
+    std::vector<std::thread> threads;
+    for (int w = 0; w < 3; ++w)
+        threads.emplace_back([&, w] {
+            std::vector<double> out(3 * n);
+            for (int it = 0; it < 40; ++it) {
+                // Interleave other times so per-time caches are exercised.
+                double t = (it + w) % 3 == 0 ? 30.0 : 30.0 + 61.0 * it;
+                if (undertow_env_current_eval(shared, t, n, xyz.data(), out.data()) != ENV_OK)
+                    failures++;
+                if (t == 30.0 && std::memcmp(out.data(), ref.data(), out.size() * sizeof(double)))
+                    mismatches++;
+            }
+        });
+    for (int w = 0; w < 2; ++w)
+        threads.emplace_back([&] {
+            for (int it = 0; it < 8; ++it) {
+                undertow_env *own = nullptr;
+                if (undertow_env_open(c.plugin, c.config, nullptr, &own) != ENV_OK) {
+                    failures++;
+                    continue;
+                }
+                double p[3] = {1, 2, -3}, u[3];
+                if (undertow_env_current_eval(own, 1.0, 1, p, u) != ENV_OK) failures++;
+                undertow_env_destroy(own);
+            }
+        });
+    for (auto &t : threads) t.join();
+    EXPECT_EQ(failures.load(), 0);
+    EXPECT_EQ(mismatches.load(), 0);
+    undertow_env_destroy(shared);
+}
+
+} // namespace
+
+TEST(Concurrency, UniformSharedModelAndPrivateModels) {
+    hammer({"uniform", R"({"velocity": [0.1, 0.2, 0.0]})"});
+}
