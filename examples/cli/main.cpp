@@ -151,6 +151,7 @@ int cmd_demo(bool json) {
         const char *config;
     } demos[] = {
         {"uniform", R"({"velocity": [0.25, -0.1, 0.0]})"},
+        {"vortex", "{}"},
     };
     std::vector<double> xyz = {0, 0, 0, 150, -80, -5, -420, 310, -15, 900, 900, -60};
     nlohmann::json all = nlohmann::json::array();

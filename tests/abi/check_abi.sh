@@ -56,5 +56,14 @@ check() {
 check "$build/lib/plugins/libundertow_uniform.so" libundertow_uniform
 check "$build/lib/libundertow.so" libundertow
 
+# Every plugin exports the same names as the reference plugin.
+for so in "$build"/lib/plugins/libundertow_*.so; do
+  if ! diff -u "$src/abi/libundertow_uniform.symbols" \
+      <(nm -D --defined-only "$so" | awk '$2 ~ /^[TDBRVW]$/ {print $3}' | sort); then
+    echo "ABI gate: $(basename "$so") exports other names than the plugin ABI"
+    fail=1
+  fi
+done
+
 if (( fail )); then exit 1; fi
 echo "ABI gate: interface $header_version, symbols and types match the baseline"

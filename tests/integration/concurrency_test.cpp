@@ -73,3 +73,11 @@ void hammer(const Case &c) {
 TEST(Concurrency, UniformSharedModelAndPrivateModels) {
     hammer({"uniform", R"({"velocity": [0.1, 0.2, 0.0]})"});
 }
+
+TEST(Concurrency, VortexSmoothSharedModelAndPrivateModels) {
+    hammer({"vortex", R"({"seed": 3})"});
+}
+
+TEST(Concurrency, VortexStepWithNoiseSharedModelAndPrivateModels) {
+    hammer({"vortex", R"({"seed": 4, "time_evolution": "step", "noise": {"enabled": true}})"});
+}

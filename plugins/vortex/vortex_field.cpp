@@ -1,0 +1,299 @@
+#include "vortex_field.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "counter_rng.hpp"
+
+namespace undertow::vortex {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+constexpr int kWalkLevels = 40; // random-walk tree spans 2^40 change periods either way
+
+// Value after j steps of a unit-variance Gaussian random walk that starts at
+// 0 for j = 0, drawn by random access: a Brownian bridge over [0, 2^40]
+// refined at midpoints, each midpoint m having its own addressed normal.
+// Any j costs 40 draws, and every j of one walk is consistent with the others.
+double random_walk(uint64_t seed, uint64_t walk, int64_t j) {
+    if (j == 0) return 0.0;
+    const uint64_t key = 2 * walk + (j < 0 ? 1 : 0);
+    const int64_t span = int64_t{1} << kWalkLevels;
+    int64_t target = j < 0 ? -j : j;
+    target = std::min(target, span);
+    int64_t a = 0, b = span;
+    double wa = 0.0;
+    double wb = std::sqrt(static_cast<double>(span)) *
+                rng::normal(seed, rng::kRandomWalk, key, static_cast<uint64_t>(span));
+    while (true) {
+        if (target == a) return wa;
+        if (target == b) return wb;
+        const int64_t m = a + (b - a) / 2;
+        const double wm = 0.5 * (wa + wb) + std::sqrt(static_cast<double>(b - a) / 4.0) *
+                                                rng::normal(seed, rng::kRandomWalk, key,
+                                                            static_cast<uint64_t>(m));
+        if (target < m) {
+            b = m;
+            wb = wm;
+        } else {
+            a = m;
+            wa = wm;
+        }
+    }
+}
+
+// Uniform cubic B-spline through knots xi_m in [-1, 1]: C2 in time, never
+// outside [-1, 1], and with the knot grid shifted by a random phase per
+// vortex so that no instant is special.
+double bspline_process(uint64_t seed, uint64_t channel, double u) {
+    const double m0 = std::floor(u);
+    const double f = u - m0;
+    const double f2 = f * f, f3 = f2 * f;
+    const double w[4] = {(1.0 - f) * (1.0 - f) * (1.0 - f) / 6.0,
+                         (3.0 * f3 - 6.0 * f2 + 4.0) / 6.0,
+                         (-3.0 * f3 + 3.0 * f2 + 3.0 * f + 1.0) / 6.0, f3 / 6.0};
+    double s = 0.0;
+    const int64_t base = static_cast<int64_t>(m0) - 1;
+    for (int q = 0; q < 4; ++q) {
+        const uint64_t knot = static_cast<uint64_t>(base + q);
+        s += w[q] * (2.0 * rng::uniform(seed, rng::kTimeKnot, channel, knot) - 1.0);
+    }
+    return s;
+}
+
+} // namespace
+
+double reflect_into(double x, double lo, double hi) {
+    if (!(hi > lo)) return lo;
+    const double L = hi - lo;
+    double y = std::fmod(x - lo, 2.0 * L);
+    if (y < 0.0) y += 2.0 * L;
+    return lo + (y <= L ? y : 2.0 * L - y);
+}
+
+VortexField::VortexField(const VortexFieldParams &p) : p_(p) {
+    const uint64_t seed = p_.seed;
+    count_ = p_.vortices_min;
+    if (p_.vortices_max > p_.vortices_min)
+        count_ += static_cast<int>(std::floor(rng::uniform(seed, rng::kLayerCount, 0) *
+                                              (p_.vortices_max - p_.vortices_min + 1)));
+    const auto [xmin, xmax, ymin, ymax] = p_.domain_m;
+
+    base_.assign(static_cast<size_t>(p_.layers), std::vector<Vortex>(static_cast<size_t>(count_)));
+    for (int i = 0; i < count_; ++i) {
+        const auto ii = static_cast<uint64_t>(i);
+        Vortex &v = base_[0][static_cast<size_t>(i)];
+        v.x = rng::uniform(seed, rng::kSurfaceLayer, ii, 0, xmin, xmax);
+        v.y = rng::uniform(seed, rng::kSurfaceLayer, ii, 1, ymin, ymax);
+        v.strength = rng::uniform(seed, rng::kSurfaceLayer, ii, 2, p_.circulation_min, p_.circulation_max);
+        v.core = rng::uniform(seed, rng::kSurfaceLayer, ii, 3, p_.core_radius_min, p_.core_radius_max);
+        v.sign = p_.sign == CirculationSign::Positive || rng::uniform(seed, rng::kSurfaceLayer, ii, 4) < 0.5
+                     ? 1.0
+                     : -1.0;
+    }
+    // Each layer is the one above plus a random offset whose spread per 100 m
+    // is that of the depth band the step crosses.
+    const double step_scale = std::sqrt(p_.layer_spacing_m / 100.0);
+    for (int k = 1; k < p_.layers; ++k) {
+        const double mid_depth = (k - 0.5) * p_.layer_spacing_m;
+        const Variation &var =
+            mid_depth < p_.depth.transition_depth_m ? p_.depth.shallow : p_.depth.deep;
+        for (int i = 0; i < count_; ++i) {
+            const uint64_t a = static_cast<uint64_t>(k) * 1000003u + static_cast<uint64_t>(i);
+            const Vortex &up = base_[static_cast<size_t>(k - 1)][static_cast<size_t>(i)];
+            Vortex &v = base_[static_cast<size_t>(k)][static_cast<size_t>(i)];
+            v = up;
+            v.x = reflect_into(up.x + step_scale * var.position_m * rng::normal(seed, rng::kDepthOffset, a, 0), xmin, xmax);
+            v.y = reflect_into(up.y + step_scale * var.position_m * rng::normal(seed, rng::kDepthOffset, a, 1), ymin, ymax);
+            v.strength = reflect_into(up.strength + step_scale * var.circulation * rng::normal(seed, rng::kDepthOffset, a, 2),
+                                      p_.circulation_min, p_.circulation_max);
+            v.core = reflect_into(up.core + step_scale * var.core_radius_m * rng::normal(seed, rng::kDepthOffset, a, 3),
+                                  p_.core_radius_min, p_.core_radius_max);
+        }
+    }
+    knot_phase_.resize(static_cast<size_t>(count_));
+    for (int i = 0; i < count_; ++i)
+        knot_phase_[static_cast<size_t>(i)] = rng::uniform(seed, rng::kTimePhase, static_cast<uint64_t>(i));
+    noise_ = ForecastNoiseField(p_.noise, seed);
+
+    const size_t state_bytes = static_cast<size_t>(p_.layers) *
+                               ((static_cast<size_t>(count_) + kLanes - 1) / kLanes * kLanes) * 4 *
+                               sizeof(double);
+    const size_t capacity = std::clamp<size_t>(size_t{512 * 1024} / std::max<size_t>(state_bytes, 1), 1, 4);
+    cache_.resize(capacity);
+}
+
+VortexField::Perturbation VortexField::perturbation(int i, double t) const {
+    const TimeEvolution &te = p_.time;
+    const uint64_t base = 4 * static_cast<uint64_t>(i);
+    Perturbation d{};
+    if (te.mode == TimeMode::Smooth) {
+        const double u = t / te.change_period_s + knot_phase_[static_cast<size_t>(i)];
+        d.dx = te.smooth.position_m * bspline_process(p_.seed, base + 0, u);
+        d.dy = te.smooth.position_m * bspline_process(p_.seed, base + 1, u);
+        d.dstrength = te.smooth.circulation * bspline_process(p_.seed, base + 2, u);
+        d.dcore = te.smooth.core_radius_m * bspline_process(p_.seed, base + 3, u);
+    } else {
+        const auto j = static_cast<int64_t>(std::floor(t / te.change_period_s));
+        d.dx = te.step.position_m * random_walk(p_.seed, base + 0, j);
+        d.dy = te.step.position_m * random_walk(p_.seed, base + 1, j);
+        d.dstrength = te.step.circulation * random_walk(p_.seed, base + 2, j);
+        d.dcore = te.step.core_radius_m * random_walk(p_.seed, base + 3, j);
+    }
+    return d;
+}
+
+std::vector<Vortex> VortexField::vortices_at(int layer, double t) const {
+    std::vector<Vortex> out = base_[static_cast<size_t>(layer)];
+    const auto [xmin, xmax, ymin, ymax] = p_.domain_m;
+    for (int i = 0; i < count_; ++i) {
+        const Perturbation d = perturbation(i, t);
+        Vortex &v = out[static_cast<size_t>(i)];
+        v.x = reflect_into(v.x + d.dx, xmin, xmax);
+        v.y = reflect_into(v.y + d.dy, ymin, ymax);
+        v.strength = reflect_into(v.strength + d.dstrength, p_.circulation_min, p_.circulation_max);
+        v.core = reflect_into(v.core + d.dcore, p_.core_radius_min, p_.core_radius_max);
+    }
+    return out;
+}
+
+std::shared_ptr<const FieldState> VortexField::build_state(double t) const {
+    auto state = std::make_shared<FieldState>();
+    state->layers.resize(static_cast<size_t>(p_.layers));
+    const double to_c = p_.velocity_scale / kTwoPi;
+    for (int k = 0; k < p_.layers; ++k) {
+        const std::vector<Vortex> vs = vortices_at(k, t);
+        LayerSoA &L = state->layers[static_cast<size_t>(k)];
+        L.resize_padded(vs.size());
+        for (size_t i = 0; i < vs.size(); ++i) {
+            L.x0[i] = vs[i].x;
+            L.y0[i] = vs[i].y;
+            L.c[i] = vs[i].sign * vs[i].strength * to_c;
+            L.inv_d2[i] = 1.0 / (vs[i].core * vs[i].core);
+        }
+    }
+    return state;
+}
+
+uint64_t VortexField::cache_key(double t) const {
+    if (p_.time.mode == TimeMode::Step)
+        return static_cast<uint64_t>(static_cast<int64_t>(std::floor(t / p_.time.change_period_s)));
+    return std::bit_cast<uint64_t>(t);
+}
+
+// Per-time state is shared by every thread through a small LRU cache; two
+// threads that miss at once both build the same deterministic state.
+std::shared_ptr<const FieldState> VortexField::state_at(double t) const {
+    const uint64_t key = cache_key(t);
+    {
+        std::lock_guard<std::mutex> lock(cache_mutex_);
+        for (CacheEntry &e : cache_)
+            if (e.state && e.key == key) {
+                e.stamp = ++clock_;
+                return e.state;
+            }
+    }
+    std::shared_ptr<const FieldState> fresh = build_state(t);
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    CacheEntry *victim = &cache_[0];
+    for (CacheEntry &e : cache_) {
+        if (e.state && e.key == key) return e.state;
+        if (!e.state || e.stamp < victim->stamp) victim = &e;
+    }
+    victim->key = key;
+    victim->stamp = ++clock_;
+    victim->state = fresh;
+    return fresh;
+}
+
+void VortexField::velocity(double t, std::span<const double> xyz, std::span<double> uvw) const {
+    const std::shared_ptr<const FieldState> state = state_at(t);
+    const size_t n = xyz.size() / 3;
+    const int last = p_.layers - 1;
+    const double rel_sigma = noise_.relative_sigma(t);
+    for (size_t q = 0; q < n; ++q) {
+        const double x = xyz[3 * q], y = xyz[3 * q + 1];
+        const double z = std::min(xyz[3 * q + 2], 0.0); // above the surface: the surface layer
+        const double fk = -z / p_.layer_spacing_m;
+        int k = last;
+        double w = 0.0;
+        if (fk < static_cast<double>(last)) { // below the deepest layer: hold it
+            k = static_cast<int>(fk);
+            w = fk - k;
+        }
+        if (p_.blend == Blend::Smooth) w = w * w * (3.0 - 2.0 * w);
+        double u = 0.0, v = 0.0;
+        layer_velocity(state->layers[static_cast<size_t>(k)], x, y, u, v);
+        if (w > 0.0) {
+            double u2 = 0.0, v2 = 0.0;
+            layer_velocity(state->layers[static_cast<size_t>(k + 1)], x, y, u2, v2);
+            u = (1.0 - w) * u + w * u2;
+            v = (1.0 - w) * v + w * v2;
+        }
+        if (rel_sigma > 0.0) {
+            double xi[2];
+            noise_.sample(x, y, z, t, xi, nullptr);
+            const double sigma = rel_sigma * std::hypot(u, v);
+            u += sigma * xi[0];
+            v += sigma * xi[1];
+        }
+        uvw[3 * q] = u;
+        uvw[3 * q + 1] = v;
+        uvw[3 * q + 2] = 0.0;
+    }
+}
+
+void VortexField::gradient(double t, std::span<const double> xyz, std::span<double> grad) const {
+    const std::shared_ptr<const FieldState> state = state_at(t);
+    const size_t n = xyz.size() / 3;
+    const int last = p_.layers - 1;
+    const double rel_sigma = noise_.relative_sigma(t);
+    for (size_t q = 0; q < n; ++q) {
+        const double x = xyz[3 * q], y = xyz[3 * q + 1];
+        const double z = std::min(xyz[3 * q + 2], 0.0);
+        const double fk = -z / p_.layer_spacing_m;
+        int k = last;
+        double w = 0.0;
+        if (fk < static_cast<double>(last)) {
+            k = static_cast<int>(fk);
+            w = fk - k;
+        }
+        if (p_.blend == Blend::Smooth) w = w * w * (3.0 - 2.0 * w);
+        double u = 0.0, v = 0.0, g[4];
+        layer_velocity_gradient(state->layers[static_cast<size_t>(k)], x, y, u, v, g);
+        if (w > 0.0) {
+            double u2 = 0.0, v2 = 0.0, g2[4];
+            layer_velocity_gradient(state->layers[static_cast<size_t>(k + 1)], x, y, u2, v2, g2);
+            u = (1.0 - w) * u + w * u2;
+            v = (1.0 - w) * v + w * v2;
+            for (int c = 0; c < 4; ++c) g[c] = (1.0 - w) * g[c] + w * g2[c];
+        }
+        if (rel_sigma > 0.0) {
+            // d(sigma xi)/dx = rel_sigma (d|V|/dx xi + |V| dxi/dx).
+            double xi[2], dxi[4];
+            noise_.sample(x, y, z, t, xi, dxi);
+            const double speed = std::hypot(u, v);
+            const double dsdx = speed > 0.0 ? (u * g[0] + v * g[2]) / speed : 0.0;
+            const double dsdy = speed > 0.0 ? (u * g[1] + v * g[3]) / speed : 0.0;
+            const double g0 = g[0], g1 = g[1], g2v = g[2], g3 = g[3];
+            g[0] = g0 + rel_sigma * (dsdx * xi[0] + speed * dxi[0]);
+            g[1] = g1 + rel_sigma * (dsdy * xi[0] + speed * dxi[1]);
+            g[2] = g2v + rel_sigma * (dsdx * xi[1] + speed * dxi[2]);
+            g[3] = g3 + rel_sigma * (dsdy * xi[1] + speed * dxi[3]);
+        }
+        for (int c = 0; c < 4; ++c) grad[4 * q + static_cast<size_t>(c)] = g[c];
+    }
+}
+
+size_t VortexField::footprint_bytes() const {
+    const size_t padded = (static_cast<size_t>(count_) + kLanes - 1) / kLanes * kLanes;
+    const size_t state = static_cast<size_t>(p_.layers) * padded * 4 * sizeof(double) +
+                         static_cast<size_t>(p_.layers) * sizeof(LayerSoA);
+    return sizeof(*this) + base_.size() * static_cast<size_t>(count_) * sizeof(Vortex) +
+           knot_phase_.size() * sizeof(double) + cache_.size() * (state + sizeof(CacheEntry)) +
+           2 * static_cast<size_t>(p_.noise.modes) * 5 * sizeof(double);
+}
+
+} // namespace undertow::vortex

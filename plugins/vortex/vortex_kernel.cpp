@@ -1,0 +1,147 @@
+// Compiled with -O3 -ffp-contract=off (see CMakeLists.txt): every clone
+// below performs the same IEEE operations in the same order, so the AVX-512,
+// AVX2 and SSE2 versions agree to the bit.
+#include "vortex_kernel.hpp"
+
+#include <bit>
+#include <cstdint>
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(UNDERTOW_NO_CLONES)
+#define UNDERTOW_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define UNDERTOW_CLONES
+#endif
+
+namespace undertow::vortex {
+
+namespace {
+
+// 1 - e^{-s} without branches. e^{-s} = 2^n (1 + p(r)) with n = round(-s/ln2),
+// r = -s - n ln2 in [-ln2/2, ln2/2] and p(r) = expm1(r) by its Taylor series
+// to r^12 (truncation below 2e-16). Then 1 - e^{-s} = -((2^n - 1) + 2^n p):
+// for n = 0 this is -p(r), free of the cancellation that makes 1 - exp(-s)
+// lose all digits as s -> 0.
+inline double g_of_s(double s) {
+    double x = -s;
+    x = x < -700.0 ? -700.0 : x;
+    const double shifter = 6755399441055744.0; // 1.5 * 2^52: rounds to an integer
+    const double kd_shifted = x * 1.4426950408889634 + shifter;
+    const double kd = kd_shifted - shifter;
+    const double r = (x - kd * 0.6931471803691238) - kd * 1.9082149292705877e-10;
+    double p = 1.0 / 479001600.0;
+    p = p * r + 1.0 / 39916800.0;
+    p = p * r + 1.0 / 3628800.0;
+    p = p * r + 1.0 / 362880.0;
+    p = p * r + 1.0 / 40320.0;
+    p = p * r + 1.0 / 5040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r; // expm1(r)
+    const uint64_t bits = std::bit_cast<uint64_t>(kd_shifted);
+    const double two_n = std::bit_cast<double>((bits + 1023u) << 52);
+    return -((two_n - 1.0) + two_n * p);
+}
+
+// G(s) = (1 - e^{-s})/s, with G(0) = 1.
+inline double G_of_s(double s, double g) { return s > 0.0 ? g / (s > 0.0 ? s : 1.0) : 1.0; }
+
+// Q(s) = (s e^{-s} - (1 - e^{-s}))/s^2, with its series where the direct
+// form cancels (s < 0.01; the next term is below 1e-13 of the sum).
+inline double Q_of_s(double s, double g) {
+    const double e = 1.0 - g;
+    const double ss = s > 0.0 ? s : 1.0;
+    const double direct = (s * e - g) / (ss * ss);
+    const double series =
+        -0.5 + s * (1.0 / 3.0 + s * (-1.0 / 8.0 + s * (1.0 / 30.0 + s * (-1.0 / 144.0 + s / 840.0))));
+    return s < 0.01 ? series : direct;
+}
+
+inline double lane_sum(const double a[kLanes]) {
+    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+}
+
+} // namespace
+
+void LayerSoA::resize_padded(size_t n) {
+    const size_t padded = (n + kLanes - 1) / kLanes * kLanes;
+    x0.resize(padded, 0.0);
+    y0.resize(padded, 0.0);
+    c.resize(padded, 0.0);
+    inv_d2.resize(padded, 1.0);
+    for (size_t i = n; i < padded; ++i) {
+        x0[i] = 0.0;
+        y0[i] = 0.0;
+        c[i] = 0.0;
+        inv_d2[i] = 1.0;
+    }
+}
+
+double one_minus_exp_neg(double s) { return g_of_s(s); }
+
+UNDERTOW_CLONES
+void layer_velocity(const LayerSoA &layer, double x, double y, double &u, double &v) {
+    double au[kLanes] = {}, av[kLanes] = {};
+    const double *__restrict x0 = layer.x0.data();
+    const double *__restrict y0 = layer.y0.data();
+    const double *__restrict c = layer.c.data();
+    const double *__restrict k = layer.inv_d2.data();
+    const size_t n = layer.size();
+    for (size_t i = 0; i < n; i += kLanes) {
+        for (size_t j = 0; j < kLanes; ++j) {
+            const double dx = x - x0[i + j];
+            const double dy = y - y0[i + j];
+            const double s = (dx * dx + dy * dy) * k[i + j];
+            const double g = g_of_s(s);
+            const double f = c[i + j] * k[i + j] * G_of_s(s, g);
+            au[j] = au[j] - f * dy;
+            av[j] = av[j] + f * dx;
+        }
+    }
+    u = lane_sum(au);
+    v = lane_sum(av);
+}
+
+UNDERTOW_CLONES
+void layer_velocity_gradient(const LayerSoA &layer, double x, double y, double &u, double &v,
+                             double grad[4]) {
+    double au[kLanes] = {}, av[kLanes] = {}, axx[kLanes] = {}, auy[kLanes] = {}, avx[kLanes] = {};
+    const double *__restrict x0 = layer.x0.data();
+    const double *__restrict y0 = layer.y0.data();
+    const double *__restrict c = layer.c.data();
+    const double *__restrict k = layer.inv_d2.data();
+    const size_t n = layer.size();
+    for (size_t i = 0; i < n; i += kLanes) {
+        for (size_t j = 0; j < kLanes; ++j) {
+            const double dx = x - x0[i + j];
+            const double dy = y - y0[i + j];
+            const double kk = k[i + j];
+            const double s = (dx * dx + dy * dy) * kk;
+            const double g = g_of_s(s);
+            const double Gs = G_of_s(s, g);
+            const double F = kk * Gs;                 // (1 - e^{-s}) / r^2
+            const double Fp = kk * kk * Q_of_s(s, g); // dF/d(r^2)
+            const double cc = c[i + j];
+            // Same operations as layer_velocity, so u and v agree to the bit.
+            const double f = cc * kk * Gs;
+            au[j] = au[j] - f * dy;
+            av[j] = av[j] + f * dx;
+            // du/dx = -dv/dy exactly: one product serves both, so the
+            // divergence is zero to the bit.
+            axx[j] = axx[j] - 2.0 * cc * Fp * dx * dy;
+            auy[j] = auy[j] - cc * (F + 2.0 * Fp * dy * dy);
+            avx[j] = avx[j] + cc * (F + 2.0 * Fp * dx * dx);
+        }
+    }
+    u = lane_sum(au);
+    v = lane_sum(av);
+    grad[0] = lane_sum(axx);
+    grad[1] = lane_sum(auy);
+    grad[2] = lane_sum(avx);
+    grad[3] = -grad[0];
+}
+
+} // namespace undertow::vortex

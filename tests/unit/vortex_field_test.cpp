@@ -1,0 +1,281 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "undertow/sdk/plugin.hpp"
+#include "vortex_config.hpp"
+#include "vortex_field.hpp"
+
+using namespace undertow::vortex;
+
+namespace {
+
+VortexFieldParams config(const std::string &json) {
+    undertow::Config c = undertow::Config::parse(json);
+    VortexFieldParams p = read_vortex_config(c);
+    c.check_all_keys_used();
+    return p;
+}
+
+std::vector<double> random_points(size_t n, uint64_t seed, double zmin = -120.0, double zmax = 0.0) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> h(-1000, 1000), z(zmin, zmax);
+    std::vector<double> xyz;
+    for (size_t i = 0; i < n; ++i) {
+        xyz.push_back(h(rng));
+        xyz.push_back(h(rng));
+        xyz.push_back(z(rng));
+    }
+    return xyz;
+}
+
+std::vector<double> eval(const VortexField &f, double t, const std::vector<double> &xyz) {
+    std::vector<double> uvw(xyz.size());
+    f.velocity(t, xyz, uvw);
+    return uvw;
+}
+
+double max_jump(const std::vector<double> &a, const std::vector<double> &b) {
+    double m = 0.0;
+    for (size_t i = 0; i < a.size(); ++i) m = std::max(m, std::fabs(a[i] - b[i]));
+    return m;
+}
+
+} // namespace
+
+TEST(VortexField, DivergenceIsZeroAndVorticityMatchesTheAnalyticSum) {
+    VortexField f(config(R"({"seed": 11, "vertical_blend": "linear"})"));
+    const std::vector<double> xyz = random_points(500, 5, 0.0, 0.0); // surface layer only
+    std::vector<double> g(4 * 500);
+    f.gradient(0.0, xyz, g);
+    const std::vector<Vortex> vs = f.vortices_at(0, 0.0);
+    double worst = 0.0;
+    for (size_t q = 0; q < 500; ++q) {
+        EXPECT_EQ(g[4 * q] + g[4 * q + 3], 0.0); // du/dx + dv/dy, to the bit
+        double w = 0.0;
+        for (const Vortex &v : vs) {
+            const double r2 = std::pow(xyz[3 * q] - v.x, 2) + std::pow(xyz[3 * q + 1] - v.y, 2);
+            w += v.sign * v.strength / (M_PI * v.core * v.core) * std::exp(-r2 / (v.core * v.core));
+        }
+        worst = std::max(worst, std::fabs((g[4 * q + 2] - g[4 * q + 1]) - w));
+    }
+    EXPECT_LT(worst, 1e-15); // vorticity in 1/s; values are ~1e-2
+}
+
+TEST(VortexField, NoJumpAcrossLayersSurfaceDeepestLayerOrChangePeriods) {
+    for (const char *blend : {"smooth", "linear"}) {
+        VortexField f(config(std::string(R"({"seed": 4, "vertical_blend": ")") + blend + "\"}"));
+        const double eps = 1e-7;
+        std::vector<double> pts = random_points(300, 9);
+        auto at_depth = [&](double z) {
+            std::vector<double> p = pts;
+            for (size_t i = 0; i < p.size() / 3; ++i) p[3 * i + 2] = z;
+            return p;
+        };
+        // Layer boundaries, the surface (z = 0) and the deepest layer (z = -90).
+        for (double z : {0.0, -10.0, -20.0, -50.0, -90.0}) {
+            double jump = max_jump(eval(f, 100.0, at_depth(z + eps)), eval(f, 100.0, at_depth(z - eps)));
+            EXPECT_LT(jump, 1e-7) << blend << " z = " << z;
+        }
+        // Change periods in smooth mode.
+        for (double t : {60.0, 120.0, 600.0, 3600.0})
+            EXPECT_LT(max_jump(eval(f, t - 1e-6, pts), eval(f, t + 1e-6, pts)), 1e-7) << t;
+    }
+}
+
+TEST(VortexField, SmoothBlendHasAContinuousDepthDerivative) {
+    auto slope_jump = [](const VortexField &f) {
+        std::vector<double> pts = random_points(200, 21);
+        double worst = 0.0;
+        const double h = 1e-3;
+        for (double z : {-10.0, -30.0, -80.0}) {
+            auto at = [&](double zz) {
+                std::vector<double> p = pts;
+                for (size_t i = 0; i < p.size() / 3; ++i) p[3 * i + 2] = zz;
+                return eval(f, 0.0, p);
+            };
+            std::vector<double> a = at(z + h), b = at(z), c = at(z - h);
+            for (size_t i = 0; i < a.size(); ++i)
+                worst = std::max(worst, std::fabs((a[i] - b[i]) / h - (b[i] - c[i]) / h));
+        }
+        return worst;
+    };
+    const double smooth = slope_jump(VortexField(config(R"({"seed": 2})")));
+    const double linear = slope_jump(VortexField(config(R"({"seed": 2, "vertical_blend": "linear"})")));
+    EXPECT_LT(smooth, 1e-5);        // C1: left and right slopes agree (1/s)
+    EXPECT_GT(linear, 100 * smooth); // the seed's linear blend has kinks
+}
+
+TEST(VortexField, AboveTheSurfaceAndBelowTheDeepestLayerHoldTheEndLayers) {
+    VortexField f(config(R"({"seed": 8})"));
+    std::vector<double> p = {120, -40, 0.0, 120, -40, 25.0, 120, -40, -90.0, 120, -40, -4000.0,
+                             120, -40, -1e300};
+    std::vector<double> u = eval(f, 10.0, p);
+    EXPECT_EQ(u[0], u[3]);
+    EXPECT_EQ(u[1], u[4]);
+    EXPECT_EQ(u[6], u[9]);
+    EXPECT_EQ(u[7], u[10]);
+    EXPECT_EQ(u[6], u[12]);
+    EXPECT_NE(u[0], u[6]);
+}
+
+TEST(VortexField, SameSeedSameBitsAnyBatchSplitAndQueryOrder) {
+    for (const char *mode : {"smooth", "step"}) {
+        const std::string cfg = std::string(R"({"seed": 99, "time_evolution": ")") + mode + "\"}";
+        VortexField a(config(cfg)), b(config(cfg));
+        std::vector<double> pts = random_points(1000, 1);
+        std::vector<double> times = {0.0, 59.9, 60.0, 3600.5, -120.0, 86400.0 * 3, 17.25};
+        std::vector<std::vector<double>> forward;
+        for (double t : times) forward.push_back(eval(a, t, pts));
+        std::reverse(times.begin(), times.end());
+        for (size_t k = 0; k < times.size(); ++k) {
+            const std::vector<double> &ref = forward[times.size() - 1 - k];
+            // Another instance, reverse time order, one point per call.
+            for (size_t i = 0; i < 1000; i += 37) {
+                double one[3];
+                b.velocity(times[k], std::span<const double>(pts.data() + 3 * i, 3), one);
+                EXPECT_EQ(std::memcmp(one, ref.data() + 3 * i, sizeof one), 0) << mode << " t=" << times[k];
+            }
+        }
+    }
+}
+
+TEST(VortexField, DifferentSeedsGiveDifferentFields) {
+    VortexField a(config(R"({"seed": 1})")), b(config(R"({"seed": 2})"));
+    std::vector<double> pts = random_points(50, 3);
+    EXPECT_GT(max_jump(eval(a, 0, pts), eval(b, 0, pts)), 0.01);
+}
+
+TEST(VortexField, StepModeJumpsAtChangePeriodsLikeTheSeed) {
+    VortexField f(config(R"({"seed": 5, "time_evolution": "step"})"));
+    std::vector<double> pts = random_points(400, 17, 0.0, 0.0);
+    std::vector<double> jumps;
+    for (int k = 1; k <= 20; ++k) {
+        const double t = 60.0 * k;
+        std::vector<double> a = eval(f, t - 1e-6, pts), b = eval(f, t + 1e-6, pts);
+        for (size_t i = 0; i < pts.size() / 3; ++i)
+            jumps.push_back(std::hypot(a[3 * i] - b[3 * i], a[3 * i + 1] - b[3 * i + 1]));
+        // Constant inside a period.
+        EXPECT_EQ(max_jump(eval(f, t + 1.0, pts), eval(f, t + 59.0, pts)), 0.0);
+    }
+    std::sort(jumps.begin(), jumps.end());
+    const double median = jumps[jumps.size() / 2], p99 = jumps[jumps.size() * 99 / 100];
+    // The seed saw jumps of up to 0.05 m/s once a minute.
+    EXPECT_GT(median, 1e-3);
+    EXPECT_LT(p99, 0.05);
+}
+
+TEST(VortexField, SmoothModeHasABoundedRateOfChange) {
+    VortexField f(config(R"({"seed": 5})"));
+    std::vector<double> pts = random_points(200, 23, 0.0, 0.0);
+    double worst = 0.0;
+    for (double t = 0.0; t < 1200.0; t += 7.0) {
+        std::vector<double> a = eval(f, t, pts), b = eval(f, t + 1.0, pts);
+        worst = std::max(worst, max_jump(a, b));
+    }
+    EXPECT_GT(worst, 0.0);
+    EXPECT_LT(worst, 2e-3); // m/s per s
+}
+
+TEST(VortexField, ForecastNoiseGrowsAsTheSeedSaysIsCappedAndCoherent) {
+    const std::string base = R"({"seed": 3, "noise": {"enabled": )";
+    VortexField clean(config(R"({"seed": 3})"));
+    VortexField noisy(config(base + R"(true, "correlation_length_m": 50, "correlation_time_s": 600}})"));
+    std::vector<double> pts = random_points(4000, 31, -40.0, 0.0);
+    std::vector<double> pred = eval(clean, 0.0, pts);
+    EXPECT_EQ(max_jump(pred, eval(noisy, 0.0, pts)), 0.0); // no noise at the forecast time
+    for (double steps : {4.0, 20.0}) {
+        const double t = steps * 10800.0;
+        std::vector<double> p = eval(clean, t, pts), n = eval(noisy, t, pts);
+        double sum2 = 0.0;
+        for (size_t i = 0; i < pts.size() / 3; ++i)
+            for (int c = 0; c < 2; ++c) {
+                const double speed = std::hypot(p[3 * i], p[3 * i + 1]);
+                sum2 += std::pow((n[3 * i + c] - p[3 * i + c]) / speed, 2);
+            }
+        const double rel = std::sqrt(sum2 / (2.0 * static_cast<double>(pts.size() / 3)));
+        EXPECT_NEAR(rel, 0.005 * steps, 0.2 * 0.005 * steps) << steps;
+        // Same point, same time: same value.
+        EXPECT_EQ(max_jump(n, eval(noisy, t, pts)), 0.0);
+        // Smooth in space: 1 cm away changes little.
+        std::vector<double> moved = pts;
+        for (size_t i = 0; i < moved.size(); i += 3) moved[i] += 0.01;
+        EXPECT_LT(max_jump(n, eval(noisy, t, moved)), 1e-3);
+    }
+    // Capped at 0.5 |V| by default: a lead of 1000 steps gives 0.5, not 5.
+    std::vector<double> p = eval(clean, 1000 * 10800.0, pts), n = eval(noisy, 1000 * 10800.0, pts);
+    double sum2 = 0.0;
+    for (size_t i = 0; i < pts.size() / 3; ++i)
+        sum2 += std::pow((n[3 * i] - p[3 * i]) / std::hypot(p[3 * i], p[3 * i + 1]), 2);
+    EXPECT_NEAR(std::sqrt(sum2 / static_cast<double>(pts.size() / 3)), 0.5, 0.1);
+}
+
+TEST(VortexField, ModelsStayUnderOneMebibyte) {
+    EXPECT_LT(VortexField(config("{}")).footprint_bytes(), size_t{1} << 20);
+    EXPECT_LT(VortexField(config(R"({"profile": "study"})")).footprint_bytes(), size_t{1} << 20);
+}
+
+TEST(VortexConfig, ProfilesAndOverrides) {
+    VortexFieldParams d = config("{}");
+    EXPECT_EQ(d.vortices_min, 80);
+    EXPECT_EQ(d.layers, 10);
+    EXPECT_EQ(d.domain_m[0], -1000.0);
+    VortexFieldParams s = config(R"({"profile": "study", "layers": 5})");
+    EXPECT_EQ(s.vortices_min, 40);
+    EXPECT_EQ(s.vortices_max, 60);
+    EXPECT_EQ(s.velocity_scale, 2.0);
+    EXPECT_EQ(s.layers, 5);
+    EXPECT_EQ(s.domain_m[1], 500.0);
+    VortexField f(s);
+    EXPECT_GE(f.vortex_count(), 40);
+    EXPECT_LE(f.vortex_count(), 60);
+}
+
+TEST(VortexConfig, CalibrationHitsTheTargetMeanSpeed) {
+    VortexFieldParams p = config(R"({"seed": 7, "target_mean_speed_m_s": 0.3})");
+    EXPECT_NEAR(surface_mean_speed(p), 0.3, 1e-12);
+    EXPECT_THROW(config(R"({"velocity_scale": 2, "target_mean_speed_m_s": 0.3})"), undertow::Error);
+}
+
+TEST(VortexConfig, HugeCountsAreRefusedBeforeAnyAllocation) {
+    try {
+        config(R"({"vortices_per_layer": 1000000000})");
+        FAIL();
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("vortices_per_layer"), std::string::npos) << e.what();
+    }
+    try {
+        config(R"({"vortices_per_layer": 1000, "layers": 5000})");
+        FAIL();
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("exceeds the limit"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(config(R"({"layers": 1e12})"), undertow::Error);
+    EXPECT_THROW(config(R"({"core_radius_range": [0, 10]})"), undertow::Error);
+    EXPECT_THROW(config(R"({"domain_m": [5, -5, 0, 1]})"), undertow::Error);
+}
+
+TEST(VortexConfig, SdfBlockWithVortexKeys) {
+    undertow::Config c = undertow::Config::parse(R"(
+      <plugin name="variable_current_plugin" filename="libuuv_underwater_variable_current_plugin.so">
+        <current_obj><name>x300</name><link_name>x300/base_link</link_name></current_obj>
+        <update_rate>1</update_rate>
+        <seed>12</seed>
+        <vortices_per_layer>60</vortices_per_layer>
+        <time_evolution>step</time_evolution>
+        <change_period_s>60</change_period_s>
+        <domain_m>-500 500 -500 500</domain_m>
+        <noise><enabled>true</enabled></noise>
+      </plugin>)");
+    VortexFieldParams p = read_vortex_config(c);
+    c.check_all_keys_used();
+    EXPECT_EQ(p.seed, 12u);
+    EXPECT_EQ(p.vortices_max, 60);
+    EXPECT_EQ(p.time.mode, TimeMode::Step);
+    EXPECT_TRUE(p.noise.enabled);
+    EXPECT_EQ(p.domain_m[2], -500.0);
+}
