@@ -4,7 +4,7 @@ add_library(undertow_vortex_model STATIC
 target_include_directories(undertow_vortex_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(undertow_vortex_model PUBLIC undertow_plugin_sdk)
 # Bit-identical clones: no fused multiply-add contraction, same operation order.
-set_source_files_properties(vortex_kernel.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")
+set_source_files_properties(vortex_kernel.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off;-fopenmp-simd")
 target_compile_options(undertow_vortex_model PRIVATE -ffp-contract=off)
 
 undertow_add_plugin(vortex plugin.cpp)

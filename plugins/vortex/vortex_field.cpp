@@ -159,12 +159,28 @@ std::vector<Vortex> VortexField::vortices_at(int layer, double t) const {
     return out;
 }
 
+// Position along a Z-order curve over the domain (1024 cells a side).
+uint64_t VortexField::morton_key(const Vortex &v) const {
+    const auto [xmin, xmax, ymin, ymax] = p_.domain_m;
+    auto cell = [](double a, double lo, double hi) {
+        const double f = std::clamp((a - lo) / (hi - lo), 0.0, 1.0);
+        return static_cast<uint64_t>(std::min(1023.0, std::floor(f * 1024.0)));
+    };
+    const uint64_t ix = cell(v.x, xmin, xmax), iy = cell(v.y, ymin, ymax);
+    uint64_t key = 0;
+    for (int b = 0; b < 10; ++b) key |= ((ix >> b) & 1u) << (2 * b) | ((iy >> b) & 1u) << (2 * b + 1);
+    return key;
+}
+
 std::shared_ptr<const FieldState> VortexField::build_state(double t) const {
     auto state = std::make_shared<FieldState>();
     state->layers.resize(static_cast<size_t>(p_.layers));
     const double to_c = p_.velocity_scale / kTwoPi;
     for (int k = 0; k < p_.layers; ++k) {
-        const std::vector<Vortex> vs = vortices_at(k, t);
+        std::vector<Vortex> vs = vortices_at(k, t);
+        std::stable_sort(vs.begin(), vs.end(), [&](const Vortex &a, const Vortex &b) {
+            return morton_key(a) < morton_key(b);
+        });
         LayerSoA &L = state->layers[static_cast<size_t>(k)];
         L.resize_padded(vs.size());
         for (size_t i = 0; i < vs.size(); ++i) {

@@ -52,6 +52,7 @@ private:
     std::shared_ptr<const FieldState> state_at(double t) const;
     std::shared_ptr<const FieldState> build_state(double t) const;
     uint64_t cache_key(double t) const;
+    uint64_t morton_key(const Vortex &v) const;
 
     VortexFieldParams p_;
     int count_ = 0;

@@ -1,13 +1,17 @@
 // Compiled with -O3 -ffp-contract=off (see CMakeLists.txt): every clone
-// below performs the same IEEE operations in the same order, so the AVX-512,
-// AVX2 and SSE2 versions agree to the bit.
+// below performs the same IEEE operations in the same order, and each fused
+// multiply-add is written out as std::fma, which is exactly rounded on every
+// target (one instruction on x86-64-v3 and v4, glibc's fma() on older
+// machines). So the AVX-512, AVX2 and baseline versions agree to the bit.
 #include "vortex_kernel.hpp"
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(UNDERTOW_NO_CLONES)
-#define UNDERTOW_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#define UNDERTOW_CLONES \
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define UNDERTOW_CLONES
 #endif
@@ -25,25 +29,25 @@ inline double g_of_s(double s) {
     double x = -s;
     x = x < -700.0 ? -700.0 : x;
     const double shifter = 6755399441055744.0; // 1.5 * 2^52: rounds to an integer
-    const double kd_shifted = x * 1.4426950408889634 + shifter;
+    const double kd_shifted = std::fma(x, 1.4426950408889634, shifter);
     const double kd = kd_shifted - shifter;
-    const double r = (x - kd * 0.6931471803691238) - kd * 1.9082149292705877e-10;
+    const double r = std::fma(kd, -1.9082149292705877e-10, std::fma(kd, -0.6931471803691238, x));
     double p = 1.0 / 479001600.0;
-    p = p * r + 1.0 / 39916800.0;
-    p = p * r + 1.0 / 3628800.0;
-    p = p * r + 1.0 / 362880.0;
-    p = p * r + 1.0 / 40320.0;
-    p = p * r + 1.0 / 5040.0;
-    p = p * r + 1.0 / 720.0;
-    p = p * r + 1.0 / 120.0;
-    p = p * r + 1.0 / 24.0;
-    p = p * r + 1.0 / 6.0;
-    p = p * r + 0.5;
-    p = p * r + 1.0;
+    p = std::fma(p, r, 1.0 / 39916800.0);
+    p = std::fma(p, r, 1.0 / 3628800.0);
+    p = std::fma(p, r, 1.0 / 362880.0);
+    p = std::fma(p, r, 1.0 / 40320.0);
+    p = std::fma(p, r, 1.0 / 5040.0);
+    p = std::fma(p, r, 1.0 / 720.0);
+    p = std::fma(p, r, 1.0 / 120.0);
+    p = std::fma(p, r, 1.0 / 24.0);
+    p = std::fma(p, r, 1.0 / 6.0);
+    p = std::fma(p, r, 0.5);
+    p = std::fma(p, r, 1.0);
     p = p * r; // expm1(r)
     const uint64_t bits = std::bit_cast<uint64_t>(kd_shifted);
     const double two_n = std::bit_cast<double>((bits + 1023u) << 52);
-    return -((two_n - 1.0) + two_n * p);
+    return -std::fma(two_n, p, two_n - 1.0);
 }
 
 // G(s) = (1 - e^{-s})/s, with G(0) = 1.
@@ -59,6 +63,12 @@ inline double Q_of_s(double s, double g) {
         -0.5 + s * (1.0 / 3.0 + s * (-1.0 / 8.0 + s * (1.0 / 30.0 + s * (-1.0 / 144.0 + s / 840.0))));
     return s < 0.01 ? series : direct;
 }
+
+// Beyond s = 38.5, e^{-s} < 2^-55 and g_of_s returns exactly 1.0, so a block
+// of vortices that are all that far away may skip the exponential and still
+// give the same bits. Layers are sorted along a Morton curve so that blocks
+// are spatially compact and most of them are far from any one point.
+constexpr double kFarS = 38.5;
 
 inline double lane_sum(const double a[kLanes]) {
     return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
@@ -91,50 +101,87 @@ void layer_velocity(const LayerSoA &layer, double x, double y, double &u, double
     const double *__restrict k = layer.inv_d2.data();
     const size_t n = layer.size();
     for (size_t i = 0; i < n; i += kLanes) {
+        double dx[kLanes], dy[kLanes], s[kLanes];
+        long near = 0;
+#pragma omp simd reduction(+ : near)
         for (size_t j = 0; j < kLanes; ++j) {
-            const double dx = x - x0[i + j];
-            const double dy = y - y0[i + j];
-            const double s = (dx * dx + dy * dy) * k[i + j];
-            const double g = g_of_s(s);
-            const double f = c[i + j] * k[i + j] * G_of_s(s, g);
-            au[j] = au[j] - f * dy;
-            av[j] = av[j] + f * dx;
+            dx[j] = x - x0[i + j];
+            dy[j] = y - y0[i + j];
+            s[j] = std::fma(dx[j], dx[j], dy[j] * dy[j]) * k[i + j];
+            near += s[j] > kFarS ? 0 : 1;
+        }
+        if (near == 0) {
+#pragma omp simd
+            for (size_t j = 0; j < kLanes; ++j) {
+                // G_of_s(s, 1.0) with s > 0 known: the same division, no select.
+                const double f = c[i + j] * k[i + j] * (1.0 / s[j]);
+                au[j] = std::fma(-f, dy[j], au[j]);
+                av[j] = std::fma(f, dx[j], av[j]);
+            }
+        } else {
+#pragma omp simd
+            for (size_t j = 0; j < kLanes; ++j) {
+                const double f = c[i + j] * k[i + j] * G_of_s(s[j], g_of_s(s[j]));
+                au[j] = std::fma(-f, dy[j], au[j]);
+                av[j] = std::fma(f, dx[j], av[j]);
+            }
         }
     }
     u = lane_sum(au);
     v = lane_sum(av);
 }
 
+namespace {
+
+template <bool Far>
+inline void gradient_block(const double *__restrict x0, const double *__restrict y0,
+                           const double *__restrict c, const double *__restrict k, double x,
+                           double y, double *au, double *av, double *axx, double *auy, double *avx) {
+#pragma omp simd
+    for (size_t j = 0; j < kLanes; ++j) {
+        const double dx = x - x0[j];
+        const double dy = y - y0[j];
+        const double kk = k[j];
+        const double s = std::fma(dx, dx, dy * dy) * kk;
+        const double g = Far ? 1.0 : g_of_s(s);
+        const double Gs = G_of_s(s, g);
+        const double F = kk * Gs;                 // (1 - e^{-s}) / r^2
+        const double Fp = kk * kk * Q_of_s(s, g); // dF/d(r^2)
+        const double cc = c[j];
+        // Same operations as layer_velocity, so u and v agree to the bit.
+        const double f = cc * kk * Gs;
+        au[j] = std::fma(-f, dy, au[j]);
+        av[j] = std::fma(f, dx, av[j]);
+        // du/dx = -dv/dy exactly: one product serves both, so the
+        // divergence is zero to the bit.
+        axx[j] = axx[j] - 2.0 * cc * Fp * dx * dy;
+        auy[j] = auy[j] - cc * (F + 2.0 * Fp * dy * dy);
+        avx[j] = avx[j] + cc * (F + 2.0 * Fp * dx * dx);
+    }
+}
+
+} // namespace
+
 UNDERTOW_CLONES
 void layer_velocity_gradient(const LayerSoA &layer, double x, double y, double &u, double &v,
                              double grad[4]) {
     double au[kLanes] = {}, av[kLanes] = {}, axx[kLanes] = {}, auy[kLanes] = {}, avx[kLanes] = {};
-    const double *__restrict x0 = layer.x0.data();
-    const double *__restrict y0 = layer.y0.data();
-    const double *__restrict c = layer.c.data();
-    const double *__restrict k = layer.inv_d2.data();
+    const double *x0 = layer.x0.data();
+    const double *y0 = layer.y0.data();
+    const double *c = layer.c.data();
+    const double *k = layer.inv_d2.data();
     const size_t n = layer.size();
     for (size_t i = 0; i < n; i += kLanes) {
+        long near = 0;
+#pragma omp simd reduction(+ : near)
         for (size_t j = 0; j < kLanes; ++j) {
-            const double dx = x - x0[i + j];
-            const double dy = y - y0[i + j];
-            const double kk = k[i + j];
-            const double s = (dx * dx + dy * dy) * kk;
-            const double g = g_of_s(s);
-            const double Gs = G_of_s(s, g);
-            const double F = kk * Gs;                 // (1 - e^{-s}) / r^2
-            const double Fp = kk * kk * Q_of_s(s, g); // dF/d(r^2)
-            const double cc = c[i + j];
-            // Same operations as layer_velocity, so u and v agree to the bit.
-            const double f = cc * kk * Gs;
-            au[j] = au[j] - f * dy;
-            av[j] = av[j] + f * dx;
-            // du/dx = -dv/dy exactly: one product serves both, so the
-            // divergence is zero to the bit.
-            axx[j] = axx[j] - 2.0 * cc * Fp * dx * dy;
-            auy[j] = auy[j] - cc * (F + 2.0 * Fp * dy * dy);
-            avx[j] = avx[j] + cc * (F + 2.0 * Fp * dx * dx);
+            const double dx = x - x0[i + j], dy = y - y0[i + j];
+            near += std::fma(dx, dx, dy * dy) * k[i + j] > kFarS ? 0 : 1;
         }
+        if (near == 0)
+            gradient_block<true>(x0 + i, y0 + i, c + i, k + i, x, y, au, av, axx, auy, avx);
+        else
+            gradient_block<false>(x0 + i, y0 + i, c + i, k + i, x, y, au, av, axx, auy, avx);
     }
     u = lane_sum(au);
     v = lane_sum(av);

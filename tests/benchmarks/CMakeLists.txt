@@ -1,1 +1,7 @@
+find_package(benchmark REQUIRED)
 
+add_executable(vortex_bench vortex_bench.cpp)
+target_link_libraries(vortex_bench PRIVATE undertow_vortex_model undertow_headers benchmark::benchmark
+                      ${CMAKE_DL_LIBS} Threads::Threads)
+target_compile_definitions(vortex_bench PRIVATE UNDERTOW_PLUGIN_DIR="${UNDERTOW_PLUGIN_DIR}")
+add_dependencies(vortex_bench undertow_vortex)
