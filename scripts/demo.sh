@@ -7,3 +7,7 @@ bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j"$(nproc)"
 ./build/bin/undertow demo "$@"
+if [[ " $* " != *" --json "* ]]; then
+  ./build/bin/undertow-figures vortex --out build/figures
+  echo "figures written to build/figures/"
+fi

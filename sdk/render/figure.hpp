@@ -1,0 +1,99 @@
+// Offscreen figures: OpenGL through OSMesa draws the plot, FreeType sets the
+// labels, libpng writes the file. One module for every figure in Undertow;
+// a new figure is a short function on top of Canvas and Axes.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace undertow::render {
+
+struct Color {
+    float r = 0, g = 0, b = 0, a = 1;
+};
+
+inline constexpr Color kBlack{0, 0, 0, 1}, kWhite{1, 1, 1, 1}, kGrey{0.55f, 0.55f, 0.55f, 1},
+    kRed{0.85f, 0.1f, 0.1f, 1}, kBlue{0.12f, 0.35f, 0.8f, 1}, kOrange{0.95f, 0.55f, 0.1f, 1};
+
+// Perceptually uniform map of t in [0, 1] (viridis, sampled).
+Color viridis(double t);
+
+enum class Anchor { Left, Center, Right };
+
+struct Point {
+    double x, y;
+};
+
+// Pixel canvas, origin at the top left, y down.
+class Canvas {
+public:
+    Canvas(int width, int height); // throws std::runtime_error if OSMesa fails
+    ~Canvas();
+    Canvas(const Canvas &) = delete;
+    Canvas &operator=(const Canvas &) = delete;
+
+    int width() const { return w_; }
+    int height() const { return h_; }
+
+    void clear(Color c);
+    void fill_rect(double x0, double y0, double x1, double y1, Color c);
+    // nx x ny cells, row-major from the top-left, into the rectangle.
+    void cells(double x0, double y0, double x1, double y1, int nx, int ny,
+               const std::vector<Color> &colors);
+    void polyline(const std::vector<Point> &pts, Color c, float width = 1.5f);
+    void segments(const std::vector<Point> &pairs, Color c, float width = 1.0f);
+    void triangles(const std::vector<Point> &corners, Color c);
+    void clip(double x0, double y0, double x1, double y1); // until unclip()
+    void unclip();
+
+    // Text is set after all GL drawing, at save time, so it is never covered.
+    void text(double x, double y, const std::string &s, double size_px, Color c,
+              Anchor anchor = Anchor::Left, bool vertical = false);
+    double text_width(const std::string &s, double size_px) const;
+
+    void save_png(const std::string &path); // throws std::runtime_error
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    int w_, h_;
+};
+
+// A plot area mapping data coordinates into a pixel rectangle, with frame,
+// ticks, tick labels, axis labels and a title.
+class Axes {
+public:
+    Axes(Canvas &canvas, double px0, double py0, double px1, double py1, double x0, double x1,
+         double y0, double y1);
+
+    double px(double x) const { return px0_ + (x - x0_) / (x1_ - x0_) * (px1_ - px0_); }
+    double py(double y) const { return py1_ - (y - y0_) / (y1_ - y0_) * (py1_ - py0_); }
+
+    void frame(const std::string &xlabel, const std::string &ylabel, const std::string &title);
+    // values[j * nx + i] at cell (i, j), j = 0 at y0 (bottom).
+    void heatmap(int nx, int ny, const std::vector<double> &values, double vmin, double vmax);
+    void line(const std::vector<double> &xs, const std::vector<double> &ys, Color c,
+              float width = 1.8f);
+    void crosses(const std::vector<double> &xs, const std::vector<double> &ys, Color c,
+                 double size_px = 5.0);
+    void arrows(const std::vector<double> &xs, const std::vector<double> &ys,
+                const std::vector<double> &us, const std::vector<double> &vs,
+                double data_per_unit, Color c);
+    void legend(const std::vector<std::pair<std::string, Color>> &entries);
+
+private:
+    Canvas &c_;
+    double px0_, py0_, px1_, py1_, x0_, x1_, y0_, y1_;
+};
+
+// A vertical colour bar with ticks and a label.
+void colorbar(Canvas &c, double px0, double py0, double px1, double py1, double vmin, double vmax,
+              const std::string &label);
+
+// Round tick positions covering [lo, hi].
+std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+std::string tick_label(double v, double step);
+
+} // namespace undertow::render
