@@ -31,7 +31,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(UNDERTOW_PLUGIN_DIR ${PROJECT_BINARY_DIR}/lib/plugins)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# Libraries must resolve every symbol at link time, except under sanitizers,
+# whose runtime clang links into the executable only.
+set(UNDERTOW_NO_UNDEFINED -Wl,--no-undefined)
 if(UNDERTOW_SANITIZE)
+  set(UNDERTOW_NO_UNDEFINED "")
   string(REPLACE ";" "," _san "${UNDERTOW_SANITIZE}")
   add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${_san})

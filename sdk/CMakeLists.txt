@@ -18,7 +18,7 @@ add_library(undertow SHARED src/loader/loader.cpp src/loader/elf_check.cpp)
 target_link_libraries(undertow PUBLIC undertow_headers PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(undertow PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1)
 target_link_options(undertow PRIVATE
-  -Wl,--version-script=${PROJECT_SOURCE_DIR}/abi/libundertow.map -Wl,--no-undefined)
+  -Wl,--version-script=${PROJECT_SOURCE_DIR}/abi/libundertow.map ${UNDERTOW_NO_UNDEFINED})
 set_property(TARGET undertow APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/abi/libundertow.map)
 
 # Builds one plugin library libundertow_<name>.so into the plugin folder.
@@ -28,7 +28,7 @@ function(undertow_add_plugin name)
   target_link_libraries(${target} PRIVATE undertow_plugin_sdk)
   set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${UNDERTOW_PLUGIN_DIR})
   target_link_options(${target} PRIVATE
-    -Wl,--version-script=${PROJECT_SOURCE_DIR}/abi/plugin.map -Wl,--no-undefined)
+    -Wl,--version-script=${PROJECT_SOURCE_DIR}/abi/plugin.map ${UNDERTOW_NO_UNDEFINED})
   set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/abi/plugin.map)
 endfunction()
 

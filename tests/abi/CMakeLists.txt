@@ -20,6 +20,11 @@ target_link_libraries(abi_c99_host PRIVATE undertow_headers ${CMAKE_DL_LIBS})
 set_target_properties(abi_c99_host PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(abi_c99_host PRIVATE -pedantic-errors -Werror)
 add_dependencies(abi_c99_host undertow_uniform)
+if(UNDERTOW_SANITIZE)
+  # The plugins are C++: under UBSan they need the C++ part of its runtime,
+  # which only the C++ driver links into an executable.
+  set_target_properties(abi_c99_host PROPERTIES LINKER_LANGUAGE CXX)
+endif()
 add_test(NAME abi_c99_host COMMAND abi_c99_host ${UNDERTOW_PLUGIN_DIR}/libundertow_uniform.so)
 
 # The ABI gate: abidiff against the committed baseline, and the exported

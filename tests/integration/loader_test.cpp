@@ -130,8 +130,10 @@ TEST(Loader, ContainsAPluginThatThrowsInEveryEntryPoint) {
     body.orientation[0] = 1;
     double w[6];
     EXPECT_EQ(undertow_env_wave_eval(env, 0.0, &body, w), ENV_ERROR);
-    EXPECT_EQ(undertow_env_create(p, nullptr, nullptr, &env), ENV_ERROR);
-    undertow_env_destroy(env);
+    undertow_env *second = nullptr;
+    EXPECT_EQ(undertow_env_create(p, nullptr, nullptr, &second), ENV_ERROR);
+    EXPECT_EQ(second, nullptr);
+    undertow_env_destroy(env); // its env_destroy throws too; contained
     undertow_plugin_close(p);
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "vortex_config.hpp"
@@ -48,7 +49,11 @@ Stats table_row(int vmin, int vmax, double scale, CirculationSign sign, int seed
         }
     }
     const double mean = sum / static_cast<double>(count);
-    return {mean, std::sqrt(sum2 / static_cast<double>(count) - mean * mean)};
+    const double sd = std::sqrt(sum2 / static_cast<double>(count) - mean * mean);
+    std::printf("vortices %d-%d, scale %.0f, %s: mean %.3f m/s, std %.3f m/s over %d seeds\n", vmin,
+                vmax, scale, sign == CirculationSign::Positive ? "all positive" : "random sign", mean,
+                sd, seeds);
+    return {mean, sd};
 }
 
 } // namespace
