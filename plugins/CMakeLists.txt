@@ -1,2 +1,3 @@
 add_subdirectory(uniform)
 add_subdirectory(vortex)
+add_subdirectory(currents)

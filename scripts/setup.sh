@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config clang libclang-rt-14-dev clang-format
-  libeigen3-dev nlohmann-json3-dev libtinyxml2-dev
+  libeigen3-dev nlohmann-json3-dev libtinyxml2-dev libnetcdf-dev netcdf-bin
   libgtest-dev libgmock-dev libbenchmark-dev abigail-tools
   libosmesa6-dev libfreetype-dev libpng-dev fonts-dejavu-core
 )

@@ -198,12 +198,34 @@ Config Config::child(const std::string &key) const {
     return Config(state_, v, full);
 }
 
+std::vector<Config> Config::list(const std::string &key) const {
+    const nlohmann::json *v = find(key);
+    std::string full = path_of(key);
+    state_->objects.insert(full);
+    std::vector<Config> out;
+    if (!v) return out;
+    if (!v->is_array()) fail(key, std::string("expected an array of objects, got ") + type_name(*v));
+    for (size_t i = 0; i < v->size(); ++i) {
+        if (!(*v)[i].is_object())
+            fail(key, "element " + std::to_string(i) + " is " + type_name((*v)[i]) + ", not an object");
+        std::string elem = full + "[" + std::to_string(i) + "]";
+        state_->objects.insert(elem);
+        out.push_back(Config(state_, &(*v)[i], elem));
+    }
+    return out;
+}
+
 void Config::check_node(const nlohmann::json &node, const std::string &prefix) const {
     for (auto it = node.begin(); it != node.end(); ++it) {
         std::string full = prefix.empty() ? it.key() : prefix + "." + it.key();
         if (state_->leaves.count(full)) continue;
         if (state_->objects.count(full) && it->is_object()) {
             check_node(*it, full);
+            continue;
+        }
+        if (state_->objects.count(full) && it->is_array()) {
+            for (size_t i = 0; i < it->size(); ++i)
+                if ((*it)[i].is_object()) check_node((*it)[i], full + "[" + std::to_string(i) + "]");
             continue;
         }
         throw Error(ENV_ERROR, "config key '" + full + "' is unknown");

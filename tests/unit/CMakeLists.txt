@@ -14,3 +14,8 @@ if(UNDERTOW_BUILD_FIGURES)
   add_test(NAME figures_vortex_tool
            COMMAND undertow_figures vortex --quiet --json --out ${CMAKE_BINARY_DIR}/test-figures)
 endif()
+
+undertow_add_gtest(currents_test currents_time_test.cpp currents_grid_test.cpp currents_tide_test.cpp
+                   currents_compose_test.cpp)
+target_link_libraries(currents_test PRIVATE undertow_currents_model PkgConfig::NETCDF Eigen3::Eigen)
+target_compile_definitions(currents_test PRIVATE UNDERTOW_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -88,3 +88,15 @@ TEST(Config, IntegerRejectsFractionsAndHugeValues) {
     EXPECT_NE(error_of([&] { c.integer("b", 0, 0, 10); }).find("out of range"), std::string::npos);
     EXPECT_EQ(c.integer("c", 0, 0, 10), 4);
 }
+
+TEST(Config, ListsOfObjectsAreCheckedElementByElement) {
+    Config c = Config::parse(R"({"sources": [{"type": "a", "w": 1}, {"type": "b", "colour": 2}]})");
+    std::vector<Config> l = c.list("sources");
+    ASSERT_EQ(l.size(), 2u);
+    for (const Config &e : l) e.text("type", "");
+    l[0].number("w", 0, 0, 10);
+    std::string e = error_of([&] { c.check_all_keys_used(); });
+    EXPECT_NE(e.find("'sources[1].colour' is unknown"), std::string::npos) << e;
+    EXPECT_NE(error_of([&] { Config::parse(R"({"s": [1]})").list("s"); }).find("not an object"),
+              std::string::npos);
+}

@@ -39,6 +39,8 @@ public:
 
     // A nested object; empty when the key is absent.
     Config child(const std::string &key) const;
+    // An array of objects; empty when the key is absent.
+    std::vector<Config> list(const std::string &key) const;
 
     // Throws undertow::Error naming the first key no reader asked for.
     void check_all_keys_used() const;

@@ -1,0 +1,228 @@
+#include "currents_config.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "csv_grid.hpp"
+#include "field_sources.hpp"
+#include "netcdf_grid.hpp"
+#include "station_series.hpp"
+#include "tidal_current.hpp"
+#include "time_utc.hpp"
+#include "undertow/sdk/plugin.hpp"
+#include "vortex_config.hpp"
+
+namespace undertow::currents {
+
+namespace {
+
+struct Context {
+    double epoch_unix_s;
+    std::optional<LocalTangentPlane> origin;
+    std::vector<std::string> *notes;
+};
+
+DepthProfile read_profile(const Config &c) {
+    DepthProfile p;
+    const std::string kind = c.choice("type", "uniform", {"uniform", "log", "power"});
+    p.kind = kind == "log" ? DepthProfile::Kind::Log : kind == "power" ? DepthProfile::Kind::Power : DepthProfile::Kind::Uniform;
+    p.water_depth_m = c.number("water_depth_m", 20.0, 0.01, 12000.0);
+    p.reference_depth_m = c.number("reference_depth_m", 0.0, 0.0, p.water_depth_m);
+    p.roughness_m = c.number("roughness_m", 0.001, 1e-6, 10.0);
+    p.exponent = c.number("exponent", 1.0 / 7.0, 0.0, 10.0);
+    if (p.kind != DepthProfile::Kind::Uniform && p.water_depth_m - p.reference_depth_m <= p.roughness_m)
+        throw Error(ENV_ERROR, "config key '" + c.path_of("reference_depth_m") + "': the reference must lie above the sea floor");
+    return p;
+}
+
+std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx);
+
+std::unique_ptr<CurrentSource> make_grid(const Config &c, const Context &ctx) {
+    const std::string file = c.text("file", "");
+    if (file.empty()) throw Error(ENV_ERROR, "config key '" + c.path_of("file") + "': a grid source needs a file");
+    std::string format = c.choice("format", "auto", {"auto", "netcdf", "csv"});
+    if (format == "auto") format = file.size() > 4 && file.substr(file.size() - 4) == ".csv" ? "csv" : "netcdf";
+    GridOptions o;
+    auto outside = [&](const char *key, OutsidePolicy d) {
+        const std::string s = c.choice(key, d == OutsidePolicy::Clamp ? "clamp" : "discard", {"discard", "clamp", "fallback"});
+        return s == "clamp" ? OutsidePolicy::Clamp : s == "fallback" ? OutsidePolicy::Fallback : OutsidePolicy::Discard;
+    };
+    o.outside = outside("outside", OutsidePolicy::Discard);
+    o.outside_time = outside("outside_time", OutsidePolicy::Discard);
+    const std::string masked = c.choice("masked", "discard", {"discard", "nearest", "fallback"});
+    o.masked = masked == "nearest" ? MaskedPolicy::Nearest : masked == "fallback" ? MaskedPolicy::Fallback : MaskedPolicy::Discard;
+    o.time = c.choice("time_interpolation", "linear", {"linear", "cubic"}) == "cubic" ? TimeInterpolation::Cubic
+                                                                                     : TimeInterpolation::Linear;
+    o.cache_slices = static_cast<size_t>(c.integer("cache_slices", 4, 2, 1024));
+    std::unique_ptr<CurrentSource> fallback;
+    if (c.has("fallback")) fallback = make_source(c.child("fallback"), ctx);
+    std::unique_ptr<GridReader> reader;
+    const Config vars = c.child("variables");
+    if (format == "netcdf") {
+        NetcdfGridOptions n;
+        n.path = file;
+        n.u = vars.text("u", "");
+        n.v = vars.text("v", "");
+        n.w = vars.text("w", "");
+        n.lon = vars.text("lon", "");
+        n.lat = vars.text("lat", "");
+        n.depth = vars.text("depth", "");
+        n.time = vars.text("time", "");
+        n.origin = ctx.origin;
+        n.epoch_unix_s = ctx.epoch_unix_s;
+        auto r = std::make_unique<NetcdfGridReader>(n);
+        if (!ctx.origin)
+            ctx.notes->push_back("grid '" + file + "': no 'origin' configured; the world origin is the grid centre, " +
+                                 std::to_string(r->origin().lat0_deg) + " N, " + std::to_string(r->origin().lon0_deg) + " E");
+        reader = std::move(r);
+    } else {
+        CsvColumns cols;
+        cols.time = vars.text("time", "");
+        cols.x = vars.text("x", "");
+        cols.y = vars.text("y", "");
+        cols.z = vars.text("z", "");
+        cols.u = vars.text("u", "");
+        cols.v = vars.text("v", "");
+        cols.w = vars.text("w", "");
+        // gz-sim's timestamps are seconds of simulation time: the model's own.
+        reader = std::make_unique<CsvGridReader>(file, cols, 0.0);
+    }
+    ctx.notes->push_back(reader->describe());
+    return std::make_unique<GriddedCurrent>(std::move(reader), o, std::move(fallback));
+}
+
+std::unique_ptr<CurrentSource> make_tide(const Config &c, const Context &ctx) {
+    TideParams p;
+    std::vector<double> mean = c.numbers("mean", {0.0, 0.0}, 2, -20, 20);
+    p.mean_u = mean[0];
+    p.mean_v = mean[1];
+    p.utc_phases = c.choice("phases", "relative", {"relative", "utc"}) == "utc";
+    p.epoch_unix_s = ctx.epoch_unix_s;
+    for (const Config &k : c.list("constituents")) {
+        const std::string name = k.text("name", "");
+        const Constituent *con = find_constituent(name);
+        if (!con) {
+            std::string known;
+            for (const auto &n : constituent_names()) known += n + " ";
+            throw Error(ENV_ERROR, "config key '" + k.path_of("name") + "': unknown constituent \"" + name + "\" (known: " + known + ")");
+        }
+        if (k.has("ellipse")) {
+            const Config e = k.child("ellipse");
+            p.components.push_back(from_ellipse(con, e.number("major_m_s", 0, 0, 20), e.number("minor_m_s", 0, -20, 20),
+                                                e.number("inclination_deg", 0, -360, 360), e.number("phase_deg", 0, -720, 720)));
+        } else {
+            std::vector<double> u = k.numbers("u", {0, 0}, 2, -720, 720), v = k.numbers("v", {0, 0}, 2, -720, 720);
+            if (std::fabs(u[0]) > 20 || std::fabs(v[0]) > 20 || u[0] < 0 || v[0] < 0)
+                throw Error(ENV_ERROR, "config key '" + k.path_of("u") + "': amplitude must be in [0, 20] m/s");
+            p.components.push_back({con, u[0], u[1], v[0], v[1]});
+        }
+    }
+    p.profile = read_profile(c.child("depth_profile"));
+    return std::make_unique<TidalCurrent>(p);
+}
+
+std::unique_ptr<CurrentSource> make_station(const Config &c, const Context &ctx) {
+    const std::string file = c.text("file", "");
+    if (file.empty()) throw Error(ENV_ERROR, "config key '" + c.path_of("file") + "': a station source needs a file");
+    StationOptions o;
+    o.epoch_unix_s = ctx.epoch_unix_s;
+    o.max_gap_s = c.number("max_gap_s", 7200, 1, 1e9);
+    o.clamp_outside = c.choice("outside_time", "discard", {"discard", "clamp"}) == "clamp";
+    o.profile = read_profile(c.child("depth_profile"));
+    auto s = std::make_unique<StationCurrent>(read_noaa_station_json(file), o);
+    ctx.notes->push_back(s->describe());
+    return s;
+}
+
+std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx) {
+    const std::string type = c.choice("type", "", {"uniform", "vortex", "grid", "tide", "station", "noise"});
+    if (type == "uniform") {
+        std::vector<double> v = c.numbers("velocity", {0, 0, 0}, 3, -100, 100);
+        return std::make_unique<UniformSource>(std::array<double, 3>{v[0], v[1], v[2]});
+    }
+    if (type == "vortex") return std::make_unique<VortexSource>(vortex::read_vortex_config(c.child("config")));
+    if (type == "grid") return make_grid(c, ctx);
+    if (type == "tide") return make_tide(c, ctx);
+    if (type == "station") return make_station(c, ctx);
+    vortex::ForecastNoise shape;
+    shape.enabled = true;
+    shape.correlation_length_m = c.number("correlation_length_m", 250, 1e-3, 1e8);
+    shape.correlation_depth_m = c.number("correlation_depth_m", 50, 1e-3, 1e8);
+    shape.correlation_time_s = c.number("correlation_time_s", 1800, 1e-3, 1e12);
+    shape.modes = static_cast<int>(c.integer("modes", 32, 1, 1024));
+    return std::make_unique<NoiseSource>(shape, static_cast<uint64_t>(c.integer("seed", 1, 0, INT64_MAX)),
+                                         c.number("sigma_m_s", 0.05, 0, 10));
+}
+
+// The earliest start among the data sources, for the default epoch.
+std::optional<double> earliest_data(const Config &root) {
+    std::optional<double> best;
+    const auto &j = root.raw();
+    if (!j.contains("sources") || !j["sources"].is_array()) return best;
+    for (const auto &s : j["sources"]) {
+        if (!s.is_object() || !s.contains("file") || !s["file"].is_string()) continue;
+        const std::string type = s.value("type", ""), file = s["file"].get<std::string>();
+        std::optional<double> t;
+        if (type == "grid" && !(file.size() > 4 && file.substr(file.size() - 4) == ".csv"))
+            t = NetcdfGridReader::first_time(file);
+        else if (type == "station")
+            try {
+                t = read_noaa_station_json(file).unix_s.front();
+            } catch (...) {
+            }
+        if (t && (!best || *t < *best)) best = t;
+    }
+    return best;
+}
+
+} // namespace
+
+BuiltModel build_currents(const Config &c) {
+    BuiltModel m;
+    Context ctx{0.0, std::nullopt, &m.notes};
+    const std::string epoch = c.text("epoch", "");
+    if (!epoch.empty()) {
+        auto t = parse_iso8601_utc(epoch);
+        if (!t) throw Error(ENV_ERROR, "config key 'epoch': \"" + epoch + "\" is not an ISO 8601 UTC instant");
+        ctx.epoch_unix_s = *t;
+    } else if (auto t = earliest_data(c)) {
+        ctx.epoch_unix_s = *t;
+        m.notes.push_back("no 'epoch' configured; t = 0 is the first data time, " + format_iso8601_utc(*t));
+    }
+    if (c.has("origin")) {
+        const Config o = c.child("origin");
+        ctx.origin = LocalTangentPlane(o.number("lat_deg", 0, -90, 90), o.number("lon_deg", 0, -360, 360));
+    }
+    std::vector<Term> terms;
+    for (const Config &s : c.list("sources")) {
+        Term t;
+        t.weight = s.number("weight", 1.0, -1e3, 1e3);
+        const Config r = s.child("region");
+        for (int k = 0; k < 3; ++k) {
+            const char *key = k == 0 ? "x_m" : k == 1 ? "y_m" : "z_m";
+            if (r.has(key)) {
+                auto iv = r.interval(key, {0, 0}, -1e9, 1e9);
+                t.region.lo[k] = iv.first;
+                t.region.hi[k] = iv.second;
+            } else {
+                r.interval(key, {0, 0}, -1e9, 1e9);
+            }
+        }
+        t.region.taper_m = r.number("taper_m", 0, 0, 1e9);
+        if (s.has("time_window_s")) {
+            auto w = s.interval("time_window_s", {0, 0}, -1e12, 1e12);
+            t.window.start_s = w.first;
+            t.window.end_s = w.second;
+        } else {
+            s.interval("time_window_s", {0, 0}, -1e12, 1e12);
+        }
+        t.window.ramp_s = s.number("ramp_s", 0, 0, 1e12);
+        t.source = make_source(s, ctx);
+        terms.push_back(std::move(t));
+    }
+    m.current = std::make_unique<ComposedCurrent>(std::move(terms));
+    m.epoch_unix_s = ctx.epoch_unix_s;
+    return m;
+}
+
+} // namespace undertow::currents

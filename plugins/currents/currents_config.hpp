@@ -1,0 +1,22 @@
+// Configuration of libundertow_currents.so -> a ComposedCurrent.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "composed_current.hpp"
+#include "undertow/sdk/config.hpp"
+#include "undertow/sdk/log.hpp"
+
+namespace undertow::currents {
+
+struct BuiltModel {
+    std::unique_ptr<ComposedCurrent> current;
+    double epoch_unix_s = 0;
+    std::vector<std::string> notes; // what was read and decided, for the log
+};
+
+BuiltModel build_currents(const Config &config);
+
+} // namespace undertow::currents

@@ -1,0 +1,336 @@
+#include "netcdf_grid.hpp"
+
+#include <netcdf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+#include "time_utc.hpp"
+#include "undertow/sdk/plugin.hpp"
+
+namespace undertow::currents {
+
+namespace {
+
+// The NetCDF C library is not thread-safe, across files too.
+std::mutex &nc_mutex() {
+    static std::mutex m;
+    return m;
+}
+
+std::string lower(std::string s) {
+    for (char &c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::optional<std::string> text_att(int nc, int var, const char *name) {
+    nc_type type;
+    size_t len = 0;
+    if (nc_inq_att(nc, var, name, &type, &len) != NC_NOERR || type != NC_CHAR || len > 4096)
+        return std::nullopt;
+    std::string s(len, '\0');
+    if (nc_get_att_text(nc, var, name, s.data()) != NC_NOERR) return std::nullopt;
+    while (!s.empty() && (s.back() == '\0' || s.back() == ' ')) s.pop_back();
+    return s;
+}
+
+std::optional<double> num_att(int nc, int var, const char *name, size_t index = 0) {
+    nc_type type;
+    size_t len = 0;
+    if (nc_inq_att(nc, var, name, &type, &len) != NC_NOERR || type == NC_CHAR || type == NC_STRING ||
+        len <= index || len > 64)
+        return std::nullopt;
+    std::vector<double> v(len);
+    if (nc_get_att_double(nc, var, name, v.data()) != NC_NOERR) return std::nullopt;
+    return v[index];
+}
+
+std::string var_name(int nc, int var) {
+    char name[NC_MAX_NAME + 1] = {};
+    nc_inq_varname(nc, var, name);
+    return name;
+}
+
+// Velocity units to m/s.
+std::optional<double> velocity_unit_scale(const std::string &raw) {
+    const std::string u = lower(raw);
+    if (u == "m/s" || u == "m s-1" || u == "m.s-1" || u == "m s^-1" || u == "meter/second" ||
+        u == "meters/second" || u == "metres/second" || u == "m sec-1" || u == "meter second-1")
+        return 1.0;
+    if (u == "cm/s" || u == "cm s-1" || u == "cm.s-1" || u == "centimeters/second") return 0.01;
+    if (u == "mm/s" || u == "mm s-1") return 0.001;
+    if (u == "knots" || u == "knot" || u == "kt" || u == "kn") return 0.514444;
+    return std::nullopt;
+}
+
+} // namespace
+
+std::optional<double> NetcdfGridReader::first_time(const std::string &path) {
+    try {
+        NetcdfGridOptions o;
+        o.path = path;
+        NetcdfGridReader r(o);
+        return r.first_time_unix_s();
+    } catch (...) {
+        return std::nullopt;
+    }
+}
+
+NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
+    std::lock_guard<std::mutex> lock(nc_mutex());
+    auto fail = [&](const std::string &what) -> Error {
+        return Error(ENV_ERROR, "NetCDF file '" + path_ + "': " + what);
+    };
+    int st = nc_open(path_.c_str(), NC_NOWRITE, &ncid_);
+    if (st != NC_NOERR) {
+        ncid_ = -1;
+        throw fail(nc_strerror(st));
+    }
+    struct Closer {
+        NetcdfGridReader *r;
+        bool armed = true;
+        ~Closer() {
+            if (armed && r->ncid_ >= 0) nc_close(r->ncid_), r->ncid_ = -1;
+        }
+    } closer{this};
+
+    int nvars = 0;
+    nc_inq_nvars(ncid_, &nvars);
+
+    // Velocity variables: configured name, then CF standard_name, then
+    // long_name, then the usual short names.
+    auto find_velocity = [&](const std::string &forced, const char *dir, std::vector<std::string> stds,
+                             std::vector<std::string> names, bool required) -> Var {
+        Var v;
+        if (!forced.empty()) {
+            if (nc_inq_varid(ncid_, forced.c_str(), &v.id) != NC_NOERR)
+                throw fail("no variable named '" + forced + "' (set in the configuration)");
+            v.found_by = "name set in the configuration";
+        }
+        for (int i = 0; i < nvars && v.id < 0; ++i)
+            if (auto s = text_att(ncid_, i, "standard_name"))
+                for (const auto &want : stds)
+                    if (lower(*s) == want) {
+                        v.id = i;
+                        v.found_by = "standard_name " + *s;
+                    }
+        for (int i = 0; i < nvars && v.id < 0; ++i)
+            if (auto s = text_att(ncid_, i, "long_name")) {
+                const std::string l = lower(*s);
+                if (l.find(dir) != std::string::npos && l.find("velocity") != std::string::npos &&
+                    l.find("error") == std::string::npos && l.find("uncertainty") == std::string::npos) {
+                    v.id = i;
+                    v.found_by = "long_name \"" + *s + "\"";
+                }
+            }
+        for (const auto &nm : names)
+            if (v.id < 0 && nc_inq_varid(ncid_, nm.c_str(), &v.id) == NC_NOERR) v.found_by = "name";
+            else if (v.id < 0) v.id = -1;
+        if (v.id < 0) {
+            if (!required) return v;
+            throw fail(std::string("no ") + dir + " velocity variable (looked for standard_name, long_name "
+                       "and the names " + [&] { std::string s; for (auto &n : names) s += n + " "; return s; }() + ")");
+        }
+        v.name = var_name(ncid_, v.id);
+        v.scale = num_att(ncid_, v.id, "scale_factor").value_or(1.0);
+        v.offset = num_att(ncid_, v.id, "add_offset").value_or(0.0);
+        v.fill = num_att(ncid_, v.id, "_FillValue");
+        v.missing = num_att(ncid_, v.id, "missing_value");
+        v.valid_min = num_att(ncid_, v.id, "valid_min");
+        v.valid_max = num_att(ncid_, v.id, "valid_max");
+        if (!v.valid_min && num_att(ncid_, v.id, "valid_range", 1)) {
+            v.valid_min = num_att(ncid_, v.id, "valid_range", 0);
+            v.valid_max = num_att(ncid_, v.id, "valid_range", 1);
+        }
+        if (auto units = text_att(ncid_, v.id, "units")) {
+            auto sc = velocity_unit_scale(*units);
+            if (!sc) throw fail("variable '" + v.name + "' has units \"" + *units + "\", not a velocity Undertow knows (m/s, cm/s, mm/s, knots)");
+            v.unit_scale = *sc;
+        } else {
+            v.found_by += "; no units attribute, taken as m/s";
+        }
+        return v;
+    };
+    u_ = find_velocity(o.u, "eastward",
+                       {"eastward_sea_water_velocity", "surface_eastward_sea_water_velocity",
+                        "sea_water_x_velocity", "eastward_sea_water_velocity_assuming_no_tide"},
+                       {"water_u", "u", "uo", "uvel", "U", "east_vel"}, true);
+    v_ = find_velocity(o.v, "northward",
+                       {"northward_sea_water_velocity", "surface_northward_sea_water_velocity",
+                        "sea_water_y_velocity", "northward_sea_water_velocity_assuming_no_tide"},
+                       {"water_v", "v", "vo", "vvel", "V", "north_vel"}, true);
+    if (!o.w.empty()) w_ = find_velocity(o.w, "upward", {"upward_sea_water_velocity"}, {}, true);
+
+    // Dimensions of u: [time] [depth] lat lon, the last fastest.
+    int dims[NC_MAX_VAR_DIMS], vdims[NC_MAX_VAR_DIMS];
+    nc_inq_varndims(ncid_, u_.id, &ndims_);
+    int vnd = 0;
+    nc_inq_varndims(ncid_, v_.id, &vnd);
+    if (ndims_ < 2 || ndims_ > 4) throw fail("variable '" + u_.name + "' has " + std::to_string(ndims_) + " dimensions; expected 2 to 4");
+    nc_inq_vardimid(ncid_, u_.id, dims);
+    nc_inq_vardimid(ncid_, v_.id, vdims);
+    if (vnd != ndims_ || !std::equal(dims, dims + ndims_, vdims))
+        throw fail("'" + u_.name + "' and '" + v_.name + "' do not share their dimensions");
+
+    auto coord = [&](int dim, const std::string &forced) -> std::pair<std::string, std::vector<double>> {
+        char dname[NC_MAX_NAME + 1] = {};
+        size_t len = 0;
+        nc_inq_dim(ncid_, dim, dname, &len);
+        std::string name = forced.empty() ? dname : forced;
+        int cid = -1;
+        if (nc_inq_varid(ncid_, name.c_str(), &cid) != NC_NOERR)
+            throw fail("dimension '" + std::string(dname) + "' has no coordinate variable");
+        std::vector<double> vals(len);
+        if (len > 0 && nc_get_var_double(ncid_, cid, vals.data()) != NC_NOERR)
+            throw fail("cannot read coordinate '" + name + "'");
+        for (double x : vals)
+            if (!std::isfinite(x)) throw fail("coordinate '" + name + "' has a non-finite value");
+        return {name, vals};
+    };
+    auto ascending = [&](std::vector<double> &a, const std::string &name) -> bool {
+        if (a.size() < 2) return false;
+        const bool desc = a[1] < a[0];
+        if (desc) std::reverse(a.begin(), a.end());
+        for (size_t i = 1; i < a.size(); ++i)
+            if (!(a[i] > a[i - 1])) throw fail("coordinate '" + name + "' is not strictly monotonic");
+        return desc;
+    };
+    auto [lon_name, lon] = coord(dims[ndims_ - 1], o.lon);
+    auto [lat_name, lat] = coord(dims[ndims_ - 2], o.lat);
+    for (double x : lat)
+        if (x < -90 || x > 90) throw fail("latitude '" + lat_name + "' outside [-90, 90]");
+    flip_lon_ = ascending(lon, lon_name);
+    flip_lat_ = ascending(lat, lat_name);
+    nx_ = lon.size();
+    ny_ = lat.size();
+
+    int next = ndims_ - 3;
+    std::vector<double> depth;
+    if (next >= 0 && ndims_ == 4) {
+        auto [dn, d] = coord(dims[next], o.depth);
+        int cid = -1;
+        nc_inq_varid(ncid_, dn.c_str(), &cid);
+        const std::string positive = lower(text_att(ncid_, cid, "positive").value_or("down"));
+        if (positive == "up")
+            for (double &x : d) x = -x;
+        flip_depth_ = ascending(d, dn);
+        depth = d;
+        nz_ = d.size();
+        has_depth_dim_ = true;
+        next--;
+    } else if (ndims_ == 3) {
+        // One of time or depth: decide by the coordinate's units.
+        char dname[NC_MAX_NAME + 1] = {};
+        nc_inq_dimname(ncid_, dims[0], dname);
+        int cid = -1;
+        std::string units;
+        if (nc_inq_varid(ncid_, dname, &cid) == NC_NOERR) units = text_att(ncid_, cid, "units").value_or("");
+        if (units.find(" since ") == std::string::npos) {
+            auto [dn, d] = coord(dims[0], o.depth);
+            const std::string positive = lower(text_att(ncid_, cid, "positive").value_or("down"));
+            if (positive == "up")
+                for (double &x : d) x = -x;
+            flip_depth_ = ascending(d, dn);
+            depth = d;
+            nz_ = d.size();
+            has_depth_dim_ = true;
+            next = -1;
+        } else {
+            next = 0;
+        }
+    }
+    std::vector<double> times_unix = {0.0};
+    if (next == 0) {
+        auto [tn, tv] = coord(dims[0], o.time);
+        int cid = -1;
+        nc_inq_varid(ncid_, tn.c_str(), &cid);
+        const auto units = text_att(ncid_, cid, "units");
+        if (!units) throw fail("time '" + tn + "' has no units");
+        const auto cf = parse_cf_time_unit(*units);
+        if (!cf) throw fail("time '" + tn + "' has units \"" + *units + "\", not \"<unit> since <date>\"");
+        const std::string cal = lower(text_att(ncid_, cid, "calendar").value_or("standard"));
+        if (cal != "standard" && cal != "gregorian" && cal != "proleptic_gregorian")
+            throw fail("time '" + tn + "' uses the calendar \"" + cal + "\"; only standard/gregorian is supported");
+        times_unix.clear();
+        for (double x : tv) times_unix.push_back(cf->reference_unix_s + x * cf->seconds_per_unit);
+        for (size_t i = 1; i < times_unix.size(); ++i)
+            if (!(times_unix[i] > times_unix[i - 1])) throw fail("time '" + tn + "' is not increasing");
+        has_time_dim_ = true;
+        nt_ = times_unix.size();
+    }
+    if (nt_ == 0) throw fail("the time axis is empty");
+    first_time_unix_ = times_unix.front();
+
+    origin_ = o.origin ? *o.origin
+                       : LocalTangentPlane(0.5 * (lat.front() + lat.back()), 0.5 * (lon.front() + lon.back()));
+    for (double x : lon) axes_.x_m.push_back(origin_.east_m(x));
+    for (double y : lat) axes_.y_m.push_back(origin_.north_m(y));
+    for (size_t i = 1; i < axes_.x_m.size(); ++i)
+        if (!(axes_.x_m[i] > axes_.x_m[i - 1])) throw fail("longitudes wrap inside the grid; not supported");
+    if (nz_ > 1) axes_.depth_m = depth;
+    for (double t : times_unix) axes_.time_s.push_back(t - o.epoch_unix_s);
+
+    description_ = "NetCDF '" + path_ + "': u = '" + u_.name + "' (" + u_.found_by + "), v = '" + v_.name +
+                   "' (" + v_.found_by + "), " + std::to_string(nx_) + " x " + std::to_string(ny_) +
+                   (nz_ > 1 ? " x " + std::to_string(nz_) + " depths" : ", no depth axis (same at all depths)") +
+                   ", " + std::to_string(nt_) + " times from " + format_iso8601_utc(first_time_unix_);
+    closer.armed = false;
+}
+
+NetcdfGridReader::~NetcdfGridReader() {
+    std::lock_guard<std::mutex> lock(nc_mutex());
+    if (ncid_ >= 0) nc_close(ncid_);
+}
+
+void NetcdfGridReader::read_var(const Var &v, size_t it, std::vector<float> &out) const {
+    size_t start[4] = {0, 0, 0, 0}, count[4] = {1, 1, 1, 1};
+    int d = 0;
+    if (has_time_dim_) start[d] = it, count[d] = 1, ++d;
+    if (has_depth_dim_) count[d] = nz_, ++d;
+    count[d] = ny_;
+    count[d + 1] = nx_;
+    std::vector<float> raw(nz_ * ny_ * nx_);
+    int st;
+    {
+        std::lock_guard<std::mutex> lock(nc_mutex());
+        st = nc_get_vara_float(ncid_, v.id, start, count, raw.data());
+    }
+    if (st != NC_NOERR)
+        throw Error(ENV_ERROR, "NetCDF file '" + path_ + "': reading '" + v.name + "' at time index " +
+                                   std::to_string(it) + ": " + nc_strerror(st));
+    out.assign(raw.size(), 0.0f);
+    const float nanf = std::numeric_limits<float>::quiet_NaN();
+    // CF: fill, missing and valid range apply to the packed (raw) values.
+    auto is_missing = [&](float r) {
+        const double x = r;
+        if (!std::isfinite(x)) return true;
+        if (v.fill && (x == static_cast<float>(*v.fill))) return true;
+        if (v.missing && (x == static_cast<float>(*v.missing))) return true;
+        if (v.valid_min && x < *v.valid_min) return true;
+        if (v.valid_max && x > *v.valid_max) return true;
+        return false;
+    };
+    for (size_t k = 0; k < nz_; ++k)
+        for (size_t j = 0; j < ny_; ++j)
+            for (size_t i = 0; i < nx_; ++i) {
+                const size_t kk = flip_depth_ ? nz_ - 1 - k : k, jj = flip_lat_ ? ny_ - 1 - j : j,
+                             ii = flip_lon_ ? nx_ - 1 - i : i;
+                const float r = raw[(kk * ny_ + jj) * nx_ + ii];
+                out[(k * ny_ + j) * nx_ + i] =
+                    is_missing(r) ? nanf : static_cast<float>((r * v.scale + v.offset) * v.unit_scale);
+            }
+}
+
+GridSlice NetcdfGridReader::read_slice(size_t it) const {
+    if (it >= nt_) throw Error(ENV_ERROR, "NetCDF file '" + path_ + "': time index out of range");
+    GridSlice s;
+    read_var(u_, it, s.u);
+    read_var(v_, it, s.v);
+    if (w_.id >= 0) read_var(w_, it, s.w);
+    return s;
+}
+
+} // namespace undertow::currents

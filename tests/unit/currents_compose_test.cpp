@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "currents_config.hpp"
+#include "undertow/sdk/plugin.hpp"
+
+using namespace undertow::currents;
+
+namespace {
+
+std::vector<double> run(const std::string &json, double t, const std::vector<double> &xyz,
+                        std::vector<uint8_t> *valid_out = nullptr) {
+    undertow::Config c = undertow::Config::parse(json);
+    BuiltModel m = build_currents(c);
+    c.check_all_keys_used();
+    std::vector<double> uvw(xyz.size());
+    std::vector<uint8_t> valid(xyz.size() / 3);
+    m.current->eval(t, xyz, uvw, valid);
+    if (valid_out) *valid_out = valid;
+    return uvw;
+}
+
+} // namespace
+
+TEST(Compose, IsLinear) {
+    const std::vector<double> xyz = {10, 20, -3, -400, 300, -25, 900, -900, -80};
+    const std::string vortex = R"({"type": "vortex", "config": {"seed": 3}})";
+    const std::string tide = R"({"type": "tide", "mean": [0.1, -0.05], "constituents": [{"name": "M2", "u": [0.5, 30], "v": [0.2, 120]}]})";
+    const std::string noise = R"({"type": "noise", "sigma_m_s": 0.04, "seed": 9})";
+    auto a = run("{\"sources\": [" + vortex + "]}", 500, xyz);
+    auto b = run("{\"sources\": [" + tide + "]}", 500, xyz);
+    auto c = run("{\"sources\": [" + noise + "]}", 500, xyz);
+    auto sum = run("{\"sources\": [" + vortex + "," + tide + "," + noise + "]}", 500, xyz);
+    for (size_t i = 0; i < xyz.size(); ++i) EXPECT_NEAR(sum[i], a[i] + b[i] + c[i], 1e-15);
+    auto half = run(R"({"sources": [{"type": "vortex", "weight": 0.5, "config": {"seed": 3}}]})", 500, xyz);
+    for (size_t i = 0; i < xyz.size(); ++i) EXPECT_NEAR(half[i], 0.5 * a[i], 1e-15);
+}
+
+TEST(Compose, RegionsAndTimeWindows) {
+    const std::vector<double> xyz = {0, 0, -1, 150, 0, -1, 500, 0, -1};
+    const std::string cfg = R"({"sources": [{"type": "uniform", "velocity": [1, 0, 0],
+        "region": {"x_m": [-200, 200], "taper_m": 100}, "time_window_s": [0, 100], "ramp_s": 10}]})";
+    auto u = run(cfg, 50, xyz);
+    EXPECT_EQ(u[0], 1.0);
+    EXPECT_GT(u[3], 0.0);
+    EXPECT_LT(u[3], 1.0); // in the taper
+    EXPECT_EQ(u[6], 0.0); // outside
+    EXPECT_EQ(run(cfg, 200, xyz)[0], 0.0);
+    EXPECT_NEAR(run(cfg, 5, xyz)[0], 0.5, 1e-12); // half-way up the ramp
+}
+
+TEST(Compose, GridWithVortexDetailAndFallbackOverLand) {
+    const std::string grid = std::string(R"({"type": "grid", "file": ")") + UNDERTOW_DATA_DIR +
+                             R"(/rtofs_global_wa_coast.nc", "masked": "fallback", "fallback": {"type": "uniform", "velocity": [0, 0, 0]}})";
+    std::vector<uint8_t> valid;
+    auto u = run(std::string(R"({"epoch": "2024-10-28T03:00:00Z", "origin": {"lat_deg": 48.0, "lon_deg": -125.5}, "sources": [)") +
+                     grid + R"(, {"type": "vortex", "weight": 0.3, "config": {"seed": 2}}]})",
+                 3600, {0, 0, -2, 110000, 183000, -2}, &valid);
+    EXPECT_TRUE(valid[0]);
+    EXPECT_TRUE(valid[1]); // land, but the fallback answers
+    EXPECT_TRUE(std::isfinite(u[0]));
+}
+
+TEST(Compose, UnknownKeysAndTypesAreNamed) {
+    auto error_of = [](const std::string &json) {
+        try {
+            run(json, 0, {0, 0, 0});
+        } catch (const undertow::Error &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(error_of(R"({"sources": [{"type": "whirlpool"}]})").find("sources[0].type"), std::string::npos);
+    EXPECT_NE(error_of(R"({"sources": [{"type": "uniform", "speed": 1}]})").find("'sources[0].speed' is unknown"), std::string::npos);
+    EXPECT_NE(error_of(R"({"sources": [{"type": "tide", "constituents": [{"name": "ZZ9"}]}]})").find("unknown constituent"), std::string::npos);
+    EXPECT_NE(error_of(R"({"epoch": "soon"})").find("'epoch'"), std::string::npos);
+    EXPECT_NE(error_of(R"({"sources": [{"type": "grid", "file": "/no/file.nc"}]})").find("/no/file.nc"), std::string::npos);
+}
