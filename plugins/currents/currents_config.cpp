@@ -17,6 +17,7 @@ namespace undertow::currents {
 namespace {
 
 struct Context {
+    std::string data_dir; // base of relative file paths; empty: the working folder
     double epoch_unix_s;
     std::optional<LocalTangentPlane> origin;
     std::vector<std::string> *notes;
@@ -37,8 +38,13 @@ DepthProfile read_profile(const Config &c) {
 
 std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx);
 
+std::string resolve(const Context &ctx, const std::string &file) {
+    if (file.empty() || file[0] == '/' || ctx.data_dir.empty()) return file;
+    return ctx.data_dir + "/" + file;
+}
+
 std::unique_ptr<CurrentSource> make_grid(const Config &c, const Context &ctx) {
-    const std::string file = c.text("file", "");
+    const std::string file = resolve(ctx, c.text("file", ""));
     if (file.empty()) throw Error(ENV_ERROR, "config key '" + c.path_of("file") + "': a grid source needs a file");
     std::string format = c.choice("format", "auto", {"auto", "netcdf", "csv"});
     if (format == "auto") format = file.size() > 4 && file.substr(file.size() - 4) == ".csv" ? "csv" : "netcdf";
@@ -122,7 +128,7 @@ std::unique_ptr<CurrentSource> make_tide(const Config &c, const Context &ctx) {
 }
 
 std::unique_ptr<CurrentSource> make_station(const Config &c, const Context &ctx) {
-    const std::string file = c.text("file", "");
+    const std::string file = resolve(ctx, c.text("file", ""));
     if (file.empty()) throw Error(ENV_ERROR, "config key '" + c.path_of("file") + "': a station source needs a file");
     StationOptions o;
     o.epoch_unix_s = ctx.epoch_unix_s;
@@ -158,10 +164,13 @@ std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx) 
 std::optional<double> earliest_data(const Config &root) {
     std::optional<double> best;
     const auto &j = root.raw();
+    const std::string dir = j.contains("data_dir") && j["data_dir"].is_string() ? j["data_dir"].get<std::string>() : "";
     if (!j.contains("sources") || !j["sources"].is_array()) return best;
     for (const auto &s : j["sources"]) {
         if (!s.is_object() || !s.contains("file") || !s["file"].is_string()) continue;
-        const std::string type = s.value("type", ""), file = s["file"].get<std::string>();
+        const std::string type = s.value("type", "");
+        std::string file = s["file"].get<std::string>();
+        if (!file.empty() && file[0] != '/' && !dir.empty()) file = dir + "/" + file;
         std::optional<double> t;
         if (type == "grid" && !(file.size() > 4 && file.substr(file.size() - 4) == ".csv"))
             t = NetcdfGridReader::first_time(file);
@@ -179,7 +188,7 @@ std::optional<double> earliest_data(const Config &root) {
 
 BuiltModel build_currents(const Config &c) {
     BuiltModel m;
-    Context ctx{0.0, std::nullopt, &m.notes};
+    Context ctx{c.text("data_dir", ""), 0.0, std::nullopt, &m.notes};
     const std::string epoch = c.text("epoch", "");
     if (!epoch.empty()) {
         auto t = parse_iso8601_utc(epoch);

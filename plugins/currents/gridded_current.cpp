@@ -18,8 +18,11 @@ struct Bracket {
     bool inside = true;
 };
 
-// Where x falls on an ascending axis. A single node holds everywhere.
-Bracket locate(const std::vector<double> &a, double x, bool clamp) {
+// Where x falls on an ascending axis. A single node holds everywhere. On a
+// nearly uniform axis (inv_step > 0; float coordinates are never exactly
+// uniform) the cell is guessed by arithmetic, then corrected against the
+// nodes, so the answer is the same as the binary search's.
+Bracket locate(const std::vector<double> &a, double x, bool clamp, double inv_step = 0.0) {
     Bracket b;
     const size_t n = a.size();
     if (n <= 1) return b;
@@ -30,13 +33,28 @@ Bracket locate(const std::vector<double> &a, double x, bool clamp) {
         }
         x = std::clamp(x, a.front(), a.back());
     }
-    size_t i = static_cast<size_t>(std::upper_bound(a.begin(), a.end(), x) - a.begin());
-    i = i == 0 ? 0 : i - 1;
-    if (i >= n - 1) i = n - 2;
+    size_t i;
+    if (inv_step > 0.0) {
+        i = static_cast<size_t>(std::min(static_cast<double>(n - 2), std::floor((x - a.front()) * inv_step)));
+        while (i > 0 && a[i] > x) --i;
+        while (i + 2 < n && a[i + 1] <= x) ++i;
+    } else {
+        i = static_cast<size_t>(std::upper_bound(a.begin(), a.end(), x) - a.begin());
+        i = i == 0 ? 0 : i - 1;
+        if (i >= n - 1) i = n - 2;
+    }
     b.i0 = i;
     b.i1 = i + 1;
     b.w = (x - a[i]) / (a[i + 1] - a[i]);
     return b;
+}
+
+double uniform_inverse_step(const std::vector<double> &a) {
+    if (a.size() < 3) return 0.0;
+    const double step = (a.back() - a.front()) / static_cast<double>(a.size() - 1);
+    for (size_t i = 1; i < a.size(); ++i)
+        if (std::fabs((a[i] - a[i - 1]) - step) > 0.01 * step) return 0.0; // the guess is corrected
+    return 1.0 / step;
 }
 
 struct Corners {
@@ -72,6 +90,30 @@ bool interpolate(const std::vector<float> &f, const Corners &c, bool nearest, do
     return true;
 }
 
+// All components of one slice at once; the common case (no masked corner)
+// reads each corner once.
+bool interpolate_slice(const GridSlice &s, const Corners &c, bool nearest, double out[3]) {
+    double u = 0.0, v = 0.0;
+    bool masked = false;
+    for (int k = 0; k < c.count; ++k) {
+        const float fu = s.u[c.index[k]], fv = s.v[c.index[k]];
+        masked |= std::isnan(fu) | std::isnan(fv);
+        u += c.weight[k] * static_cast<double>(fu);
+        v += c.weight[k] * static_cast<double>(fv);
+    }
+    double w = 0.0;
+    if (!masked && !s.w.empty())
+        for (int k = 0; k < c.count; ++k) w += c.weight[k] * static_cast<double>(s.w[c.index[k]]);
+    if (!masked && !std::isnan(w)) {
+        out[0] = u, out[1] = v, out[2] = w;
+        return true;
+    }
+    // A masked corner of zero weight does not count.
+    out[2] = 0.0;
+    return interpolate(s.u, c, nearest, out[0]) && interpolate(s.v, c, nearest, out[1]) &&
+           (s.w.empty() || interpolate(s.w, c, nearest, out[2]));
+}
+
 } // namespace
 
 GriddedCurrent::GriddedCurrent(std::unique_ptr<GridReader> reader, GridOptions options,
@@ -81,6 +123,8 @@ GriddedCurrent::GriddedCurrent(std::unique_ptr<GridReader> reader, GridOptions o
     nx_ = a.x_m.size();
     ny_ = a.y_m.size();
     nz_ = std::max<size_t>(1, a.depth_m.size());
+    inv_dx_ = uniform_inverse_step(a.x_m);
+    inv_dy_ = uniform_inverse_step(a.y_m);
     if (nx_ == 0 || ny_ == 0 || a.time_s.empty())
         throw Error(ENV_ERROR, reader_->describe() + ": the grid has an empty axis");
     opt_.cache_slices = std::max<size_t>(opt_.cache_slices, opt_.time == TimeInterpolation::Cubic ? 4 : 2);
@@ -182,8 +226,8 @@ void GriddedCurrent::eval(double t, std::span<const double> xyz, std::span<doubl
         bool outside = !time_ok;
         Corners c;
         if (ok) {
-            const Bracket bx = locate(a.x_m, xyz[3 * q], clamp);
-            const Bracket by = locate(a.y_m, xyz[3 * q + 1], clamp);
+            const Bracket bx = locate(a.x_m, xyz[3 * q], clamp, inv_dx_);
+            const Bracket by = locate(a.y_m, xyz[3 * q + 1], clamp, inv_dy_);
             const double depth = std::max(0.0, -xyz[3 * q + 2]);
             const Bracket bz = a.depth_m.size() > 1 ? locate(a.depth_m, depth, clamp) : Bracket{};
             if (!bx.inside || !by.inside || !bz.inside) {
@@ -192,7 +236,8 @@ void GriddedCurrent::eval(double t, std::span<const double> xyz, std::span<doubl
             } else {
                 const size_t zs[2] = {bz.i0, bz.i1}, ys[2] = {by.i0, by.i1}, xs[2] = {bx.i0, bx.i1};
                 const double wz[2] = {1 - bz.w, bz.w}, wy[2] = {1 - by.w, by.w}, wx[2] = {1 - bx.w, bx.w};
-                for (int iz = 0; iz < 2; ++iz)
+                const int nzc = a.depth_m.size() > 1 ? 2 : 1; // a 2-D grid has 4 corners
+                for (int iz = 0; iz < nzc; ++iz)
                     for (int iy = 0; iy < 2; ++iy)
                         for (int ix = 0; ix < 2; ++ix) {
                             c.index[c.count] = (zs[iz] * ny_ + ys[iy]) * nx_ + xs[ix];
@@ -205,12 +250,11 @@ void GriddedCurrent::eval(double t, std::span<const double> xyz, std::span<doubl
             double u = 0, v = 0, w = 0;
             for (int k = 0; k < nslices && ok; ++k) {
                 if (tw[k] == 0.0) continue;
-                double cu, cv, cw = 0.0;
-                ok = interpolate(sl[k]->u, c, nearest, cu) && interpolate(sl[k]->v, c, nearest, cv) &&
-                     (sl[k]->w.empty() || interpolate(sl[k]->w, c, nearest, cw));
-                u += tw[k] * cu;
-                v += tw[k] * cv;
-                w += tw[k] * cw;
+                double cv3[3];
+                ok = interpolate_slice(*sl[k], c, nearest, cv3);
+                u += tw[k] * cv3[0];
+                v += tw[k] * cv3[1];
+                w += tw[k] * cv3[2];
             }
             if (ok) {
                 out[0] = u;

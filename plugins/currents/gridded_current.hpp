@@ -65,6 +65,7 @@ private:
     GridOptions opt_;
     std::unique_ptr<CurrentSource> fallback_;
     size_t nx_, ny_, nz_;
+    double inv_dx_ = 0, inv_dy_ = 0; // > 0 on uniform axes
 
     struct Entry {
         size_t index;

@@ -5,3 +5,7 @@ target_link_libraries(vortex_bench PRIVATE undertow_vortex_model undertow_header
                       ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(vortex_bench PRIVATE UNDERTOW_PLUGIN_DIR="${UNDERTOW_PLUGIN_DIR}")
 add_dependencies(vortex_bench undertow_vortex)
+
+add_executable(grid_bench grid_bench.cpp)
+target_link_libraries(grid_bench PRIVATE undertow_currents_model benchmark::benchmark Threads::Threads)
+target_compile_definitions(grid_bench PRIVATE UNDERTOW_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

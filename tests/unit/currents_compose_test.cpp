@@ -78,3 +78,30 @@ TEST(Compose, UnknownKeysAndTypesAreNamed) {
     EXPECT_NE(error_of(R"({"epoch": "soon"})").find("'epoch'"), std::string::npos);
     EXPECT_NE(error_of(R"({"sources": [{"type": "grid", "file": "/no/file.nc"}]})").find("/no/file.nc"), std::string::npos);
 }
+
+#include "netcdf_grid.hpp"
+#include "vortex_calibration.hpp"
+
+TEST(Calibration, VortexStatisticsMatchTheRtofsSurfaceField) {
+    NetcdfGridOptions n;
+    n.path = UNDERTOW_DATA_DIR "/rtofs_global_wa_coast.nc";
+    NetcdfGridReader r(n);
+    const GridSlice s = r.read_slice(0);
+    std::vector<double> u, v;
+    std::vector<uint8_t> valid;
+    for (size_t i = 0; i < s.u.size(); ++i) {
+        valid.push_back(!std::isnan(s.u[i]));
+        u.push_back(valid.back() ? s.u[i] : 0.0);
+        v.push_back(valid.back() ? s.v[i] : 0.0);
+    }
+    const FieldStats target = grid_statistics(r.axes().x_m, r.axes().y_m, u, v, valid);
+    // shared/data/README.md: RTOFS surface speed 0.26 mean, 0.14 spread (over all times).
+    EXPECT_NEAR(target.mean_speed, 0.26, 0.03);
+    EXPECT_GT(target.correlation_length_m, 10000.0);
+    VortexCalibration c = calibrate_vortex(r.axes().x_m, r.axes().y_m, valid, target, undertow::vortex::VortexFieldParams{});
+    EXPECT_NEAR(c.after.mean_speed, target.mean_speed, 1e-9);
+    EXPECT_NEAR(c.after.correlation_length_m / target.correlation_length_m, 1.0, 0.25);
+    // Before: the default 2 km field seen on a 200 km grid is nearly still water.
+    EXPECT_LT(c.before.mean_speed, 0.1 * target.mean_speed);
+    EXPECT_LT(std::fabs(c.after.std_speed - target.std_speed), std::fabs(c.before.std_speed - target.std_speed));
+}
