@@ -22,6 +22,7 @@ option(UNDERTOW_BUILD_TESTS "Build the test suite" ON)
 option(UNDERTOW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(UNDERTOW_BUILD_FIGURES "Build the OSMesa figure renderer and the figure tools" ON)
 set(UNDERTOW_SANITIZE "" CACHE STRING "Sanitizers: empty, 'address;undefined' or 'thread'")
+option(UNDERTOW_FUZZ "Instrument for libFuzzer and build the fuzz targets (clang)" OFF)
 
 # One folder per kind of output, so hosts know where plugins are: the loader
 # looks for them in plugins/ beside libundertow.so.
@@ -39,6 +40,9 @@ if(UNDERTOW_SANITIZE)
   string(REPLACE ";" "," _san "${UNDERTOW_SANITIZE}")
   add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${_san})
+endif()
+if(UNDERTOW_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -29,4 +29,8 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=
 cmake --build build-tsan -j"$jobs"
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/sanitizers/tsan.supp" \
   ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R 'Concurren' --no-tests=error
+echo "== concurrency suite done after $((SECONDS - start)) s"
+
+echo "== fuzz targets (libFuzzer, ASan + UBSan), 20 s each"
+bash tests/fuzz/run_fuzzers.sh 20
 echo "== all suites passed after $((SECONDS - start)) s"

@@ -142,8 +142,9 @@ typedef const char *(*env_last_error_TYPE)(const env_model *);
  *   uvw: 3n doubles, caller-owned, written with velocity in world ENU, m/s.
  * n = 0 with NULL buffers is ENV_OK. A point above the surface (z > 0) gets
  * the surface value, status ENV_OK. A non-finite coordinate gives NaN for
- * that point and ENV_DISCARD, the other points are evaluated. Non-finite t
- * is ENV_ERROR. Safe to call from many threads on one model at once. */
+ * that point and ENV_DISCARD, the other points are evaluated. Non-finite t,
+ * or |t| > 1e15 s, is ENV_ERROR. Safe to call from many threads on one model
+ * at once. */
 ENV_EXPORT env_status env_current_eval(env_model *model, double t, size_t n, const double *xyz,
                                        double *uvw);
 typedef env_status (*env_current_eval_TYPE)(env_model *, double, size_t, const double *,

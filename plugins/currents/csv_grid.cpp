@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "regular_file.hpp"
 #include "undertow/sdk/plugin.hpp"
 
 namespace undertow::currents {
@@ -51,6 +52,7 @@ size_t index_of(const std::vector<double> &axis, double x) {
 
 CsvGridReader::CsvGridReader(const std::string &path, const CsvColumns &c, double time_offset_s) {
     auto fail = [&](const std::string &what) { return Error(ENV_ERROR, "CSV file '" + path + "': " + what); };
+    require_regular_file(path, "CSV file");
     std::ifstream in(path);
     if (!in) throw fail("cannot open");
     std::string line;

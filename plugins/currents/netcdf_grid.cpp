@@ -8,12 +8,17 @@
 #include <mutex>
 #include <vector>
 
+#include "netcdf_header_check.hpp"
 #include "time_utc.hpp"
+#include "regular_file.hpp"
 #include "undertow/sdk/plugin.hpp"
 
 namespace undertow::currents {
 
 namespace {
+
+constexpr size_t kMaxAxisLength = 10000000;   // entries of one coordinate axis
+constexpr size_t kMaxSliceValues = 64000000;  // values of one component in one time slice
 
 // The NetCDF C library is not thread-safe, across files too.
 std::mutex &nc_mutex() {
@@ -80,6 +85,12 @@ std::optional<double> NetcdfGridReader::first_time(const std::string &path) {
 }
 
 NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
+    require_regular_file(path_, "NetCDF file");
+    {
+        std::string why;
+        if (!check_classic_netcdf_header(path_, why))
+            throw Error(ENV_ERROR, "NetCDF file '" + path_ + "': " + why);
+    }
     std::lock_guard<std::mutex> lock(nc_mutex());
     auto fail = [&](const std::string &what) -> Error {
         return Error(ENV_ERROR, "NetCDF file '" + path_ + "': " + what);
@@ -180,6 +191,11 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         size_t len = 0;
         nc_inq_dim(ncid_, dim, dname, &len);
         std::string name = forced.empty() ? dname : forced;
+        // Checked before anything is allocated: a header may claim anything
+        // (found by fuzz_files).
+        if (len > kMaxAxisLength)
+            throw fail("dimension '" + std::string(dname) + "' has " + std::to_string(len) +
+                       " entries, more than the limit of " + std::to_string(kMaxAxisLength));
         int cid = -1;
         if (nc_inq_varid(ncid_, name.c_str(), &cid) != NC_NOERR)
             throw fail("dimension '" + std::string(dname) + "' has no coordinate variable");
@@ -262,6 +278,10 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         nt_ = times_unix.size();
     }
     if (nt_ == 0) throw fail("the time axis is empty");
+    if (nx_ == 0 || ny_ == 0 || nz_ == 0) throw fail("a spatial axis is empty");
+    if (nx_ * ny_ > kMaxSliceValues / nz_)
+        throw fail("one time slice has " + std::to_string(nx_) + " x " + std::to_string(ny_) + " x " +
+                   std::to_string(nz_) + " values, more than the limit of " + std::to_string(kMaxSliceValues));
     first_time_unix_ = times_unix.front();
 
     origin_ = o.origin ? *o.origin

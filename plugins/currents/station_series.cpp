@@ -11,12 +11,14 @@
 #include <nlohmann/json.hpp>
 
 #include "time_utc.hpp"
+#include "regular_file.hpp"
 #include "undertow/sdk/plugin.hpp"
 
 namespace undertow::currents {
 
 StationRecord read_noaa_station_json(const std::string &path) {
     auto fail = [&](const std::string &what) { return Error(ENV_ERROR, "station file '" + path + "': " + what); };
+    require_regular_file(path, "station file");
     std::ifstream in(path);
     if (!in) throw fail("cannot open");
     nlohmann::json j;

@@ -32,7 +32,7 @@ void TidalCurrent::at(double t, double &u, double &v) const {
             nodal_correction(*k.constituent, unix_s, f, un);
             arg_deg = astronomical_argument_deg(*k.constituent, unix_s) + un;
         } else {
-            arg_deg = k.constituent->speed_deg_per_hour * t / 3600.0;
+            arg_deg = k.constituent->speed_deg_per_hour / 3600.0 * t;
         }
         u += f * k.amp_u * std::cos((arg_deg - k.phase_u_deg) * M_PI / 180.0);
         v += f * k.amp_v * std::cos((arg_deg - k.phase_v_deg) * M_PI / 180.0);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "counter_rng.hpp"
+#include "undertow/sdk/plugin.hpp"
 
 namespace undertow::vortex {
 
@@ -202,6 +203,10 @@ uint64_t VortexField::cache_key(double t) const {
 // Per-time state is shared by every thread through a small LRU cache; two
 // threads that miss at once both build the same deterministic state.
 std::shared_ptr<const FieldState> VortexField::state_at(double t) const {
+    // Knot and period indices are 64-bit integers; beyond this the field is
+    // not defined (found by fuzz_eval: t = 1e300 overflowed the conversion).
+    if (!(std::fabs(t) <= kMaxAbsTime_s))
+        throw Error(ENV_ERROR, "time t = " + std::to_string(t) + " s is outside the vortex field's range of +-1e15 s");
     const uint64_t key = cache_key(t);
     {
         std::lock_guard<std::mutex> lock(cache_mutex_);

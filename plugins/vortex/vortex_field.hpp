@@ -28,9 +28,12 @@ struct FieldState {
 
 class VortexField {
 public:
+    static constexpr double kMaxAbsTime_s = 1e15; // about 30 million years either way
+
     explicit VortexField(const VortexFieldParams &p);
 
     // Velocity (world ENU, m/s) at n points xyz (3n, world ENU, m); w = 0.
+    // Throws undertow::Error when |t| > kMaxAbsTime_s.
     void velocity(double t, std::span<const double> xyz, std::span<double> uvw) const;
     // du/dx du/dy dv/dx dv/dy per point (4n, 1/s).
     void gradient(double t, std::span<const double> xyz, std::span<double> grad) const;

@@ -22,6 +22,10 @@ namespace {
 
 std::atomic<uint64_t> g_next_uid{1};
 
+// Beyond about 30 million years from the epoch no ocean model means
+// anything, and phases and knot indices start to overflow (found by fuzz_eval).
+constexpr double kMaxAbsTime = 1e15;
+
 // Messages are kept per thread so that concurrent evals on one model never
 // race on a shared string; a handful of models per thread is enough for the
 // "what went wrong just now" question the function answers.
@@ -109,6 +113,9 @@ env_status pointwise(env_model *model, const char *what, double t, size_t n, con
     if (!out) return fail(model, ENV_ERROR, std::string(what) + ": output buffer is NULL with n > 0");
     if (!std::isfinite(t))
         return fail(model, ENV_ERROR, std::string(what) + ": time t is not finite");
+    if (std::fabs(t) > kMaxAbsTime)
+        return fail(model, ENV_ERROR, std::string(what) + ": time t = " + std::to_string(t) +
+                                          " s is beyond +-1e15 s from the epoch");
     return guarded(model, what, [&]() -> env_status {
         size_t bad = 0, first_bad = 0;
         for (size_t i = 0; i < 3 * n; ++i)
@@ -285,6 +292,8 @@ env_status wave_eval(env_model *model, double t, const env_body_state *body,
                         " is smaller than sizeof(env_body_state) = " +
                         std::to_string(sizeof(env_body_state)));
     if (!std::isfinite(t)) return fail(model, ENV_ERROR, "env_wave_eval: time t is not finite");
+    if (std::fabs(t) > kMaxAbsTime)
+        return fail(model, ENV_ERROR, "env_wave_eval: time t is beyond +-1e15 s from the epoch");
     if (!finite_all(body->position, 3) || !finite_all(body->orientation, 4) ||
         !finite_all(body->linear_velocity, 3) || !finite_all(body->angular_velocity, 3))
         return fail(model, ENV_ERROR, "env_wave_eval: body state has a non-finite field");

@@ -57,7 +57,8 @@ Config Config::parse(const std::string &text) {
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error &e) {
+    } catch (const nlohmann::json::exception &e) {
+        // parse_error, and out_of_range for numbers beyond double (found by fuzz_sdf).
         throw Error(ENV_ERROR, std::string("configuration is not valid JSON: ") + e.what());
     }
     return from_json(std::move(j));

@@ -178,3 +178,10 @@ TEST(UniformCreate, HostLogReceivesNotes) {
     EXPECT_NE(sink.last.find("<update_rate>"), std::string::npos);
     undertow_env_destroy(env);
 }
+
+TEST_F(Uniform, TimesBeyondTheDefinedRangeAreErrors) {
+    double xyz[3] = {0, 0, 0}, uvw[3];
+    EXPECT_EQ(undertow_env_current_eval(env_, -2.4e307, 1, xyz, uvw), ENV_ERROR);
+    EXPECT_NE(error().find("beyond +-1e15 s"), std::string::npos) << error();
+    EXPECT_EQ(undertow_env_current_eval(env_, 9.9e14, 1, xyz, uvw), ENV_OK);
+}

@@ -100,3 +100,11 @@ TEST(Config, ListsOfObjectsAreCheckedElementByElement) {
     EXPECT_NE(error_of([&] { Config::parse(R"({"s": [1]})").list("s"); }).find("not an object"),
               std::string::npos);
 }
+
+TEST(Config, NumberBeyondDoubleIsAJsonErrorNotACrash) {
+    // Found by fuzz_sdf: nlohmann throws out_of_range, not parse_error, here.
+    std::string e = error_of([] { Config::parse("2E44444444440000140789531200"); });
+    EXPECT_NE(e.find("not valid JSON"), std::string::npos) << e;
+    e = error_of([] { Config::parse(R"({"seed": 1e999})"); });
+    EXPECT_NE(e.find("not valid JSON"), std::string::npos) << e;
+}

@@ -279,3 +279,12 @@ TEST(VortexConfig, SdfBlockWithVortexKeys) {
     EXPECT_TRUE(p.noise.enabled);
     EXPECT_EQ(p.domain_m[2], -500.0);
 }
+
+TEST(VortexField, TimesBeyondItsRangeAreAnErrorNotUndefinedBehaviour) {
+    // Found by fuzz_eval: t = 1.7e298 overflowed the knot index conversion.
+    VortexField f(config("{}"));
+    std::vector<double> p = {0, 0, -1}, u(3);
+    EXPECT_THROW(f.velocity(1.7e298, p, u), undertow::Error);
+    EXPECT_THROW(f.velocity(-1e16, p, u), undertow::Error);
+    EXPECT_NO_THROW(f.velocity(9e14, p, u));
+}

@@ -1,0 +1,72 @@
+// env_current_eval, env_current_gradient and env_wave_eval with arbitrary
+// doubles (NaN, Inf, denormals, 1e308 arise from raw bytes) on models of
+// every plugin. Finite points must give finite velocities.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "fuzz_plugins.hpp"
+
+namespace {
+
+struct Models {
+    std::vector<std::pair<const fuzz::Plugin *, env_model *>> all;
+    Models() {
+        const char *configs[][2] = {
+            {"uniform", "{\"velocity\": [0.2, -0.1, 0.0]}"},
+            {"vortex", "{\"seed\": 5, \"noise\": {\"enabled\": true}}"},
+            {"vortex", "{\"seed\": 6, \"time_evolution\": \"step\", \"vertical_blend\": \"linear\"}"},
+            {"currents", "{\"sources\": [{\"type\": \"tide\", \"constituents\": [{\"name\": \"M2\", \"u\": [0.5, 10], \"v\": [0.1, 100]}],"
+                         " \"depth_profile\": {\"type\": \"log\", \"water_depth_m\": 30}}, {\"type\": \"noise\"},"
+                         " {\"type\": \"vortex\", \"weight\": 0.2, \"region\": {\"x_m\": [-500, 500], \"taper_m\": 50}}]}"},
+        };
+        for (const auto &c : configs)
+            for (const fuzz::Plugin &p : fuzz::plugins())
+                if (p.name == c[0]) {
+                    env_model *m = nullptr;
+                    if (p.create(c[1], nullptr, &m) != ENV_OK) __builtin_trap();
+                    all.push_back({&p, m});
+                }
+    }
+};
+
+Models *g_models = nullptr;
+
+} // namespace
+
+// Models are made once, before fuzzing, so that LeakSanitizer's per-input
+// check does not count them.
+extern "C" int LLVMFuzzerInitialize(int *, char ***) {
+    g_models = new Models;
+    return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    Models &models = *g_models;
+    if (size < 9) return 0;
+    const size_t which = data[0] % models.all.size();
+    double t;
+    std::memcpy(&t, data + 1, 8);
+    const size_t n = (size - 9) / 24;
+    std::vector<double> xyz(3 * n), out(4 * n + 8);
+    if (n) std::memcpy(xyz.data(), data + 9, 24 * n);
+    const auto &[p, m] = models.all[which];
+    const env_status st = p->current(m, t, n, n ? xyz.data() : nullptr, n ? out.data() : nullptr);
+    if (st == ENV_OK || st == ENV_DISCARD)
+        for (size_t i = 0; i < n; ++i) {
+            const bool finite_in = std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) && std::isfinite(xyz[3 * i + 2]);
+            const bool finite_out = std::isfinite(out[3 * i]) && std::isfinite(out[3 * i + 1]) && std::isfinite(out[3 * i + 2]);
+            // Pure analytical models have a value at every finite point.
+            if (finite_in && !finite_out && st == ENV_OK) __builtin_trap();
+            if (finite_in && !finite_out && std::fabs(t) < 1e15 && p->name != "currents") __builtin_trap();
+        }
+    p->gradient(m, t, n, n ? xyz.data() : nullptr, n ? out.data() : nullptr);
+    env_body_state body{};
+    body.struct_size = sizeof(body);
+    const size_t take = std::min(size - 9, sizeof(double) * 13);
+    std::memcpy(body.position, data + 9, take);
+    double w[6];
+    p->wave(m, t, &body, w);
+    return 0;
+}

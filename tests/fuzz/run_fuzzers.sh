@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan) and runs each for a
+# fixed time on a copy of its committed corpus. CI runs 20 s each; for a
+# long hunt: tests/fuzz/run_fuzzers.sh 3600
+# A crash leaves crash-* files in build-fuzz/findings/<target>/: copy the
+# input into tests/fuzz/corpus/<dir>/ so the replay test keeps it.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seconds=${1:-20}
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+  -DCMAKE_CXX_COMPILER=clang++ -DUNDERTOW_FUZZ=ON "-DUNDERTOW_SANITIZE=address;undefined" \
+  -DUNDERTOW_BUILD_BENCHMARKS=OFF -DUNDERTOW_BUILD_FIGURES=OFF >/dev/null
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_config fuzz_sdf fuzz_eval fuzz_files
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp
+declare -A corpora=([fuzz_config]="config" [fuzz_sdf]="sdf" [fuzz_eval]="eval" [fuzz_files]="netcdf csv station")
+for target in fuzz_config fuzz_sdf fuzz_eval fuzz_files; do
+  work=build-fuzz/findings/$target
+  rm -rf "$work" && mkdir -p "$work/corpus"
+  for d in ${corpora[$target]}; do cp tests/fuzz/corpus/$d/* "$work/corpus/"; done
+  echo "== $target for $seconds s"
+  (cd "$work" && "../../bin/$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+     -print_final_stats=1 corpus 2>&1 | tail -n 12)
+done
+echo "== fuzzing finished: no crash"
