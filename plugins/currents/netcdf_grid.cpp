@@ -225,17 +225,20 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
 
     int next = ndims_ - 3;
     std::vector<double> depth;
-    if (next >= 0 && ndims_ == 4) {
-        auto [dn, d] = coord(dims[next], o.depth);
+    // Depth positive down and ascending, whatever the file's convention.
+    auto read_depth = [&](int dim) {
+        auto [dn, d] = coord(dim, o.depth);
         int cid = -1;
         nc_inq_varid(ncid_, dn.c_str(), &cid);
-        const std::string positive = lower(text_att(ncid_, cid, "positive").value_or("down"));
-        if (positive == "up")
+        if (lower(text_att(ncid_, cid, "positive").value_or("down")) == "up")
             for (double &x : d) x = -x;
         flip_depth_ = ascending(d, dn);
         depth = d;
         nz_ = d.size();
         has_depth_dim_ = true;
+    };
+    if (next >= 0 && ndims_ == 4) {
+        read_depth(dims[next]);
         next--;
     } else if (ndims_ == 3) {
         // One of time or depth: decide by the coordinate's units.
@@ -245,14 +248,7 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         std::string units;
         if (nc_inq_varid(ncid_, dname, &cid) == NC_NOERR) units = text_att(ncid_, cid, "units").value_or("");
         if (units.find(" since ") == std::string::npos) {
-            auto [dn, d] = coord(dims[0], o.depth);
-            const std::string positive = lower(text_att(ncid_, cid, "positive").value_or("down"));
-            if (positive == "up")
-                for (double &x : d) x = -x;
-            flip_depth_ = ascending(d, dn);
-            depth = d;
-            nz_ = d.size();
-            has_depth_dim_ = true;
+            read_depth(dims[0]);
             next = -1;
         } else {
             next = 0;
@@ -271,7 +267,11 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         if (cal != "standard" && cal != "gregorian" && cal != "proleptic_gregorian")
             throw fail("time '" + tn + "' uses the calendar \"" + cal + "\"; only standard/gregorian is supported");
         times_unix.clear();
-        for (double x : tv) times_unix.push_back(cf->reference_unix_s + x * cf->seconds_per_unit);
+        for (double x : tv) {
+            const double u = cf->reference_unix_s + x * cf->seconds_per_unit;
+            if (!(std::fabs(u) <= 1e15)) throw fail("time '" + tn + "' has a value beyond +-1e15 s from 1970");
+            times_unix.push_back(u);
+        }
         for (size_t i = 1; i < times_unix.size(); ++i)
             if (!(times_unix[i] > times_unix[i - 1])) throw fail("time '" + tn + "' is not increasing");
         has_time_dim_ = true;

@@ -90,6 +90,8 @@ std::optional<CfTimeUnit> parse_cf_time_unit(const std::string &units) {
 }
 
 std::string format_iso8601_utc(double unix_s) {
+    // Beyond 30 million years the calendar arithmetic would overflow (found by fuzz_files).
+    if (!(std::fabs(unix_s) <= 1e15)) return "(time out of range)";
     long long total = static_cast<long long>(std::floor(unix_s));
     long long days = total >= 0 ? total / 86400 : (total - 86399) / 86400;
     long long rem = total - days * 86400;

@@ -229,22 +229,27 @@ std::shared_ptr<const FieldState> VortexField::state_at(double t) const {
     return fresh;
 }
 
+// The upper layer of the pair that brackets depth -z, and the blend weight
+// of the lower one. Above the surface the surface layer holds, below the
+// deepest layer the deepest.
+std::pair<int, double> VortexField::layer_pair(double z) const {
+    const int last = p_.layers - 1;
+    const double fk = -z / p_.layer_spacing_m;
+    if (!(fk < static_cast<double>(last))) return {last, 0.0};
+    const int k = static_cast<int>(fk);
+    double w = fk - k;
+    if (p_.blend == Blend::Smooth) w = w * w * (3.0 - 2.0 * w);
+    return {k, w};
+}
+
 void VortexField::velocity(double t, std::span<const double> xyz, std::span<double> uvw) const {
     const std::shared_ptr<const FieldState> state = state_at(t);
     const size_t n = xyz.size() / 3;
-    const int last = p_.layers - 1;
     const double rel_sigma = noise_.relative_sigma(t);
     for (size_t q = 0; q < n; ++q) {
         const double x = xyz[3 * q], y = xyz[3 * q + 1];
-        const double z = std::min(xyz[3 * q + 2], 0.0); // above the surface: the surface layer
-        const double fk = -z / p_.layer_spacing_m;
-        int k = last;
-        double w = 0.0;
-        if (fk < static_cast<double>(last)) { // below the deepest layer: hold it
-            k = static_cast<int>(fk);
-            w = fk - k;
-        }
-        if (p_.blend == Blend::Smooth) w = w * w * (3.0 - 2.0 * w);
+        const double z = std::min(xyz[3 * q + 2], 0.0);
+        const auto [k, w] = layer_pair(z);
         double u = 0.0, v = 0.0;
         layer_velocity(state->layers[static_cast<size_t>(k)], x, y, u, v);
         if (w > 0.0) {
@@ -269,19 +274,11 @@ void VortexField::velocity(double t, std::span<const double> xyz, std::span<doub
 void VortexField::gradient(double t, std::span<const double> xyz, std::span<double> grad) const {
     const std::shared_ptr<const FieldState> state = state_at(t);
     const size_t n = xyz.size() / 3;
-    const int last = p_.layers - 1;
     const double rel_sigma = noise_.relative_sigma(t);
     for (size_t q = 0; q < n; ++q) {
         const double x = xyz[3 * q], y = xyz[3 * q + 1];
         const double z = std::min(xyz[3 * q + 2], 0.0);
-        const double fk = -z / p_.layer_spacing_m;
-        int k = last;
-        double w = 0.0;
-        if (fk < static_cast<double>(last)) {
-            k = static_cast<int>(fk);
-            w = fk - k;
-        }
-        if (p_.blend == Blend::Smooth) w = w * w * (3.0 - 2.0 * w);
+        const auto [k, w] = layer_pair(z);
         double u = 0.0, v = 0.0, g[4];
         layer_velocity_gradient(state->layers[static_cast<size_t>(k)], x, y, u, v, g);
         if (w > 0.0) {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "forecast_noise.hpp"
@@ -56,6 +57,7 @@ private:
     std::shared_ptr<const FieldState> build_state(double t) const;
     uint64_t cache_key(double t) const;
     uint64_t morton_key(const Vortex &v) const;
+    std::pair<int, double> layer_pair(double z) const;
 
     VortexFieldParams p_;
     int count_ = 0;

@@ -19,7 +19,8 @@ for target in fuzz_config fuzz_sdf fuzz_eval fuzz_files; do
   rm -rf "$work" && mkdir -p "$work/corpus"
   for d in ${corpora[$target]}; do cp tests/fuzz/corpus/$d/* "$work/corpus/"; done
   echo "== $target for $seconds s"
-  (cd "$work" && "../../bin/$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+  # A fixed seed keeps the CI run repeatable; set UNDERTOW_FUZZ_SEED=0 for a random one.
+  (cd "$work" && "../../bin/$target" -seed="${UNDERTOW_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
      -print_final_stats=1 corpus 2>&1 | tail -n 12)
 done
 echo "== fuzzing finished: no crash"

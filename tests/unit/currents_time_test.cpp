@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "time_utc.hpp"
 
 using namespace undertow::currents;
@@ -26,4 +28,10 @@ TEST(TimeUtc, CfUnits) {
     EXPECT_TRUE(parse_cf_time_unit("hours since 1900-01-01 00:00:00.0 0:00"));
     EXPECT_FALSE(parse_cf_time_unit("fortnights since 2000-01-01"));
     EXPECT_FALSE(parse_cf_time_unit("m/s"));
+}
+
+TEST(TimeUtc, AbsurdInstantsDoNotOverflow) {
+    // Found by fuzz_files: a NetCDF time of -1.5e100 s reached the formatter.
+    EXPECT_EQ(format_iso8601_utc(-1.53791e100), "(time out of range)");
+    EXPECT_EQ(format_iso8601_utc(NAN), "(time out of range)");
 }

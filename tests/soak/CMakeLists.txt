@@ -1,0 +1,3 @@
+# Soak programs: run by hand (see docs/hardening.md), not by ctest.
+add_executable(soak_currents soak_currents.cpp)
+target_link_libraries(soak_currents PRIVATE undertow)
