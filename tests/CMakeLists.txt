@@ -22,3 +22,11 @@ add_subdirectory(soak)
 if(UNDERTOW_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# Formatting is part of the contract: clang-format with the repository's style.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME format_check
+    COMMAND bash -c "git ls-files '*.cpp' '*.hpp' '*.h' '*.c' | xargs ${CLANG_FORMAT} --dry-run -Werror"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

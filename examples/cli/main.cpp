@@ -45,12 +45,18 @@ struct Env {
 
 std::string status_name(env_status s) {
     switch (s) {
-    case ENV_OK: return "OK";
-    case ENV_WARNING: return "WARNING";
-    case ENV_DISCARD: return "DISCARD";
-    case ENV_ERROR: return "ERROR";
-    case ENV_FATAL: return "FATAL";
-    default: return "status " + std::to_string(s);
+    case ENV_OK:
+        return "OK";
+    case ENV_WARNING:
+        return "WARNING";
+    case ENV_DISCARD:
+        return "DISCARD";
+    case ENV_ERROR:
+        return "ERROR";
+    case ENV_FATAL:
+        return "FATAL";
+    default:
+        return "status " + std::to_string(s);
     }
 }
 
@@ -96,9 +102,9 @@ int cmd_info(const std::string &plugin, bool json) {
     } else {
         std::cout << i->plugin_id << " " << i->plugin_version << " (interface "
                   << ENV_VERSION_MAJOR(i->version) << "." << ENV_VERSION_MINOR(i->version)
-                  << ")\n  " << (i->description ? i->description : "") << "\n  capabilities: "
-                  << capabilities(i->capabilities) << "\n  file: " << undertow_plugin_path(p)
-                  << "\n";
+                  << ")\n  " << (i->description ? i->description : "")
+                  << "\n  capabilities: " << capabilities(i->capabilities)
+                  << "\n  file: " << undertow_plugin_path(p) << "\n";
     }
     undertow_plugin_close(p);
     return kExitOk;
@@ -120,7 +126,10 @@ int evaluate(const std::string &plugin, const std::string &config, double t,
         return kExitFailure;
     }
     const env_plugin_info *info = undertow_plugin_get_info(undertow_env_plugin(e.env));
-    out = {{"plugin", info->plugin_id}, {"t_s", t}, {"status", status_name(st)}, {"points", nlohmann::json::array()}};
+    out = {{"plugin", info->plugin_id},
+           {"t_s", t},
+           {"status", status_name(st)},
+           {"points", nlohmann::json::array()}};
     if (st != ENV_OK) out["message"] = undertow_last_error(e.env);
     for (size_t i = 0; i < n; ++i) {
         nlohmann::json pt = {{"xyz_m", {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]}},

@@ -24,15 +24,18 @@ void say(bool on, const std::string &s) {
 }
 
 nlohmann::json stats_json(const FieldStats &s) {
-    return {{"mean_speed_m_s", s.mean_speed}, {"std_speed_m_s", s.std_speed},
-            {"correlation_length_m", s.correlation_length_m}, {"samples", s.samples}};
+    return {{"mean_speed_m_s", s.mean_speed},
+            {"std_speed_m_s", s.std_speed},
+            {"correlation_length_m", s.correlation_length_m},
+            {"samples", s.samples}};
 }
 
-void panel(Canvas &c, double px0, double py0, double size, const std::vector<double> &x, const std::vector<double> &y,
-           const std::vector<double> &u, const std::vector<double> &v, const std::vector<uint8_t> &valid, double vmax,
-           const std::string &title) {
+void panel(Canvas &c, double px0, double py0, double size, const std::vector<double> &x,
+           const std::vector<double> &y, const std::vector<double> &u, const std::vector<double> &v,
+           const std::vector<uint8_t> &valid, double vmax, const std::string &title) {
     const size_t nx = x.size(), ny = y.size();
-    const double dx = (x.back() - x.front()) / static_cast<double>(nx - 1), dy = (y.back() - y.front()) / static_cast<double>(ny - 1);
+    const double dx = (x.back() - x.front()) / static_cast<double>(nx - 1),
+                 dy = (y.back() - y.front()) / static_cast<double>(ny - 1);
     const double x0 = (x.front() - dx / 2) / 1000, x1 = (x.back() + dx / 2) / 1000;
     const double y0 = (y.front() - dy / 2) / 1000, y1 = (y.back() + dy / 2) / 1000;
     const double h = size * (y1 - y0) / (x1 - x0);
@@ -53,7 +56,8 @@ void panel(Canvas &c, double px0, double py0, double size, const std::vector<dou
 
 } // namespace
 
-nlohmann::json currents_figures(const std::string &data_dir, const std::string &out_dir, bool show) {
+nlohmann::json currents_figures(const std::string &data_dir, const std::string &out_dir,
+                                bool show) {
     nlohmann::json out = nlohmann::json::array();
     say(show, "1/2 RTOFS surface field and the vortex field calibrated to it");
     NetcdfGridOptions n;
@@ -69,34 +73,41 @@ nlohmann::json currents_figures(const std::string &data_dir, const std::string &
         v.push_back(valid.back() ? s.v[i] : 0.0);
     }
     const FieldStats target = grid_statistics(a.x_m, a.y_m, u, v, valid);
-    VortexCalibration cal = calibrate_vortex(a.x_m, a.y_m, valid, target, vortex::VortexFieldParams{});
+    VortexCalibration cal =
+        calibrate_vortex(a.x_m, a.y_m, valid, target, vortex::VortexFieldParams{});
     vortex::VortexField field(cal.params);
     std::vector<double> xyz, mu, mv;
     for (double yy : a.y_m)
         for (double xx : a.x_m) xyz.insert(xyz.end(), {xx, yy, 0.0});
     std::vector<double> uvw(xyz.size());
     field.velocity(0.0, xyz, uvw);
-    for (size_t i = 0; i < uvw.size() / 3; ++i) mu.push_back(uvw[3 * i]), mv.push_back(uvw[3 * i + 1]);
+    for (size_t i = 0; i < uvw.size() / 3; ++i)
+        mu.push_back(uvw[3 * i]), mv.push_back(uvw[3 * i + 1]);
     double vmax = 0;
     for (size_t i = 0; i < u.size(); ++i)
-        if (valid[i]) vmax = std::max(vmax, std::max(std::hypot(u[i], v[i]), std::hypot(mu[i], mv[i])));
+        if (valid[i])
+            vmax = std::max(vmax, std::max(std::hypot(u[i], v[i]), std::hypot(mu[i], mv[i])));
     vmax = std::ceil(vmax * 10) / 10;
     {
         Canvas c(1500, 1000);
         c.clear(kWhite);
-        c.text(700, 32, "RTOFS surface current, " + std::string("2024-10-28T03:00Z") + ", against the vortex field calibrated to it",
+        c.text(700, 32,
+               "RTOFS surface current, " + std::string("2024-10-28T03:00Z") +
+                   ", against the vortex field calibrated to it",
                18, kBlack, Anchor::Center);
         panel(c, 110, 80, 450, a.x_m, a.y_m, u, v, valid, vmax, "RTOFS forecast (grey: land)");
         panel(c, 760, 80, 450, a.x_m, a.y_m, mu, mv, valid, vmax, "calibrated vortex field");
-        colorbar(c, 1260, 80, 1285, 80 + 450 * (a.y_m.back() - a.y_m.front()) / (a.x_m.back() - a.x_m.front()), 0, vmax,
-                 "current speed |V| [m/s]");
+        colorbar(c, 1260, 80, 1285,
+                 80 + 450 * (a.y_m.back() - a.y_m.front()) / (a.x_m.back() - a.x_m.front()), 0,
+                 vmax, "current speed |V| [m/s]");
         char note[400];
-        std::snprintf(note, sizeof note,
-                      "mean speed %.3f / %.3f m/s, spread %.3f / %.3f m/s, correlation length %.1f / %.1f km "
-                      "(RTOFS / vortex); default field before calibration: %.3f m/s, %.2f km",
-                      target.mean_speed, cal.after.mean_speed, target.std_speed, cal.after.std_speed,
-                      target.correlation_length_m / 1000, cal.after.correlation_length_m / 1000, cal.before.mean_speed,
-                      cal.before.correlation_length_m / 1000);
+        std::snprintf(
+            note, sizeof note,
+            "mean speed %.3f / %.3f m/s, spread %.3f / %.3f m/s, correlation length %.1f / %.1f km "
+            "(RTOFS / vortex); default field before calibration: %.3f m/s, %.2f km",
+            target.mean_speed, cal.after.mean_speed, target.std_speed, cal.after.std_speed,
+            target.correlation_length_m / 1000, cal.after.correlation_length_m / 1000,
+            cal.before.mean_speed, cal.before.correlation_length_m / 1000);
         c.text(110, 975, note, 13, kGrey);
         c.save_png(out_dir + "/currents_rtofs_vs_vortex.png");
     }
@@ -115,7 +126,8 @@ nlohmann::json currents_figures(const std::string &data_dir, const std::string &
     std::vector<double> ft, fu, fv;
     for (size_t i = 0; i < r.unix_s.size() && r.unix_s[i] < split; ++i)
         ft.push_back(r.unix_s[i] - t0), fu.push_back(r.east_m_s[i]), fv.push_back(r.north_m_s[i]);
-    const std::vector<std::string> names = {"M2", "S2", "N2", "K2", "K1", "O1", "P1", "Q1", "M4", "MS4", "M6", "MF", "MM"};
+    const std::vector<std::string> names = {"M2", "S2", "N2",  "K2", "K1", "O1", "P1",
+                                            "Q1", "M4", "MS4", "M6", "MF", "MM"};
     HarmonicFit fit = fit_harmonics(ft, fu, fv, names);
     TidalCurrent tide(fit.params);
     double se = 0;
@@ -153,17 +165,25 @@ nlohmann::json currents_figures(const std::string &data_dir, const std::string &
         Axes ax(c, 110, 60, 1160, 520, 0, show_days, -1.6, 1.6);
         ax.line(pt, pv, kBlue, 2.0f);
         ax.crosses(mt, mvv, kOrange, 3.0);
-        ax.frame("days from " + format_iso8601_utc(w0).substr(0, 16) + " UTC (held-out part of the record)", "northward current v [m/s]",
-                 "NOAA s08010, Southampton Shoal Channel: harmonic tide against later measurements");
-        ax.legend({{"13 constituents fitted to the first 70 % of the record", kBlue}, {"measured (not used in the fit)", kOrange}});
+        ax.frame(
+            "days from " + format_iso8601_utc(w0).substr(0, 16) +
+                " UTC (held-out part of the record)",
+            "northward current v [m/s]",
+            "NOAA s08010, Southampton Shoal Channel: harmonic tide against later measurements");
+        ax.legend({{"13 constituents fitted to the first 70 % of the record", kBlue},
+                   {"measured (not used in the fit)", kOrange}});
         char note[200];
-        std::snprintf(note, sizeof note, "RMS error of v on all held-out samples: %.3f m/s; on the fitted samples: %.3f m/s.",
-                      rms_held, fit.rms_v);
+        std::snprintf(
+            note, sizeof note,
+            "RMS error of v on all held-out samples: %.3f m/s; on the fitted samples: %.3f m/s.",
+            rms_held, fit.rms_v);
         c.text(110, 600, note, 13, kGrey);
         c.save_png(out_dir + "/currents_tide_vs_station.png");
     }
-    out.push_back({{"file", out_dir + "/currents_tide_vs_station.png"}, {"fit_rms_v_m_s", fit.rms_v},
-                   {"heldout_rms_v_m_s", rms_held}, {"heldout_samples", ne}});
+    out.push_back({{"file", out_dir + "/currents_tide_vs_station.png"},
+                   {"fit_rms_v_m_s", fit.rms_v},
+                   {"heldout_rms_v_m_s", rms_held},
+                   {"heldout_samples", ne}});
     return out;
 }
 

@@ -9,6 +9,7 @@
 
 namespace undertow::figures {
 
-nlohmann::json currents_figures(const std::string &data_dir, const std::string &out_dir, bool progress);
+nlohmann::json currents_figures(const std::string &data_dir, const std::string &out_dir,
+                                bool progress);
 
 } // namespace undertow::figures

@@ -6,13 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "undertow/sdk/plugin.hpp"
 #include "currents_figures.hpp"
+#include "undertow/sdk/plugin.hpp"
 #include "vortex_figures.hpp"
 
 namespace {
 
-const char *kUsage = R"(usage: undertow-figures vortex   [--config FILE] [--out DIR] [--json] [--quiet]
+const char *kUsage =
+    R"(usage: undertow-figures vortex   [--config FILE] [--out DIR] [--json] [--quiet]
        undertow-figures currents [--data-dir DIR] [--out DIR] [--json] [--quiet]
 
 Draws the vortex field's figures as PNG files (OSMesa, offscreen):
@@ -77,8 +78,9 @@ int main(int argc, char **argv) {
     }
     try {
         std::filesystem::create_directories(out);
-        nlohmann::json r = what == "vortex" ? undertow::figures::vortex_figures(config, out, !quiet)
-                                            : undertow::figures::currents_figures(data_dir, out, !quiet);
+        nlohmann::json r = what == "vortex"
+                               ? undertow::figures::vortex_figures(config, out, !quiet)
+                               : undertow::figures::currents_figures(data_dir, out, !quiet);
         if (json) std::cout << r.dump(2) << "\n";
     } catch (const std::exception &e) {
         std::cerr << "undertow-figures: " << e.what() << "\n";

@@ -34,7 +34,8 @@ struct Grid {
     std::vector<double> speed, u, v;
 };
 
-Grid sample(const VortexField &f, double t, double z, double x0, double x1, double y0, double y1, int n) {
+Grid sample(const VortexField &f, double t, double z, double x0, double x1, double y0, double y1,
+            int n) {
     std::vector<double> xyz;
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
@@ -90,11 +91,15 @@ nlohmann::json field_surface(const VortexFieldParams &p, const std::string &path
              "Current at the surface, t = 0 s, seed " + std::to_string(p.seed) + ", " +
                  std::to_string(f.vortex_count()) + " vortices (red crosses)");
     colorbar(c, 850, 60, 875, 760, 0.0, vmax, "current speed |V| [m/s]");
-    c.text(120, 845, "Arrows: direction and relative speed. Lamb-Oseen vortices, random sense of rotation.", 13, kGrey);
+    c.text(120, 845,
+           "Arrows: direction and relative speed. Lamb-Oseen vortices, random sense of rotation.",
+           13, kGrey);
     c.save_png(path);
     double mean = 0;
     for (double s : g.speed) mean += s;
-    return {{"file", path}, {"mean_speed_m_s", mean / static_cast<double>(g.speed.size())}, {"max_speed_m_s", max_of(g.speed)}};
+    return {{"file", path},
+            {"mean_speed_m_s", mean / static_cast<double>(g.speed.size())},
+            {"max_speed_m_s", max_of(g.speed)}};
 }
 
 nlohmann::json layers_depth(VortexFieldParams p, const std::string &path) {
@@ -113,19 +118,25 @@ nlohmann::json layers_depth(VortexFieldParams p, const std::string &path) {
     vmax = std::ceil(vmax * 20) / 20;
     Canvas c(1560, 1060);
     c.clear(kWhite);
-    c.text(730, 34, "Layers with depth: each is the one above plus random offsets, small above " +
-                        std::to_string(static_cast<int>(p.depth.transition_depth_m)) + " m, larger below",
+    c.text(730, 34,
+           "Layers with depth: each is the one above plus random offsets, small above " +
+               std::to_string(static_cast<int>(p.depth.transition_depth_m)) + " m, larger below",
            18, kBlack, Anchor::Center);
     for (int k = 0; k < 6; ++k) {
         const double px0 = 110 + (k % 3) * 460.0, py0 = 90 + (k / 3) * 480.0;
         Axes ax(c, px0, py0, px0 + 360, py0 + 360, x0, x1, y0, y1);
         ax.heatmap(120, 120, grids[static_cast<size_t>(k)].speed, 0.0, vmax);
-        centres(ax, f, static_cast<int>(std::lround(depths[static_cast<size_t>(k)] / spacing)), 0.0);
+        centres(ax, f, static_cast<int>(std::lround(depths[static_cast<size_t>(k)] / spacing)),
+                0.0);
         ax.frame("x (east) [m]", "y (north) [m]",
-                 "depth " + std::to_string(static_cast<int>(depths[static_cast<size_t>(k)])) + " m");
+                 "depth " + std::to_string(static_cast<int>(depths[static_cast<size_t>(k)])) +
+                     " m");
     }
     colorbar(c, 1440, 90, 1465, 930, 0.0, vmax, "current speed |V| [m/s]");
-    c.text(110, 1040, "Red crosses: vortex centres of that layer. Profile \"study\": 1000 m square, velocity x 2.", 13, kGrey);
+    c.text(110, 1040,
+           "Red crosses: vortex centres of that layer. Profile \"study\": 1000 m square, velocity "
+           "x 2.",
+           13, kGrey);
     c.save_png(path);
     return {{"file", path}, {"depths_m", depths}};
 }
@@ -146,7 +157,8 @@ nlohmann::json speed_modes(VortexFieldParams p, const std::string &path) {
         smooth.velocity(t, pt, u);
         s_smooth.push_back(std::hypot(u[0], u[1]));
         ts.push_back(t);
-        if (std::isfinite(prev)) biggest_jump = std::max(biggest_jump, std::fabs(s_step.back() - prev));
+        if (std::isfinite(prev))
+            biggest_jump = std::max(biggest_jump, std::fabs(s_step.back() - prev));
         prev = s_step.back();
     }
     double lo = 1e9, hi = 0;
@@ -163,7 +175,8 @@ nlohmann::json speed_modes(VortexFieldParams p, const std::string &path) {
                  std::to_string(static_cast<int>(p.time.change_period_s)) + " s");
     ax.legend({{"step (the seed's nudges)", kOrange}, {"smooth (default)", kBlue}});
     char note[160];
-    std::snprintf(note, sizeof note, "Largest jump in step mode: %.4f m/s. Smooth mode: no jumps.", biggest_jump);
+    std::snprintf(note, sizeof note, "Largest jump in step mode: %.4f m/s. Smooth mode: no jumps.",
+                  biggest_jump);
     c.text(110, 600, note, 13, kGrey);
     c.save_png(path);
     return {{"file", path}, {"step_largest_jump_m_s", biggest_jump}};
@@ -184,12 +197,14 @@ nlohmann::json drifter(VortexFieldParams p, const std::string &path) {
     double best_score = 0;
     for (const auto &v : vs) {
         const Vec3 at = V({v.x, v.y, 0.0}, 0.0);
-        const double score = 0.64 * v.strength / (2 * M_PI * v.core) / (1e-6 + std::hypot(at[0], at[1]));
+        const double score =
+            0.64 * v.strength / (2 * M_PI * v.core) / (1e-6 + std::hypot(at[0], at[1]));
         if (score > best_score) best_score = score, best = &v;
     }
-    const double dt = 5.0, T = 3 * 2 * M_PI * 0.5 * best->core /
-                                   std::max(1e-6, std::hypot(V({best->x + 0.5 * best->core, best->y, 0}, 0)[0],
-                                                             V({best->x + 0.5 * best->core, best->y, 0}, 0)[1]));
+    const double dt = 5.0,
+                 T = 3 * 2 * M_PI * 0.5 * best->core /
+                     std::max(1e-6, std::hypot(V({best->x + 0.5 * best->core, best->y, 0}, 0)[0],
+                                               V({best->x + 0.5 * best->core, best->y, 0}, 0)[1]));
     Vec3 a{best->x + 0.5 * best->core, best->y, 0.0}, b = a;
     std::vector<double> ax_, ay_, bx_, by_;
     for (double t = 0; t <= T; t += dt) {
@@ -201,7 +216,8 @@ nlohmann::json drifter(VortexFieldParams p, const std::string &path) {
         b = euler_step(V, b, t, dt);
     }
     const double half = 2.2 * best->core;
-    Grid g = sample(f, 0.0, 0.0, best->x - half, best->x + half, best->y - half, best->y + half, 160);
+    Grid g =
+        sample(f, 0.0, 0.0, best->x - half, best->x + half, best->y - half, best->y + half, 160);
     const double vmax = std::ceil(max_of(g.speed) * 20) / 20;
     Canvas c(1000, 880);
     c.clear(kWhite);
@@ -210,7 +226,8 @@ nlohmann::json drifter(VortexFieldParams p, const std::string &path) {
     ax.line(bx_, by_, kOrange, 2.2f);
     ax.line(ax_, ay_, kWhite, 2.6f);
     ax.crosses({best->x}, {best->y}, kRed, 6);
-    ax.frame("x (east) [m]", "y (north) [m]", "Massless drifter, frozen field, dt = 5 s, three orbits");
+    ax.frame("x (east) [m]", "y (north) [m]",
+             "Massless drifter, frozen field, dt = 5 s, three orbits");
     ax.legend({{"RK4", kWhite}, {"forward Euler (the seed's)", kOrange}});
     colorbar(c, 850, 60, 875, 760, 0.0, vmax, "current speed |V| [m/s]");
     // Drift per orbit: successive crossings of the starting ray y = y0, x > x_centre.
@@ -223,22 +240,27 @@ nlohmann::json drifter(VortexFieldParams p, const std::string &path) {
                 hits.push_back(xs[i - 1] + frac * (xs[i] - xs[i - 1]));
             }
         hits.insert(hits.begin(), xs.front());
-        return hits.size() > 1 ? (hits.back() - hits.front()) / static_cast<double>(hits.size() - 1) : NAN;
+        return hits.size() > 1 ? (hits.back() - hits.front()) / static_cast<double>(hits.size() - 1)
+                               : NAN;
     };
     const double d_rk4 = drift(ax_, ay_), d_eu = drift(bx_, by_);
     char note[200];
     std::snprintf(note, sizeof note,
-                  "Outward drift per orbit on the starting ray: RK4 %.2g m, Euler %.2f m. Red cross: vortex centre.",
+                  "Outward drift per orbit on the starting ray: RK4 %.2g m, Euler %.2f m. Red "
+                  "cross: vortex centre.",
                   d_rk4, d_eu);
     c.text(120, 845, note, 13, kGrey);
     c.save_png(path);
-    return {{"file", path}, {"start_radius_m", 0.5 * best->core}, {"rk4_drift_per_orbit_m", d_rk4},
+    return {{"file", path},
+            {"start_radius_m", 0.5 * best->core},
+            {"rk4_drift_per_orbit_m", d_rk4},
             {"euler_drift_per_orbit_m", d_eu}};
 }
 
 } // namespace
 
-nlohmann::json vortex_figures(const std::string &config_json, const std::string &out_dir, bool show) {
+nlohmann::json vortex_figures(const std::string &config_json, const std::string &out_dir,
+                              bool show) {
     VortexFieldParams p = params_from(config_json);
     nlohmann::json out = nlohmann::json::array();
     progress(show, "1/4 surface field");

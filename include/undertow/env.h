@@ -41,7 +41,7 @@ extern "C" {
 
 #define ENV_INTERFACE_VERSION_MAJOR 1
 #define ENV_INTERFACE_VERSION_MINOR 1
-#define ENV_INTERFACE_VERSION \
+#define ENV_INTERFACE_VERSION                                                                      \
     ENV_MAKE_VERSION(ENV_INTERFACE_VERSION_MAJOR, ENV_INTERFACE_VERSION_MINOR)
 
 /* ---- Status ----------------------------------------------------------- */
@@ -64,9 +64,9 @@ typedef int32_t env_status;
 /* Filled by the host. struct_size = sizeof(env_loader_info). */
 typedef struct env_loader_info {
     uint32_t struct_size;
-    uint32_t min_version; /* oldest interface version the host accepts */
-    uint32_t max_version; /* newest interface version the host knows */
-    uint32_t reserved0;   /* zero */
+    uint32_t min_version;  /* oldest interface version the host accepts */
+    uint32_t max_version;  /* newest interface version the host knows */
+    uint32_t reserved0;    /* zero */
     const char *host_name; /* may be NULL; used in log messages only */
 } env_loader_info;
 
@@ -92,9 +92,9 @@ typedef void (*env_log_fn)(void *user, env_status level, const char *message);
 typedef struct env_host_callbacks {
     uint32_t struct_size; /* sizeof(env_host_callbacks) */
     uint32_t reserved0;
-    void *user;        /* passed back to log unchanged */
-    env_log_fn log;    /* may be NULL; may be called from any thread that
-                          calls into the model */
+    void *user;     /* passed back to log unchanged */
+    env_log_fn log; /* may be NULL; may be called from any thread that
+                       calls into the model */
 } env_host_callbacks;
 
 /* ---- Body state for wave loads ---------------------------------------- */
@@ -102,8 +102,8 @@ typedef struct env_host_callbacks {
 typedef struct env_body_state {
     uint32_t struct_size; /* sizeof(env_body_state) */
     uint32_t reserved0;
-    double position[3];    /* body origin, world ENU, m */
-    double orientation[4]; /* unit quaternion w x y z, body FLU -> world ENU */
+    double position[3];         /* body origin, world ENU, m */
+    double orientation[4];      /* unit quaternion w x y z, body FLU -> world ENU */
     double linear_velocity[3];  /* body FLU, m/s, relative to the ground */
     double angular_velocity[3]; /* body FLU, rad/s */
 } env_body_state;
@@ -147,8 +147,7 @@ typedef const char *(*env_last_error_TYPE)(const env_model *);
  * at once. */
 ENV_EXPORT env_status env_current_eval(env_model *model, double t, size_t n, const double *xyz,
                                        double *uvw);
-typedef env_status (*env_current_eval_TYPE)(env_model *, double, size_t, const double *,
-                                            double *);
+typedef env_status (*env_current_eval_TYPE)(env_model *, double, size_t, const double *, double *);
 
 /* Wave load on a body at time t.
  *   wrench: Fx Fy Fz Mx My Mz written in body FLU, N and N m, moments about
@@ -163,8 +162,8 @@ typedef env_status (*env_wave_eval_TYPE)(env_model *, double, const env_body_sta
 /* Horizontal velocity gradient at n points, analytic.
  *   grad: 4n doubles, caller-owned: du/dx du/dy dv/dx dv/dy per point, world
  *   ENU, 1/s. Same point rules as env_current_eval. Thread-safe. */
-ENV_EXPORT env_status env_current_gradient(env_model *model, double t, size_t n,
-                                           const double *xyz, double *grad);
+ENV_EXPORT env_status env_current_gradient(env_model *model, double t, size_t n, const double *xyz,
+                                           double *grad);
 typedef env_status (*env_current_gradient_TYPE)(env_model *, double, size_t, const double *,
                                                 double *);
 

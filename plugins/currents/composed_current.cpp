@@ -66,13 +66,15 @@ void ComposedCurrent::eval(double t, std::span<const double> xyz, std::span<doub
     }
     for (size_t q = 0; q < n; ++q)
         if (!valid[q])
-            for (size_t k = 0; k < 3; ++k) uvw[3 * q + k] = std::numeric_limits<double>::quiet_NaN();
+            for (size_t k = 0; k < 3; ++k)
+                uvw[3 * q + k] = std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string ComposedCurrent::describe() const {
     std::string s;
     for (size_t i = 0; i < terms_.size(); ++i)
-        s += (i ? "; " : "") + std::to_string(terms_[i].weight) + " x " + terms_[i].source->describe();
+        s += (i ? "; " : "") + std::to_string(terms_[i].weight) + " x " +
+             terms_[i].source->describe();
     return s.empty() ? "no sources (still water)" : s;
 }
 

@@ -30,14 +30,14 @@ struct Term {
 };
 
 class ComposedCurrent final : public CurrentSource {
-public:
+  public:
     explicit ComposedCurrent(std::vector<Term> terms) : terms_(std::move(terms)) {}
     void eval(double t, std::span<const double> xyz, std::span<double> uvw,
               std::span<uint8_t> valid) const override;
     std::string describe() const override;
     const std::vector<Term> &terms() const { return terms_; }
 
-private:
+  private:
     std::vector<Term> terms_;
 };
 

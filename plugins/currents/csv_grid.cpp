@@ -51,7 +51,9 @@ size_t index_of(const std::vector<double> &axis, double x) {
 } // namespace
 
 CsvGridReader::CsvGridReader(const std::string &path, const CsvColumns &c, double time_offset_s) {
-    auto fail = [&](const std::string &what) { return Error(ENV_ERROR, "CSV file '" + path + "': " + what); };
+    auto fail = [&](const std::string &what) {
+        return Error(ENV_ERROR, "CSV file '" + path + "': " + what);
+    };
     require_regular_file(path, "CSV file");
     std::ifstream in(path);
     if (!in) throw fail("cannot open");
@@ -73,7 +75,8 @@ CsvGridReader::CsvGridReader(const std::string &path, const CsvColumns &c, doubl
     const int cv = column(header, c.v, {"flow_y", "vy", "v", "v_m_s", "current_y"});
     const int cw = column(header, c.w, {"flow_z", "vz", "w", "w_m_s", "current_z"});
     if (cx < 0 || cy < 0) throw fail("no x or y column (header: " + line + ")");
-    if (cu < 0 || cv < 0) throw fail("no velocity columns (looked for flow_x/vx/u and flow_y/vy/v)");
+    if (cu < 0 || cv < 0)
+        throw fail("no velocity columns (looked for flow_x/vx/u and flow_y/vy/v)");
     struct Row {
         double t, x, y, z, u, v, w;
     };
@@ -81,42 +84,49 @@ CsvGridReader::CsvGridReader(const std::string &path, const CsvColumns &c, doubl
     const size_t kMaxRows = 20000000;
     while (std::getline(in, line)) {
         ++line_no;
-        if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos)
+            continue;
         const std::vector<std::string> cells = split(line);
         auto get = [&](int col, double fallback) {
             if (col < 0) return fallback;
             if (static_cast<size_t>(col) >= cells.size())
-                throw fail("line " + std::to_string(line_no) + " has " + std::to_string(cells.size()) +
-                           " cells, fewer than the header");
+                throw fail("line " + std::to_string(line_no) + " has " +
+                           std::to_string(cells.size()) + " cells, fewer than the header");
             char *end = nullptr;
             const double x = std::strtod(cells[static_cast<size_t>(col)].c_str(), &end);
             if (end == cells[static_cast<size_t>(col)].c_str() || *end || !std::isfinite(x))
-                throw fail("line " + std::to_string(line_no) + ", column '" + header[static_cast<size_t>(col)] +
-                           "': \"" + cells[static_cast<size_t>(col)] + "\" is not a finite number");
+                throw fail("line " + std::to_string(line_no) + ", column '" +
+                           header[static_cast<size_t>(col)] + "': \"" +
+                           cells[static_cast<size_t>(col)] + "\" is not a finite number");
             return x;
         };
-        rows.push_back({get(ct, 0.0), get(cx, 0.0), get(cy, 0.0), get(cz, 0.0), get(cu, 0.0), get(cv, 0.0),
-                        get(cw, 0.0)});
+        rows.push_back({get(ct, 0.0), get(cx, 0.0), get(cy, 0.0), get(cz, 0.0), get(cu, 0.0),
+                        get(cv, 0.0), get(cw, 0.0)});
         if (rows.size() > kMaxRows) throw fail("more than 2e7 rows");
     }
     if (rows.empty()) throw fail("no data rows");
     std::vector<double> ts, xs, ys, zs;
-    for (const Row &r : rows) ts.push_back(r.t), xs.push_back(r.x), ys.push_back(r.y), zs.push_back(r.z);
+    for (const Row &r : rows)
+        ts.push_back(r.t), xs.push_back(r.x), ys.push_back(r.y), zs.push_back(r.z);
     axes_.x_m = unique_sorted(xs);
     axes_.y_m = unique_sorted(ys);
     std::vector<double> z = unique_sorted(zs);
     const std::vector<double> t = unique_sorted(ts);
     // Depth positive down, ascending.
     for (auto it = z.rbegin(); it != z.rend(); ++it) axes_.depth_m.push_back(-*it);
-    const size_t nx = axes_.x_m.size(), ny = axes_.y_m.size(), nz = axes_.depth_m.size(), nt = t.size();
+    const size_t nx = axes_.x_m.size(), ny = axes_.y_m.size(), nz = axes_.depth_m.size(),
+                 nt = t.size();
     if (nx * ny * nz * nt > 4 * rows.size() + 64)
-        throw fail("the rows do not form a lattice: " + std::to_string(nx) + " x " + std::to_string(ny) + " x " +
-                   std::to_string(nz) + " x " + std::to_string(nt) + " nodes for " + std::to_string(rows.size()) + " rows");
+        throw fail("the rows do not form a lattice: " + std::to_string(nx) + " x " +
+                   std::to_string(ny) + " x " + std::to_string(nz) + " x " + std::to_string(nt) +
+                   " nodes for " + std::to_string(rows.size()) + " rows");
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    slices_.assign(nt, GridSlice{std::vector<float>(nx * ny * nz, nan), std::vector<float>(nx * ny * nz, nan),
-                                 cw >= 0 ? std::vector<float>(nx * ny * nz, nan) : std::vector<float>()});
+    slices_.assign(
+        nt, GridSlice{std::vector<float>(nx * ny * nz, nan), std::vector<float>(nx * ny * nz, nan),
+                      cw >= 0 ? std::vector<float>(nx * ny * nz, nan) : std::vector<float>()});
     for (const Row &r : rows) {
-        const size_t it = index_of(t, r.t), ix = index_of(axes_.x_m, r.x), iy = index_of(axes_.y_m, r.y);
+        const size_t it = index_of(t, r.t), ix = index_of(axes_.x_m, r.x),
+                     iy = index_of(axes_.y_m, r.y);
         const size_t iz = nz - 1 - index_of(z, r.z);
         const size_t k = (iz * ny + iy) * nx + ix;
         slices_[it].u[k] = static_cast<float>(r.u);
@@ -125,8 +135,9 @@ CsvGridReader::CsvGridReader(const std::string &path, const CsvColumns &c, doubl
     }
     if (nz == 1) axes_.depth_m.clear();
     for (double x : t) axes_.time_s.push_back(x - time_offset_s);
-    description_ = "CSV '" + path + "': " + std::to_string(nx) + " x " + std::to_string(ny) + " x " +
-                   std::to_string(nz) + " nodes, " + std::to_string(nt) + " times, " + std::to_string(rows.size()) + " rows";
+    description_ = "CSV '" + path + "': " + std::to_string(nx) + " x " + std::to_string(ny) +
+                   " x " + std::to_string(nz) + " nodes, " + std::to_string(nt) + " times, " +
+                   std::to_string(rows.size()) + " rows";
 }
 
 } // namespace undertow::currents

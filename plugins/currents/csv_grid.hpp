@@ -16,13 +16,13 @@ struct CsvColumns {
 };
 
 class CsvGridReader final : public GridReader {
-public:
+  public:
     CsvGridReader(const std::string &path, const CsvColumns &columns, double time_offset_s);
     const GridAxes &axes() const override { return axes_; }
     GridSlice read_slice(size_t time_index) const override { return slices_.at(time_index); }
     std::string describe() const override { return description_; }
 
-private:
+  private:
     GridAxes axes_;
     std::vector<GridSlice> slices_;
     std::string description_;

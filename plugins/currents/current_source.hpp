@@ -8,7 +8,7 @@
 namespace undertow::currents {
 
 class CurrentSource {
-public:
+  public:
     virtual ~CurrentSource() = default;
     // Velocity (world ENU, m/s) at n points xyz (world ENU, m) at model time
     // t (s since the epoch). valid[i] = 0 where the source has no value (the

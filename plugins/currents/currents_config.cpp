@@ -26,13 +26,17 @@ struct Context {
 DepthProfile read_profile(const Config &c) {
     DepthProfile p;
     const std::string kind = c.choice("type", "uniform", {"uniform", "log", "power"});
-    p.kind = kind == "log" ? DepthProfile::Kind::Log : kind == "power" ? DepthProfile::Kind::Power : DepthProfile::Kind::Uniform;
+    p.kind = kind == "log"     ? DepthProfile::Kind::Log
+             : kind == "power" ? DepthProfile::Kind::Power
+                               : DepthProfile::Kind::Uniform;
     p.water_depth_m = c.number("water_depth_m", 20.0, 0.01, 12000.0);
     p.reference_depth_m = c.number("reference_depth_m", 0.0, 0.0, p.water_depth_m);
     p.roughness_m = c.number("roughness_m", 0.001, 1e-6, 10.0);
     p.exponent = c.number("exponent", 1.0 / 7.0, 0.0, 10.0);
-    if (p.kind != DepthProfile::Kind::Uniform && p.water_depth_m - p.reference_depth_m <= p.roughness_m)
-        throw Error(ENV_ERROR, "config key '" + c.path_of("reference_depth_m") + "': the reference must lie above the sea floor");
+    if (p.kind != DepthProfile::Kind::Uniform &&
+        p.water_depth_m - p.reference_depth_m <= p.roughness_m)
+        throw Error(ENV_ERROR, "config key '" + c.path_of("reference_depth_m") +
+                                   "': the reference must lie above the sea floor");
     return p;
 }
 
@@ -45,20 +49,29 @@ std::string resolve(const Context &ctx, const std::string &file) {
 
 std::unique_ptr<CurrentSource> make_grid(const Config &c, const Context &ctx) {
     const std::string file = resolve(ctx, c.text("file", ""));
-    if (file.empty()) throw Error(ENV_ERROR, "config key '" + c.path_of("file") + "': a grid source needs a file");
+    if (file.empty())
+        throw Error(ENV_ERROR,
+                    "config key '" + c.path_of("file") + "': a grid source needs a file");
     std::string format = c.choice("format", "auto", {"auto", "netcdf", "csv"});
-    if (format == "auto") format = file.size() > 4 && file.substr(file.size() - 4) == ".csv" ? "csv" : "netcdf";
+    if (format == "auto")
+        format = file.size() > 4 && file.substr(file.size() - 4) == ".csv" ? "csv" : "netcdf";
     GridOptions o;
     auto outside = [&](const char *key, OutsidePolicy d) {
-        const std::string s = c.choice(key, d == OutsidePolicy::Clamp ? "clamp" : "discard", {"discard", "clamp", "fallback"});
-        return s == "clamp" ? OutsidePolicy::Clamp : s == "fallback" ? OutsidePolicy::Fallback : OutsidePolicy::Discard;
+        const std::string s = c.choice(key, d == OutsidePolicy::Clamp ? "clamp" : "discard",
+                                       {"discard", "clamp", "fallback"});
+        return s == "clamp"      ? OutsidePolicy::Clamp
+               : s == "fallback" ? OutsidePolicy::Fallback
+                                 : OutsidePolicy::Discard;
     };
     o.outside = outside("outside", OutsidePolicy::Discard);
     o.outside_time = outside("outside_time", OutsidePolicy::Discard);
     const std::string masked = c.choice("masked", "discard", {"discard", "nearest", "fallback"});
-    o.masked = masked == "nearest" ? MaskedPolicy::Nearest : masked == "fallback" ? MaskedPolicy::Fallback : MaskedPolicy::Discard;
-    o.time = c.choice("time_interpolation", "linear", {"linear", "cubic"}) == "cubic" ? TimeInterpolation::Cubic
-                                                                                     : TimeInterpolation::Linear;
+    o.masked = masked == "nearest"    ? MaskedPolicy::Nearest
+               : masked == "fallback" ? MaskedPolicy::Fallback
+                                      : MaskedPolicy::Discard;
+    o.time = c.choice("time_interpolation", "linear", {"linear", "cubic"}) == "cubic"
+                 ? TimeInterpolation::Cubic
+                 : TimeInterpolation::Linear;
     o.cache_slices = static_cast<size_t>(c.integer("cache_slices", 4, 2, 1024));
     std::unique_ptr<CurrentSource> fallback;
     if (c.has("fallback")) fallback = make_source(c.child("fallback"), ctx);
@@ -78,8 +91,11 @@ std::unique_ptr<CurrentSource> make_grid(const Config &c, const Context &ctx) {
         n.epoch_unix_s = ctx.epoch_unix_s;
         auto r = std::make_unique<NetcdfGridReader>(n);
         if (!ctx.origin)
-            ctx.notes->push_back("grid '" + file + "': no 'origin' configured; the world origin is the grid centre, " +
-                                 std::to_string(r->origin().lat0_deg) + " N, " + std::to_string(r->origin().lon0_deg) + " E");
+            ctx.notes->push_back(
+                "grid '" + file +
+                "': no 'origin' configured; the world origin is the grid centre, " +
+                std::to_string(r->origin().lat0_deg) + " N, " +
+                std::to_string(r->origin().lon0_deg) + " E");
         reader = std::move(r);
     } else {
         CsvColumns cols;
@@ -110,16 +126,21 @@ std::unique_ptr<CurrentSource> make_tide(const Config &c, const Context &ctx) {
         if (!con) {
             std::string known;
             for (const auto &n : constituent_names()) known += n + " ";
-            throw Error(ENV_ERROR, "config key '" + k.path_of("name") + "': unknown constituent \"" + name + "\" (known: " + known + ")");
+            throw Error(ENV_ERROR, "config key '" + k.path_of("name") +
+                                       "': unknown constituent \"" + name + "\" (known: " + known +
+                                       ")");
         }
         if (k.has("ellipse")) {
             const Config e = k.child("ellipse");
-            p.components.push_back(from_ellipse(con, e.number("major_m_s", 0, 0, 20), e.number("minor_m_s", 0, -20, 20),
-                                                e.number("inclination_deg", 0, -360, 360), e.number("phase_deg", 0, -720, 720)));
+            p.components.push_back(from_ellipse(
+                con, e.number("major_m_s", 0, 0, 20), e.number("minor_m_s", 0, -20, 20),
+                e.number("inclination_deg", 0, -360, 360), e.number("phase_deg", 0, -720, 720)));
         } else {
-            std::vector<double> u = k.numbers("u", {0, 0}, 2, -720, 720), v = k.numbers("v", {0, 0}, 2, -720, 720);
+            std::vector<double> u = k.numbers("u", {0, 0}, 2, -720, 720),
+                                v = k.numbers("v", {0, 0}, 2, -720, 720);
             if (std::fabs(u[0]) > 20 || std::fabs(v[0]) > 20 || u[0] < 0 || v[0] < 0)
-                throw Error(ENV_ERROR, "config key '" + k.path_of("u") + "': amplitude must be in [0, 20] m/s");
+                throw Error(ENV_ERROR, "config key '" + k.path_of("u") +
+                                           "': amplitude must be in [0, 20] m/s");
             p.components.push_back({con, u[0], u[1], v[0], v[1]});
         }
     }
@@ -129,7 +150,9 @@ std::unique_ptr<CurrentSource> make_tide(const Config &c, const Context &ctx) {
 
 std::unique_ptr<CurrentSource> make_station(const Config &c, const Context &ctx) {
     const std::string file = resolve(ctx, c.text("file", ""));
-    if (file.empty()) throw Error(ENV_ERROR, "config key '" + c.path_of("file") + "': a station source needs a file");
+    if (file.empty())
+        throw Error(ENV_ERROR,
+                    "config key '" + c.path_of("file") + "': a station source needs a file");
     StationOptions o;
     o.epoch_unix_s = ctx.epoch_unix_s;
     o.max_gap_s = c.number("max_gap_s", 7200, 1, 1e9);
@@ -141,12 +164,14 @@ std::unique_ptr<CurrentSource> make_station(const Config &c, const Context &ctx)
 }
 
 std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx) {
-    const std::string type = c.choice("type", "", {"uniform", "vortex", "grid", "tide", "station", "noise"});
+    const std::string type =
+        c.choice("type", "", {"uniform", "vortex", "grid", "tide", "station", "noise"});
     if (type == "uniform") {
         std::vector<double> v = c.numbers("velocity", {0, 0, 0}, 3, -100, 100);
         return std::make_unique<UniformSource>(std::array<double, 3>{v[0], v[1], v[2]});
     }
-    if (type == "vortex") return std::make_unique<VortexSource>(vortex::read_vortex_config(c.child("config")));
+    if (type == "vortex")
+        return std::make_unique<VortexSource>(vortex::read_vortex_config(c.child("config")));
     if (type == "grid") return make_grid(c, ctx);
     if (type == "tide") return make_tide(c, ctx);
     if (type == "station") return make_station(c, ctx);
@@ -156,7 +181,8 @@ std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx) 
     shape.correlation_depth_m = c.number("correlation_depth_m", 50, 1e-3, 1e8);
     shape.correlation_time_s = c.number("correlation_time_s", 1800, 1e-3, 1e12);
     shape.modes = static_cast<int>(c.integer("modes", 32, 1, 1024));
-    return std::make_unique<NoiseSource>(shape, static_cast<uint64_t>(c.integer("seed", 1, 0, INT64_MAX)),
+    return std::make_unique<NoiseSource>(shape,
+                                         static_cast<uint64_t>(c.integer("seed", 1, 0, INT64_MAX)),
                                          c.number("sigma_m_s", 0.05, 0, 10));
 }
 
@@ -164,7 +190,8 @@ std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx) 
 std::optional<double> earliest_data(const Config &root) {
     std::optional<double> best;
     const auto &j = root.raw();
-    const std::string dir = j.contains("data_dir") && j["data_dir"].is_string() ? j["data_dir"].get<std::string>() : "";
+    const std::string dir =
+        j.contains("data_dir") && j["data_dir"].is_string() ? j["data_dir"].get<std::string>() : "";
     if (!j.contains("sources") || !j["sources"].is_array()) return best;
     for (const auto &s : j["sources"]) {
         if (!s.is_object() || !s.contains("file") || !s["file"].is_string()) continue;
@@ -192,15 +219,19 @@ BuiltModel build_currents(const Config &c) {
     const std::string epoch = c.text("epoch", "");
     if (!epoch.empty()) {
         auto t = parse_iso8601_utc(epoch);
-        if (!t) throw Error(ENV_ERROR, "config key 'epoch': \"" + epoch + "\" is not an ISO 8601 UTC instant");
+        if (!t)
+            throw Error(ENV_ERROR,
+                        "config key 'epoch': \"" + epoch + "\" is not an ISO 8601 UTC instant");
         ctx.epoch_unix_s = *t;
     } else if (auto t = earliest_data(c)) {
         ctx.epoch_unix_s = *t;
-        m.notes.push_back("no 'epoch' configured; t = 0 is the first data time, " + format_iso8601_utc(*t));
+        m.notes.push_back("no 'epoch' configured; t = 0 is the first data time, " +
+                          format_iso8601_utc(*t));
     }
     if (c.has("origin")) {
         const Config o = c.child("origin");
-        ctx.origin = LocalTangentPlane(o.number("lat_deg", 0, -90, 90), o.number("lon_deg", 0, -360, 360));
+        ctx.origin =
+            LocalTangentPlane(o.number("lat_deg", 0, -90, 90), o.number("lon_deg", 0, -360, 360));
     }
     std::vector<Term> terms;
     for (const Config &s : c.list("sources")) {

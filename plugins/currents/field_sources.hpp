@@ -12,23 +12,24 @@
 namespace undertow::currents {
 
 class UniformSource final : public CurrentSource {
-public:
+  public:
     explicit UniformSource(std::array<double, 3> v) : v_(v) {}
     void eval(double, std::span<const double> xyz, std::span<double> uvw,
               std::span<uint8_t> valid) const override {
         for (size_t q = 0; q < xyz.size() / 3; ++q) {
-            for (int k = 0; k < 3; ++k) uvw[3 * q + static_cast<size_t>(k)] = v_[static_cast<size_t>(k)];
+            for (int k = 0; k < 3; ++k)
+                uvw[3 * q + static_cast<size_t>(k)] = v_[static_cast<size_t>(k)];
             valid[q] = 1;
         }
     }
     std::string describe() const override { return "uniform"; }
 
-private:
+  private:
     std::array<double, 3> v_;
 };
 
 class VortexSource final : public CurrentSource {
-public:
+  public:
     explicit VortexSource(const vortex::VortexFieldParams &p) : f_(p) {}
     void eval(double t, std::span<const double> xyz, std::span<double> uvw,
               std::span<uint8_t> valid) const override {
@@ -37,33 +38,37 @@ public:
     }
     std::string describe() const override {
         return "vortex field, seed " + std::to_string(f_.params().seed) + ", " +
-               std::to_string(f_.vortex_count()) + " vortices x " + std::to_string(f_.params().layers) + " layers";
+               std::to_string(f_.vortex_count()) + " vortices x " +
+               std::to_string(f_.params().layers) + " layers";
     }
     const vortex::VortexField &field() const { return f_; }
 
-private:
+  private:
     vortex::VortexField f_;
 };
 
 // sigma_m_s times a unit-variance smooth random field in x, y, z and t.
 class NoiseSource final : public CurrentSource {
-public:
+  public:
     NoiseSource(const vortex::ForecastNoise &shape, uint64_t seed, double sigma_m_s)
         : field_(shape, seed), sigma_(sigma_m_s) {}
     void eval(double t, std::span<const double> xyz, std::span<double> uvw,
               std::span<uint8_t> valid) const override {
         for (size_t q = 0; q < xyz.size() / 3; ++q) {
             double xi[2];
-            field_.sample(xyz[3 * q], xyz[3 * q + 1], std::min(0.0, xyz[3 * q + 2]), t, xi, nullptr);
+            field_.sample(xyz[3 * q], xyz[3 * q + 1], std::min(0.0, xyz[3 * q + 2]), t, xi,
+                          nullptr);
             uvw[3 * q] = sigma_ * xi[0];
             uvw[3 * q + 1] = sigma_ * xi[1];
             uvw[3 * q + 2] = 0.0;
             valid[q] = 1;
         }
     }
-    std::string describe() const override { return "coherent noise, sigma " + std::to_string(sigma_) + " m/s"; }
+    std::string describe() const override {
+        return "coherent noise, sigma " + std::to_string(sigma_) + " m/s";
+    }
 
-private:
+  private:
     vortex::ForecastNoiseField field_;
     double sigma_;
 };

@@ -35,7 +35,8 @@ Bracket locate(const std::vector<double> &a, double x, bool clamp, double inv_st
     }
     size_t i;
     if (inv_step > 0.0) {
-        i = static_cast<size_t>(std::min(static_cast<double>(n - 2), std::floor((x - a.front()) * inv_step)));
+        i = static_cast<size_t>(
+            std::min(static_cast<double>(n - 2), std::floor((x - a.front()) * inv_step)));
         while (i > 0 && a[i] > x) --i;
         while (i + 2 < n && a[i + 1] <= x) ++i;
     } else {
@@ -127,7 +128,8 @@ GriddedCurrent::GriddedCurrent(std::unique_ptr<GridReader> reader, GridOptions o
     inv_dy_ = uniform_inverse_step(a.y_m);
     if (nx_ == 0 || ny_ == 0 || a.time_s.empty())
         throw Error(ENV_ERROR, reader_->describe() + ": the grid has an empty axis");
-    opt_.cache_slices = std::max<size_t>(opt_.cache_slices, opt_.time == TimeInterpolation::Cubic ? 4 : 2);
+    opt_.cache_slices =
+        std::max<size_t>(opt_.cache_slices, opt_.time == TimeInterpolation::Cubic ? 4 : 2);
     cache_.reserve(opt_.cache_slices);
     if ((opt_.outside == OutsidePolicy::Fallback || opt_.outside_time == OutsidePolicy::Fallback ||
          opt_.masked == MaskedPolicy::Fallback) &&
@@ -146,7 +148,8 @@ size_t GriddedCurrent::cache_bytes() const {
     std::lock_guard<std::mutex> lock(mutex_);
     size_t b = 0;
     for (const Entry &e : cache_)
-        if (e.slice) b += (e.slice->u.size() + e.slice->v.size() + e.slice->w.size()) * sizeof(float);
+        if (e.slice)
+            b += (e.slice->u.size() + e.slice->v.size() + e.slice->w.size()) * sizeof(float);
     return b;
 }
 
@@ -235,7 +238,8 @@ void GriddedCurrent::eval(double t, std::span<const double> xyz, std::span<doubl
                 outside = true;
             } else {
                 const size_t zs[2] = {bz.i0, bz.i1}, ys[2] = {by.i0, by.i1}, xs[2] = {bx.i0, bx.i1};
-                const double wz[2] = {1 - bz.w, bz.w}, wy[2] = {1 - by.w, by.w}, wx[2] = {1 - bx.w, bx.w};
+                const double wz[2] = {1 - bz.w, bz.w}, wy[2] = {1 - by.w, by.w},
+                             wx[2] = {1 - bx.w, bx.w};
                 const int nzc = a.depth_m.size() > 1 ? 2 : 1; // a 2-D grid has 4 corners
                 for (int iz = 0; iz < nzc; ++iz)
                     for (int iy = 0; iy < 2; ++iy)
@@ -263,8 +267,9 @@ void GriddedCurrent::eval(double t, std::span<const double> xyz, std::span<doubl
             }
         }
         if (!ok) {
-            const bool to_fallback = outside ? (time_ok ? opt_.outside : opt_.outside_time) == OutsidePolicy::Fallback
-                                             : opt_.masked == MaskedPolicy::Fallback;
+            const bool to_fallback =
+                outside ? (time_ok ? opt_.outside : opt_.outside_time) == OutsidePolicy::Fallback
+                        : opt_.masked == MaskedPolicy::Fallback;
             if (to_fallback)
                 need_fallback.push_back(q);
             else
@@ -278,7 +283,8 @@ void GriddedCurrent::eval(double t, std::span<const double> xyz, std::span<doubl
         fallback_->eval(t, fx, fu, fv);
         for (size_t j = 0; j < need_fallback.size(); ++j) {
             const size_t q = need_fallback[j];
-            for (int k = 0; k < 3; ++k) uvw[3 * q + static_cast<size_t>(k)] = fu[3 * j + static_cast<size_t>(k)];
+            for (int k = 0; k < 3; ++k)
+                uvw[3 * q + static_cast<size_t>(k)] = fu[3 * j + static_cast<size_t>(k)];
             valid[q] = fv[j];
         }
     }

@@ -26,7 +26,7 @@ struct GridSlice {
 };
 
 class GridReader {
-public:
+  public:
     virtual ~GridReader() = default;
     virtual const GridAxes &axes() const = 0;
     virtual GridSlice read_slice(size_t time_index) const = 0; // throws undertow::Error
@@ -38,15 +38,15 @@ enum class MaskedPolicy { Discard, Nearest, Fallback };
 enum class TimeInterpolation { Linear, Cubic };
 
 struct GridOptions {
-    OutsidePolicy outside = OutsidePolicy::Discard;       // beyond x, y or depth
-    OutsidePolicy outside_time = OutsidePolicy::Discard;  // before or after the record
-    MaskedPolicy masked = MaskedPolicy::Discard;          // land and fill values
+    OutsidePolicy outside = OutsidePolicy::Discard;      // beyond x, y or depth
+    OutsidePolicy outside_time = OutsidePolicy::Discard; // before or after the record
+    MaskedPolicy masked = MaskedPolicy::Discard;         // land and fill values
     TimeInterpolation time = TimeInterpolation::Linear;
     size_t cache_slices = 4;
 };
 
 class GriddedCurrent final : public CurrentSource {
-public:
+  public:
     GriddedCurrent(std::unique_ptr<GridReader> reader, GridOptions options,
                    std::unique_ptr<CurrentSource> fallback = nullptr);
 
@@ -55,10 +55,10 @@ public:
     std::string describe() const override;
 
     const GridAxes &axes() const { return reader_->axes(); }
-    size_t slices_read() const;      // cache misses so far
-    size_t cache_bytes() const;      // bytes held by cached slices now
+    size_t slices_read() const; // cache misses so far
+    size_t cache_bytes() const; // bytes held by cached slices now
 
-private:
+  private:
     std::shared_ptr<const GridSlice> slice(size_t index) const;
 
     std::unique_ptr<GridReader> reader_;

@@ -15,8 +15,11 @@ HarmonicFit fit_harmonics(const std::vector<double> &t, const std::vector<double
         if (!c) throw Error(ENV_ERROR, "harmonic fit: unknown constituent \"" + n + "\"");
         cs.push_back(c);
     }
-    const auto rows = static_cast<Eigen::Index>(t.size()), cols = static_cast<Eigen::Index>(1 + 2 * cs.size());
-    if (rows < 2 * cols) throw Error(ENV_ERROR, "harmonic fit: " + std::to_string(t.size()) + " samples are too few");
+    const auto rows = static_cast<Eigen::Index>(t.size()),
+               cols = static_cast<Eigen::Index>(1 + 2 * cs.size());
+    if (rows < 2 * cols)
+        throw Error(ENV_ERROR,
+                    "harmonic fit: " + std::to_string(t.size()) + " samples are too few");
     Eigen::MatrixXd A(rows, cols);
     Eigen::MatrixXd b(rows, 2);
     for (Eigen::Index r = 0; r < rows; ++r) {

@@ -11,7 +11,7 @@
 namespace undertow::currents {
 
 struct HarmonicFit {
-    TideParams params;   // relative phases, ready for TidalCurrent
+    TideParams params;           // relative phases, ready for TidalCurrent
     double rms_u = 0, rms_v = 0; // residual RMS on the fitted samples, m/s
 };
 

@@ -9,16 +9,16 @@
 #include <vector>
 
 #include "netcdf_header_check.hpp"
-#include "time_utc.hpp"
 #include "regular_file.hpp"
+#include "time_utc.hpp"
 #include "undertow/sdk/plugin.hpp"
 
 namespace undertow::currents {
 
 namespace {
 
-constexpr size_t kMaxAxisLength = 10000000;   // entries of one coordinate axis
-constexpr size_t kMaxSliceValues = 64000000;  // values of one component in one time slice
+constexpr size_t kMaxAxisLength = 10000000;  // entries of one coordinate axis
+constexpr size_t kMaxSliceValues = 64000000; // values of one component in one time slice
 
 // The NetCDF C library is not thread-safe, across files too.
 std::mutex &nc_mutex() {
@@ -45,8 +45,8 @@ std::optional<std::string> text_att(int nc, int var, const char *name) {
 std::optional<double> num_att(int nc, int var, const char *name, size_t index = 0) {
     nc_type type;
     size_t len = 0;
-    if (nc_inq_att(nc, var, name, &type, &len) != NC_NOERR || type == NC_CHAR || type == NC_STRING ||
-        len <= index || len > 64)
+    if (nc_inq_att(nc, var, name, &type, &len) != NC_NOERR || type == NC_CHAR ||
+        type == NC_STRING || len <= index || len > 64)
         return std::nullopt;
     std::vector<double> v(len);
     if (nc_get_att_double(nc, var, name, v.data()) != NC_NOERR) return std::nullopt;
@@ -113,8 +113,9 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
 
     // Velocity variables: configured name, then CF standard_name, then
     // long_name, then the usual short names.
-    auto find_velocity = [&](const std::string &forced, const char *dir, std::vector<std::string> stds,
-                             std::vector<std::string> names, bool required) -> Var {
+    auto find_velocity = [&](const std::string &forced, const char *dir,
+                             std::vector<std::string> stds, std::vector<std::string> names,
+                             bool required) -> Var {
         Var v;
         if (!forced.empty()) {
             if (nc_inq_varid(ncid_, forced.c_str(), &v.id) != NC_NOERR)
@@ -132,18 +133,28 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
             if (auto s = text_att(ncid_, i, "long_name")) {
                 const std::string l = lower(*s);
                 if (l.find(dir) != std::string::npos && l.find("velocity") != std::string::npos &&
-                    l.find("error") == std::string::npos && l.find("uncertainty") == std::string::npos) {
+                    l.find("error") == std::string::npos &&
+                    l.find("uncertainty") == std::string::npos) {
                     v.id = i;
                     v.found_by = "long_name \"" + *s + "\"";
                 }
             }
         for (const auto &nm : names)
-            if (v.id < 0 && nc_inq_varid(ncid_, nm.c_str(), &v.id) == NC_NOERR) v.found_by = "name";
-            else if (v.id < 0) v.id = -1;
+            if (v.id < 0 && nc_inq_varid(ncid_, nm.c_str(), &v.id) == NC_NOERR)
+                v.found_by = "name";
+            else if (v.id < 0)
+                v.id = -1;
         if (v.id < 0) {
             if (!required) return v;
-            throw fail(std::string("no ") + dir + " velocity variable (looked for standard_name, long_name "
-                       "and the names " + [&] { std::string s; for (auto &n : names) s += n + " "; return s; }() + ")");
+            throw fail(std::string("no ") + dir +
+                       " velocity variable (looked for standard_name, long_name "
+                       "and the names " +
+                       [&] {
+                           std::string s;
+                           for (auto &n : names) s += n + " ";
+                           return s;
+                       }() +
+                       ")");
         }
         v.name = var_name(ncid_, v.id);
         v.scale = num_att(ncid_, v.id, "scale_factor").value_or(1.0);
@@ -158,7 +169,9 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         }
         if (auto units = text_att(ncid_, v.id, "units")) {
             auto sc = velocity_unit_scale(*units);
-            if (!sc) throw fail("variable '" + v.name + "' has units \"" + *units + "\", not a velocity Undertow knows (m/s, cm/s, mm/s, knots)");
+            if (!sc)
+                throw fail("variable '" + v.name + "' has units \"" + *units +
+                           "\", not a velocity Undertow knows (m/s, cm/s, mm/s, knots)");
             v.unit_scale = *sc;
         } else {
             v.found_by += "; no units attribute, taken as m/s";
@@ -180,13 +193,16 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
     nc_inq_varndims(ncid_, u_.id, &ndims_);
     int vnd = 0;
     nc_inq_varndims(ncid_, v_.id, &vnd);
-    if (ndims_ < 2 || ndims_ > 4) throw fail("variable '" + u_.name + "' has " + std::to_string(ndims_) + " dimensions; expected 2 to 4");
+    if (ndims_ < 2 || ndims_ > 4)
+        throw fail("variable '" + u_.name + "' has " + std::to_string(ndims_) +
+                   " dimensions; expected 2 to 4");
     nc_inq_vardimid(ncid_, u_.id, dims);
     nc_inq_vardimid(ncid_, v_.id, vdims);
     if (vnd != ndims_ || !std::equal(dims, dims + ndims_, vdims))
         throw fail("'" + u_.name + "' and '" + v_.name + "' do not share their dimensions");
 
-    auto coord = [&](int dim, const std::string &forced) -> std::pair<std::string, std::vector<double>> {
+    auto coord = [&](int dim,
+                     const std::string &forced) -> std::pair<std::string, std::vector<double>> {
         char dname[NC_MAX_NAME + 1] = {};
         size_t len = 0;
         nc_inq_dim(ncid_, dim, dname, &len);
@@ -211,7 +227,8 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         const bool desc = a[1] < a[0];
         if (desc) std::reverse(a.begin(), a.end());
         for (size_t i = 1; i < a.size(); ++i)
-            if (!(a[i] > a[i - 1])) throw fail("coordinate '" + name + "' is not strictly monotonic");
+            if (!(a[i] > a[i - 1]))
+                throw fail("coordinate '" + name + "' is not strictly monotonic");
         return desc;
     };
     auto [lon_name, lon] = coord(dims[ndims_ - 1], o.lon);
@@ -246,7 +263,8 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         nc_inq_dimname(ncid_, dims[0], dname);
         int cid = -1;
         std::string units;
-        if (nc_inq_varid(ncid_, dname, &cid) == NC_NOERR) units = text_att(ncid_, cid, "units").value_or("");
+        if (nc_inq_varid(ncid_, dname, &cid) == NC_NOERR)
+            units = text_att(ncid_, cid, "units").value_or("");
         if (units.find(" since ") == std::string::npos) {
             read_depth(dims[0]);
             next = -1;
@@ -262,41 +280,51 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         const auto units = text_att(ncid_, cid, "units");
         if (!units) throw fail("time '" + tn + "' has no units");
         const auto cf = parse_cf_time_unit(*units);
-        if (!cf) throw fail("time '" + tn + "' has units \"" + *units + "\", not \"<unit> since <date>\"");
+        if (!cf)
+            throw fail("time '" + tn + "' has units \"" + *units +
+                       "\", not \"<unit> since <date>\"");
         const std::string cal = lower(text_att(ncid_, cid, "calendar").value_or("standard"));
         if (cal != "standard" && cal != "gregorian" && cal != "proleptic_gregorian")
-            throw fail("time '" + tn + "' uses the calendar \"" + cal + "\"; only standard/gregorian is supported");
+            throw fail("time '" + tn + "' uses the calendar \"" + cal +
+                       "\"; only standard/gregorian is supported");
         times_unix.clear();
         for (double x : tv) {
             const double u = cf->reference_unix_s + x * cf->seconds_per_unit;
-            if (!(std::fabs(u) <= 1e15)) throw fail("time '" + tn + "' has a value beyond +-1e15 s from 1970");
+            if (!(std::fabs(u) <= 1e15))
+                throw fail("time '" + tn + "' has a value beyond +-1e15 s from 1970");
             times_unix.push_back(u);
         }
         for (size_t i = 1; i < times_unix.size(); ++i)
-            if (!(times_unix[i] > times_unix[i - 1])) throw fail("time '" + tn + "' is not increasing");
+            if (!(times_unix[i] > times_unix[i - 1]))
+                throw fail("time '" + tn + "' is not increasing");
         has_time_dim_ = true;
         nt_ = times_unix.size();
     }
     if (nt_ == 0) throw fail("the time axis is empty");
     if (nx_ == 0 || ny_ == 0 || nz_ == 0) throw fail("a spatial axis is empty");
     if (nx_ * ny_ > kMaxSliceValues / nz_)
-        throw fail("one time slice has " + std::to_string(nx_) + " x " + std::to_string(ny_) + " x " +
-                   std::to_string(nz_) + " values, more than the limit of " + std::to_string(kMaxSliceValues));
+        throw fail("one time slice has " + std::to_string(nx_) + " x " + std::to_string(ny_) +
+                   " x " + std::to_string(nz_) + " values, more than the limit of " +
+                   std::to_string(kMaxSliceValues));
     first_time_unix_ = times_unix.front();
 
     origin_ = o.origin ? *o.origin
-                       : LocalTangentPlane(0.5 * (lat.front() + lat.back()), 0.5 * (lon.front() + lon.back()));
+                       : LocalTangentPlane(0.5 * (lat.front() + lat.back()),
+                                           0.5 * (lon.front() + lon.back()));
     for (double x : lon) axes_.x_m.push_back(origin_.east_m(x));
     for (double y : lat) axes_.y_m.push_back(origin_.north_m(y));
     for (size_t i = 1; i < axes_.x_m.size(); ++i)
-        if (!(axes_.x_m[i] > axes_.x_m[i - 1])) throw fail("longitudes wrap inside the grid; not supported");
+        if (!(axes_.x_m[i] > axes_.x_m[i - 1]))
+            throw fail("longitudes wrap inside the grid; not supported");
     if (nz_ > 1) axes_.depth_m = depth;
     for (double t : times_unix) axes_.time_s.push_back(t - o.epoch_unix_s);
 
-    description_ = "NetCDF '" + path_ + "': u = '" + u_.name + "' (" + u_.found_by + "), v = '" + v_.name +
-                   "' (" + v_.found_by + "), " + std::to_string(nx_) + " x " + std::to_string(ny_) +
-                   (nz_ > 1 ? " x " + std::to_string(nz_) + " depths" : ", no depth axis (same at all depths)") +
-                   ", " + std::to_string(nt_) + " times from " + format_iso8601_utc(first_time_unix_);
+    description_ =
+        "NetCDF '" + path_ + "': u = '" + u_.name + "' (" + u_.found_by + "), v = '" + v_.name +
+        "' (" + v_.found_by + "), " + std::to_string(nx_) + " x " + std::to_string(ny_) +
+        (nz_ > 1 ? " x " + std::to_string(nz_) + " depths"
+                 : ", no depth axis (same at all depths)") +
+        ", " + std::to_string(nt_) + " times from " + format_iso8601_utc(first_time_unix_);
     closer.armed = false;
 }
 
@@ -319,8 +347,9 @@ void NetcdfGridReader::read_var(const Var &v, size_t it, std::vector<float> &out
         st = nc_get_vara_float(ncid_, v.id, start, count, raw.data());
     }
     if (st != NC_NOERR)
-        throw Error(ENV_ERROR, "NetCDF file '" + path_ + "': reading '" + v.name + "' at time index " +
-                                   std::to_string(it) + ": " + nc_strerror(st));
+        throw Error(ENV_ERROR, "NetCDF file '" + path_ + "': reading '" + v.name +
+                                   "' at time index " + std::to_string(it) + ": " +
+                                   nc_strerror(st));
     out.assign(raw.size(), 0.0f);
     const float nanf = std::numeric_limits<float>::quiet_NaN();
     // CF: fill, missing and valid range apply to the packed (raw) values.
@@ -340,7 +369,8 @@ void NetcdfGridReader::read_var(const Var &v, size_t it, std::vector<float> &out
                              ii = flip_lon_ ? nx_ - 1 - i : i;
                 const float r = raw[(kk * ny_ + jj) * nx_ + ii];
                 out[(k * ny_ + j) * nx_ + i] =
-                    is_missing(r) ? nanf : static_cast<float>((r * v.scale + v.offset) * v.unit_scale);
+                    is_missing(r) ? nanf
+                                  : static_cast<float>((r * v.scale + v.offset) * v.unit_scale);
             }
 }
 

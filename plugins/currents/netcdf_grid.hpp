@@ -19,7 +19,7 @@ struct NetcdfGridOptions {
 };
 
 class NetcdfGridReader final : public GridReader {
-public:
+  public:
     // Throws undertow::Error naming the file and the problem.
     explicit NetcdfGridReader(const NetcdfGridOptions &options);
     ~NetcdfGridReader() override;
@@ -34,7 +34,7 @@ public:
     // Finds a file's first time without keeping it open (for a default epoch).
     static std::optional<double> first_time(const std::string &path);
 
-private:
+  private:
     struct Var {
         int id = -1;
         std::string name, found_by;

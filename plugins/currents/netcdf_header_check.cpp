@@ -9,11 +9,12 @@ namespace undertow::currents {
 namespace {
 
 class Reader {
-public:
+  public:
     Reader(std::vector<unsigned char> b, int version) : b_(std::move(b)), v_(version) {}
     bool u32(uint64_t &out) {
         if (pos_ + 4 > b_.size()) return false;
-        out = (uint64_t{b_[pos_]} << 24) | (uint64_t{b_[pos_ + 1]} << 16) | (uint64_t{b_[pos_ + 2]} << 8) | b_[pos_ + 3];
+        out = (uint64_t{b_[pos_]} << 24) | (uint64_t{b_[pos_ + 1]} << 16) |
+              (uint64_t{b_[pos_ + 2]} << 8) | b_[pos_ + 3];
         pos_ += 4;
         return true;
     }
@@ -33,7 +34,7 @@ public:
     uint64_t remaining() const { return b_.size() - pos_; }
     int version() const { return v_; }
 
-private:
+  private:
     std::vector<unsigned char> b_;
     size_t pos_ = 4;
     int v_;
@@ -43,17 +44,34 @@ uint64_t padded(uint64_t n) { return (n + 3) / 4 * 4; }
 
 bool name(Reader &r, std::string &why) {
     uint64_t n;
-    if (!r.count(n) || padded(n) > r.remaining()) return why = "a name runs past the end of the header", false;
+    if (!r.count(n) || padded(n) > r.remaining())
+        return why = "a name runs past the end of the header", false;
     return r.skip(padded(n));
 }
 
 bool type_size(uint64_t type, uint64_t &size) {
     switch (type) {
-    case 1: case 2: case 7: size = 1; return true;   // byte, char, ubyte
-    case 3: case 8: size = 2; return true;           // short, ushort
-    case 4: case 5: case 9: size = 4; return true;   // int, float, uint
-    case 6: case 10: case 11: size = 8; return true; // double, int64, uint64
-    default: return false;
+    case 1:
+    case 2:
+    case 7:
+        size = 1;
+        return true; // byte, char, ubyte
+    case 3:
+    case 8:
+        size = 2;
+        return true; // short, ushort
+    case 4:
+    case 5:
+    case 9:
+        size = 4;
+        return true; // int, float, uint
+    case 6:
+    case 10:
+    case 11:
+        size = 8;
+        return true; // double, int64, uint64
+    default:
+        return false;
     }
 }
 
@@ -67,7 +85,8 @@ bool attributes(Reader &r, std::string &why) {
         uint64_t type, nel, size;
         if (!name(r, why)) return false;
         if (!r.u32(type) || !type_size(type, size)) return why = "bad attribute type", false;
-        if (!r.count(nel) || nel > r.remaining() / size) return why = "attribute values larger than the file", false;
+        if (!r.count(nel) || nel > r.remaining() / size)
+            return why = "attribute values larger than the file", false;
         if (!r.skip(padded(nel * size))) return why = "attribute values run past the end", false;
     }
     return true;
@@ -80,11 +99,13 @@ bool check_classic_netcdf_header(const std::string &path, std::string &why) {
     std::vector<unsigned char> head(1 << 20);
     in.read(reinterpret_cast<char *>(head.data()), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<size_t>(in.gcount()));
-    if (head.size() >= 4 && head[0] == 0x89 && head[1] == 'H' && head[2] == 'D' && head[3] == 'F') return true;
+    if (head.size() >= 4 && head[0] == 0x89 && head[1] == 'H' && head[2] == 'D' && head[3] == 'F')
+        return true;
     if (head.size() < 8 || head[0] != 'C' || head[1] != 'D' || head[2] != 'F')
         return why = "not a NetCDF file (no CDF or HDF5 signature)", false;
     const int v = head[3];
-    if (v != 1 && v != 2 && v != 5) return why = "unknown classic NetCDF version " + std::to_string(v), false;
+    if (v != 1 && v != 2 && v != 5)
+        return why = "unknown classic NetCDF version " + std::to_string(v), false;
     in.seekg(0, std::ios::end);
     const uint64_t file_size = static_cast<uint64_t>(in.tellg());
     Reader r(std::move(head), v);
@@ -97,7 +118,8 @@ bool check_classic_netcdf_header(const std::string &path, std::string &why) {
         if (n > r.remaining() / 8) return why = "dimension count larger than the file", false;
         for (uint64_t i = 0; i < n; ++i) {
             uint64_t len;
-            if (!name(r, why) || !r.count(len)) return why.empty() ? (why = "truncated dimension"), false : false;
+            if (!name(r, why) || !r.count(len))
+                return why.empty() ? (why = "truncated dimension"), false : false;
         }
     }
     if (!attributes(r, why)) return false;
@@ -109,7 +131,8 @@ bool check_classic_netcdf_header(const std::string &path, std::string &why) {
     for (uint64_t i = 0; i < n; ++i) {
         uint64_t ndims, type, size, vsize, begin;
         if (!name(r, why)) return false;
-        if (!r.count(ndims) || ndims > 1024 || ndims > r.remaining() / 4) return why = "bad number of dimensions of a variable", false;
+        if (!r.count(ndims) || ndims > 1024 || ndims > r.remaining() / 4)
+            return why = "bad number of dimensions of a variable", false;
         for (uint64_t d = 0; d < ndims; ++d) {
             uint64_t id;
             if (!r.count(id)) return why = "truncated variable", false;
@@ -117,7 +140,8 @@ bool check_classic_netcdf_header(const std::string &path, std::string &why) {
         if (!attributes(r, why)) return false;
         if (!r.u32(type) || !type_size(type, size)) return why = "bad variable type", false;
         if (!r.count(vsize) || !r.offset(begin)) return why = "truncated variable", false;
-        if (begin > file_size) return why = "a variable's data starts beyond the end of the file", false;
+        if (begin > file_size)
+            return why = "a variable's data starts beyond the end of the file", false;
     }
     return true;
 }

@@ -1,15 +1,16 @@
 // libundertow_currents.so: a list of sources (data and analytical) summed
 // behind env_current_eval.
-#include "currents_config.hpp"
 #include "undertow/sdk/plugin.hpp"
+#include "currents_config.hpp"
 
 namespace {
 
 class CurrentsModel final : public undertow::Model {
-public:
+  public:
     explicit CurrentsModel(undertow::currents::BuiltModel m) : m_(std::move(m)) {}
 
-    env_status current(double t, std::span<const double> xyz, std::span<double> uvw) const override {
+    env_status current(double t, std::span<const double> xyz,
+                       std::span<double> uvw) const override {
         std::vector<uint8_t> valid(xyz.size() / 3);
         m_.current->eval(t, xyz, uvw, valid);
         size_t bad = 0, first = 0;
@@ -18,15 +19,17 @@ public:
         if (bad == 0) return ENV_OK;
         undertow::report(std::to_string(bad) + " of " + std::to_string(valid.size()) +
                          " points have no data (outside a grid or its record, masked, or below the "
-                         "sea floor; first at index " + std::to_string(first) + "); their output is NaN");
+                         "sea floor; first at index " +
+                         std::to_string(first) + "); their output is NaN");
         return ENV_DISCARD;
     }
 
-private:
+  private:
     undertow::currents::BuiltModel m_;
 };
 
-std::unique_ptr<undertow::Model> make_currents(const undertow::Config &config, const undertow::Logger &log) {
+std::unique_ptr<undertow::Model> make_currents(const undertow::Config &config,
+                                               const undertow::Logger &log) {
     undertow::currents::BuiltModel m = undertow::currents::build_currents(config);
     for (const std::string &n : m.notes) log.info(n);
     log.info("currents: " + m.current->describe());

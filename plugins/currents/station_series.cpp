@@ -10,14 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "time_utc.hpp"
 #include "regular_file.hpp"
+#include "time_utc.hpp"
 #include "undertow/sdk/plugin.hpp"
 
 namespace undertow::currents {
 
 StationRecord read_noaa_station_json(const std::string &path) {
-    auto fail = [&](const std::string &what) { return Error(ENV_ERROR, "station file '" + path + "': " + what); };
+    auto fail = [&](const std::string &what) {
+        return Error(ENV_ERROR, "station file '" + path + "': " + what);
+    };
     require_regular_file(path, "station file");
     std::ifstream in(path);
     if (!in) throw fail("cannot open");
@@ -27,12 +29,16 @@ StationRecord read_noaa_station_json(const std::string &path) {
     } catch (const nlohmann::json::exception &e) {
         throw fail(std::string("not valid JSON: ") + e.what());
     }
-    if (!j.is_object() || !j.contains("s") || !j.contains("d") || !j["s"].is_object() || !j["d"].is_object())
-        throw fail("expected an object with \"s\" (speed, cm/s) and \"d\" (direction towards, deg) maps");
+    if (!j.is_object() || !j.contains("s") || !j.contains("d") || !j["s"].is_object() ||
+        !j["d"].is_object())
+        throw fail(
+            "expected an object with \"s\" (speed, cm/s) and \"d\" (direction towards, deg) maps");
     StationRecord r;
     if (j.contains("metadata") && j["metadata"].is_object()) {
         const auto &m = j["metadata"];
-        auto str = [&](const char *k) { return m.contains(k) && m[k].is_string() ? m[k].get<std::string>() : std::string(); };
+        auto str = [&](const char *k) {
+            return m.contains(k) && m[k].is_string() ? m[k].get<std::string>() : std::string();
+        };
         r.id = str("id");
         r.name = str("name");
         r.lat_deg = std::atof(str("lat").c_str());
@@ -51,7 +57,8 @@ StationRecord read_noaa_station_json(const std::string &path) {
             continue;
         }
         const double s = it->get<double>(), dir = d->get<double>();
-        if (!std::isfinite(s) || !std::isfinite(dir) || s < 0 || s > 1000) throw fail("sample at " + it.key() + " is out of range");
+        if (!std::isfinite(s) || !std::isfinite(dir) || s < 0 || s > 1000)
+            throw fail("sample at " + it.key() + " is out of range");
         samples[ms / 1000.0] = {s, dir};
     }
     if (samples.size() < 2) throw fail("fewer than two complete samples");
@@ -101,9 +108,11 @@ void StationCurrent::eval(double t, std::span<const double> xyz, std::span<doubl
 }
 
 std::string StationCurrent::describe() const {
-    return "station " + r_.id + " \"" + r_.name + "\": " + std::to_string(r_.unix_s.size()) + " samples from " +
-           format_iso8601_utc(r_.unix_s.front()) + " to " + format_iso8601_utc(r_.unix_s.back()) +
-           (r_.skipped ? ", " + std::to_string(r_.skipped) + " speeds without a direction skipped" : "");
+    return "station " + r_.id + " \"" + r_.name + "\": " + std::to_string(r_.unix_s.size()) +
+           " samples from " + format_iso8601_utc(r_.unix_s.front()) + " to " +
+           format_iso8601_utc(r_.unix_s.back()) +
+           (r_.skipped ? ", " + std::to_string(r_.skipped) + " speeds without a direction skipped"
+                       : "");
 }
 
 } // namespace undertow::currents

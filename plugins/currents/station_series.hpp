@@ -31,14 +31,14 @@ struct StationOptions {
 };
 
 class StationCurrent final : public CurrentSource {
-public:
+  public:
     StationCurrent(StationRecord r, StationOptions o);
     void eval(double t, std::span<const double> xyz, std::span<double> uvw,
               std::span<uint8_t> valid) const override;
     std::string describe() const override;
     const StationRecord &record() const { return r_; }
 
-private:
+  private:
     StationRecord r_;
     StationOptions o_;
     std::vector<double> t_; // model time of each sample

@@ -5,7 +5,8 @@
 
 namespace undertow::currents {
 
-TidalComponent from_ellipse(const Constituent *c, double a, double b, double inc_deg, double g_deg) {
+TidalComponent from_ellipse(const Constituent *c, double a, double b, double inc_deg,
+                            double g_deg) {
     // u = a cosθ cos(x) - b sinθ sin(x), v = a sinθ cos(x) + b cosθ sin(x),
     // x = ωt - g: each axis is one cosine, amplitude and phase below.
     const double th = inc_deg * M_PI / 180.0;
@@ -58,7 +59,8 @@ void TidalCurrent::eval(double t, std::span<const double> xyz, std::span<double>
 }
 
 std::string TidalCurrent::describe() const {
-    std::string s = "tide: mean (" + std::to_string(p_.mean_u) + ", " + std::to_string(p_.mean_v) + ") m/s, ";
+    std::string s =
+        "tide: mean (" + std::to_string(p_.mean_u) + ", " + std::to_string(p_.mean_v) + ") m/s, ";
     for (const auto &k : p_.components) s += k.constituent->name + " ";
     s += p_.utc_phases ? "(UTC phases, nodal corrections)" : "(phases relative to the epoch)";
     return s;

@@ -31,7 +31,7 @@ struct TideParams {
 };
 
 class TidalCurrent final : public CurrentSource {
-public:
+  public:
     explicit TidalCurrent(TideParams p) : p_(std::move(p)) {}
     void eval(double t, std::span<const double> xyz, std::span<double> uvw,
               std::span<uint8_t> valid) const override;
@@ -39,7 +39,7 @@ public:
     // u, v at the reference depth.
     void at(double t, double &u, double &v) const;
 
-private:
+  private:
     TideParams p_;
 };
 

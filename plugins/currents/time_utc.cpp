@@ -48,7 +48,8 @@ std::optional<double> parse_iso8601_utc(const std::string &raw) {
             ++pos;
         } else if (s[pos] == '+' || s[pos] == '-') {
             int oh = 0, om = 0, m3 = 0;
-            if (std::sscanf(s.c_str() + pos + 1, "%d:%d%n", &oh, &om, &m3) != 2) return std::nullopt;
+            if (std::sscanf(s.c_str() + pos + 1, "%d:%d%n", &oh, &om, &m3) != 2)
+                return std::nullopt;
             offset_s = (s[pos] == '+' ? 1 : -1) * (oh * 3600.0 + om * 60.0);
             pos += 1 + static_cast<size_t>(m3);
         }
@@ -79,7 +80,8 @@ std::optional<CfTimeUnit> parse_cf_time_unit(const std::string &units) {
         return std::nullopt;
     std::string ref = trim(units.substr(since + 7));
     // CF allows "1970-01-01 00:00:00.0 0:00" and a bare "UTC".
-    if (ref.size() > 4 && ref.compare(ref.size() - 4, 4, " UTC") == 0) ref = ref.substr(0, ref.size() - 4);
+    if (ref.size() > 4 && ref.compare(ref.size() - 4, 4, " UTC") == 0)
+        ref = ref.substr(0, ref.size() - 4);
     std::optional<double> t = parse_iso8601_utc(ref);
     if (!t) {
         const size_t sp = ref.rfind(' ');

@@ -10,8 +10,9 @@ namespace undertow::currents {
 namespace {
 
 // Autocorrelation of the fluctuations at a lag of k cells along one axis.
-double autocorrelation(size_t nx, size_t ny, const std::vector<double> &u, const std::vector<double> &v,
-                       const std::vector<uint8_t> &valid, double mu, double mv, size_t k, bool along_x) {
+double autocorrelation(size_t nx, size_t ny, const std::vector<double> &u,
+                       const std::vector<double> &v, const std::vector<uint8_t> &valid, double mu,
+                       double mv, size_t k, bool along_x) {
     double num = 0, den = 0;
     for (size_t j = 0; j < ny; ++j)
         for (size_t i = 0; i < nx; ++i) {
@@ -28,9 +29,11 @@ double autocorrelation(size_t nx, size_t ny, const std::vector<double> &u, const
 }
 
 double efold(const std::vector<double> &axis, size_t nx, size_t ny, const std::vector<double> &u,
-             const std::vector<double> &v, const std::vector<uint8_t> &valid, double mu, double mv, bool along_x) {
+             const std::vector<double> &v, const std::vector<uint8_t> &valid, double mu, double mv,
+             bool along_x) {
     const size_t n = along_x ? nx : ny;
-    const double d = axis.size() > 1 ? (axis.back() - axis.front()) / static_cast<double>(axis.size() - 1) : 1.0;
+    const double d =
+        axis.size() > 1 ? (axis.back() - axis.front()) / static_cast<double>(axis.size() - 1) : 1.0;
     double prev = 1.0;
     for (size_t k = 1; k < n; ++k) {
         const double r = autocorrelation(nx, ny, u, v, valid, mu, mv, k, along_x);
@@ -45,8 +48,9 @@ double efold(const std::vector<double> &axis, size_t nx, size_t ny, const std::v
 
 } // namespace
 
-FieldStats grid_statistics(const std::vector<double> &x, const std::vector<double> &y, const std::vector<double> &u,
-                           const std::vector<double> &v, const std::vector<uint8_t> &valid) {
+FieldStats grid_statistics(const std::vector<double> &x, const std::vector<double> &y,
+                           const std::vector<double> &u, const std::vector<double> &v,
+                           const std::vector<uint8_t> &valid) {
     FieldStats s;
     double su = 0, sv = 0, ss = 0, ss2 = 0;
     for (size_t i = 0; i < u.size(); ++i) {
@@ -67,15 +71,16 @@ FieldStats grid_statistics(const std::vector<double> &x, const std::vector<doubl
 
 namespace {
 
-FieldStats model_stats(const vortex::VortexFieldParams &p, const std::vector<double> &x, const std::vector<double> &y,
-                       const std::vector<uint8_t> &valid) {
+FieldStats model_stats(const vortex::VortexFieldParams &p, const std::vector<double> &x,
+                       const std::vector<double> &y, const std::vector<uint8_t> &valid) {
     vortex::VortexField f(p);
     std::vector<double> xyz;
     for (double yy : y)
         for (double xx : x) xyz.insert(xyz.end(), {xx, yy, 0.0});
     std::vector<double> uvw(xyz.size()), u, v;
     f.velocity(0.0, xyz, uvw);
-    for (size_t i = 0; i < uvw.size() / 3; ++i) u.push_back(uvw[3 * i]), v.push_back(uvw[3 * i + 1]);
+    for (size_t i = 0; i < uvw.size() / 3; ++i)
+        u.push_back(uvw[3 * i]), v.push_back(uvw[3 * i + 1]);
     return grid_statistics(x, y, u, v, valid);
 }
 
@@ -99,7 +104,8 @@ VortexCalibration calibrate_vortex(const std::vector<double> &x, const std::vect
         p.circulation_min *= scale;
         p.circulation_max *= scale;
         const double spacing = 6.4 * d0 * scale;
-        const int n = static_cast<int>(std::clamp(std::round(area / (spacing * spacing)), 8.0, 3000.0));
+        const int n =
+            static_cast<int>(std::clamp(std::round(area / (spacing * spacing)), 8.0, 3000.0));
         p.vortices_min = p.vortices_max = n;
         p.velocity_scale = 1.0;
         return p;
@@ -111,7 +117,8 @@ VortexCalibration calibrate_vortex(const std::vector<double> &x, const std::vect
         vortex::VortexFieldParams p = candidate(scale);
         const FieldStats s = model_stats(p, x, y, valid);
         if (s.correlation_length_m <= 0) continue;
-        const double err = std::fabs(std::log(s.correlation_length_m / target.correlation_length_m));
+        const double err =
+            std::fabs(std::log(s.correlation_length_m / target.correlation_length_m));
         if (err < best_err) best_err = err, c.core_scale = scale, c.params = p;
     }
     const FieldStats unit = model_stats(c.params, x, y, valid);

@@ -1,13 +1,13 @@
 // libundertow_uniform.so: configuration to UniformCurrent, and the entry points.
 #include <algorithm>
 
-#include "uniform_current.hpp"
 #include "undertow/sdk/plugin.hpp"
+#include "uniform_current.hpp"
 
 namespace {
 
 class UniformModel final : public undertow::Model {
-public:
+  public:
     explicit UniformModel(std::array<double, 3> v) : current_(v) {}
 
     env_status current(double, std::span<const double> xyz, std::span<double> uvw) const override {
@@ -20,7 +20,7 @@ public:
         return ENV_OK;
     }
 
-private:
+  private:
     undertow::UniformCurrent current_;
 };
 

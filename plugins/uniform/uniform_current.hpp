@@ -8,7 +8,7 @@
 namespace undertow {
 
 class UniformCurrent {
-public:
+  public:
     explicit UniformCurrent(std::array<double, 3> velocity_enu) : v_(velocity_enu) {}
 
     void eval(std::span<const double> xyz, std::span<double> uvw) const {
@@ -17,7 +17,7 @@ public:
     }
     const std::array<double, 3> &velocity() const { return v_; }
 
-private:
+  private:
     std::array<double, 3> v_;
 };
 

@@ -25,7 +25,8 @@ inline double uniform(uint64_t seed, uint64_t stream, uint64_t a, uint64_t b = 0
     return static_cast<double>(hash(seed, stream, a, b) >> 11) * 0x1.0p-53;
 }
 
-inline double uniform(uint64_t seed, uint64_t stream, uint64_t a, uint64_t b, double lo, double hi) {
+inline double uniform(uint64_t seed, uint64_t stream, uint64_t a, uint64_t b, double lo,
+                      double hi) {
     return lo + (hi - lo) * uniform(seed, stream, a, b);
 }
 

@@ -12,7 +12,7 @@
 namespace undertow::vortex {
 
 class ForecastNoiseField {
-public:
+  public:
     ForecastNoiseField() = default;
     ForecastNoiseField(const ForecastNoise &p, uint64_t seed);
 
@@ -23,7 +23,7 @@ public:
     // derivatives (d xi_u/dx, d xi_u/dy, d xi_v/dx, d xi_v/dy).
     void sample(double x, double y, double z, double t, double xi[2], double dxi[4]) const;
 
-private:
+  private:
     struct Mode {
         double kx, ky, kz, w, phase;
     };

@@ -6,10 +6,11 @@
 namespace {
 
 class VortexModel final : public undertow::Model {
-public:
+  public:
     explicit VortexModel(const undertow::vortex::VortexFieldParams &p) : field_(p) {}
 
-    env_status current(double t, std::span<const double> xyz, std::span<double> uvw) const override {
+    env_status current(double t, std::span<const double> xyz,
+                       std::span<double> uvw) const override {
         field_.velocity(t, xyz, uvw);
         return ENV_OK;
     }
@@ -19,7 +20,7 @@ public:
         return ENV_OK;
     }
 
-private:
+  private:
     undertow::vortex::VortexField field_;
 };
 

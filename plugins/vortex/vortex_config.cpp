@@ -57,21 +57,24 @@ VortexFieldParams read_vortex_config(const Config &c) {
     }
     p.seed = static_cast<uint64_t>(c.integer("seed", 1, 0, INT64_MAX));
 
-    auto count = c.interval("vortices_per_layer",
-                            {static_cast<double>(p.vortices_min), static_cast<double>(p.vortices_max)},
-                            1.0, kMaxVorticesPerLayer);
+    auto count =
+        c.interval("vortices_per_layer",
+                   {static_cast<double>(p.vortices_min), static_cast<double>(p.vortices_max)}, 1.0,
+                   kMaxVorticesPerLayer);
     if (std::floor(count.first) != count.first || std::floor(count.second) != count.second)
         throw Error(ENV_ERROR, "config key 'vortices_per_layer': expected whole numbers");
     p.vortices_min = static_cast<int>(count.first);
     p.vortices_max = static_cast<int>(count.second);
     p.layers = static_cast<int>(c.integer("layers", p.layers, 1, kMaxLayers));
     if (static_cast<long long>(p.vortices_max) * p.layers > kMaxVortexTerms)
-        throw Error(ENV_ERROR, "config keys 'vortices_per_layer' x 'layers' = " +
-                                   std::to_string(static_cast<long long>(p.vortices_max) * p.layers) +
-                                   " vortices exceeds the limit of " + std::to_string(kMaxVortexTerms));
+        throw Error(ENV_ERROR,
+                    "config keys 'vortices_per_layer' x 'layers' = " +
+                        std::to_string(static_cast<long long>(p.vortices_max) * p.layers) +
+                        " vortices exceeds the limit of " + std::to_string(kMaxVortexTerms));
     p.layer_spacing_m = c.number("layer_spacing_m", p.layer_spacing_m, 0.01, 1e5);
 
-    std::vector<double> dom = c.numbers("domain_m", {p.domain_m.begin(), p.domain_m.end()}, 4, -1e8, 1e8);
+    std::vector<double> dom =
+        c.numbers("domain_m", {p.domain_m.begin(), p.domain_m.end()}, 4, -1e8, 1e8);
     if (!(dom[0] < dom[1]) || !(dom[2] < dom[3]))
         throw Error(ENV_ERROR, "config key 'domain_m': expected [x_min, x_max, y_min, y_max] with "
                                "x_min < x_max and y_min < y_max");
@@ -86,16 +89,19 @@ VortexFieldParams read_vortex_config(const Config &c) {
     p.sign = c.choice("circulation_sign", "random", {"random", "positive"}) == "positive"
                  ? CirculationSign::Positive
                  : CirculationSign::Random;
-    p.blend = c.choice("vertical_blend", "smooth", {"smooth", "linear"}) == "linear" ? Blend::Linear
-                                                                                   : Blend::Smooth;
+    p.blend = c.choice("vertical_blend", "smooth", {"smooth", "linear"}) == "linear"
+                  ? Blend::Linear
+                  : Blend::Smooth;
 
     const Config dv = c.child("depth_variation");
-    p.depth.transition_depth_m = dv.number("transition_depth_m", p.depth.transition_depth_m, 0.0, 1e6);
+    p.depth.transition_depth_m =
+        dv.number("transition_depth_m", p.depth.transition_depth_m, 0.0, 1e6);
     p.depth.shallow = read_variation(dv.child("shallow"), p.depth.shallow);
     p.depth.deep = read_variation(dv.child("deep"), p.depth.deep);
 
-    p.time.mode = c.choice("time_evolution", "smooth", {"smooth", "step"}) == "step" ? TimeMode::Step
-                                                                                   : TimeMode::Smooth;
+    p.time.mode = c.choice("time_evolution", "smooth", {"smooth", "step"}) == "step"
+                      ? TimeMode::Step
+                      : TimeMode::Smooth;
     p.time.change_period_s = c.number("change_period_s", p.time.change_period_s, 1e-3, 1e9);
     const Config tv = c.child("time_variation");
     if (p.time.mode == TimeMode::Step)

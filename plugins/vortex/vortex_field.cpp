@@ -32,9 +32,9 @@ double random_walk(uint64_t seed, uint64_t walk, int64_t j) {
         if (target == a) return wa;
         if (target == b) return wb;
         const int64_t m = a + (b - a) / 2;
-        const double wm = 0.5 * (wa + wb) + std::sqrt(static_cast<double>(b - a) / 4.0) *
-                                                rng::normal(seed, rng::kRandomWalk, key,
-                                                            static_cast<uint64_t>(m));
+        const double wm = 0.5 * (wa + wb) +
+                          std::sqrt(static_cast<double>(b - a) / 4.0) *
+                              rng::normal(seed, rng::kRandomWalk, key, static_cast<uint64_t>(m));
         if (target < m) {
             b = m;
             wb = wm;
@@ -52,8 +52,7 @@ double bspline_process(uint64_t seed, uint64_t channel, double u) {
     const double m0 = std::floor(u);
     const double f = u - m0;
     const double f2 = f * f, f3 = f2 * f;
-    const double w[4] = {(1.0 - f) * (1.0 - f) * (1.0 - f) / 6.0,
-                         (3.0 * f3 - 6.0 * f2 + 4.0) / 6.0,
+    const double w[4] = {(1.0 - f) * (1.0 - f) * (1.0 - f) / 6.0, (3.0 * f3 - 6.0 * f2 + 4.0) / 6.0,
                          (-3.0 * f3 + 3.0 * f2 + 3.0 * f + 1.0) / 6.0, f3 / 6.0};
     double s = 0.0;
     const int64_t base = static_cast<int64_t>(m0) - 1;
@@ -88,9 +87,12 @@ VortexField::VortexField(const VortexFieldParams &p) : p_(p) {
         Vortex &v = base_[0][static_cast<size_t>(i)];
         v.x = rng::uniform(seed, rng::kSurfaceLayer, ii, 0, xmin, xmax);
         v.y = rng::uniform(seed, rng::kSurfaceLayer, ii, 1, ymin, ymax);
-        v.strength = rng::uniform(seed, rng::kSurfaceLayer, ii, 2, p_.circulation_min, p_.circulation_max);
-        v.core = rng::uniform(seed, rng::kSurfaceLayer, ii, 3, p_.core_radius_min, p_.core_radius_max);
-        v.sign = p_.sign == CirculationSign::Positive || rng::uniform(seed, rng::kSurfaceLayer, ii, 4) < 0.5
+        v.strength =
+            rng::uniform(seed, rng::kSurfaceLayer, ii, 2, p_.circulation_min, p_.circulation_max);
+        v.core =
+            rng::uniform(seed, rng::kSurfaceLayer, ii, 3, p_.core_radius_min, p_.core_radius_max);
+        v.sign = p_.sign == CirculationSign::Positive ||
+                         rng::uniform(seed, rng::kSurfaceLayer, ii, 4) < 0.5
                      ? 1.0
                      : -1.0;
     }
@@ -106,23 +108,31 @@ VortexField::VortexField(const VortexFieldParams &p) : p_(p) {
             const Vortex &up = base_[static_cast<size_t>(k - 1)][static_cast<size_t>(i)];
             Vortex &v = base_[static_cast<size_t>(k)][static_cast<size_t>(i)];
             v = up;
-            v.x = reflect_into(up.x + step_scale * var.position_m * rng::normal(seed, rng::kDepthOffset, a, 0), xmin, xmax);
-            v.y = reflect_into(up.y + step_scale * var.position_m * rng::normal(seed, rng::kDepthOffset, a, 1), ymin, ymax);
-            v.strength = reflect_into(up.strength + step_scale * var.circulation * rng::normal(seed, rng::kDepthOffset, a, 2),
+            v.x = reflect_into(up.x + step_scale * var.position_m *
+                                          rng::normal(seed, rng::kDepthOffset, a, 0),
+                               xmin, xmax);
+            v.y = reflect_into(up.y + step_scale * var.position_m *
+                                          rng::normal(seed, rng::kDepthOffset, a, 1),
+                               ymin, ymax);
+            v.strength = reflect_into(up.strength + step_scale * var.circulation *
+                                                        rng::normal(seed, rng::kDepthOffset, a, 2),
                                       p_.circulation_min, p_.circulation_max);
-            v.core = reflect_into(up.core + step_scale * var.core_radius_m * rng::normal(seed, rng::kDepthOffset, a, 3),
+            v.core = reflect_into(up.core + step_scale * var.core_radius_m *
+                                                rng::normal(seed, rng::kDepthOffset, a, 3),
                                   p_.core_radius_min, p_.core_radius_max);
         }
     }
     knot_phase_.resize(static_cast<size_t>(count_));
     for (int i = 0; i < count_; ++i)
-        knot_phase_[static_cast<size_t>(i)] = rng::uniform(seed, rng::kTimePhase, static_cast<uint64_t>(i));
+        knot_phase_[static_cast<size_t>(i)] =
+            rng::uniform(seed, rng::kTimePhase, static_cast<uint64_t>(i));
     noise_ = ForecastNoiseField(p_.noise, seed);
 
     const size_t state_bytes = static_cast<size_t>(p_.layers) *
                                ((static_cast<size_t>(count_) + kLanes - 1) / kLanes * kLanes) * 4 *
                                sizeof(double);
-    const size_t capacity = std::clamp<size_t>(size_t{512 * 1024} / std::max<size_t>(state_bytes, 1), 1, 4);
+    const size_t capacity =
+        std::clamp<size_t>(size_t{512 * 1024} / std::max<size_t>(state_bytes, 1), 1, 4);
     cache_.resize(capacity);
 }
 
@@ -169,7 +179,8 @@ uint64_t VortexField::morton_key(const Vortex &v) const {
     };
     const uint64_t ix = cell(v.x, xmin, xmax), iy = cell(v.y, ymin, ymax);
     uint64_t key = 0;
-    for (int b = 0; b < 10; ++b) key |= ((ix >> b) & 1u) << (2 * b) | ((iy >> b) & 1u) << (2 * b + 1);
+    for (int b = 0; b < 10; ++b)
+        key |= ((ix >> b) & 1u) << (2 * b) | ((iy >> b) & 1u) << (2 * b + 1);
     return key;
 }
 
@@ -206,7 +217,8 @@ std::shared_ptr<const FieldState> VortexField::state_at(double t) const {
     // Knot and period indices are 64-bit integers; beyond this the field is
     // not defined (found by fuzz_eval: t = 1e300 overflowed the conversion).
     if (!(std::fabs(t) <= kMaxAbsTime_s))
-        throw Error(ENV_ERROR, "time t = " + std::to_string(t) + " s is outside the vortex field's range of +-1e15 s");
+        throw Error(ENV_ERROR, "time t = " + std::to_string(t) +
+                                   " s is outside the vortex field's range of +-1e15 s");
     const uint64_t key = cache_key(t);
     {
         std::lock_guard<std::mutex> lock(cache_mutex_);

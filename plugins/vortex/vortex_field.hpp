@@ -16,10 +16,10 @@ namespace undertow::vortex {
 
 // One vortex before time evolution: its place in the layer stack.
 struct Vortex {
-    double x, y;      // m, world ENU
-    double strength;  // |Γ|, m²/s
-    double sign;      // +1 counter-clockwise, -1 clockwise
-    double core;      // δ, m
+    double x, y;     // m, world ENU
+    double strength; // |Γ|, m²/s
+    double sign;     // +1 counter-clockwise, -1 clockwise
+    double core;     // δ, m
 };
 
 // All layers at one instant, ready for the kernel.
@@ -28,7 +28,7 @@ struct FieldState {
 };
 
 class VortexField {
-public:
+  public:
     static constexpr double kMaxAbsTime_s = 1e15; // about 30 million years either way
 
     explicit VortexField(const VortexFieldParams &p);
@@ -48,7 +48,7 @@ public:
     // Bytes held by the model, caches at their full size included.
     size_t footprint_bytes() const;
 
-private:
+  private:
     struct Perturbation {
         double dx, dy, dstrength, dcore;
     };

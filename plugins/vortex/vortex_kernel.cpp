@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(UNDERTOW_NO_CLONES)
-#define UNDERTOW_CLONES \
+#define UNDERTOW_CLONES                                                                            \
     __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define UNDERTOW_CLONES
@@ -60,7 +60,8 @@ inline double Q_of_s(double s, double g) {
     const double ss = s > 0.0 ? s : 1.0;
     const double direct = (s * e - g) / (ss * ss);
     const double series =
-        -0.5 + s * (1.0 / 3.0 + s * (-1.0 / 8.0 + s * (1.0 / 30.0 + s * (-1.0 / 144.0 + s / 840.0))));
+        -0.5 +
+        s * (1.0 / 3.0 + s * (-1.0 / 8.0 + s * (1.0 / 30.0 + s * (-1.0 / 144.0 + s / 840.0))));
     return s < 0.01 ? series : direct;
 }
 
@@ -136,7 +137,8 @@ namespace {
 template <bool Far>
 inline void gradient_block(const double *__restrict x0, const double *__restrict y0,
                            const double *__restrict c, const double *__restrict k, double x,
-                           double y, double *au, double *av, double *axx, double *auy, double *avx) {
+                           double y, double *au, double *av, double *axx, double *auy,
+                           double *avx) {
 #pragma omp simd
     for (size_t j = 0; j < kLanes; ++j) {
         const double dx = x - x0[j];

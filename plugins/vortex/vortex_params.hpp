@@ -7,8 +7,8 @@
 
 namespace undertow::vortex {
 
-enum class Blend { Linear, Smooth };     // between layers, by relative depth
-enum class TimeMode { Smooth, Step };    // how vortex parameters evolve
+enum class Blend { Linear, Smooth };  // between layers, by relative depth
+enum class TimeMode { Smooth, Step }; // how vortex parameters evolve
 enum class CirculationSign { Random, Positive };
 
 // Standard deviations of one change, for the position (m, per axis), the
@@ -43,11 +43,11 @@ struct ForecastNoise {
     double forecast_time_s = 0.0;     // t0
     double forecast_step_s = 10800.0; // dt (RTOFS: 3 h)
     double growth_per_step = 0.005;
-    double cap_fraction = 0.5;        // sigma <= cap_fraction * |V|
+    double cap_fraction = 0.5; // sigma <= cap_fraction * |V|
     double correlation_length_m = 250.0;
     double correlation_depth_m = 50.0;
     double correlation_time_s = 1800.0;
-    int modes = 32;                   // random Fourier modes per component
+    int modes = 32; // random Fourier modes per component
 };
 
 struct VortexFieldParams {

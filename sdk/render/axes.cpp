@@ -8,11 +8,10 @@ namespace undertow::render {
 
 Color viridis(double t) {
     // viridis at 9 stops; linear in between is indistinguishable at plot size.
-    static const float k[9][3] = {{0.267f, 0.005f, 0.329f}, {0.283f, 0.141f, 0.458f},
-                                  {0.254f, 0.265f, 0.530f}, {0.207f, 0.372f, 0.553f},
-                                  {0.164f, 0.471f, 0.558f}, {0.128f, 0.567f, 0.551f},
-                                  {0.135f, 0.659f, 0.518f}, {0.478f, 0.821f, 0.318f},
-                                  {0.993f, 0.906f, 0.144f}};
+    static const float k[9][3] = {
+        {0.267f, 0.005f, 0.329f}, {0.283f, 0.141f, 0.458f}, {0.254f, 0.265f, 0.530f},
+        {0.207f, 0.372f, 0.553f}, {0.164f, 0.471f, 0.558f}, {0.128f, 0.567f, 0.551f},
+        {0.135f, 0.659f, 0.518f}, {0.478f, 0.821f, 0.318f}, {0.993f, 0.906f, 0.144f}};
     if (!std::isfinite(t)) return kGrey;
     t = std::clamp(t, 0.0, 1.0) * 8.0;
     const int i = std::min(7, static_cast<int>(t));
@@ -53,7 +52,8 @@ Axes::Axes(Canvas &canvas, double px0, double py0, double px1, double py1, doubl
 
 void Axes::frame(const std::string &xlabel, const std::string &ylabel, const std::string &title) {
     const double fs = 14.0;
-    c_.polyline({{px0_, py0_}, {px1_, py0_}, {px1_, py1_}, {px0_, py1_}, {px0_, py0_}}, kBlack, 1.2f);
+    c_.polyline({{px0_, py0_}, {px1_, py0_}, {px1_, py1_}, {px0_, py1_}, {px0_, py0_}}, kBlack,
+                1.2f);
     std::vector<double> xt = nice_ticks(x0_, x1_), yt = nice_ticks(y0_, y1_);
     std::vector<Point> ticks;
     const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ys = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
@@ -72,7 +72,8 @@ void Axes::frame(const std::string &xlabel, const std::string &ylabel, const std
     }
     c_.segments(ticks, kBlack, 1.0f);
     c_.text((px0_ + px1_) / 2, py1_ + 2.9 * fs, xlabel, fs + 1, kBlack, Anchor::Center);
-    c_.text(px0_ - widest - 16 - fs * 0.8, (py0_ + py1_) / 2, ylabel, fs + 1, kBlack, Anchor::Center, true);
+    c_.text(px0_ - widest - 16 - fs * 0.8, (py0_ + py1_) / 2, ylabel, fs + 1, kBlack,
+            Anchor::Center, true);
     c_.text((px0_ + px1_) / 2, py0_ - 10, title, fs + 3, kBlack, Anchor::Center);
 }
 
@@ -86,7 +87,8 @@ void Axes::heatmap(int nx, int ny, const std::vector<double> &values, double vmi
     c_.cells(px0_, py0_, px1_, py1_, nx, ny, colors);
 }
 
-void Axes::line(const std::vector<double> &xs, const std::vector<double> &ys, Color c, float width) {
+void Axes::line(const std::vector<double> &xs, const std::vector<double> &ys, Color c,
+                float width) {
     std::vector<Point> pts;
     for (size_t i = 0; i < xs.size(); ++i) pts.push_back({px(xs[i]), py(ys[i])});
     c_.clip(px0_, py0_, px1_, py1_);
@@ -94,7 +96,8 @@ void Axes::line(const std::vector<double> &xs, const std::vector<double> &ys, Co
     c_.unclip();
 }
 
-void Axes::crosses(const std::vector<double> &xs, const std::vector<double> &ys, Color c, double s) {
+void Axes::crosses(const std::vector<double> &xs, const std::vector<double> &ys, Color c,
+                   double s) {
     std::vector<Point> seg;
     for (size_t i = 0; i < xs.size(); ++i) {
         const double X = px(xs[i]), Y = py(ys[i]);
@@ -106,8 +109,8 @@ void Axes::crosses(const std::vector<double> &xs, const std::vector<double> &ys,
 }
 
 void Axes::arrows(const std::vector<double> &xs, const std::vector<double> &ys,
-                  const std::vector<double> &us, const std::vector<double> &vs, double data_per_unit,
-                  Color c) {
+                  const std::vector<double> &us, const std::vector<double> &vs,
+                  double data_per_unit, Color c) {
     std::vector<Point> seg, heads;
     for (size_t i = 0; i < xs.size(); ++i) {
         const double X0 = px(xs[i]), Y0 = py(ys[i]);
@@ -131,7 +134,8 @@ void Axes::legend(const std::vector<std::pair<std::string, Color>> &entries) {
     double w = 0;
     for (const auto &e : entries) w = std::max(w, c_.text_width(e.first, fs));
     const double x0 = px1_ - w - 52, y0 = py0_ + 8;
-    c_.fill_rect(x0, y0, px1_ - 8, y0 + row * static_cast<double>(entries.size()) + 8, {1, 1, 1, 0.85f});
+    c_.fill_rect(x0, y0, px1_ - 8, y0 + row * static_cast<double>(entries.size()) + 8,
+                 {1, 1, 1, 0.85f});
     for (size_t i = 0; i < entries.size(); ++i) {
         const double y = y0 + 14 + row * static_cast<double>(i);
         c_.segments({{x0 + 6, y - 4}, {x0 + 32, y - 4}}, entries[i].second, 3.0f);

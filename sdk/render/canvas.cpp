@@ -80,7 +80,8 @@ struct Canvas::Impl {
         const int descent = static_cast<int>(-(face->size->metrics.descender >> 6));
         int width = 0;
         for (uint32_t cp : cps)
-            if (!FT_Load_Char(face, cp, FT_LOAD_DEFAULT)) width += static_cast<int>(face->glyph->advance.x >> 6);
+            if (!FT_Load_Char(face, cp, FT_LOAD_DEFAULT))
+                width += static_cast<int>(face->glyph->advance.x >> 6);
         const int bh = ascent + descent;
         if (width <= 0 || bh <= 0) return;
         std::vector<float> cov(static_cast<size_t>(width * bh), 0.0f);
@@ -93,13 +94,16 @@ struct Canvas::Impl {
                     const int bx = pen + g->bitmap_left + static_cast<int>(col);
                     const int by = ascent - g->bitmap_top + static_cast<int>(r);
                     if (bx < 0 || by < 0 || bx >= width || by >= bh) continue;
-                    float a = g->bitmap.buffer[r * static_cast<unsigned>(g->bitmap.pitch) + col] / 255.0f;
+                    float a =
+                        g->bitmap.buffer[r * static_cast<unsigned>(g->bitmap.pitch) + col] / 255.0f;
                     float &dst = cov[static_cast<size_t>(by * width + bx)];
                     dst = std::max(dst, a);
                 }
             pen += static_cast<int>(g->advance.x >> 6);
         }
-        const double shift = t.anchor == Anchor::Left ? 0.0 : t.anchor == Anchor::Center ? width / 2.0 : width;
+        const double shift = t.anchor == Anchor::Left     ? 0.0
+                             : t.anchor == Anchor::Center ? width / 2.0
+                                                          : width;
         for (int by = 0; by < bh; ++by)
             for (int bx = 0; bx < width; ++bx) {
                 const float a = cov[static_cast<size_t>(by * width + bx)] * t.c.a;
@@ -116,7 +120,8 @@ struct Canvas::Impl {
                 unsigned char *p = &pixels[static_cast<size_t>((Y * w + X) * 4)];
                 const float src[3] = {t.c.r, t.c.g, t.c.b};
                 for (int k = 0; k < 3; ++k)
-                    p[k] = static_cast<unsigned char>(std::lround((1 - a) * p[k] + a * 255.0f * src[k]));
+                    p[k] = static_cast<unsigned char>(
+                        std::lround((1 - a) * p[k] + a * 255.0f * src[k]));
             }
     }
 };
@@ -231,7 +236,8 @@ double Canvas::text_width(const std::string &s, double size_px) const {
     FT_Set_Pixel_Sizes(impl_->face, 0, static_cast<FT_UInt>(std::lround(size_px)));
     double w = 0;
     for (uint32_t cp : utf8_codepoints(s))
-        if (!FT_Load_Char(impl_->face, cp, FT_LOAD_DEFAULT)) w += static_cast<double>(impl_->face->glyph->advance.x >> 6);
+        if (!FT_Load_Char(impl_->face, cp, FT_LOAD_DEFAULT))
+            w += static_cast<double>(impl_->face->glyph->advance.x >> 6);
     return w;
 }
 

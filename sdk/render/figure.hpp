@@ -28,7 +28,7 @@ struct Point {
 
 // Pixel canvas, origin at the top left, y down.
 class Canvas {
-public:
+  public:
     Canvas(int width, int height); // throws std::runtime_error if OSMesa fails
     ~Canvas();
     Canvas(const Canvas &) = delete;
@@ -55,7 +55,7 @@ public:
 
     void save_png(const std::string &path); // throws std::runtime_error
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     int w_, h_;
@@ -64,7 +64,7 @@ private:
 // A plot area mapping data coordinates into a pixel rectangle, with frame,
 // ticks, tick labels, axis labels and a title.
 class Axes {
-public:
+  public:
     Axes(Canvas &canvas, double px0, double py0, double px1, double py1, double x0, double x1,
          double y0, double y1);
 
@@ -79,11 +79,11 @@ public:
     void crosses(const std::vector<double> &xs, const std::vector<double> &ys, Color c,
                  double size_px = 5.0);
     void arrows(const std::vector<double> &xs, const std::vector<double> &ys,
-                const std::vector<double> &us, const std::vector<double> &vs,
-                double data_per_unit, Color c);
+                const std::vector<double> &us, const std::vector<double> &vs, double data_per_unit,
+                Color c);
     void legend(const std::vector<std::pair<std::string, Color>> &entries);
 
-private:
+  private:
     Canvas &c_;
     double px0_, py0_, px1_, py1_, x0_, x1_, y0_, y1_;
 };

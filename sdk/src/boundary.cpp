@@ -83,9 +83,9 @@ template <class Fn> env_status guarded(const env_model *m, const char *what, Fn 
         env_status st = fn();
         if (st != ENV_OK) {
             ErrorSlots &s = slots();
-            set_model_error(m, s.has_pending ? s.pending
-                                             : std::string(what) + " returned status " +
-                                                   std::to_string(st));
+            set_model_error(m, s.has_pending
+                                   ? s.pending
+                                   : std::string(what) + " returned status " + std::to_string(st));
         }
         return st;
     } catch (const Error &e) {
@@ -107,15 +107,18 @@ env_status pointwise(env_model *model, const char *what, double t, size_t n, con
     if (!model) return fail(nullptr, ENV_ERROR, std::string(what) + ": model is NULL");
     if (n == 0) return ENV_OK;
     if (n > std::numeric_limits<size_t>::max() / 8)
-        return fail(model, ENV_ERROR, std::string(what) + ": n = " + std::to_string(n) +
-                                          " points overflows the buffer size");
+        return fail(model, ENV_ERROR,
+                    std::string(what) + ": n = " + std::to_string(n) +
+                        " points overflows the buffer size");
     if (!xyz) return fail(model, ENV_ERROR, std::string(what) + ": xyz is NULL with n > 0");
-    if (!out) return fail(model, ENV_ERROR, std::string(what) + ": output buffer is NULL with n > 0");
+    if (!out)
+        return fail(model, ENV_ERROR, std::string(what) + ": output buffer is NULL with n > 0");
     if (!std::isfinite(t))
         return fail(model, ENV_ERROR, std::string(what) + ": time t is not finite");
     if (std::fabs(t) > kMaxAbsTime)
-        return fail(model, ENV_ERROR, std::string(what) + ": time t = " + std::to_string(t) +
-                                          " s is beyond +-1e15 s from the epoch");
+        return fail(model, ENV_ERROR,
+                    std::string(what) + ": time t = " + std::to_string(t) +
+                        " s is beyond +-1e15 s from the epoch");
     return guarded(model, what, [&]() -> env_status {
         size_t bad = 0, first_bad = 0;
         for (size_t i = 0; i < 3 * n; ++i)
@@ -123,7 +126,8 @@ env_status pointwise(env_model *model, const char *what, double t, size_t n, con
                 if (bad++ == 0) first_bad = i / 3;
             }
         if (bad == 0)
-            return eval(t, std::span<const double>(xyz, 3 * n), std::span<double>(out, out_stride * n));
+            return eval(t, std::span<const double>(xyz, 3 * n),
+                        std::span<double>(out, out_stride * n));
         std::vector<double> good_xyz;
         std::vector<size_t> index;
         for (size_t p = 0; p < n; ++p) {
@@ -144,8 +148,8 @@ env_status pointwise(env_model *model, const char *what, double t, size_t n, con
                         out_stride * sizeof(double));
         if (st >= ENV_DISCARD) return st;
         report(std::to_string(n - index.size()) + " of " + std::to_string(n) +
-               " points have a non-finite coordinate (first at index " +
-               std::to_string(first_bad) + "); their output is NaN");
+               " points have a non-finite coordinate (first at index " + std::to_string(first_bad) +
+               "); their output is NaN");
         return ENV_DISCARD;
     });
 }
@@ -168,8 +172,9 @@ env_status Model::current(double, std::span<const double>, std::span<double>) co
     throw Error(ENV_ERROR, "this plugin has no currents (capability ENV_CAP_CURRENTS not set)");
 }
 env_status Model::current_gradient(double, std::span<const double>, std::span<double>) const {
-    throw Error(ENV_ERROR,
-                "this plugin has no current gradient (capability ENV_CAP_CURRENT_GRADIENT not set)");
+    throw Error(
+        ENV_ERROR,
+        "this plugin has no current gradient (capability ENV_CAP_CURRENT_GRADIENT not set)");
 }
 env_status Model::wave(double, const env_body_state &, double *) const {
     throw Error(ENV_ERROR, "this plugin has no wave loads (capability ENV_CAP_WAVES not set)");
@@ -217,7 +222,8 @@ env_status get_info(const PluginDescription &d, const env_loader_info *loader,
     size_t n = info->struct_size < sizeof(out) ? info->struct_size : sizeof(out);
     uint32_t caller_size = info->struct_size;
     std::memcpy(info, &out, n);
-    info->struct_size = caller_size < sizeof(out) ? caller_size : static_cast<uint32_t>(sizeof(out));
+    info->struct_size =
+        caller_size < sizeof(out) ? caller_size : static_cast<uint32_t>(sizeof(out));
     return ENV_OK;
 }
 
@@ -225,7 +231,8 @@ env_status create(ModelFactory factory, const char *config, const env_host_callb
                   env_model **out) noexcept {
     if (!out) return fail(nullptr, ENV_ERROR, "env_create: out_model is NULL");
     *out = nullptr;
-    if (!config) return fail(nullptr, ENV_ERROR, "env_create: config is NULL (pass \"{}\" for defaults)");
+    if (!config)
+        return fail(nullptr, ENV_ERROR, "env_create: config is NULL (pass \"{}\" for defaults)");
     if (host && host->struct_size != 0 && host->struct_size < offsetof(env_host_callbacks, user))
         return fail(nullptr, ENV_ERROR, "env_create: host->struct_size is too small");
     try {

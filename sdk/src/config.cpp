@@ -11,15 +11,22 @@ namespace {
 
 const char *type_name(const nlohmann::json &v) {
     switch (v.type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::object: return "an object";
-    case nlohmann::json::value_t::array: return "an array";
-    case nlohmann::json::value_t::string: return "a string";
-    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::null:
+        return "null";
+    case nlohmann::json::value_t::object:
+        return "an object";
+    case nlohmann::json::value_t::array:
+        return "an array";
+    case nlohmann::json::value_t::string:
+        return "a string";
+    case nlohmann::json::value_t::boolean:
+        return "a boolean";
     case nlohmann::json::value_t::number_integer:
     case nlohmann::json::value_t::number_unsigned:
-    case nlohmann::json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
+    case nlohmann::json::value_t::number_float:
+        return "a number";
+    default:
+        return "an unsupported value";
     }
 }
 
@@ -37,8 +44,8 @@ Config::Config(std::shared_ptr<State> state, const nlohmann::json *node, std::st
 
 Config Config::from_json(nlohmann::json value) {
     if (!value.is_object())
-        throw Error(ENV_ERROR, std::string("configuration must be a JSON object, got ") +
-                                   type_name(value));
+        throw Error(ENV_ERROR,
+                    std::string("configuration must be a JSON object, got ") + type_name(value));
     auto state = std::make_shared<State>();
     state->root = std::move(value);
     const nlohmann::json *root = &state->root;
@@ -186,8 +193,8 @@ std::pair<double, double> Config::interval(const std::string &key,
     }
     std::vector<double> p = numbers(key, {}, 2, min, max);
     if (p[0] > p[1])
-        fail(key, "lower bound " + format_number(p[0]) + " exceeds upper bound " +
-                      format_number(p[1]));
+        fail(key,
+             "lower bound " + format_number(p[0]) + " exceeds upper bound " + format_number(p[1]));
     return {p[0], p[1]};
 }
 
@@ -205,10 +212,12 @@ std::vector<Config> Config::list(const std::string &key) const {
     state_->objects.insert(full);
     std::vector<Config> out;
     if (!v) return out;
-    if (!v->is_array()) fail(key, std::string("expected an array of objects, got ") + type_name(*v));
+    if (!v->is_array())
+        fail(key, std::string("expected an array of objects, got ") + type_name(*v));
     for (size_t i = 0; i < v->size(); ++i) {
         if (!(*v)[i].is_object())
-            fail(key, "element " + std::to_string(i) + " is " + type_name((*v)[i]) + ", not an object");
+            fail(key,
+                 "element " + std::to_string(i) + " is " + type_name((*v)[i]) + ", not an object");
         std::string elem = full + "[" + std::to_string(i) + "]";
         state_->objects.insert(elem);
         out.push_back(Config(state_, &(*v)[i], elem));
@@ -226,7 +235,8 @@ void Config::check_node(const nlohmann::json &node, const std::string &prefix) c
         }
         if (state_->objects.count(full) && it->is_array()) {
             for (size_t i = 0; i < it->size(); ++i)
-                if ((*it)[i].is_object()) check_node((*it)[i], full + "[" + std::to_string(i) + "]");
+                if ((*it)[i].is_object())
+                    check_node((*it)[i], full + "[" + std::to_string(i) + "]");
             continue;
         }
         throw Error(ENV_ERROR, "config key '" + full + "' is unknown");

@@ -17,8 +17,8 @@ namespace {
 
 // Elements that configure the host (which links get the current, which
 // topic it is published on, how often), not the ocean.
-const char *const kHostOnly[] = {"current_obj", "update_rate", "flow_velocity_topic",
-                                 "namespace", "link_name"};
+const char *const kHostOnly[] = {"current_obj", "update_rate", "flow_velocity_topic", "namespace",
+                                 "link_name"};
 
 bool parse_double(const std::string &s, double &out) {
     if (s.empty()) return false;
@@ -85,7 +85,8 @@ nlohmann::json sdf_plugin_to_json(const std::string &xml, std::vector<std::strin
                                    std::string(root ? root->Name() : "") + ">");
     nlohmann::json out = nlohmann::json::object();
     std::map<std::string, int> seen;
-    for (const auto *c = root->FirstChildElement(); c; c = c->NextSiblingElement()) seen[c->Name()]++;
+    for (const auto *c = root->FirstChildElement(); c; c = c->NextSiblingElement())
+        seen[c->Name()]++;
     for (const auto *c = root->FirstChildElement(); c; c = c->NextSiblingElement()) {
         std::string name = c->Name();
         bool host_only = false;

@@ -11,7 +11,7 @@
 namespace {
 
 class Handshake : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         handle_ = dlopen(UNDERTOW_PLUGIN_DIR "/libundertow_uniform.so", RTLD_NOW | RTLD_LOCAL);
         ASSERT_NE(handle_, nullptr) << dlerror();
@@ -59,7 +59,8 @@ TEST_F(Handshake, AnOlderHostGetsTheOlderInterfaceWithoutNewCapabilities) {
 TEST_F(Handshake, RefusesRangesItCannotServe) {
     env_plugin_info info;
     EXPECT_EQ(ask(ENV_MAKE_VERSION(2, 0), ENV_MAKE_VERSION(3, 0), info), ENV_ERROR);
-    EXPECT_NE(std::string(last_error_(nullptr)).find("outside the offered range"), std::string::npos);
+    EXPECT_NE(std::string(last_error_(nullptr)).find("outside the offered range"),
+              std::string::npos);
     EXPECT_EQ(ask(ENV_MAKE_VERSION(0, 1), ENV_MAKE_VERSION(0, 9), info), ENV_ERROR);
     EXPECT_EQ(ask(ENV_MAKE_VERSION(1, 5), ENV_MAKE_VERSION(1, 9), info), ENV_ERROR);
     EXPECT_EQ(ask(ENV_MAKE_VERSION(1, 1), ENV_MAKE_VERSION(1, 0), info), ENV_ERROR);

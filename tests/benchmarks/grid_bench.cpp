@@ -32,7 +32,8 @@ GriddedCurrent &rtofs() {
 std::vector<double> points() {
     const GridAxes &a = rtofs().axes();
     std::mt19937_64 rng(2);
-    std::uniform_real_distribution<double> x(a.x_m.front(), a.x_m.back()), y(a.y_m.front(), a.y_m.back());
+    std::uniform_real_distribution<double> x(a.x_m.front(), a.x_m.back()),
+        y(a.y_m.front(), a.y_m.back());
     std::vector<double> p;
     for (size_t i = 0; i < kBatch; ++i) p.insert(p.end(), {x(rng), y(rng), -5.0});
     return p;
@@ -52,7 +53,8 @@ void BM_GridLookupWindowInMemory(benchmark::State &state) {
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * kBatch));
     const GridAxes &a = g.axes();
     state.counters["window_bytes"] = static_cast<double>(g.cache_bytes());
-    state.counters["record_bytes"] = static_cast<double>(a.time_s.size() * a.x_m.size() * a.y_m.size() * 2 * sizeof(float));
+    state.counters["record_bytes"] =
+        static_cast<double>(a.time_s.size() * a.x_m.size() * a.y_m.size() * 2 * sizeof(float));
 }
 BENCHMARK(BM_GridLookupWindowInMemory)->Unit(benchmark::kMillisecond);
 
@@ -65,7 +67,8 @@ void BM_GridSweepThroughRecord(benchmark::State &state) {
     std::vector<uint8_t> valid(1000);
     const GridAxes &a = g.axes();
     for (auto _ : state)
-        for (double t = a.time_s.front(); t <= a.time_s.back(); t += 3600.0) g.eval(t, xyz, uvw, valid);
+        for (double t = a.time_s.front(); t <= a.time_s.back(); t += 3600.0)
+            g.eval(t, xyz, uvw, valid);
     state.counters["window_bytes"] = static_cast<double>(g.cache_bytes());
 }
 BENCHMARK(BM_GridSweepThroughRecord)->Unit(benchmark::kMillisecond);

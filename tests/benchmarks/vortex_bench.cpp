@@ -100,7 +100,8 @@ void BM_ScalarStdExpBaseline(benchmark::State &state) {
             const double w = d / params.layer_spacing_m - k;
             double uv[2][2] = {};
             for (int l = 0; l < 2; ++l)
-                for (const auto &v : layers[static_cast<size_t>(std::min(k + l, params.layers - 1))]) {
+                for (const auto &v :
+                     layers[static_cast<size_t>(std::min(k + l, params.layers - 1))]) {
                     const double dx = x - v.x, dy = y - v.y, r2 = dx * dx + dy * dy;
                     const double f = v.sign * v.strength / (2 * M_PI * r2) *
                                      (1.0 - std::exp(-r2 / (v.core * v.core)));

@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         env_model *m = reinterpret_cast<env_model *>(0x1);
         const env_status st = p.create(text.c_str(), nullptr, &m);
         if (st >= ENV_ERROR) {
-            if (m != nullptr) __builtin_trap();                        // a failed create leaves no model
+            if (m != nullptr) __builtin_trap(); // a failed create leaves no model
             if (std::strlen(p.last_error(nullptr)) == 0) __builtin_trap(); // and says why
             continue;
         }

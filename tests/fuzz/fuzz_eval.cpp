@@ -16,10 +16,14 @@ struct Models {
         const char *configs[][2] = {
             {"uniform", "{\"velocity\": [0.2, -0.1, 0.0]}"},
             {"vortex", "{\"seed\": 5, \"noise\": {\"enabled\": true}}"},
-            {"vortex", "{\"seed\": 6, \"time_evolution\": \"step\", \"vertical_blend\": \"linear\"}"},
-            {"currents", "{\"sources\": [{\"type\": \"tide\", \"constituents\": [{\"name\": \"M2\", \"u\": [0.5, 10], \"v\": [0.1, 100]}],"
-                         " \"depth_profile\": {\"type\": \"log\", \"water_depth_m\": 30}}, {\"type\": \"noise\"},"
-                         " {\"type\": \"vortex\", \"weight\": 0.2, \"region\": {\"x_m\": [-500, 500], \"taper_m\": 50}}]}"},
+            {"vortex",
+             "{\"seed\": 6, \"time_evolution\": \"step\", \"vertical_blend\": \"linear\"}"},
+            {"currents", "{\"sources\": [{\"type\": \"tide\", \"constituents\": [{\"name\": "
+                         "\"M2\", \"u\": [0.5, 10], \"v\": [0.1, 100]}],"
+                         " \"depth_profile\": {\"type\": \"log\", \"water_depth_m\": 30}}, "
+                         "{\"type\": \"noise\"},"
+                         " {\"type\": \"vortex\", \"weight\": 0.2, \"region\": {\"x_m\": [-500, "
+                         "500], \"taper_m\": 50}}]}"},
         };
         for (const auto &c : configs)
             for (const fuzz::Plugin &p : fuzz::plugins())
@@ -55,11 +59,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const env_status st = p->current(m, t, n, n ? xyz.data() : nullptr, n ? out.data() : nullptr);
     if (st == ENV_OK || st == ENV_DISCARD)
         for (size_t i = 0; i < n; ++i) {
-            const bool finite_in = std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) && std::isfinite(xyz[3 * i + 2]);
-            const bool finite_out = std::isfinite(out[3 * i]) && std::isfinite(out[3 * i + 1]) && std::isfinite(out[3 * i + 2]);
+            const bool finite_in = std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) &&
+                                   std::isfinite(xyz[3 * i + 2]);
+            const bool finite_out = std::isfinite(out[3 * i]) && std::isfinite(out[3 * i + 1]) &&
+                                    std::isfinite(out[3 * i + 2]);
             // Pure analytical models have a value at every finite point.
             if (finite_in && !finite_out && st == ENV_OK) __builtin_trap();
-            if (finite_in && !finite_out && std::fabs(t) < 1e15 && p->name != "currents") __builtin_trap();
+            if (finite_in && !finite_out && std::fabs(t) < 1e15 && p->name != "currents")
+                __builtin_trap();
         }
     p->gradient(m, t, n, n ? xyz.data() : nullptr, n ? out.data() : nullptr);
     env_body_state body{};

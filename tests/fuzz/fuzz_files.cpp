@@ -34,7 +34,9 @@ void probe(const CurrentSource &s) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (size < 1 || size > 1 << 20) return 0;
-    const std::string path = scratch_file() + (data[0] % 3 == 0 ? ".nc" : data[0] % 3 == 1 ? ".csv" : ".json");
+    const std::string path = scratch_file() + (data[0] % 3 == 0   ? ".nc"
+                                               : data[0] % 3 == 1 ? ".csv"
+                                                                  : ".json");
     FILE *f = std::fopen(path.c_str(), "wb");
     if (!f) return 0;
     std::fwrite(data + 1, 1, size - 1, f);
@@ -51,7 +53,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
             break;
         }
         case 1: {
-            GriddedCurrent c(std::make_unique<CsvGridReader>(path, CsvColumns{}, 0.0), GridOptions{});
+            GriddedCurrent c(std::make_unique<CsvGridReader>(path, CsvColumns{}, 0.0),
+                             GridOptions{});
             probe(c);
             break;
         }
@@ -61,7 +64,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         }
         }
     } catch (const undertow::Error &e) {
-        if (std::string(e.what()).find(path) == std::string::npos) __builtin_trap(); // names the file
+        if (std::string(e.what()).find(path) == std::string::npos)
+            __builtin_trap(); // names the file
     }
     std::remove(path.c_str());
     return 0;

@@ -27,7 +27,8 @@ inline const std::vector<Plugin> &plugins() {
     static const std::vector<Plugin> all = [] {
         std::vector<Plugin> out;
         for (const char *name : {"uniform", "vortex", "currents"}) {
-            const std::string path = std::string(UNDERTOW_PLUGIN_DIR) + "/libundertow_" + name + ".so";
+            const std::string path =
+                std::string(UNDERTOW_PLUGIN_DIR) + "/libundertow_" + name + ".so";
             void *h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
             if (!h) {
                 std::fprintf(stderr, "fuzz: %s\n", dlerror());
@@ -39,7 +40,8 @@ inline const std::vector<Plugin> &plugins() {
             p.destroy = reinterpret_cast<env_destroy_TYPE>(dlsym(h, "env_destroy"));
             p.last_error = reinterpret_cast<env_last_error_TYPE>(dlsym(h, "env_last_error"));
             p.current = reinterpret_cast<env_current_eval_TYPE>(dlsym(h, "env_current_eval"));
-            p.gradient = reinterpret_cast<env_current_gradient_TYPE>(dlsym(h, "env_current_gradient"));
+            p.gradient =
+                reinterpret_cast<env_current_gradient_TYPE>(dlsym(h, "env_current_gradient"));
             p.wave = reinterpret_cast<env_wave_eval_TYPE>(dlsym(h, "env_wave_eval"));
             out.push_back(p);
         }

@@ -74,17 +74,18 @@ TEST(Concurrency, UniformSharedModelAndPrivateModels) {
     hammer({"uniform", R"({"velocity": [0.1, 0.2, 0.0]})"});
 }
 
-TEST(Concurrency, VortexSmoothSharedModelAndPrivateModels) {
-    hammer({"vortex", R"({"seed": 3})"});
-}
+TEST(Concurrency, VortexSmoothSharedModelAndPrivateModels) { hammer({"vortex", R"({"seed": 3})"}); }
 
 TEST(Concurrency, VortexStepWithNoiseSharedModelAndPrivateModels) {
     hammer({"vortex", R"({"seed": 4, "time_evolution": "step", "noise": {"enabled": true}})"});
 }
 
 TEST(Concurrency, CurrentsGridAndVortexSharedModelAndPrivateModels) {
-    hammer({"currents", "{\"origin\": {\"lat_deg\": 48, \"lon_deg\": -125.5}, \"epoch\": \"2024-10-28T03:00:00Z\", "
-                        "\"sources\": [{\"type\": \"grid\", \"file\": \"" UNDERTOW_SOURCE_DIR
-                        "/../shared/data/rtofs_global_wa_coast.nc\", \"cache_slices\": 2, \"outside\": \"clamp\", "
-                        "\"masked\": \"nearest\"}, {\"type\": \"vortex\", \"weight\": 0.5}]}"});
+    hammer(
+        {"currents",
+         "{\"origin\": {\"lat_deg\": 48, \"lon_deg\": -125.5}, \"epoch\": "
+         "\"2024-10-28T03:00:00Z\", "
+         "\"sources\": [{\"type\": \"grid\", \"file\": \"" UNDERTOW_SOURCE_DIR
+         "/../shared/data/rtofs_global_wa_coast.nc\", \"cache_slices\": 2, \"outside\": \"clamp\", "
+         "\"masked\": \"nearest\"}, {\"type\": \"vortex\", \"weight\": 0.5}]}"});
 }

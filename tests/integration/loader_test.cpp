@@ -44,7 +44,8 @@ TEST(Loader, OpensByNameFromItsOwnPluginFolder) {
     unsetenv("UNDERTOW_PLUGIN_PATH");
     undertow_plugin *p = nullptr;
     ASSERT_EQ(undertow_plugin_open("uniform", &p), ENV_OK) << undertow_last_error(nullptr);
-    EXPECT_NE(std::string(undertow_plugin_path(p)).find("libundertow_uniform.so"), std::string::npos);
+    EXPECT_NE(std::string(undertow_plugin_path(p)).find("libundertow_uniform.so"),
+              std::string::npos);
     undertow_plugin_close(p);
 }
 
@@ -95,7 +96,8 @@ TEST(Loader, RefusesALibraryForAnotherArchitecture) {
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
     bytes[18] = static_cast<char>(183); // e_machine = EM_AARCH64
     bytes[19] = 0;
-    std::ofstream(f, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(f, std::ios::binary)
+        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     std::string e = open_error(f.string());
     EXPECT_NE(e.find("another architecture"), std::string::npos) << e;
 }

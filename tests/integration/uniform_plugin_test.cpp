@@ -12,10 +12,11 @@
 namespace {
 
 class Uniform : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
-        ASSERT_EQ(undertow_env_open("uniform", R"({"velocity": [0.3, -0.2, 0.01]})", nullptr, &env_),
-                  ENV_OK)
+        ASSERT_EQ(
+            undertow_env_open("uniform", R"({"velocity": [0.3, -0.2, 0.01]})", nullptr, &env_),
+            ENV_OK)
             << undertow_last_error(nullptr);
         model_ = undertow_env_model(env_);
     }
@@ -147,8 +148,9 @@ TEST(UniformCreate, MalformedJsonUnknownKeyAndWrongTypeAreErrors) {
 
 TEST(UniformCreate, SdfBlockConfiguresTheVelocity) {
     undertow_env *env = nullptr;
-    ASSERT_EQ(undertow_env_open("uniform", "<plugin name='u' filename='x'><velocity>0.1 0.2 0</velocity>"
-                                           "<update_rate>1</update_rate></plugin>",
+    ASSERT_EQ(undertow_env_open("uniform",
+                                "<plugin name='u' filename='x'><velocity>0.1 0.2 0</velocity>"
+                                "<update_rate>1</update_rate></plugin>",
                                 nullptr, &env),
               ENV_OK)
         << undertow_last_error(nullptr);
@@ -172,8 +174,9 @@ TEST(UniformCreate, HostLogReceivesNotes) {
         s->last = msg;
     };
     undertow_env *env = nullptr;
-    ASSERT_EQ(undertow_env_open("uniform", "<plugin><update_rate>1</update_rate></plugin>", &host, &env),
-              ENV_OK);
+    ASSERT_EQ(
+        undertow_env_open("uniform", "<plugin><update_rate>1</update_rate></plugin>", &host, &env),
+        ENV_OK);
     EXPECT_EQ(sink.calls, 1);
     EXPECT_NE(sink.last.find("<update_rate>"), std::string::npos);
     undertow_env_destroy(env);

@@ -51,7 +51,8 @@ TEST(VortexPlugin, ExampleConfigsLoad) {
 }
 
 TEST(VortexPlugin, SeedSdfBlockIsAValidConfiguration) {
-    std::string sdf = read(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/vortex_seed_world.sdf");
+    std::string sdf =
+        read(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/vortex_seed_world.sdf");
     ASSERT_FALSE(sdf.empty());
     Env env(sdf);
     ASSERT_NE(env.e, nullptr);
@@ -62,7 +63,7 @@ TEST(VortexPlugin, EmptyConfigIsTheSeedPluginAndDefaultsAreDocumentedBehaviour) 
     std::vector<double> xyz = {0, 0, 3.0, 0, 0, 0.0, 0, 0, -45.0, 0, 0, -90.0, 0, 0, -5000.0};
     std::vector<double> uvw(xyz.size());
     ASSERT_EQ(undertow_env_current_eval(env.e, 0.0, 5, xyz.data(), uvw.data()), ENV_OK);
-    EXPECT_EQ(uvw[0], uvw[3]); // above the surface: the surface value
+    EXPECT_EQ(uvw[0], uvw[3]);  // above the surface: the surface value
     EXPECT_EQ(uvw[9], uvw[12]); // below the deepest layer: held
     for (size_t i = 2; i < uvw.size(); i += 3) EXPECT_EQ(uvw[i], 0.0);
 }
@@ -83,11 +84,14 @@ TEST(VortexPlugin, GradientEntryPointGivesDivergenceFreeFlow) {
 TEST(VortexPlugin, BadKeysAreNamed) {
     undertow_env *e = nullptr;
     EXPECT_EQ(undertow_env_open("vortex", R"({"vortices": 3})", nullptr, &e), ENV_ERROR);
-    EXPECT_NE(std::string(undertow_last_error(nullptr)).find("'vortices' is unknown"), std::string::npos);
-    EXPECT_EQ(undertow_env_open("vortex", R"({"time_evolution": "jumpy"})", nullptr, &e), ENV_ERROR);
+    EXPECT_NE(std::string(undertow_last_error(nullptr)).find("'vortices' is unknown"),
+              std::string::npos);
+    EXPECT_EQ(undertow_env_open("vortex", R"({"time_evolution": "jumpy"})", nullptr, &e),
+              ENV_ERROR);
     EXPECT_NE(std::string(undertow_last_error(nullptr)).find("time_evolution"), std::string::npos);
     EXPECT_EQ(undertow_env_open("vortex", R"({"noise": {"cap": 1}})", nullptr, &e), ENV_ERROR);
-    EXPECT_NE(std::string(undertow_last_error(nullptr)).find("'noise.cap' is unknown"), std::string::npos);
+    EXPECT_NE(std::string(undertow_last_error(nullptr)).find("'noise.cap' is unknown"),
+              std::string::npos);
 }
 
 TEST(VortexPlugin, NonFinitePointsAreDiscardedOthersMatchAFiniteOnlyCall) {

@@ -56,13 +56,15 @@ int main(int argc, char **argv) {
             const long rss = rss_kib();
             if (first_rss < 0) first_rss = rss;
             max_rss = std::max(max_rss, rss);
-            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::printf("%12.0f points  %7.1f s  RSS %ld KiB\n", done, s, rss);
             std::fflush(stdout);
             next_report += total / 10;
         }
     }
-    std::printf("RSS first %ld KiB, max %ld KiB after %.0f points in %zu calls\n", first_rss, max_rss, done, call);
+    std::printf("RSS first %ld KiB, max %ld KiB after %.0f points in %zu calls\n", first_rss,
+                max_rss, done, call);
     undertow_env_destroy(env);
     return 0;
 }

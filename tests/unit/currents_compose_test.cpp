@@ -27,14 +27,16 @@ std::vector<double> run(const std::string &json, double t, const std::vector<dou
 TEST(Compose, IsLinear) {
     const std::vector<double> xyz = {10, 20, -3, -400, 300, -25, 900, -900, -80};
     const std::string vortex = R"({"type": "vortex", "config": {"seed": 3}})";
-    const std::string tide = R"({"type": "tide", "mean": [0.1, -0.05], "constituents": [{"name": "M2", "u": [0.5, 30], "v": [0.2, 120]}]})";
+    const std::string tide =
+        R"({"type": "tide", "mean": [0.1, -0.05], "constituents": [{"name": "M2", "u": [0.5, 30], "v": [0.2, 120]}]})";
     const std::string noise = R"({"type": "noise", "sigma_m_s": 0.04, "seed": 9})";
     auto a = run("{\"sources\": [" + vortex + "]}", 500, xyz);
     auto b = run("{\"sources\": [" + tide + "]}", 500, xyz);
     auto c = run("{\"sources\": [" + noise + "]}", 500, xyz);
     auto sum = run("{\"sources\": [" + vortex + "," + tide + "," + noise + "]}", 500, xyz);
     for (size_t i = 0; i < xyz.size(); ++i) EXPECT_NEAR(sum[i], a[i] + b[i] + c[i], 1e-15);
-    auto half = run(R"({"sources": [{"type": "vortex", "weight": 0.5, "config": {"seed": 3}}]})", 500, xyz);
+    auto half =
+        run(R"({"sources": [{"type": "vortex", "weight": 0.5, "config": {"seed": 3}}]})", 500, xyz);
     for (size_t i = 0; i < xyz.size(); ++i) EXPECT_NEAR(half[i], 0.5 * a[i], 1e-15);
 }
 
@@ -52,12 +54,15 @@ TEST(Compose, RegionsAndTimeWindows) {
 }
 
 TEST(Compose, GridWithVortexDetailAndFallbackOverLand) {
-    const std::string grid = std::string(R"({"type": "grid", "file": ")") + UNDERTOW_DATA_DIR +
-                             R"(/rtofs_global_wa_coast.nc", "masked": "fallback", "fallback": {"type": "uniform", "velocity": [0, 0, 0]}})";
+    const std::string grid =
+        std::string(R"({"type": "grid", "file": ")") + UNDERTOW_DATA_DIR +
+        R"(/rtofs_global_wa_coast.nc", "masked": "fallback", "fallback": {"type": "uniform", "velocity": [0, 0, 0]}})";
     std::vector<uint8_t> valid;
-    auto u = run(std::string(R"({"epoch": "2024-10-28T03:00:00Z", "origin": {"lat_deg": 48.0, "lon_deg": -125.5}, "sources": [)") +
-                     grid + R"(, {"type": "vortex", "weight": 0.3, "config": {"seed": 2}}]})",
-                 3600, {0, 0, -2, 110000, 183000, -2}, &valid);
+    auto u = run(
+        std::string(
+            R"({"epoch": "2024-10-28T03:00:00Z", "origin": {"lat_deg": 48.0, "lon_deg": -125.5}, "sources": [)") +
+            grid + R"(, {"type": "vortex", "weight": 0.3, "config": {"seed": 2}}]})",
+        3600, {0, 0, -2, 110000, 183000, -2}, &valid);
     EXPECT_TRUE(valid[0]);
     EXPECT_TRUE(valid[1]); // land, but the fallback answers
     EXPECT_TRUE(std::isfinite(u[0]));
@@ -72,11 +77,18 @@ TEST(Compose, UnknownKeysAndTypesAreNamed) {
         }
         return std::string();
     };
-    EXPECT_NE(error_of(R"({"sources": [{"type": "whirlpool"}]})").find("sources[0].type"), std::string::npos);
-    EXPECT_NE(error_of(R"({"sources": [{"type": "uniform", "speed": 1}]})").find("'sources[0].speed' is unknown"), std::string::npos);
-    EXPECT_NE(error_of(R"({"sources": [{"type": "tide", "constituents": [{"name": "ZZ9"}]}]})").find("unknown constituent"), std::string::npos);
+    EXPECT_NE(error_of(R"({"sources": [{"type": "whirlpool"}]})").find("sources[0].type"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"sources": [{"type": "uniform", "speed": 1}]})")
+                  .find("'sources[0].speed' is unknown"),
+              std::string::npos);
+    EXPECT_NE(error_of(R"({"sources": [{"type": "tide", "constituents": [{"name": "ZZ9"}]}]})")
+                  .find("unknown constituent"),
+              std::string::npos);
     EXPECT_NE(error_of(R"({"epoch": "soon"})").find("'epoch'"), std::string::npos);
-    EXPECT_NE(error_of(R"({"sources": [{"type": "grid", "file": "/no/file.nc"}]})").find("/no/file.nc"), std::string::npos);
+    EXPECT_NE(
+        error_of(R"({"sources": [{"type": "grid", "file": "/no/file.nc"}]})").find("/no/file.nc"),
+        std::string::npos);
 }
 
 #include "netcdf_grid.hpp"
@@ -98,10 +110,12 @@ TEST(Calibration, VortexStatisticsMatchTheRtofsSurfaceField) {
     // shared/data/README.md: RTOFS surface speed 0.26 mean, 0.14 spread (over all times).
     EXPECT_NEAR(target.mean_speed, 0.26, 0.03);
     EXPECT_GT(target.correlation_length_m, 10000.0);
-    VortexCalibration c = calibrate_vortex(r.axes().x_m, r.axes().y_m, valid, target, undertow::vortex::VortexFieldParams{});
+    VortexCalibration c = calibrate_vortex(r.axes().x_m, r.axes().y_m, valid, target,
+                                           undertow::vortex::VortexFieldParams{});
     EXPECT_NEAR(c.after.mean_speed, target.mean_speed, 1e-9);
     EXPECT_NEAR(c.after.correlation_length_m / target.correlation_length_m, 1.0, 0.25);
     // Before: the default 2 km field seen on a 200 km grid is nearly still water.
     EXPECT_LT(c.before.mean_speed, 0.1 * target.mean_speed);
-    EXPECT_LT(std::fabs(c.after.std_speed - target.std_speed), std::fabs(c.before.std_speed - target.std_speed));
+    EXPECT_LT(std::fabs(c.after.std_speed - target.std_speed),
+              std::fabs(c.before.std_speed - target.std_speed));
 }

@@ -81,7 +81,8 @@ TEST(RtofsGrid, NodesComeBackExactlyAndMaskedCellsAreDiscarded) {
     for (size_t t : {0u, 7u, 63u})
         for (size_t j = 0; j < 38; j += 5)
             for (size_t i = 0; i < 34; i += 3) {
-                const float ru = raw(kRtofs, "water_u", t, j, i, false), rv = raw(kRtofs, "water_v", t, j, i, false);
+                const float ru = raw(kRtofs, "water_u", t, j, i, false),
+                            rv = raw(kRtofs, "water_v", t, j, i, false);
                 Probe p = at(g, a.time_s[t], a.x_m[i], a.y_m[j]);
                 if (ru > 1e29f) {
                     EXPECT_FALSE(p.ok) << "land at " << i << "," << j;
@@ -108,7 +109,9 @@ TEST(RtofsGrid, BetweenNodesMatchesAnIndependentInterpolation) {
             for (int dt = 0; dt < 2; ++dt)
                 for (int dj = 0; dj < 2; ++dj)
                     for (int di = 0; di < 2; ++di) {
-                        q[dt][dj][di] = raw(kRtofs, "water_u", 10 + static_cast<size_t>(dt), j + static_cast<size_t>(dj), i + static_cast<size_t>(di), false);
+                        q[dt][dj][di] =
+                            raw(kRtofs, "water_u", 10 + static_cast<size_t>(dt),
+                                j + static_cast<size_t>(dj), i + static_cast<size_t>(di), false);
                         land |= q[dt][dj][di] > 1e29f;
                     }
             if (land) continue;
@@ -117,7 +120,8 @@ TEST(RtofsGrid, BetweenNodesMatchesAnIndependentInterpolation) {
             for (int dt = 0; dt < 2; ++dt)
                 for (int dj = 0; dj < 2; ++dj)
                     for (int di = 0; di < 2; ++di)
-                        ref += (dt ? ft : 1 - ft) * (dj ? fy : 1 - fy) * (di ? fx : 1 - fx) * q[dt][dj][di];
+                        ref += (dt ? ft : 1 - ft) * (dj ? fy : 1 - fy) * (di ? fx : 1 - fx) *
+                               q[dt][dj][di];
             Probe p = at(g, a.time_s[10] + ft * 10800, a.x_m[i] + fx * (a.x_m[i + 1] - a.x_m[i]),
                          a.y_m[j] + fy * (a.y_m[j + 1] - a.y_m[j]), -7.0);
             ASSERT_TRUE(p.ok);
@@ -136,10 +140,12 @@ TEST(RtofsGrid, OutsideTheGridFollowsThePolicy) {
     o.outside = OutsidePolicy::Clamp;
     o.outside_time = OutsidePolicy::Clamp;
     GriddedCurrent clamp = open_nc(kRtofs, o);
-    Probe edge = at(clamp, 0, a.x_m.front(), a.y_m[20]), beyond = at(clamp, 0, a.x_m.front() - 5e4, a.y_m[20]);
+    Probe edge = at(clamp, 0, a.x_m.front(), a.y_m[20]),
+          beyond = at(clamp, 0, a.x_m.front() - 5e4, a.y_m[20]);
     ASSERT_TRUE(edge.ok);
     EXPECT_EQ(beyond.u, edge.u);
-    Probe last = at(clamp, a.time_s.back(), a.x_m[2], a.y_m[20]), later = at(clamp, a.time_s.back() + 1e5, a.x_m[2], a.y_m[20]);
+    Probe last = at(clamp, a.time_s.back(), a.x_m[2], a.y_m[20]),
+          later = at(clamp, a.time_s.back() + 1e5, a.x_m[2], a.y_m[20]);
     EXPECT_EQ(last.u, later.u);
 }
 
@@ -149,9 +155,11 @@ TEST(RtofsGrid, MaskedNearestAndFallback) {
     NetcdfGridOptions n;
     n.path = kRtofs;
     class Constant final : public CurrentSource {
-    public:
-        void eval(double, std::span<const double> xyz, std::span<double> uvw, std::span<uint8_t> valid) const override {
-            for (size_t q = 0; q < xyz.size() / 3; ++q) uvw[3 * q] = 9.0, uvw[3 * q + 1] = 8.0, uvw[3 * q + 2] = 0, valid[q] = 1;
+      public:
+        void eval(double, std::span<const double> xyz, std::span<double> uvw,
+                  std::span<uint8_t> valid) const override {
+            for (size_t q = 0; q < xyz.size() / 3; ++q)
+                uvw[3 * q] = 9.0, uvw[3 * q + 1] = 8.0, uvw[3 * q + 2] = 0, valid[q] = 1;
         }
         std::string describe() const override { return "constant"; }
     };
@@ -212,10 +220,12 @@ std::string write_linear_file(const char *positive) {
         nc_put_att_text(nc, v, "units", 3, "m/s");
     }
     nc_enddef(nc);
-    const double times[3] = {0, 1, 3}, depths[4] = {0, 10, 30, 60}, lats[5] = {45.04, 45.03, 45.02, 45.01, 45.0},
+    const double times[3] = {0, 1, 3}, depths[4] = {0, 10, 30, 60},
+                 lats[5] = {45.04, 45.03, 45.02, 45.01, 45.0},
                  lons[6] = {-10.0, -9.99, -9.98, -9.97, -9.96, -9.95};
     double zvals[4];
-    for (int k = 0; k < 4; ++k) zvals[k] = std::strcmp(positive, "up") == 0 ? -depths[k] : depths[k];
+    for (int k = 0; k < 4; ++k)
+        zvals[k] = std::strcmp(positive, "up") == 0 ? -depths[k] : depths[k];
     nc_put_var_double(nc, vt, times);
     nc_put_var_double(nc, vz, zvals);
     nc_put_var_double(nc, vy, lats);
@@ -225,7 +235,8 @@ std::string write_linear_file(const char *positive) {
         for (int k = 0; k < 4; ++k)
             for (int j = 0; j < 5; ++j)
                 for (int i = 0; i < 6; ++i) {
-                    const double val = 0.1 + 0.01 * i + 0.002 * depths[k] + 0.01 * times[t] - 0.02 * j;
+                    const double val =
+                        0.1 + 0.01 * i + 0.002 * depths[k] + 0.01 * times[t] - 0.02 * j;
                     const size_t idx = static_cast<size_t>(((t * 4 + k) * 5 + j) * 6 + i);
                     u[idx] = static_cast<short>(std::lround((val - offset) / scale));
                     v[idx] = static_cast<short>(std::lround((-val - offset) / scale));
@@ -335,8 +346,8 @@ TEST(CsvGrid, ReadsAGzSimStyleFile) {
             for (int z = 0; z >= -10; z -= 10)
                 for (int y = 0; y <= 100; y += 100)
                     for (int x = 0; x <= 100; x += 100)
-                        o << t * 60 << "," << x << "," << y << "," << z << "," << 0.001 * x + 0.01 * t << ","
-                          << 0.002 * y - 0.01 * z << ",0\n";
+                        o << t * 60 << "," << x << "," << y << "," << z << ","
+                          << 0.001 * x + 0.01 * t << "," << 0.002 * y - 0.01 * z << ",0\n";
     }
     CsvGridReader r(f.string(), {}, 0.0);
     GriddedCurrent g(std::make_unique<CsvGridReader>(f.string(), CsvColumns{}, 0.0), GridOptions{});
@@ -350,6 +361,7 @@ TEST(CsvGrid, ReadsAGzSimStyleFile) {
         CsvGridReader rb(bad.string(), {}, 0.0);
         FAIL();
     } catch (const undertow::Error &e) {
-        EXPECT_NE(std::string(e.what()).find("line 2, column 'flow_x'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("line 2, column 'flow_x'"), std::string::npos)
+            << e.what();
     }
 }

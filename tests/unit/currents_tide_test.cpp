@@ -14,9 +14,9 @@ using namespace undertow::currents;
 TEST(Tides, ConstituentPeriodsMatchTheTables) {
     // physics.md section 2, hours.
     const std::pair<const char *, double> periods[] = {
-        {"M2", 12.4206012}, {"S2", 12.0}, {"N2", 12.6583475}, {"K2", 11.9672361},
+        {"M2", 12.4206012}, {"S2", 12.0},       {"N2", 12.6583475}, {"K2", 11.9672361},
         {"K1", 23.9344721}, {"O1", 25.8193417}, {"P1", 24.0658877}, {"Q1", 26.8683505},
-        {"M4", 6.2103006}, {"MS4", 6.1033393}, {"M6", 4.1402004}};
+        {"M4", 6.2103006},  {"MS4", 6.1033393}, {"M6", 4.1402004}};
     for (const auto &[name, hours] : periods) {
         const Constituent *c = find_constituent(name);
         ASSERT_NE(c, nullptr) << name;
@@ -29,7 +29,8 @@ TEST(Tides, AstronomicalArgumentAdvancesAtTheConstituentSpeed) {
     const double t0 = *parse_iso8601_utc("2017-01-01T00:00:00Z");
     for (const char *name : {"M2", "K1", "O1", "S2", "N2"}) {
         const Constituent *c = find_constituent(name);
-        double v0 = astronomical_argument_deg(*c, t0), v1 = astronomical_argument_deg(*c, t0 + 3600.0);
+        double v0 = astronomical_argument_deg(*c, t0),
+               v1 = astronomical_argument_deg(*c, t0 + 3600.0);
         double d = std::fmod(v1 - v0 + 720.0, 360.0);
         EXPECT_NEAR(d, std::fmod(c->speed_deg_per_hour, 360.0), 1e-6) << name;
     }
@@ -73,7 +74,9 @@ TEST(Tides, LeastSquaresRecoversKnownConstituents) {
     const double amp[] = {0.9, 0.3, 0.18, 0.25, 0.15, 0.04}, pha[] = {40, 75, 20, 200, 170, 300};
     TideParams p;
     p.mean_u = 0.05;
-    for (int i = 0; i < 6; ++i) p.components.push_back({find_constituent(names[i]), amp[i], pha[i], 0.5 * amp[i], pha[i] + 90});
+    for (int i = 0; i < 6; ++i)
+        p.components.push_back(
+            {find_constituent(names[i]), amp[i], pha[i], 0.5 * amp[i], pha[i] + 90});
     TidalCurrent tide(p);
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> jitter(-600, 600);
@@ -166,8 +169,10 @@ TEST(Station, InterpolatesAndRefusesLongGaps) {
 }
 
 TEST(Station, MalformedFilesAreNamedErrors) {
-    const std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/undertow_bad_station.json";
-    for (const char *body : {"{\"s\": {\"1\": 2", "[1,2]", "{\"s\": {\"abc\": 1}, \"d\": {}}", "{\"s\": {}, \"d\": {}}"}) {
+    const std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
+                             "/undertow_bad_station.json";
+    for (const char *body : {"{\"s\": {\"1\": 2", "[1,2]", "{\"s\": {\"abc\": 1}, \"d\": {}}",
+                             "{\"s\": {}, \"d\": {}}"}) {
         FILE *f = std::fopen(path.c_str(), "w");
         std::fputs(body, f);
         std::fclose(f);
@@ -175,7 +180,8 @@ TEST(Station, MalformedFilesAreNamedErrors) {
             read_noaa_station_json(path);
             FAIL() << body;
         } catch (const undertow::Error &e) {
-            EXPECT_NE(std::string(e.what()).find("undertow_bad_station.json"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("undertow_bad_station.json"), std::string::npos)
+                << e.what();
         }
     }
 }

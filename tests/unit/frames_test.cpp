@@ -15,24 +15,36 @@ TEST(Frames, EnuNedAxesMapAsDocumented) {
     const double east[3] = {1, 0, 0}, north[3] = {0, 1, 0}, up[3] = {0, 0, 1};
     double o[3];
     env_enu_to_ned(east, o);
-    EXPECT_EQ(o[0], 0); EXPECT_EQ(o[1], 1); EXPECT_EQ(o[2], 0);
+    EXPECT_EQ(o[0], 0);
+    EXPECT_EQ(o[1], 1);
+    EXPECT_EQ(o[2], 0);
     env_enu_to_ned(north, o);
-    EXPECT_EQ(o[0], 1); EXPECT_EQ(o[1], 0); EXPECT_EQ(o[2], 0);
+    EXPECT_EQ(o[0], 1);
+    EXPECT_EQ(o[1], 0);
+    EXPECT_EQ(o[2], 0);
     env_enu_to_ned(up, o);
-    EXPECT_EQ(o[0], 0); EXPECT_EQ(o[1], 0); EXPECT_EQ(o[2], -1);
+    EXPECT_EQ(o[0], 0);
+    EXPECT_EQ(o[1], 0);
+    EXPECT_EQ(o[2], -1);
     const double left[3] = {0, 1, 0};
     env_flu_to_frd(left, o);
-    EXPECT_EQ(o[0], 0); EXPECT_EQ(o[1], -1); EXPECT_EQ(o[2], 0);
+    EXPECT_EQ(o[0], 0);
+    EXPECT_EQ(o[1], -1);
+    EXPECT_EQ(o[2], 0);
 }
 
 TEST(Frames, ConversionsAreInvolutionsAndAliasSafe) {
     double v[3] = {0.3, -1.2, 4.5};
     env_enu_to_ned(v, v);
     env_ned_to_enu(v, v);
-    EXPECT_EQ(v[0], 0.3); EXPECT_EQ(v[1], -1.2); EXPECT_EQ(v[2], 4.5);
+    EXPECT_EQ(v[0], 0.3);
+    EXPECT_EQ(v[1], -1.2);
+    EXPECT_EQ(v[2], 4.5);
     env_flu_to_frd(v, v);
     env_frd_to_flu(v, v);
-    EXPECT_EQ(v[0], 0.3); EXPECT_EQ(v[1], -1.2); EXPECT_EQ(v[2], 4.5);
+    EXPECT_EQ(v[0], 0.3);
+    EXPECT_EQ(v[1], -1.2);
+    EXPECT_EQ(v[2], 4.5);
 }
 
 // For any attitude, rotating a body vector in ENU/FLU and converting must
@@ -55,7 +67,8 @@ TEST(Frames, QuaternionConversionCommutesWithRotation) {
 
         double v_frd[3];
         env_flu_to_frd(v_flu, v_frd);
-        Eigen::Vector3d w_ned2 = to_eigen(q_ned_frd) * Eigen::Vector3d(v_frd[0], v_frd[1], v_frd[2]);
+        Eigen::Vector3d w_ned2 =
+            to_eigen(q_ned_frd) * Eigen::Vector3d(v_frd[0], v_frd[1], v_frd[2]);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(w_ned[k], w_ned2[k], 1e-12);
 
         double back[4];

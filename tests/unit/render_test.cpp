@@ -15,7 +15,9 @@ namespace {
 struct Image {
     int w = 0, h = 0;
     std::vector<unsigned char> rgba;
-    const unsigned char *at(int x, int y) const { return &rgba[static_cast<size_t>((y * w + x) * 4)]; }
+    const unsigned char *at(int x, int y) const {
+        return &rgba[static_cast<size_t>((y * w + x) * 4)];
+    }
 };
 
 Image read_png(const std::string &path) {

@@ -21,7 +21,8 @@ VortexFieldParams config(const std::string &json) {
     return p;
 }
 
-std::vector<double> random_points(size_t n, uint64_t seed, double zmin = -120.0, double zmax = 0.0) {
+std::vector<double> random_points(size_t n, uint64_t seed, double zmin = -120.0,
+                                  double zmax = 0.0) {
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> h(-1000, 1000), z(zmin, zmax);
     std::vector<double> xyz;
@@ -78,7 +79,8 @@ TEST(VortexField, NoJumpAcrossLayersSurfaceDeepestLayerOrChangePeriods) {
         };
         // Layer boundaries, the surface (z = 0) and the deepest layer (z = -90).
         for (double z : {0.0, -10.0, -20.0, -50.0, -90.0}) {
-            double jump = max_jump(eval(f, 100.0, at_depth(z + eps)), eval(f, 100.0, at_depth(z - eps)));
+            double jump =
+                max_jump(eval(f, 100.0, at_depth(z + eps)), eval(f, 100.0, at_depth(z - eps)));
             EXPECT_LT(jump, 1e-7) << blend << " z = " << z;
         }
         // Change periods in smooth mode.
@@ -105,15 +107,16 @@ TEST(VortexField, SmoothBlendHasAContinuousDepthDerivative) {
         return worst;
     };
     const double smooth = slope_jump(VortexField(config(R"({"seed": 2})")));
-    const double linear = slope_jump(VortexField(config(R"({"seed": 2, "vertical_blend": "linear"})")));
-    EXPECT_LT(smooth, 1e-5);        // C1: left and right slopes agree (1/s)
+    const double linear =
+        slope_jump(VortexField(config(R"({"seed": 2, "vertical_blend": "linear"})")));
+    EXPECT_LT(smooth, 1e-5);         // C1: left and right slopes agree (1/s)
     EXPECT_GT(linear, 100 * smooth); // the seed's linear blend has kinks
 }
 
 TEST(VortexField, AboveTheSurfaceAndBelowTheDeepestLayerHoldTheEndLayers) {
     VortexField f(config(R"({"seed": 8})"));
-    std::vector<double> p = {120, -40, 0.0, 120, -40, 25.0, 120, -40, -90.0, 120, -40, -4000.0,
-                             120, -40, -1e300};
+    std::vector<double> p = {120,   -40, 0.0, 120,     -40, 25.0, 120,   -40,
+                             -90.0, 120, -40, -4000.0, 120, -40,  -1e300};
     std::vector<double> u = eval(f, 10.0, p);
     EXPECT_EQ(u[0], u[3]);
     EXPECT_EQ(u[1], u[4]);
@@ -138,7 +141,8 @@ TEST(VortexField, SameSeedSameBitsAnyBatchSplitAndQueryOrder) {
             for (size_t i = 0; i < 1000; i += 37) {
                 double one[3];
                 b.velocity(times[k], std::span<const double>(pts.data() + 3 * i, 3), one);
-                EXPECT_EQ(std::memcmp(one, ref.data() + 3 * i, sizeof one), 0) << mode << " t=" << times[k];
+                EXPECT_EQ(std::memcmp(one, ref.data() + 3 * i, sizeof one), 0)
+                    << mode << " t=" << times[k];
             }
         }
     }
@@ -184,7 +188,8 @@ TEST(VortexField, SmoothModeHasABoundedRateOfChange) {
 TEST(VortexField, ForecastNoiseGrowsAsTheSeedSaysIsCappedAndCoherent) {
     const std::string base = R"({"seed": 3, "noise": {"enabled": )";
     VortexField clean(config(R"({"seed": 3})"));
-    VortexField noisy(config(base + R"(true, "correlation_length_m": 50, "correlation_time_s": 600}})"));
+    VortexField noisy(
+        config(base + R"(true, "correlation_length_m": 50, "correlation_time_s": 600}})"));
     std::vector<double> pts = random_points(4000, 31, -40.0, 0.0);
     std::vector<double> pred = eval(clean, 0.0, pts);
     EXPECT_EQ(max_jump(pred, eval(noisy, 0.0, pts)), 0.0); // no noise at the forecast time

@@ -51,8 +51,8 @@ Stats table_row(int vmin, int vmax, double scale, CirculationSign sign, int seed
     const double mean = sum / static_cast<double>(count);
     const double sd = std::sqrt(sum2 / static_cast<double>(count) - mean * mean);
     std::printf("vortices %d-%d, scale %.0f, %s: mean %.3f m/s, std %.3f m/s over %d seeds\n", vmin,
-                vmax, scale, sign == CirculationSign::Positive ? "all positive" : "random sign", mean,
-                sd, seeds);
+                vmax, scale, sign == CirculationSign::Positive ? "all positive" : "random sign",
+                mean, sd, seeds);
     return {mean, sd};
 }
 

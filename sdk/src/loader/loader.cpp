@@ -89,8 +89,8 @@ bool resolve(const std::string &name, std::string &out, std::string &tried) {
         size_t start = 0;
         while (start <= s.size()) {
             size_t colon = s.find(':', start);
-            std::string d = s.substr(start, colon == std::string::npos ? std::string::npos
-                                                                       : colon - start);
+            std::string d =
+                s.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
             if (!d.empty()) dirs.push_back(d);
             if (colon == std::string::npos) break;
             start = colon + 1;
@@ -265,9 +265,9 @@ ENV_EXPORT env_status undertow_env_create(undertow_plugin *plugin, const char *c
             } catch (...) {
             }
         }
-        return fail(why.empty() ? "undertow_env_create: env_create failed with status " +
-                                      std::to_string(st)
-                                : why);
+        return fail(why.empty()
+                        ? "undertow_env_create: env_create failed with status " + std::to_string(st)
+                        : why);
     }
     try {
         auto *e = new undertow_env{plugin, model};

@@ -17,7 +17,7 @@
 namespace undertow {
 
 class Config {
-public:
+  public:
     // Parses a JSON object, or an SDF <plugin> element when the first
     // non-blank character is '<'. Throws undertow::Error on malformed input.
     static Config parse(const std::string &text);
@@ -51,7 +51,7 @@ public:
     const nlohmann::json &raw() const { return *node_; }
     std::string path_of(const std::string &key) const;
 
-private:
+  private:
     struct State {
         nlohmann::json root;
         std::set<std::string> leaves;  // full paths read as values

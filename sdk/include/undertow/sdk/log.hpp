@@ -8,7 +8,7 @@
 namespace undertow {
 
 class Logger {
-public:
+  public:
     Logger() = default;
     explicit Logger(const env_host_callbacks *host) noexcept;
 
@@ -18,7 +18,7 @@ public:
     void info(const std::string &message) const noexcept { log(ENV_OK, message); }
     void warn(const std::string &message) const noexcept { log(ENV_WARNING, message); }
 
-private:
+  private:
     void *user_ = nullptr;
     env_log_fn fn_ = nullptr;
 };

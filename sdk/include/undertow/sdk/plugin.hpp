@@ -19,12 +19,12 @@ namespace undertow {
 // Thrown by model code for a failure with a status and a message; the
 // boundary turns it into the status and env_last_error's text.
 class Error : public std::runtime_error {
-public:
+  public:
     Error(env_status status, const std::string &message)
         : std::runtime_error(message), status_(status) {}
     env_status status() const noexcept { return status_; }
 
-private:
+  private:
     env_status status_;
 };
 
@@ -33,7 +33,7 @@ private:
 // n >= 1 points, all finite, interleaved xyz. Overrides must be safe to call
 // concurrently (they are const).
 class Model {
-public:
+  public:
     virtual ~Model() = default;
 
     virtual env_status current(double t, std::span<const double> xyz, std::span<double> uvw) const;
@@ -71,33 +71,33 @@ env_status wave_eval(env_model *model, double t, const env_body_state *body,
 } // namespace undertow
 
 // Defines the env.h entry points for one plugin library.
-#define UNDERTOW_PLUGIN(FACTORY, ID, VERSION, DESCRIPTION, CAPABILITIES)                          \
-    namespace {                                                                                  \
-    constexpr undertow::PluginDescription undertow_plugin_description_{                          \
-        ID, VERSION, DESCRIPTION, CAPABILITIES, ENV_INTERFACE_VERSION};                          \
-    }                                                                                            \
-    extern "C" {                                                                                 \
-    ENV_EXPORT env_status env_get_info(const env_loader_info *loader, env_plugin_info *info) {  \
-        return undertow::boundary::get_info(undertow_plugin_description_, loader, info);        \
-    }                                                                                            \
-    ENV_EXPORT env_status env_create(const char *config, const env_host_callbacks *host,        \
-                                     env_model **out_model) {                                    \
-        return undertow::boundary::create(&FACTORY, config, host, out_model);                   \
-    }                                                                                            \
-    ENV_EXPORT void env_destroy(env_model *model) { undertow::boundary::destroy(model); }       \
-    ENV_EXPORT const char *env_last_error(const env_model *model) {                             \
-        return undertow::boundary::last_error(model);                                           \
-    }                                                                                            \
-    ENV_EXPORT env_status env_current_eval(env_model *model, double t, size_t n,                \
-                                           const double *xyz, double *uvw) {                    \
-        return undertow::boundary::current_eval(model, t, n, xyz, uvw);                         \
-    }                                                                                            \
-    ENV_EXPORT env_status env_current_gradient(env_model *model, double t, size_t n,            \
-                                               const double *xyz, double *grad) {               \
-        return undertow::boundary::current_gradient(model, t, n, xyz, grad);                    \
-    }                                                                                            \
-    ENV_EXPORT env_status env_wave_eval(env_model *model, double t, const env_body_state *body, \
-                                        double wrench[6]) {                                      \
-        return undertow::boundary::wave_eval(model, t, body, wrench);                           \
-    }                                                                                            \
+#define UNDERTOW_PLUGIN(FACTORY, ID, VERSION, DESCRIPTION, CAPABILITIES)                           \
+    namespace {                                                                                    \
+    constexpr undertow::PluginDescription undertow_plugin_description_{                            \
+        ID, VERSION, DESCRIPTION, CAPABILITIES, ENV_INTERFACE_VERSION};                            \
+    }                                                                                              \
+    extern "C" {                                                                                   \
+    ENV_EXPORT env_status env_get_info(const env_loader_info *loader, env_plugin_info *info) {     \
+        return undertow::boundary::get_info(undertow_plugin_description_, loader, info);           \
+    }                                                                                              \
+    ENV_EXPORT env_status env_create(const char *config, const env_host_callbacks *host,           \
+                                     env_model **out_model) {                                      \
+        return undertow::boundary::create(&FACTORY, config, host, out_model);                      \
+    }                                                                                              \
+    ENV_EXPORT void env_destroy(env_model *model) { undertow::boundary::destroy(model); }          \
+    ENV_EXPORT const char *env_last_error(const env_model *model) {                                \
+        return undertow::boundary::last_error(model);                                              \
+    }                                                                                              \
+    ENV_EXPORT env_status env_current_eval(env_model *model, double t, size_t n,                   \
+                                           const double *xyz, double *uvw) {                       \
+        return undertow::boundary::current_eval(model, t, n, xyz, uvw);                            \
+    }                                                                                              \
+    ENV_EXPORT env_status env_current_gradient(env_model *model, double t, size_t n,               \
+                                               const double *xyz, double *grad) {                  \
+        return undertow::boundary::current_gradient(model, t, n, xyz, grad);                       \
+    }                                                                                              \
+    ENV_EXPORT env_status env_wave_eval(env_model *model, double t, const env_body_state *body,    \
+                                        double wrench[6]) {                                        \
+        return undertow::boundary::wave_eval(model, t, body, wrench);                              \
+    }                                                                                              \
     }
