@@ -50,12 +50,15 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
 
+if(UNDERTOW_BUILD_TESTS)
+  enable_testing() # before the folders, so that examples can add their tests
+endif()
+
 add_subdirectory(sdk)
 add_subdirectory(plugins)
 add_subdirectory(examples)
 add_subdirectory(meshes)
 
 if(UNDERTOW_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

@@ -1,2 +1,4 @@
 add_subdirectory(cli)
 add_subdirectory(figures)
+add_subdirectory(c)
+add_subdirectory(rust)

@@ -13,6 +13,9 @@ if(UNDERTOW_BUILD_FIGURES)
   target_link_libraries(render_test PRIVATE undertow_render)
   add_test(NAME figures_vortex_tool
            COMMAND undertow_figures vortex --quiet --json --out ${CMAKE_BINARY_DIR}/test-figures)
+  add_test(NAME figures_currents_tool
+           COMMAND undertow_figures currents --quiet --json --data-dir ${PROJECT_SOURCE_DIR}/../shared/data
+                   --out ${CMAKE_BINARY_DIR}/test-figures)
 endif()
 
 undertow_add_gtest(currents_test currents_time_test.cpp currents_grid_test.cpp currents_tide_test.cpp

@@ -1,0 +1,59 @@
+use std::sync::{Arc, Mutex};
+
+use undertow::{plugin_path, Outcome, Plugin};
+
+#[test]
+fn uniform_returns_its_vector_and_discards_bad_points() {
+    let p = Plugin::open(plugin_path("uniform")).unwrap();
+    assert_eq!(p.id, "undertow.uniform");
+    let m = p.create(r#"{"velocity": [0.5, -0.25, 0.0]}"#).unwrap();
+    let (v, o) = m.current(0.0, &[[1.0, 2.0, -3.0], [f64::NAN, 0.0, 0.0]]).unwrap();
+    assert_eq!(o, Outcome::Discard);
+    assert_eq!(v[0], [0.5, -0.25, 0.0]);
+    assert!(v[1][0].is_nan());
+    assert!(m.last_message().contains("non-finite"));
+}
+
+#[test]
+fn errors_carry_the_plugin_message() {
+    let p = Plugin::open(plugin_path("vortex")).unwrap();
+    let e = p.create(r#"{"vortices": 3}"#).err().unwrap();
+    assert_eq!(e.status, undertow_sys::ENV_ERROR);
+    assert!(e.message.contains("'vortices' is unknown"), "{}", e.message);
+    let m = p.create("{}").unwrap();
+    let e = m.current(f64::INFINITY, &[[0.0, 0.0, 0.0]]).err().unwrap();
+    assert!(e.message.contains("not finite"), "{}", e.message);
+    assert!(m.wave(0.0, &undertow_sys::env_body_state { orientation: [1.0, 0.0, 0.0, 0.0], ..Default::default() }).is_err());
+    assert!(Plugin::open("/no/such/plugin.so").is_err());
+}
+
+#[test]
+fn log_closure_lives_with_the_model_and_gradient_is_divergence_free() {
+    let lines = Arc::new(Mutex::new(Vec::<String>::new()));
+    let sink = lines.clone();
+    let p = Plugin::open(plugin_path("vortex")).unwrap();
+    let m = p
+        .create_with_log(r#"{"seed": 3}"#, Some(move |_level: i32, msg: &str| sink.lock().unwrap().push(msg.to_string())))
+        .unwrap();
+    assert!(lines.lock().unwrap().iter().any(|l| l.contains("vortex field")));
+    let g = m.current_gradient(10.0, &[[15.0, -40.0, -5.0], [300.0, 200.0, -30.0]]).unwrap();
+    for row in g {
+        assert_eq!(row[0] + row[3], 0.0);
+    }
+}
+
+#[test]
+fn a_model_is_shared_across_threads() {
+    let p = Plugin::open(plugin_path("vortex")).unwrap();
+    let m = Arc::new(p.create("{}").unwrap());
+    let reference = m.current(5.0, &[[100.0, 50.0, -5.0]]).unwrap().0;
+    let handles: Vec<_> = (0..4)
+        .map(|_| {
+            let m = m.clone();
+            std::thread::spawn(move || m.current(5.0, &[[100.0, 50.0, -5.0]]).unwrap().0)
+        })
+        .collect();
+    for h in handles {
+        assert_eq!(h.join().unwrap(), reference);
+    }
+}
