@@ -22,3 +22,6 @@ undertow_add_gtest(currents_test currents_time_test.cpp currents_grid_test.cpp c
                    currents_compose_test.cpp)
 target_link_libraries(currents_test PRIVATE undertow_currents_model PkgConfig::NETCDF Eigen3::Eigen)
 target_compile_definitions(currents_test PRIVATE UNDERTOW_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+undertow_add_gtest(meshes_test meshes_test.cpp)
+target_link_libraries(meshes_test PRIVATE undertow_mesh_bodies)
