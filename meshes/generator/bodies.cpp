@@ -50,7 +50,8 @@ Soup fin(const FinSpec &f, int chord_points, int span_points) {
     for (int i = 0; i <= chord_points; ++i) {
         const double u = 0.5 * (1 - std::cos(kPi * i / chord_points));
         const double yt = 5 * f.thickness * f.chord *
-                          (0.2969 * std::sqrt(u) - 0.1260 * u - 0.3516 * u * u + 0.2843 * u * u * u - 0.1036 * u * u * u * u);
+                          (0.2969 * std::sqrt(u) - 0.1260 * u - 0.3516 * u * u +
+                           0.2843 * u * u * u - 0.1036 * u * u * u * u);
         sec.push_back({u * f.chord, yt});
     }
     std::vector<std::array<double, 2>> ring; // around the section: upper side forward, lower back
@@ -77,7 +78,7 @@ Soup fin(const FinSpec &f, int chord_points, int span_points) {
         return P3{x_le - f.chord / 2, s * er[1], s * er[2]};
     };
     for (size_t m = 0; m < M; ++m) {
-        out.add(centre(0), P(0, m), P(0, m + 1));                         // faces -span
+        out.add(centre(0), P(0, m), P(0, m + 1));                               // faces -span
         out.add(centre(span_points), P(span_points, m + 1), P(span_points, m)); // faces +span
     }
     if (out.volume() < 0)
@@ -123,7 +124,8 @@ Remus remus100(int around) {
 
 Soup cylinder(double radius, double length, int around, int stations) {
     std::vector<double> x, r;
-    for (int i = 0; i <= stations; ++i) x.push_back(-length / 2 + length * i / stations), r.push_back(radius);
+    for (int i = 0; i <= stations; ++i)
+        x.push_back(-length / 2 + length * i / stations), r.push_back(radius);
     return revolve(x, r, around);
 }
 
@@ -137,6 +139,8 @@ Soup prolate_spheroid(double a, double b, int around, int stations) {
     return revolve(x, r, around);
 }
 
-Soup sphere(double radius, int around, int stations) { return prolate_spheroid(radius, radius, around, stations); }
+Soup sphere(double radius, int around, int stations) {
+    return prolate_spheroid(radius, radius, around, stations);
+}
 
 } // namespace undertow::meshes

@@ -15,17 +15,17 @@ namespace undertow::meshes {
 Soup revolve(const std::vector<double> &x, const std::vector<double> &r, int around);
 
 struct FinSpec {
-    double angle_deg;  // 0: +y (starboard plane is 180), 90: +z
-    double x_mid;      // mid-chord, body x
-    double root_r;     // radial start (inside the hull)
+    double angle_deg; // 0: +y (starboard plane is 180), 90: +z
+    double x_mid;     // mid-chord, body x
+    double root_r;    // radial start (inside the hull)
     double span, chord;
-    double thickness;  // NACA 00xx thickness ratio
+    double thickness; // NACA 00xx thickness ratio
 };
 Soup fin(const FinSpec &f, int chord_points, int span_points);
 
 struct Remus {
     Soup hull, fins;
-    double cb_from_nose; // m aft of the nose face: the body origin
+    double cb_from_nose;                       // m aft of the nose face: the body origin
     std::vector<double> station_xi, station_r; // the hull's rings
 };
 Remus remus100(int around = 72);

@@ -10,7 +10,7 @@ namespace undertow::meshes {
 struct Remus100 {
     static constexpr double a = 0.191, a_off = 0.0165, b = 0.654, c = 0.541, c_off = 0.0368;
     static constexpr double n = 2.0, theta = 0.436, d = 0.191;
-    static constexpr double l_f = a - a_off + b;     // end of the parallel mid-body, from the nose
+    static constexpr double l_f = a - a_off + b;      // end of the parallel mid-body, from the nose
     static constexpr double length = l_f + c - c_off; // nose face to tail face
 
     // Section radius at xi metres aft of the nose face.

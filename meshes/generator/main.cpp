@@ -32,9 +32,12 @@ int main(int argc, char **argv) {
             {"remus100.stl", all, "REMUS 100, Myring hull (Prestero 2001) and four fins"},
             {"remus100_hull.stl", r.hull, "REMUS 100 hull without fins"},
             {"cylinder.stl", cylinder(0.0955, 2.0, 96, 40), "cylinder r 0.0955 m, length 2 m"},
-            {"spheroid_4.stl", prolate_spheroid(0.4, 0.1, 96, 80), "prolate spheroid a/b = 4, b = 0.1 m"},
-            {"spheroid_8.stl", prolate_spheroid(0.8, 0.1, 96, 120), "prolate spheroid a/b = 8, b = 0.1 m"},
-            {"spheroid_16.stl", prolate_spheroid(1.6, 0.1, 96, 160), "prolate spheroid a/b = 16, b = 0.1 m"},
+            {"spheroid_4.stl", prolate_spheroid(0.4, 0.1, 96, 80),
+             "prolate spheroid a/b = 4, b = 0.1 m"},
+            {"spheroid_8.stl", prolate_spheroid(0.8, 0.1, 96, 120),
+             "prolate spheroid a/b = 8, b = 0.1 m"},
+            {"spheroid_16.stl", prolate_spheroid(1.6, 0.1, 96, 160),
+             "prolate spheroid a/b = 16, b = 0.1 m"},
             {"sphere.stl", sphere(0.1, 96, 64), "sphere r 0.1 m"},
         };
         if (json) std::printf("{\"remus_cb_from_nose_m\": %.6f, \"meshes\": [", r.cb_from_nose);
@@ -42,8 +45,10 @@ int main(int argc, char **argv) {
         for (const Item &it : items) {
             write_binary_stl(it.soup, out + "/" + it.name, std::string("undertow: ") + it.what);
             if (json)
-                std::printf("%s{\"file\": \"%s\", \"triangles\": %zu, \"volume_m3\": %.7f, \"area_m2\": %.6f}",
-                            first ? "" : ", ", it.name, it.soup.tris.size(), it.soup.volume(), it.soup.area());
+                std::printf("%s{\"file\": \"%s\", \"triangles\": %zu, \"volume_m3\": %.7f, "
+                            "\"area_m2\": %.6f}",
+                            first ? "" : ", ", it.name, it.soup.tris.size(), it.soup.volume(),
+                            it.soup.area());
             else
                 std::printf("%-18s %7zu triangles, volume %.6f m^3, area %.5f m^2\n", it.name,
                             it.soup.tris.size(), it.soup.volume(), it.soup.area());

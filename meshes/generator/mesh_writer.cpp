@@ -46,10 +46,12 @@ void write_binary_stl(const Soup &s, const std::string &path, const std::string 
         P3 nrm = cross(sub(t[1], t[0]), sub(t[2], t[0]));
         const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
         float rec[12];
-        for (int k = 0; k < 3; ++k) rec[k] = len > 0 ? static_cast<float>(nrm[static_cast<size_t>(k)] / len) : 0.0f;
+        for (int k = 0; k < 3; ++k)
+            rec[k] = len > 0 ? static_cast<float>(nrm[static_cast<size_t>(k)] / len) : 0.0f;
         for (int v = 0; v < 3; ++v)
             for (int k = 0; k < 3; ++k)
-                rec[3 + 3 * v + k] = static_cast<float>(t[static_cast<size_t>(v)][static_cast<size_t>(k)]);
+                rec[3 + 3 * v + k] =
+                    static_cast<float>(t[static_cast<size_t>(v)][static_cast<size_t>(k)]);
         out.write(reinterpret_cast<const char *>(rec), sizeof rec);
         const uint16_t attr = 0;
         out.write(reinterpret_cast<const char *>(&attr), 2);

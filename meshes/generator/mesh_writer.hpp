@@ -15,7 +15,7 @@ struct Soup {
 
     void add(const P3 &a, const P3 &b, const P3 &c) { tris.push_back({a, b, c}); }
     void append(const Soup &o) { tris.insert(tris.end(), o.tris.begin(), o.tris.end()); }
-    double volume() const;    // divergence theorem
+    double volume() const; // divergence theorem
     double area() const;
 };
 

@@ -25,3 +25,6 @@ target_compile_definitions(currents_test PRIVATE UNDERTOW_DATA_DIR="${PROJECT_SO
 
 undertow_add_gtest(meshes_test meshes_test.cpp)
 target_link_libraries(meshes_test PRIVATE undertow_mesh_bodies)
+
+undertow_add_gtest(waves_test linear_wave_test.cpp)
+target_link_libraries(waves_test PRIVATE undertow_waves_model)

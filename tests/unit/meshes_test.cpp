@@ -39,20 +39,25 @@ std::vector<P3> stl_vertices(const fs::path &p) {
 } // namespace
 
 TEST(Meshes, RebuildingWritesTheCommittedBytes) {
-    const fs::path out = fs::temp_directory_path() / ("undertow_meshes_" + std::to_string(getpid()));
+    const fs::path out =
+        fs::temp_directory_path() / ("undertow_meshes_" + std::to_string(getpid()));
     fs::create_directories(out);
     Remus r = remus100();
     Soup all = r.hull;
     all.append(r.fins);
-    write_binary_stl(all, (out / "remus100.stl").string(), "undertow: REMUS 100, Myring hull (Prestero 2001) and four fins");
-    write_binary_stl(r.hull, (out / "remus100_hull.stl").string(), "undertow: REMUS 100 hull without fins");
+    write_binary_stl(all, (out / "remus100.stl").string(),
+                     "undertow: REMUS 100, Myring hull (Prestero 2001) and four fins");
+    write_binary_stl(r.hull, (out / "remus100_hull.stl").string(),
+                     "undertow: REMUS 100 hull without fins");
     for (const char *f : {"remus100.stl", "remus100_hull.stl"})
-        EXPECT_EQ(bytes(out / f), bytes(fs::path(UNDERTOW_SOURCE_DIR) / "meshes" / f)) << f << " differs from a rebuild";
+        EXPECT_EQ(bytes(out / f), bytes(fs::path(UNDERTOW_SOURCE_DIR) / "meshes" / f))
+            << f << " differs from a rebuild";
     fs::remove_all(out);
 }
 
 TEST(Meshes, RemusHullRadiiFollowTheMyringProfile) {
-    const std::vector<P3> v = stl_vertices(fs::path(UNDERTOW_SOURCE_DIR) / "meshes/remus100_hull.stl");
+    const std::vector<P3> v =
+        stl_vertices(fs::path(UNDERTOW_SOURCE_DIR) / "meshes/remus100_hull.stl");
     Remus r = remus100();
     double worst = 0;
     size_t checked = 0;
@@ -66,7 +71,7 @@ TEST(Meshes, RemusHullRadiiFollowTheMyringProfile) {
     EXPECT_GT(checked, 10000u);
     EXPECT_LT(worst, 0.005); // the bound; float storage gives about 1e-6
     EXPECT_LT(worst, 1e-5);
-    EXPECT_NEAR(Remus100::radius(0.0), 0.0388, 1e-4);            // nose face
+    EXPECT_NEAR(Remus100::radius(0.0), 0.0388, 1e-4);              // nose face
     EXPECT_NEAR(Remus100::radius(Remus100::length), 0.0162, 1e-4); // tail face
 }
 
@@ -77,7 +82,8 @@ TEST(Meshes, VolumesAndCentreOfBuoyancy) {
     const double fins = r.fins.volume() / r.hull.volume();
     EXPECT_GT(fins, 0.005);
     EXPECT_LT(fins, 0.009);
-    EXPECT_NEAR(cylinder(0.0955, 2.0, 96, 40).volume(), M_PI * 0.0955 * 0.0955 * 2.0, 0.005 * 0.0573);
+    EXPECT_NEAR(cylinder(0.0955, 2.0, 96, 40).volume(), M_PI * 0.0955 * 0.0955 * 2.0,
+                0.005 * 0.0573);
     for (double a : {0.4, 0.8, 1.6}) {
         const double exact = 4.0 / 3.0 * M_PI * a * 0.01;
         EXPECT_NEAR(prolate_spheroid(a, 0.1, 96, 80).volume(), exact, 0.005 * exact) << a;

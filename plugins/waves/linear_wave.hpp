@@ -1,0 +1,57 @@
+// Linear (Airy) waves in water of depth h, with the conventions of
+// physics.md section 1: world ENU, z = 0 at the mean surface, the wave
+// travels towards `direction` (rad, counter-clockwise from east), and with
+// θ = ω t - k (x cos β + y sin β) the elevation is η = A cos θ.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+namespace undertow::waves {
+
+inline constexpr double kGravity = 9.81;
+
+// Wave number k (1/m) for angular frequency ω (rad/s) in depth h (m; an
+// infinite or non-positive h means deep water), from ω² = g k tanh(k h) by
+// Newton's method from max(ω²/g, ω/sqrt(g h)). Throws std::domain_error for
+// ω <= 0 or non-finite input.
+double wave_number(double omega, double depth, double g = kGravity);
+
+// ω_e = ω - k U cos β for a body moving at U along its x axis, β the wave
+// heading relative to that axis (0 following seas, π head seas).
+inline double encounter_frequency(double omega, double k, double speed, double heading) {
+    return omega - k * speed * std::cos(heading);
+}
+
+struct RegularWave {
+    double amplitude;   // A, m
+    double omega;       // absolute frequency, rad/s
+    double direction;   // β in the world, rad
+    double depth;       // h, m (infinity for deep water)
+    double phase = 0.0; // added to θ, rad
+    double g = kGravity;
+    double k = 0.0; // filled by make()
+
+    static RegularWave make(double amplitude, double omega, double direction, double depth,
+                            double phase = 0.0);
+
+    double theta(double x, double y, double t) const {
+        return omega * t - k * (x * std::cos(direction) + y * std::sin(direction)) + phase;
+    }
+    // cosh k(z+h)/cosh kh and sinh k(z+h)/cosh kh, evaluated without overflow.
+    double C(double z) const;
+    double S(double z) const;
+
+    double elevation(double x, double y, double t) const {
+        return amplitude * std::cos(theta(x, y, t));
+    }
+    // Dynamic pressure ρ g A C(z) cos θ (Pa) for density rho.
+    double dynamic_pressure(double rho, double x, double y, double z, double t) const {
+        return rho * g * amplitude * C(z) * std::cos(theta(x, y, t));
+    }
+    // Orbital velocity and acceleration, world ENU.
+    std::array<double, 3> velocity(double x, double y, double z, double t) const;
+    std::array<double, 3> acceleration(double x, double y, double z, double t) const;
+};
+
+} // namespace undertow::waves
