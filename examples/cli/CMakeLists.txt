@@ -1,4 +1,4 @@
 add_executable(undertow_cli main.cpp)
 set_target_properties(undertow_cli PROPERTIES OUTPUT_NAME undertow)
 target_link_libraries(undertow_cli PRIVATE undertow nlohmann_json::nlohmann_json)
-add_dependencies(undertow_cli undertow_uniform undertow_vortex)
+add_dependencies(undertow_cli undertow_uniform undertow_vortex undertow_currents)

@@ -161,6 +161,8 @@ int cmd_demo(bool json) {
     } demos[] = {
         {"uniform", R"({"velocity": [0.25, -0.1, 0.0]})"},
         {"vortex", "{}"},
+        {"currents",
+         R"({"sources": [{"type": "tide", "mean": [0.05, 0.0], "constituents": [{"name": "M2", "u": [0.4, 30], "v": [0.1, 120]}]}, {"type": "vortex", "weight": 0.5}]})"},
     };
     std::vector<double> xyz = {0, 0, 0, 150, -80, -5, -420, 310, -15, 900, 900, -60};
     nlohmann::json all = nlohmann::json::array();
