@@ -32,3 +32,4 @@ undertow_fuzz_target(fuzz_eval SOURCES fuzz_eval.cpp LIBS undertow_headers
   CORPUS ${corpus}/eval DEPENDS undertow_uniform undertow_vortex undertow_currents)
 undertow_fuzz_target(fuzz_files SOURCES fuzz_files.cpp LIBS undertow_currents_model
   CORPUS ${corpus}/netcdf ${corpus}/csv ${corpus}/station)
+undertow_fuzz_target(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS undertow_waves_model CORPUS ${corpus}/mesh)

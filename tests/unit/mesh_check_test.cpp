@@ -1,0 +1,211 @@
+// Loading with assimp and checking, on the generated meshes (clean, known
+// answers) and on the three real, messy meshes in shared/meshes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "mesh_check.hpp"
+#include "mesh_loader.hpp"
+#include "undertow/sdk/plugin.hpp"
+
+using namespace undertow::waves;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string ours(const char *f) { return std::string(UNDERTOW_SOURCE_DIR) + "/meshes/" + f; }
+std::string shared(const char *f) { return std::string(UNDERTOW_SHARED_MESHES) + "/" + f; }
+
+std::string load_error(const std::string &path, const MeshFrame &frame = {}) {
+    try {
+        load_mesh(path, frame);
+    } catch (const undertow::Error &e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+TEST(MeshCheck, GeneratedRemusIsCleanWithItsVolumeAndCentre) {
+    TriangleMesh m = load_mesh(ours("remus100_hull.stl"));
+    MeshReport r = check_and_repair(m);
+    EXPECT_TRUE(r.watertight);
+    EXPECT_EQ(
+        r.duplicates + r.opposite_pairs + r.degenerate + r.parts_inverted + r.parts_reoriented, 0u);
+    EXPECT_EQ(r.parts, 1u);
+    EXPECT_NEAR(r.volume_m3, 0.03166, 0.005 * 0.03166);
+    EXPECT_NEAR(r.centre_of_buoyancy.x(), 0.0, 1e-3); // the mesh origin is the centre of buoyancy
+    EXPECT_EQ(r.messages.front(), "clean: closed, manifold, consistently oriented outwards");
+}
+
+TEST(MeshCheck, RemusWithFinsHasFiveClosedParts) {
+    TriangleMesh m = load_mesh(ours("remus100.stl"));
+    MeshReport r = check_and_repair(m);
+    EXPECT_EQ(r.parts, 5u);
+    EXPECT_EQ(r.closed_parts, 5u);
+    EXPECT_GT(r.volume_m3, 0.03166);
+}
+
+TEST(MeshCheck, InvertedNormalsAreFoundAndFlipped) {
+    TriangleMesh m = load_mesh(ours("sphere.stl"));
+    for (auto &f : m.faces) std::swap(f[1], f[2]);
+    // Flip half the faces of a second copy too: inconsistent orientation.
+    MeshReport r = check_and_repair(m);
+    EXPECT_EQ(r.parts_inverted, 1u);
+    EXPECT_NEAR(r.volume_m3, 4.0 / 3.0 * M_PI * 1e-3, 0.005 * 4.19e-3);
+    TriangleMesh n = load_mesh(ours("sphere.stl"));
+    for (size_t i = 0; i < n.faces.size(); i += 2) std::swap(n.faces[i][1], n.faces[i][2]);
+    MeshReport q = check_and_repair(n);
+    EXPECT_EQ(q.parts_reoriented, 1u);
+    EXPECT_TRUE(q.watertight);
+    EXPECT_NEAR(q.volume_m3, 4.0 / 3.0 * M_PI * 1e-3, 0.005 * 4.19e-3);
+}
+
+TEST(MeshCheck, AnInwardShellInsideAnotherIsACavity) {
+    TriangleMesh outer = load_mesh(ours("sphere.stl"));
+    const size_t nv = outer.vertices.size(), nf = outer.faces.size();
+    for (size_t i = 0; i < nv; ++i) outer.vertices.push_back(0.5 * outer.vertices[i]);
+    for (size_t f = 0; f < nf; ++f) {
+        auto t = outer.faces[f];
+        outer.faces.push_back({t[0] + static_cast<int>(nv), t[2] + static_cast<int>(nv),
+                               t[1] + static_cast<int>(nv)});
+    }
+    MeshReport r = check_and_repair(outer);
+    EXPECT_EQ(r.parts, 2u);
+    EXPECT_EQ(r.cavities, 1u);
+    EXPECT_EQ(r.parts_inverted, 0u);
+    EXPECT_NEAR(r.volume_m3, 4.0 / 3.0 * M_PI * (1e-3 - 1.25e-4), 0.005 * 3.7e-3);
+}
+
+TEST(MeshCheck, EcaA9DuplicatesAndSheetsAreFoundAndRemoved) {
+    TriangleMesh m = load_mesh(shared("eca_a9.stl"));
+    MeshReport r = check_and_repair(m);
+    // shared/meshes/README.md: 4452 triangles, 1878 distinct, 348 opposite
+    // pairs, volume near 0.077 m³. Distinct vertex sets here: 1877 proper
+    // faces plus 2 degenerate ones (the README's count by coordinates
+    // merges those two).
+    EXPECT_EQ(r.faces_in, 4452u);
+    EXPECT_EQ(r.faces_in - r.duplicates - r.opposite_pairs, 1879u);
+    EXPECT_EQ(r.degenerate, 2u);
+    EXPECT_EQ(r.opposite_pairs, 348u);
+    EXPECT_NEAR(r.volume_m3, 0.077, 0.002);
+    EXPECT_GT(r.non_manifold_edges, 0u);
+    EXPECT_FALSE(r.watertight);
+    bool said = false;
+    for (const auto &s : r.messages) said |= s.find("zero-thickness sheets") != std::string::npos;
+    EXPECT_TRUE(said);
+    const Eigen::Vector3d lo = m.min_corner(), hi = m.max_corner();
+    EXPECT_NEAR(lo.x(), -0.968, 0.01);
+    EXPECT_NEAR(hi.x(), 0.968, 0.01);
+    EXPECT_NEAR(hi.z(), 0.344, 0.01);
+}
+
+TEST(MeshCheck, LauvAndRexRovAreClosed) {
+    TriangleMesh l = load_mesh(shared("lauv_body.stl"));
+    MeshReport rl = check_and_repair(l);
+    EXPECT_EQ(rl.faces_in, 124u);
+    EXPECT_TRUE(rl.watertight);
+    EXPECT_NEAR(rl.volume_m3, 0.0106, 0.0006);
+    EXPECT_NEAR(l.min_corner().x(), -0.572, 0.002);
+    EXPECT_NEAR(l.max_corner().x(), 0.375, 0.002);
+    TriangleMesh x = load_mesh(shared("rexrov_no_props.stl"));
+    MeshReport rx = check_and_repair(x);
+    EXPECT_EQ(rx.faces_in, 288u);
+    EXPECT_TRUE(rx.watertight);
+    // The bottom slab (12 faces) is a free-standing box with inward normals:
+    // an authoring error, flipped. shared/meshes/README.md's "about 1.28 m³"
+    // is the signed sum before that repair: 1.576 + 2 x 0.048 - 0.389.
+    EXPECT_EQ(rx.parts_inverted, 1u);
+    EXPECT_EQ(rx.cavities, 0u);
+    EXPECT_NEAR(rx.volume_m3, 1.28 + 2 * 0.389, 0.01);
+    const Eigen::Vector3d size = x.max_corner() - x.min_corner();
+    EXPECT_NEAR(size.x(), 2.61, 0.02);
+    EXPECT_NEAR(size.y(), 1.51, 0.02);
+    EXPECT_NEAR(size.z(), 1.60, 0.02);
+}
+
+TEST(MeshLoad, UnitScaleAndAxisMapping) {
+    MeshFrame f;
+    f.unit_scale = 1000.0; // pretend the file is in km
+    f.forward_axis = "-y"; // mesh -y points forward
+    f.up_axis = "+x";
+    TriangleMesh m = load_mesh(ours("cylinder.stl"), f);
+    // The cylinder's axis (mesh x) is now body up; its length 2 m -> 2000 m.
+    const Eigen::Vector3d size = m.max_corner() - m.min_corner();
+    EXPECT_NEAR(size.z(), 2000.0, 1e-3);
+    EXPECT_NEAR(size.x(), 191.0, 0.5);
+    MeshReport r = check_and_repair(m);
+    EXPECT_TRUE(r.watertight);
+    EXPECT_EQ(r.parts_inverted, 0u); // a proper rotation keeps the normals outwards
+}
+
+TEST(MeshLoad, BadFilesAndFramesAreNamedErrors) {
+    const fs::path dir = fs::temp_directory_path() / ("undertow_mesh_" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "text.stl") << "this is not a mesh\n";
+    {
+        std::ifstream in(shared("lauv_body.stl"), std::ios::binary);
+        std::string b((std::istreambuf_iterator<char>(in)), {});
+        std::ofstream(dir / "cut.stl", std::ios::binary).write(b.data(), 500);
+    }
+    for (const char *f : {"text.stl", "cut.stl"}) {
+        const std::string e = load_error((dir / f).string());
+        EXPECT_NE(e.find(f), std::string::npos) << e;
+    }
+    EXPECT_NE(load_error("/no/mesh.stl").find("/no/mesh.stl"), std::string::npos);
+    MeshFrame bad;
+    bad.forward_axis = "+z";
+    EXPECT_NE(load_error(ours("sphere.stl"), bad).find("must differ"), std::string::npos);
+    bad.forward_axis = "north";
+    EXPECT_NE(load_error(ours("sphere.stl"), bad).find("\"north\""), std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST(MeshCheck, AMillionIdenticalFacesCollapseToOne) {
+    const fs::path p =
+        fs::temp_directory_path() / ("undertow_million_" + std::to_string(getpid()) + ".stl");
+    {
+        std::ofstream out(p, std::ios::binary);
+        char head[80] = {};
+        out.write(head, 80);
+        const uint32_t n = 1000000;
+        out.write(reinterpret_cast<const char *>(&n), 4);
+        const float rec[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+        const uint16_t attr = 0;
+        for (uint32_t i = 0; i < n; ++i) {
+            out.write(reinterpret_cast<const char *>(rec), sizeof rec);
+            out.write(reinterpret_cast<const char *>(&attr), 2);
+        }
+    }
+    TriangleMesh m = load_mesh(p.string());
+    MeshReport r = check_and_repair(m);
+    EXPECT_EQ(r.faces_in, 1000000u);
+    EXPECT_EQ(r.duplicates, 999999u);
+    EXPECT_EQ(r.faces_out, 1u);
+    EXPECT_EQ(r.open_edges, 3u);
+    EXPECT_FALSE(r.watertight);
+    fs::remove(p);
+}
+
+TEST(MeshLoad, NanVerticesAndBadPlyHeadersAreRefused) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("undertow_mesh_nan_" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "nan.stl")
+        << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex nan 0 0\n"
+           "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+    std::string e = load_error((dir / "nan.stl").string());
+    EXPECT_NE(e.find("nan.stl"), std::string::npos) << e;
+    // The header that made assimp loop forever (kept in tests/fuzz/corpus/mesh).
+    std::ofstream(dir / "hang.ply")
+        << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+           "end_he\xc3\x9f"
+           "ader\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    e = load_error((dir / "hang.ply").string());
+    EXPECT_NE(e.find("not a PLY keyword"), std::string::npos) << e;
+    fs::remove_all(dir);
+}
