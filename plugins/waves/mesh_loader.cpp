@@ -5,7 +5,6 @@
 #include <sys/stat.h>
 
 #include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <cerrno>
 #include <cmath>
@@ -54,22 +53,34 @@ bool ply_header_ok(const std::string &path, std::string &why) {
 }
 
 void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent,
-             std::vector<Eigen::Vector3d> &soup) {
+             std::vector<Eigen::Vector3d> &soup, int depth = 0) {
+    if (depth > 256) throw Error(ENV_ERROR, "the scene graph nests deeper than 256 nodes");
     const aiMatrix4x4 m = parent * node->mTransformation;
     for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+        if (!scene->mMeshes || node->mMeshes[i] >= scene->mNumMeshes) continue;
         const aiMesh *mesh = scene->mMeshes[node->mMeshes[i]];
-        if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+        if (!mesh || !mesh->mVertices || !mesh->mFaces) continue;
         for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace &face = mesh->mFaces[f];
-            if (face.mNumIndices != 3) continue;
-            for (unsigned k = 0; k < 3; ++k) {
-                if (face.mIndices[k] >= mesh->mNumVertices) continue;
-                const aiVector3D p = m * mesh->mVertices[face.mIndices[k]];
-                soup.emplace_back(p.x, p.y, p.z);
+            if (face.mNumIndices < 3 || !face.mIndices) continue; // points and lines carry no area
+            bool in_range = true;
+            for (unsigned k = 0; k < face.mNumIndices; ++k)
+                in_range &= face.mIndices[k] < mesh->mNumVertices;
+            if (!in_range) throw Error(ENV_ERROR, "a face refers to a vertex that does not exist");
+            const aiVector3D p0 = m * mesh->mVertices[face.mIndices[0]];
+            // A fan: exact for the convex polygons mesh files hold.
+            for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {
+                const aiVector3D p1 = m * mesh->mVertices[face.mIndices[k]];
+                const aiVector3D p2 = m * mesh->mVertices[face.mIndices[k + 1]];
+                soup.emplace_back(p0.x, p0.y, p0.z);
+                soup.emplace_back(p1.x, p1.y, p1.z);
+                soup.emplace_back(p2.x, p2.y, p2.z);
             }
         }
     }
-    for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], m, soup);
+    for (unsigned c = 0; c < node->mNumChildren; ++c)
+        if (node->mChildren && node->mChildren[c])
+            collect(scene, node->mChildren[c], m, soup, depth + 1);
 }
 
 } // namespace
@@ -100,11 +111,18 @@ TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
     Assimp::Importer importer;
     // Welding is done below by position; assimp's own would keep STL faces
     // apart because their normals differ.
-    const aiScene *scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+    // No post-processing: assimp's steps abort() on out-of-range face indices
+    // (a PLY found by fuzz_mesh), so indices are checked and polygons fanned
+    // into triangles here instead.
+    const aiScene *scene = importer.ReadFile(path, 0);
     if (!scene || !scene->mRootNode)
         throw fail(std::string("assimp: ") + importer.GetErrorString());
     std::vector<Eigen::Vector3d> soup;
-    collect(scene, scene->mRootNode, aiMatrix4x4(), soup);
+    try {
+        collect(scene, scene->mRootNode, aiMatrix4x4(), soup);
+    } catch (const Error &e) {
+        throw fail(e.what());
+    }
     if (soup.size() < 3) throw fail("no triangles");
     for (const auto &p : soup)
         if (!p.allFinite()) throw fail("a vertex is not finite");
