@@ -25,6 +25,12 @@ double Region::factor(const double p[3]) const {
     return f;
 }
 
+bool Region::unbounded() const {
+    for (int k = 0; k < 3; ++k)
+        if (std::isfinite(lo[k]) || std::isfinite(hi[k])) return false;
+    return true;
+}
+
 double TimeWindow::factor(double t) const {
     if (t < start_s || t > end_s) return 0.0;
     if (ramp_s <= 0) return 1.0;
@@ -43,6 +49,19 @@ void ComposedCurrent::eval(double t, std::span<const double> xyz, std::span<doub
     for (const Term &term : terms_) {
         const double wt = term.weight * term.window.factor(t);
         if (wt == 0.0) continue;
+        if (term.region.unbounded()) { // the common case: no copies, no gather
+            pu.assign(xyz.size(), 0.0);
+            pv.assign(n, 0);
+            term.source->eval(t, xyz, pu, pv);
+            for (size_t q = 0; q < n; ++q) {
+                if (!pv[q]) {
+                    valid[q] = 0;
+                    continue;
+                }
+                for (size_t k = 0; k < 3; ++k) uvw[3 * q + k] += wt * pu[3 * q + k];
+            }
+            continue;
+        }
         px.clear(), idx.clear(), fac.clear();
         for (size_t q = 0; q < n; ++q) {
             const double f = term.region.factor(&xyz[3 * q]);

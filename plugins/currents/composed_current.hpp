@@ -15,6 +15,7 @@ struct Region {
     double lo[3] = {-INFINITY, -INFINITY, -INFINITY}, hi[3] = {INFINITY, INFINITY, INFINITY};
     double taper_m = 0.0; // the weight ramps from 0 at an edge to 1 this far inside (C1)
     double factor(const double p[3]) const;
+    bool unbounded() const; // factor 1 everywhere
 };
 
 struct TimeWindow {

@@ -1,6 +1,7 @@
 #include "time_utc.hpp"
 
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,16 +9,6 @@
 namespace undertow::currents {
 
 namespace {
-
-// Days from 1970-01-01 to y-m-d in the proleptic Gregorian calendar.
-long long days_from_civil(long long y, unsigned m, unsigned d) {
-    y -= m <= 2;
-    const long long era = (y >= 0 ? y : y - 399) / 400;
-    const unsigned yoe = static_cast<unsigned>(y - era * 400);
-    const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-    const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-    return era * 146097 + static_cast<long long>(doe) - 719468;
-}
 
 std::string trim(const std::string &s) {
     size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
@@ -58,7 +49,11 @@ std::optional<double> parse_iso8601_utc(const std::string &raw) {
     if (mo < 1 || mo > 12 || d < 1 || d > 31 || h < 0 || h > 24 || mi < 0 || mi > 59 || sec < 0 ||
         sec >= 61)
         return std::nullopt;
-    const long long days = days_from_civil(y, static_cast<unsigned>(mo), static_cast<unsigned>(d));
+    const std::chrono::year_month_day date{std::chrono::year{y},
+                                           std::chrono::month{static_cast<unsigned>(mo)},
+                                           std::chrono::day{static_cast<unsigned>(d)}};
+    if (!date.ok()) return std::nullopt;
+    const long long days = std::chrono::sys_days{date}.time_since_epoch().count();
     return static_cast<double>(days) * 86400.0 + h * 3600.0 + mi * 60.0 + sec - offset_s;
 }
 
@@ -94,20 +89,12 @@ std::optional<CfTimeUnit> parse_cf_time_unit(const std::string &units) {
 std::string format_iso8601_utc(double unix_s) {
     // Beyond 30 million years the calendar arithmetic would overflow (found by fuzz_files).
     if (!(std::fabs(unix_s) <= 1e15)) return "(time out of range)";
-    long long total = static_cast<long long>(std::floor(unix_s));
-    long long days = total >= 0 ? total / 86400 : (total - 86399) / 86400;
-    long long rem = total - days * 86400;
-    // civil_from_days
-    days += 719468;
-    const long long era = (days >= 0 ? days : days - 146096) / 146097;
-    const unsigned doe = static_cast<unsigned>(days - era * 146097);
-    const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-    long long y = static_cast<long long>(yoe) + era * 400;
-    const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    const unsigned mp = (5 * doy + 2) / 153;
-    const unsigned d = doy - (153 * mp + 2) / 5 + 1;
-    const unsigned m = mp < 10 ? mp + 3 : mp - 9;
-    y += m <= 2;
+    const long long total = static_cast<long long>(std::floor(unix_s));
+    const long long days = total >= 0 ? total / 86400 : (total - 86399) / 86400;
+    const long long rem = total - days * 86400;
+    const std::chrono::year_month_day date{std::chrono::sys_days{std::chrono::days{days}}};
+    const long long y = static_cast<int>(date.year());
+    const unsigned m = static_cast<unsigned>(date.month()), d = static_cast<unsigned>(date.day());
     char buf[96];
     std::snprintf(buf, sizeof buf, "%04lld-%02u-%02uT%02lld:%02lld:%02lldZ", y, m, d, rem / 3600,
                   (rem / 60) % 60, rem % 60);

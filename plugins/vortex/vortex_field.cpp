@@ -307,11 +307,10 @@ void VortexField::gradient(double t, std::span<const double> xyz, std::span<doub
             const double speed = std::hypot(u, v);
             const double dsdx = speed > 0.0 ? (u * g[0] + v * g[2]) / speed : 0.0;
             const double dsdy = speed > 0.0 ? (u * g[1] + v * g[3]) / speed : 0.0;
-            const double g0 = g[0], g1 = g[1], g2v = g[2], g3 = g[3];
-            g[0] = g0 + rel_sigma * (dsdx * xi[0] + speed * dxi[0]);
-            g[1] = g1 + rel_sigma * (dsdy * xi[0] + speed * dxi[1]);
-            g[2] = g2v + rel_sigma * (dsdx * xi[1] + speed * dxi[2]);
-            g[3] = g3 + rel_sigma * (dsdy * xi[1] + speed * dxi[3]);
+            g[0] += rel_sigma * (dsdx * xi[0] + speed * dxi[0]);
+            g[1] += rel_sigma * (dsdy * xi[0] + speed * dxi[1]);
+            g[2] += rel_sigma * (dsdx * xi[1] + speed * dxi[2]);
+            g[3] += rel_sigma * (dsdy * xi[1] + speed * dxi[3]);
         }
         for (int c = 0; c < 4; ++c) grad[4 * q + static_cast<size_t>(c)] = g[c];
     }

@@ -14,6 +14,8 @@ TEST(TimeUtc, Iso8601) {
     EXPECT_DOUBLE_EQ(*parse_iso8601_utc("2024-10-28T03:00:00.25Z"), 1730084400.25);
     EXPECT_FALSE(parse_iso8601_utc("yesterday"));
     EXPECT_FALSE(parse_iso8601_utc("2024-13-01"));
+    EXPECT_FALSE(parse_iso8601_utc("2024-02-30")); // not a calendar day
+    EXPECT_EQ(*parse_iso8601_utc("2024-02-29"), 1709164800.0);
     EXPECT_EQ(format_iso8601_utc(1730084400.0), "2024-10-28T03:00:00Z");
 }
 
