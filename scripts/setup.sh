@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libtinyxml2-dev libnetcdf-dev netcdf-bin
   libgtest-dev libgmock-dev libbenchmark-dev abigail-tools
   libosmesa6-dev libfreetype-dev libpng-dev fonts-dejavu-core
-  cargo rustc librust-libloading-dev libassimp-dev
+  cargo rustc librust-libloading-dev libassimp-dev libembree-dev libmujoco-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,7 +1,12 @@
 find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
 
-# Wave physics and vehicle meshes, free of the ABI. The wave plugin itself
-# (strip theory on the mesh's sections) builds on this; see docs/waves.md.
-add_library(undertow_waves_model STATIC linear_wave.cpp triangle_mesh.cpp mesh_loader.cpp mesh_check.cpp)
+# Wave physics, vehicle meshes and strip theory, free of the ABI: the plugin,
+# mesh2forces and the tests build on it.
+add_library(undertow_waves_model STATIC
+  linear_wave.cpp triangle_mesh.cpp mesh_loader.cpp mesh_check.cpp
+  embree_solid.cpp section_slicer.cpp section_added_mass.cpp strip_model.cpp fin_placement.cpp
+  vehicle_body.cpp)
 target_include_directories(undertow_waves_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk PRIVATE assimp::assimp)
+target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk
+                      PRIVATE assimp::assimp embree)

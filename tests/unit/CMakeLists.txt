@@ -32,3 +32,8 @@ target_link_libraries(waves_test PRIVATE undertow_waves_model)
 undertow_add_gtest(mesh_check_test mesh_check_test.cpp)
 target_link_libraries(mesh_check_test PRIVATE undertow_waves_model)
 target_compile_definitions(mesh_check_test PRIVATE UNDERTOW_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
+
+undertow_add_gtest(strip_theory_test strip_theory_test.cpp)
+target_link_libraries(strip_theory_test PRIVATE undertow_waves_model undertow_mesh_bodies)
+target_compile_definitions(strip_theory_test PRIVATE UNDERTOW_MESHES="${PROJECT_SOURCE_DIR}/meshes"
+                           UNDERTOW_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")

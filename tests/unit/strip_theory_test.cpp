@@ -1,0 +1,275 @@
+// Slicing and the strip terms against the oracles of physics.md section 4:
+// the meshed circular cylinder's Froude-Krylov force (closed form with I1),
+// the circle's added mass, the long-wave C_m = 2, the Haskind damping of a
+// submerged circle, and Lamb's spheroid coefficients.
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "bodies.hpp"
+#include "body_profiles.hpp"
+#include "linear_wave.hpp"
+#include "mesh_writer.hpp"
+#include "section_added_mass.hpp"
+#include "vehicle_body.hpp"
+
+using namespace undertow::waves;
+namespace meshes = undertow::meshes;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+const std::string kMeshes = UNDERTOW_MESHES;
+
+std::string temp_stl(const meshes::Soup &s, const std::string &name) {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("undertow_strip_" + name + ".stl")).string();
+    meshes::write_binary_stl(s, path, name);
+    return path;
+}
+
+VehicleBody build(const std::string &path, int strips, Water water = {}, StripOptions o = {}) {
+    // Cutting and the panel solve are what the tests time: the panel solve
+    // only where a test asks for diffraction.
+    FinOptions fins;
+    return build_vehicle(path, MeshFrame{}, strips, fins, water, o);
+}
+
+// The closed form of physics.md section 4 for a circle of radius r centred at
+// depth f on a cylinder of length L centred at the origin, per m of amplitude.
+struct CylinderOracle {
+    double sway, heave;
+};
+CylinderOracle cylinder_fk(double rho, double r, double L, double f, double omega, double beta,
+                           double depth) {
+    const RegularWave w = RegularWave::make(1.0, omega, 0.0, depth);
+    const double k = w.k, kappa = k * std::fabs(std::cos(beta));
+    const double ring =
+        kappa > 0 ? 2 * kPi * r * std::cyl_bessel_i(1.0, kappa * r) / kappa : kPi * r * r;
+    const double along = kappa > 0 ? std::fabs(2 * std::sin(kappa * L / 2) / kappa) : L;
+    return {rho * 9.81 * k * std::fabs(std::sin(beta)) * w.C(-f) * ring * along,
+            rho * 9.81 * k * w.S(-f) * ring * along};
+}
+
+double phase_deg(std::complex<double> z) { return std::arg(z) * 180.0 / kPi; }
+
+} // namespace
+
+TEST(Slicing, CylinderSectionsAreCirclesWithOutwardNormals) {
+    VehicleBody v = build(kMeshes + "/cylinder.stl", 40);
+    ASSERT_EQ(v.sliced.sections.size(), 40u);
+    const double r = 0.0955, polygon = 96 / (2 * kPi) * std::sin(2 * kPi / 96); // area ratio
+    for (const Section &s : v.sliced.sections) {
+        ASSERT_EQ(s.contours.size(), 1u);
+        EXPECT_NEAR(s.area, kPi * r * r * polygon, 1e-9);
+        EXPECT_NEAR(s.centroid.norm(), 0.0, 1e-9);
+        for (const Panel &p : s.panels)
+            EXPECT_GT(p.normal.dot(p.midpoint()), 0.99 * p.midpoint().norm());
+    }
+    EXPECT_NEAR(v.sliced.x_max - v.sliced.x_min, 2.0, 1e-9);
+}
+
+TEST(Slicing, RemusHullRadiiFollowMyringAndFinsAreTheirOwnContours) {
+    StripOptions cut_only;
+    cut_only.diffraction = false;
+    VehicleBody v = build(kMeshes + "/remus100.stl", 200, Water{}, cut_only);
+    const double cb = 0.6058; // the body origin, m aft of the nose face (meshes.md)
+    int fin_sections = 0;
+    for (const Section &s : v.sliced.sections) {
+        double hull_area = 0;
+        int fins = 0;
+        for (const Contour &c : s.contours) {
+            if (c.appendage)
+                ++fins;
+            else
+                hull_area += c.area;
+        }
+        const double xi = cb - s.x;
+        const double r = meshes::Remus100::radius(xi);
+        // A 72-gon inscribed in the circle has 0.13 % less area; compare radii.
+        EXPECT_NEAR(std::sqrt(hull_area / kPi), r, 0.005 * r) << "at xi = " << xi;
+        if (fins) {
+            EXPECT_EQ(fins, 4) << "at xi = " << xi;
+            ++fin_sections;
+        }
+    }
+    EXPECT_GT(fin_sections, 5);
+    const auto &fins = v.model->fins();
+    ASSERT_EQ(fins.size(), 4u);
+    for (const Fin &f : fins) {
+        EXPECT_NEAR(f.position.x(), -0.66, 0.03);
+        // Stern planes lift vertically, rudders sideways.
+        const bool plane = std::fabs(f.position.y()) > std::fabs(f.position.z());
+        EXPECT_NEAR(std::fabs(plane ? f.normal.z() : f.normal.y()), 1.0, 1e-3);
+    }
+}
+
+TEST(AddedMass, CircleInInfiniteFluidIsRhoPiRSquared) {
+    VehicleBody v = build(kMeshes + "/cylinder.stl", 10);
+    const Eigen::Matrix2d a = v.model->section_added_mass()[5];
+    const double expect = 1025.0 * kPi * 0.0955 * 0.0955;
+    EXPECT_NEAR(a(0, 0), expect, 0.01 * expect);
+    EXPECT_NEAR(a(1, 1), expect, 0.01 * expect);
+    EXPECT_NEAR(a(0, 1), 0.0, 1e-6 * expect);
+}
+
+TEST(AddedMass, ConvergesWithPanelCount) {
+    // One 32-gon solved with more and more panels per side: successive
+    // results close in at least 1.6 times faster each doubling.
+    double last_a = 0, last_step = 1e9;
+    for (size_t total : {32u, 64u, 128u, 256u, 512u}) {
+        std::vector<Panel> panels;
+        const int n = 32;
+        for (int i = 0; i < n; ++i) {
+            Panel p;
+            p.a = {std::cos(2 * kPi * i / n), std::sin(2 * kPi * i / n)};
+            p.b = {std::cos(2 * kPi * (i + 1) / n), std::sin(2 * kPi * (i + 1) / n)};
+            p.length = (p.b - p.a).norm();
+            p.normal = Eigen::Vector2d((p.b - p.a).y(), -(p.b - p.a).x()) / p.length;
+            p.contour = 0;
+            panels.push_back(p);
+        }
+        const double a = section_added_mass(panels, 1.0, 100000, total)(0, 0);
+        if (total > 32) {
+            const double step = std::fabs(a - last_a);
+            EXPECT_LT(step, last_step / 1.6) << total;
+            last_step = step;
+        }
+        last_a = a;
+    }
+    // The 32-gon's added mass lies within its area's shortfall of ρπr².
+    EXPECT_NEAR(last_a / kPi, 1.0, 0.007);
+}
+
+struct FkCase {
+    double depth, f, omega, beta_deg;
+};
+
+class CylinderFroudeKrylov : public ::testing::TestWithParam<FkCase> {};
+
+TEST_P(CylinderFroudeKrylov, MatchesClosedFormInAmplitudeAndPhase) {
+    const FkCase c = GetParam();
+    StripOptions fk_only;
+    fk_only.diffraction = false;
+    static VehicleBody v = build(kMeshes + "/cylinder.stl", 200, Water{}, fk_only);
+    Water water{1025.0, 9.81, c.depth};
+    StripModel model(v.sliced, v.mesh, {}, water, fk_only);
+    WaveCondition w{c.omega, c.beta_deg * kPi / 180.0, 0.0, c.f};
+    const TransferTerms t = model.transfer(w);
+    const CylinderOracle o = cylinder_fk(1025.0, 0.0955, 2.0, c.f, c.omega, w.heading, c.depth);
+    const double polygon = 96 / (2 * kPi) * std::sin(2 * kPi / 96);
+    const double sway = std::abs(t.froude_krylov[1]) / polygon,
+                 heave = std::abs(t.froude_krylov[2]) / polygon;
+    EXPECT_NEAR(heave, o.heave, 0.01 * o.heave);
+    if (o.sway > 1e-9) {
+        EXPECT_NEAR(sway, o.sway, 0.01 * o.sway);
+    }
+    // The crest is over the origin: heave lags by 180°, sway leads by 90°.
+    // When 2 sin(κL/2)/κ changes sign the phase turns by 180°.
+    const double kappa = t.k * std::fabs(std::cos(w.heading));
+    const double flip = (kappa > 0 && std::sin(kappa * 1.0) < 0) ? 180.0 : 0.0;
+    EXPECT_NEAR(std::remainder(phase_deg(t.froude_krylov[2]) - 180.0 - flip, 360.0), 0.0, 0.5);
+    if (o.sway > 1e-9) {
+        EXPECT_NEAR(std::remainder(phase_deg(t.froude_krylov[1]) - 90.0 - flip, 360.0), 0.0, 0.5);
+    }
+    // The whole-mesh pressure integral agrees with the strips.
+    EXPECT_NEAR(std::abs(t.froude_krylov_3d[2] - t.froude_krylov[2]), 0.0,
+                0.01 * std::abs(t.froude_krylov[2]));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    DeepFiniteHeadings, CylinderFroudeKrylov,
+    ::testing::Values(FkCase{INFINITY, 0.5, 2.0, 90}, FkCase{INFINITY, 0.5, 4.0, 90},
+                      FkCase{3.0, 1.0, 2.0, 90}, FkCase{1.5, 0.5, 2.0, 90},
+                      FkCase{INFINITY, 0.5, 2.0, 30}, FkCase{INFINITY, 1.0, 3.0, 135},
+                      FkCase{3.0, 1.0, 2.0, 60}, FkCase{INFINITY, 0.5, 2.0, 180},
+                      FkCase{10.0, 2.0, 1.0, 0}));
+
+TEST(CylinderFroudeKrylov, ReproducesThePhysicsNotesTable) {
+    // physics.md section 4, N per m length per m amplitude, beam seas.
+    struct Row {
+        double depth, f, omega, sway, heave;
+    } rows[] = {{INFINITY, 0.5, 2, 95.81, 95.81},
+                {INFINITY, 0.5, 4, 207.89, 207.89},
+                {3, 1, 2, 91.37, 66.51},
+                {1.5, 0.5, 2, 139.85, 73.18}};
+    StripOptions fk_only;
+    fk_only.diffraction = false;
+    VehicleBody v = build(kMeshes + "/cylinder.stl", 100, Water{}, fk_only);
+    const double polygon = 96 / (2 * kPi) * std::sin(2 * kPi / 96);
+    for (const Row &r : rows) {
+        StripModel m(v.sliced, v.mesh, {}, Water{1025.0, 9.81, r.depth}, fk_only);
+        const TransferTerms t = m.transfer({r.omega, kPi / 2, 0.0, r.f});
+        EXPECT_NEAR(std::abs(t.froude_krylov[1]) / polygon / 2.0, r.sway, 0.005 * r.sway);
+        EXPECT_NEAR(std::abs(t.froude_krylov[2]) / polygon / 2.0, r.heave, 0.005 * r.heave);
+    }
+}
+
+TEST(CylinderFroudeKrylov, ConvergesWithMeshResolution) {
+    const CylinderOracle o = cylinder_fk(1025.0, 0.0955, 2.0, 0.5, 4.0, kPi / 2, INFINITY);
+    double last = 1;
+    for (int around : {8, 16, 32, 64}) {
+        StripOptions fk_only;
+        fk_only.diffraction = false;
+        VehicleBody v = build(
+            temp_stl(meshes::cylinder(0.0955, 2.0, around, 10), "fk" + std::to_string(around)), 20,
+            Water{}, fk_only);
+        const double err = std::fabs(
+            std::abs(v.model->transfer({4.0, kPi / 2, 0, 0.5}).froude_krylov[2]) / o.heave - 1);
+        EXPECT_LT(err, 0.6 * last) << around;
+        last = err;
+    }
+    EXPECT_LT(last, 0.002);
+}
+
+TEST(Diffraction, LongWaveLimitGivesInertiaCoefficientTwo) {
+    VehicleBody v = build(kMeshes + "/cylinder.stl", 40);
+    const TransferTerms t = v.model->transfer({0.3, kPi / 2, 0.0, 20.0}); // k r = 9e-4
+    for (int j : {1, 2}) {
+        const double cm =
+            std::abs(t.froude_krylov[j] + t.diffraction[j]) / std::abs(t.froude_krylov[j]);
+        EXPECT_NEAR(cm, 2.0, 0.01) << "mode " << j;
+        EXPECT_NEAR(std::remainder(std::arg(t.diffraction[j] / t.froude_krylov[j]), 2 * kPi), 0.0,
+                    0.01);
+    }
+}
+
+TEST(Diffraction, SubmergedCircleDampingMatchesTheLongWaveOracle) {
+    // physics.md: ρ = 1000, r = 1, f = 2, ω = 1: b = 272.9 N s/m², and in
+    // deep water a22 = a33, b22 = b33.
+    VehicleBody v =
+        build(temp_stl(meshes::cylinder(1.0, 40.0, 128, 4), "haskind"), 4, Water{1000.0});
+    const Eigen::Matrix2d b = v.model->section_damping(1, 1.0, 2.0);
+    EXPECT_NEAR(b(0, 0), b(1, 1), 1e-9 * b(0, 0));
+    EXPECT_NEAR(b(1, 1), 272.9, 0.03 * 272.9); // k r = 0.1: the long-wave form is 1-2 % off
+    const Eigen::Matrix2d a = v.model->section_added_mass()[1];
+    EXPECT_NEAR(a(0, 0), a(1, 1), 1e-6 * a(0, 0));
+    // In finite depth the equalities fail.
+    StripModel shallow(v.sliced, v.mesh, {}, Water{1000.0, 9.81, 4.0}, StripOptions{});
+    const Eigen::Matrix2d bs = shallow.section_damping(1, 1.0, 2.0);
+    EXPECT_GT(std::fabs(bs(0, 0) - bs(1, 1)), 0.05 * bs(1, 1));
+}
+
+TEST(Diffraction, StripSumsApproachLambAsSpheroidsGetSlender) {
+    // Lamb's transverse added-mass coefficient k' of a prolate spheroid;
+    // strip theory gives 1 (each section a circle with C_a = 1).
+    auto lamb_k2 = [](double ratio) {
+        const double e = std::sqrt(1 - 1 / (ratio * ratio));
+        const double L = std::log((1 + e) / (1 - e));
+        const double beta0 = 1 / (e * e) - (1 - e * e) / (2 * e * e * e) * L;
+        return beta0 / (2 - beta0);
+    };
+    double last_gap = 1;
+    for (int ratio : {4, 8, 16}) {
+        VehicleBody v = build(kMeshes + "/spheroid_" + std::to_string(ratio) + ".stl", 80);
+        const double a22 = v.model->added_mass_infinite()(1, 1);
+        const double strip = a22 / (1025.0 * v.mesh_report.volume_m3);
+        EXPECT_NEAR(strip, 1.0, 0.02) << ratio;
+        const double gap = std::fabs(strip - lamb_k2(ratio));
+        EXPECT_LT(gap, last_gap) << ratio;
+        last_gap = gap;
+    }
+    EXPECT_LT(last_gap, 0.03);
+}
