@@ -40,7 +40,7 @@ extern "C" {
 #define ENV_VERSION_MINOR(v) ((uint32_t)(v)&0xFFFFu)
 
 #define ENV_INTERFACE_VERSION_MAJOR 1
-#define ENV_INTERFACE_VERSION_MINOR 1
+#define ENV_INTERFACE_VERSION_MINOR 2
 #define ENV_INTERFACE_VERSION                                                                      \
     ENV_MAKE_VERSION(ENV_INTERFACE_VERSION_MAJOR, ENV_INTERFACE_VERSION_MINOR)
 
@@ -58,6 +58,10 @@ typedef int32_t env_status;
 #define ENV_CAP_CURRENTS 0x1u         /* env_current_eval works (1.0) */
 #define ENV_CAP_WAVES 0x2u            /* env_wave_eval works (1.0) */
 #define ENV_CAP_CURRENT_GRADIENT 0x4u /* env_current_gradient works (1.1) */
+#define ENV_CAP_WAVE_KINEMATICS 0x8u  /* env_wave_kinematics works (1.2) */
+#define ENV_CAP_WAVE_TRANSFER                                                                      \
+    0x10u /* env_wave_transfer, env_wave_radiation and                                             \
+             env_wave_impulse_response work (1.2) */
 
 /* ---- Handshake -------------------------------------------------------- */
 
@@ -166,6 +170,71 @@ ENV_EXPORT env_status env_current_gradient(env_model *model, double t, size_t n,
                                            double *grad);
 typedef env_status (*env_current_gradient_TYPE)(env_model *, double, size_t, const double *,
                                                 double *);
+
+/* ---- Entry points added in interface 1.2 ------------------------------- */
+
+/* Incident wave orbital velocity and acceleration at n points, for hosts to
+ * add to the current and for bodies near the vehicle.
+ *   xyz: 3n doubles, world ENU, m. vel, acc: 3n doubles each, caller-owned,
+ *   world ENU, m/s and m/s². Points above the mean surface get the value at
+ *   z = 0 (linear theory). Same point rules as env_current_eval. Thread-safe. */
+ENV_EXPORT env_status env_wave_kinematics(env_model *model, double t, size_t n, const double *xyz,
+                                          double *vel, double *acc);
+typedef env_status (*env_wave_kinematics_TYPE)(env_model *, double, size_t, const double *,
+                                               double *, double *);
+
+/* One regular wave meeting the body, for the frequency-domain entry points.
+ * The body is level, at rest in the waves but for its forward speed. */
+typedef struct env_wave_condition {
+    uint32_t struct_size; /* sizeof(env_wave_condition) */
+    uint32_t reserved0;
+    double omega;       /* absolute wave frequency, rad/s, > 0 */
+    double heading;     /* beta, rad: the direction the waves travel, from body +x
+                           about +z: 0 following seas, pi/2 waves travelling to
+                           the body's left, pi head seas */
+    double speed;       /* forward speed U along body +x, m/s */
+    double submergence; /* depth of the body origin below the mean surface, m, > 0 */
+} env_wave_condition;
+
+/* Terms of env_wave_transfer, each reported alone. */
+#define ENV_WAVE_TERM_FROUDE_KRYLOV 0 /* incident pressure on the hull */
+#define ENV_WAVE_TERM_DIFFRACTION 1   /* sectional added mass and damping x incident flow */
+#define ENV_WAVE_TERM_FINS 2          /* fin lift at forward speed */
+#define ENV_WAVE_TERM_TOTAL 3         /* the sum: the captive (restrained body) load */
+#define ENV_WAVE_TERM_COUNT 4
+
+/* Modes, body FLU, about the body origin: 0 surge, 1 sway, 2 heave (N),
+ * 3 roll, 4 pitch, 5 yaw (N m). */
+#define ENV_WAVE_MODE_COUNT 6
+
+/* Frequency-domain transfer functions per metre of wave amplitude.
+ *   out: ENV_WAVE_TERM_COUNT * ENV_WAVE_MODE_COUNT * 2 doubles, caller-owned:
+ *   out[(term * 6 + mode) * 2 + 0] real, + 1 imaginary part. The load of a
+ *   term is Re{X e^{i w_e t}} when the incident elevation at the body origin
+ *   is cos(w_e t), w_e the encounter frequency: |X| is the amplitude and
+ *   arg X the phase lead over the crest. Thread-safe. */
+ENV_EXPORT env_status env_wave_transfer(env_model *model, const env_wave_condition *condition,
+                                        double *out);
+typedef env_status (*env_wave_transfer_TYPE)(env_model *, const env_wave_condition *, double *);
+
+/* Radiation: the load that the body's own oscillation causes,
+ * F = -A(w_e) accel - B(w_e) vel, at the condition's encounter frequency.
+ *   added_mass, damping: 36 doubles each, row-major 6 x 6 over the modes
+ *   above (kg, kg m, kg m^2; kg/s, kg m/s, kg m^2/s). Thread-safe. */
+ENV_EXPORT env_status env_wave_radiation(env_model *model, const env_wave_condition *condition,
+                                         double *added_mass, double *damping);
+typedef env_status (*env_wave_radiation_TYPE)(env_model *, const env_wave_condition *, double *,
+                                              double *);
+
+/* Cummins form for hosts that step in time, at zero speed:
+ *   F(t) = -A_inf accel(t) - integral_0^t K(s) vel(t - s) ds.
+ *   added_mass_inf: 36 doubles (row-major 6 x 6); kernel: 36 n doubles, K at
+ *   t = i dt for i = 0 .. n-1 (kg/s^2 and the like). submergence in m > 0,
+ *   dt in s > 0, n <= 1e6. Thread-safe. */
+ENV_EXPORT env_status env_wave_impulse_response(env_model *model, double submergence, double dt,
+                                                size_t n, double *added_mass_inf, double *kernel);
+typedef env_status (*env_wave_impulse_response_TYPE)(env_model *, double, double, size_t, double *,
+                                                     double *);
 
 #ifdef __cplusplus
 }

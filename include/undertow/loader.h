@@ -64,6 +64,19 @@ ENV_EXPORT env_status undertow_env_current_gradient(undertow_env *env, double t,
 ENV_EXPORT env_status undertow_env_wave_eval(undertow_env *env, double t,
                                              const env_body_state *body, double wrench[6]);
 
+/* The interface 1.2 entry points (env.h); ENV_ERROR with a message when the
+ * plugin serves an older interface. */
+ENV_EXPORT env_status undertow_env_wave_kinematics(undertow_env *env, double t, size_t n,
+                                                   const double *xyz, double *vel, double *acc);
+ENV_EXPORT env_status undertow_env_wave_transfer(undertow_env *env,
+                                                 const env_wave_condition *condition, double *out);
+ENV_EXPORT env_status undertow_env_wave_radiation(undertow_env *env,
+                                                  const env_wave_condition *condition,
+                                                  double *added_mass, double *damping);
+ENV_EXPORT env_status undertow_env_wave_impulse_response(undertow_env *env, double submergence,
+                                                         double dt, size_t n,
+                                                         double *added_mass_inf, double *kernel);
+
 /* Message of the calling thread's last failure on env, or, with env NULL,
  * of its last failed undertow_plugin_open / undertow_env_create /
  * undertow_env_open. Never NULL. */

@@ -127,18 +127,24 @@ TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
     for (const auto &p : soup)
         if (!p.allFinite()) throw fail("a vertex is not finite");
 
+    return weld_soup(soup, R, frame.unit_scale, frame.origin_m);
+}
+
+TriangleMesh weld_soup(const std::vector<Eigen::Vector3d> &soup, const Eigen::Matrix3d &R,
+                       double unit_scale, const Eigen::Vector3d &origin) {
+    TriangleMesh mesh;
+    if (soup.empty()) return mesh;
     Eigen::Vector3d lo = soup[0], hi = soup[0];
     for (const auto &p : soup) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     const double size = std::max((hi - lo).maxCoeff(), 1e-300);
     const double quantum = 1e-9 * size;
-    TriangleMesh mesh;
     std::map<std::tuple<long long, long long, long long>, int> index;
     auto weld = [&](const Eigen::Vector3d &p) {
         const auto key = std::make_tuple(std::llround((p.x() - lo.x()) / quantum),
                                          std::llround((p.y() - lo.y()) / quantum),
                                          std::llround((p.z() - lo.z()) / quantum));
         auto [it, fresh] = index.try_emplace(key, static_cast<int>(mesh.vertices.size()));
-        if (fresh) mesh.vertices.push_back(R * p * frame.unit_scale - frame.origin_m);
+        if (fresh) mesh.vertices.push_back(R * p * unit_scale - origin);
         return it->second;
     };
     for (size_t i = 0; i + 2 < soup.size(); i += 3)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "triangle_mesh.hpp"
 
@@ -20,5 +21,13 @@ struct MeshFrame {
 // no triangles, a non-finite vertex, or an axis mapping that is not a frame.
 // Vertices closer than 1e-9 of the mesh size are welded, so faces share them.
 TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame = {});
+
+// Triangle corners (three per face) to an indexed mesh, welded as above:
+// rotated by R (rows: body axes in the soup's coordinates), scaled, and
+// shifted so that `origin` (in the scaled, rotated frame) becomes zero.
+TriangleMesh weld_soup(const std::vector<Eigen::Vector3d> &soup,
+                       const Eigen::Matrix3d &R = Eigen::Matrix3d::Identity(),
+                       double unit_scale = 1.0,
+                       const Eigen::Vector3d &origin = Eigen::Vector3d::Zero());
 
 } // namespace undertow::waves

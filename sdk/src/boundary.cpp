@@ -179,6 +179,22 @@ env_status Model::current_gradient(double, std::span<const double>, std::span<do
 env_status Model::wave(double, const env_body_state &, double *) const {
     throw Error(ENV_ERROR, "this plugin has no wave loads (capability ENV_CAP_WAVES not set)");
 }
+env_status Model::wave_kinematics(double, std::span<const double>, std::span<double>) const {
+    throw Error(ENV_ERROR,
+                "this plugin has no wave kinematics (capability ENV_CAP_WAVE_KINEMATICS not set)");
+}
+env_status Model::wave_transfer(const env_wave_condition &, double *) const {
+    throw Error(ENV_ERROR,
+                "this plugin has no transfer functions (capability ENV_CAP_WAVE_TRANSFER not set)");
+}
+env_status Model::wave_radiation(const env_wave_condition &, double *, double *) const {
+    throw Error(ENV_ERROR,
+                "this plugin has no radiation model (capability ENV_CAP_WAVE_TRANSFER not set)");
+}
+env_status Model::wave_impulse_response(double, double, size_t, double *, double *) const {
+    throw Error(ENV_ERROR,
+                "this plugin has no radiation model (capability ENV_CAP_WAVE_TRANSFER not set)");
+}
 
 namespace boundary {
 
@@ -216,6 +232,8 @@ env_status get_info(const PluginDescription &d, const env_loader_info *loader,
     out.version = chosen;
     out.capabilities = d.capabilities;
     if (ENV_VERSION_MINOR(chosen) < 1) out.capabilities &= ~ENV_CAP_CURRENT_GRADIENT;
+    if (ENV_VERSION_MINOR(chosen) < 2)
+        out.capabilities &= ~(ENV_CAP_WAVE_KINEMATICS | ENV_CAP_WAVE_TRANSFER);
     out.plugin_id = d.id;
     out.plugin_version = d.version;
     out.description = d.description;
@@ -311,6 +329,96 @@ env_status wave_eval(env_model *model, double t, const env_body_state *body,
                     "env_wave_eval: orientation is not a unit quaternion (|q|^2 = " +
                         std::to_string(qn) + ")");
     return guarded(model, "env_wave_eval", [&]() { return model->model->wave(t, *body, wrench); });
+}
+
+env_status wave_kinematics(env_model *model, double t, size_t n, const double *xyz, double *vel,
+                           double *acc) noexcept {
+    if (!model) return fail(nullptr, ENV_ERROR, "env_wave_kinematics: model is NULL");
+    if (n == 0) return ENV_OK;
+    if (!xyz || !vel || !acc)
+        return fail(model, ENV_ERROR, "env_wave_kinematics: xyz, vel or acc is NULL with n > 0");
+    if (n > (size_t(1) << 32))
+        return fail(model, ENV_ERROR,
+                    "env_wave_kinematics: n = " + std::to_string(n) +
+                        " points is too many for one call");
+    // The model writes velocity and acceleration side by side; the caller
+    // gets them in its two buffers.
+    std::vector<double> both;
+    try {
+        both.resize(6 * n);
+    } catch (...) {
+        return fail(model, ENV_ERROR, "env_wave_kinematics: out of memory");
+    }
+    const env_status st = pointwise(model, "env_wave_kinematics", t, n, xyz, both.data(), 6,
+                                    [&](double tt, std::span<const double> p, std::span<double> o) {
+                                        return model->model->wave_kinematics(tt, p, o);
+                                    });
+    if (st >= ENV_ERROR) return st;
+    for (size_t i = 0; i < n; ++i) {
+        std::memcpy(vel + 3 * i, &both[6 * i], 3 * sizeof(double));
+        std::memcpy(acc + 3 * i, &both[6 * i + 3], 3 * sizeof(double));
+    }
+    return st;
+}
+
+namespace {
+env_status check_condition(const env_model *model, const char *what, const env_wave_condition *c) {
+    if (!c) return fail(model, ENV_ERROR, std::string(what) + ": condition is NULL");
+    if (c->struct_size < sizeof(env_wave_condition))
+        return fail(model, ENV_ERROR,
+                    std::string(what) + ": condition->struct_size " +
+                        std::to_string(c->struct_size) +
+                        " is smaller than sizeof(env_wave_condition) = " +
+                        std::to_string(sizeof(env_wave_condition)));
+    if (!std::isfinite(c->omega) || !(c->omega > 0) || c->omega > 1e3)
+        return fail(model, ENV_ERROR, std::string(what) + ": omega must be in (0, 1000] rad/s");
+    if (!std::isfinite(c->heading) || std::fabs(c->heading) > 1e3)
+        return fail(model, ENV_ERROR,
+                    std::string(what) + ": heading must be finite, |heading| <= 1000 rad");
+    if (!std::isfinite(c->speed) || std::fabs(c->speed) > 100)
+        return fail(model, ENV_ERROR, std::string(what) + ": speed must be finite, |U| <= 100 m/s");
+    if (!std::isfinite(c->submergence) || !(c->submergence > 0) || c->submergence > 1e5)
+        return fail(model, ENV_ERROR, std::string(what) + ": submergence must be in (0, 1e5] m");
+    return ENV_OK;
+}
+} // namespace
+
+env_status wave_transfer(env_model *model, const env_wave_condition *c, double *out) noexcept {
+    if (!model) return fail(nullptr, ENV_ERROR, "env_wave_transfer: model is NULL");
+    if (!out) return fail(model, ENV_ERROR, "env_wave_transfer: out is NULL");
+    if (env_status st = check_condition(model, "env_wave_transfer", c)) return st;
+    return guarded(model, "env_wave_transfer",
+                   [&]() { return model->model->wave_transfer(*c, out); });
+}
+
+env_status wave_radiation(env_model *model, const env_wave_condition *c, double *added_mass,
+                          double *damping) noexcept {
+    if (!model) return fail(nullptr, ENV_ERROR, "env_wave_radiation: model is NULL");
+    if (!added_mass || !damping)
+        return fail(model, ENV_ERROR, "env_wave_radiation: added_mass or damping is NULL");
+    if (env_status st = check_condition(model, "env_wave_radiation", c)) return st;
+    return guarded(model, "env_wave_radiation",
+                   [&]() { return model->model->wave_radiation(*c, added_mass, damping); });
+}
+
+env_status wave_impulse_response(env_model *model, double submergence, double dt, size_t n,
+                                 double *added_mass_inf, double *kernel) noexcept {
+    if (!model) return fail(nullptr, ENV_ERROR, "env_wave_impulse_response: model is NULL");
+    if (!added_mass_inf)
+        return fail(model, ENV_ERROR, "env_wave_impulse_response: added_mass_inf is NULL");
+    if (n > 0 && !kernel)
+        return fail(model, ENV_ERROR, "env_wave_impulse_response: kernel is NULL with n > 0");
+    if (n > 1000000)
+        return fail(model, ENV_ERROR,
+                    "env_wave_impulse_response: n = " + std::to_string(n) + " exceeds 1e6 samples");
+    if (!std::isfinite(submergence) || !(submergence > 0) || submergence > 1e5)
+        return fail(model, ENV_ERROR,
+                    "env_wave_impulse_response: submergence must be in (0, 1e5] m");
+    if (!std::isfinite(dt) || !(dt > 0) || dt > 1e4)
+        return fail(model, ENV_ERROR, "env_wave_impulse_response: dt must be in (0, 1e4] s");
+    return guarded(model, "env_wave_impulse_response", [&]() {
+        return model->model->wave_impulse_response(submergence, dt, n, added_mass_inf, kernel);
+    });
 }
 
 } // namespace boundary

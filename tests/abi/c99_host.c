@@ -36,6 +36,12 @@ int main(int argc, char **argv) {
     env_current_eval_TYPE current_eval;
     env_wave_eval_TYPE wave_eval;
     env_current_gradient_TYPE gradient;
+    env_wave_kinematics_TYPE kinematics;
+    env_wave_transfer_TYPE transfer;
+    env_wave_radiation_TYPE radiation;
+    env_wave_impulse_response_TYPE impulse;
+    env_wave_condition cond;
+    double tf[ENV_WAVE_TERM_COUNT * ENV_WAVE_MODE_COUNT * 2], am[36], dm[36], acc[6];
     env_loader_info loader;
     env_plugin_info info;
     env_host_callbacks host;
@@ -65,7 +71,12 @@ int main(int argc, char **argv) {
     *(void **)(&current_eval) = dlsym(h, "env_current_eval");
     *(void **)(&wave_eval) = dlsym(h, "env_wave_eval");
     *(void **)(&gradient) = dlsym(h, "env_current_gradient");
+    *(void **)(&kinematics) = dlsym(h, "env_wave_kinematics");
+    *(void **)(&transfer) = dlsym(h, "env_wave_transfer");
+    *(void **)(&radiation) = dlsym(h, "env_wave_radiation");
+    *(void **)(&impulse) = dlsym(h, "env_wave_impulse_response");
     CHECK(get_info && create && destroy && last_error && current_eval && wave_eval && gradient);
+    CHECK(kinematics && transfer && radiation && impulse);
     if (failures) return 1;
 
     memset(&loader, 0, sizeof loader);
@@ -105,6 +116,16 @@ int main(int argc, char **argv) {
     body.orientation[0] = 1.0;
     CHECK(wave_eval(model, 0.0, &body, wrench) == ENV_ERROR); /* no waves here */
     CHECK(strstr(last_error(model), "no wave") != NULL);
+    /* The 1.2 entry points exist in every plugin and refuse what it lacks. */
+    CHECK(kinematics(model, 0.0, 2, xyz, uvw, acc) == ENV_ERROR);
+    memset(&cond, 0, sizeof cond);
+    cond.struct_size = sizeof cond;
+    cond.omega = 1.0;
+    cond.submergence = 2.0;
+    CHECK(transfer(model, &cond, tf) == ENV_ERROR);
+    CHECK(radiation(model, &cond, am, dm) == ENV_ERROR);
+    CHECK(impulse(model, 2.0, 0.1, 1, am, dm) == ENV_ERROR);
+    CHECK(strstr(last_error(model), "ENV_CAP_WAVE_TRANSFER") != NULL);
 
     destroy(model);
     destroy(NULL);

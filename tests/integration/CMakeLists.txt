@@ -17,3 +17,7 @@ add_dependencies(vortex_plugin_test undertow_vortex)
 undertow_add_gtest(currents_plugin_test currents_plugin_test.cpp)
 target_link_libraries(currents_plugin_test PRIVATE undertow)
 add_dependencies(currents_plugin_test undertow_currents)
+
+undertow_add_gtest(waves_plugin_test waves_plugin_test.cpp)
+target_link_libraries(waves_plugin_test PRIVATE undertow)
+add_dependencies(waves_plugin_test undertow_waves)

@@ -27,6 +27,10 @@ struct undertow_plugin {
     env_current_eval_TYPE current_eval = nullptr;
     env_wave_eval_TYPE wave_eval = nullptr;
     env_current_gradient_TYPE current_gradient = nullptr; // interface >= 1.1
+    env_wave_kinematics_TYPE wave_kinematics = nullptr;   // interface >= 1.2
+    env_wave_transfer_TYPE wave_transfer = nullptr;
+    env_wave_radiation_TYPE wave_radiation = nullptr;
+    env_wave_impulse_response_TYPE wave_impulse_response = nullptr;
 };
 
 struct undertow_env {
@@ -211,6 +215,17 @@ env_status open_plugin(const char *name_or_path, undertow_plugin **out) {
                         " claims interface 1.1 but does not export env_current_gradient");
         }
     }
+    if (ENV_VERSION_MINOR(info.version) >= 2) {
+        std::string missing12;
+        if (!bind(handle, "env_wave_kinematics", p->wave_kinematics, missing12) ||
+            !bind(handle, "env_wave_transfer", p->wave_transfer, missing12) ||
+            !bind(handle, "env_wave_radiation", p->wave_radiation, missing12) ||
+            !bind(handle, "env_wave_impulse_response", p->wave_impulse_response, missing12)) {
+            release(p);
+            return fail("undertow_plugin_open: " + path +
+                        " claims interface 1.2 but does not export " + missing12);
+        }
+    }
     p->info = info;
     *out = p;
     return ENV_OK;
@@ -330,6 +345,40 @@ ENV_EXPORT env_status undertow_env_current_gradient(undertow_env *env, double t,
         return fail("undertow_env_current_gradient: the plugin threw an exception");
     }
 }
+
+// The 1.2 entry points: NULL env, or a plugin that serves an older
+// interface, is an error with a message, never a call through NULL.
+#define UNDERTOW_FORWARD_12(NAME, FIELD, ...)                                                      \
+    if (!env) return fail(NAME ": env is NULL");                                                   \
+    if (!env->plugin->FIELD)                                                                       \
+        return fail(NAME ": the plugin serves interface 1." +                                      \
+                    std::to_string(ENV_VERSION_MINOR(env->plugin->info.version)) +                 \
+                    ", which has no " #FIELD);                                                     \
+    try {                                                                                          \
+        return env->plugin->FIELD(env->model, __VA_ARGS__);                                        \
+    } catch (...) {                                                                                \
+        return fail(NAME ": the plugin threw an exception");                                       \
+    }
+
+ENV_EXPORT env_status undertow_env_wave_kinematics(undertow_env *env, double t, size_t n,
+                                                   const double *xyz, double *vel, double *acc){
+    UNDERTOW_FORWARD_12("undertow_env_wave_kinematics", wave_kinematics, t, n, xyz, vel, acc)}
+
+ENV_EXPORT env_status
+    undertow_env_wave_transfer(undertow_env *env, const env_wave_condition *condition, double *out){
+        UNDERTOW_FORWARD_12("undertow_env_wave_transfer", wave_transfer, condition, out)}
+
+ENV_EXPORT env_status
+    undertow_env_wave_radiation(undertow_env *env, const env_wave_condition *condition,
+                                double *added_mass, double *damping){
+        UNDERTOW_FORWARD_12("undertow_env_wave_radiation", wave_radiation, condition, added_mass,
+                            damping)}
+
+ENV_EXPORT env_status
+    undertow_env_wave_impulse_response(undertow_env *env, double submergence, double dt, size_t n,
+                                       double *added_mass_inf, double *kernel){
+        UNDERTOW_FORWARD_12("undertow_env_wave_impulse_response", wave_impulse_response,
+                            submergence, dt, n, added_mass_inf, kernel)}
 
 ENV_EXPORT env_status undertow_env_wave_eval(undertow_env *env, double t,
                                              const env_body_state *body, double wrench[6]) {

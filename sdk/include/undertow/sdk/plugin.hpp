@@ -40,6 +40,14 @@ class Model {
     virtual env_status current_gradient(double t, std::span<const double> xyz,
                                         std::span<double> grad) const;
     virtual env_status wave(double t, const env_body_state &body, double wrench[6]) const;
+    // Interface 1.2. vel_acc holds 6 doubles per point: velocity, then acceleration.
+    virtual env_status wave_kinematics(double t, std::span<const double> xyz,
+                                       std::span<double> vel_acc) const;
+    virtual env_status wave_transfer(const env_wave_condition &c, double out[48]) const;
+    virtual env_status wave_radiation(const env_wave_condition &c, double added_mass[36],
+                                      double damping[36]) const;
+    virtual env_status wave_impulse_response(double submergence, double dt, size_t n,
+                                             double added_mass_inf[36], double *kernel) const;
 };
 
 struct PluginDescription {
@@ -66,6 +74,13 @@ env_status current_gradient(env_model *model, double t, size_t n, const double *
                             double *grad) noexcept;
 env_status wave_eval(env_model *model, double t, const env_body_state *body,
                      double *wrench) noexcept;
+env_status wave_kinematics(env_model *model, double t, size_t n, const double *xyz, double *vel,
+                           double *acc) noexcept;
+env_status wave_transfer(env_model *model, const env_wave_condition *c, double *out) noexcept;
+env_status wave_radiation(env_model *model, const env_wave_condition *c, double *added_mass,
+                          double *damping) noexcept;
+env_status wave_impulse_response(env_model *model, double submergence, double dt, size_t n,
+                                 double *added_mass_inf, double *kernel) noexcept;
 } // namespace boundary
 
 } // namespace undertow
@@ -99,5 +114,24 @@ env_status wave_eval(env_model *model, double t, const env_body_state *body,
     ENV_EXPORT env_status env_wave_eval(env_model *model, double t, const env_body_state *body,    \
                                         double wrench[6]) {                                        \
         return undertow::boundary::wave_eval(model, t, body, wrench);                              \
+    }                                                                                              \
+    ENV_EXPORT env_status env_wave_kinematics(env_model *model, double t, size_t n,                \
+                                              const double *xyz, double *vel, double *acc) {       \
+        return undertow::boundary::wave_kinematics(model, t, n, xyz, vel, acc);                    \
+    }                                                                                              \
+    ENV_EXPORT env_status env_wave_transfer(env_model *model, const env_wave_condition *condition, \
+                                            double *out) {                                         \
+        return undertow::boundary::wave_transfer(model, condition, out);                           \
+    }                                                                                              \
+    ENV_EXPORT env_status env_wave_radiation(env_model *model,                                     \
+                                             const env_wave_condition *condition,                  \
+                                             double *added_mass, double *damping) {                \
+        return undertow::boundary::wave_radiation(model, condition, added_mass, damping);          \
+    }                                                                                              \
+    ENV_EXPORT env_status env_wave_impulse_response(env_model *model, double submergence,          \
+                                                    double dt, size_t n, double *added_mass_inf,   \
+                                                    double *kernel) {                              \
+        return undertow::boundary::wave_impulse_response(model, submergence, dt, n,                \
+                                                         added_mass_inf, kernel);                  \
     }                                                                                              \
     }

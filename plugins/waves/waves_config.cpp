@@ -1,0 +1,108 @@
+#include "waves_config.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "builtin_meshes.hpp"
+#include "undertow/sdk/plugin.hpp"
+
+namespace undertow::waves {
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+}
+
+WavesSetup read_waves_config(const Config &c) {
+    WavesSetup s;
+    s.mesh = c.text("mesh", s.mesh);
+    const std::string dir = c.text("data_dir", "");
+    if (s.mesh.rfind("builtin:", 0) != 0 && !s.mesh.empty() && s.mesh[0] != '/' && !dir.empty())
+        s.mesh = dir + "/" + s.mesh;
+    const Config f = c.child("mesh_frame");
+    s.frame.unit_scale = f.number("unit_scale", 1.0, 1e-9, 1e9);
+    s.frame.forward_axis = f.choice("forward_axis", "+x", {"+x", "-x", "+y", "-y", "+z", "-z"});
+    s.frame.up_axis = f.choice("up_axis", "+z", {"+x", "-x", "+y", "-y", "+z", "-z"});
+    const auto o = f.numbers("origin_m", {0, 0, 0}, 3, -1e6, 1e6);
+    s.frame.origin_m = Eigen::Vector3d(o[0], o[1], o[2]);
+    s.strips = static_cast<int>(c.integer("strips", 40, 2, 2000));
+    s.options.max_panels = static_cast<size_t>(c.integer("max_panels", 256, 16, 4096));
+
+    const Config w = c.child("water");
+    s.water.density = w.number("density_kg_m3", 1025.0, 1.0, 1e5);
+    s.water.gravity = w.number("gravity_m_s2", 9.81, 0.1, 100.0);
+    if (w.has("depth_m")) s.water.depth = w.number("depth_m", 0.0, 0.01, 1e5);
+
+    const Config t = c.child("terms");
+    s.options.froude_krylov = t.boolean("froude_krylov", true);
+    s.options.diffraction = t.boolean("diffraction", true);
+    s.options.fins = t.boolean("fins", true);
+    s.options.forward_speed_terms = t.boolean("forward_speed_terms", true);
+
+    const Config fins = c.child("fins");
+    s.fins.from_mesh = fins.boolean("from_mesh", true);
+    s.fins.area = fins.number("area_m2", 6.65e-3, 0.0, 1e3);
+    s.fins.lift_slope = fins.number("lift_slope_per_rad", 3.12, 0.0, 20.0);
+    for (const Config &e : fins.list("extra")) {
+        Fin fin;
+        const auto p = e.numbers("position_m", {0, 0, 0}, 3, -1e4, 1e4);
+        const auto n = e.numbers("normal", {0, 0, 1}, 3, -1, 1);
+        fin.position = Eigen::Vector3d(p[0], p[1], p[2]);
+        fin.normal = Eigen::Vector3d(n[0], n[1], n[2]);
+        if (fin.normal.norm() < 1e-6)
+            throw Error(ENV_ERROR, e.path_of("normal") + ": must not be zero");
+        fin.normal.normalize();
+        fin.area = e.number("area_m2", s.fins.area, 0.0, 1e3);
+        fin.lift_slope = e.number("lift_slope_per_rad", s.fins.lift_slope, 0.0, 20.0);
+        s.fins.extra.push_back(fin);
+    }
+
+    const Config sea = c.child("sea");
+    const std::string kind =
+        sea.choice("spectrum", "regular", {"regular", "pierson_moskowitz", "jonswap"});
+    s.sea.direction = sea.number("direction_deg", 0.0, -3600, 3600) * kDeg;
+    if (kind == "regular") {
+        s.sea.spectrum = SeaSpec::Spectrum::Regular;
+        s.sea.amplitude = sea.number("amplitude_m", 0.1, 0.0, 100.0);
+        if (sea.has("period_s") && sea.has("omega_rad_s"))
+            throw Error(ENV_ERROR,
+                        sea.path_of("period_s") + ": give omega_rad_s or period_s, not both");
+        s.sea.omega = sea.has("period_s")
+                          ? 2 * std::numbers::pi / sea.number("period_s", 6.0, 0.1, 1000.0)
+                          : sea.number("omega_rad_s", 1.0, 0.01, 100.0);
+        s.sea.phase = sea.number("phase_deg", 0.0, -3600, 3600) * kDeg;
+    } else {
+        s.sea.spectrum =
+            kind == "jonswap" ? SeaSpec::Spectrum::Jonswap : SeaSpec::Spectrum::PiersonMoskowitz;
+        s.sea.hs = sea.number("hs_m", 1.0, 0.01, 30.0);
+        s.sea.tp = sea.number("tp_s", 8.0, 1.0, 30.0);
+        s.sea.gamma = kind == "jonswap" ? sea.number("gamma", 3.3, 0.0, 20.0) : 1.0;
+        s.sea.spreading_s = sea.number("spreading_s", 10.0, 0.0, 1000.0);
+        s.sea.frequencies = static_cast<int>(sea.integer("frequencies", 64, 1, 4096));
+        s.sea.directions = static_cast<int>(sea.integer("directions", 1, 1, 256));
+        s.sea.omega_min = sea.number("omega_min_rad_s", 0.0, 0.0, 100.0);
+        s.sea.omega_max = sea.number("omega_max_rad_s", 0.0, 0.0, 100.0);
+        s.sea.seed = static_cast<uint64_t>(sea.integer("seed", 1, 0, INT64_MAX));
+        if (static_cast<long long>(s.sea.frequencies) * s.sea.directions > 65536)
+            throw Error(ENV_ERROR, sea.path_of("frequencies") +
+                                       ": frequencies x directions exceeds 65536 components");
+    }
+
+    const Config nom = c.child("nominal");
+    s.submergence = nom.number("submergence_m", 2.0, 1e-3, 1e5);
+    s.speed = nom.number("speed_m_s", 0.0, -100.0, 100.0);
+
+    const Config v = c.child("validity");
+    s.limits.slender_ratio = v.number("slender_ratio", 3.0, 0.0, 1e3);
+    s.limits.clearance_radii = v.number("clearance_radii", 2.0, 0.0, 1e3);
+    s.limits.kr_max = v.number("kr_max", 0.5, 0.0, 1e3);
+    return s;
+}
+
+VehicleBody build_vehicle(const WavesSetup &s) {
+    if (s.mesh.rfind("builtin:", 0) == 0)
+        return build_vehicle(builtin_mesh(s.mesh.substr(8)), s.mesh, s.strips, s.fins, s.water,
+                             s.options);
+    return build_vehicle(s.mesh, s.frame, s.strips, s.fins, s.water, s.options);
+}
+
+} // namespace undertow::waves

@@ -1,0 +1,35 @@
+// The wave plugin's configuration keys (docs/waves.md lists them all) read
+// into plain settings.
+#pragma once
+
+#include <string>
+
+#include "mesh_loader.hpp"
+#include "sea_state.hpp"
+#include "strip_model.hpp"
+#include "undertow/sdk/config.hpp"
+#include "validity.hpp"
+#include "vehicle_body.hpp"
+
+namespace undertow::waves {
+
+struct WavesSetup {
+    std::string mesh = "builtin:remus100";
+    MeshFrame frame;
+    int strips = 40;
+    Water water;
+    StripOptions options;
+    FinOptions fins;
+    SeaSpec sea;
+    double submergence = 2.0; // nominal, m
+    double speed = 0.0;       // nominal, m/s
+    ValidityLimits limits;
+};
+
+// Throws undertow::Error naming the key.
+WavesSetup read_waves_config(const Config &c);
+
+// The vehicle the setup names: a built-in mesh or a file.
+VehicleBody build_vehicle(const WavesSetup &s);
+
+} // namespace undertow::waves

@@ -1,0 +1,283 @@
+// The wave plugin through the loader: the time-domain wrench against the
+// frequency-domain transfer functions, irregular seas repeat with their
+// seed, kinematics against linear theory, radiation and Cummins
+// consistency, warnings where strip theory stops holding, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "undertow/loader.h"
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+const std::string kSource = UNDERTOW_SOURCE_DIR;
+
+struct Env {
+    explicit Env(const std::string &config) {
+        status = undertow_env_open("waves", config.c_str(), nullptr, &env);
+        error = undertow_last_error(nullptr);
+    }
+    ~Env() { undertow_env_destroy(env); }
+    undertow_env *env = nullptr;
+    env_status status;
+    std::string error;
+};
+
+env_body_state body_at(double x, double y, double z, double yaw, double speed) {
+    env_body_state b{};
+    b.struct_size = sizeof b;
+    b.position[0] = x;
+    b.position[1] = y;
+    b.position[2] = z;
+    b.orientation[0] = std::cos(yaw / 2);
+    b.orientation[3] = std::sin(yaw / 2);
+    b.linear_velocity[0] = speed;
+    return b;
+}
+
+env_wave_condition condition(double omega, double heading, double speed, double submergence) {
+    return {sizeof(env_wave_condition), 0, omega, heading, speed, submergence};
+}
+
+std::complex<double> term(const double *out, int t, int mode) {
+    return {out[(t * 6 + mode) * 2], out[(t * 6 + mode) * 2 + 1]};
+}
+
+} // namespace
+
+TEST(WavesPlugin, DefaultsBuildTheRemusAndAdvertiseTheWaveCapabilities) {
+    Env e("{}");
+    ASSERT_EQ(e.status, ENV_OK) << e.error;
+    const env_plugin_info *info = undertow_plugin_get_info(undertow_env_plugin(e.env));
+    EXPECT_STREQ(info->plugin_id, "undertow.waves");
+    EXPECT_EQ(info->version, ENV_INTERFACE_VERSION);
+    EXPECT_TRUE(info->capabilities & ENV_CAP_WAVES);
+    EXPECT_TRUE(info->capabilities & ENV_CAP_WAVE_KINEMATICS);
+    EXPECT_TRUE(info->capabilities & ENV_CAP_WAVE_TRANSFER);
+}
+
+TEST(WavesPlugin, TimeDomainWrenchIsTheTransferFunctionsInTheTime) {
+    // A regular wave: the wrench at any pose and time is Re{A X(β) e^{iθ}}
+    // with X from env_wave_transfer at that heading, speed and depth.
+    const double A = 0.3, omega = 1.6, dir = 0.7;
+    Env e(R"({"sea": {"amplitude_m": 0.3, "omega_rad_s": 1.6, "direction_deg": )" +
+          std::to_string(dir * 180 / kPi) +
+          R"(}, "nominal": {"submergence_m": 3.0, "speed_m_s": 1.0}})");
+    ASSERT_EQ(e.status, ENV_OK) << e.error;
+    const double k = omega * omega / 9.81;
+    for (double yaw : {0.0, 0.4, 2.5, -1.2})
+        for (double t : {0.0, 1.3, 7.9}) {
+            const double x = 3.0, y = -2.0, z = -3.0, U = 1.0;
+            env_body_state b = body_at(x, y, z, yaw, U);
+            double w[6];
+            ASSERT_LE(undertow_env_wave_eval(e.env, t, &b, w), ENV_WARNING)
+                << undertow_last_error(e.env);
+            env_wave_condition c = condition(omega, dir - yaw, U, 3.0);
+            double out[48];
+            ASSERT_LE(undertow_env_wave_transfer(e.env, &c, out), ENV_WARNING);
+            const double theta = omega * t - k * (x * std::cos(dir) + y * std::sin(dir));
+            const std::complex<double> crest =
+                A * std::complex<double>(std::cos(theta), std::sin(theta));
+            double scale = 0;
+            for (int j = 0; j < 6; ++j)
+                scale = std::max(scale, std::abs(term(out, ENV_WAVE_TERM_TOTAL, j)) * A);
+            for (int j = 0; j < 6; ++j) {
+                const double expect = std::real(term(out, ENV_WAVE_TERM_TOTAL, j) * crest);
+                // 1° heading table with linear interpolation.
+                EXPECT_NEAR(w[j], expect, 2e-3 * scale)
+                    << "yaw " << yaw << " t " << t << " mode " << j;
+            }
+        }
+}
+
+TEST(WavesPlugin, DepthAwayFromNominalScalesByTheDecay) {
+    Env e(
+        R"({"sea": {"amplitude_m": 0.2, "omega_rad_s": 2.0, "direction_deg": 90}, "nominal": {"submergence_m": 2.0}})");
+    ASSERT_EQ(e.status, ENV_OK) << e.error;
+    double w[6];
+    env_body_state b = body_at(0, 0, -3.0, 0, 0);
+    undertow_env_wave_eval(e.env, 0.0, &b, w);
+    env_wave_condition c = condition(2.0, kPi / 2, 0, 3.0);
+    double out[48];
+    undertow_env_wave_transfer(e.env, &c, out);
+    EXPECT_NEAR(w[2], std::real(0.2 * term(out, ENV_WAVE_TERM_TOTAL, 2)),
+                0.01 * std::abs(0.2 * term(out, 3, 2)));
+}
+
+TEST(WavesPlugin, IrregularSeasRepeatWithTheirSeedOnAnyThread) {
+    const std::string sea =
+        R"({"sea": {"spectrum": "jonswap", "hs_m": 1.5, "tp_s": 7, "frequencies": 32,
+        "directions": 4, "spreading_s": 8, "seed": SEED}, "strips": 24})";
+    auto config = [&](int seed) {
+        std::string s = sea;
+        s.replace(s.find("SEED"), 4, std::to_string(seed));
+        return s;
+    };
+    Env a(config(7)), b(config(7)), c(config(8));
+    ASSERT_EQ(a.status, ENV_OK) << a.error;
+    env_body_state s = body_at(10, 5, -2, 0.3, 1.2);
+    std::vector<double> wa(6), wb(6), wc(6), wt(6);
+    undertow_env_wave_eval(a.env, 42.0, &s, wa.data());
+    undertow_env_wave_eval(b.env, 42.0, &s, wb.data());
+    undertow_env_wave_eval(c.env, 42.0, &s, wc.data());
+    std::thread th([&] { undertow_env_wave_eval(a.env, 42.0, &s, wt.data()); });
+    th.join();
+    EXPECT_EQ(wa, wb);
+    EXPECT_EQ(wa, wt);
+    EXPECT_NE(wa, wc);
+}
+
+TEST(WavesPlugin, KinematicsFollowLinearTheory) {
+    Env e(
+        R"({"sea": {"amplitude_m": 0.5, "omega_rad_s": 1.2, "direction_deg": 30}, "water": {"depth_m": 15}})");
+    ASSERT_EQ(e.status, ENV_OK) << e.error;
+    // ω² = g k tanh(k h) at h = 15 m.
+    double k = 1.2 * 1.2 / 9.81;
+    for (int i = 0; i < 50; ++i)
+        k -= (9.81 * k * std::tanh(15 * k) - 1.44) /
+             (9.81 * std::tanh(15 * k) + 9.81 * k * 15 / std::pow(std::cosh(15 * k), 2));
+    const double xyz[6] = {4, -3, -2, 4, -3, 0.5};
+    double v[6], a[6];
+    ASSERT_EQ(undertow_env_wave_kinematics(e.env, 3.0, 2, xyz, v, a), ENV_OK);
+    const double d = kPi / 6, th = 1.2 * 3.0 - k * (4 * std::cos(d) - 3 * std::sin(d));
+    const double amp = 9.81 * 0.5 * k / 1.2;
+    const double C = std::cosh(k * 13) / std::cosh(k * 15),
+                 S = std::sinh(k * 13) / std::cosh(k * 15);
+    EXPECT_NEAR(v[0], amp * C * std::cos(th) * std::cos(d), 1e-12);
+    EXPECT_NEAR(v[2], -amp * S * std::sin(th), 1e-12);
+    EXPECT_NEAR(a[2], -amp * 1.2 * S * std::cos(th), 1e-12);
+    // Above the surface: the surface value.
+    EXPECT_NEAR(v[5], -amp * std::tanh(k * 15) * std::sin(th), 1e-12);
+}
+
+TEST(WavesPlugin, RadiationIsSymmetricAtRestAndCumminsRecoversTheDamping) {
+    Env e(R"({"strips": 24})");
+    ASSERT_EQ(e.status, ENV_OK) << e.error;
+    env_wave_condition c = condition(2.5, kPi, 0.0, 1.0);
+    double A[36], B[36];
+    ASSERT_LE(undertow_env_wave_radiation(e.env, &c, A, B), ENV_WARNING);
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+            EXPECT_NEAR(A[6 * i + j], A[6 * j + i], 1e-9 * std::fabs(A[6 * 2 + 2]));
+            EXPECT_NEAR(B[6 * i + j], B[6 * j + i], 1e-9 * std::fabs(B[6 * 2 + 2]) + 1e-12);
+        }
+    EXPECT_GT(B[6 * 2 + 2], 0.0);
+    // REMUS heave added mass: about ρ times the hull volume (C_a = 1 per strip).
+    EXPECT_NEAR(A[6 * 2 + 2], 1025 * 0.0317, 0.1 * 1025 * 0.0317);
+    // B(ω) = ∫ K(t) cos ωt dt.
+    const double dt = 0.01;
+    const size_t n = 3000;
+    std::vector<double> K(36 * n);
+    double Ainf[36];
+    ASSERT_LE(undertow_env_wave_impulse_response(e.env, 1.0, dt, n, Ainf, K.data()), ENV_WARNING);
+    EXPECT_NEAR(Ainf[6 * 2 + 2], A[6 * 2 + 2], 1e-9 * A[6 * 2 + 2]);
+    double b = 0;
+    for (size_t i = 0; i < n; ++i)
+        b += (i == 0 ? 0.5 : 1.0) * K[36 * i + 6 * 2 + 2] *
+             std::cos(2.5 * static_cast<double>(i) * dt) * dt;
+    EXPECT_NEAR(b, B[6 * 2 + 2], 0.03 * B[6 * 2 + 2]);
+}
+
+TEST(WavesPlugin, ForwardSpeedCouplingFollowsSTF) {
+    // STF: with speed, the heave-pitch coupling damping gains U A33 and the
+    // pitch-heave one loses it.
+    Env e(R"({"strips": 24})");
+    env_wave_condition c0 = condition(2.0, kPi, 0.0, 2.0), c1 = condition(2.0, kPi, 1.5, 2.0);
+    double A0[36], B0[36], A1[36], B1[36];
+    undertow_env_wave_radiation(e.env, &c0, A0, B0);
+    undertow_env_wave_radiation(e.env, &c1, A1, B1);
+    const double a33 = A0[6 * 2 + 2];
+    EXPECT_NEAR((B1[6 * 2 + 4] - B1[6 * 4 + 2]) - (B0[6 * 2 + 4] - B0[6 * 4 + 2]), 2 * 1.5 * a33,
+                0.25 * 1.5 * a33);
+}
+
+TEST(WavesPlugin, SaysWhereStripTheoryStopsHolding) {
+    Env sphere(R"({"mesh": "builtin:sphere"})");
+    ASSERT_EQ(sphere.status, ENV_OK) << sphere.error;
+    env_body_state b = body_at(0, 0, -3, 0, 0);
+    double w[6];
+    EXPECT_EQ(undertow_env_wave_eval(sphere.env, 0, &b, w), ENV_WARNING);
+    EXPECT_NE(std::string(undertow_last_error(sphere.env)).find("not slender"), std::string::npos);
+
+    Env remus("{}");
+    b = body_at(0, 0, -0.2, 0, 0);
+    EXPECT_EQ(undertow_env_wave_eval(remus.env, 0, &b, w), ENV_WARNING);
+    EXPECT_NE(std::string(undertow_last_error(remus.env)).find("near the surface"),
+              std::string::npos);
+    b = body_at(0, 0, -3, 0, 0);
+    EXPECT_EQ(undertow_env_wave_eval(remus.env, 0, &b, w), ENV_OK);
+    env_wave_condition c = condition(12.0, kPi, 0, 3.0);
+    double out[48];
+    EXPECT_EQ(undertow_env_wave_transfer(remus.env, &c, out), ENV_WARNING);
+    EXPECT_NE(std::string(undertow_last_error(remus.env)).find("is not small"), std::string::npos);
+
+    Env shallow(R"({"water": {"depth_m": 3.2}, "nominal": {"submergence_m": 3.0}})");
+    b = body_at(0, 0, -3, 0, 0);
+    EXPECT_EQ(undertow_env_wave_eval(shallow.env, 0, &b, w), ENV_WARNING);
+    EXPECT_NE(std::string(undertow_last_error(shallow.env)).find("near the bottom"),
+              std::string::npos);
+}
+
+TEST(WavesPlugin, RealMeshesAreSlicedOrRefusedWithReasons) {
+    const std::string shared = kSource + "/../shared/meshes/";
+    for (const char *mesh : {"eca_a9.stl", "lauv_body.stl", "rexrov_no_props.stl"}) {
+        Env e(std::string(R"({"mesh": ")") + shared + mesh +
+              R"(", "strips": 30, "mesh_frame": {"unit_scale": 1}})");
+        if (e.status != ENV_OK) {
+            EXPECT_NE(e.error.find(mesh), std::string::npos) << e.error;
+            EXPECT_NE(e.error.find("refused"), std::string::npos) << e.error;
+            continue;
+        }
+        env_wave_condition c = condition(1.0, kPi / 2, 0, 20.0);
+        double out[48];
+        const env_status st = undertow_env_wave_transfer(e.env, &c, out);
+        EXPECT_LE(st, ENV_WARNING) << mesh << ": " << undertow_last_error(e.env);
+        for (int i = 0; i < 48; ++i) EXPECT_TRUE(std::isfinite(out[i])) << mesh;
+        EXPECT_GT(std::abs(term(out, ENV_WAVE_TERM_FROUDE_KRYLOV, 2)), 0.0) << mesh;
+        // The RexROV is a box: strip theory must say it does not hold.
+        if (std::string(mesh) == "rexrov_no_props.stl") {
+            EXPECT_EQ(st, ENV_WARNING);
+            EXPECT_NE(std::string(undertow_last_error(e.env)).find("not slender"),
+                      std::string::npos);
+        }
+    }
+}
+
+TEST(WavesPlugin, BadInputIsAnErrorNamingWhatIsWrong) {
+    Env unknown(R"({"sea": {"amplitud_m": 1}})");
+    EXPECT_EQ(unknown.status, ENV_ERROR);
+    EXPECT_NE(unknown.error.find("sea.amplitud_m"), std::string::npos) << unknown.error;
+    Env nofile(R"({"mesh": "/nonexistent/hull.stl"})");
+    EXPECT_EQ(nofile.status, ENV_ERROR);
+    EXPECT_NE(nofile.error.find("/nonexistent/hull.stl"), std::string::npos) << nofile.error;
+    Env both(R"({"sea": {"omega_rad_s": 1, "period_s": 6}})");
+    EXPECT_EQ(both.status, ENV_ERROR);
+
+    Env e(R"({"strips": 12})");
+    ASSERT_EQ(e.status, ENV_OK) << e.error;
+    double out[48], A[36], B[36];
+    env_wave_condition c = condition(-1.0, 0, 0, 2);
+    EXPECT_EQ(undertow_env_wave_transfer(e.env, &c, out), ENV_ERROR);
+    EXPECT_NE(std::string(undertow_last_error(e.env)).find("omega"), std::string::npos);
+    c = condition(1.0, 0, 0, 2);
+    c.struct_size = 8;
+    EXPECT_EQ(undertow_env_wave_radiation(e.env, &c, A, B), ENV_ERROR);
+    EXPECT_EQ(undertow_env_wave_transfer(e.env, nullptr, out), ENV_ERROR);
+    EXPECT_EQ(undertow_env_wave_impulse_response(e.env, 2.0, 0.0, 10, A, out), ENV_ERROR);
+    EXPECT_EQ(undertow_env_wave_impulse_response(e.env, 2.0, 0.1, 10, A, nullptr), ENV_ERROR);
+    const double xyz[6] = {0, 0, -1, NAN, 0, -1};
+    double v[6], a[6];
+    EXPECT_EQ(undertow_env_wave_kinematics(e.env, 0, 2, xyz, v, a), ENV_DISCARD);
+    EXPECT_TRUE(std::isfinite(v[0]));
+    EXPECT_TRUE(std::isnan(v[3]) && std::isnan(a[3]));
+    env_body_state b = body_at(0, 0, -2, 0, 0);
+    b.orientation[0] = 2;
+    double w[6];
+    EXPECT_EQ(undertow_env_wave_eval(e.env, 0, &b, w), ENV_ERROR);
+}
