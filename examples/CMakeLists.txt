@@ -1,4 +1,5 @@
 add_subdirectory(cli)
 add_subdirectory(figures)
+add_subdirectory(mesh2forces)
 add_subdirectory(c)
 add_subdirectory(rust)

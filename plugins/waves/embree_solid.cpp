@@ -32,7 +32,9 @@ EmbreeSolid::EmbreeSolid(const TriangleMesh &mesh) : impl_(std::make_unique<Impl
     error.clear();
     rtcSetDeviceErrorFunction(impl_->device, embree_error, &error);
     impl_->scene = rtcNewScene(impl_->device);
-    rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+    // Medium quality: a section needs a few rays per contour, so build time
+    // counts more than the last bit of query speed.
+    rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto *v = static_cast<float *>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
                                                            RTC_FORMAT_FLOAT3, 3 * sizeof(float),

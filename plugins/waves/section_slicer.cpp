@@ -117,7 +117,9 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
     // Vertices on the plane count as in front of it (a symbolic
     // perturbation): the cut stays a set of closed loops.
     std::unordered_map<EdgeKey, int, EdgeKeyHash> node_of_edge;
+    node_of_edge.reserve(2 * faces.size());
     std::vector<Eigen::Vector2d> nodes;
+    nodes.reserve(faces.size());
     struct Seg {
         int n0, n1, part;
     };
@@ -262,7 +264,14 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
     report.contours += s.contours.size();
     for (const auto &k : s.contours) report.appendage_contours += k.appendage;
 
-    // The union's boundary: drop the pieces of a contour inside another.
+    // The union's boundary: drop the pieces of a contour inside another. A
+    // bounding box test first spares most of the polygon tests.
+    std::vector<Eigen::AlignedBox2d> boxes;
+    for (const auto &k : s.contours) {
+        Eigen::AlignedBox2d b;
+        for (const auto &q : k.points) b.extend(q);
+        boxes.push_back(b);
+    }
     for (size_t ci = 0; ci < s.contours.size(); ++ci) {
         const auto &pts = s.contours[ci].points;
         for (size_t i = 0; i < pts.size(); ++i) {
@@ -276,7 +285,8 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
             p.contour = static_cast<int>(ci);
             bool covered = false;
             for (size_t cj = 0; cj < s.contours.size() && !covered; ++cj)
-                covered = cj != ci && inside_polygon(s.contours[cj].points, p.midpoint());
+                covered = cj != ci && boxes[cj].contains(p.midpoint()) &&
+                          inside_polygon(s.contours[cj].points, p.midpoint());
             if (!covered) s.panels.push_back(p);
         }
     }
@@ -322,23 +332,22 @@ SlicedBody slice_body(const TriangleMesh &mesh, const EmbreeSolid &solid, int st
 
     // Planes are parallel and visited in order, so a sweep over faces sorted
     // by their smallest x finds every face a plane cuts without a search.
-    std::vector<double> lo(mesh.faces.size()), hi(mesh.faces.size());
-    std::vector<int> order(mesh.faces.size());
+    std::vector<double> hi(mesh.faces.size());
+    std::vector<std::pair<double, int>> by_lo(mesh.faces.size());
     for (size_t i = 0; i < mesh.faces.size(); ++i) {
         const auto &f = mesh.faces[i];
-        lo[i] =
-            std::min({mesh.vertices[f[0]].x(), mesh.vertices[f[1]].x(), mesh.vertices[f[2]].x()});
-        hi[i] =
-            std::max({mesh.vertices[f[0]].x(), mesh.vertices[f[1]].x(), mesh.vertices[f[2]].x()});
+        const double a = mesh.vertices[f[0]].x(), b = mesh.vertices[f[1]].x(),
+                     c = mesh.vertices[f[2]].x();
+        by_lo[i] = {std::min({a, b, c}), static_cast<int>(i)};
+        hi[i] = std::max({a, b, c});
     }
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
-              [&](int a, int b) { return lo[a] < lo[b] || (lo[a] == lo[b] && a < b); });
+    std::sort(by_lo.begin(), by_lo.end());
     std::vector<int> active;
     size_t next = 0;
     for (int i = 0; i < strips; ++i) {
         const double x = body.x_min + (i + 0.5) * dx;
-        while (next < order.size() && lo[order[next]] <= x) active.push_back(order[next++]);
+        while (next < by_lo.size() && by_lo[next].first <= x)
+            active.push_back(by_lo[next++].second);
         std::erase_if(active, [&](int f) { return hi[f] < x; });
         body.sections.push_back(
             cut_section(mesh, part, active, body.hull_part, solid, x, dx, body.report));

@@ -1,0 +1,21 @@
+# mesh2forces: a mesh in, wave loads and figures out (docs/waves.md).
+add_executable(mesh2forces main.cpp)
+target_link_libraries(mesh2forces PRIVATE undertow_waves_model nlohmann_json::nlohmann_json)
+if(UNDERTOW_BUILD_FIGURES)
+  target_sources(mesh2forces PRIVATE wave_figures.cpp)
+  target_link_libraries(mesh2forces PRIVATE undertow_render)
+  target_compile_definitions(mesh2forces PRIVATE UNDERTOW_WITH_FIGURES)
+endif()
+
+if(UNDERTOW_BUILD_TESTS)
+  add_test(NAME mesh2forces_help COMMAND mesh2forces --help)
+  add_test(NAME mesh2forces_bad_usage COMMAND mesh2forces builtin:remus100 --omega -1)
+  set_tests_properties(mesh2forces_bad_usage PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME mesh2forces_missing_mesh COMMAND mesh2forces /nonexistent/hull.stl)
+  set_tests_properties(mesh2forces_missing_mesh PROPERTIES WILL_FAIL TRUE)
+  # The JSON a program reads: one object per mode with every term, and the figures.
+  add_test(NAME mesh2forces_json_and_figures
+           COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet --figures ${CMAKE_BINARY_DIR}/test-figures/mesh2forces | /usr/bin/python3 -c \"import json,sys,os; d=json.load(sys.stdin); m=d['sweep'][3]['modes']; assert [x['mode'] for x in m]==['surge','sway','heave','roll','pitch','yaw']; assert all(k in m[2] for k in ('froude_krylov','diffraction','fins','total')); assert m[2]['fins']['amplitude']>0; assert all(os.path.getsize(f)>10000 for f in d['figures']) and len(d['figures'])==7\"")
+  add_test(NAME mesh2forces_real_mesh_rexrov
+           COMMAND sh -c "$<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR}/../shared/meshes/rexrov_no_props.stl --submergence 10 --json --quiet | grep -q 'not slender'")
+endif()

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Runs the wave benchmark and prints the numbers the README quotes, each with
+# the baseline measured in the same run.
+set -euo pipefail
+build=${1:-build}
+out=${2:-$build/waves_bench.json}
+"$build/bin/waves_bench" --benchmark_repetitions=3 \
+  --benchmark_report_aggregates_only=true --benchmark_out="$out" --benchmark_out_format=json >&2
+/usr/bin/python3 - "$out" <<'PY'
+import json, sys
+runs = {b["run_name"]: b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median"}
+def ms(name):
+    b = runs[name]; f = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+    return b["real_time"] * f
+tri = runs["BM_Slice1e5Into200"].get("triangles", 0)
+print(f"slice {tri:.0f} triangles into 200 strips: {ms('BM_Slice1e5Into200'):8.2f} ms  (goal < 50 ms)")
+print(f"  assimp load of that STL          : {ms('BM_AssimpLoad1e5'):8.2f} ms  (slicing is x{ms('BM_Slice1e5Into200')/ms('BM_AssimpLoad1e5'):.2f} of it)")
+print(f"  Embree BVH build                 : {ms('BM_EmbreeBuild1e5'):8.2f} ms")
+print(f"transfer 50 omegas x 8 headings     : {ms('BM_Transfer50x8Cached'):8.2f} ms  (goal < 1000 ms)")
+print(f"  first model build (REMUS, 40 strips, panel solves): {ms('BM_FirstModelBuildRemus40Strips'):8.2f} ms")
+reg = ms("BM_WaveEvalRegular") * 1e3; irr = ms("BM_WaveEvalIrregular256") * 1e3; base = ms("BM_CosineSum256Baseline") * 1e3
+print(f"env_wave_eval, regular wave         : {reg:8.3f} us  (goal < 1 us)")
+print(f"env_wave_eval, 256 components       : {irr:8.3f} us  (goal < 20 us; x{irr/base:.1f} a bare 256-cosine sum, {base:.3f} us)")
+PY

@@ -1,0 +1,147 @@
+// The wave plugin's speed goals (issue 4), each with a baseline from the
+// same run: slicing a loaded 1e5-triangle mesh into 200 strips (against the
+// assimp load of the same file and the Embree build), 50 frequencies x 8
+// headings of transfer functions with cached section coefficients (against
+// the first, uncached model build), and env_wave_eval through the ABI for a
+// regular wave and a 256-component sea (against a bare sum of cosines).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "bodies.hpp"
+#include "mesh_check.hpp"
+#include "mesh_loader.hpp"
+#include "mesh_writer.hpp"
+#include "undertow/loader.h"
+#include "vehicle_body.hpp"
+
+using namespace undertow::waves;
+
+namespace {
+
+const std::string &fine_mesh_path() {
+    // The REMUS hull and fins at 450 points around: just over 1e5 triangles.
+    static const std::string path = [] {
+        auto r = undertow::meshes::remus100(450);
+        r.hull.append(r.fins);
+        const std::string p =
+            (std::filesystem::temp_directory_path() / "undertow_bench_remus_1e5.stl").string();
+        undertow::meshes::write_binary_stl(r.hull, p, "bench");
+        return p;
+    }();
+    return path;
+}
+
+struct Fine {
+    TriangleMesh mesh;
+    std::unique_ptr<EmbreeSolid> solid;
+    Fine() : mesh(load_mesh(fine_mesh_path())) {
+        check_and_repair(mesh);
+        solid = std::make_unique<EmbreeSolid>(mesh);
+    }
+};
+Fine &fine() {
+    static Fine f;
+    return f;
+}
+
+void BM_AssimpLoad1e5(benchmark::State &st) {
+    for (auto _ : st) benchmark::DoNotOptimize(load_mesh(fine_mesh_path()));
+    st.counters["triangles"] = static_cast<double>(fine().mesh.faces.size());
+}
+BENCHMARK(BM_AssimpLoad1e5)->Unit(benchmark::kMillisecond);
+
+void BM_EmbreeBuild1e5(benchmark::State &st) {
+    for (auto _ : st) benchmark::DoNotOptimize(EmbreeSolid(fine().mesh));
+}
+BENCHMARK(BM_EmbreeBuild1e5)->Unit(benchmark::kMillisecond);
+
+void BM_Slice1e5Into200(benchmark::State &st) {
+    Fine &f = fine();
+    for (auto _ : st) benchmark::DoNotOptimize(slice_body(f.mesh, *f.solid, 200));
+    st.counters["triangles"] = static_cast<double>(f.mesh.faces.size());
+}
+BENCHMARK(BM_Slice1e5Into200)->Unit(benchmark::kMillisecond);
+
+VehicleBody remus() {
+    FinOptions fins;
+    return build_vehicle(load_mesh(std::string(UNDERTOW_MESHES) + "/remus100.stl"), "remus100", 40,
+                         fins, Water{}, StripOptions{});
+}
+
+void BM_FirstModelBuildRemus40Strips(benchmark::State &st) {
+    for (auto _ : st) benchmark::DoNotOptimize(remus());
+}
+BENCHMARK(BM_FirstModelBuildRemus40Strips)->Unit(benchmark::kMillisecond);
+
+void BM_Transfer50x8Cached(benchmark::State &st) {
+    static VehicleBody v = remus();
+    // The section damping of each encounter frequency is cached after the
+    // first sweep; the added mass was solved when the model was built.
+    auto sweep = [&] {
+        double s = 0;
+        for (int i = 0; i < 50; ++i)
+            for (int h = 0; h < 8; ++h)
+                s += std::abs(v.model->transfer({0.3 + 0.1 * i, h * std::numbers::pi / 4, 0.0, 2.0})
+                                  .total[2]);
+        return s;
+    };
+    sweep();
+    for (auto _ : st) benchmark::DoNotOptimize(sweep());
+}
+BENCHMARK(BM_Transfer50x8Cached)->Unit(benchmark::kMillisecond);
+
+undertow_env *open_waves(const char *config) {
+    undertow_env *e = nullptr;
+    if (undertow_env_open("waves", config, nullptr, &e) != ENV_OK) std::abort();
+    return e;
+}
+
+void eval_loop(benchmark::State &st, undertow_env *e) {
+    env_body_state b{};
+    b.struct_size = sizeof b;
+    b.position[2] = -2;
+    b.orientation[0] = 1;
+    b.linear_velocity[0] = 1.5;
+    double w[6], t = 0;
+    for (auto _ : st) {
+        undertow_env_wave_eval(e, t, &b, w);
+        t += 0.01;
+        benchmark::DoNotOptimize(w);
+    }
+    st.SetItemsProcessed(st.iterations());
+}
+
+void BM_WaveEvalRegular(benchmark::State &st) {
+    static undertow_env *e = open_waves(R"({"sea": {"amplitude_m": 0.5, "omega_rad_s": 1.2}})");
+    eval_loop(st, e);
+}
+BENCHMARK(BM_WaveEvalRegular);
+
+void BM_WaveEvalIrregular256(benchmark::State &st) {
+    static undertow_env *e = open_waves(
+        R"({"sea": {"spectrum": "jonswap", "hs_m": 1.5, "tp_s": 7, "frequencies": 64, "directions": 4}})");
+    eval_loop(st, e);
+}
+BENCHMARK(BM_WaveEvalIrregular256)->Unit(benchmark::kMicrosecond);
+
+void BM_CosineSum256Baseline(benchmark::State &st) {
+    // The least any 256-component sea costs: one cosine per component.
+    std::vector<double> w(256), k(256), ph(256);
+    for (int i = 0; i < 256; ++i) w[i] = 0.5 + 0.01 * i, k[i] = w[i] * w[i] / 9.81, ph[i] = 0.1 * i;
+    double t = 0;
+    for (auto _ : st) {
+        double s = 0;
+        for (int i = 0; i < 256; ++i) s += std::cos(w[i] * t - k[i] * 3.0 + ph[i]);
+        t += 0.01;
+        benchmark::DoNotOptimize(s);
+    }
+    st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_CosineSum256Baseline)->Unit(benchmark::kMicrosecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
