@@ -32,9 +32,10 @@ EmbreeSolid::EmbreeSolid(const TriangleMesh &mesh) : impl_(std::make_unique<Impl
     error.clear();
     rtcSetDeviceErrorFunction(impl_->device, embree_error, &error);
     impl_->scene = rtcNewScene(impl_->device);
-    // Medium quality: a section needs a few rays per contour, so build time
-    // counts more than the last bit of query speed.
-    rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
+    // Low quality: a section needs a few rays per contour, so build time
+    // counts more than query speed (measured on 1e5 triangles, one thread:
+    // low 25 ms, high 114 ms, and slicing no slower).
+    rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_LOW);
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto *v = static_cast<float *>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
                                                            RTC_FORMAT_FLOAT3, 3 * sizeof(float),
