@@ -8,7 +8,7 @@ add_dependencies(uniform_plugin_test undertow_uniform)
 
 undertow_add_gtest(concurrency_test concurrency_test.cpp)
 target_link_libraries(concurrency_test PRIVATE undertow)
-add_dependencies(concurrency_test undertow_uniform undertow_vortex undertow_currents)
+add_dependencies(concurrency_test undertow_uniform undertow_vortex undertow_currents undertow_waves)
 
 undertow_add_gtest(vortex_plugin_test vortex_plugin_test.cpp)
 target_link_libraries(vortex_plugin_test PRIVATE undertow)

@@ -89,3 +89,41 @@ TEST(Concurrency, CurrentsGridAndVortexSharedModelAndPrivateModels) {
          "/../shared/data/rtofs_global_wa_coast.nc\", \"cache_slices\": 2, \"outside\": \"clamp\", "
          "\"masked\": \"nearest\"}, {\"type\": \"vortex\", \"weight\": 0.5}]}"});
 }
+
+TEST(Concurrency, WavesSharedModelEvalTransferAndKinematics) {
+    // Wrench, transfer functions (through the shared section-damping cache)
+    // and kinematics from three threads on one model: the same numbers as
+    // one thread, under ThreadSanitizer too.
+    undertow_env *e = nullptr;
+    ASSERT_EQ(undertow_env_open("waves", R"({"strips": 16, "sea": {"spectrum": "jonswap", "frequencies": 8, "directions": 2}})",
+                                nullptr, &e),
+              ENV_OK)
+        << undertow_last_error(nullptr);
+    env_body_state b{};
+    b.struct_size = sizeof b;
+    b.position[2] = -3;
+    b.orientation[0] = 1;
+    b.linear_velocity[0] = 1.2;
+    auto work = [&](std::vector<double> &out) {
+        double w[6], tf[48];
+        for (int i = 0; i < 40; ++i) {
+            undertow_env_wave_eval(e, 0.1 * i, &b, w);
+            out.insert(out.end(), w, w + 6);
+            env_wave_condition c{sizeof(env_wave_condition), 0, 0.5 + 0.05 * i, 1.0, 1.2, 3.0};
+            undertow_env_wave_transfer(e, &c, tf);
+            out.insert(out.end(), tf, tf + 48);
+            const double xyz[3] = {1.0 * i, 2, -1};
+            double v[3], a[3];
+            undertow_env_wave_kinematics(e, 0.1 * i, 1, xyz, v, a);
+            out.insert(out.end(), v, v + 3);
+        }
+    };
+    std::vector<double> alone;
+    work(alone);
+    std::vector<std::vector<double>> outs(3);
+    std::vector<std::thread> threads;
+    for (auto &o : outs) threads.emplace_back([&, po = &o] { work(*po); });
+    for (auto &t : threads) t.join();
+    for (const auto &o : outs) EXPECT_EQ(o, alone);
+    undertow_env_destroy(e);
+}
