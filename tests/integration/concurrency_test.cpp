@@ -95,9 +95,12 @@ TEST(Concurrency, WavesSharedModelEvalTransferAndKinematics) {
     // and kinematics from three threads on one model: the same numbers as
     // one thread, under ThreadSanitizer too.
     undertow_env *e = nullptr;
-    ASSERT_EQ(undertow_env_open("waves", R"({"strips": 16, "sea": {"spectrum": "jonswap", "frequencies": 8, "directions": 2}})",
-                                nullptr, &e),
-              ENV_OK)
+    ASSERT_EQ(
+        undertow_env_open(
+            "waves",
+            R"({"strips": 16, "sea": {"spectrum": "jonswap", "frequencies": 8, "directions": 2}})",
+            nullptr, &e),
+        ENV_OK)
         << undertow_last_error(nullptr);
     env_body_state b{};
     b.struct_size = sizeof b;
