@@ -51,7 +51,7 @@ phase) when the elevation at the body origin is A cos(w_e t)).
   --submergence S   depth of the body origin below the mean surface, m, > 0
                     (default 2)
   --speed U         forward speed, m/s (default 0)
-  --strips N        number of strips (default 40)
+  --strips N        number of strips, 2-500 (default 40)
   --sweep W0:W1:N   N frequencies from W0 to W1 rad/s instead of one
   --figures DIR     write PNG figures into DIR
   --json            one JSON object on stdout
@@ -144,7 +144,7 @@ Args parse(int argc, char **argv) {
     if (!(a.omega > 0)) usage_error("--omega must be > 0");
     if (!(a.submergence > 0)) usage_error("--submergence must be > 0 (depth below the surface)");
     if (a.depth_set && !(a.depth > 0)) usage_error("--depth must be > 0");
-    if (a.strips < 2 || a.strips > 2000) usage_error("--strips must be in [2, 2000]");
+    if (a.strips < 2 || a.strips > 500) usage_error("--strips must be in [2, 500]");
     if (a.mesh.empty() && a.config.empty()) usage_error("no MESH given");
     return a;
 }

@@ -24,7 +24,9 @@ WavesSetup read_waves_config(const Config &c) {
     s.frame.up_axis = f.choice("up_axis", "+z", {"+x", "-x", "+y", "-y", "+z", "-z"});
     const auto o = f.numbers("origin_m", {0, 0, 0}, 3, -1e6, 1e6);
     s.frame.origin_m = Eigen::Vector3d(o[0], o[1], o[2]);
-    s.strips = static_cast<int>(c.integer("strips", 40, 2, 2000));
+    // Each strip is one panel solve (about 10 ms): 500 keeps a model build
+    // within seconds.
+    s.strips = static_cast<int>(c.integer("strips", 40, 2, 500));
     s.options.max_panels = static_cast<size_t>(c.integer("max_panels", 256, 16, 4096));
 
     const Config w = c.child("water");

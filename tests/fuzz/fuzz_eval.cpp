@@ -1,6 +1,7 @@
-// env_current_eval, env_current_gradient and env_wave_eval with arbitrary
-// doubles (NaN, Inf, denormals, 1e308 arise from raw bytes) on models of
-// every plugin. Finite points must give finite velocities.
+// env_current_eval, env_current_gradient, env_wave_eval and the 1.2 wave
+// entry points with arbitrary doubles (NaN, Inf, denormals, 1e308 arise
+// from raw bytes) on models of every plugin. Finite points must give finite
+// velocities; a wave load the plugin calls valid must be finite.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -24,6 +25,8 @@ struct Models {
                          "{\"type\": \"noise\"},"
                          " {\"type\": \"vortex\", \"weight\": 0.2, \"region\": {\"x_m\": [-500, "
                          "500], \"taper_m\": 50}}]}"},
+            {"waves", "{\"strips\": 12, \"sea\": {\"spectrum\": \"jonswap\", \"frequencies\": 6, "
+                      "\"directions\": 2}, \"water\": {\"depth_m\": 40}}"},
         };
         for (const auto &c : configs)
             for (const fuzz::Plugin &p : fuzz::plugins())
@@ -74,6 +77,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const size_t take = std::min(size - 9, sizeof(double) * 13);
     std::memcpy(body.position, data + 9, take);
     double w[6];
-    p->wave(m, t, &body, w);
+    const env_status ws = p->wave(m, t, &body, w);
+    if (ws <= ENV_WARNING)
+        for (double x : w)
+            if (!std::isfinite(x)) __builtin_trap();
+    if (n) {
+        std::vector<double> acc(3 * n);
+        p->kinematics(m, t, n, xyz.data(), out.data(), acc.data());
+    }
+    env_wave_condition c{};
+    c.struct_size = sizeof c;
+    std::memcpy(&c.omega, data + 9, std::min(size - 9, sizeof(double) * 4));
+    double tf[48];
+    if (p->transfer(m, &c, tf) <= ENV_WARNING)
+        for (double x : tf)
+            if (!std::isfinite(x)) __builtin_trap();
     return 0;
 }

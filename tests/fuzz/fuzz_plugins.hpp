@@ -21,12 +21,14 @@ struct Plugin {
     env_current_eval_TYPE current = nullptr;
     env_current_gradient_TYPE gradient = nullptr;
     env_wave_eval_TYPE wave = nullptr;
+    env_wave_kinematics_TYPE kinematics = nullptr; // 1.2
+    env_wave_transfer_TYPE transfer = nullptr;
 };
 
 inline const std::vector<Plugin> &plugins() {
     static const std::vector<Plugin> all = [] {
         std::vector<Plugin> out;
-        for (const char *name : {"uniform", "vortex", "currents"}) {
+        for (const char *name : {"uniform", "vortex", "currents", "waves"}) {
             const std::string path =
                 std::string(UNDERTOW_PLUGIN_DIR) + "/libundertow_" + name + ".so";
             void *h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -38,6 +40,9 @@ inline const std::vector<Plugin> &plugins() {
             p.name = name;
             p.create = reinterpret_cast<env_create_TYPE>(dlsym(h, "env_create"));
             p.destroy = reinterpret_cast<env_destroy_TYPE>(dlsym(h, "env_destroy"));
+            p.kinematics =
+                reinterpret_cast<env_wave_kinematics_TYPE>(dlsym(h, "env_wave_kinematics"));
+            p.transfer = reinterpret_cast<env_wave_transfer_TYPE>(dlsym(h, "env_wave_transfer"));
             p.last_error = reinterpret_cast<env_last_error_TYPE>(dlsym(h, "env_last_error"));
             p.current = reinterpret_cast<env_current_eval_TYPE>(dlsym(h, "env_current_eval"));
             p.gradient =
