@@ -58,6 +58,7 @@ add_subdirectory(sdk)
 add_subdirectory(plugins)
 add_subdirectory(examples)
 add_subdirectory(meshes)
+include(cmake/install.cmake)
 
 if(UNDERTOW_BUILD_TESTS)
   add_subdirectory(tests)

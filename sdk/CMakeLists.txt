@@ -1,6 +1,7 @@
 # The public C headers, for everything that talks to the boundary.
 add_library(undertow_headers INTERFACE)
-target_include_directories(undertow_headers INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(undertow_headers INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                     $<INSTALL_INTERFACE:include>)
 
 # The plugin author's helper: linked statically into every plugin, so each
 # plugin library is self-contained and exports only the env_* names.
@@ -9,7 +10,8 @@ add_library(undertow_plugin_sdk STATIC
   src/config.cpp
   src/sdf_config.cpp
   src/logger.cpp)
-target_include_directories(undertow_plugin_sdk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(undertow_plugin_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                     $<INSTALL_INTERFACE:include>)
 target_link_libraries(undertow_plugin_sdk PUBLIC undertow_headers nlohmann_json::nlohmann_json
                       PRIVATE tinyxml2::tinyxml2)
 

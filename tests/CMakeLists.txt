@@ -30,3 +30,10 @@ if(CLANG_FORMAT)
     COMMAND bash -c "git ls-files '*.cpp' '*.hpp' '*.h' '*.c' | xargs ${CLANG_FORMAT} --dry-run -Werror"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+
+# A user's project against the installed SDK, the build tree and pkg-config
+# (plain builds only: a sanitized libundertow needs the sanitizer runtime).
+if(NOT UNDERTOW_SANITIZE AND NOT UNDERTOW_FUZZ)
+  add_test(NAME external_cmake_project
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/external/run_external.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+endif()
