@@ -15,3 +15,12 @@ target_link_libraries(waves_bench PRIVATE undertow_waves_model undertow_mesh_bod
                       Threads::Threads)
 target_compile_definitions(waves_bench PRIVATE UNDERTOW_MESHES="${PROJECT_SOURCE_DIR}/meshes")
 add_dependencies(waves_bench undertow_waves)
+
+if(TARGET undertow_mujoco_host)
+  set(_host ${PROJECT_SOURCE_DIR}/examples/mujoco_host)
+  add_executable(fleet_bench fleet_bench.cpp ${_host}/mujoco_host.cpp ${_host}/vehicle.cpp ${_host}/radiation_memory.cpp)
+  target_include_directories(fleet_bench PRIVATE ${_host} ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(fleet_bench PRIVATE ${MUJOCO_LIBRARY} undertow Eigen3::Eigen benchmark::benchmark Threads::Threads)
+  target_compile_definitions(fleet_bench PRIVATE UNDERTOW_REMUS_STL="${PROJECT_SOURCE_DIR}/meshes/remus100.stl")
+  add_dependencies(fleet_bench undertow_vortex)
+endif()
