@@ -30,7 +30,8 @@ const char *kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 const char *kUsage =
     R"(usage: mesh2forces MESH [--config FILE] [--omega W | --period T] [--amplitude A]
                    [--heading DEG] [--depth H] [--submergence S] [--speed U]
-                   [--strips N] [--sweep W0:W1:N] [--figures DIR] [--json] [--quiet]
+                   [--strips N] [--sweep W0:W1:N] [--coefficients MODEL]
+                   [--figures DIR] [--json] [--quiet]
 
 Wave loads on a submerged vehicle by strip theory on sections cut from its
 mesh: Froude-Krylov, diffraction (sectional added mass and damping) and fin
@@ -53,6 +54,10 @@ phase) when the elevation at the body origin is A cos(w_e t)).
   --speed U         forward speed, m/s (default 0)
   --strips N        number of strips, 2-500 (default 40)
   --sweep W0:W1:N   N frequencies from W0 to W1 rad/s instead of one
+  --coefficients M  section added mass and damping: infinite_fluid (default:
+                    frequency-independent, Haskind damping) or
+                    deep_free_surface (2-D radiation problem with the free
+                    surface, per frequency and submergence; slower)
   --figures DIR     write PNG figures into DIR
   --json            one JSON object on stdout
   --quiet           no progress on stderr
@@ -61,7 +66,7 @@ Exit status: 0 success (warnings included), 1 failure, 2 bad usage.
 )";
 
 struct Args {
-    std::string mesh, config, figures;
+    std::string mesh, config, figures, coefficients;
     double omega = 1.0, amplitude = 1.0, heading_deg = 90, submergence = 2.0, speed = 0.0;
     double depth = INFINITY;
     bool depth_set = false, strips_set = false, json = false, quiet = false;
@@ -127,6 +132,11 @@ Args parse(int argc, char **argv) {
                 !(x1 > x0) || n < 2)
                 usage_error("--sweep wants W0:W1:N with 0 < W0 < W1 and N >= 2, got " + v);
             a.sweep = true, a.w0 = x0, a.w1 = x1, a.nw = n;
+        } else if (s == "--coefficients") {
+            a.coefficients = value();
+            if (a.coefficients != "infinite_fluid" && a.coefficients != "deep_free_surface")
+                usage_error("--coefficients is infinite_fluid or deep_free_surface, not " +
+                            a.coefficients);
         } else if (s == "--figures")
             a.figures = value();
         else if (s == "--json")
@@ -197,6 +207,8 @@ int run(const Args &a) {
     if (!a.mesh.empty()) s.mesh = a.mesh;
     if (a.depth_set) s.water.depth = a.depth;
     if (a.strips_set || a.config.empty()) s.strips = a.strips;
+    if (!a.coefficients.empty())
+        s.options.deep_free_surface = a.coefficients == "deep_free_surface";
     const bool talk = !a.quiet && !a.json;
     if (!a.quiet)
         std::cerr << "mesh2forces: loading and slicing " << s.mesh << " into " << s.strips
@@ -228,6 +240,8 @@ int run(const Args &a) {
     double kmax = 0;
     for (auto &r : results) kmax = std::max(kmax, r.second.k);
     std::vector<std::string> warnings = body_warnings(*v.model, s.limits);
+    for (auto &w : coefficient_warnings(*v.model, s.options.deep_free_surface))
+        warnings.push_back(w);
     for (auto &w : condition_warnings(*v.model, s.limits, a.submergence, kmax))
         warnings.push_back(w);
 

@@ -10,7 +10,8 @@ add_library(undertow_waves_model STATIC
 target_include_directories(undertow_waves_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk
                       PRIVATE assimp::assimp embree)
-target_sources(undertow_waves_model PRIVATE builtin_meshes.cpp validity.cpp waves_config.cpp)
+target_sources(undertow_waves_model PRIVATE builtin_meshes.cpp validity.cpp waves_config.cpp
+               exponential_integral.cpp section_free_surface.cpp)
 target_link_libraries(undertow_waves_model PRIVATE undertow_mesh_bodies)
 
 undertow_add_plugin(waves plugin.cpp)

@@ -22,6 +22,8 @@ class WavesModel final : public undertow::Model {
                                   std::to_string(total) + " sea components");
                  }),
           standing_(body_warnings(*body_.model, setup_.limits)) {
+        for (auto &w : coefficient_warnings(*body_.model, setup_.options.deep_free_surface))
+            standing_.push_back(std::move(w));
         const auto &m = *body_.model;
         // The depth checks at eval time are plain comparisons; the words
         // are made only when a check fails.

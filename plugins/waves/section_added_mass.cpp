@@ -7,17 +7,7 @@
 
 namespace undertow::waves {
 
-namespace {
-
-// Potential and velocity at q induced by a unit-strength source panel
-// (density 1 per metre): phi = (1/2π) ∫ ln r ds, closed forms in the panel's
-// own frame.
-struct Influence {
-    double phi;
-    Eigen::Vector2d vel;
-};
-
-Influence panel_influence(const Panel &p, const Eigen::Vector2d &q, bool self) {
+RankineInfluence rankine_influence(const Panel &p, const Eigen::Vector2d &q, bool self) {
     const Eigen::Vector2d t = (p.b - p.a) / p.length;
     const Eigen::Vector2d n(t.y(), -t.x());
     const Eigen::Vector2d r = q - p.a;
@@ -30,7 +20,7 @@ Influence panel_influence(const Panel &p, const Eigen::Vector2d &q, bool self) {
         const double at = eta != 0 ? eta * std::atan(u / eta) : 0.0;
         return 0.5 * (lg - 2.0 * u + 2.0 * at);
     };
-    Influence out;
+    RankineInfluence out;
     out.phi = (prim(u2) - prim(u1)) / (2.0 * std::numbers::pi);
     const double r1 = xi * xi + eta * eta, r2 = u2 * u2 + eta * eta;
     const double v_t = self ? 0.0 : std::log(r1 / r2) / (4.0 * std::numbers::pi);
@@ -40,8 +30,6 @@ Influence panel_influence(const Panel &p, const Eigen::Vector2d &q, bool self) {
     out.vel = v_t * t + v_n * n;
     return out;
 }
-
-} // namespace
 
 std::vector<Panel> merge_panels(const std::vector<Panel> &panels, size_t max_panels) {
     std::vector<Panel> cur = panels;
@@ -105,9 +93,9 @@ Eigen::Matrix2d section_added_mass(const std::vector<Panel> &input, double rho, 
         const Eigen::Vector2d q1 = pi.a + (0.5 - g) * (pi.b - pi.a),
                               q2 = pi.a + (0.5 + g) * (pi.b - pi.a);
         for (Eigen::Index j = 0; j < n; ++j) {
-            normal_vel(i, j) = panel_influence(panels[j], q, i == j).vel.dot(pi.normal);
-            potential(i, j) = 0.5 * (panel_influence(panels[j], q1, i == j).phi +
-                                     panel_influence(panels[j], q2, i == j).phi);
+            normal_vel(i, j) = rankine_influence(panels[j], q, i == j).vel.dot(pi.normal);
+            potential(i, j) = 0.5 * (rankine_influence(panels[j], q1, i == j).phi +
+                                     rankine_influence(panels[j], q2, i == j).phi);
         }
     }
     // Unit velocity along y and along z: dphi/dn = n_y, n_z on the body.

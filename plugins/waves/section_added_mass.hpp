@@ -19,6 +19,15 @@ namespace undertow::waves {
 Eigen::Matrix2d section_added_mass(const std::vector<Panel> &panels, double rho,
                                    size_t max_panels = 256, size_t min_panels = 192);
 
+// Potential and velocity at q of a source panel of unit density per metre:
+// φ = (1/2π) ∫ ln r ds in closed form; self: q is the panel's own midpoint
+// (the velocity is then ½ along the normal, on the side it points to).
+struct RankineInfluence {
+    double phi;
+    Eigen::Vector2d vel;
+};
+RankineInfluence rankine_influence(const Panel &p, const Eigen::Vector2d &q, bool self);
+
 // The panels actually solved, after merging (for tests and figures).
 std::vector<Panel> merge_panels(const std::vector<Panel> &panels, size_t max_panels);
 std::vector<Panel> subdivide_panels(const std::vector<Panel> &panels, size_t min_panels);

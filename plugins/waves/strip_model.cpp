@@ -6,6 +6,7 @@
 
 #include "linear_wave.hpp"
 #include "section_added_mass.hpp"
+#include "section_free_surface.hpp"
 
 namespace undertow::waves {
 
@@ -128,8 +129,39 @@ Eigen::Matrix2d StripModel::section_damping(size_t i, double omega_e, double sub
     return damping_at(omega_e, submergence).at(i);
 }
 
+std::pair<Eigen::Matrix2d, Eigen::Matrix2d>
+StripModel::section_free_surface(size_t i, double omega, double submergence) const {
+    const SectionCoefficients c = section_coefficients_deep_free_surface(
+        sections_.at(i).panels, water_.density, water_.gravity, omega, submergence);
+    return {c.added_mass, c.damping};
+}
+
+StripModel::Coefficients StripModel::coefficients_at(double omega_e, double submergence,
+                                                     bool allow_free_surface) const {
+    if (!options_.deep_free_surface || !allow_free_surface || !(omega_e > 1e-9))
+        return {added_mass_, damping_at(omega_e, submergence)};
+    const auto key = std::make_pair(omega_e, submergence);
+    {
+        std::lock_guard lock(cache_mutex_);
+        if (auto it = free_surface_cache_.find(key); it != free_surface_cache_.end())
+            return it->second;
+    }
+    Coefficients c;
+    for (const auto &s : sections_) {
+        const SectionCoefficients f = section_coefficients_deep_free_surface(
+            s.panels, water_.density, water_.gravity, omega_e, submergence);
+        c.a.push_back(f.added_mass);
+        c.b.push_back(f.damping);
+    }
+    std::lock_guard lock(cache_mutex_);
+    if (free_surface_cache_.size() > 1024) free_surface_cache_.clear();
+    free_surface_cache_.emplace(key, c);
+    return c;
+}
+
 StripModel::HullTerms StripModel::hull_terms(double k, double omega, double heading,
-                                             double submergence, double omega_e_for_damping) const {
+                                             double submergence, double omega_e_for_damping,
+                                             bool allow_free_surface) const {
     HullTerms h;
     const RegularWave w = RegularWave::make(1.0, omega, 0.0, water_.depth);
     const double rho = water_.density, gr = water_.gravity;
@@ -149,12 +181,14 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
     }
 
     const size_t n = sections_.size();
-    std::vector<Eigen::Matrix2d> b;
-    if (options_.diffraction) b = damping_at(omega_e_for_damping, submergence);
+    Coefficients co;
+    if (options_.diffraction)
+        co = coefficients_at(omega_e_for_damping, submergence, allow_free_surface);
+    const std::vector<Eigen::Matrix2d> &b = co.b, &am = co.a;
     const double we = omega_e_for_damping > 1e-9 ? omega_e_for_damping : 0.0;
     // Sectional coefficient c = a - i b / ω_e, so that (i ω_e) c = i ω_e a + b.
     auto coefficient = [&](size_t i) -> Eigen::Matrix2cd {
-        Eigen::Matrix2cd c = added_mass_[i].cast<cplx>();
+        Eigen::Matrix2cd c = am[i].cast<cplx>();
         if (we > 0) c -= I * b[i].cast<cplx>() / we;
         return c;
     };
@@ -203,7 +237,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
     if (options_.diffraction && options_.forward_speed_terms && n >= 2) {
         // End terms: -U [c v]_aft^fore for the forces, and its moments.
         auto end = [&](size_t e, size_t next, double xe) -> Eigen::Vector2cd {
-            Eigen::Matrix2cd c = extrapolate_end(added_mass_[e], added_mass_[next]).cast<cplx>();
+            Eigen::Matrix2cd c = extrapolate_end(am[e], am[next]).cast<cplx>();
             if (we > 0) c -= I * extrapolate_end(b[e], b[next]).cast<cplx>() / we;
             return c * incident(xe, sections_[e].centroid);
         };
@@ -250,7 +284,8 @@ TransferTerms StripModel::transfer(const WaveCondition &c) const {
     TransferTerms t;
     t.k = wave_number(c.omega, water_.depth, water_.gravity);
     t.omega_e = encounter_frequency(c.omega, t.k, c.speed, c.heading);
-    const HullTerms h = hull_terms(t.k, c.omega, c.heading, c.submergence, std::fabs(t.omega_e));
+    const HullTerms h =
+        hull_terms(t.k, c.omega, c.heading, c.submergence, std::fabs(t.omega_e), true);
     const ModeVector f = fin_terms(t.k, c.omega, c.heading, c.submergence);
     for (int j = 0; j < 6; ++j) {
         t.froude_krylov[j] = h.fk[j];
@@ -266,7 +301,7 @@ StripModel::SpeedSplit StripModel::speed_split(double omega, double heading, dou
                                                double nominal_speed) const {
     const double k = wave_number(omega, water_.depth, water_.gravity);
     const double we = std::fabs(encounter_frequency(omega, k, nominal_speed, heading));
-    const HullTerms h = hull_terms(k, omega, heading, submergence, we);
+    const HullTerms h = hull_terms(k, omega, heading, submergence, we, false);
     SpeedSplit s;
     s.fins1 = fin_terms(k, omega, heading, submergence);
     for (int j = 0; j < 6; ++j) {
@@ -276,21 +311,22 @@ StripModel::SpeedSplit StripModel::speed_split(double omega, double heading, dou
     return s;
 }
 
-Radiation StripModel::radiation(const WaveCondition &c) const {
+Radiation StripModel::radiation(const WaveCondition &c, bool allow_free_surface) const {
     Radiation r;
     const double k = wave_number(c.omega, water_.depth, water_.gravity);
     const double we = std::fabs(encounter_frequency(c.omega, k, c.speed, c.heading));
-    const std::vector<Eigen::Matrix2d> b = damping_at(we, c.submergence);
+    const Coefficients co = coefficients_at(we, c.submergence, allow_free_surface);
+    const std::vector<Eigen::Matrix2d> &b = co.b, &am = co.a;
     for (size_t i = 0; i < sections_.size(); ++i) {
         const auto t = section_map(sections_[i].x);
-        r.added_mass += t.transpose() * added_mass_[i] * t * sections_[i].width;
+        r.added_mass += t.transpose() * am[i] * t * sections_[i].width;
         r.damping += t.transpose() * b[i] * t * sections_[i].width;
     }
     const double U = c.speed;
     if (!options_.forward_speed_terms || U == 0 || sections_.size() < 2 || !(we > 1e-9)) return r;
     // STF's forward-speed terms (Salvesen, Tuck and Faltinsen 1970, table 1),
     // with the aft-end section values a_A, b_A at x_A.
-    const Eigen::Matrix2d aA = extrapolate_end(added_mass_[0], added_mass_[1]);
+    const Eigen::Matrix2d aA = extrapolate_end(am[0], am[1]);
     const Eigen::Matrix2d bA = extrapolate_end(b[0], b[1]);
     const double xA = x_min_, w2 = we * we;
     const Matrix6d A0 = r.added_mass, B0 = r.damping;
@@ -345,7 +381,7 @@ std::vector<Matrix6d> StripModel::impulse_response(double submergence, double dt
         WaveCondition c;
         c.omega = static_cast<double>(j) * dw;
         c.submergence = submergence;
-        b[j] = radiation(c).damping;
+        b[j] = radiation(c, false).damping;
     }
     std::vector<Matrix6d> k(n, Matrix6d::Zero());
     for (size_t i = 0; i < n; ++i) {

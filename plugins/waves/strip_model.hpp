@@ -68,6 +68,12 @@ struct StripOptions {
     bool froude_krylov = true, diffraction = true, fins = true;
     bool forward_speed_terms = true; // STF's U terms and the end terms
     size_t max_panels = 256;         // per section, for the 2-D radiation problem
+    // Section coefficients: the infinite-fluid added mass with Haskind wave
+    // damping (default), or the 2-D radiation problem with the deep-water free
+    // surface, solved per encounter frequency and submergence (frequency
+    // domain only: transfer() and radiation(); the time-domain tables and the
+    // Cummins kernel keep the infinite-fluid coefficients).
+    bool deep_free_surface = false;
 };
 
 class StripModel {
@@ -88,7 +94,8 @@ class StripModel {
 
     // Strip sums of sectional added mass and damping, with STF's forward-speed
     // terms, at the encounter frequency of c. Surge and roll rows are zero.
-    Radiation radiation(const WaveCondition &c) const;
+    // allow_free_surface false keeps the infinite-fluid coefficients.
+    Radiation radiation(const WaveCondition &c, bool allow_free_surface = true) const;
     // Cummins: infinite-frequency added mass, and the radiation impulse
     // response K(t) = (2/π) ∫ B(ω) cos ωt dω at t = i·dt, zero speed.
     Matrix6d added_mass_infinite() const;
@@ -97,6 +104,9 @@ class StripModel {
     // Sectional coefficients (per metre) for tests and figures.
     const std::vector<Eigen::Matrix2d> &section_added_mass() const { return added_mass_; }
     Eigen::Matrix2d section_damping(size_t i, double omega_e, double submergence) const;
+    // The free-surface coefficients of section i (deep water), for tests.
+    std::pair<Eigen::Matrix2d, Eigen::Matrix2d> section_free_surface(size_t i, double omega,
+                                                                     double submergence) const;
     const std::vector<Section> &sections() const { return sections_; }
     const std::vector<Fin> &fins() const { return fins_; }
     const Water &water() const { return water_; }
@@ -113,9 +123,15 @@ class StripModel {
         ModeVector fk{}, fk3d{}, d0{}, d1{};
     };
     HullTerms hull_terms(double k, double omega, double heading, double submergence,
-                         double omega_e_for_damping) const;
+                         double omega_e_for_damping, bool allow_free_surface) const;
     ModeVector fin_terms(double k, double omega, double heading, double submergence) const;
     std::vector<Eigen::Matrix2d> damping_at(double omega_e, double submergence) const;
+    // Added mass and damping of every section at (ω_e, submergence), from
+    // whichever model the options name; the free-surface ones are cached.
+    struct Coefficients {
+        std::vector<Eigen::Matrix2d> a, b;
+    };
+    Coefficients coefficients_at(double omega_e, double submergence, bool allow_free_surface) const;
 
     std::vector<Section> sections_;
     std::vector<std::vector<Quad>> quad_;
@@ -131,6 +147,7 @@ class StripModel {
     // submergence only: a sweep over headings and speeds reuses it.
     mutable std::mutex cache_mutex_;
     mutable std::map<std::pair<double, double>, std::vector<Eigen::Matrix2d>> damping_cache_;
+    mutable std::map<std::pair<double, double>, Coefficients> free_surface_cache_;
 };
 
 } // namespace undertow::waves

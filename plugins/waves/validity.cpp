@@ -30,6 +30,15 @@ std::vector<std::string> body_warnings(const StripModel &m, const ValidityLimits
     return w;
 }
 
+std::vector<std::string> coefficient_warnings(const StripModel &m, bool deep_free_surface) {
+    std::vector<std::string> w;
+    if (deep_free_surface && std::isfinite(m.water().depth))
+        w.push_back(
+            "deep-water free-surface section coefficients are in use in water of finite depth " +
+            fmt(m.water().depth) + " m (finite-depth coefficients are not built)");
+    return w;
+}
+
 std::vector<std::string> condition_warnings(const StripModel &m, const ValidityLimits &l,
                                             double submergence, double k_max) {
     std::vector<std::string> w;

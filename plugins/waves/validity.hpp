@@ -19,6 +19,9 @@ struct ValidityLimits {
 // Warnings that hold for the body whatever the sea: "not slender".
 std::vector<std::string> body_warnings(const StripModel &m, const ValidityLimits &l);
 
+// Said whenever the deep-water free-surface coefficients serve finite depth.
+std::vector<std::string> coefficient_warnings(const StripModel &m, bool deep_free_surface);
+
 // Warnings for the body origin at depth `submergence` (m, positive down) in
 // waves up to wave number k_max (1/m). Empty when all is well.
 std::vector<std::string> condition_warnings(const StripModel &m, const ValidityLimits &l,

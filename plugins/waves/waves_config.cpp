@@ -39,6 +39,9 @@ WavesSetup read_waves_config(const Config &c) {
     s.options.diffraction = t.boolean("diffraction", true);
     s.options.fins = t.boolean("fins", true);
     s.options.forward_speed_terms = t.boolean("forward_speed_terms", true);
+    s.options.deep_free_surface =
+        c.choice("section_coefficients", "infinite_fluid",
+                 {"infinite_fluid", "deep_free_surface"}) == "deep_free_surface";
 
     const Config fins = c.child("fins");
     s.fins.from_mesh = fins.boolean("from_mesh", true);

@@ -16,7 +16,8 @@ const char *kVortex = R"({"seed": 4, "vortices_per_layer": 80, "layers": 10})";
 
 std::vector<Eigen::Vector3d> fleet(int n) {
     std::vector<Eigen::Vector3d> s;
-    for (int i = 0; i < n; ++i) s.push_back({-500.0 + 10.0 * (i % 10), -500.0 + 10.0 * (i / 10), -5.0 - 0.3 * i});
+    for (int i = 0; i < n; ++i)
+        s.push_back({-500.0 + 10.0 * (i % 10), -500.0 + 10.0 * (i / 10), -5.0 - 0.3 * i});
     return s;
 }
 
@@ -43,7 +44,8 @@ void currents(benchmark::State &st, bool batched) {
         if (batched) {
             undertow_env_current_eval(e, t, 100, xyz.data(), uvw.data());
         } else {
-            for (int i = 0; i < 100; ++i) undertow_env_current_eval(e, t, 1, &xyz[3 * i], &uvw[3 * i]);
+            for (int i = 0; i < 100; ++i)
+                undertow_env_current_eval(e, t, 1, &xyz[3 * i], &uvw[3 * i]);
         }
         t += 0.01;
         benchmark::DoNotOptimize(uvw.data());

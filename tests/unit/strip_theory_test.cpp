@@ -13,6 +13,7 @@
 #include "linear_wave.hpp"
 #include "mesh_writer.hpp"
 #include "section_added_mass.hpp"
+#include "section_free_surface.hpp"
 #include "vehicle_body.hpp"
 
 using namespace undertow::waves;
@@ -272,4 +273,80 @@ TEST(Diffraction, StripSumsApproachLambAsSpheroidsGetSlender) {
         last_gap = gap;
     }
     EXPECT_LT(last_gap, 0.03);
+}
+
+namespace {
+std::vector<Panel> circle_panels(double r, int n) {
+    std::vector<Panel> panels;
+    for (int i = 0; i < n; ++i) {
+        Panel p;
+        p.a = {r * std::cos(2 * kPi * i / n), r * std::sin(2 * kPi * i / n)};
+        p.b = {r * std::cos(2 * kPi * (i + 1) / n), r * std::sin(2 * kPi * (i + 1) / n)};
+        p.length = (p.b - p.a).norm();
+        p.normal = Eigen::Vector2d((p.b - p.a).y(), -(p.b - p.a).x()) / p.length;
+        p.contour = 0;
+        panels.push_back(p);
+    }
+    return panels;
+}
+} // namespace
+
+TEST(FreeSurface, SubmergedCircleHasEqualSwayAndHeaveCoefficients) {
+    // Ogilvie (1963): a submerged circle in deep water has a22 = a33 and
+    // b22 = b33 at every frequency and depth, and no cross coupling.
+    const auto panels = circle_panels(1.0, 96);
+    for (double f : {1.5, 2.0, 4.0})
+        for (double w : {0.5, 1.0, 2.0}) {
+            const SectionCoefficients c =
+                section_coefficients_deep_free_surface(panels, 1000, 9.81, w, f);
+            EXPECT_NEAR(c.added_mass(0, 0), c.added_mass(1, 1), 1e-8 * c.added_mass(1, 1))
+                << f << " " << w;
+            EXPECT_NEAR(c.damping(0, 0), c.damping(1, 1), 1e-8 * c.damping(1, 1) + 1e-12)
+                << f << " " << w;
+            EXPECT_NEAR(c.added_mass(0, 1), 0.0, 1e-9 * c.added_mass(1, 1));
+            EXPECT_GT(c.damping(1, 1), 0.0);
+        }
+}
+
+TEST(FreeSurface, DeepCircleTendsToInfiniteFluidAndTheLongWaveDamping) {
+    const auto panels = circle_panels(1.0, 96);
+    const SectionCoefficients c =
+        section_coefficients_deep_free_surface(panels, 1000, 9.81, 1.0, 20.0);
+    EXPECT_NEAR(c.added_mass(1, 1) / (1000 * kPi), 1.0, 0.01);
+    const double k = 1.0 / 9.81, b = 4 * kPi * kPi * 1000 * 1.0 * k * k * std::exp(-2 * k * 20.0);
+    EXPECT_NEAR(c.damping(1, 1), b, 0.03 * b);
+    // Near the surface the free surface changes the added mass (Ogilvie's curves).
+    const SectionCoefficients near =
+        section_coefficients_deep_free_surface(panels, 1000, 9.81, 1.0, 2.0);
+    EXPECT_GT(std::fabs(near.added_mass(1, 1) / (1000 * kPi) - 1.0), 0.1);
+}
+
+TEST(FreeSurface, RadiationDampingAgreesWithHaskindOnTheExcitingForce) {
+    // The damping from the radiation solution against the Haskind relation
+    // b = ω |X|² / (ρ g²) (deep water, both sides), with the exciting force
+    // X = (ρπr² + a) · acceleration + b · velocity of the long-wave form.
+    const auto panels = circle_panels(1.0, 96);
+    for (auto [f, w] : {std::pair{2.0, 1.0}, std::pair{3.0, 0.8}, std::pair{2.5, 1.4}}) {
+        const SectionCoefficients c =
+            section_coefficients_deep_free_surface(panels, 1000, 9.81, w, f);
+        const double k = w * w / 9.81, acc = 9.81 * k * std::exp(-k * f), vel = acc / w;
+        const double a = c.added_mass(1, 1), b = c.damping(1, 1);
+        const double X2 = std::pow((1000 * kPi + a) * acc, 2) + std::pow(b * vel, 2);
+        const double haskind = w * X2 / (1000 * 9.81 * 9.81);
+        EXPECT_NEAR(b, haskind, 0.04 * haskind) << "f " << f << " omega " << w;
+    }
+}
+
+TEST(FreeSurface, StripModelUsesTheFrequencyDependentCoefficients) {
+    StripOptions fs;
+    fs.deep_free_surface = true;
+    VehicleBody v = build(kMeshes + "/cylinder.stl", 10, Water{}, fs);
+    const Radiation r = v.model->radiation({2.0, kPi / 2, 0.0, 0.3});
+    const Radiation inf = v.model->radiation({2.0, kPi / 2, 0.0, 0.3}, false);
+    EXPECT_GT(std::fabs(r.added_mass(2, 2) / inf.added_mass(2, 2) - 1),
+              0.02); // 0.2 m from the surface
+    const Radiation deep = v.model->radiation({2.0, kPi / 2, 0.0, 30.0});
+    EXPECT_NEAR(deep.added_mass(2, 2), inf.added_mass(2, 2), 0.01 * inf.added_mass(2, 2));
+    const TransferTerms t = v.model->transfer({2.0, kPi / 2, 0.0, 0.3});
+    for (int j = 0; j < 6; ++j) EXPECT_TRUE(std::isfinite(std::abs(t.total[j])));
 }
