@@ -115,4 +115,9 @@ TEST(HeaderLayout, StructsStartWithTheirSizeAndHaveFixedLayouts) {
     EXPECT_EQ(offsetof(env_body_state, orientation), 32u);
     EXPECT_EQ(offsetof(env_body_state, linear_velocity), 64u);
     EXPECT_EQ(offsetof(env_body_state, angular_velocity), 88u);
+    EXPECT_EQ(sizeof(env_wave_condition), 40u);
+    EXPECT_EQ(offsetof(env_wave_condition, omega), 8u);
+    EXPECT_EQ(offsetof(env_wave_condition, heading), 16u);
+    EXPECT_EQ(offsetof(env_wave_condition, speed), 24u);
+    EXPECT_EQ(offsetof(env_wave_condition, submergence), 32u);
 }

@@ -14,11 +14,21 @@ pub const ENV_FATAL: env_status = 4;
 pub const ENV_CAP_CURRENTS: u32 = 0x1;
 pub const ENV_CAP_WAVES: u32 = 0x2;
 pub const ENV_CAP_CURRENT_GRADIENT: u32 = 0x4;
+pub const ENV_CAP_WAVE_KINEMATICS: u32 = 0x8;
+pub const ENV_CAP_WAVE_TRANSFER: u32 = 0x10;
+
+/// Terms of `env_wave_transfer`, each reported alone (interface 1.2).
+pub const ENV_WAVE_TERM_FROUDE_KRYLOV: usize = 0;
+pub const ENV_WAVE_TERM_DIFFRACTION: usize = 1;
+pub const ENV_WAVE_TERM_FINS: usize = 2;
+pub const ENV_WAVE_TERM_TOTAL: usize = 3;
+pub const ENV_WAVE_TERM_COUNT: usize = 4;
+pub const ENV_WAVE_MODE_COUNT: usize = 6;
 
 pub const fn env_make_version(major: u32, minor: u32) -> u32 {
     (major << 16) | minor
 }
-pub const ENV_INTERFACE_VERSION: u32 = env_make_version(1, 1);
+pub const ENV_INTERFACE_VERSION: u32 = env_make_version(1, 2);
 
 #[repr(C)]
 pub struct env_model {
@@ -69,6 +79,20 @@ pub struct env_body_state {
     pub angular_velocity: [f64; 3],
 }
 
+/// One regular wave meeting a level body (interface 1.2): omega rad/s,
+/// heading rad from body +x, speed m/s along +x, submergence m below the
+/// mean surface.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default)]
+pub struct env_wave_condition {
+    pub struct_size: u32,
+    pub reserved0: u32,
+    pub omega: f64,
+    pub heading: f64,
+    pub speed: f64,
+    pub submergence: f64,
+}
+
 pub type env_get_info_TYPE = unsafe extern "C" fn(*const env_loader_info, *mut env_plugin_info) -> env_status;
 pub type env_create_TYPE =
     unsafe extern "C" fn(*const c_char, *const env_host_callbacks, *mut *mut env_model) -> env_status;
@@ -78,6 +102,14 @@ pub type env_current_eval_TYPE = unsafe extern "C" fn(*mut env_model, f64, usize
 pub type env_current_gradient_TYPE =
     unsafe extern "C" fn(*mut env_model, f64, usize, *const f64, *mut f64) -> env_status;
 pub type env_wave_eval_TYPE = unsafe extern "C" fn(*mut env_model, f64, *const env_body_state, *mut f64) -> env_status;
+pub type env_wave_kinematics_TYPE =
+    unsafe extern "C" fn(*mut env_model, f64, usize, *const f64, *mut f64, *mut f64) -> env_status;
+pub type env_wave_transfer_TYPE =
+    unsafe extern "C" fn(*mut env_model, *const env_wave_condition, *mut f64) -> env_status;
+pub type env_wave_radiation_TYPE =
+    unsafe extern "C" fn(*mut env_model, *const env_wave_condition, *mut f64, *mut f64) -> env_status;
+pub type env_wave_impulse_response_TYPE =
+    unsafe extern "C" fn(*mut env_model, f64, f64, usize, *mut f64, *mut f64) -> env_status;
 
 #[cfg(test)]
 mod layout {
@@ -110,10 +142,15 @@ mod layout {
         assert_eq!(offset_of!(env_body_state, orientation), 32);
         assert_eq!(offset_of!(env_body_state, linear_velocity), 64);
         assert_eq!(offset_of!(env_body_state, angular_velocity), 88);
+        assert_eq!(size_of::<env_wave_condition>(), 40);
+        assert_eq!(offset_of!(env_wave_condition, omega), 8);
+        assert_eq!(offset_of!(env_wave_condition, heading), 16);
+        assert_eq!(offset_of!(env_wave_condition, speed), 24);
+        assert_eq!(offset_of!(env_wave_condition, submergence), 32);
     }
 
     #[test]
     fn versions() {
-        assert_eq!(ENV_INTERFACE_VERSION, 0x0001_0001);
+        assert_eq!(ENV_INTERFACE_VERSION, 0x0001_0002);
     }
 }
