@@ -1,4 +1,4 @@
-add_executable(undertow_cli main.cpp)
+add_executable(undertow_cli main.cpp diagnose_command.cpp)
 set_target_properties(undertow_cli PROPERTIES OUTPUT_NAME undertow)
-target_link_libraries(undertow_cli PRIVATE undertow nlohmann_json::nlohmann_json)
+target_link_libraries(undertow_cli PRIVATE undertow undertow_diagnose nlohmann_json::nlohmann_json)
 add_dependencies(undertow_cli undertow_uniform undertow_vortex undertow_currents)

@@ -25,6 +25,10 @@ Commands:
                                 configuration and print what it computes
   info PLUGIN [--json]          handshake with a plugin (name or path) and
                                 print its id, version and capabilities
+  diagnose --config MODEL.json --data FILE [--holdout F] [--report DIR] [--json]
+                                simulate measured currents with a model,
+                                name what it misses, extend it, measure the
+                                gain on held-out data (docs/diagnose.md)
   eval PLUGIN [--config FILE | --config-json TEXT] [--t SECONDS]
        --at X,Y,Z [--at ...] [--json]
                                 current velocity (world ENU, m/s) at points
@@ -187,6 +191,8 @@ int cmd_demo(bool json) {
 
 } // namespace
 
+int cmd_diagnose(const std::vector<std::string> &args); // diagnose_command.cpp
+
 int main(int argc, char **argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     for (const auto &a : args) {
@@ -205,6 +211,7 @@ int main(int argc, char **argv) {
         return kExitUsage;
     }
     const std::string cmd = args[0];
+    if (cmd == "diagnose") return cmd_diagnose(args);
     bool json = false;
     std::string config = "{}", plugin;
     double t = 0.0;

@@ -1,11 +1,13 @@
 #include "currents_config.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 #include "csv_grid.hpp"
 #include "field_sources.hpp"
 #include "netcdf_grid.hpp"
+#include "ocean_terms.hpp"
 #include "station_series.hpp"
 #include "tidal_current.hpp"
 #include "time_utc.hpp"
@@ -164,8 +166,8 @@ std::unique_ptr<CurrentSource> make_station(const Config &c, const Context &ctx)
 }
 
 std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx) {
-    const std::string type =
-        c.choice("type", "", {"uniform", "vortex", "grid", "tide", "station", "noise"});
+    const std::string type = c.choice(
+        "type", "", {"uniform", "vortex", "grid", "tide", "station", "noise", "inertial", "shear"});
     if (type == "uniform") {
         std::vector<double> v = c.numbers("velocity", {0, 0, 0}, 3, -100, 100);
         return std::make_unique<UniformSource>(std::array<double, 3>{v[0], v[1], v[2]});
@@ -175,6 +177,31 @@ std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx) 
     if (type == "grid") return make_grid(c, ctx);
     if (type == "tide") return make_tide(c, ctx);
     if (type == "station") return make_station(c, ctx);
+    if (type == "inertial") {
+        // Frequency from the latitude (f = 2Ω sin φ, clockwise in the north)
+        // or from a period and a sense of rotation.
+        if (c.has("latitude_deg") == c.has("period_s"))
+            throw Error(ENV_ERROR,
+                        "config key '" + c.path_of("latitude_deg") +
+                            "': an inertial source needs latitude_deg or period_s, not both");
+        double f;
+        if (c.has("latitude_deg")) {
+            f = 2 * kEarthRotation *
+                std::sin(c.number("latitude_deg", 45, -90, 90) * std::numbers::pi / 180);
+        } else {
+            f = 2 * std::numbers::pi / c.number("period_s", 86400, 60, 1e8);
+            if (c.choice("rotation", "clockwise", {"clockwise", "counter-clockwise"}) !=
+                "clockwise")
+                f = -f;
+        }
+        return std::make_unique<InertialOscillation>(c.number("amplitude_m_s", 0.1, 0, 20), f,
+                                                     c.number("phase_deg", 0, -720, 720) *
+                                                         std::numbers::pi / 180);
+    }
+    if (type == "shear")
+        return std::make_unique<VerticalShear>(c.number("du_dz_1_s", 0, -10, 10),
+                                               c.number("dv_dz_1_s", 0, -10, 10),
+                                               c.number("z_ref_m", 0, -1e5, 0));
     vortex::ForecastNoise shape;
     shape.enabled = true;
     shape.correlation_length_m = c.number("correlation_length_m", 250, 1e-3, 1e8);

@@ -21,3 +21,8 @@ add_dependencies(currents_plugin_test undertow_currents)
 undertow_add_gtest(waves_plugin_test waves_plugin_test.cpp)
 target_link_libraries(waves_plugin_test PRIVATE undertow)
 add_dependencies(waves_plugin_test undertow_waves)
+
+undertow_add_gtest(diagnose_test diagnose_test.cpp)
+target_link_libraries(diagnose_test PRIVATE undertow_diagnose undertow)
+target_compile_definitions(diagnose_test PRIVATE UNDERTOW_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+add_dependencies(diagnose_test undertow_vortex undertow_currents)

@@ -1,0 +1,19 @@
+#include "ocean_terms.hpp"
+
+#include <numbers>
+#include <string>
+
+namespace undertow::currents {
+
+std::string InertialOscillation::describe() const {
+    return "inertial oscillation, amplitude " + std::to_string(a_) + " m/s, period " +
+           std::to_string(2 * std::numbers::pi / std::fabs(f_) / 3600) + " h, " +
+           (f_ > 0 ? "clockwise" : "counter-clockwise");
+}
+
+std::string VerticalShear::describe() const {
+    return "vertical shear " + std::to_string(du_) + ", " + std::to_string(dv_) +
+           " 1/s about z = " + std::to_string(z0_) + " m";
+}
+
+} // namespace undertow::currents

@@ -1,0 +1,25 @@
+// Current measurements for undertow diagnose: a CSV with the header
+// t_s,x_m,y_m,z_m,u_m_s,v_m_s[,w_m_s] (world ENU, times in s from the
+// model's epoch), or a NOAA current-station JSON. Every problem is an
+// undertow::Error naming the file, and the row and column where there is one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace undertow::diagnose {
+
+struct CurrentRecord {
+    std::string file;
+    std::vector<double> t, x, y, z, u, v; // s, m, m/s
+    double epoch_unix_s = 0;              // what t = 0 is (NOAA: the first sample)
+    bool has_epoch = false;
+    double lat_deg = 0;
+    bool has_latitude = false;
+    size_t size() const { return t.size(); }
+};
+
+// Chooses the reader by content: '{' starts a NOAA JSON, anything else a CSV.
+CurrentRecord read_current_record(const std::string &path);
+
+} // namespace undertow::diagnose

@@ -1,0 +1,242 @@
+// undertow diagnose on records with a hidden effect: a generator makes data
+// from the baseline model through the ABI, adds one effect drawn at random
+// with random parameters (or none, or two) and measurement noise; the tool
+// must name the effect and recover its parameters, and name nothing when
+// there is nothing. Then the real NOAA record, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <random>
+#include <set>
+
+#include "current_record.hpp"
+#include "diagnose_currents.hpp"
+#include "undertow/loader.h"
+#include "undertow/sdk/plugin.hpp"
+
+using namespace undertow::diagnose;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+const nlohmann::json kModel = {
+    {"plugin", "vortex"}, {"config", {{"seed", 9}, {"vortices_per_layer", 30}, {"layers", 5}}}};
+
+struct Hidden {
+    std::set<std::string> effects;
+    double mean_u = 0, mean_v = 0;
+    double m2 = 0, m2_phase = 0, k1 = 0, k1_phase = 0;
+    double inertial_amp = 0, latitude = 0, inertial_phase = 0;
+    double du_dz = 0, dv_dz = 0;
+};
+
+// 14 days every 10 min along a slow track that dives between 5 and 45 m.
+std::string make_record(const Hidden &h, uint64_t seed, const std::string &name) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    undertow_env *env = nullptr;
+    if (undertow_env_open("vortex", kModel["config"].dump().c_str(), nullptr, &env) != ENV_OK)
+        std::abort();
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("undertow_diag_" + name + ".csv")).string();
+    std::ofstream out(path);
+    out << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n";
+    const double f = 2 * 7.2921e-5 * std::sin(h.latitude * kPi / 180);
+    const double wm2 = 2 * kPi / (12.4206012 * 3600), wk1 = 2 * kPi / (23.9344721 * 3600);
+    for (int i = 0; i < 2016; ++i) {
+        const double t = 600.0 * i, x = 100 + 0.02 * t / 60, y = -50 + 0.01 * t / 60;
+        const double z = -25 - 20 * std::sin(2 * kPi * t / (5.3 * 3600));
+        const double xyz[3] = {x, y, z};
+        double uvw[3];
+        undertow_env_current_eval(env, t, 1, xyz, uvw);
+        double u = uvw[0], v = uvw[1];
+        u += h.mean_u + h.m2 * std::cos(wm2 * t - h.m2_phase) +
+             h.k1 * std::cos(wk1 * t - h.k1_phase);
+        v += h.mean_v + 0.6 * h.m2 * std::cos(wm2 * t - h.m2_phase - 0.7) +
+             0.5 * h.k1 * std::cos(wk1 * t - h.k1_phase);
+        u += h.inertial_amp * std::cos(f * t - h.inertial_phase);
+        v -= h.inertial_amp * std::sin(f * t - h.inertial_phase);
+        u += h.du_dz * z, v += h.dv_dz * z;
+        out << t << "," << x << "," << y << "," << z << "," << u + noise(rng) << ","
+            << v + noise(rng) << "\n";
+    }
+    undertow_env_destroy(env);
+    return path;
+}
+
+Hidden draw(const std::set<std::string> &effects, uint64_t seed) {
+    std::mt19937_64 g(seed);
+    auto U = [&](double a, double b) {
+        return a + (b - a) * static_cast<double>(g() >> 11) * 0x1.0p-53;
+    };
+    auto sign = [&] { return g() & 1 ? 1.0 : -1.0; };
+    Hidden h;
+    h.effects = effects;
+    if (effects.count("mean_flow"))
+        h.mean_u = sign() * U(0.05, 0.2), h.mean_v = sign() * U(0.05, 0.2);
+    if (effects.count("tide"))
+        h.m2 = U(0.15, 0.4), h.m2_phase = U(0, 2 * kPi), h.k1 = U(0.05, 0.15),
+        h.k1_phase = U(0, 2 * kPi);
+    if (effects.count("inertial_oscillation"))
+        h.inertial_amp = U(0.06, 0.2), h.latitude = U(35, 60), h.inertial_phase = U(0, 2 * kPi);
+    if (effects.count("vertical_shear"))
+        h.du_dz = sign() * U(0.002, 0.006), h.dv_dz = sign() * U(0.002, 0.006);
+    return h;
+}
+
+nlohmann::json run(const Hidden &h, uint64_t seed, const std::string &name) {
+    const CurrentRecord rec = read_current_record(make_record(h, seed, name));
+    return diagnose_currents(kModel, rec, DiagnoseOptions{});
+}
+
+std::set<std::string> named(const nlohmann::json &r) {
+    std::set<std::string> s;
+    for (const auto &c : r["causes"]) s.insert(c["effect"].get<std::string>());
+    return s;
+}
+
+} // namespace
+
+TEST(DiagnoseHidden, MeanFlowIsNamedAndRecovered) {
+    const Hidden h = draw({"mean_flow"}, 101);
+    const auto r = run(h, 1, "mean");
+    ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
+    EXPECT_NEAR(r["causes"][0]["parameters"]["u_m_s"].get<double>(), h.mean_u, 0.005);
+    EXPECT_NEAR(r["causes"][0]["parameters"]["v_m_s"].get<double>(), h.mean_v, 0.005);
+    EXPECT_GT(r["gain"].get<double>(), 1.5);
+}
+
+TEST(DiagnoseHidden, TideIsNamedAndItsM2Recovered) {
+    const Hidden h = draw({"tide"}, 202);
+    const auto r = run(h, 2, "tide");
+    ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
+    double m2 = -1;
+    for (const auto &c : r["causes"][0]["parameters"]["constituents"])
+        if (c["name"] == "M2") m2 = c["u"][0].get<double>();
+    EXPECT_NEAR(m2, h.m2, 0.1 * h.m2);
+}
+
+TEST(DiagnoseHidden, InertialOscillationIsNamedWithItsLatitude) {
+    const Hidden h = draw({"inertial_oscillation"}, 303);
+    const auto r = run(h, 3, "inertial");
+    ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
+    const auto &p = r["causes"][0]["parameters"];
+    EXPECT_EQ(p["rotation"], "clockwise");
+    EXPECT_NEAR(p["implied_latitude_deg"].get<double>(), h.latitude, 2.0);
+    EXPECT_NEAR(p["amplitude_m_s"].get<double>(), h.inertial_amp, 0.15 * h.inertial_amp);
+}
+
+TEST(DiagnoseHidden, VerticalShearIsNamedAndRecovered) {
+    const Hidden h = draw({"vertical_shear"}, 404);
+    const auto r = run(h, 4, "shear");
+    ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
+    EXPECT_NEAR(r["causes"][0]["parameters"]["du_dz_1_s"].get<double>(), h.du_dz,
+                0.15 * std::fabs(h.du_dz));
+    EXPECT_NEAR(r["causes"][0]["parameters"]["dv_dz_1_s"].get<double>(), h.dv_dz,
+                0.15 * std::fabs(h.dv_dz));
+}
+
+TEST(DiagnoseHidden, NothingHiddenNamesNothing) {
+    for (uint64_t seed : {505u, 606u}) {
+        const auto r = run(draw({}, seed), seed, "none" + std::to_string(seed));
+        EXPECT_TRUE(r["causes"].empty()) << r["causes"].dump(1);
+        EXPECT_NEAR(r["gain"].get<double>(), 1.0, 1e-9);
+    }
+}
+
+TEST(DiagnoseHidden, TwoEffectsGiveTwoCauses) {
+    const Hidden h = draw({"tide", "inertial_oscillation"}, 707);
+    const auto r = run(h, 7, "two");
+    EXPECT_EQ(named(r), h.effects) << r["causes"].dump(1);
+    // Each cause paid on held-out data when it was added.
+    for (const auto &c : r["causes"])
+        EXPECT_LT(c["heldout_rms_after"].get<double>(), c["heldout_rms_before"].get<double>());
+}
+
+TEST(DiagnoseHidden, SameDataSameAnswer) {
+    const Hidden h = draw({"tide", "mean_flow"}, 808);
+    EXPECT_EQ(run(h, 8, "repeat").dump(), run(h, 8, "repeat").dump());
+}
+
+// By hand: diagnose_test --gtest_also_run_disabled_tests --gtest_filter='*Campaign*'
+// 100 draws, 20 of each class; prints the confusion matrix for docs/diagnose.md.
+TEST(DiagnoseHidden, DISABLED_Campaign100Draws) {
+    const std::vector<std::string> classes = {"none", "tide", "mean_flow", "inertial_oscillation",
+                                              "vertical_shear"};
+    std::map<std::string, std::map<std::string, int>> confusion;
+    int wrong = 0, none_clean = 0;
+    for (int k = 0; k < 100; ++k) {
+        const std::string truth = classes[k % 5];
+        const Hidden h = draw(
+            truth == "none" ? std::set<std::string>{} : std::set<std::string>{truth}, 9000 + k);
+        const auto r = run(h, 5000 + k, "campaign");
+        const auto got = named(r);
+        const std::string answer = got.empty()       ? "none"
+                                   : got.size() == 1 ? *got.begin()
+                                                     : "several";
+        ++confusion[truth][answer];
+        if (answer != truth) ++wrong;
+        if (truth == "none" && answer == "none") ++none_clean;
+    }
+    std::printf("truth \\ named");
+    for (const auto &c : classes) std::printf(" | %s", c.c_str());
+    std::printf(" | several\n");
+    for (const auto &t : classes) {
+        std::printf("%s", t.c_str());
+        for (const auto &c : classes) std::printf(" | %d", confusion[t][c]);
+        std::printf(" | %d\n", confusion[t]["several"]);
+    }
+    std::printf("named wrongly: %d of 100; no-effect draws with no cause: %d of 20\n", wrong,
+                none_clean);
+    EXPECT_LE(wrong, 5);
+    EXPECT_GE(none_clean, 19);
+}
+
+TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {
+    const CurrentRecord rec =
+        read_current_record(std::string(UNDERTOW_SHARED_DATA) + "/noaa_s08010_adcp.json");
+    nlohmann::json model;
+    std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/vortex_default.json") >>
+        model;
+    DiagnoseOptions o;
+    o.report_dir = (std::filesystem::temp_directory_path() / "undertow_diagnose_noaa").string();
+    const auto r = diagnose_currents(model, rec, o);
+    ASSERT_FALSE(r["causes"].empty());
+    EXPECT_EQ(r["causes"][0]["effect"], "tide");
+    EXPECT_LE(r["heldout_rms_after"].get<double>(), 0.16);
+    EXPECT_GT(r["heldout_rms_before"].get<double>(), 0.4);
+    EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/report.md"));
+}
+
+TEST(DiagnoseBadInput, ErrorsNameTheFileRowAndColumn) {
+    auto error_of = [](const std::string &text) {
+        const std::string path =
+            (std::filesystem::temp_directory_path() / "undertow_diag_bad.csv").string();
+        std::ofstream(path) << text;
+        try {
+            read_current_record(path);
+        } catch (const undertow::Error &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(error_of("t_s,x_m,y_m,z_m,u_m_s\n0,0,0,0,1\n").find("missing column v_m_s"),
+              std::string::npos);
+    EXPECT_NE(error_of("t_s,x_m,y_m,z_m,u_m_s,speed\n").find("column 6: unknown column \"speed\""),
+              std::string::npos);
+    EXPECT_NE(error_of("t_s,x_m,y_m,z_m,u_cm_s,v_m_s\n").find("unit \"cm_s\" of u"),
+              std::string::npos);
+    const std::string nan =
+        error_of("t_s,x_m,y_m,z_m,u_m_s,v_m_s\n0,0,0,0,0.1,0.2\n60,0,0,0,nan,0.2\n");
+    EXPECT_NE(nan.find("undertow_diag_bad.csv: row 3, column 5"), std::string::npos) << nan;
+    // Too few samples to fit and judge.
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "undertow_diag_short.csv").string();
+    std::ofstream(path) << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n0,0,0,-1,0.1,0\n60,0,0,-1,0.1,0\n";
+    EXPECT_THROW(diagnose_currents(kModel, read_current_record(path), DiagnoseOptions{}),
+                 undertow::Error);
+}
