@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on built-in defaults: set up, build, and run the demo, which
-# loads each plugin through the loader and prints what it computes.
+# loads each plugin through the loader and prints what it computes, then
+# the wave loads on the built-in REMUS 100 and the figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -8,6 +9,11 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j"$(nproc)"
 ./build/bin/undertow demo "$@"
 if [[ " $* " != *" --json "* ]]; then
+  echo
+  echo "== wave loads on the built-in REMUS 100, 2 m deep at 1.5 m/s, bow-quartering seas (per m of amplitude)"
+  ./build/bin/mesh2forces builtin:remus100 --omega 2 --heading 135 --submergence 2 --speed 1.5 --quiet
+  ./build/bin/mesh2forces builtin:remus100 --heading 135 --submergence 2 --speed 1.5 --quiet \
+    --sweep 0.3:5:40 --figures build/figures > /dev/null
   ./build/bin/undertow-figures vortex --out build/figures
   echo "figures written to build/figures/"
 fi

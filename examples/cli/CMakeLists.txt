@@ -1,4 +1,11 @@
 add_executable(undertow_cli main.cpp diagnose_command.cpp)
 set_target_properties(undertow_cli PROPERTIES OUTPUT_NAME undertow)
 target_link_libraries(undertow_cli PRIVATE undertow undertow_diagnose nlohmann_json::nlohmann_json)
-add_dependencies(undertow_cli undertow_uniform undertow_vortex undertow_currents)
+add_dependencies(undertow_cli undertow_uniform undertow_vortex undertow_currents undertow_waves)
+if(UNDERTOW_BUILD_TESTS)
+  add_test(NAME cli_diagnose_needs_arguments COMMAND undertow_cli diagnose --config x.json)
+  set_tests_properties(cli_diagnose_needs_arguments PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME cli_diagnose_refuses_unreadable_data
+           COMMAND undertow_cli diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data /nonexistent.csv)
+  set_tests_properties(cli_diagnose_refuses_unreadable_data PROPERTIES WILL_FAIL TRUE)
+endif()

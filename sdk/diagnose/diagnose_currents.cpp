@@ -136,9 +136,14 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     const nlohmann::json config = model.value("config", nlohmann::json::object());
     if (!(o.holdout > 0 && o.holdout < 1))
         throw Error(ENV_ERROR, "diagnose: --holdout must be in (0, 1)");
-    const size_t n = rec.size(),
-                 n_train =
-                     static_cast<size_t>(std::floor((1 - o.holdout) * static_cast<double>(n)));
+    // The held-out part is the last fraction of the record in time (not in
+    // samples: a record with gaps would otherwise hold out another share).
+    const size_t n = rec.size();
+    size_t n_train = 0;
+    if (n > 0) {
+        const double split = rec.t.front() + (1 - o.holdout) * (rec.t.back() - rec.t.front());
+        while (n_train < n && rec.t[n_train] < split) ++n_train;
+    }
     if (n_train < 20 || n - n_train < 10)
         throw Error(ENV_ERROR,
                     rec.file + ": " + std::to_string(n) +
@@ -241,7 +246,8 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
         using namespace undertow::render;
         for (int ch = 0; ch < 2; ++ch) {
-            Canvas c(1200, 700);
+            // The whole record, and six days from the start of the held-out part.
+            Canvas c(1200, 1000);
             c.clear(kWhite);
             const auto &meas = ch == 0 ? rec.u : rec.v;
             const auto &base = ch == 0 ? su : sv;
@@ -249,24 +255,33 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
             double lo = 1e9, hi = -1e9;
             for (size_t i = 0; i < n; ++i)
                 lo = std::min({lo, meas[i], extd[i]}), hi = std::max({hi, meas[i], extd[i]});
-            const double days = (rec.t.back() - rec.t.front()) / 86400;
-            Axes ax(c, 110, 60, 1160, 620, 0, days, lo - 0.05, hi + 0.05);
-            std::vector<double> td, m, b, x;
-            const size_t step = std::max<size_t>(1, n / 3000);
-            for (size_t i = 0; i < n; i += step)
-                td.push_back((rec.t[i] - rec.t.front()) / 86400), m.push_back(meas[i]),
-                    b.push_back(base[i]), x.push_back(extd[i]);
-            ax.line(td, m, kGrey, 1.2f);
-            ax.line(td, b, kOrange, 1.6f);
-            ax.line(td, x, kBlue, 1.6f);
+            lo -= 0.05, hi += 0.05;
             const double split = (rec.t[n_train] - rec.t.front()) / 86400;
-            ax.line({split, split}, {lo - 0.05, hi + 0.05}, kRed, 2.0f);
-            ax.legend({{"measured", kGrey},
-                       {"baseline model", kOrange},
-                       {"extended model", kBlue},
-                       {"held-out from here", kRed}});
-            ax.frame("time [days]", ch == 0 ? "u (east) [m/s]" : "v (north) [m/s]",
-                     "measured against simulated, before and after");
+            const double days = (rec.t.back() - rec.t.front()) / 86400;
+            auto panel = [&](double py0, double py1, double d0, double d1, size_t stride,
+                             const std::string &title) {
+                Axes ax(c, 110, py0, 1160, py1, d0, d1, lo, hi);
+                std::vector<double> td, m, b, x;
+                for (size_t i = 0; i < n; i += stride) {
+                    const double d = (rec.t[i] - rec.t.front()) / 86400;
+                    if (d < d0 || d > d1) continue;
+                    td.push_back(d), m.push_back(meas[i]), b.push_back(base[i]),
+                        x.push_back(extd[i]);
+                }
+                ax.line(td, m, kGrey, 1.4f);
+                ax.line(td, b, kOrange, 1.6f);
+                ax.line(td, x, kBlue, 1.6f);
+                if (split >= d0 && split <= d1) ax.line({split, split}, {lo, hi}, kRed, 2.0f);
+                ax.legend({{"measured", kGrey},
+                           {"baseline model", kOrange},
+                           {"extended model", kBlue},
+                           {"held-out from here", kRed}});
+                ax.frame("time since the first sample [days]",
+                         ch == 0 ? "u (east) [m/s]" : "v (north) [m/s]", title);
+            };
+            panel(60, 440, 0, days, std::max<size_t>(1, n / 3000),
+                  "measured against simulated, the whole record");
+            panel(560, 940, split, std::min(days, split + 6), 1, "the first six held-out days");
             const std::string f = o.report_dir + (ch == 0 ? "/diagnose_u.png" : "/diagnose_v.png");
             c.save_png(f);
             md << "\n![" << (ch == 0 ? "u" : "v") << "]("
