@@ -14,4 +14,9 @@ if(UNDERTOW_BUILD_TESTS)
   add_test(NAME example_c_host_uniform
            COMMAND undertow_c_host ${UNDERTOW_PLUGIN_DIR}/libundertow_uniform.so
                    ${PROJECT_SOURCE_DIR}/examples/configs/uniform.json)
+  # A wave plugin: no currents (reported, not a failure), one wave wrench.
+  add_test(NAME example_c_host_waves
+           COMMAND undertow_c_host ${UNDERTOW_PLUGIN_DIR}/libundertow_waves.so
+                   ${PROJECT_SOURCE_DIR}/examples/configs/waves_remus_regular.json)
+  set_tests_properties(example_c_host_waves PROPERTIES PASS_REGULAR_EXPRESSION "wave wrench \\(body FLU\\)")
 endif()
