@@ -188,7 +188,7 @@ typedef env_status (*env_wave_kinematics_TYPE)(env_model *, double, size_t, cons
 typedef struct env_wave_condition {
     uint32_t struct_size; /* sizeof(env_wave_condition) */
     uint32_t reserved0;
-    double omega;       /* absolute wave frequency, rad/s, > 0 */
+    double omega;       /* absolute wave frequency, rad/s, in [1e-6, 1000] */
     double heading;     /* beta, rad: the direction the waves travel, from body +x
                            about +z: 0 following seas, pi/2 waves travelling to
                            the body's left, pi head seas */

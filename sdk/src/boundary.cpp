@@ -370,8 +370,10 @@ env_status check_condition(const env_model *model, const char *what, const env_w
                         std::to_string(c->struct_size) +
                         " is smaller than sizeof(env_wave_condition) = " +
                         std::to_string(sizeof(env_wave_condition)));
-    if (!std::isfinite(c->omega) || !(c->omega > 0) || c->omega > 1e3)
-        return fail(model, ENV_ERROR, std::string(what) + ": omega must be in (0, 1000] rad/s");
+    // Below 1e-6 rad/s (a period of 72 days) there is no wave, and the wave
+    // number underflows to zero (found by fuzz_eval: omega = 1e-323).
+    if (!std::isfinite(c->omega) || !(c->omega >= 1e-6) || c->omega > 1e3)
+        return fail(model, ENV_ERROR, std::string(what) + ": omega must be in [1e-6, 1000] rad/s");
     if (!std::isfinite(c->heading) || std::fabs(c->heading) > 1e3)
         return fail(model, ENV_ERROR,
                     std::string(what) + ": heading must be finite, |heading| <= 1000 rad");

@@ -25,7 +25,7 @@ function(undertow_fuzz_target name)
   endif()
 endfunction()
 
-undertow_fuzz_target(fuzz_config SOURCES fuzz_config.cpp LIBS undertow_headers
+undertow_fuzz_target(fuzz_config SOURCES fuzz_config.cpp LIBS undertow_headers nlohmann_json::nlohmann_json
   CORPUS ${corpus}/config DEPENDS undertow_uniform undertow_vortex undertow_currents undertow_waves)
 undertow_fuzz_target(fuzz_sdf SOURCES fuzz_sdf.cpp LIBS undertow_plugin_sdk CORPUS ${corpus}/sdf)
 undertow_fuzz_target(fuzz_eval SOURCES fuzz_eval.cpp LIBS undertow_headers

@@ -4,7 +4,9 @@
 // velocities; a wave load the plugin calls valid must be finite.
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "fuzz_plugins.hpp"
@@ -40,6 +42,12 @@ struct Models {
 
 Models *g_models = nullptr;
 
+// Traps with a reason: the compiler folds bare __builtin_trap()s into one.
+[[noreturn]] void fail(const char *why, const std::string &plugin) {
+    std::fprintf(stderr, "fuzz_eval: %s (plugin %s)\n", why, plugin.c_str());
+    __builtin_trap();
+}
+
 } // namespace
 
 // Models are made once, before fuzzing, so that LeakSanitizer's per-input
@@ -67,9 +75,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
             const bool finite_out = std::isfinite(out[3 * i]) && std::isfinite(out[3 * i + 1]) &&
                                     std::isfinite(out[3 * i + 2]);
             // Pure analytical models have a value at every finite point.
-            if (finite_in && !finite_out && st == ENV_OK) __builtin_trap();
+            if (finite_in && !finite_out && st == ENV_OK)
+                fail("a finite point gave a non-finite current with OK", p->name);
             if (finite_in && !finite_out && std::fabs(t) < 1e15 && p->name != "currents")
-                __builtin_trap();
+                fail("an analytical model gave a non-finite current", p->name);
         }
     p->gradient(m, t, n, n ? xyz.data() : nullptr, n ? out.data() : nullptr);
     env_body_state body{};
@@ -80,7 +89,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const env_status ws = p->wave(m, t, &body, w);
     if (ws <= ENV_WARNING)
         for (double x : w)
-            if (!std::isfinite(x)) __builtin_trap();
+            if (!std::isfinite(x)) fail("a wave wrench returned as valid is not finite", p->name);
     if (n) {
         std::vector<double> acc(3 * n);
         p->kinematics(m, t, n, xyz.data(), out.data(), acc.data());
@@ -91,6 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     double tf[48];
     if (p->transfer(m, &c, tf) <= ENV_WARNING)
         for (double x : tf)
-            if (!std::isfinite(x)) __builtin_trap();
+            if (!std::isfinite(x))
+                fail("a transfer function returned as valid is not finite", p->name);
     return 0;
 }
