@@ -44,6 +44,12 @@ Eigen::Matrix2d extrapolate_end(const Eigen::Matrix2d &end, const Eigen::Matrix2
 
 } // namespace
 
+// Depths outside the water column (above the mean surface, below the bottom)
+// are taken at its edge: the incident wave is not defined there, and cosh of
+// a depth far below the bottom overflows (found by fuzz_eval). The validity
+// warnings say when the body is out of the water or in the seabed.
+double StripModel::in_water(double z) const { return std::clamp(z, -water_.depth, 0.0); }
+
 StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::vector<Fin> fins,
                        Water water, StripOptions options)
     : sections_(body.sections), fins_(std::move(fins)), water_(water), options_(options),
@@ -101,13 +107,12 @@ std::vector<Eigen::Matrix2d> StripModel::damping_at(double omega_e, double subme
         for (double side : {1.0, -1.0}) {
             cplx fy = 0, fz = 0;
             for (const Quad &q : quad_[i]) {
-                const cplx p =
-                    rho * gr * w.C(std::min(q.z - submergence, 0.0)) * expi(-side * k * q.y);
+                const cplx p = rho * gr * w.C(in_water(q.z - submergence)) * expi(-side * k * q.y);
                 fy -= p * q.wy;
                 fz -= p * q.wz;
             }
             const Eigen::Vector2d &c = sections_[i].centroid;
-            const double zc = std::min(c.y() - submergence, 0.0);
+            const double zc = in_water(c.y() - submergence);
             const cplx e = expi(-side * k * c.x());
             const cplx vy = side * amp * w.C(zc) * e, vz = I * amp * w.S(zc) * e;
             const Eigen::Matrix2d &a = added_mass_[i];
@@ -171,8 +176,8 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
     // Whole-mesh Froude-Krylov: -∫ p n dS and -∫ p (r × n) dS.
     for (size_t f = 0; f < mesh_point_.size(); ++f) {
         const Eigen::Vector3d &r = mesh_point_[f], &na = mesh_normal_area_[f];
-        const cplx p = rho * gr * w.C(std::min(r.z() - submergence, 0.0)) *
-                       expi(-k * (r.x() * cb + r.y() * sb));
+        const cplx p =
+            rho * gr * w.C(in_water(r.z() - submergence)) * expi(-k * (r.x() * cb + r.y() * sb));
         const Eigen::Vector3d m = r.cross(na);
         for (int j = 0; j < 3; ++j) {
             h.fk3d[j] -= p * na[j];
@@ -193,7 +198,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
         return c;
     };
     auto incident = [&](double x, const Eigen::Vector2d &c) -> Eigen::Vector2cd {
-        const double zc = std::min(c.y() - submergence, 0.0);
+        const double zc = in_water(c.y() - submergence);
         const cplx e = expi(-k * (x * cb + c.x() * sb));
         return {amp * w.C(zc) * e * sb, I * amp * w.S(zc) * e};
     };
@@ -204,7 +209,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
         const cplx ex = expi(-k * x * cb);
         cplx fy = 0, fz = 0;
         for (const Quad &q : quad_[i]) {
-            const cplx p = rho * gr * w.C(std::min(q.z - submergence, 0.0)) * expi(-k * q.y * sb);
+            const cplx p = rho * gr * w.C(in_water(q.z - submergence)) * expi(-k * q.y * sb);
             fy -= p * q.wy;
             fz -= p * q.wz;
         }
@@ -264,7 +269,7 @@ ModeVector StripModel::fin_terms(double k, double omega, double heading, double 
     const double cb = std::cos(heading), sb = std::sin(heading);
     for (const Fin &f : fins_) {
         const Eigen::Vector3d &r = f.position;
-        const double z = std::min(r.z() - submergence, 0.0);
+        const double z = in_water(r.z() - submergence);
         const cplx e = expi(-k * (r.x() * cb + r.y() * sb));
         const Eigen::Vector3cd v(amp * w.C(z) * e * cb, amp * w.C(z) * e * sb,
                                  I * amp * w.S(z) * e);

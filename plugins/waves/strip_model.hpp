@@ -126,6 +126,7 @@ class StripModel {
                          double omega_e_for_damping, bool allow_free_surface) const;
     ModeVector fin_terms(double k, double omega, double heading, double submergence) const;
     std::vector<Eigen::Matrix2d> damping_at(double omega_e, double submergence) const;
+    double in_water(double z) const;
     // Added mass and damping of every section at (ω_e, submergence), from
     // whichever model the options name; the free-surface ones are cached.
     struct Coefficients {

@@ -1,5 +1,6 @@
 #include "wave_load_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -82,7 +83,9 @@ WaveLoadTable::WaveLoadTable(const StripModel &model, std::vector<WaveComponent>
 std::array<double, 6> WaveLoadTable::wrench(double t, const Eigen::Vector3d &p, double yaw,
                                             double speed) const {
     std::array<double, 6> out{};
-    const double z = std::min(p.z(), 0.0);
+    // Outside the water column the edge value (cosh overflows far below the
+    // bottom: found by fuzz_eval).
+    const double z = std::clamp(p.z(), -depth_, 0.0);
     const double aspeed = std::fabs(speed);
     for (size_t n = 0; n < comp_.size(); ++n) {
         const Component &c = comp_[n];
@@ -111,7 +114,7 @@ std::array<double, 6> WaveLoadTable::wrench(double t, const Eigen::Vector3d &p, 
 
 void WaveLoadTable::kinematics(double t, const double xyz[3], double vel[3], double acc[3]) const {
     for (int i = 0; i < 3; ++i) vel[i] = acc[i] = 0;
-    const double z = std::min(xyz[2], 0.0);
+    const double z = std::clamp(xyz[2], -depth_, 0.0);
     for (size_t n = 0; n < comp_.size(); ++n) {
         const Component &c = comp_[n];
         const WaveComponent &w = sea_[n];
