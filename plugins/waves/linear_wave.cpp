@@ -29,17 +29,6 @@ RegularWave RegularWave::make(double amplitude, double omega, double direction, 
     return w;
 }
 
-// For deep water, and wherever k h is large, the ratios are exponentials.
-double RegularWave::C(double z) const {
-    if (!std::isfinite(depth) || k * depth > 20.0) return std::exp(k * z);
-    return std::cosh(k * (z + depth)) / std::cosh(k * depth);
-}
-
-double RegularWave::S(double z) const {
-    if (!std::isfinite(depth) || k * depth > 20.0) return std::exp(k * z);
-    return std::sinh(k * (z + depth)) / std::cosh(k * depth);
-}
-
 std::array<double, 3> RegularWave::velocity(double x, double y, double z, double t) const {
     const double th = theta(x, y, t), a = g * amplitude * k / omega;
     const double horizontal = a * C(z) * std::cos(th);

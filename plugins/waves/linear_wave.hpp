@@ -38,9 +38,17 @@ struct RegularWave {
     double theta(double x, double y, double t) const {
         return omega * t - k * (x * std::cos(direction) + y * std::sin(direction)) + phase;
     }
-    // cosh k(z+h)/cosh kh and sinh k(z+h)/cosh kh, evaluated without overflow.
-    double C(double z) const;
-    double S(double z) const;
+    // cosh k(z+h)/cosh kh and sinh k(z+h)/cosh kh, evaluated without overflow:
+    // for deep water, and wherever k h is large, the ratios are exponentials.
+    // Inline: the time-domain wave load calls them per component per step.
+    double C(double z) const {
+        if (!std::isfinite(depth) || k * depth > 20.0) return std::exp(k * z);
+        return std::cosh(k * (z + depth)) / std::cosh(k * depth);
+    }
+    double S(double z) const {
+        if (!std::isfinite(depth) || k * depth > 20.0) return std::exp(k * z);
+        return std::sinh(k * (z + depth)) / std::cosh(k * depth);
+    }
 
     double elevation(double x, double y, double t) const {
         return amplitude * std::cos(theta(x, y, t));

@@ -48,6 +48,12 @@ Eigen::Matrix2d extrapolate_end(const Eigen::Matrix2d &end, const Eigen::Matrix2
 // are taken at its edge: the incident wave is not defined there, and cosh of
 // a depth far below the bottom overflows (found by fuzz_eval). The validity
 // warnings say when the body is out of the water or in the seabed.
+// A unit wave with the caller's k: the dispersion relation is solved once
+// per frequency, in the model's own gravity.
+RegularWave StripModel::unit_wave(double omega, double k) const {
+    return RegularWave{1.0, omega, 0.0, water_.depth, 0.0, water_.gravity, k};
+}
+
 double StripModel::in_water(double z) const { return std::clamp(z, -water_.depth, 0.0); }
 
 StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::vector<Fin> fins,
@@ -98,7 +104,7 @@ std::vector<Eigen::Matrix2d> StripModel::damping_at(double omega_e, double subme
     // force X (Froude-Krylov plus added mass times the incident acceleration)
     // for waves from either side gives the wave damping by the Haskind
     // (energy) relation b_jk = Re Σ± X_j X_k* / (4 ρ g c_g).
-    const RegularWave w = RegularWave::make(1.0, omega_e, 0.0, water_.depth);
+    const RegularWave w = unit_wave(omega_e, wave_number(omega_e, water_.depth, water_.gravity));
     const double k = w.k, rho = water_.density, gr = water_.gravity;
     const double cg = group_velocity(omega_e, k, water_.depth);
     const double amp = gr * k / omega_e;
@@ -168,7 +174,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
                                              double submergence, double omega_e_for_damping,
                                              bool allow_free_surface) const {
     HullTerms h;
-    const RegularWave w = RegularWave::make(1.0, omega, 0.0, water_.depth);
+    const RegularWave w = unit_wave(omega, k);
     const double rho = water_.density, gr = water_.gravity;
     const double cb = std::cos(heading), sb = std::sin(heading);
     const double amp = gr * k / omega;
@@ -264,7 +270,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
 ModeVector StripModel::fin_terms(double k, double omega, double heading, double submergence) const {
     ModeVector out{};
     if (!options_.fins) return out;
-    const RegularWave w = RegularWave::make(1.0, omega, 0.0, water_.depth);
+    const RegularWave w = unit_wave(omega, k);
     const double amp = water_.gravity * k / omega;
     const double cb = std::cos(heading), sb = std::sin(heading);
     for (const Fin &f : fins_) {

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "linear_wave.hpp"
 #include "section_slicer.hpp"
 #include "triangle_mesh.hpp"
 
@@ -127,6 +128,7 @@ class StripModel {
     ModeVector fin_terms(double k, double omega, double heading, double submergence) const;
     std::vector<Eigen::Matrix2d> damping_at(double omega_e, double submergence) const;
     double in_water(double z) const;
+    RegularWave unit_wave(double omega, double k) const;
     // Added mass and damping of every section at (ω_e, submergence), from
     // whichever model the options name; the free-surface ones are cached.
     struct Coefficients {

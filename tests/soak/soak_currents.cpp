@@ -8,19 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "resident_set.hpp"
 #include "undertow/loader.h"
-
-namespace {
-
-long rss_kib() {
-    std::ifstream in("/proc/self/status");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
-    return -1;
-}
-
-} // namespace
 
 int main(int argc, char **argv) {
     if (argc < 4) {
