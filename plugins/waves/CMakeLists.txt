@@ -6,7 +6,7 @@ find_package(embree 3 REQUIRED)
 add_library(undertow_waves_model STATIC
   linear_wave.cpp triangle_mesh.cpp mesh_loader.cpp mesh_check.cpp
   embree_solid.cpp section_slicer.cpp section_added_mass.cpp strip_model.cpp fin_placement.cpp
-  vehicle_body.cpp sea_state.cpp wave_load_table.cpp)
+  vehicle_body.cpp sea_state.cpp calibration.cpp wave_load_table.cpp)
 target_include_directories(undertow_waves_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk
                       PRIVATE assimp::assimp embree)

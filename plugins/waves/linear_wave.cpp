@@ -1,5 +1,6 @@
 #include "linear_wave.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 namespace undertow::waves {
@@ -19,6 +20,51 @@ double wave_number(double omega, double depth, double g) {
         k -= step;
         if (std::fabs(step) < 1e-15 * k) break;
     }
+    return k;
+}
+
+double wave_number_in_current(double omega, double depth, double current, double &sigma, double g) {
+    const double k0 = wave_number(omega, depth, g);
+    sigma = omega;
+    if (current == 0) return k0;
+    auto intrinsic = [&](double k) {
+        const double th = std::isfinite(depth) && depth > 0 ? std::tanh(k * depth) : 1.0;
+        return std::sqrt(g * k * th);
+    };
+    auto f = [&](double k) { return intrinsic(k) + k * current - omega; };
+    // f(0) = -ω < 0. With the current, f is increasing and k < k0; against
+    // it, f rises to a maximum (at k = g / 4U² in deep water) and the root
+    // below that maximum is the one continuous with U_c = 0.
+    double lo = 0, hi = k0;
+    if (current < 0) {
+        hi = k0;
+        while (f(hi) < 0) {
+            const double next = 2 * hi;
+            if (f(next) < f(hi) || next > 1e6) { // past the maximum: look for it
+                double a = 0, b = next;
+                for (int it = 0; it < 200; ++it) {
+                    const double m1 = a + (b - a) / 3, m2 = b - (b - a) / 3;
+                    if (f(m1) < f(m2))
+                        a = m1;
+                    else
+                        b = m2;
+                }
+                if (f(0.5 * (a + b)) < 0) {
+                    sigma = std::numeric_limits<double>::quiet_NaN();
+                    return sigma;
+                }
+                hi = 0.5 * (a + b);
+                break;
+            }
+            hi = next;
+        }
+    }
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+        const double m = 0.5 * (lo + hi);
+        (f(m) < 0 ? lo : hi) = m;
+    }
+    const double k = 0.5 * (lo + hi);
+    sigma = omega - k * current;
     return k;
 }
 

@@ -17,6 +17,14 @@ inline constexpr double kGravity = 9.81;
 // ω <= 0 or non-finite input.
 double wave_number(double omega, double depth, double g = kGravity);
 
+// Waves riding on a uniform current U_c along their direction of travel:
+// the absolute frequency is Doppler shifted, ω = σ(k) + k U_c with
+// σ² = g k tanh(k h) the intrinsic frequency. Returns the wave number of the
+// branch that meets U_c = 0 continuously, and sets sigma; NaN (and sigma
+// NaN) where a current against the waves blocks them (no such k).
+double wave_number_in_current(double omega, double depth, double current, double &sigma,
+                              double g = kGravity);
+
 // ω_e = ω - k U cos β for a body moving at U along its x axis, β the wave
 // heading relative to that axis (0 following seas, π head seas).
 inline double encounter_frequency(double omega, double k, double speed, double heading) {

@@ -16,6 +16,7 @@ class WavesModel final : public undertow::Model {
     WavesModel(WavesSetup setup, VehicleBody body, const undertow::Logger &log)
         : setup_(std::move(setup)), body_(std::move(body)),
           table_(*body_.model, make_sea(setup_.sea), setup_.submergence, setup_.speed,
+                 setup_.calibration,
                  [&](size_t done, size_t total) {
                      if (total >= 16 && (done % (total / 8) == 0 || done == total))
                          log.info("waves: tabulated " + std::to_string(done) + " of " +
@@ -49,7 +50,8 @@ class WavesModel final : public undertow::Model {
     }
 
     env_status wave_transfer(const env_wave_condition &c, double out[48]) const override {
-        const TransferTerms t = body_.model->transfer({c.omega, c.heading, c.speed, c.submergence});
+        const TransferTerms t = calibrated_transfer(*body_.model, setup_.calibration,
+                                                    {c.omega, c.heading, c.speed, c.submergence});
         const ModeVector *terms[4] = {&t.froude_krylov, &t.diffraction, &t.fins, &t.total};
         for (int k = 0; k < 4; ++k)
             for (int j = 0; j < 6; ++j) {
@@ -61,7 +63,8 @@ class WavesModel final : public undertow::Model {
 
     env_status wave_radiation(const env_wave_condition &c, double a[36],
                               double b[36]) const override {
-        const Radiation r = body_.model->radiation({c.omega, c.heading, c.speed, c.submergence});
+        const Radiation r = body_.model->radiation(water_frame(
+            *body_.model, setup_.calibration, {c.omega, c.heading, c.speed, c.submergence}));
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < 6; ++j) {
                 a[6 * i + j] = r.added_mass(i, j);

@@ -198,9 +198,10 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
     const std::vector<Eigen::Matrix2d> &b = co.b, &am = co.a;
     const double we = omega_e_for_damping > 1e-9 ? omega_e_for_damping : 0.0;
     // Sectional coefficient c = a - i b / ω_e, so that (i ω_e) c = i ω_e a + b.
+    const double scale_a = options_.added_mass_scale, scale_b = options_.wave_damping_scale;
     auto coefficient = [&](size_t i) -> Eigen::Matrix2cd {
-        Eigen::Matrix2cd c = am[i].cast<cplx>();
-        if (we > 0) c -= I * b[i].cast<cplx>() / we;
+        Eigen::Matrix2cd c = scale_a * am[i].cast<cplx>();
+        if (we > 0) c -= I * scale_b * b[i].cast<cplx>() / we;
         return c;
     };
     auto incident = [&](double x, const Eigen::Vector2d &c) -> Eigen::Vector2cd {
@@ -248,8 +249,8 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
     if (options_.diffraction && options_.forward_speed_terms && n >= 2) {
         // End terms: -U [c v]_aft^fore for the forces, and its moments.
         auto end = [&](size_t e, size_t next, double xe) -> Eigen::Vector2cd {
-            Eigen::Matrix2cd c = extrapolate_end(am[e], am[next]).cast<cplx>();
-            if (we > 0) c -= I * extrapolate_end(b[e], b[next]).cast<cplx>() / we;
+            Eigen::Matrix2cd c = scale_a * extrapolate_end(am[e], am[next]).cast<cplx>();
+            if (we > 0) c -= I * scale_b * extrapolate_end(b[e], b[next]).cast<cplx>() / we;
             return c * incident(xe, sections_[e].centroid);
         };
         const Eigen::Vector2cd ma = end(0, 1, x_min_), mf = end(n - 1, n - 2, x_max_);
@@ -280,8 +281,8 @@ ModeVector StripModel::fin_terms(double k, double omega, double heading, double 
         const Eigen::Vector3cd v(amp * w.C(z) * e * cb, amp * w.C(z) * e * sb,
                                  I * amp * w.S(z) * e);
         const cplx vn = f.normal.cast<cplx>().dot(v);
-        const Eigen::Vector3cd force =
-            0.5 * water_.density * f.area * f.lift_slope * vn * f.normal.cast<cplx>();
+        const Eigen::Vector3cd force = 0.5 * water_.density * f.area * f.lift_slope *
+                                       options_.fin_lift_scale * vn * f.normal.cast<cplx>();
         const Eigen::Vector3cd moment = r.cast<cplx>().cross(force);
         for (int j = 0; j < 3; ++j) {
             out[j] += force[j];

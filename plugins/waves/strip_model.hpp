@@ -75,6 +75,11 @@ struct StripOptions {
     // domain only: transfer() and radiation(); the time-domain tables and the
     // Cummins kernel keep the infinite-fluid coefficients).
     bool deep_free_surface = false;
+    // Calibration of the exciting load (the `calibration` block; undertow
+    // diagnose fits them): the sectional added mass and wave damping in the
+    // diffraction term, and the fins' lift, each times its scale. The
+    // radiation matrices and the Cummins kernel keep the computed values.
+    double added_mass_scale = 1, wave_damping_scale = 1, fin_lift_scale = 1;
 };
 
 class StripModel {

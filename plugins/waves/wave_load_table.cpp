@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "linear_wave.hpp"
+#include "undertow/sdk/plugin.hpp"
 
 namespace undertow::waves {
 
@@ -23,10 +24,10 @@ double WaveLoadTable::S(const Component &c, double z) const {
 }
 
 WaveLoadTable::WaveLoadTable(const StripModel &model, std::vector<WaveComponent> sea,
-                             double submergence, double nominal_speed,
+                             double submergence, double nominal_speed, const Calibration &cal,
                              const std::function<void(size_t, size_t)> &progress)
-    : sea_(std::move(sea)), depth_(model.water().depth), g_(model.water().gravity),
-      z0_(-submergence) {
+    : sea_(calibrated_sea(std::move(sea), cal)), depth_(model.water().depth),
+      g_(model.water().gravity), z0_(-submergence), delay_(cal.sensor_delay) {
     // The transfer is a smooth periodic function of the heading whose
     // harmonics stop near k R (R the body's reach from its origin): it is
     // computed at 2M+1 headings and interpolated trigonometrically onto the
@@ -39,7 +40,11 @@ WaveLoadTable::WaveLoadTable(const StripModel &model, std::vector<WaveComponent>
     for (size_t n = 0; n < sea_.size(); ++n) {
         const WaveComponent &w = sea_[n];
         Component c;
-        c.k = wave_number(w.omega, depth_, g_);
+        c.k = wave_number_in_current(w.omega, depth_, cal.current_along_waves, c.sigma, g_);
+        if (!(c.sigma > 1e-6))
+            throw Error(ENV_ERROR, "calibration.current_along_waves_m_s: the current blocks the "
+                                   "sea's component of " +
+                                       std::to_string(w.omega) + " rad/s");
         max_k_ = std::max(max_k_, c.k);
         c.cosd = std::cos(w.direction);
         c.sind = std::sin(w.direction);
@@ -49,7 +54,7 @@ WaveLoadTable::WaveLoadTable(const StripModel &model, std::vector<WaveComponent>
         const int nb = 2 * M + 1;
         std::vector<std::array<cplx, 18>> samples(nb);
         for (int m = 0; m < nb; ++m) {
-            const auto sp = model.speed_split(w.omega, kTwoPi * m / nb, submergence, nominal_speed);
+            const auto sp = model.speed_split(c.sigma, kTwoPi * m / nb, submergence, nominal_speed);
             for (int j = 0; j < 6; ++j) {
                 samples[m][j] = sp.hull0[j];
                 samples[m][6 + j] = sp.hull1[j];
@@ -80,9 +85,12 @@ WaveLoadTable::WaveLoadTable(const StripModel &model, std::vector<WaveComponent>
     }
 }
 
-std::array<double, 6> WaveLoadTable::wrench(double t, const Eigen::Vector3d &p, double yaw,
+std::array<double, 6> WaveLoadTable::wrench(double t_now, const Eigen::Vector3d &p_now, double yaw,
                                             double speed) const {
     std::array<double, 6> out{};
+    const double t = t_now - delay_;
+    const Eigen::Vector3d p =
+        p_now - delay_ * speed * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
     // Outside the water column the edge value (cosh overflows far below the
     // bottom: found by fuzz_eval).
     const double z = std::clamp(p.z(), -depth_, 0.0);
@@ -120,7 +128,7 @@ void WaveLoadTable::kinematics(double t, const double xyz[3], double vel[3], dou
         const WaveComponent &w = sea_[n];
         const double theta = w.omega * t - c.k * (xyz[0] * c.cosd + xyz[1] * c.sind) + w.phase;
         const double ct = std::cos(theta), st = std::sin(theta);
-        const double a = g_ * w.amplitude * c.k / w.omega;
+        const double a = g_ * w.amplitude * c.k / c.sigma;
         const double cz = C(c, z), sz = S(c, z);
         vel[0] += a * cz * ct * c.cosd;
         vel[1] += a * cz * ct * c.sind;

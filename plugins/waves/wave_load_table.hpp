@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "calibration.hpp"
 #include "sea_state.hpp"
 #include "strip_model.hpp"
 
@@ -21,10 +22,11 @@ class WaveLoadTable {
     static constexpr int kHeadings = 360; // table step 1°, linear interpolation
 
     // Builds the tables at the nominal submergence and speed (the sectional
-    // damping is taken at that speed's encounter frequency). progress(done,
-    // total) is called after each component.
+    // damping is taken at that speed's encounter frequency) for the sea as
+    // the calibration says it is. progress(done, total) is called after each
+    // component.
     WaveLoadTable(const StripModel &model, std::vector<WaveComponent> sea, double submergence,
-                  double nominal_speed,
+                  double nominal_speed, const Calibration &calibration = {},
                   const std::function<void(size_t, size_t)> &progress = nullptr);
 
     // Wrench (body FLU, N and N m about the body origin) at time t for a body
@@ -32,7 +34,8 @@ class WaveLoadTable {
     // from east) and moving forward at `speed` (m/s). Roll and pitch are
     // taken as small, as strip theory does. Depth away from the nominal
     // submergence scales each component by C(z)/C(z0) (horizontal modes) or
-    // S(z)/S(z0) (heave, pitch).
+    // S(z)/S(z0) (heave, pitch). A sensor delay τ reports the load of the
+    // body τ earlier, where it was at speed along its heading.
     std::array<double, 6> wrench(double t, const Eigen::Vector3d &position, double yaw,
                                  double speed) const;
 
@@ -47,7 +50,7 @@ class WaveLoadTable {
 
   private:
     struct Component {
-        double k, cosd, sind;
+        double k, sigma, cosd, sind;             // sigma: the intrinsic frequency (Doppler)
         double c0, s0;                           // C and S at the nominal depth
         std::vector<std::complex<double>> table; // kHeadings × (hull0, hull1, fins1) × 6
     };
@@ -56,7 +59,7 @@ class WaveLoadTable {
 
     std::vector<WaveComponent> sea_;
     std::vector<Component> comp_;
-    double depth_, g_, z0_, max_k_ = 0;
+    double depth_, g_, z0_, max_k_ = 0, delay_ = 0;
 };
 
 } // namespace undertow::waves

@@ -96,6 +96,16 @@ WavesSetup read_waves_config(const Config &c) {
     s.submergence = nom.number("submergence_m", 2.0, 1e-3, 1e5);
     s.speed = nom.number("speed_m_s", 0.0, -100.0, 100.0);
 
+    // What measurements say the model gets wrong (undertow diagnose writes it).
+    const Config cal = c.child("calibration");
+    s.options.added_mass_scale = cal.number("added_mass_scale", 1.0, 0.0, 100.0);
+    s.options.wave_damping_scale = cal.number("wave_damping_scale", 1.0, 0.0, 1000.0);
+    s.options.fin_lift_scale = cal.number("fin_lift_scale", 1.0, 0.0, 100.0);
+    s.calibration.sensor_delay = cal.number("sensor_delay_s", 0.0, -10.0, 10.0);
+    s.calibration.amplitude_scale = cal.number("wave_amplitude_scale", 1.0, 0.0, 100.0);
+    s.calibration.heading_offset = cal.number("heading_offset_deg", 0.0, -180.0, 180.0) * kDeg;
+    s.calibration.current_along_waves = cal.number("current_along_waves_m_s", 0.0, -10.0, 10.0);
+
     const Config v = c.child("validity");
     s.limits.slender_ratio = v.number("slender_ratio", 3.0, 0.0, 1e3);
     s.limits.clearance_radii = v.number("clearance_radii", 2.0, 0.0, 1e3);

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "calibration.hpp"
 #include "mesh_loader.hpp"
 #include "sea_state.hpp"
 #include "strip_model.hpp"
@@ -24,6 +25,7 @@ struct WavesSetup {
     double submergence = 2.0; // nominal, m
     double speed = 0.0;       // nominal, m/s
     ValidityLimits limits;
+    Calibration calibration;
 };
 
 // Throws undertow::Error naming the key.

@@ -281,3 +281,96 @@ TEST(WavesPlugin, BadInputIsAnErrorNamingWhatIsWrong) {
     double w[6];
     EXPECT_EQ(undertow_env_wave_eval(e.env, 0, &b, w), ENV_ERROR);
 }
+
+TEST(WavesPlugin, CalibrationTermsActAlikeInTheFrequencyAndTimeDomains) {
+    // The terms undertow diagnose fits are the plugin's own: against the
+    // neutral model at the transformed condition, a sensor delay multiplies
+    // by e^{-i ω_e τ}, the amplitude scale by its factor, the heading offset
+    // turns β, the sectional scales combine the diffraction term linearly,
+    // and a current along the waves solves the model at the intrinsic
+    // frequency σ, where ω = σ + k U_c.
+    const std::string base = R"("strips": 16, "sea": {"amplitude_m": 0.3, "omega_rad_s": 1.4,
+        "direction_deg": 30}, "nominal": {"submergence_m": 2.5, "speed_m_s": 1.2})";
+    Env neutral("{" + base + "}");
+    ASSERT_EQ(neutral.status, ENV_OK) << neutral.error;
+    const double tau = 0.4, scale = 1.2, offset = 10 * kPi / 180, U = 1.2, omega = 1.4;
+    Env cal("{" + base +
+            R"(, "calibration": {"sensor_delay_s": 0.4, "wave_amplitude_scale": 1.2,
+                "heading_offset_deg": 10, "added_mass_scale": 0.5, "wave_damping_scale": 2}})");
+    ASSERT_EQ(cal.status, ENV_OK) << cal.error;
+    Env inertia("{" + base + R"(, "calibration": {"wave_damping_scale": 0}})");
+    Env damping("{" + base + R"(, "calibration": {"added_mass_scale": 0}})");
+    ASSERT_EQ(inertia.status, ENV_OK) << inertia.error;
+    ASSERT_EQ(damping.status, ENV_OK) << damping.error;
+    for (double beta : {0.3, 1.9, -2.7}) {
+        double c_out[48], n_out[48], i_out[48], d_out[48];
+        env_wave_condition c = condition(omega, beta, U, 2.5);
+        ASSERT_LE(undertow_env_wave_transfer(cal.env, &c, c_out), ENV_WARNING);
+        c.heading = beta + offset;
+        ASSERT_LE(undertow_env_wave_transfer(neutral.env, &c, n_out), ENV_WARNING);
+        ASSERT_LE(undertow_env_wave_transfer(inertia.env, &c, i_out), ENV_WARNING);
+        ASSERT_LE(undertow_env_wave_transfer(damping.env, &c, d_out), ENV_WARNING);
+        const double we = omega - omega * omega / 9.81 * U * std::cos(beta + offset);
+        const std::complex<double> f = scale * std::polar(1.0, -we * tau);
+        for (int j = 0; j < 6; ++j) {
+            const auto fk = term(n_out, ENV_WAVE_TERM_FROUDE_KRYLOV, j);
+            const auto d = 0.5 * term(i_out, ENV_WAVE_TERM_DIFFRACTION, j) +
+                           2.0 * term(d_out, ENV_WAVE_TERM_DIFFRACTION, j);
+            const auto fins = term(n_out, ENV_WAVE_TERM_FINS, j);
+            const double tol = 1e-9 * (std::abs(term(n_out, ENV_WAVE_TERM_TOTAL, j)) + 1);
+            EXPECT_NEAR(std::abs(term(c_out, ENV_WAVE_TERM_FROUDE_KRYLOV, j) - f * fk), 0, tol);
+            EXPECT_NEAR(std::abs(term(c_out, ENV_WAVE_TERM_DIFFRACTION, j) - f * d), 0, tol);
+            EXPECT_NEAR(std::abs(term(c_out, ENV_WAVE_TERM_TOTAL, j) - f * (fk + d + fins)), 0, tol)
+                << "mode " << j;
+        }
+    }
+    // In the time domain the delayed load is that of the body τ earlier.
+    for (double t : {0.0, 2.1, 5.5}) {
+        const double yaw = 0.6, x = 1.0, y = 2.0;
+        env_body_state b = body_at(x, y, -2.5, yaw, U);
+        double w[6], out[48];
+        ASSERT_LE(undertow_env_wave_eval(cal.env, t, &b, w), ENV_WARNING);
+        const double dir = 30 * kPi / 180 + offset, k = omega * omega / 9.81;
+        env_wave_condition c = condition(omega, 30 * kPi / 180 - yaw, U, 2.5);
+        ASSERT_LE(undertow_env_wave_transfer(cal.env, &c, out), ENV_WARNING);
+        // The transfer already carries e^{-i ω_e τ}: the phase here is now's.
+        const double theta = omega * t - k * (x * std::cos(dir) + y * std::sin(dir));
+        double peak = 0;
+        for (int j = 0; j < 6; ++j)
+            peak = std::max(peak, 0.3 * std::abs(term(out, ENV_WAVE_TERM_TOTAL, j)));
+        for (int j = 0; j < 6; ++j)
+            EXPECT_NEAR(w[j],
+                        std::real(0.3 * term(out, ENV_WAVE_TERM_TOTAL, j) * std::polar(1.0, theta)),
+                        3e-3 * peak)
+                << "t " << t << " mode " << j;
+    }
+
+    // Doppler: deep water, sqrt(g k) + k U_c = ω in closed form for √k.
+    const double Uc = 0.4;
+    Env doppler(R"({"strips": 16, "sea": {"amplitude_m": 0.3, "omega_rad_s": 1.4,
+        "direction_deg": 0}, "nominal": {"submergence_m": 2.5},
+        "calibration": {"current_along_waves_m_s": 0.4}})");
+    ASSERT_EQ(doppler.status, ENV_OK) << doppler.error;
+    const double sk = (-std::sqrt(9.81) + std::sqrt(9.81 + 4 * Uc * omega)) / (2 * Uc);
+    const double k = sk * sk, sigma = omega - k * Uc;
+    double d_out[48], n_out[48], w[6];
+    env_wave_condition c = condition(omega, 0.0, 0.0, 2.5);
+    ASSERT_LE(undertow_env_wave_transfer(doppler.env, &c, d_out), ENV_WARNING);
+    c.omega = sigma;
+    ASSERT_LE(undertow_env_wave_transfer(neutral.env, &c, n_out), ENV_WARNING);
+    for (int j = 0; j < 6; ++j)
+        EXPECT_NEAR(
+            std::abs(term(d_out, ENV_WAVE_TERM_TOTAL, j) - term(n_out, ENV_WAVE_TERM_TOTAL, j)), 0,
+            1e-9 * (1 + std::abs(term(n_out, ENV_WAVE_TERM_TOTAL, j))));
+    env_body_state b = body_at(4.0, 0.0, -2.5, 0.0, 0.0);
+    ASSERT_LE(undertow_env_wave_eval(doppler.env, 3.0, &b, w), ENV_WARNING);
+    const std::complex<double> crest = 0.3 * std::polar(1.0, omega * 3.0 - k * 4.0);
+    for (int j = 0; j < 6; ++j)
+        EXPECT_NEAR(w[j], std::real(term(d_out, ENV_WAVE_TERM_TOTAL, j) * crest),
+                    1e-6 * (1 + 0.3 * std::abs(term(d_out, ENV_WAVE_TERM_TOTAL, j))));
+    // A current against the waves that blocks them is refused, naming the key.
+    Env blocked(R"({"strips": 16, "sea": {"omega_rad_s": 3.0},
+        "calibration": {"current_along_waves_m_s": -1.0}})");
+    EXPECT_EQ(blocked.status, ENV_ERROR);
+    EXPECT_NE(blocked.error.find("current_along_waves_m_s"), std::string::npos) << blocked.error;
+}
