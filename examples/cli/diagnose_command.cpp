@@ -1,4 +1,7 @@
-// undertow diagnose --config MODEL.json --data FILE [--holdout F] [--report DIR] [--json]
+// undertow diagnose --config MODEL.json --data FILE [--holdout F] [--seed N] [--report DIR]
+// [--json] undertow synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -9,81 +12,197 @@
 
 #include "current_record.hpp"
 #include "diagnose_currents.hpp"
+#include "diagnose_waves.hpp"
 #include "undertow/sdk/plugin.hpp"
+#include "wave_record.hpp"
+#include "wave_synthesis.hpp"
 
-int cmd_diagnose(const std::vector<std::string> &args) {
-    std::string model_path, data, report;
-    double holdout = 0.3;
+namespace {
+
+struct Args {
+    std::string model_path, data, report, out;
+    double holdout = 0.3, noise = 0.02;
+    unsigned long long seed = 1;
     bool json = false;
+    std::vector<double> omegas, headings, speeds, submergences;
+    double depth = 0; // 0: the default grid's
+};
+
+// "a,b,c" as numbers; false on anything else.
+bool parse_list(const std::string &s, std::vector<double> &out) {
+    out.clear();
+    std::stringstream ss(s);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+        char *end = nullptr;
+        const double v = std::strtod(cell.c_str(), &end);
+        if (cell.empty() || *end || !std::isfinite(v)) return false;
+        out.push_back(v);
+    }
+    return !out.empty();
+}
+
+// Returns 0, or the exit status of a usage error (already reported).
+int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a) {
     for (size_t i = 1; i < args.size(); ++i) {
-        const std::string &a = args[i];
-        auto value = [&]() -> std::string {
+        const std::string &o = args[i];
+        auto value = [&](std::string &v) {
             if (i + 1 >= args.size()) {
-                std::cerr << "undertow diagnose: " << a << " needs a value\n";
-                std::exit(2);
+                std::cerr << "undertow " << cmd << ": " << o << " needs a value\n";
+                return false;
             }
-            return args[++i];
+            v = args[++i];
+            return true;
         };
-        if (a == "--config")
-            model_path = value();
-        else if (a == "--data")
-            data = value();
-        else if (a == "--report")
-            report = value();
-        else if (a == "--json")
-            json = true;
-        else if (a == "--holdout") {
-            const std::string v = value();
+        auto fraction = [&](double &x, double lo, double hi, const char *what) {
+            std::string v;
+            if (!value(v)) return false;
             char *end = nullptr;
-            holdout = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end || !(holdout > 0 && holdout < 1)) {
-                std::cerr << "undertow diagnose: --holdout wants a fraction in (0, 1), got " << v
+            x = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end || !(x > lo && x < hi)) {
+                std::cerr << "undertow " << cmd << ": " << o << " wants " << what << ", got " << v
+                          << "\n";
+                return false;
+            }
+            return true;
+        };
+        std::string v;
+        if (o == "--config") {
+            if (!value(a.model_path)) return 2;
+        } else if (o == "--data" && cmd == "diagnose") {
+            if (!value(a.data)) return 2;
+        } else if (o == "--report" && cmd == "diagnose") {
+            if (!value(a.report)) return 2;
+        } else if (o == "--out" && cmd == "synthesize-waves") {
+            if (!value(a.out)) return 2;
+        } else if (o == "--json" && cmd == "diagnose") {
+            a.json = true;
+        } else if (o == "--holdout" && cmd == "diagnose") {
+            if (!fraction(a.holdout, 0, 1, "a fraction in (0, 1)")) return 2;
+        } else if (o == "--noise" && cmd == "synthesize-waves") {
+            if (!fraction(a.noise, -1e-300, 10, "a fraction >= 0")) return 2;
+        } else if (cmd == "synthesize-waves" && (o == "--omegas" || o == "--headings" ||
+                                                 o == "--speeds" || o == "--submergences")) {
+            if (!value(v)) return 2;
+            auto &list = o == "--omegas"     ? a.omegas
+                         : o == "--headings" ? a.headings
+                         : o == "--speeds"   ? a.speeds
+                                             : a.submergences;
+            if (!parse_list(v, list)) {
+                std::cerr << "undertow synthesize-waves: " << o
+                          << " wants numbers separated by commas, got " << v << "\n";
+                return 2;
+            }
+        } else if (o == "--depth" && cmd == "synthesize-waves") {
+            if (!fraction(a.depth, 0, 1e5, "a water depth in m")) return 2;
+        } else if (o == "--seed") {
+            if (!value(v)) return 2;
+            char *end = nullptr;
+            a.seed = std::strtoull(v.c_str(), &end, 10);
+            if (v.empty() || *end || v[0] == '-') {
+                std::cerr << "undertow " << cmd << ": --seed wants a whole number, got " << v
                           << "\n";
                 return 2;
             }
         } else {
-            std::cerr << "undertow diagnose: unknown option " << a << "\n";
+            std::cerr << "undertow " << cmd << ": unknown option " << o << "\n";
             return 2;
         }
     }
-    if (model_path.empty() || data.empty()) {
+    return 0;
+}
+
+nlohmann::json read_model(const std::string &path) {
+    std::ifstream in(path);
+    if (!in) throw undertow::Error(ENV_ERROR, path + ": cannot read the model file");
+    try {
+        return nlohmann::json::parse(in);
+    } catch (const std::exception &e) {
+        throw undertow::Error(ENV_ERROR, path + ": " + e.what());
+    }
+}
+
+void print_summary(const nlohmann::json &r, const std::string &unit) {
+    std::cout << "baseline held-out RMS " << r["heldout_rms_before"].get<double>() << unit << "\n";
+    if (r["causes"].empty()) std::cout << "no cause pays on held-out data\n";
+    for (const auto &c : r["causes"])
+        std::cout << "cause: " << c["effect"].get<std::string>() << " " << c["parameters"].dump()
+                  << "  held-out RMS " << c["heldout_rms_before"].get<double>() << " -> "
+                  << c["heldout_rms_after"].get<double>() << unit << "\n  ("
+                  << c["evidence"].get<std::string>() << ")\n";
+    std::cout << "extended model through the ABI: held-out RMS "
+              << r["heldout_rms_after"].get<double>() << unit << ", gain x"
+              << r["gain"].get<double>() << "\n";
+    if (r.contains("report")) std::cout << "report: " << r["report"].get<std::string>() << "\n";
+}
+
+} // namespace
+
+int cmd_diagnose(const std::vector<std::string> &args) {
+    Args a;
+    if (int s = parse("diagnose", args, a)) return s;
+    if (a.model_path.empty() || a.data.empty()) {
         std::cerr << "undertow diagnose: needs --config MODEL.json and --data FILE\n";
         return 2;
     }
     try {
-        std::ifstream in(model_path);
-        if (!in) throw undertow::Error(ENV_ERROR, model_path + ": cannot read the model file");
-        nlohmann::json model;
-        try {
-            model = nlohmann::json::parse(in);
-        } catch (const std::exception &e) {
-            throw undertow::Error(ENV_ERROR, model_path + ": " + e.what());
-        }
-        const undertow::diagnose::CurrentRecord rec = undertow::diagnose::read_current_record(data);
+        const nlohmann::json model = read_model(a.model_path);
         undertow::diagnose::DiagnoseOptions o;
-        o.holdout = holdout;
-        o.report_dir = report;
-        const nlohmann::json r = undertow::diagnose::diagnose_currents(model, rec, o);
-        if (json) {
-            std::cout << r.dump(2) << "\n";
+        o.holdout = a.holdout;
+        o.report_dir = a.report;
+        const bool waves = model.is_object() && model.value("plugin", "") == "waves";
+        nlohmann::json r;
+        if (waves) {
+            const auto rec = undertow::diagnose::read_wave_record(a.data, a.holdout);
+            r = undertow::diagnose::diagnose_waves(model, rec, o, a.seed);
         } else {
-            std::cout << "baseline held-out RMS " << r["heldout_rms_before"].get<double>()
-                      << " m/s\n";
-            if (r["causes"].empty()) std::cout << "no cause pays on held-out data\n";
-            for (const auto &c : r["causes"])
-                std::cout << "cause: " << c["effect"].get<std::string>() << "  held-out RMS "
-                          << c["heldout_rms_before"].get<double>() << " -> "
-                          << c["heldout_rms_after"].get<double>() << " m/s  ("
-                          << c["evidence"].get<std::string>() << ")\n";
-            std::cout << "extended model through the ABI: held-out RMS "
-                      << r["heldout_rms_after"].get<double>() << " m/s, gain x"
-                      << r["gain"].get<double>() << "\n";
-            if (r.contains("report"))
-                std::cout << "report: " << r["report"].get<std::string>() << "\n";
+            if (undertow::diagnose::looks_like_wave_record(a.data))
+                throw undertow::Error(ENV_ERROR, a.data +
+                                                     ": wave-load data needs a waves plugin "
+                                                     "model, and " +
+                                                     a.model_path + " is not one");
+            const auto rec = undertow::diagnose::read_current_record(a.data);
+            r = undertow::diagnose::diagnose_currents(model, rec, o);
         }
+        if (a.json)
+            std::cout << r.dump(2) << "\n";
+        else
+            print_summary(r, waves ? " (relative)" : " m/s");
         return 0;
     } catch (const std::exception &e) {
         std::cerr << "undertow diagnose: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+int cmd_synthesize_waves(const std::vector<std::string> &args) {
+    Args a;
+    if (int s = parse("synthesize-waves", args, a)) return s;
+    if (a.model_path.empty() || a.out.empty()) {
+        std::cerr << "undertow synthesize-waves: needs --config MODEL.json and --out FILE\n";
+        return 2;
+    }
+    try {
+        const nlohmann::json model = read_model(a.model_path);
+        if (!model.is_object() || model.value("plugin", "") != "waves")
+            throw undertow::Error(ENV_ERROR, a.model_path + ": needs {\"plugin\": \"waves\", ...}");
+        auto grid = undertow::diagnose::default_wave_grid();
+        if (!a.omegas.empty()) grid.omegas = a.omegas;
+        if (!a.headings.empty()) grid.headings_deg = a.headings;
+        if (!a.speeds.empty()) grid.speeds = a.speeds;
+        if (!a.submergences.empty()) grid.submergences = a.submergences;
+        if (a.depth > 0) grid.depth = a.depth;
+        const auto rec = undertow::diagnose::synthesize_wave_table(
+            model.value("config", nlohmann::json::object()), grid, a.noise, a.seed);
+        undertow::diagnose::write_wave_table(
+            rec, a.out,
+            {"made by undertow synthesize-waves from " + a.model_path,
+             "noise " + std::to_string(a.noise) + " of each mode's RMS load, seed " +
+                 std::to_string(a.seed)});
+        std::cerr << "wrote " << rec.rows.size() << " measurements to " << a.out << "\n";
+        return 0;
+    } catch (const std::exception &e) {
+        std::cerr << "undertow synthesize-waves: " << e.what() << "\n";
         return 1;
     }
 }

@@ -26,9 +26,16 @@ Commands:
   info PLUGIN [--json]          handshake with a plugin (name or path) and
                                 print its id, version and capabilities
   diagnose --config MODEL.json --data FILE [--holdout F] [--report DIR] [--json]
-                                simulate measured currents with a model,
-                                name what it misses, extend it, measure the
-                                gain on held-out data (docs/diagnose.md)
+       [--seed N]               simulate measured currents or wave loads
+                                with a model, name what it misses, extend
+                                it, measure the gain on held-out data
+                                (docs/diagnose.md)
+  synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]
+       [--omegas W,..] [--headings DEG,..] [--speeds U,..]
+       [--submergences S,..] [--depth H]
+                                a wave-load table made by a waves model
+                                through the ABI, plus noise (default 0.02
+                                of each mode's RMS load)
   eval PLUGIN [--config FILE | --config-json TEXT] [--t SECONDS]
        --at X,Y,Z [--at ...] [--json]
                                 current velocity (world ENU, m/s) at points
@@ -191,7 +198,8 @@ int cmd_demo(bool json) {
 
 } // namespace
 
-int cmd_diagnose(const std::vector<std::string> &args); // diagnose_command.cpp
+int cmd_diagnose(const std::vector<std::string> &args);         // diagnose_command.cpp
+int cmd_synthesize_waves(const std::vector<std::string> &args); // diagnose_command.cpp
 
 int main(int argc, char **argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
@@ -212,6 +220,7 @@ int main(int argc, char **argv) {
     }
     const std::string cmd = args[0];
     if (cmd == "diagnose") return cmd_diagnose(args);
+    if (cmd == "synthesize-waves") return cmd_synthesize_waves(args);
     bool json = false;
     std::string config = "{}", plugin;
     double t = 0.0;

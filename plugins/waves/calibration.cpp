@@ -28,10 +28,9 @@ TransferTerms calibrated_transfer(const StripModel &model, const Calibration &ca
                                   WaveCondition c) {
     TransferTerms t = model.transfer(water_frame(model, cal, c));
     if (cal.sensor_delay != 0 || cal.amplitude_scale != 1) {
-        const cplx f =
-            cal.amplitude_scale * std::polar(1.0, -t.omega_e * cal.sensor_delay);
-        for (ModeVector *m : {&t.froude_krylov, &t.froude_krylov_3d, &t.diffraction, &t.fins,
-                              &t.total})
+        const cplx f = cal.amplitude_scale * std::polar(1.0, -t.omega_e * cal.sensor_delay);
+        for (ModeVector *m :
+             {&t.froude_krylov, &t.froude_krylov_3d, &t.diffraction, &t.fins, &t.total})
             for (cplx &x : *m) x *= f;
     }
     return t;

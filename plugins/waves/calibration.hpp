@@ -13,10 +13,10 @@
 namespace undertow::waves {
 
 struct Calibration {
-    double sensor_delay = 0;         // s: the reported load lags the true one (time_delay)
-    double amplitude_scale = 1;      // the waves are this times the stated amplitude
-    double heading_offset = 0;       // rad: the waves travel this much further counter-clockwise
-    double current_along_waves = 0;  // m/s: a uniform current along the waves' travel (Doppler)
+    double sensor_delay = 0;        // s: the reported load lags the true one (time_delay)
+    double amplitude_scale = 1;     // the waves are this times the stated amplitude
+    double heading_offset = 0;      // rad: the waves travel this much further counter-clockwise
+    double current_along_waves = 0; // m/s: a uniform current along the waves' travel (Doppler)
     bool neutral() const {
         return sensor_delay == 0 && amplitude_scale == 1 && heading_offset == 0 &&
                current_along_waves == 0;
@@ -33,8 +33,7 @@ WaveCondition water_frame(const StripModel &model, const Calibration &cal, WaveC
 // sees: the model is solved in the water's frame at the intrinsic frequency,
 // the heading is turned by the offset, and every term is scaled and delayed
 // by e^{-i ω_e τ}.
-TransferTerms calibrated_transfer(const StripModel &model, const Calibration &cal,
-                                  WaveCondition c);
+TransferTerms calibrated_transfer(const StripModel &model, const Calibration &cal, WaveCondition c);
 
 // The sea as it really is: amplitudes scaled and directions turned.
 std::vector<WaveComponent> calibrated_sea(std::vector<WaveComponent> sea, const Calibration &cal);

@@ -26,3 +26,7 @@ undertow_add_gtest(diagnose_test diagnose_test.cpp)
 target_link_libraries(diagnose_test PRIVATE undertow_diagnose undertow)
 target_compile_definitions(diagnose_test PRIVATE UNDERTOW_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 add_dependencies(diagnose_test undertow_vortex undertow_currents)
+
+undertow_add_gtest(diagnose_waves_test diagnose_waves_test.cpp)
+target_link_libraries(diagnose_waves_test PRIVATE undertow_diagnose undertow)
+add_dependencies(diagnose_waves_test undertow_waves)

@@ -1,0 +1,277 @@
+#include "wave_model.hpp"
+
+#include <cmath>
+#include <exception>
+#include <numbers>
+#include <thread>
+#include <tuple>
+
+#include "linear_wave.hpp"
+#include "undertow/loader.h"
+#include "undertow/sdk/plugin.hpp"
+
+namespace undertow::diagnose {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Env {
+    undertow_env *e = nullptr;
+    explicit Env(const nlohmann::json &config) {
+        if (undertow_env_open("waves", config.dump().c_str(), nullptr, &e) != ENV_OK)
+            throw Error(ENV_ERROR, std::string("model waves: ") + undertow_last_error(nullptr));
+    }
+    ~Env() { undertow_env_destroy(e); }
+    Env(const Env &) = delete;
+    Env &operator=(const Env &) = delete;
+};
+
+using Key = std::tuple<double, double, double, double, double>;
+Key key_of(const WaveMeasurement &m) {
+    return {m.depth, m.omega, m.heading, m.speed, m.submergence};
+}
+
+// The distinct conditions of a record, in the order first met, and the
+// condition of every row.
+void group(const WaveRecord &rec, std::vector<size_t> &of,
+           std::vector<const WaveMeasurement *> &c) {
+    std::map<Key, size_t> index;
+    of.clear(), c.clear();
+    for (const WaveMeasurement &m : rec.rows) {
+        auto [it, added] = index.emplace(key_of(m), c.size());
+        if (added) c.push_back(&m);
+        of.push_back(it->second);
+    }
+}
+
+// Runs f(i) for i in [0, n) on up to two threads; each i writes only its
+// own results, so the answer does not depend on the thread count.
+template <class F> void parallel_for(size_t n, F f) {
+    const size_t threads = std::min<size_t>(2, std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::exception_ptr> err(threads);
+    std::vector<std::thread> pool;
+    for (size_t w = 0; w < threads; ++w)
+        pool.emplace_back([&, w] {
+            try {
+                for (size_t i = w; i < n; i += threads) f(i);
+            } catch (...) {
+                err[w] = std::current_exception();
+            }
+        });
+    for (auto &t : pool) t.join();
+    for (auto &e : err)
+        if (e) std::rethrow_exception(e);
+}
+
+void transfer(undertow_env *e, double omega, double heading, double speed, double submergence,
+              double out[48]) {
+    const env_wave_condition c{sizeof(env_wave_condition), 0, omega, heading, speed, submergence};
+    if (undertow_env_wave_transfer(e, &c, out) >= ENV_ERROR)
+        throw Error(ENV_ERROR, "model waves at " + std::to_string(omega) +
+                                   " rad/s: " + undertow_last_error(e));
+}
+
+cplx term(const double *out, int t, int mode) {
+    return {out[(t * 6 + mode) * 2], out[(t * 6 + mode) * 2 + 1]};
+}
+
+double number_at(const nlohmann::json &j, const char *block, const char *key, double fallback) {
+    if (!j.contains(block) || !j[block].is_object() || !j[block].contains(key)) return fallback;
+    const auto &v = j[block][key];
+    if (v.is_boolean()) return v.get<bool>() ? 1.0 : 0.0;
+    if (!v.is_number())
+        throw Error(ENV_ERROR,
+                    std::string("model waves: ") + block + "." + key + " is not a number");
+    return v.get<double>();
+}
+
+} // namespace
+
+WaveParameters wave_parameters_of(const nlohmann::json &c) {
+    WaveParameters p;
+    const bool diffraction = number_at(c, "terms", "diffraction", 1) != 0;
+    const bool fins = number_at(c, "terms", "fins", 1) != 0;
+    p.froude_krylov = number_at(c, "terms", "froude_krylov", 1) != 0 ? 1 : 0;
+    p.added_mass = diffraction ? number_at(c, "calibration", "added_mass_scale", 1) : 0;
+    p.wave_damping = diffraction ? number_at(c, "calibration", "wave_damping_scale", 1) : 0;
+    p.fin_lift = fins ? number_at(c, "calibration", "fin_lift_scale", 1) : 0;
+    p.sensor_delay = number_at(c, "calibration", "sensor_delay_s", 0);
+    p.amplitude_scale = number_at(c, "calibration", "wave_amplitude_scale", 1);
+    p.heading_offset = number_at(c, "calibration", "heading_offset_deg", 0) * kDeg;
+    p.current = number_at(c, "calibration", "current_along_waves_m_s", 0);
+    return p;
+}
+
+nlohmann::json wave_config_with(const nlohmann::json &config, const WaveParameters &p) {
+    nlohmann::json c = config.is_object() ? config : nlohmann::json::object();
+    auto &terms = c["terms"];
+    auto &cal = c["calibration"];
+    const bool diffraction = p.added_mass > 0 || p.wave_damping > 0;
+    terms["froude_krylov"] = p.froude_krylov > 0;
+    terms["diffraction"] = diffraction;
+    terms["fins"] = p.fin_lift > 0;
+    if (diffraction) {
+        cal["added_mass_scale"] = p.added_mass;
+        cal["wave_damping_scale"] = p.wave_damping;
+    }
+    if (p.fin_lift > 0) cal["fin_lift_scale"] = p.fin_lift;
+    auto set = [&](const char *key, double v, double neutral) {
+        if (v != neutral || cal.contains(key)) cal[key] = v;
+    };
+    set("sensor_delay_s", p.sensor_delay, 0);
+    set("wave_amplitude_scale", p.amplitude_scale, 1);
+    set("heading_offset_deg", p.heading_offset / kDeg, 0);
+    set("current_along_waves_m_s", p.current, 0);
+    if (cal.empty()) c.erase("calibration");
+    return c;
+}
+
+nlohmann::json with_depth(nlohmann::json c, double depth) {
+    if (!c.is_object()) c = nlohmann::json::object();
+    if (std::isfinite(depth))
+        c["water"]["depth_m"] = depth;
+    else if (c.contains("water") && c["water"].is_object())
+        c["water"].erase("depth_m");
+    return c;
+}
+
+struct WaveLoadPredictor::Instances {
+    // Per water depth: the added mass alone, and the wave damping alone, in
+    // the diffraction term; every other term on and neutral.
+    std::map<double, std::pair<std::unique_ptr<Env>, std::unique_ptr<Env>>> by_depth;
+};
+
+WaveLoadPredictor::WaveLoadPredictor(const nlohmann::json &baseline, const WaveRecord &rec)
+    : env_(std::make_unique<Instances>()), rec_(rec) {
+    group(rec, condition_of_, cond_);
+    nlohmann::json base = baseline.is_object() ? baseline : nlohmann::json::object();
+    base.erase("calibration");
+    // The tables of the time domain are not used here: a regular sea is
+    // the cheapest to build.
+    base["sea"] = {{"spectrum", "regular"}, {"omega_rad_s", 1.0}, {"amplitude_m", 1.0}};
+    base["terms"]["froude_krylov"] = true;
+    base["terms"]["diffraction"] = true;
+    base["terms"]["fins"] = true;
+    for (const WaveMeasurement *m : cond_) {
+        if (env_->by_depth.count(m->depth)) continue;
+        nlohmann::json a = with_depth(base, m->depth), b = a;
+        a["calibration"] = {{"wave_damping_scale", 0.0}};
+        b["calibration"] = {{"added_mass_scale", 0.0}};
+        env_->by_depth[m->depth] = {std::make_unique<Env>(a), std::make_unique<Env>(b)};
+    }
+}
+
+WaveLoadPredictor::~WaveLoadPredictor() = default;
+
+const std::vector<WaveLoadPredictor::Terms> &WaveLoadPredictor::terms_at(double offset,
+                                                                         double current) const {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        auto it = cache_.find({offset, current});
+        if (it != cache_.end()) return it->second;
+    }
+    std::vector<Terms> t(cond_.size());
+    parallel_for(cond_.size(), [&](size_t i) {
+        const WaveMeasurement &m = *cond_[i];
+        double sigma = 0;
+        const double k = waves::wave_number_in_current(m.omega, m.depth, current, sigma);
+        if (!(sigma > 1e-6)) {
+            t[i].omega_e = std::numeric_limits<double>::quiet_NaN();
+            return;
+        }
+        const double beta = m.heading + offset;
+        const auto &[a, b] = env_->by_depth.at(m.depth);
+        double oa[48], ob[48];
+        transfer(a->e, sigma, beta, m.speed, m.submergence, oa);
+        transfer(b->e, sigma, beta, m.speed, m.submergence, ob);
+        for (int j = 0; j < 6; ++j) {
+            t[i].fk[j] = term(oa, ENV_WAVE_TERM_FROUDE_KRYLOV, j);
+            t[i].added_mass[j] = term(oa, ENV_WAVE_TERM_DIFFRACTION, j);
+            t[i].fins[j] = term(oa, ENV_WAVE_TERM_FINS, j);
+            t[i].damping[j] = term(ob, ENV_WAVE_TERM_DIFFRACTION, j);
+        }
+        t[i].omega_e = waves::encounter_frequency(sigma, k, m.speed, beta);
+    });
+    std::lock_guard<std::mutex> lock(mutex_);
+    return cache_.emplace(std::make_pair(offset, current), std::move(t)).first->second;
+}
+
+bool WaveLoadPredictor::admissible(const WaveParameters &p, std::string *why) const {
+    for (const WaveMeasurement *m : cond_) {
+        double sigma = 0;
+        waves::wave_number_in_current(m->omega, m->depth, p.current, sigma);
+        if (!(sigma > 1e-6)) {
+            if (why)
+                *why = "a current of " + std::to_string(p.current) + " m/s blocks the waves of " +
+                       std::to_string(m->omega) + " rad/s";
+            return false;
+        }
+    }
+    return true;
+}
+
+std::vector<cplx> WaveLoadPredictor::predict(const WaveParameters &p) const {
+    const auto &t = terms_at(p.heading_offset, p.current);
+    std::vector<cplx> out(rec_.rows.size());
+    for (size_t r = 0; r < rec_.rows.size(); ++r) {
+        const WaveMeasurement &m = rec_.rows[r];
+        const Terms &c = t[condition_of_[r]];
+        const int j = m.mode;
+        const cplx x = p.froude_krylov * c.fk[j] + p.added_mass * c.added_mass[j] +
+                       p.wave_damping * c.damping[j] + p.fin_lift * c.fins[j];
+        out[r] =
+            m.wave_amplitude * p.amplitude_scale * std::polar(1.0, -c.omega_e * p.sensor_delay) * x;
+    }
+    return out;
+}
+
+std::vector<cplx> WaveLoadPredictor::acceleration_reference(const WaveParameters &p) const {
+    const auto &t = terms_at(p.heading_offset, p.current);
+    std::vector<cplx> out(rec_.rows.size());
+    for (size_t r = 0; r < rec_.rows.size(); ++r)
+        out[r] = t[condition_of_[r]].fk[rec_.rows[r].mode];
+    return out;
+}
+
+std::vector<double> WaveLoadPredictor::encounter(const WaveParameters &p) const {
+    const auto &t = terms_at(p.heading_offset, p.current);
+    std::vector<double> out(rec_.rows.size());
+    for (size_t r = 0; r < rec_.rows.size(); ++r) out[r] = t[condition_of_[r]].omega_e;
+    return out;
+}
+
+std::vector<cplx> simulate_wave_loads(const nlohmann::json &config, const WaveRecord &rec,
+                                      std::vector<std::string> &warnings) {
+    std::vector<size_t> of;
+    std::vector<const WaveMeasurement *> cond;
+    group(rec, of, cond);
+    std::map<double, std::unique_ptr<Env>> env;
+    for (const WaveMeasurement *m : cond)
+        if (!env.count(m->depth))
+            env[m->depth] = std::make_unique<Env>(with_depth(config, m->depth));
+    std::vector<std::array<cplx, 6>> total(cond.size());
+    std::vector<std::string> said(cond.size());
+    parallel_for(cond.size(), [&](size_t i) {
+        const WaveMeasurement &m = *cond[i];
+        undertow_env *e = env.at(m.depth)->e;
+        const env_wave_condition c{
+            sizeof(env_wave_condition), 0, m.omega, m.heading, m.speed, m.submergence};
+        double out[48];
+        const env_status s = undertow_env_wave_transfer(e, &c, out);
+        if (s >= ENV_ERROR)
+            throw Error(ENV_ERROR, rec.file + ": row " + std::to_string(m.line) +
+                                       ": model waves: " + undertow_last_error(e));
+        if (s == ENV_WARNING) said[i] = undertow_last_error(e);
+        for (int j = 0; j < 6; ++j) total[i][j] = term(out, ENV_WAVE_TERM_TOTAL, j);
+    });
+    for (const auto &w : said)
+        if (!w.empty() && std::find(warnings.begin(), warnings.end(), w) == warnings.end())
+            warnings.push_back(w);
+    std::vector<cplx> loads(rec.rows.size());
+    for (size_t r = 0; r < rec.rows.size(); ++r)
+        loads[r] = rec.rows[r].wave_amplitude * total[of[r]][rec.rows[r].mode];
+    return loads;
+}
+
+} // namespace undertow::diagnose

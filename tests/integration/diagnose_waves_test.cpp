@@ -1,0 +1,358 @@
+// undertow diagnose on wave-load measurements with a hidden effect: a
+// generator makes a frequency table from the Froude-Krylov-only model plus
+// one effect drawn at random with random parameters (each effect is a term
+// of the wave plugin, so the truth is the plugin itself through the ABI),
+// plus 2 % noise; the tool must name the effect and recover its parameter,
+// and name nothing when there is nothing. Then the seed's story (the full
+// model's data against the Froude-Krylov-only model), a tank time series
+// made by the time-domain wrench, repeatability and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <random>
+#include <set>
+
+#include "diagnose_waves.hpp"
+#include "undertow/loader.h"
+#include "undertow/sdk/plugin.hpp"
+#include "wave_record.hpp"
+#include "wave_synthesis.hpp"
+
+using namespace undertow::diagnose;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// The seed's model: Froude-Krylov only, on a coarser cut for test speed.
+const nlohmann::json kBaseline = {
+    {"plugin", "waves"},
+    {"config", {{"strips", 20}, {"terms", {{"diffraction", false}, {"fins", false}}}}}};
+
+// 9 frequencies, 4 headings, at rest and at 1.5 m/s, 0.75 and 2 m down:
+// near the surface the wave damping is large enough to see through 2 % noise.
+WaveTableGrid test_grid() {
+    WaveTableGrid g = default_wave_grid();
+    g.omegas = {0.6, 0.9, 1.2, 1.5, 1.8, 2.1, 2.4, 2.7, 3.0};
+    g.headings_deg = {0, 60, 120, 180};
+    g.submergences = {0.75, 2.0};
+    return g;
+}
+
+struct Hidden {
+    std::set<std::string> effects;
+    nlohmann::json truth = kBaseline["config"]; // the plugin configuration that made the data
+    std::map<std::string, double> value;        // the hidden parameter of each effect
+};
+
+Hidden draw(const std::set<std::string> &effects, uint64_t seed) {
+    std::mt19937_64 g(seed);
+    auto U = [&](double a, double b) {
+        return a + (b - a) * static_cast<double>(g() >> 11) * 0x1.0p-53;
+    };
+    auto sign = [&] { return g() & 1 ? 1.0 : -1.0; };
+    Hidden h;
+    h.effects = effects;
+    auto &t = h.truth["terms"];
+    auto &c = h.truth["calibration"];
+    c = nlohmann::json::object();
+    if (effects.count("diffraction_inertia") || effects.count("radiation_damping")) {
+        t["diffraction"] = true;
+        c["added_mass_scale"] = 0.0, c["wave_damping_scale"] = 0.0;
+    }
+    if (effects.count("diffraction_inertia"))
+        c["added_mass_scale"] = h.value["diffraction_inertia"] = U(0.5, 1.5);
+    if (effects.count("radiation_damping"))
+        c["wave_damping_scale"] = h.value["radiation_damping"] = U(0.7, 2.0);
+    if (effects.count("fin_lift"))
+        t["fins"] = true, c["fin_lift_scale"] = h.value["fin_lift"] = U(0.5, 1.5);
+    if (effects.count("time_delay")) c["sensor_delay_s"] = h.value["time_delay"] = U(0.03, 0.3);
+    if (effects.count("amplitude_scale"))
+        c["wave_amplitude_scale"] = h.value["amplitude_scale"] = 1 + sign() * U(0.05, 0.2);
+    if (effects.count("heading_offset"))
+        c["heading_offset_deg"] = h.value["heading_offset"] = sign() * U(3, 25);
+    if (effects.count("doppler_current"))
+        c["current_along_waves_m_s"] = h.value["doppler_current"] = sign() * U(0.15, 0.6);
+    return h;
+}
+
+// What each effect's parameter is called, and how close it must come.
+const std::map<std::string, std::pair<std::string, double>> kTolerance = {
+    {"diffraction_inertia", {"added_mass_scale", 0.03}},
+    {"radiation_damping", {"wave_damping_scale", 0.15}},
+    {"fin_lift", {"fin_lift_scale", 0.03}},
+    {"time_delay", {"sensor_delay_s", 0.005}},
+    {"amplitude_scale", {"wave_amplitude_scale", 0.01}},
+    {"heading_offset", {"heading_offset_deg", 0.5}},
+    {"doppler_current", {"current_along_waves_m_s", 0.03}},
+};
+
+// The table goes through the file format and its reader, as a user's would.
+nlohmann::json run(const Hidden &h, uint64_t seed, const std::string &name) {
+    const WaveRecord made = synthesize_wave_table(h.truth, test_grid(), 0.02, seed);
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("undertow_diag_waves_" + name + ".csv"))
+            .string();
+    write_wave_table(made, path);
+    return diagnose_waves(kBaseline, read_wave_record(path), DiagnoseOptions{});
+}
+
+std::set<std::string> named(const nlohmann::json &r) {
+    std::set<std::string> s;
+    for (const auto &c : r["causes"]) s.insert(c["effect"].get<std::string>());
+    return s;
+}
+
+class DiagnoseWavesHidden : public ::testing::TestWithParam<std::string> {};
+
+} // namespace
+
+TEST_P(DiagnoseWavesHidden, EffectIsNamedAndItsParameterRecovered) {
+    const std::string effect = GetParam();
+    const uint64_t seed = std::hash<std::string>{}(effect) % 100000;
+    const Hidden h = draw({effect}, seed);
+    const auto r = run(h, seed + 1, effect);
+    ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
+    const auto &[key, tol] = kTolerance.at(effect);
+    EXPECT_NEAR(r["causes"][0]["parameters"][key].get<double>(), h.value.at(effect), tol) << key;
+    EXPECT_GT(r["gain"].get<double>(), 1.2);
+    // The extended configuration loads and carries the term.
+    EXPECT_TRUE(r["extended_config"]["config"]["calibration"].contains(key))
+        << r["extended_config"].dump();
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryEffect, DiagnoseWavesHidden,
+                         ::testing::Values("diffraction_inertia", "radiation_damping", "fin_lift",
+                                           "time_delay", "amplitude_scale", "heading_offset",
+                                           "doppler_current"));
+
+TEST(DiagnoseWaves, NothingHiddenNamesNothing) {
+    for (uint64_t seed : {11u, 12u}) {
+        const auto r = run(draw({}, seed), seed, "none" + std::to_string(seed));
+        EXPECT_TRUE(r["causes"].empty()) << r["causes"].dump(1);
+        EXPECT_NEAR(r["gain"].get<double>(), 1.0, 1e-9);
+        // Noise of 2 % per part is 2.8 % of the complex load: what is left.
+        EXPECT_NEAR(r["heldout_rms_after"].get<double>(), 0.028, 0.004);
+    }
+}
+
+TEST(DiagnoseWaves, TwoEffectsGiveTwoCausesEachPaying) {
+    const Hidden h = draw({"diffraction_inertia", "time_delay"}, 21);
+    const auto r = run(h, 22, "two");
+    ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
+    for (const auto &c : r["causes"]) {
+        EXPECT_LT(c["heldout_rms_after"].get<double>(), c["heldout_rms_before"].get<double>());
+        const std::string e = c["effect"];
+        const auto &[key, tol] = kTolerance.at(e);
+        EXPECT_NEAR(c["parameters"][key].get<double>(), h.value.at(e), tol) << e;
+    }
+}
+
+TEST(DiagnoseWaves, SameDataSameAnswer) {
+    const Hidden h = draw({"heading_offset"}, 31);
+    EXPECT_EQ(run(h, 32, "repeat").dump(), run(h, 32, "repeat").dump());
+}
+
+TEST(DiagnoseWaves, TheSeedsStoryFroudeKrylovOnlyAgainstTheFullModel) {
+    // The seed's strip theory had Froude-Krylov alone, and its phases were
+    // far from the data. Data from the full model (every term, computed
+    // coefficients), and the tool starting from Froude-Krylov only.
+    nlohmann::json full = kBaseline["config"];
+    full.erase("terms");
+    Hidden h;
+    h.truth = full;
+    const auto r = run(h, 41, "story");
+    // What is wrong: Froude-Krylov alone gives half the heave load (the
+    // added mass carries as much again, C_m = 2).
+    EXPECT_LT(r["baseline"]["by_channel"]["heave"]["amplitude_ratio"].get<double>(), 0.7);
+    ASSERT_GE(r["causes"].size(), 2u) << r["causes"].dump(1);
+    EXPECT_EQ(r["causes"][0]["effect"], "diffraction_inertia");
+    const auto got = named(r);
+    EXPECT_TRUE(got.count("fin_lift"));
+    EXPECT_TRUE(got.count("radiation_damping"));
+    EXPECT_GT(r["gain"].get<double>(), 10.0);
+    for (const auto &c : r["causes"]) {
+        const std::string e = c["effect"];
+        EXPECT_TRUE(e == "diffraction_inertia" || e == "fin_lift" || e == "radiation_damping") << e;
+        EXPECT_NEAR(c["parameters"][kTolerance.at(e).first].get<double>(), 1.0,
+                    e == "radiation_damping" ? 0.15 : 0.03)
+            << e;
+    }
+}
+
+TEST(DiagnoseWaves, TankTimeSeriesIsFittedByLeastSquaresAndDiagnosed) {
+    // A multi-frequency tank run made by the plugin's time-domain wrench:
+    // one instance per regular component, summed (linear theory), a body
+    // held 2 m down in beam seas. The record's η is at the body origin.
+    const std::vector<double> omegas = {0.8, 1.2, 1.6, 2.0, 2.4},
+                              phases = {0.3, 2.0, 4.1, 1.1, 5.5};
+    std::vector<undertow_env *> env;
+    for (size_t i = 0; i < omegas.size(); ++i) {
+        nlohmann::json c = {{"strips", 20},
+                            {"sea",
+                             {{"amplitude_m", 0.05},
+                              {"omega_rad_s", omegas[i]},
+                              {"direction_deg", 90},
+                              {"phase_deg", phases[i] * 180 / kPi}}},
+                            {"nominal", {{"submergence_m", 2.0}}}};
+        undertow_env *e = nullptr;
+        ASSERT_EQ(undertow_env_open("waves", c.dump().c_str(), nullptr, &e), ENV_OK)
+            << undertow_last_error(nullptr);
+        env.push_back(e);
+    }
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "undertow_diag_waves_tank.csv").string();
+    {
+        std::ofstream out(path);
+        out << "# omega_rad_s: 0.8 1.2 1.6 2.0 2.4\n# heading_deg: 90\n# water_depth_m: inf\n"
+               "# submergence_m: 2\n# speed_m_s: 0\nt_s,eta_m,fx_N,fy_N,fz_N,my_Nm,mz_Nm\n";
+        out.precision(12);
+        env_body_state b{};
+        b.struct_size = sizeof b;
+        b.position[2] = -2.0;
+        b.orientation[0] = 1;
+        for (int i = 0; i < 6000; ++i) {
+            const double t = 0.1 * i;
+            double eta = 0, sum[6] = {0, 0, 0, 0, 0, 0};
+            for (size_t k = 0; k < env.size(); ++k) {
+                double w[6];
+                ASSERT_LE(undertow_env_wave_eval(env[k], t, &b, w), ENV_WARNING);
+                for (int j = 0; j < 6; ++j) sum[j] += w[j];
+                eta += 0.05 * std::cos(omegas[k] * t + phases[k]);
+            }
+            out << t << "," << eta;
+            for (int j : {0, 1, 2, 4, 5}) out << "," << sum[j];
+            out << "\n";
+        }
+    }
+    const WaveRecord rec = read_wave_record(path, 0.3);
+    ASSERT_TRUE(rec.time_series);
+    // The fitted transfer is the plugin's own, per part.
+    for (const auto &m : rec.rows) {
+        const size_t k = std::find(omegas.begin(), omegas.end(), m.omega) - omegas.begin();
+        ASSERT_LT(k, omegas.size());
+        env_wave_condition c{sizeof(env_wave_condition), 0, m.omega, m.heading, 0.0, 2.0};
+        double out[48];
+        ASSERT_LE(undertow_env_wave_transfer(env[k], &c, out), ENV_WARNING);
+        const std::complex<double> x(out[(3 * 6 + m.mode) * 2], out[(3 * 6 + m.mode) * 2 + 1]);
+        EXPECT_NEAR(m.wave_amplitude, 0.05, 1e-6);
+        if (m.mode == 1 || m.mode == 2 || m.mode == 4) {
+            EXPECT_NEAR(std::abs(m.load - 0.05 * x), 0, 3e-3 * std::abs(0.05 * x))
+                << kWaveModes[m.mode] << " at " << m.omega;
+        }
+    }
+    for (undertow_env *e : env) undertow_env_destroy(e);
+    nlohmann::json fk = kBaseline;
+    const auto r = diagnose_waves(fk, rec, DiagnoseOptions{});
+    ASSERT_FALSE(r["causes"].empty()) << r.dump(1);
+    EXPECT_EQ(r["causes"][0]["effect"], "diffraction_inertia");
+    EXPECT_NEAR(r["causes"][0]["parameters"]["added_mass_scale"].get<double>(), 1.0, 0.03);
+    // Surge carries nothing in beam seas: left out rather than fitted to rounding.
+    EXPECT_TRUE(r["ignored_channels"].contains("surge"));
+    // Noise-free: what is left is the time-domain table's interpolation.
+    EXPECT_LT(r["heldout_rms_after"].get<double>(), 0.01);
+}
+
+// By hand: diagnose_waves_test --gtest_also_run_disabled_tests --gtest_filter='*Campaign*'
+// 104 draws, 13 of each class; prints the confusion matrix for docs/diagnose.md.
+TEST(DiagnoseWaves, DISABLED_Campaign104Draws) {
+    const std::vector<std::string> classes = {
+        "none",       "diffraction_inertia", "radiation_damping", "fin_lift",
+        "time_delay", "amplitude_scale",     "heading_offset",    "doppler_current"};
+    std::map<std::string, std::map<std::string, int>> confusion;
+    int wrong = 0, none_clean = 0, nones = 0, recovered = 0, named_right = 0;
+    for (int k = 0; k < 104; ++k) {
+        const std::string truth = classes[k % classes.size()];
+        const Hidden h = draw(
+            truth == "none" ? std::set<std::string>{} : std::set<std::string>{truth}, 7000 + k);
+        const auto r = run(h, 3000 + k, "campaign");
+        const auto got = named(r);
+        const std::string answer = got.empty()       ? "none"
+                                   : got.size() == 1 ? *got.begin()
+                                                     : "several";
+        ++confusion[truth][answer];
+        if (answer != truth) ++wrong;
+        if (truth == "none") ++nones, none_clean += answer == "none";
+        if (truth != "none" && answer == truth) {
+            ++named_right;
+            const auto &[key, tol] = kTolerance.at(truth);
+            recovered += std::fabs(r["causes"][0]["parameters"][key].get<double>() -
+                                   h.value.at(truth)) <= tol;
+        }
+        std::fprintf(stderr, "draw %d: %s -> %s\n", k + 1, truth.c_str(), answer.c_str());
+    }
+    std::printf("| truth \\ named");
+    for (const auto &c : classes) std::printf(" | %s", c.c_str());
+    std::printf(" | several |\n");
+    for (const auto &t : classes) {
+        std::printf("| %s", t.c_str());
+        for (const auto &c : classes) std::printf(" | %d", confusion[t][c]);
+        std::printf(" | %d |\n", confusion[t]["several"]);
+    }
+    std::printf("named wrongly: %d of 104; no-effect draws with no cause: %d of %d; parameter "
+                "within tolerance: %d of %d\n",
+                wrong, none_clean, nones, recovered, named_right);
+    EXPECT_LE(wrong, 5);
+    EXPECT_GE(none_clean * 100, 95 * nones);
+}
+
+TEST(DiagnoseWavesBadInput, ErrorsNameTheFileRowAndColumn) {
+    auto error_of = [](const std::string &text) {
+        const std::string path =
+            (std::filesystem::temp_directory_path() / "undertow_diag_waves_bad.csv").string();
+        std::ofstream(path) << text;
+        try {
+            read_wave_record(path);
+        } catch (const undertow::Error &e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string header = "omega_rad_s,wave_amplitude_m,heading_deg,water_depth_m,"
+                               "submergence_m,speed_m_s,mode,amplitude,phase_deg\n";
+    EXPECT_NE(error_of("omega_rad_s,wave_amplitude_m,heading_deg,water_depth_m,submergence_m,"
+                       "speed_m_s,mode,amplitude\n")
+                  .find("missing column phase_deg"),
+              std::string::npos);
+    EXPECT_NE(error_of("omega_rad_s,wave_amplitude_m,heading_rad,water_depth_m,submergence_m,"
+                       "speed_m_s,mode,amplitude,phase_deg\n")
+                  .find("column 3: unit \"rad\" of heading is not one the tool knows"),
+              std::string::npos);
+    const std::string nan = error_of(header + "1.0,0.1,90,inf,2,0,heave,10,5\n"
+                                              "1.2,0.1,90,inf,2,0,heave,nan,5\n");
+    EXPECT_NE(nan.find("undertow_diag_waves_bad.csv: row 3, column 8"), std::string::npos) << nan;
+    EXPECT_NE(error_of(header + "1.0,0.1,90,inf,2,0,bob,10,5\n").find("\"bob\" is not a mode"),
+              std::string::npos);
+    EXPECT_NE(error_of(header + "1.0,0.1,90,20,25,0,heave,10,5\n").find("row 2, column 5"),
+              std::string::npos);
+    // A time series without its conditions, or too short.
+    EXPECT_NE(error_of("t_s,eta_m,fz_N\n0,0,0\n").find("missing condition line"),
+              std::string::npos);
+    EXPECT_NE(error_of("# omega_rad_s: 1\n# heading_deg: 90\n# water_depth_m: inf\n"
+                       "# submergence_m: 2\n# speed_m_s: 0\nt_s,eta_m,fz_N\n0,0,0\n1,0,0\n")
+                  .find("too few"),
+              std::string::npos);
+    EXPECT_NE(error_of("# omega_rad_s: 1\n# heading: 90\nt_s,eta_m,fz_N\n")
+                  .find("unknown condition \"heading\""),
+              std::string::npos);
+    // Too few measurements to fit and judge.
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "undertow_diag_waves_short.csv").string();
+    std::ofstream(path) << header
+                        << "1.0,0.1,90,inf,2,0,heave,10,5\n1.2,0.1,90,inf,2,0,heave,12,5\n";
+    try {
+        diagnose_waves(kBaseline, read_wave_record(path), DiagnoseOptions{});
+        ADD_FAILURE() << "answered on two measurements";
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("too few"), std::string::npos) << e.what();
+    }
+    // Wave data against a current model is refused by the tool's front.
+    EXPECT_THROW(diagnose_waves({{"plugin", "vortex"}}, read_wave_record(path), DiagnoseOptions{}),
+                 undertow::Error);
+}
