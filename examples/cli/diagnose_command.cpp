@@ -2,6 +2,7 @@
 // [--json] undertow synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -112,14 +113,30 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
     return 0;
 }
 
-nlohmann::json read_model(const std::string &path) {
+nlohmann::json read_json(const std::string &path, const char *what) {
     std::ifstream in(path);
-    if (!in) throw undertow::Error(ENV_ERROR, path + ": cannot read the model file");
+    if (!in) throw undertow::Error(ENV_ERROR, path + ": cannot read the " + what);
     try {
         return nlohmann::json::parse(in);
     } catch (const std::exception &e) {
         throw undertow::Error(ENV_ERROR, path + ": " + e.what());
     }
+}
+
+// {"plugin": NAME, "config": {...}}, or "config_file": a plugin
+// configuration beside the model file, so one configuration serves both.
+nlohmann::json read_model(const std::string &path) {
+    nlohmann::json m = read_json(path, "model file");
+    if (m.is_object() && m.contains("config_file")) {
+        if (m.contains("config") || !m["config_file"].is_string())
+            throw undertow::Error(ENV_ERROR, path + ": give \"config\" or \"config_file\" (a "
+                                                    "path), not both");
+        std::filesystem::path f = m["config_file"].get<std::string>();
+        if (f.is_relative()) f = std::filesystem::path(path).parent_path() / f;
+        m["config"] = read_json(f.string(), "configuration");
+        m.erase("config_file");
+    }
+    return m;
 }
 
 void print_summary(const nlohmann::json &r, const std::string &unit) {

@@ -50,11 +50,19 @@ std::vector<char> split_rows(const WaveRecord &rec, double holdout, uint64_t see
     return train;
 }
 
-double circular_mean_deg(const std::vector<cplx> &z) {
-    cplx s = 0;
-    for (const cplx &x : z) s += x;
-    return std::arg(s) / kDeg;
-}
+// Simulated against measured over a set of rows: the amplitude ratio as
+// sqrt(Σ|sim|² / Σ|meas|²) and the phase error as arg Σ sim·conj(meas),
+// so that rows where a mode carries next to nothing (yaw in head seas) do
+// not decide either.
+struct Agreement {
+    double ss = 0, mm = 0;
+    cplx cross = 0;
+    void add(cplx sim, cplx meas) {
+        ss += std::norm(sim), mm += std::norm(meas), cross += sim * std::conj(meas);
+    }
+    double ratio() const { return mm > 0 ? std::sqrt(ss / mm) : 0.0; }
+    double phase_deg() const { return std::arg(cross) / kDeg; }
+};
 
 // Error of a prediction: relative RMS over every row (each mode's error over
 // its RMS measured load), and per mode in its units.
@@ -63,58 +71,48 @@ nlohmann::json error_of(const WaveRecord &rec, const std::vector<cplx> &pred,
                         int part) {
     double total = 0;
     size_t n = 0;
-    std::map<int, std::tuple<double, double, double, size_t, double, std::vector<cplx>>> m;
+    struct Mode {
+        double se = 0, bias = 0;
+        size_t count = 0;
+        Agreement agree;
+    };
+    std::map<int, Mode> m;
     for (size_t r = 0; r < rec.rows.size(); ++r) {
         if (part >= 0 && (train[r] != 0) != (part == 0)) continue;
         if (weight[r] == 0) continue; // a channel left out
         const auto &row = rec.rows[r];
         const cplx e = row.load - pred[r];
         total += weight[r] * std::norm(e), ++n;
-        auto &[se, sb, slog, count, sw, ph] = m[row.mode];
-        se += std::norm(e), sb += std::abs(pred[r]) - std::abs(row.load), ++count;
-        if (std::abs(row.load) > 0 && std::abs(pred[r]) > 0) {
-            slog += std::log(std::abs(pred[r]) / std::abs(row.load)), sw += 1;
-            ph.push_back(pred[r] / row.load * std::abs(row.load)); // weighted by |measured|
-        }
+        Mode &x = m[row.mode];
+        x.se += std::norm(e), x.bias += std::abs(pred[r]) - std::abs(row.load), ++x.count;
+        x.agree.add(pred[r], row.load);
     }
     nlohmann::json by = nlohmann::json::object();
-    for (const auto &[mode, v] : m) {
-        const auto &[se, sb, slog, count, sw, ph] = v;
-        const double c = static_cast<double>(count);
-        by[kWaveModes[mode]] = {{"rms", std::sqrt(se / c)},
+    for (const auto &[mode, x] : m) {
+        const double c = static_cast<double>(x.count);
+        by[kWaveModes[mode]] = {{"rms", std::sqrt(x.se / c)},
                                 {"unit", kUnits[mode]},
-                                {"bias", sb / c},
-                                {"amplitude_ratio", sw > 0 ? std::exp(slog / sw) : 0.0},
-                                {"phase_error_deg", circular_mean_deg(ph)}};
+                                {"bias", x.bias / c},
+                                {"amplitude_ratio", x.agree.ratio()},
+                                {"phase_error_deg", x.agree.phase_deg()}};
     }
     return {{"rms", n ? std::sqrt(total / static_cast<double>(n)) : 0.0}, {"by_channel", by}};
 }
 
-// Per mode against ω: the simulated over measured amplitude (geometric mean
-// over the conditions at that ω) and the phase error (circular mean).
+// Per mode against ω, over the conditions at that ω.
 nlohmann::json against_frequency(const WaveRecord &rec, const std::vector<cplx> &pred,
                                  const std::vector<double> &weight) {
-    std::map<int, std::map<double, std::vector<size_t>>> rows;
+    std::map<int, std::map<double, Agreement>> agree;
     for (size_t r = 0; r < rec.rows.size(); ++r)
-        if (weight[r] > 0) rows[rec.rows[r].mode][rec.rows[r].omega].push_back(r);
+        if (weight[r] > 0)
+            agree[rec.rows[r].mode][rec.rows[r].omega].add(pred[r], rec.rows[r].load);
     nlohmann::json out = nlohmann::json::object();
-    for (const auto &[mode, byw] : rows) {
+    for (const auto &[mode, byw] : agree) {
         nlohmann::json list = nlohmann::json::array();
-        for (const auto &[w, rs] : byw) {
-            double slog = 0, n = 0;
-            std::vector<cplx> ph;
-            for (size_t r : rs) {
-                const cplx mz = rec.rows[r].load;
-                if (std::abs(mz) > 0 && std::abs(pred[r]) > 0) {
-                    slog += std::log(std::abs(pred[r]) / std::abs(mz)), n += 1;
-                    ph.push_back(pred[r] / mz * std::abs(mz));
-                }
-            }
-            if (n > 0)
-                list.push_back({{"omega_rad_s", w},
-                                {"amplitude_ratio", std::exp(slog / n)},
-                                {"phase_error_deg", circular_mean_deg(ph)}});
-        }
+        for (const auto &[w, a] : byw)
+            list.push_back({{"omega_rad_s", w},
+                            {"amplitude_ratio", a.ratio()},
+                            {"phase_error_deg", a.phase_deg()}});
         out[kWaveModes[mode]] = list;
     }
     return out;
@@ -167,31 +165,28 @@ std::string fixed(double v, int digits = 3) {
 }
 
 // Why the data points at the effect, in a sentence of numbers.
-std::string evidence_of(const std::string &name, const WaveParameters &p, const PhaseSplit &ph,
-                        double before, double after) {
+std::string evidence_of(const std::string &name, const PhaseSplit &ph, double before,
+                        double after) {
     std::string s = "held-out relative RMS " + fixed(before) + " -> " + fixed(after) +
                     "; the load it adds is " + fixed(100 * ph.acceleration, 0) +
                     " % in phase with the incident acceleration and " +
                     fixed(100 * ph.velocity, 0) + " % with the velocity";
     if (name == "diffraction_inertia")
-        s += ": an added-mass force, moving with the acceleration; added mass x" +
-             fixed(p.added_mass);
+        s += ": an added-mass force moves with the acceleration";
     else if (name == "radiation_damping")
-        s += ": a wave-damping force, moving with the velocity; damping x" + fixed(p.wave_damping);
+        s += ": a wave-damping force moves with the velocity";
     else if (name == "fin_lift")
-        s += ": lift grows with speed; fin lift x" + fixed(p.fin_lift);
+        s += ": fin lift is there only at forward speed, and grows with it";
     else if (name == "time_delay")
-        s += ": every mode's phase falls in proportion to the encounter frequency, a lag of " +
-             fixed(p.sensor_delay, 4) + " s";
+        s += ": every mode's phase falls in proportion to the encounter frequency, as a lag "
+             "of the sensor makes it";
     else if (name == "amplitude_scale")
-        s += ": every mode's amplitude is off by one factor at every frequency, x" +
-             fixed(p.amplitude_scale, 4);
+        s += ": every mode's amplitude is off by one factor at every frequency and heading";
     else if (name == "heading_offset")
-        s += ": the error follows the heading; the waves come " +
-             fixed(p.heading_offset / kDeg, 2) + " deg from where the data says";
+        s += ": the error follows the heading, as waves from elsewhere than stated make it";
     else if (name == "doppler_current")
-        s += ": the phase along the body follows a shifted wavenumber; a current of " +
-             fixed(p.current, 3) + " m/s along the waves";
+        s += ": the loads follow a wavenumber shifted from the still-water one, as a current "
+             "along the waves makes it";
     return s;
 }
 
@@ -350,13 +345,12 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         for (size_t r = 0; r < n; ++r) added[r] = next[r] - pred[r];
         const PhaseSplit ph = phase_split(added, ref, we0, weight);
         const double rms_before = std::sqrt(current_mse);
-        causes.push_back(
-            {{"effect", best_name},
-             {"parameters", wave_effect_parameters(best_name, q)},
-             {"evidence", evidence_of(best_name, q, ph, rms_before, std::sqrt(best_mse))},
-             {"heldout_rms_before", rms_before},
-             {"heldout_rms_after", std::sqrt(best_mse)},
-             {"tried", tried}});
+        causes.push_back({{"effect", best_name},
+                          {"parameters", wave_effect_parameters(best_name, q)},
+                          {"evidence", evidence_of(best_name, ph, rms_before, std::sqrt(best_mse))},
+                          {"heldout_rms_before", rms_before},
+                          {"heldout_rms_after", std::sqrt(best_mse)},
+                          {"tried", tried}});
         tried = nlohmann::json::object();
         std::erase(left, best_name);
         p = q, pred = next, current_mse = best_mse;
@@ -428,7 +422,7 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         using namespace undertow::render;
         const auto &fb = out["baseline"]["against_frequency"];
         const auto &fa = out["extended_against_frequency"];
-        const Color mode_colors[6] = {kGrey, viridis(0.1), kBlue, viridis(0.5), kOrange, kRed};
+        const Color mode_colors[6] = {kGrey, viridis(0.75), kBlue, viridis(0.0), kOrange, kRed};
         double wmin = 1e9, wmax = 0;
         for (const auto &m : rec.rows)
             wmin = std::min(wmin, m.omega), wmax = std::max(wmax, m.omega);
@@ -473,16 +467,27 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
             c.save_png(o.report_dir + "/diagnose_waves_ratio_phase.png");
             md << "\n![amplitude ratio and phase error](diagnose_waves_ratio_phase.png)\n";
         }
+        // Per mode, measured against simulated and the residual: the mode
+        // the baseline gets most wrong, and heave, the seed's.
+        std::vector<int> shown;
         {
-            // The largest mode: measured against simulated, and the residual.
-            std::map<int, double> peak;
-            for (size_t r = 0; r < n; ++r)
-                peak[rec.rows[r].mode] = std::max(
-                    peak[rec.rows[r].mode], std::sqrt(weight[r]) * std::abs(rec.rows[r].load));
-            int mode = rec.rows[0].mode;
-            double best_peak = 0;
-            for (const auto &[m, v] : peak)
-                if (v > best_peak) best_peak = v, mode = m;
+            double worst = -1;
+            int worst_mode = -1;
+            for (const auto &[name, b] : out["baseline"]["by_channel"].items()) {
+                int j = 0;
+                while (kWaveModes[j] != name) ++j;
+                double se = 0, mm = 0;
+                for (size_t r = 0; r < n; ++r)
+                    if (rec.rows[r].mode == j && weight[r] > 0)
+                        se += std::norm(rec.rows[r].load - base[r]),
+                            mm += std::norm(rec.rows[r].load);
+                if (mm > 0 && se / mm > worst) worst = se / mm, worst_mode = j;
+            }
+            if (worst_mode >= 0) shown.push_back(worst_mode);
+            if (worst_mode != 2 && out["baseline"]["by_channel"].contains("heave"))
+                shown.push_back(2);
+        }
+        for (const int mode : shown) {
             std::vector<double> xs, meas, sb, sa, rb, ra;
             double hi = 0, rhi = 0;
             for (size_t r = 0; r < n; ++r) {
@@ -499,8 +504,8 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
             Canvas c(1300, 1000);
             c.clear(kWhite);
             const std::string unit = std::string(kUnits[mode]) + "/m";
-            Axes top(c, 120, 60, 1260, 440, wmin - pad, wmax + pad, 0, 1.1 * hi);
-            top.crosses(xs, meas, kGrey, 6);
+            Axes top(c, 120, 60, 1260, 440, wmin - pad, wmax + pad, 0, 1.1 * std::max(hi, 1e-12));
+            top.crosses(xs, meas, kGrey, 8);
             top.crosses(xs, sb, kOrange, 4);
             top.crosses(xs, sa, kBlue, 4);
             top.legend(
@@ -516,9 +521,9 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
                 {{"residual of the baseline", kOrange}, {"residual of the extended model", kBlue}});
             bottom.frame("wave frequency omega [rad/s]", "|measured - simulated| [" + unit + "]",
                          "the residual, before and after");
-            c.save_png(o.report_dir + "/diagnose_waves_" + kWaveModes[mode] + ".png");
-            md << "\n![" << kWaveModes[mode] << "](diagnose_waves_" << kWaveModes[mode]
-               << ".png)\n";
+            const std::string f = std::string("diagnose_waves_") + kWaveModes[mode] + ".png";
+            c.save_png(o.report_dir + "/" + f);
+            md << "\n![" << kWaveModes[mode] << "](" << f << ")\n";
         }
 #endif
         out["report"] = o.report_dir + "/report.md";

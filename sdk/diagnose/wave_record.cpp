@@ -54,7 +54,8 @@ WaveRecord read_frequency_table(const std::string &path, std::istream &in) {
     for (size_t i = 0; i < t.size(); ++i) {
         WaveMeasurement m;
         m.omega = t.number(i, "omega");
-        if (!(m.omega > 0)) t.fail(i, "omega", "omega must be > 0 rad/s");
+        if (!(m.omega > 0 && m.omega <= 1000))
+            t.fail(i, "omega", "omega must be in (0, 1000] rad/s");
         m.wave_amplitude = t.number(i, "wave_amplitude");
         if (!(m.wave_amplitude > 0))
             t.fail(i, "wave_amplitude", "the wave amplitude must be > 0 m");
@@ -67,6 +68,8 @@ WaveRecord read_frequency_table(const std::string &path, std::istream &in) {
         if (!(m.submergence > 0) || m.submergence >= m.depth)
             t.fail(i, "submergence", "the body origin must lie between the surface and the bottom");
         m.speed = t.number(i, "speed");
+        if (std::fabs(m.speed) > 100)
+            t.fail(i, "speed", "a speed beyond 100 m/s is not a vehicle's");
         const std::string &mode = t.text(i, "mode");
         const auto *it = std::find_if(std::begin(kWaveModes), std::end(kWaveModes),
                                       [&](const char *n) { return mode == n; });
@@ -118,6 +121,9 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
         return v;
     };
     const double heading = number("heading_deg") * kDeg, speed = number("speed_m_s");
+    if (std::fabs(speed) > 100)
+        fail(path, "row " + std::to_string(need("speed_m_s").second) +
+                       ": a speed beyond 100 m/s is not a vehicle's");
     const double submergence = number("submergence_m");
     double depth = 0;
     const auto &[depth_text, depth_line] = need("water_depth_m");
@@ -135,9 +141,9 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
         while (ss >> cell) {
             if (!cell.empty() && cell.back() == ',') cell.pop_back();
             double w = 0;
-            if (!parse_number(cell, w) || !(w > 0) || !std::isfinite(w))
+            if (!parse_number(cell, w) || !(w > 0 && w <= 1000))
                 fail(path, "row " + std::to_string(line) + ": omega_rad_s \"" + cell +
-                               "\" is not a frequency > 0");
+                               "\" is not a frequency in (0, 1000]");
             omegas.push_back(w);
         }
     }
@@ -146,7 +152,7 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
     for (size_t i = 0; i < omegas.size(); ++i) {
         const double k = waves::wave_number(omegas[i], depth);
         we[i] = waves::encounter_frequency(omegas[i], k, speed, heading);
-        if (std::fabs(we[i]) < 1e-3)
+        if (!(std::fabs(we[i]) >= 1e-3))
             fail(path, "row " + std::to_string(line_omega) + ": the wave of " +
                            std::to_string(omegas[i]) +
                            " rad/s is met at an encounter frequency of zero: no phase to fit");

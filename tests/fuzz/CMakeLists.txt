@@ -34,3 +34,4 @@ undertow_fuzz_target(fuzz_files SOURCES fuzz_files.cpp LIBS undertow_currents_mo
   CORPUS ${corpus}/netcdf ${corpus}/csv ${corpus}/station)
 undertow_fuzz_target(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS undertow_waves_model CORPUS ${corpus}/mesh)
 undertow_fuzz_target(fuzz_slice SOURCES fuzz_slice.cpp LIBS undertow_waves_model CORPUS ${corpus}/slice)
+undertow_fuzz_target(fuzz_records SOURCES fuzz_records.cpp LIBS undertow_diagnose CORPUS ${corpus}/records)

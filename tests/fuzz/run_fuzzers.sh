@@ -10,11 +10,11 @@ seconds=${1:-20}
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DUNDERTOW_FUZZ=ON "-DUNDERTOW_SANITIZE=address;undefined" \
   -DUNDERTOW_BUILD_BENCHMARKS=OFF -DUNDERTOW_BUILD_FIGURES=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_config fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice undertow_waves
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_config fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice fuzz_records undertow_waves
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp
-declare -A corpora=([fuzz_config]="config" [fuzz_sdf]="sdf" [fuzz_eval]="eval" [fuzz_files]="netcdf csv station" [fuzz_mesh]="mesh" [fuzz_slice]="slice")
-for target in fuzz_config fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice; do
+declare -A corpora=([fuzz_config]="config" [fuzz_sdf]="sdf" [fuzz_eval]="eval" [fuzz_files]="netcdf csv station" [fuzz_mesh]="mesh" [fuzz_slice]="slice" [fuzz_records]="records")
+for target in fuzz_config fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice fuzz_records; do
   work=build-fuzz/findings/$target
   rm -rf "$work" && mkdir -p "$work/corpus"
   for d in ${corpora[$target]}; do cp tests/fuzz/corpus/$d/* "$work/corpus/"; done
