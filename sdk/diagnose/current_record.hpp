@@ -19,7 +19,9 @@ struct CurrentRecord {
     size_t size() const { return t.size(); }
 };
 
-// Chooses the reader by content: '{' starts a NOAA JSON, anything else a CSV.
+// Chooses the reader by content: a NetCDF signature starts a CF grid (every
+// unmasked cell of every slice a measurement, in the local east-north frame
+// about the grid's centre), '{' a NOAA JSON, anything else a CSV.
 CurrentRecord read_current_record(const std::string &path);
 
 } // namespace undertow::diagnose

@@ -139,6 +139,9 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     // The held-out part is the last fraction of the record in time (not in
     // samples: a record with gaps would otherwise hold out another share).
     const size_t n = rec.size();
+    if (n > 0 && !(rec.t.back() > rec.t.front()))
+        throw Error(ENV_ERROR, rec.file + ": every measurement is at one time: there is no later "
+                                          "part to hold out");
     size_t n_train = 0;
     if (n > 0) {
         const double split = rec.t.front() + (1 - o.holdout) * (rec.t.back() - rec.t.front());
@@ -249,11 +252,34 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
             // The whole record, and six days from the start of the held-out part.
             Canvas c(1200, 1000);
             c.clear(kWhite);
-            const auto &meas = ch == 0 ? rec.u : rec.v;
-            const auto &base = ch == 0 ? su : sv;
-            const auto &extd = ch == 0 ? eu : ev;
+            // A grid record has many positions per time: its figure is the
+            // mean over the positions at each time.
+            std::vector<double> times, meas, base, extd;
+            {
+                const auto &m0 = ch == 0 ? rec.u : rec.v;
+                const auto &b0 = ch == 0 ? su : sv;
+                const auto &e0 = ch == 0 ? eu : ev;
+                size_t count = 0;
+                for (size_t i = 0; i < n; ++i) {
+                    if (i == 0 || rec.t[i] != rec.t[i - 1]) {
+                        if (count > 1) {
+                            const double k = static_cast<double>(count);
+                            meas.back() /= k, base.back() /= k, extd.back() /= k;
+                        }
+                        times.push_back(rec.t[i]), meas.push_back(0), base.push_back(0),
+                            extd.push_back(0), count = 0;
+                    }
+                    meas.back() += m0[i], base.back() += b0[i], extd.back() += e0[i], ++count;
+                }
+                if (count > 1) {
+                    const double k = static_cast<double>(count);
+                    meas.back() /= k, base.back() /= k, extd.back() /= k;
+                }
+            }
+            const bool averaged = times.size() < n;
+            const size_t m = times.size();
             double lo = 1e9, hi = -1e9;
-            for (size_t i = 0; i < n; ++i)
+            for (size_t i = 0; i < m; ++i)
                 lo = std::min({lo, meas[i], extd[i]}), hi = std::max({hi, meas[i], extd[i]});
             lo -= 0.05, hi += 0.05;
             const double split = (rec.t[n_train] - rec.t.front()) / 86400;
@@ -261,14 +287,14 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
             auto panel = [&](double py0, double py1, double d0, double d1, size_t stride,
                              const std::string &title) {
                 Axes ax(c, 110, py0, 1160, py1, d0, d1, lo, hi);
-                std::vector<double> td, m, b, x;
-                for (size_t i = 0; i < n; i += stride) {
-                    const double d = (rec.t[i] - rec.t.front()) / 86400;
+                std::vector<double> td, mm, b, x;
+                for (size_t i = 0; i < times.size(); i += stride) {
+                    const double d = (times[i] - rec.t.front()) / 86400;
                     if (d < d0 || d > d1) continue;
-                    td.push_back(d), m.push_back(meas[i]), b.push_back(base[i]),
+                    td.push_back(d), mm.push_back(meas[i]), b.push_back(base[i]),
                         x.push_back(extd[i]);
                 }
-                ax.line(td, m, kGrey, 1.4f);
+                ax.line(td, mm, kGrey, 1.4f);
                 ax.line(td, b, kOrange, 1.6f);
                 ax.line(td, x, kBlue, 1.6f);
                 if (split >= d0 && split <= d1) ax.line({split, split}, {lo, hi}, kRed, 2.0f);
@@ -277,11 +303,14 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
                            {"extended model", kBlue},
                            {"held-out from here", kRed}});
                 ax.frame("time since the first sample [days]",
-                         ch == 0 ? "u (east) [m/s]" : "v (north) [m/s]", title);
+                         std::string(ch == 0 ? "u (east)" : "v (north)") +
+                             (averaged ? ", mean over the grid's cells [m/s]" : " [m/s]"),
+                         title);
             };
-            panel(60, 440, 0, days, std::max<size_t>(1, n / 3000),
+            panel(60, 440, 0, days, std::max<size_t>(1, m / 3000),
                   "measured against simulated, the whole record");
-            panel(560, 940, split, std::min(days, split + 6), 1, "the first six held-out days");
+            panel(560, 940, split, std::min(days, split + 6), 1,
+                  "the held-out part (its first six days at most)");
             const std::string f = o.report_dir + (ch == 0 ? "/diagnose_u.png" : "/diagnose_v.png");
             c.save_png(f);
             md << "\n![" << (ch == 0 ? "u" : "v") << "]("

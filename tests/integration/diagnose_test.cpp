@@ -212,6 +212,29 @@ TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {
     EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/report.md"));
 }
 
+TEST(DiagnoseReal, RtofsGridIsReadAsMeasurementsAndShowsAnInertialOscillation) {
+    // The forecast's surface fields off Washington, every unmasked cell of
+    // every 3-hourly slice a measurement. What the vortex field misses
+    // first is a clockwise near-inertial oscillation.
+    const CurrentRecord rec =
+        read_current_record(std::string(UNDERTOW_SHARED_DATA) + "/rtofs_global_wa_coast.nc");
+    EXPECT_GT(rec.size(), 40000u);
+    EXPECT_TRUE(rec.has_epoch && rec.has_latitude);
+    EXPECT_NEAR(rec.lat_deg, 48.1, 0.1);
+    nlohmann::json model;
+    std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/vortex_default.json") >>
+        model;
+    const auto r = diagnose_currents(model, rec, DiagnoseOptions{});
+    ASSERT_FALSE(r["causes"].empty());
+    const auto &c = r["causes"][0];
+    EXPECT_EQ(c["effect"], "inertial_oscillation") << r["causes"].dump(1);
+    EXPECT_EQ(c["parameters"]["rotation"], "clockwise");
+    // The inertial period at 48.1 N is 16.1 h; the training span (5.6 days)
+    // resolves the frequency to about a tenth.
+    EXPECT_NEAR(c["parameters"]["implied_latitude_deg"].get<double>(), rec.lat_deg, 4.0);
+    EXPECT_GT(r["gain"].get<double>(), 1.05);
+}
+
 TEST(DiagnoseBadInput, ErrorsNameTheFileRowAndColumn) {
     auto error_of = [](const std::string &text) {
         const std::string path =
@@ -239,4 +262,15 @@ TEST(DiagnoseBadInput, ErrorsNameTheFileRowAndColumn) {
     std::ofstream(path) << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n0,0,0,-1,0.1,0\n60,0,0,-1,0.1,0\n";
     EXPECT_THROW(diagnose_currents(kModel, read_current_record(path), DiagnoseOptions{}),
                  undertow::Error);
+    // One hour of HF radar: read, but there is nothing later to hold out.
+    const std::string radar =
+        std::string(UNDERTOW_SHARED_DATA) + "/hfradar_maracoos_6km_20220221T1200.nc";
+    const CurrentRecord one = read_current_record(radar);
+    EXPECT_GT(one.size(), 1000u);
+    try {
+        diagnose_currents(kModel, one, DiagnoseOptions{});
+        ADD_FAILURE() << "answered on a record with one time";
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("one time"), std::string::npos) << e.what();
+    }
 }
