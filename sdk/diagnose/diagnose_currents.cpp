@@ -1,9 +1,11 @@
 #include "diagnose_currents.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 
 #include "current_effects.hpp"
@@ -104,6 +106,30 @@ nlohmann::json rotary_peaks(const CurrentRecord &r, const std::vector<double> &r
     return out;
 }
 
+// The residual's RMS vector error against depth: per distinct depth, or in
+// eight equal bins when there are more.
+nlohmann::json by_depth(const CurrentRecord &r, const std::vector<double> &ru,
+                        const std::vector<double> &rv) {
+    std::vector<double> z = r.z;
+    std::sort(z.begin(), z.end());
+    z.erase(std::unique(z.begin(), z.end()), z.end());
+    const bool binned = z.size() > 8;
+    const double lo = z.front(), hi = z.back(), w = binned ? (hi - lo) / 8 : 1.0;
+    std::map<double, std::pair<double, size_t>> g;
+    for (size_t i = 0; i < r.size(); ++i) {
+        const double key =
+            binned ? lo + w * (std::min(7.0, std::floor((r.z[i] - lo) / w)) + 0.5) : r.z[i];
+        auto &[s, n] = g[key];
+        s += ru[i] * ru[i] + rv[i] * rv[i], ++n;
+    }
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto &[key, sn] : g)
+        out.push_back({{binned ? "z_bin_centre_m" : "z_m", key},
+                       {"samples", sn.second},
+                       {"rms_m_s", std::sqrt(sn.first / static_cast<double>(sn.second))}});
+    return out;
+}
+
 // The baseline as a source of the currents plugin, so that the extension is
 // one configuration the plugins load.
 nlohmann::json baseline_sources(const std::string &plugin, const nlohmann::json &config,
@@ -166,6 +192,7 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     out["baseline"] = stats_json(stats(ru, rv, 0, n));
     out["baseline"]["heldout"] = stats_json(stats(ru, rv, n_train, n));
     out["residual_rotary_peaks"] = rotary_peaks(rec, ru, rv, n_train);
+    out["residual_by_depth"] = by_depth(rec, ru, rv);
 
     const double before = stats(ru, rv, n_train, n).rms;
     double current_mse = before * before;

@@ -138,6 +138,11 @@ TEST(DiagnoseHidden, VerticalShearIsNamedAndRecovered) {
                 0.15 * std::fabs(h.du_dz));
     EXPECT_NEAR(r["causes"][0]["parameters"]["dv_dz_1_s"].get<double>(), h.dv_dz,
                 0.15 * std::fabs(h.dv_dz));
+    // What is wrong shows against depth: the deepest bin's error is the largest.
+    const auto &d = r["residual_by_depth"];
+    ASSERT_EQ(d.size(), 8u);
+    EXPECT_GT(d.front()["rms_m_s"].get<double>(), 2 * d.back()["rms_m_s"].get<double>())
+        << d.dump();
 }
 
 TEST(DiagnoseHidden, NothingHiddenNamesNothing) {
