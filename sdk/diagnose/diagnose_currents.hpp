@@ -16,6 +16,8 @@ struct DiagnoseOptions {
     double holdout = 0.3;   // the last fraction of the record in time
     double min_gain = 0.02; // a cause must cut the penalised held-out mean square by this much
     std::string report_dir; // empty: no report
+    size_t threads = 0;     // wave loads: threads sweeping the conditions (0: up to 2); the
+                            // answer is the same for any
 };
 
 // model: {"plugin": NAME, "config": {...}}. Throws undertow::Error with the

@@ -251,8 +251,8 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
 
     // 1. Simulate through the ABI.
     std::vector<std::string> warnings;
-    const std::vector<cplx> base = simulate_wave_loads(config, rec, warnings);
-    const WaveLoadPredictor predictor(config, rec);
+    const std::vector<cplx> base = simulate_wave_loads(config, rec, warnings, o.threads);
+    const WaveLoadPredictor predictor(config, rec, o.threads);
     const WaveParameters p0 = wave_parameters_of(config);
     std::string why;
     if (!predictor.admissible(p0, &why)) throw Error(ENV_ERROR, "model waves: " + why);
@@ -371,7 +371,7 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
     }
     const nlohmann::json extended = {{"plugin", "waves"}, {"config", ext}};
     std::vector<std::string> ext_warnings;
-    const std::vector<cplx> after = simulate_wave_loads(ext, rec, ext_warnings);
+    const std::vector<cplx> after = simulate_wave_loads(ext, rec, ext_warnings, o.threads);
     const double after_rms = std::sqrt(fit.error(after, true));
     out["extended_config"] = extended;
     out["heldout_rms_before"] = before;

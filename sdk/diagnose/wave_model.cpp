@@ -45,10 +45,12 @@ void group(const WaveRecord &rec, std::vector<size_t> &of,
     }
 }
 
-// Runs f(i) for i in [0, n) on up to two threads; each i writes only its
-// own results, so the answer does not depend on the thread count.
-template <class F> void parallel_for(size_t n, F f) {
-    const size_t threads = std::min<size_t>(2, std::max(1u, std::thread::hardware_concurrency()));
+// Runs f(i) for i in [0, n) on `threads` threads (0: the machine's, at
+// most 2); each i writes only its own results, so the answer does not depend
+// on the thread count.
+template <class F> void parallel_for(size_t n, size_t threads, F f) {
+    if (threads == 0)
+        threads = std::min<size_t>(2, std::max(1u, std::thread::hardware_concurrency()));
     std::vector<std::exception_ptr> err(threads);
     std::vector<std::thread> pool;
     for (size_t w = 0; w < threads; ++w)
@@ -142,8 +144,9 @@ struct WaveLoadPredictor::Instances {
     std::map<double, std::pair<std::unique_ptr<Env>, std::unique_ptr<Env>>> by_depth;
 };
 
-WaveLoadPredictor::WaveLoadPredictor(const nlohmann::json &baseline, const WaveRecord &rec)
-    : env_(std::make_unique<Instances>()), rec_(rec) {
+WaveLoadPredictor::WaveLoadPredictor(const nlohmann::json &baseline, const WaveRecord &rec,
+                                     size_t threads)
+    : env_(std::make_unique<Instances>()), rec_(rec), threads_(threads) {
     group(rec, condition_of_, cond_);
     nlohmann::json base = baseline.is_object() ? baseline : nlohmann::json::object();
     base.erase("calibration");
@@ -172,7 +175,7 @@ const std::vector<WaveLoadPredictor::Terms> &WaveLoadPredictor::terms_at(double 
         if (it != cache_.end()) return it->second;
     }
     std::vector<Terms> t(cond_.size());
-    parallel_for(cond_.size(), [&](size_t i) {
+    parallel_for(cond_.size(), threads_, [&](size_t i) {
         const WaveMeasurement &m = *cond_[i];
         double sigma = 0;
         const double k = waves::wave_number_in_current(m.omega, m.depth, current, sigma);
@@ -242,7 +245,7 @@ std::vector<double> WaveLoadPredictor::encounter(const WaveParameters &p) const 
 }
 
 std::vector<cplx> simulate_wave_loads(const nlohmann::json &config, const WaveRecord &rec,
-                                      std::vector<std::string> &warnings) {
+                                      std::vector<std::string> &warnings, size_t threads) {
     std::vector<size_t> of;
     std::vector<const WaveMeasurement *> cond;
     group(rec, of, cond);
@@ -252,7 +255,7 @@ std::vector<cplx> simulate_wave_loads(const nlohmann::json &config, const WaveRe
             env[m->depth] = std::make_unique<Env>(with_depth(config, m->depth));
     std::vector<std::array<cplx, 6>> total(cond.size());
     std::vector<std::string> said(cond.size());
-    parallel_for(cond.size(), [&](size_t i) {
+    parallel_for(cond.size(), threads, [&](size_t i) {
         const WaveMeasurement &m = *cond[i];
         undertow_env *e = env.at(m.depth)->e;
         const env_wave_condition c{

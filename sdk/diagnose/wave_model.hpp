@@ -41,7 +41,9 @@ nlohmann::json with_depth(nlohmann::json config, double depth);
 
 class WaveLoadPredictor {
   public:
-    WaveLoadPredictor(const nlohmann::json &baseline_config, const WaveRecord &rec);
+    // threads: how many sweep the conditions (0: the machine's, at most 2).
+    WaveLoadPredictor(const nlohmann::json &baseline_config, const WaveRecord &rec,
+                      size_t threads = 0);
     ~WaveLoadPredictor();
 
     // The load of every measurement (N or N m, for its wave amplitude).
@@ -65,6 +67,7 @@ class WaveLoadPredictor {
     struct Instances;
     std::unique_ptr<Instances> env_;
     const WaveRecord &rec_;
+    size_t threads_ = 0;
     std::vector<size_t> condition_of_;          // row -> distinct condition
     std::vector<const WaveMeasurement *> cond_; // a row of each distinct condition
     mutable std::mutex mutex_;
@@ -75,6 +78,6 @@ class WaveLoadPredictor {
 // (its own instance per water depth): the total term of the row's mode
 // times its wave amplitude. warnings collects what the plugin said.
 std::vector<cplx> simulate_wave_loads(const nlohmann::json &config, const WaveRecord &rec,
-                                      std::vector<std::string> &warnings);
+                                      std::vector<std::string> &warnings, size_t threads = 0);
 
 } // namespace undertow::diagnose

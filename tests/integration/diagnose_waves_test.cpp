@@ -159,6 +159,21 @@ TEST(DiagnoseWaves, SameDataSameAnswer) {
     EXPECT_EQ(run(h, 32, "repeat").dump(), run(h, 32, "repeat").dump());
 }
 
+TEST(DiagnoseWavesConcurrency, OneThreadAndTwoGiveTheSameAnswerBitForBit) {
+    // Small enough for ThreadSanitizer: 8 conditions, five modes.
+    WaveTableGrid g = test_grid();
+    g.omegas = {0.8, 1.6, 2.4, 3.0};
+    g.headings_deg = {60, 150};
+    g.speeds = {1.5};
+    g.submergences = {1.0};
+    const Hidden h = draw({"heading_offset"}, 51);
+    const WaveRecord rec = synthesize_wave_table(h.truth, g, 0.02, 52);
+    DiagnoseOptions one, two;
+    one.threads = 1, two.threads = 2;
+    const auto a = diagnose_waves(kBaseline, rec, one), b = diagnose_waves(kBaseline, rec, two);
+    EXPECT_EQ(a.dump(), b.dump());
+}
+
 TEST(DiagnoseWaves, TheSeedsStoryFroudeKrylovOnlyAgainstTheFullModel) {
     // The seed's strip theory had Froude-Krylov alone, and its phases were
     // far from the data. Data from the full model (every term, computed
