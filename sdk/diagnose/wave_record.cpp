@@ -99,10 +99,11 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
     const auto &cond = t.conditions();
     const char *known[] = {"omega_rad_s", "heading_deg", "water_depth_m", "submergence_m",
                            "speed_m_s"};
-    for (const auto &[key, v] : cond)
+    for (const auto &kv : cond)
         if (std::find_if(std::begin(known), std::end(known),
-                         [&](const char *k) { return key == k; }) == std::end(known))
-            fail(path, "row " + std::to_string(v.second) + ": unknown condition \"" + key +
+                         [&](const char *k) { return kv.first == k; }) == std::end(known))
+            fail(path, "row " + std::to_string(kv.second.second) + ": unknown condition \"" +
+                           kv.first +
                            "\" (expected omega_rad_s, heading_deg, water_depth_m, submergence_m, "
                            "speed_m_s)");
     auto need = [&](const char *key) -> const std::pair<std::string, size_t> & {
