@@ -17,10 +17,6 @@ struct Calibration {
     double amplitude_scale = 1;     // the waves are this times the stated amplitude
     double heading_offset = 0;      // rad: the waves travel this much further counter-clockwise
     double current_along_waves = 0; // m/s: a uniform current along the waves' travel (Doppler)
-    bool neutral() const {
-        return sensor_delay == 0 && amplitude_scale == 1 && heading_offset == 0 &&
-               current_along_waves == 0;
-    }
 };
 
 // The condition as the body meets it in the water's frame: ω the intrinsic

@@ -37,7 +37,6 @@ double wave_number_in_current(double omega, double depth, double current, double
     // below that maximum is the one continuous with U_c = 0.
     double lo = 0, hi = k0;
     if (current < 0) {
-        hi = k0;
         while (f(hi) < 0) {
             const double next = 2 * hi;
             if (f(next) < f(hi) || next > 1e6) { // past the maximum: look for it

@@ -29,6 +29,37 @@ TEST(Dispersion, SatisfiesTheRelationToRoundOff) {
         }
 }
 
+TEST(Dispersion, DopplerShiftedByACurrentAlongTheWaves) {
+    // ω = σ(k) + k U_c on the branch continuous with U_c = 0: a following
+    // current lengthens the waves, an opposing one shortens them, and a
+    // strong enough opposing one blocks them (deep water: ω > g / 4|U_c|).
+    const double inf = std::numeric_limits<double>::infinity();
+    for (double h : {2.0, 10.0, inf})
+        for (double w : {0.4, 1.0, 2.5})
+            for (double U : {-0.5, -0.2, 0.0, 0.3, 1.0}) {
+                double sigma = 0;
+                const double k = wave_number_in_current(w, h, U, sigma);
+                if (U < 0 && !std::isfinite(h) && w > kGravity / (4 * -U)) {
+                    EXPECT_TRUE(std::isnan(k)) << w << " " << U;
+                    continue;
+                }
+                ASSERT_TRUE(std::isfinite(k)) << w << " " << h << " " << U;
+                const double th = std::isfinite(h) ? std::tanh(k * h) : 1.0;
+                EXPECT_NEAR(sigma * sigma, kGravity * k * th, 1e-10 * w * w);
+                EXPECT_NEAR(sigma + k * U, w, 1e-12 * w);
+                const double k0 = wave_number(w, h);
+                if (U > 0) {
+                    EXPECT_LT(k, k0);
+                }
+                if (U < 0) {
+                    EXPECT_GT(k, k0);
+                }
+            }
+    double sigma = 0;
+    EXPECT_TRUE(std::isnan(wave_number_in_current(3.0, inf, -1.0, sigma)));
+    EXPECT_TRUE(std::isnan(sigma));
+}
+
 TEST(RegularWaves, ElevationVelocityAndPressureAgree) {
     for (double h : {3.0, 15.0, std::numeric_limits<double>::infinity()}) {
         RegularWave w = RegularWave::make(0.5, 1.2, 0.7, h);
