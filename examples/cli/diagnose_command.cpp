@@ -24,7 +24,7 @@ struct Args {
     std::string model_path, data, report, out;
     double holdout = 0.3, noise = 0.02;
     unsigned long long seed = 1;
-    bool json = false;
+    bool json = false, quiet = false;
     std::vector<double> omegas, headings, speeds, submergences;
     double depth = 0; // 0: the default grid's
 };
@@ -78,6 +78,8 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
             if (!value(a.out)) return 2;
         } else if (o == "--json" && cmd == "diagnose") {
             a.json = true;
+        } else if (o == "--quiet" && cmd == "diagnose") {
+            a.quiet = true;
         } else if (o == "--holdout" && cmd == "diagnose") {
             if (!fraction(a.holdout, 0, 1, "a fraction in (0, 1)")) return 2;
         } else if (o == "--noise" && cmd == "synthesize-waves") {
@@ -167,6 +169,8 @@ int cmd_diagnose(const std::vector<std::string> &args) {
         undertow::diagnose::DiagnoseOptions o;
         o.holdout = a.holdout;
         o.report_dir = a.report;
+        if (!a.quiet)
+            o.progress = [](const std::string &m) { std::cerr << "diagnose: " << m << std::endl; };
         const bool waves = model.is_object() && model.value("plugin", "") == "waves";
         nlohmann::json r;
         if (waves) {

@@ -26,10 +26,11 @@ Commands:
   info PLUGIN [--json]          handshake with a plugin (name or path) and
                                 print its id, version and capabilities
   diagnose --config MODEL.json --data FILE [--holdout F] [--report DIR] [--json]
-       [--seed N]               simulate measured currents or wave loads
+       [--seed N] [--quiet]     simulate measured currents or wave loads
                                 with a model, name what it misses, extend
                                 it, measure the gain on held-out data
-                                (docs/diagnose.md)
+                                (docs/diagnose.md); progress on stderr
+                                unless --quiet
   synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]
        [--omegas W,..] [--headings DEG,..] [--speeds U,..]
        [--submergences S,..] [--depth H]

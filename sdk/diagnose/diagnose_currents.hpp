@@ -4,6 +4,7 @@
 // as a currents plugin configuration, and measure it through the ABI.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +19,8 @@ struct DiagnoseOptions {
     std::string report_dir; // empty: no report
     size_t threads = 0;     // wave loads: threads sweeping the conditions (0: up to 2); the
                             // answer is the same for any
+    // Wave loads take seconds to minutes: each stage is told here (may be empty).
+    std::function<void(const std::string &)> progress;
 };
 
 // model: {"plugin": NAME, "config": {...}}. Throws undertow::Error with the

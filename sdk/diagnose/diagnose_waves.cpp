@@ -248,8 +248,17 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
     n_train = n_held = 0;
     for (size_t r = 0; r < n; ++r)
         if (weight[r] > 0) ++(train[r] ? n_train : n_held);
+    if (n_train < 12 || n_held < 6)
+        throw Error(ENV_ERROR, rec.file + ": without the channels that carry no load, " +
+                                   std::to_string(n_train) + " and " + std::to_string(n_held) +
+                                   " measurements are too few to fit an effect and judge it "
+                                   "(need 12 and 6)");
 
+    auto say = [&](const std::string &m) {
+        if (o.progress) o.progress(m);
+    };
     // 1. Simulate through the ABI.
+    say("simulating " + std::to_string(n) + " measurements with the baseline through the ABI");
     std::vector<std::string> warnings;
     const std::vector<cplx> base = simulate_wave_loads(config, rec, warnings, o.threads);
     const WaveLoadPredictor predictor(config, rec, o.threads);
@@ -322,6 +331,8 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
                 continue;
             }
             const double mse = fit.error(predictor.predict(*q), true);
+            say("round " + std::to_string(causes.size() + 1) + ": " + name + " fitted, held-out " +
+                fixed(std::sqrt(mse), 4));
             // One parameter each; it must pay for itself on held-out data.
             const double score = mse * (1 + 2.0 / static_cast<double>(n_held));
             tried[name] = {{"fitted", true},
@@ -361,6 +372,7 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
     out["not_named"] = tried;
 
     // 4-5. The extended model, loaded and measured through the ABI.
+    say("measuring the extended model through the ABI");
     nlohmann::json ext = wave_config_with(config, p);
     {
         std::vector<double> depths;
