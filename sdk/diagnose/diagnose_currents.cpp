@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "current_effects.hpp"
+#include "report_markdown.hpp"
 #include "time_utc.hpp"
 #include "undertow/loader.h"
 #include "undertow/sdk/plugin.hpp"
@@ -267,12 +268,7 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
             md << "| + " << c["effect"].get<std::string>() << " | "
                << c["heldout_rms_after"].get<double>() << " |\n";
         md << "| extended model through the ABI | " << after.rms << " |\n\n";
-        if (causes.empty()) md << "No cause paid on held-out data: none is named.\n\n";
-        for (const auto &c : causes)
-            md << "## " << c["effect"].get<std::string>() << "\n\n"
-               << c["evidence"].get<std::string>() << "\n\n```json\n"
-               << c["parameters"].dump(2) << "\n```\n\n";
-        md << "## Extended configuration\n\n```json\n" << extended.dump(2) << "\n```\n";
+        write_causes_markdown(md, causes, extended);
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
         using namespace undertow::render;
         for (int ch = 0; ch < 2; ++ch) {

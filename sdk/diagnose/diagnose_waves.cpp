@@ -10,6 +10,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "report_markdown.hpp"
 #include "undertow/sdk/plugin.hpp"
 #include "wave_effects.hpp"
 #include "wave_model.hpp"
@@ -424,12 +425,7 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
            << fixed(100 * ph["acceleration_fraction"].get<double>(), 0)
            << " % in phase with the incident acceleration and "
            << fixed(100 * ph["velocity_fraction"].get<double>(), 0) << " % with the velocity.\n\n";
-        if (causes.empty()) md << "No cause paid on held-out data: none is named.\n\n";
-        for (const auto &c : causes)
-            md << "## " << c["effect"].get<std::string>() << "\n\n"
-               << c["evidence"].get<std::string>() << "\n\n```json\n"
-               << c["parameters"].dump(2) << "\n```\n\n";
-        md << "## Extended configuration\n\n```json\n" << extended.dump(2) << "\n```\n";
+        write_causes_markdown(md, causes, extended);
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
         using namespace undertow::render;
         const auto &fb = out["baseline"]["against_frequency"];
