@@ -178,11 +178,14 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
     r.file = path;
     r.time_series = true;
     r.fitted_fraction = holdout;
+    if (!(holdout > 0 && holdout < 1)) fail(path, "the held-out fraction must be in (0, 1)");
+    const size_t cut =
+        static_cast<size_t>(std::lower_bound(time.begin(), time.end(), split) - time.begin());
     for (int part = 0; part < 2; ++part) {
-        size_t b = 0, e = time.size();
-        while (b < e && (part == 0 ? false : time[b] < split)) ++b;
-        if (part == 0)
-            while (e > 0 && time[e - 1] >= split) --e;
+        const size_t b = part == 0 ? 0 : cut, e = part == 0 ? cut : time.size();
+        if (e < b + 2)
+            fail(path, std::string("the ") + (part ? "held-out" : "training") +
+                           " part holds fewer than two samples");
         const double span = time[e - 1] - time[b];
         // Each part must hold two periods of the slowest encounter, and
         // resolve every pair of encounter frequencies (Rayleigh).
