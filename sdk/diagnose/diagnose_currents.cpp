@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "current_effects.hpp"
+#include "model_instance.hpp"
 #include "report_markdown.hpp"
 #include "time_utc.hpp"
 #include "undertow/loader.h"
@@ -23,20 +24,11 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-struct Env {
-    undertow_env *e = nullptr;
-    Env(const std::string &plugin, const std::string &config) {
-        if (undertow_env_open(plugin.c_str(), config.c_str(), nullptr, &e) != ENV_OK)
-            throw Error(ENV_ERROR, "model " + plugin + ": " + undertow_last_error(nullptr));
-    }
-    ~Env() { undertow_env_destroy(e); }
-};
-
 // The model's current at every sample, through env_current_eval, in
 // batches that share a time.
 void simulate(const std::string &plugin, const nlohmann::json &config, const CurrentRecord &r,
               std::vector<double> &u, std::vector<double> &v) {
-    Env env(plugin, config.dump());
+    const ModelInstance env(plugin, config.dump());
     u.assign(r.size(), 0), v.assign(r.size(), 0);
     for (size_t i = 0; i < r.size(); ++i) {
         const double xyz[3] = {r.x[i], r.y[i], r.z[i]};

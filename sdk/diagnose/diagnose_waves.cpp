@@ -34,20 +34,16 @@ std::vector<char> split_rows(const WaveRecord &rec, double holdout, uint64_t see
         for (size_t r = 0; r < rec.rows.size(); ++r) train[r] = rec.rows[r].part == 0;
         return train;
     }
-    using Key = std::tuple<double, double, double, double, double>;
-    std::map<Key, std::vector<size_t>> cond;
-    for (size_t r = 0; r < rec.rows.size(); ++r) {
-        const auto &m = rec.rows[r];
-        cond[{m.depth, m.omega, m.heading, m.speed, m.submergence}].push_back(r);
-    }
-    std::vector<const std::vector<size_t> *> order;
-    for (const auto &[k, rows] : cond) order.push_back(&rows);
+    std::vector<size_t> of;
+    const size_t count = number_conditions(rec, of);
+    std::vector<size_t> order(count);
+    for (size_t i = 0; i < count; ++i) order[i] = i;
     std::mt19937_64 rng(seed);
-    for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
-    const size_t held =
-        static_cast<size_t>(std::lround(holdout * static_cast<double>(order.size())));
-    for (size_t i = 0; i < held; ++i)
-        for (size_t r : *order[i]) train[r] = 0;
+    for (size_t i = count; i > 1; --i) std::swap(order[i - 1], order[rng() % i]);
+    const size_t held = static_cast<size_t>(std::lround(holdout * static_cast<double>(count)));
+    std::vector<char> out_of_fit(count, 0);
+    for (size_t i = 0; i < held; ++i) out_of_fit[order[i]] = 1;
+    for (size_t r = 0; r < rec.rows.size(); ++r) train[r] = !out_of_fit[of[r]];
     return train;
 }
 
@@ -172,22 +168,7 @@ std::string evidence_of(const std::string &name, const PhaseSplit &ph, double be
                     "; the load it adds is " + fixed(100 * ph.acceleration, 0) +
                     " % in phase with the incident acceleration and " +
                     fixed(100 * ph.velocity, 0) + " % with the velocity";
-    if (name == "diffraction_inertia")
-        s += ": an added-mass force moves with the acceleration";
-    else if (name == "radiation_damping")
-        s += ": a wave-damping force moves with the velocity";
-    else if (name == "fin_lift")
-        s += ": fin lift is there only at forward speed, and grows with it";
-    else if (name == "time_delay")
-        s += ": every mode's phase falls in proportion to the encounter frequency, as a lag "
-             "of the sensor makes it";
-    else if (name == "amplitude_scale")
-        s += ": every mode's amplitude is off by one factor at every frequency and heading";
-    else if (name == "heading_offset")
-        s += ": the error follows the heading, as waves from elsewhere than stated make it";
-    else if (name == "doppler_current")
-        s += ": the loads follow a wavenumber shifted from the still-water one, as a current "
-             "along the waves makes it";
+    s += ": " + wave_effect_signature(name);
     return s;
 }
 
@@ -203,14 +184,6 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         throw Error(ENV_ERROR, "diagnose: --holdout must be in (0, 1)");
     const size_t n = rec.rows.size();
     const std::vector<char> train = split_rows(rec, o.holdout, seed);
-    size_t n_train = static_cast<size_t>(std::count(train.begin(), train.end(), 1));
-    size_t n_held = n - n_train;
-    if (n_train < 12 || n_held < 6)
-        throw Error(ENV_ERROR, rec.file + ": " + std::to_string(n) +
-                                   " measurements are too few to fit an effect on one part and "
-                                   "judge it on the other (need 12 and 6; have " +
-                                   std::to_string(n_train) + " and " + std::to_string(n_held) +
-                                   ")");
     // Each mode's error is judged against its RMS measured load on the
     // training part, so that forces and moments weigh alike. A mode that
     // carries almost nothing (surge in beam seas) would weigh its rounding
@@ -246,14 +219,15 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         }
     }
 
-    n_train = n_held = 0;
+    // What is fitted and judged: the measurements of the channels kept.
+    size_t n_train = 0, n_held = 0;
     for (size_t r = 0; r < n; ++r)
         if (weight[r] > 0) ++(train[r] ? n_train : n_held);
     if (n_train < 12 || n_held < 6)
-        throw Error(ENV_ERROR, rec.file + ": without the channels that carry no load, " +
-                                   std::to_string(n_train) + " and " + std::to_string(n_held) +
-                                   " measurements are too few to fit an effect and judge it "
-                                   "(need 12 and 6)");
+        throw Error(ENV_ERROR, rec.file + ": " + std::to_string(n_train) + " and " +
+                                   std::to_string(n_held) +
+                                   " measurements are too few to fit an effect on one part and "
+                                   "judge it on the other (need 12 and 6)");
 
     auto say = [&](const std::string &m) {
         if (o.progress) o.progress(m);

@@ -17,17 +17,31 @@ struct Effect {
     double WaveParameters::*field;
     bool linear;
     double lo, hi, step; // the search of a nonlinear one
+    const char *key;     // the plugin's calibration key it becomes
+    double unit;         // field = key's value × unit
+    const char *signature;
 };
 
 const Effect kEffects[] = {
-    {"diffraction_inertia", &WaveParameters::added_mass, true, 0, 0, 0},
-    {"radiation_damping", &WaveParameters::wave_damping, true, 0, 0, 0},
-    {"fin_lift", &WaveParameters::fin_lift, true, 0, 0, 0},
-    {"time_delay", &WaveParameters::sensor_delay, false, -1.5, 1.5, 0.01},
-    {"amplitude_scale", &WaveParameters::amplitude_scale, true, 0, 0, 0},
+    {"diffraction_inertia", &WaveParameters::added_mass, true, 0, 0, 0, "added_mass_scale", 1,
+     "an added-mass force moves with the acceleration"},
+    {"radiation_damping", &WaveParameters::wave_damping, true, 0, 0, 0, "wave_damping_scale", 1,
+     "a wave-damping force moves with the velocity"},
+    {"fin_lift", &WaveParameters::fin_lift, true, 0, 0, 0, "fin_lift_scale", 1,
+     "fin lift is there only at forward speed, and grows with it"},
+    {"time_delay", &WaveParameters::sensor_delay, false, -1.5, 1.5, 0.01, "sensor_delay_s", 1,
+     "every mode's phase falls in proportion to the encounter frequency, as a lag of the sensor "
+     "makes it"},
+    {"amplitude_scale", &WaveParameters::amplitude_scale, true, 0, 0, 0, "wave_amplitude_scale", 1,
+     "every mode's amplitude is off by one factor at every frequency and heading"},
     // Each point of these two is a sweep of the plugin over every condition.
-    {"heading_offset", &WaveParameters::heading_offset, false, -40 * kDeg, 40 * kDeg, 8 * kDeg},
-    {"doppler_current", &WaveParameters::current, false, -1.0, 1.0, 0.2},
+    {"heading_offset", &WaveParameters::heading_offset, false, -40 * kDeg, 40 * kDeg, 8 * kDeg,
+     "heading_offset_deg", kDeg,
+     "the error follows the heading, as waves from elsewhere than stated make it"},
+    {"doppler_current", &WaveParameters::current, false, -1.0, 1.0, 0.2, "current_along_waves_m_s",
+     1,
+     "the loads follow a wavenumber shifted from the still-water one, as a current along the "
+     "waves makes it"},
 };
 
 const Effect *find(const std::string &name) {
@@ -162,14 +176,14 @@ WaveParameters refit_wave_effects(const std::vector<std::string> &names, const W
 }
 
 nlohmann::json wave_effect_parameters(const std::string &name, const WaveParameters &p) {
-    if (name == "diffraction_inertia") return {{"added_mass_scale", p.added_mass}};
-    if (name == "radiation_damping") return {{"wave_damping_scale", p.wave_damping}};
-    if (name == "fin_lift") return {{"fin_lift_scale", p.fin_lift}};
-    if (name == "time_delay") return {{"sensor_delay_s", p.sensor_delay}};
-    if (name == "amplitude_scale") return {{"wave_amplitude_scale", p.amplitude_scale}};
-    if (name == "heading_offset") return {{"heading_offset_deg", p.heading_offset / kDeg}};
-    if (name == "doppler_current") return {{"current_along_waves_m_s", p.current}};
-    return nlohmann::json::object();
+    const Effect *e = find(name);
+    if (!e) return nlohmann::json::object();
+    return {{e->key, p.*(e->field) / e->unit}};
+}
+
+std::string wave_effect_signature(const std::string &name) {
+    const Effect *e = find(name);
+    return e ? e->signature : "";
 }
 
 } // namespace undertow::diagnose

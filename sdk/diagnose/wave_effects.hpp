@@ -49,4 +49,7 @@ WaveParameters refit_wave_effects(const std::vector<std::string> &names, const W
 // The effect's parameters, named with units, as p has them.
 nlohmann::json wave_effect_parameters(const std::string &name, const WaveParameters &p);
 
+// What the effect looks like in the data, in words, for the evidence.
+std::string wave_effect_signature(const std::string &name);
+
 } // namespace undertow::diagnose

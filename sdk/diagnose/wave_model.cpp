@@ -7,8 +7,10 @@
 #include <tuple>
 
 #include "linear_wave.hpp"
+#include "model_instance.hpp"
 #include "undertow/loader.h"
 #include "undertow/sdk/plugin.hpp"
+#include "waves_config.hpp"
 
 namespace undertow::diagnose {
 
@@ -16,33 +18,17 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-struct Env {
-    undertow_env *e = nullptr;
-    explicit Env(const nlohmann::json &config) {
-        if (undertow_env_open("waves", config.dump().c_str(), nullptr, &e) != ENV_OK)
-            throw Error(ENV_ERROR, std::string("model waves: ") + undertow_last_error(nullptr));
-    }
-    ~Env() { undertow_env_destroy(e); }
-    Env(const Env &) = delete;
-    Env &operator=(const Env &) = delete;
-};
-
-using Key = std::tuple<double, double, double, double, double>;
-Key key_of(const WaveMeasurement &m) {
-    return {m.depth, m.omega, m.heading, m.speed, m.submergence};
-}
-
-// The distinct conditions of a record, in the order first met, and the
-// condition of every row.
+// The distinct conditions, a row of each (the first met), and the condition
+// of every row.
 void group(const WaveRecord &rec, std::vector<size_t> &of,
            std::vector<const WaveMeasurement *> &c) {
-    std::map<Key, size_t> index;
-    of.clear(), c.clear();
-    for (const WaveMeasurement &m : rec.rows) {
-        auto [it, added] = index.emplace(key_of(m), c.size());
-        if (added) c.push_back(&m);
-        of.push_back(it->second);
-    }
+    c.assign(number_conditions(rec, of), nullptr);
+    for (size_t r = 0; r < rec.rows.size(); ++r)
+        if (!c[of[r]]) c[of[r]] = &rec.rows[r];
+}
+
+std::unique_ptr<ModelInstance> open_waves(const nlohmann::json &config) {
+    return std::make_unique<ModelInstance>("waves", config.dump());
 }
 
 // Runs f(i) for i in [0, n) on `threads` threads (0: the machine's, at
@@ -66,42 +52,38 @@ template <class F> void parallel_for(size_t n, size_t threads, F f) {
         if (e) std::rethrow_exception(e);
 }
 
-void transfer(undertow_env *e, double omega, double heading, double speed, double submergence,
-              double out[48]) {
+// env_wave_transfer at a condition; an error names the frequency. Returns
+// ENV_OK or ENV_WARNING.
+env_status transfer(undertow_env *e, double omega, double heading, double speed, double submergence,
+                    double out[48]) {
     const env_wave_condition c{sizeof(env_wave_condition), 0, omega, heading, speed, submergence};
-    if (undertow_env_wave_transfer(e, &c, out) >= ENV_ERROR)
+    const env_status s = undertow_env_wave_transfer(e, &c, out);
+    if (s >= ENV_ERROR)
         throw Error(ENV_ERROR, "model waves at " + std::to_string(omega) +
                                    " rad/s: " + undertow_last_error(e));
+    return s;
 }
 
 cplx term(const double *out, int t, int mode) {
     return {out[(t * 6 + mode) * 2], out[(t * 6 + mode) * 2 + 1]};
 }
 
-double number_at(const nlohmann::json &j, const char *block, const char *key, double fallback) {
-    if (!j.contains(block) || !j[block].is_object() || !j[block].contains(key)) return fallback;
-    const auto &v = j[block][key];
-    if (v.is_boolean()) return v.get<bool>() ? 1.0 : 0.0;
-    if (!v.is_number())
-        throw Error(ENV_ERROR,
-                    std::string("model waves: ") + block + "." + key + " is not a number");
-    return v.get<double>();
-}
-
 } // namespace
 
-WaveParameters wave_parameters_of(const nlohmann::json &c) {
+// The plugin's own reader gives the defaults, ranges and messages.
+WaveParameters wave_parameters_of(const nlohmann::json &config) {
+    const waves::WavesSetup s = waves::read_waves_config(
+        Config::from_json(config.is_object() ? config : nlohmann::json::object()));
+    const waves::StripOptions &o = s.options;
     WaveParameters p;
-    const bool diffraction = number_at(c, "terms", "diffraction", 1) != 0;
-    const bool fins = number_at(c, "terms", "fins", 1) != 0;
-    p.froude_krylov = number_at(c, "terms", "froude_krylov", 1) != 0 ? 1 : 0;
-    p.added_mass = diffraction ? number_at(c, "calibration", "added_mass_scale", 1) : 0;
-    p.wave_damping = diffraction ? number_at(c, "calibration", "wave_damping_scale", 1) : 0;
-    p.fin_lift = fins ? number_at(c, "calibration", "fin_lift_scale", 1) : 0;
-    p.sensor_delay = number_at(c, "calibration", "sensor_delay_s", 0);
-    p.amplitude_scale = number_at(c, "calibration", "wave_amplitude_scale", 1);
-    p.heading_offset = number_at(c, "calibration", "heading_offset_deg", 0) * kDeg;
-    p.current = number_at(c, "calibration", "current_along_waves_m_s", 0);
+    p.froude_krylov = o.froude_krylov ? 1 : 0;
+    p.added_mass = o.diffraction ? o.added_mass_scale : 0;
+    p.wave_damping = o.diffraction ? o.wave_damping_scale : 0;
+    p.fin_lift = o.fins ? o.fin_lift_scale : 0;
+    p.sensor_delay = s.calibration.sensor_delay;
+    p.amplitude_scale = s.calibration.amplitude_scale;
+    p.heading_offset = s.calibration.heading_offset;
+    p.current = s.calibration.current_along_waves;
     return p;
 }
 
@@ -141,7 +123,8 @@ nlohmann::json with_depth(nlohmann::json c, double depth) {
 struct WaveLoadPredictor::Instances {
     // Per water depth: the added mass alone, and the wave damping alone, in
     // the diffraction term; every other term on and neutral.
-    std::map<double, std::pair<std::unique_ptr<Env>, std::unique_ptr<Env>>> by_depth;
+    std::map<double, std::pair<std::unique_ptr<ModelInstance>, std::unique_ptr<ModelInstance>>>
+        by_depth;
 };
 
 WaveLoadPredictor::WaveLoadPredictor(const nlohmann::json &baseline, const WaveRecord &rec,
@@ -161,7 +144,7 @@ WaveLoadPredictor::WaveLoadPredictor(const nlohmann::json &baseline, const WaveR
         nlohmann::json a = with_depth(base, m->depth), b = a;
         a["calibration"] = {{"wave_damping_scale", 0.0}};
         b["calibration"] = {{"added_mass_scale", 0.0}};
-        env_->by_depth[m->depth] = {std::make_unique<Env>(a), std::make_unique<Env>(b)};
+        env_->by_depth[m->depth] = {open_waves(a), open_waves(b)};
     }
 }
 
@@ -249,22 +232,21 @@ std::vector<cplx> simulate_wave_loads(const nlohmann::json &config, const WaveRe
     std::vector<size_t> of;
     std::vector<const WaveMeasurement *> cond;
     group(rec, of, cond);
-    std::map<double, std::unique_ptr<Env>> env;
+    std::map<double, std::unique_ptr<ModelInstance>> env;
     for (const WaveMeasurement *m : cond)
-        if (!env.count(m->depth))
-            env[m->depth] = std::make_unique<Env>(with_depth(config, m->depth));
+        if (!env.count(m->depth)) env[m->depth] = open_waves(with_depth(config, m->depth));
     std::vector<std::array<cplx, 6>> total(cond.size());
     std::vector<std::string> said(cond.size());
     parallel_for(cond.size(), threads, [&](size_t i) {
         const WaveMeasurement &m = *cond[i];
         undertow_env *e = env.at(m.depth)->e;
-        const env_wave_condition c{
-            sizeof(env_wave_condition), 0, m.omega, m.heading, m.speed, m.submergence};
         double out[48];
-        const env_status s = undertow_env_wave_transfer(e, &c, out);
-        if (s >= ENV_ERROR)
-            throw Error(ENV_ERROR, rec.file + ": row " + std::to_string(m.line) +
-                                       ": model waves: " + undertow_last_error(e));
+        env_status s = ENV_OK;
+        try {
+            s = transfer(e, m.omega, m.heading, m.speed, m.submergence, out);
+        } catch (const Error &x) {
+            throw Error(ENV_ERROR, rec.file + ": row " + std::to_string(m.line) + ": " + x.what());
+        }
         if (s == ENV_WARNING) said[i] = undertow_last_error(e);
         for (int j = 0; j < 6; ++j) total[i][j] = term(out, ENV_WAVE_TERM_TOTAL, j);
     });

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 
 #include <Eigen/Dense>
 
@@ -177,7 +179,6 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
     WaveRecord r;
     r.file = path;
     r.time_series = true;
-    r.fitted_fraction = holdout;
     if (!(holdout > 0 && holdout < 1)) fail(path, "the held-out fraction must be in (0, 1)");
     const size_t cut =
         static_cast<size_t>(std::lower_bound(time.begin(), time.end(), split) - time.begin());
@@ -260,6 +261,19 @@ std::string header_of(std::istream &in) {
 }
 
 } // namespace
+
+size_t number_conditions(const WaveRecord &rec, std::vector<size_t> &of) {
+    using Key = std::tuple<double, double, double, double, double>;
+    std::map<Key, size_t> index;
+    for (const WaveMeasurement &m : rec.rows)
+        index.emplace(Key{m.depth, m.omega, m.heading, m.speed, m.submergence}, 0);
+    size_t k = 0;
+    for (auto &entry : index) entry.second = k++;
+    of.clear();
+    for (const WaveMeasurement &m : rec.rows)
+        of.push_back(index.at(Key{m.depth, m.omega, m.heading, m.speed, m.submergence}));
+    return index.size();
+}
 
 bool looks_like_wave_record(const std::string &path) {
     std::ifstream in(path);

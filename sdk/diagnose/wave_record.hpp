@@ -37,9 +37,13 @@ struct WaveMeasurement {
 struct WaveRecord {
     std::string file;
     bool time_series = false;
-    double fitted_fraction = 0; // time series: the held-out fraction the parts were cut at
     std::vector<WaveMeasurement> rows;
 };
+
+// The distinct conditions of a record (water depth, ω, heading, speed,
+// submergence), numbered in sorted order: of[r] is row r's. Returns how
+// many there are.
+size_t number_conditions(const WaveRecord &rec, std::vector<size_t> &of);
 
 // Chooses the reader by the header: t_s starts a time series. holdout is
 // the last fraction in time a time series holds out.
