@@ -55,12 +55,13 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
             v = args[++i];
             return true;
         };
-        auto fraction = [&](double &x, double lo, double hi, const char *what) {
+        // A number in (lo, hi), or [lo, hi) when lo is allowed.
+        auto number = [&](double &x, double lo, double hi, bool lo_allowed, const char *what) {
             std::string v;
             if (!value(v)) return false;
             char *end = nullptr;
             x = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end || !(x > lo && x < hi)) {
+            if (v.empty() || *end || !((x > lo || (lo_allowed && x == lo)) && x < hi)) {
                 std::cerr << "undertow " << cmd << ": " << o << " wants " << what << ", got " << v
                           << "\n";
                 return false;
@@ -81,9 +82,9 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
         } else if (o == "--quiet" && cmd == "diagnose") {
             a.quiet = true;
         } else if (o == "--holdout" && cmd == "diagnose") {
-            if (!fraction(a.holdout, 0, 1, "a fraction in (0, 1)")) return 2;
+            if (!number(a.holdout, 0, 1, false, "a fraction in (0, 1)")) return 2;
         } else if (o == "--noise" && cmd == "synthesize-waves") {
-            if (!fraction(a.noise, -1e-300, 10, "a fraction >= 0")) return 2;
+            if (!number(a.noise, 0, 10, true, "a fraction in [0, 10)")) return 2;
         } else if (cmd == "synthesize-waves" && (o == "--omegas" || o == "--headings" ||
                                                  o == "--speeds" || o == "--submergences")) {
             if (!value(v)) return 2;
@@ -97,7 +98,7 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
                 return 2;
             }
         } else if (o == "--depth" && cmd == "synthesize-waves") {
-            if (!fraction(a.depth, 0, 1e5, "a water depth in m")) return 2;
+            if (!number(a.depth, 0, 1e5, false, "a water depth in m")) return 2;
         } else if (o == "--seed") {
             if (!value(v)) return 2;
             char *end = nullptr;
@@ -130,9 +131,11 @@ nlohmann::json read_json(const std::string &path, const char *what) {
 nlohmann::json read_model(const std::string &path) {
     nlohmann::json m = read_json(path, "model file");
     if (m.is_object() && m.contains("config_file")) {
-        if (m.contains("config") || !m["config_file"].is_string())
-            throw undertow::Error(ENV_ERROR, path + ": give \"config\" or \"config_file\" (a "
-                                                    "path), not both");
+        if (m.contains("config"))
+            throw undertow::Error(ENV_ERROR,
+                                  path + ": give \"config\" or \"config_file\", not both");
+        if (!m["config_file"].is_string())
+            throw undertow::Error(ENV_ERROR, path + ": \"config_file\" must be a path");
         std::filesystem::path f = m["config_file"].get<std::string>();
         if (f.is_relative()) f = std::filesystem::path(path).parent_path() / f;
         m["config"] = read_json(f.string(), "configuration");
