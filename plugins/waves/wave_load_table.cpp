@@ -88,9 +88,14 @@ WaveLoadTable::WaveLoadTable(const StripModel &model, std::vector<WaveComponent>
 std::array<double, 6> WaveLoadTable::wrench(double t_now, const Eigen::Vector3d &p_now, double yaw,
                                             double speed) const {
     std::array<double, 6> out{};
+    // A sensor delay looks τ back along the track; without one the call pays
+    // for no trigonometry.
     const double t = t_now - delay_;
     const Eigen::Vector3d p =
-        p_now - delay_ * speed * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
+        delay_ == 0
+            ? p_now
+            : Eigen::Vector3d(p_now -
+                              delay_ * speed * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0));
     // Outside the water column the edge value (cosh overflows far below the
     // bottom: found by fuzz_eval).
     const double z = std::clamp(p.z(), -depth_, 0.0);
