@@ -1,6 +1,3 @@
-add_subdirectory(cli)
-add_subdirectory(figures)
-add_subdirectory(mesh2forces)
 add_subdirectory(mujoco_host)
 add_subdirectory(c)
 add_subdirectory(rust)

@@ -1,14 +1,22 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package the build, the tests and the figures need.
-# Safe to run again; as root (or through sudo).
+# Installs the Debian 12 packages Undertow needs; safe to run again; as root
+# (or through sudo).
+#   setup.sh main   what the libraries, plugins and tools need (the demo)
+#   setup.sh        everything: also the tests, sanitizers, fuzzers,
+#                   benchmarks, the ABI gate, the Rust and MuJoCo examples
 set -euo pipefail
-packages=(
-  build-essential cmake pkg-config clang libclang-rt-14-dev clang-format
-  libeigen3-dev nlohmann-json3-dev libtinyxml2-dev libnetcdf-dev netcdf-bin
-  libgtest-dev libgmock-dev libbenchmark-dev abigail-tools
+main=(
+  build-essential cmake pkg-config
+  libeigen3-dev nlohmann-json3-dev libtinyxml2-dev libnetcdf-dev libassimp-dev libembree-dev
   libosmesa6-dev libfreetype-dev libpng-dev fonts-dejavu-core
-  cargo rustc librust-libloading-dev libassimp-dev libembree-dev libmujoco-dev
 )
+tests=(
+  clang libclang-rt-14-dev clang-format netcdf-bin
+  libgtest-dev libgmock-dev libbenchmark-dev abigail-tools
+  cargo rustc librust-libloading-dev libmujoco-dev
+)
+packages=("${main[@]}")
+if [[ ${1:-all} != main ]]; then packages+=("${tests[@]}"); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

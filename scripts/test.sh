@@ -1,36 +1,50 @@
 #!/usr/bin/env bash
-# The whole test suite: set up, build, run ctest; then the same tests under
-# AddressSanitizer + UndefinedBehaviorSanitizer, and the concurrency tests
-# under ThreadSanitizer.
+# The whole test suite. Each configuration is built once:
+#   plain  gcc, RelWithDebInfo: everything, and every test (the campaigns of
+#          100 draws are opt-in: DISABLED_ gtests, docs/diagnose.md says how);
+#   asan   clang, AddressSanitizer + UndefinedBehaviorSanitizer, instrumented
+#          for libFuzzer too: the tests of the libraries, plugins and tools
+#          (no benchmarks, examples or figure tools), then the fuzz targets
+#          from the same build;
+#   tsan   clang, ThreadSanitizer: only the concurrency tests and what they load.
+# Each stage's time is printed, and a table of them at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+source scripts/lib/stages.sh
 jobs=$(nproc)
-start=$SECONDS
+fuzz_seconds=${UNDERTOW_FUZZ_SECONDS:-20}
 
-echo "== build and test (RelWithDebInfo)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+stage "setup (apt-get)"
+bash scripts/setup.sh
+
+stage "plain: build"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUNDERTOW_BUILD_TESTS=ON \
+  -DUNDERTOW_BUILD_BENCHMARKS=ON -DUNDERTOW_BUILD_FIGURES=ON >/dev/null
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs"
-echo "== main suite done after $((SECONDS - start)) s"
 
-echo "== build and test under AddressSanitizer + UndefinedBehaviorSanitizer"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
-  "-DUNDERTOW_SANITIZE=address;undefined" -DUNDERTOW_BUILD_BENCHMARKS=OFF >/dev/null
+stage "plain: tests"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+stage "asan+ubsan: build"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_COMPILER=clang "-DUNDERTOW_SANITIZE=address;undefined" -DUNDERTOW_FUZZ=ON \
+  -DUNDERTOW_BUILD_BENCHMARKS=OFF -DUNDERTOW_BUILD_FIGURES=OFF -DUNDERTOW_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build build-asan -j"$jobs"
+
+stage "asan+ubsan: tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'abi_gate'
-echo "== sanitizer suite done after $((SECONDS - start)) s"
 
-echo "== concurrency tests under ThreadSanitizer"
+stage "fuzz targets (${fuzz_seconds} s each, on the asan build)"
+bash tests/fuzz/run_fuzzers.sh "$fuzz_seconds" build-asan
+
+stage "tsan: build (concurrency tests only)"
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_C_COMPILER=clang -DUNDERTOW_SANITIZE=thread -DUNDERTOW_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-tsan -j"$jobs"
+  -DCMAKE_C_COMPILER=clang -DUNDERTOW_SANITIZE=thread -DUNDERTOW_BUILD_BENCHMARKS=OFF \
+  -DUNDERTOW_BUILD_FIGURES=OFF -DUNDERTOW_BUILD_EXAMPLES=OFF >/dev/null
+cmake --build build-tsan -j"$jobs" --target undertow_concurrency_tests
+
+stage "tsan: tests"
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/sanitizers/tsan.supp" \
   ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R 'Concurren' --no-tests=error
-echo "== concurrency suite done after $((SECONDS - start)) s"
-
-echo "== fuzz targets (libFuzzer, ASan + UBSan), 20 s each"
-bash tests/fuzz/run_fuzzers.sh 20
-echo "== all suites passed after $((SECONDS - start)) s"

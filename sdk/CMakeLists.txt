@@ -15,14 +15,6 @@ target_include_directories(undertow_plugin_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_
 target_link_libraries(undertow_plugin_sdk PUBLIC undertow_headers nlohmann_json::nlohmann_json
                       PRIVATE tinyxml2::tinyxml2)
 
-# libundertow.so: the loader.
-add_library(undertow SHARED src/loader/loader.cpp src/loader/elf_check.cpp)
-target_link_libraries(undertow PUBLIC undertow_headers PRIVATE ${CMAKE_DL_LIBS})
-set_target_properties(undertow PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1)
-target_link_options(undertow PRIVATE
-  -Wl,--version-script=${PROJECT_SOURCE_DIR}/abi/libundertow.map ${UNDERTOW_NO_UNDEFINED})
-set_property(TARGET undertow APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/abi/libundertow.map)
-
 # Builds one plugin library libundertow_<name>.so into the plugin folder.
 function(undertow_add_plugin name)
   set(target undertow_${name})
@@ -34,14 +26,3 @@ function(undertow_add_plugin name)
   set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/abi/plugin.map)
 endfunction()
 
-# The figure renderer: OSMesa (offscreen OpenGL), FreeType, libpng.
-if(UNDERTOW_BUILD_FIGURES)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-  find_package(Freetype REQUIRED)
-  find_package(PNG REQUIRED)
-  add_library(undertow_render STATIC render/canvas.cpp render/axes.cpp)
-  target_include_directories(undertow_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
-  target_link_libraries(undertow_render PUBLIC PkgConfig::OSMESA Freetype::Freetype PNG::PNG)
-endif()
-add_subdirectory(diagnose)

@@ -23,6 +23,10 @@ if(UNDERTOW_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
+# The layering rules of docs/architecture.md, from the compile commands.
+add_test(NAME layout_rules
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
 # Formatting is part of the contract: clang-format with the repository's style.
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

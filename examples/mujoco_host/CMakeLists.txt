@@ -7,7 +7,7 @@ find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR AND UNDERTOW_BUILD_FIGURES)
   add_executable(undertow_mujoco_host main.cpp mujoco_host.cpp vehicle.cpp radiation_memory.cpp)
   set_target_properties(undertow_mujoco_host PROPERTIES OUTPUT_NAME undertow-mujoco-host)
-  target_link_libraries(undertow_mujoco_host PRIVATE ${MUJOCO_LIBRARY} undertow undertow_render Eigen3::Eigen
+  target_link_libraries(undertow_mujoco_host PRIVATE ${MUJOCO_LIBRARY} undertow undertow_render undertow_host Eigen3::Eigen
                         nlohmann_json::nlohmann_json)
   target_include_directories(undertow_mujoco_host PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include ${MUJOCO_INCLUDE_DIR})
   add_dependencies(undertow_mujoco_host undertow_vortex undertow_waves)

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "figure.hpp"
+#include "host/drifter.hpp"
 #include "mujoco_host.hpp"
-#include "undertow/sdk/drifter.hpp"
+#include "render/figure.hpp"
 
 namespace {
 

@@ -5,8 +5,8 @@ pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
 add_library(undertow_currents_model STATIC
   time_utc.cpp gridded_current.cpp netcdf_grid.cpp netcdf_header_check.cpp csv_grid.cpp tidal_constituents.cpp
   tidal_current.cpp depth_profile.cpp station_series.cpp composed_current.cpp currents_config.cpp
-  harmonic_fit.cpp vortex_calibration.cpp ocean_terms.cpp)
-target_include_directories(undertow_currents_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  ocean_terms.cpp)
+undertow_model_interface(currents)
 target_link_libraries(undertow_currents_model PUBLIC undertow_vortex_model undertow_plugin_sdk Eigen3::Eigen
                       PRIVATE PkgConfig::NETCDF)
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "current_source.hpp"
+#include "undertow/currents/current_source.hpp"
 
 namespace undertow::currents {
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "regular_file.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
 
 namespace undertow::currents {
 

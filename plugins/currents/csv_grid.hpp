@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "gridded_current.hpp"
+#include "undertow/currents/gridded_current.hpp"
 
 namespace undertow::currents {
 

@@ -6,13 +6,13 @@
 
 #include "csv_grid.hpp"
 #include "field_sources.hpp"
-#include "netcdf_grid.hpp"
-#include "ocean_terms.hpp"
-#include "station_series.hpp"
-#include "tidal_current.hpp"
-#include "time_utc.hpp"
-#include "undertow/sdk/plugin.hpp"
-#include "vortex_config.hpp"
+#include "undertow/currents/netcdf_grid.hpp"
+#include "undertow/currents/ocean_terms.hpp"
+#include "undertow/currents/station_series.hpp"
+#include "undertow/currents/tidal_current.hpp"
+#include "undertow/currents/time_utc.hpp"
+#include "undertow/sdk/error.hpp"
+#include "undertow/vortex/vortex_config.hpp"
 
 namespace undertow::currents {
 

@@ -1,4 +1,4 @@
-#include "depth_profile.hpp"
+#include "undertow/currents/depth_profile.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,9 +5,9 @@
 #include <array>
 #include <cmath>
 
-#include "current_source.hpp"
-#include "forecast_noise.hpp"
-#include "vortex_field.hpp"
+#include "undertow/currents/current_source.hpp"
+#include "undertow/vortex/forecast_noise.hpp"
+#include "undertow/vortex/vortex_field.hpp"
 
 namespace undertow::currents {
 

@@ -1,10 +1,10 @@
-#include "gridded_current.hpp"
+#include "undertow/currents/gridded_current.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
 
 namespace undertow::currents {
 

@@ -1,4 +1,4 @@
-#include "netcdf_grid.hpp"
+#include "undertow/currents/netcdf_grid.hpp"
 
 #include <netcdf.h>
 
@@ -10,8 +10,8 @@
 
 #include "netcdf_header_check.hpp"
 #include "regular_file.hpp"
-#include "time_utc.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/currents/time_utc.hpp"
+#include "undertow/sdk/error.hpp"
 
 namespace undertow::currents {
 

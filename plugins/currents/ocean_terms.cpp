@@ -1,4 +1,4 @@
-#include "ocean_terms.hpp"
+#include "undertow/currents/ocean_terms.hpp"
 
 #include <numbers>
 #include <string>

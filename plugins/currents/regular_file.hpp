@@ -8,7 +8,7 @@
 #include <cstring>
 #include <string>
 
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
 
 namespace undertow::currents {
 

@@ -1,4 +1,4 @@
-#include "station_series.hpp"
+#include "undertow/currents/station_series.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "regular_file.hpp"
-#include "time_utc.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/currents/time_utc.hpp"
+#include "undertow/sdk/error.hpp"
 
 namespace undertow::currents {
 

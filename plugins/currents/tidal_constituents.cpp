@@ -1,4 +1,4 @@
-#include "tidal_constituents.hpp"
+#include "undertow/currents/tidal_constituents.hpp"
 
 #include <cmath>
 

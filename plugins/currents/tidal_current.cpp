@@ -1,4 +1,4 @@
-#include "tidal_current.hpp"
+#include "undertow/currents/tidal_current.hpp"
 
 #include <cmath>
 #include <limits>

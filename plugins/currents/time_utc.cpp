@@ -1,4 +1,4 @@
-#include "time_utc.hpp"
+#include "undertow/currents/time_utc.hpp"
 
 #include <cctype>
 #include <chrono>

@@ -1,7 +1,7 @@
 # The field itself, free of JSON and ABI, for tests, tools and the plugin.
 add_library(undertow_vortex_model STATIC
   vortex_kernel.cpp vortex_field.cpp forecast_noise.cpp vortex_config.cpp)
-target_include_directories(undertow_vortex_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+undertow_model_interface(vortex)
 target_link_libraries(undertow_vortex_model PUBLIC undertow_plugin_sdk)
 # Bit-identical clones: no fused multiply-add contraction, same operation order.
 set_source_files_properties(vortex_kernel.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off;-fopenmp-simd")

@@ -1,4 +1,4 @@
-#include "forecast_noise.hpp"
+#include "undertow/vortex/forecast_noise.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // libundertow_vortex.so: configuration -> VortexField, and the entry points.
 #include "undertow/sdk/plugin.hpp"
-#include "vortex_config.hpp"
-#include "vortex_field.hpp"
+#include "undertow/vortex/vortex_config.hpp"
+#include "undertow/vortex/vortex_field.hpp"
 
 namespace {
 

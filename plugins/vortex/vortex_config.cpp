@@ -1,10 +1,10 @@
-#include "vortex_config.hpp"
+#include "undertow/vortex/vortex_config.hpp"
 
 #include <cmath>
 #include <vector>
 
-#include "undertow/sdk/plugin.hpp"
-#include "vortex_field.hpp"
+#include "undertow/sdk/error.hpp"
+#include "undertow/vortex/vortex_field.hpp"
 
 namespace undertow::vortex {
 

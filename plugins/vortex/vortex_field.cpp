@@ -1,11 +1,11 @@
-#include "vortex_field.hpp"
+#include "undertow/vortex/vortex_field.hpp"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 
 #include "counter_rng.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
 
 namespace undertow::vortex {
 

@@ -3,7 +3,7 @@
 // multiply-add is written out as std::fma, which is exactly rounded on every
 // target (one instruction on x86-64-v3 and v4, glibc's fma() on older
 // machines). So the AVX-512, AVX2 and baseline versions agree to the bit.
-#include "vortex_kernel.hpp"
+#include "undertow/vortex/vortex_kernel.hpp"
 
 #include <bit>
 #include <cmath>

@@ -2,10 +2,10 @@
 // tables, and the entry points. No physics here.
 #include <cmath>
 
+#include "sea/wave_load_table.hpp"
 #include "undertow/sdk/plugin.hpp"
-#include "validity.hpp"
-#include "wave_load_table.hpp"
-#include "waves_config.hpp"
+#include "undertow/waves/validity.hpp"
+#include "undertow/waves/waves_config.hpp"
 
 namespace {
 
@@ -63,8 +63,9 @@ class WavesModel final : public undertow::Model {
 
     env_status wave_radiation(const env_wave_condition &c, double a[36],
                               double b[36]) const override {
-        const Radiation r = body_.model->radiation(water_frame(
-            *body_.model, setup_.calibration, {c.omega, c.heading, c.speed, c.submergence}));
+        const Radiation r =
+            body_.model->radiation(water_frame(body_.model->water(), setup_.calibration,
+                                               {c.omega, c.heading, c.speed, c.submergence}));
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < 6; ++j) {
                 a[6 * i + j] = r.added_mass(i, j);

@@ -1,10 +1,10 @@
-#include "waves_config.hpp"
+#include "undertow/waves/waves_config.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "builtin_meshes.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "mesh/builtin_meshes.hpp"
+#include "undertow/sdk/error.hpp"
 
 namespace undertow::waves {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
 
 namespace undertow {
 

@@ -9,7 +9,7 @@
 #include <tinyxml2.h>
 
 #include "undertow/sdk/config.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
 
 namespace undertow {
 

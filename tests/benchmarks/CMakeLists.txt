@@ -7,7 +7,7 @@ target_compile_definitions(vortex_bench PRIVATE UNDERTOW_PLUGIN_DIR="${UNDERTOW_
 add_dependencies(vortex_bench undertow_vortex)
 
 add_executable(grid_bench grid_bench.cpp)
-target_link_libraries(grid_bench PRIVATE undertow_currents_model benchmark::benchmark Threads::Threads)
+target_link_libraries(grid_bench PRIVATE undertow_currents_internals benchmark::benchmark Threads::Threads)
 target_compile_definitions(grid_bench PRIVATE UNDERTOW_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 add_executable(waves_bench waves_bench.cpp)

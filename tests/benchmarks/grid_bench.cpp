@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "field_sources.hpp"
-#include "gridded_current.hpp"
-#include "netcdf_grid.hpp"
+#include "undertow/currents/gridded_current.hpp"
+#include "undertow/currents/netcdf_grid.hpp"
 
 using namespace undertow::currents;
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "undertow/env.h"
-#include "vortex_field.hpp"
+#include "undertow/vortex/vortex_field.hpp"
 
 namespace {
 

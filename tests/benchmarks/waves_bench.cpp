@@ -11,11 +11,11 @@
 #include <numbers>
 
 #include "bodies.hpp"
-#include "mesh_check.hpp"
-#include "mesh_loader.hpp"
 #include "mesh_writer.hpp"
 #include "undertow/loader.h"
-#include "vehicle_body.hpp"
+#include "undertow/waves/mesh_check.hpp"
+#include "undertow/waves/mesh_loader.hpp"
+#include "undertow/waves/vehicle_body.hpp"
 
 using namespace undertow::waves;
 

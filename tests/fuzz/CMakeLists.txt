@@ -30,7 +30,7 @@ undertow_fuzz_target(fuzz_config SOURCES fuzz_config.cpp LIBS undertow_headers n
 undertow_fuzz_target(fuzz_sdf SOURCES fuzz_sdf.cpp LIBS undertow_plugin_sdk CORPUS ${corpus}/sdf)
 undertow_fuzz_target(fuzz_eval SOURCES fuzz_eval.cpp LIBS undertow_headers
   CORPUS ${corpus}/eval DEPENDS undertow_uniform undertow_vortex undertow_currents undertow_waves)
-undertow_fuzz_target(fuzz_files SOURCES fuzz_files.cpp LIBS undertow_currents_model
+undertow_fuzz_target(fuzz_files SOURCES fuzz_files.cpp LIBS undertow_currents_internals
   CORPUS ${corpus}/netcdf ${corpus}/csv ${corpus}/station)
 undertow_fuzz_target(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS undertow_waves_model CORPUS ${corpus}/mesh)
 undertow_fuzz_target(fuzz_slice SOURCES fuzz_slice.cpp LIBS undertow_waves_model CORPUS ${corpus}/slice)

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "csv_grid.hpp"
-#include "gridded_current.hpp"
-#include "netcdf_grid.hpp"
-#include "station_series.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/currents/gridded_current.hpp"
+#include "undertow/currents/netcdf_grid.hpp"
+#include "undertow/currents/station_series.hpp"
+#include "undertow/sdk/error.hpp"
 
 using namespace undertow::currents;
 

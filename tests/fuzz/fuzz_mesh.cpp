@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <string>
 
-#include "mesh_check.hpp"
-#include "mesh_loader.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
+#include "undertow/waves/mesh_check.hpp"
+#include "undertow/waves/mesh_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (size < 1 || size > 1 << 20) return 0;

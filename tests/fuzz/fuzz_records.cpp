@@ -9,9 +9,9 @@
 #include <cstdio>
 #include <string>
 
-#include "current_record.hpp"
-#include "undertow/sdk/plugin.hpp"
-#include "wave_record.hpp"
+#include "records/current_record.hpp"
+#include "records/wave_record.hpp"
+#include "undertow/sdk/error.hpp"
 
 using namespace undertow::diagnose;
 

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "undertow/sdk/config.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     if (size > 1 << 16) return 0;

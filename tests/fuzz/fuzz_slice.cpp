@@ -9,10 +9,10 @@
 #include <cstdio>
 #include <string>
 
-#include "mesh_check.hpp"
-#include "mesh_loader.hpp"
-#include "undertow/sdk/plugin.hpp"
-#include "vehicle_body.hpp"
+#include "undertow/sdk/error.hpp"
+#include "undertow/waves/mesh_check.hpp"
+#include "undertow/waves/mesh_loader.hpp"
+#include "undertow/waves/vehicle_body.hpp"
 
 using namespace undertow::waves;
 

@@ -2,25 +2,33 @@
 # Builds the libFuzzer targets (clang, ASan + UBSan) and runs each for a
 # fixed time on a copy of its committed corpus. CI runs 20 s each; for a
 # long hunt: tests/fuzz/run_fuzzers.sh 3600
-# A crash leaves crash-* files in build-fuzz/findings/<target>/: copy the
+# A crash leaves crash-* files in <build>/findings/<target>/: copy the
 # input into tests/fuzz/corpus/<dir>/ so the replay test keeps it.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-20}
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DUNDERTOW_FUZZ=ON "-DUNDERTOW_SANITIZE=address;undefined" \
-  -DUNDERTOW_BUILD_BENCHMARKS=OFF -DUNDERTOW_BUILD_FIGURES=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_config fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice fuzz_records undertow_waves
+# A second argument names a build tree configured with -DUNDERTOW_FUZZ=ON
+# (scripts/test.sh passes its ASan build, so that nothing is built twice);
+# without it, build-fuzz is configured here.
+build=${2:-build-fuzz}
+if [[ $# -lt 2 ]]; then
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+    -DCMAKE_CXX_COMPILER=clang++ -DUNDERTOW_FUZZ=ON "-DUNDERTOW_SANITIZE=address;undefined" \
+    -DUNDERTOW_BUILD_BENCHMARKS=OFF -DUNDERTOW_BUILD_FIGURES=OFF -DUNDERTOW_BUILD_EXAMPLES=OFF >/dev/null
+fi
+targets=(fuzz_config fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice fuzz_records)
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]}" undertow_waves
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp
 declare -A corpora=([fuzz_config]="config" [fuzz_sdf]="sdf" [fuzz_eval]="eval" [fuzz_files]="netcdf csv station" [fuzz_mesh]="mesh" [fuzz_slice]="slice" [fuzz_records]="records")
-for target in fuzz_config fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice fuzz_records; do
-  work=build-fuzz/findings/$target
+bin=$PWD/$build/bin
+for target in "${targets[@]}"; do
+  work=$build/findings/$target
   rm -rf "$work" && mkdir -p "$work/corpus"
   for d in ${corpora[$target]}; do cp tests/fuzz/corpus/$d/* "$work/corpus/"; done
   echo "== $target for $seconds s"
   # A fixed seed keeps the CI run repeatable; set UNDERTOW_FUZZ_SEED=0 for a random one.
-  (cd "$work" && "../../bin/$target" -seed="${UNDERTOW_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
+  (cd "$work" && "$bin/$target" -seed="${UNDERTOW_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
      -print_final_stats=1 corpus 2>&1 | tail -n 12)
 done
 echo "== fuzzing finished: no crash"

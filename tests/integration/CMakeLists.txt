@@ -9,6 +9,8 @@ add_dependencies(uniform_plugin_test undertow_uniform)
 undertow_add_gtest(concurrency_test concurrency_test.cpp)
 target_link_libraries(concurrency_test PRIVATE undertow)
 add_dependencies(concurrency_test undertow_uniform undertow_vortex undertow_currents undertow_waves)
+# What the ThreadSanitizer stage builds: the programs holding Concurrency tests.
+add_custom_target(undertow_concurrency_tests)
 
 undertow_add_gtest(vortex_plugin_test vortex_plugin_test.cpp)
 target_link_libraries(vortex_plugin_test PRIVATE undertow)
@@ -30,3 +32,4 @@ add_dependencies(diagnose_test undertow_vortex undertow_currents)
 undertow_add_gtest(diagnose_waves_test diagnose_waves_test.cpp)
 target_link_libraries(diagnose_waves_test PRIVATE undertow_diagnose undertow)
 add_dependencies(diagnose_waves_test undertow_waves)
+add_dependencies(undertow_concurrency_tests concurrency_test diagnose_waves_test)

@@ -13,8 +13,8 @@
 #include <random>
 #include <set>
 
-#include "current_record.hpp"
-#include "diagnose_currents.hpp"
+#include "currents/diagnose_currents.hpp"
+#include "records/current_record.hpp"
 #include "undertow/loader.h"
 #include "undertow/sdk/plugin.hpp"
 

@@ -18,11 +18,11 @@
 #include <random>
 #include <set>
 
-#include "diagnose_waves.hpp"
+#include "records/wave_record.hpp"
 #include "undertow/loader.h"
 #include "undertow/sdk/plugin.hpp"
-#include "wave_record.hpp"
-#include "wave_synthesis.hpp"
+#include "waves/diagnose_waves.hpp"
+#include "waves/wave_synthesis.hpp"
 
 using namespace undertow::diagnose;
 

@@ -6,7 +6,7 @@ target_link_libraries(frames_test PRIVATE undertow_headers Eigen3::Eigen)
 
 undertow_add_gtest(vortex_test vortex_kernel_test.cpp vortex_field_test.cpp vortex_statistics_test.cpp
                    vortex_drifter_test.cpp)
-target_link_libraries(vortex_test PRIVATE undertow_vortex_model)
+target_link_libraries(vortex_test PRIVATE undertow_vortex_internals undertow_host)
 
 if(UNDERTOW_BUILD_FIGURES)
   undertow_add_gtest(render_test render_test.cpp)
@@ -20,7 +20,7 @@ endif()
 
 undertow_add_gtest(currents_test currents_time_test.cpp currents_grid_test.cpp currents_tide_test.cpp
                    currents_compose_test.cpp)
-target_link_libraries(currents_test PRIVATE undertow_currents_model PkgConfig::NETCDF Eigen3::Eigen)
+target_link_libraries(currents_test PRIVATE undertow_currents_internals undertow_analysis PkgConfig::NETCDF Eigen3::Eigen)
 target_compile_definitions(currents_test PRIVATE UNDERTOW_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 undertow_add_gtest(meshes_test meshes_test.cpp)
@@ -34,6 +34,6 @@ target_link_libraries(mesh_check_test PRIVATE undertow_waves_model)
 target_compile_definitions(mesh_check_test PRIVATE UNDERTOW_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
 
 undertow_add_gtest(strip_theory_test strip_theory_test.cpp)
-target_link_libraries(strip_theory_test PRIVATE undertow_waves_model undertow_mesh_bodies)
+target_link_libraries(strip_theory_test PRIVATE undertow_waves_internals undertow_mesh_bodies)
 target_compile_definitions(strip_theory_test PRIVATE UNDERTOW_MESHES="${PROJECT_SOURCE_DIR}/meshes"
                            UNDERTOW_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")

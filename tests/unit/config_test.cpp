@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "undertow/sdk/config.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
 
 using undertow::Config;
 using undertow::Error;

@@ -91,8 +91,8 @@ TEST(Compose, UnknownKeysAndTypesAreNamed) {
         std::string::npos);
 }
 
-#include "netcdf_grid.hpp"
-#include "vortex_calibration.hpp"
+#include "analysis/vortex_calibration.hpp"
+#include "undertow/currents/netcdf_grid.hpp"
 
 TEST(Calibration, VortexStatisticsMatchTheRtofsSurfaceField) {
     NetcdfGridOptions n;

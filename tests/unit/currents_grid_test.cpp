@@ -4,15 +4,16 @@
 #include <netcdf.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <vector>
 
 #include "csv_grid.hpp"
-#include "gridded_current.hpp"
-#include "netcdf_grid.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/currents/gridded_current.hpp"
+#include "undertow/currents/netcdf_grid.hpp"
+#include "undertow/sdk/error.hpp"
 
 using namespace undertow::currents;
 namespace fs = std::filesystem;

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <random>
 
-#include "station_series.hpp"
-#include "tidal_current.hpp"
-#include "time_utc.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/currents/station_series.hpp"
+#include "undertow/currents/tidal_current.hpp"
+#include "undertow/currents/time_utc.hpp"
+#include "undertow/sdk/error.hpp"
 
 using namespace undertow::currents;
 

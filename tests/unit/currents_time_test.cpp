@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "time_utc.hpp"
+#include "undertow/currents/time_utc.hpp"
 
 using namespace undertow::currents;
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "linear_wave.hpp"
+#include "undertow/waves/linear_wave.hpp"
 
 using namespace undertow::waves;
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mesh_check.hpp"
-#include "mesh_loader.hpp"
-#include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/error.hpp"
+#include "undertow/waves/mesh_check.hpp"
+#include "undertow/waves/mesh_loader.hpp"
 
 using namespace undertow::waves;
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "figure.hpp"
+#include "render/figure.hpp"
 
 using namespace undertow::render;
 

@@ -10,11 +10,11 @@
 
 #include "bodies.hpp"
 #include "body_profiles.hpp"
-#include "linear_wave.hpp"
 #include "mesh_writer.hpp"
-#include "section_added_mass.hpp"
-#include "section_free_surface.hpp"
-#include "vehicle_body.hpp"
+#include "strip/section_added_mass.hpp"
+#include "strip/section_free_surface.hpp"
+#include "undertow/waves/linear_wave.hpp"
+#include "undertow/waves/vehicle_body.hpp"
 
 using namespace undertow::waves;
 namespace meshes = undertow::meshes;

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "undertow/sdk/drifter.hpp"
-#include "vortex_field.hpp"
+#include "host/drifter.hpp"
+#include "undertow/vortex/vortex_field.hpp"
 
 using namespace undertow;
 using namespace undertow::vortex;

@@ -6,9 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "undertow/sdk/plugin.hpp"
-#include "vortex_config.hpp"
-#include "vortex_field.hpp"
+#include "undertow/sdk/error.hpp"
+#include "undertow/vortex/vortex_config.hpp"
+#include "undertow/vortex/vortex_field.hpp"
 
 using namespace undertow::vortex;
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "vortex_kernel.hpp"
+#include "undertow/vortex/vortex_kernel.hpp"
 
 using namespace undertow::vortex;
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "vortex_config.hpp"
-#include "vortex_field.hpp"
+#include "undertow/vortex/vortex_config.hpp"
+#include "undertow/vortex/vortex_field.hpp"
 
 using namespace undertow::vortex;
 

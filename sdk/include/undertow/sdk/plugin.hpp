@@ -7,26 +7,14 @@
 #include <cstddef>
 #include <memory>
 #include <span>
-#include <stdexcept>
 #include <string>
 
 #include "undertow/env.h"
 #include "undertow/sdk/config.hpp"
+#include "undertow/sdk/error.hpp"
 #include "undertow/sdk/log.hpp"
 
 namespace undertow {
-
-// Thrown by model code for a failure with a status and a message; the
-// boundary turns it into the status and env_last_error's text.
-class Error : public std::runtime_error {
-  public:
-    Error(env_status status, const std::string &message)
-        : std::runtime_error(message), status_(status) {}
-    env_status status() const noexcept { return status_; }
-
-  private:
-    env_status status_;
-};
 
 // A plugin's model. The boundary has already checked pointers, sizes and
 // finiteness of t and of every coordinate, so overrides see clean input:

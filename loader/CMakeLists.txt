@@ -1,0 +1,8 @@
+# libundertow.so: the loader a host links to find, check and open plugins.
+# It sits beside the plugin SDK, not inside it: no plugin links it.
+add_library(undertow SHARED loader.cpp elf_check.cpp)
+target_link_libraries(undertow PUBLIC undertow_headers PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(undertow PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1)
+target_link_options(undertow PRIVATE
+  -Wl,--version-script=${PROJECT_SOURCE_DIR}/abi/libundertow.map ${UNDERTOW_NO_UNDEFINED})
+set_property(TARGET undertow APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/abi/libundertow.map)

@@ -1,0 +1,161 @@
+// Strip theory for a submerged slender body in linear waves of finite depth
+// (Salvesen-Tuck-Faltinsen; Milgram's submerged-body form, as in the seed's
+// section 4.5), on sections cut from the body's own mesh. Every term is kept
+// apart and reported as a complex amplitude per mode, per metre of wave
+// amplitude, with the phase convention of physics.md section 1: the load is
+// Re{X e^{i ω_e t}} when the elevation at the body origin is Re{e^{i ω_e t}}.
+//
+// Modes, body FLU, about the body origin: 0 surge, 1 sway, 2 heave, 3 roll,
+// 4 pitch, 5 yaw (N and N m per m of amplitude).
+#pragma once
+
+#include <array>
+#include <complex>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "undertow/waves/linear_wave.hpp"
+#include "undertow/waves/section_slicer.hpp"
+#include "undertow/waves/triangle_mesh.hpp"
+
+namespace undertow::waves {
+
+using cplx = std::complex<double>;
+using ModeVector = std::array<cplx, 6>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+struct Water {
+    double density = 1025.0;                                // kg/m³
+    double gravity = 9.81;                                  // m/s²
+    double depth = std::numeric_limits<double>::infinity(); // m; infinite: deep water
+};
+
+struct WaveCondition {
+    double omega = 1.0;       // absolute wave frequency, rad/s
+    double heading = 0.0;     // β, rad: 0 following, π/2 waves towards the body's left, π head
+    double speed = 0.0;       // U, m/s, forward along body x
+    double submergence = 1.0; // depth of the body origin below the mean surface, m
+};
+
+// A lifting surface: force ½ ρ |U| area C_Lα (n·v) along n, v the incident
+// orbital velocity at the fin's position.
+struct Fin {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero(); // body FLU, m
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, body FLU
+    double area = 0;                                    // m²
+    double lift_slope = 0;                              // 1/rad
+};
+
+struct TransferTerms {
+    double k = 0, omega_e = 0;
+    ModeVector froude_krylov{};    // strips for sway, heave, pitch, yaw; whole mesh for surge, roll
+    ModeVector froude_krylov_3d{}; // incident pressure over the whole mesh, every mode
+    ModeVector diffraction{};      // sectional added mass and damping times the incident flow
+    ModeVector fins{};
+    ModeVector total{};
+};
+
+struct Radiation {
+    Matrix6d added_mass = Matrix6d::Zero(); // kg, kg m, kg m²
+    Matrix6d damping = Matrix6d::Zero();    // kg/s, kg m/s, kg m²/s
+};
+
+struct StripOptions {
+    bool froude_krylov = true, diffraction = true, fins = true;
+    bool forward_speed_terms = true; // STF's U terms and the end terms
+    size_t max_panels = 256;         // per section, for the 2-D radiation problem
+    // Section coefficients: the infinite-fluid added mass with Haskind wave
+    // damping (default), or the 2-D radiation problem with the deep-water free
+    // surface, solved per encounter frequency and submergence (frequency
+    // domain only: transfer() and radiation(); the time-domain tables and the
+    // Cummins kernel keep the infinite-fluid coefficients).
+    bool deep_free_surface = false;
+    // Calibration of the exciting load (the `calibration` block; undertow
+    // diagnose fits them): the sectional added mass and wave damping in the
+    // diffraction term, and the fins' lift, each times its scale. The
+    // radiation matrices and the Cummins kernel keep the computed values.
+    double added_mass_scale = 1, wave_damping_scale = 1, fin_lift_scale = 1;
+};
+
+class StripModel {
+  public:
+    StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::vector<Fin> fins, Water water,
+               StripOptions options);
+
+    TransferTerms transfer(const WaveCondition &c) const;
+
+    // The load split by how it depends on the speed, for time-domain tables:
+    // hull(U) = hull0 + U·hull1 and fins(U) = |U|·fins1, with the sectional
+    // damping taken at the encounter frequency of `nominal_speed`.
+    struct SpeedSplit {
+        ModeVector hull0{}, hull1{}, fins1{};
+    };
+    SpeedSplit speed_split(double omega, double heading, double submergence,
+                           double nominal_speed) const;
+
+    // Strip sums of sectional added mass and damping, with STF's forward-speed
+    // terms, at the encounter frequency of c. Surge and roll rows are zero.
+    // allow_free_surface false keeps the infinite-fluid coefficients.
+    Radiation radiation(const WaveCondition &c, bool allow_free_surface = true) const;
+    // Cummins: infinite-frequency added mass, and the radiation impulse
+    // response K(t) = (2/π) ∫ B(ω) cos ωt dω at t = i·dt, zero speed.
+    Matrix6d added_mass_infinite() const;
+    std::vector<Matrix6d> impulse_response(double submergence, double dt, size_t n) const;
+
+    // Sectional coefficients (per metre) for tests and figures.
+    const std::vector<Eigen::Matrix2d> &section_added_mass() const { return added_mass_; }
+    Eigen::Matrix2d section_damping(size_t i, double omega_e, double submergence) const;
+    // The free-surface coefficients of section i (deep water), for tests.
+    std::pair<Eigen::Matrix2d, Eigen::Matrix2d> section_free_surface(size_t i, double omega,
+                                                                     double submergence) const;
+    const std::vector<Section> &sections() const { return sections_; }
+    const std::vector<Fin> &fins() const { return fins_; }
+    const Water &water() const { return water_; }
+    double length() const { return x_max_ - x_min_; }
+    double max_section_radius() const { return max_radius_; }
+    double z_min() const { return z_min_; }
+    double z_max() const { return z_max_; }
+
+  private:
+    struct Quad {            // a quadrature point of a section boundary
+        double y, z, wy, wz; // position, and n_y dl, n_z dl weights
+    };
+    struct HullTerms {
+        ModeVector fk{}, fk3d{}, d0{}, d1{};
+    };
+    HullTerms hull_terms(double k, double omega, double heading, double submergence,
+                         double omega_e_for_damping, bool allow_free_surface) const;
+    ModeVector fin_terms(double k, double omega, double heading, double submergence) const;
+    std::vector<Eigen::Matrix2d> damping_at(double omega_e, double submergence) const;
+    double in_water(double z) const;
+    RegularWave unit_wave(double omega, double k) const;
+    // Added mass and damping of every section at (ω_e, submergence), from
+    // whichever model the options name; the free-surface ones are cached.
+    struct Coefficients {
+        std::vector<Eigen::Matrix2d> a, b;
+    };
+    Coefficients coefficients_at(double omega_e, double submergence, bool allow_free_surface) const;
+
+    std::vector<Section> sections_;
+    std::vector<std::vector<Quad>> quad_;
+    std::vector<Eigen::Matrix2d> added_mass_;
+    // Whole-mesh quadrature: point, and outward normal times area.
+    std::vector<Eigen::Vector3d> mesh_point_, mesh_normal_area_;
+    std::vector<Fin> fins_;
+    Water water_;
+    StripOptions options_;
+    double x_min_ = 0, x_max_ = 0, max_radius_ = 0, z_min_ = 0, z_max_ = 0;
+
+    // Sectional damping depends on the encounter frequency and the
+    // submergence only: a sweep over headings and speeds reuses it.
+    mutable std::mutex cache_mutex_;
+    mutable std::map<std::pair<double, double>, std::vector<Eigen::Matrix2d>> damping_cache_;
+    mutable std::map<std::pair<double, double>, Coefficients> free_surface_cache_;
+};
+
+} // namespace undertow::waves

@@ -1,0 +1,32 @@
+// Where strip theory stops holding, said in words: a body that is not
+// slender, a body near the surface or the bottom, a section that is not
+// small against the wavelength.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "undertow/waves/strip_model.hpp"
+
+namespace undertow::waves {
+
+struct ValidityLimits {
+    double slender_ratio = 3.0;   // length over equivalent diameter below this: not slender
+    double clearance_radii = 2.0; // surface or bottom closer than this many section radii
+    double kr_max = 0.5;          // k r above this: the section is not small
+};
+
+// Warnings that hold for the body whatever the sea: "not slender".
+std::vector<std::string> body_warnings(const StripModel &m, const ValidityLimits &l);
+
+// Said whenever the deep-water free-surface coefficients serve finite depth.
+std::vector<std::string> coefficient_warnings(const StripModel &m, bool deep_free_surface);
+
+// Warnings for the body origin at depth `submergence` (m, positive down) in
+// waves up to wave number k_max (1/m). Empty when all is well.
+std::vector<std::string> condition_warnings(const StripModel &m, const ValidityLimits &l,
+                                            double submergence, double k_max);
+
+std::string join_warnings(const std::vector<std::string> &w);
+
+} // namespace undertow::waves

@@ -1,0 +1,16 @@
+// The bodies of meshes/ built in memory from their formulas, so that a
+// model needs no file: "builtin:remus100" and the rest.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "undertow/waves/triangle_mesh.hpp"
+
+namespace undertow::waves {
+
+// Names after "builtin:". Throws undertow::Error for an unknown name.
+TriangleMesh builtin_mesh(const std::string &name);
+std::vector<std::string> builtin_mesh_names();
+
+} // namespace undertow::waves

@@ -1,0 +1,247 @@
+#include "undertow/waves/mesh_check.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <queue>
+
+namespace undertow::waves {
+
+namespace {
+
+using Edge = std::pair<int, int>;
+
+struct EdgeUse {
+    int face;
+    int dir; // +1 if the face runs the edge from the smaller index to the larger
+};
+
+std::map<Edge, std::vector<EdgeUse>> edge_map(const TriangleMesh &m) {
+    std::map<Edge, std::vector<EdgeUse>> e;
+    for (size_t f = 0; f < m.faces.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int a = m.faces[f][static_cast<size_t>(k)],
+                      b = m.faces[f][static_cast<size_t>((k + 1) % 3)];
+            e[{std::min(a, b), std::max(a, b)}].push_back({static_cast<int>(f), a < b ? 1 : -1});
+        }
+    return e;
+}
+
+int find(std::vector<int> &p, int x) {
+    while (p[static_cast<size_t>(x)] != x)
+        x = p[static_cast<size_t>(x)] = p[static_cast<size_t>(p[static_cast<size_t>(x)])];
+    return x;
+}
+
+// Ray parity: is p inside the closed shell? The ray's direction is skewed so
+// that it does not run along the axis-aligned edges of box-like meshes.
+bool contains(const TriangleMesh &shell, const Eigen::Vector3d &p) {
+    const Eigen::Vector3d d = Eigen::Vector3d(1.0, 0.3137, 0.1723).normalized();
+    int crossings = 0;
+    for (const auto &f : shell.faces) {
+        const Eigen::Vector3d &a = shell.vertices[static_cast<size_t>(f[0])],
+                              &b = shell.vertices[static_cast<size_t>(f[1])],
+                              &c = shell.vertices[static_cast<size_t>(f[2])];
+        const Eigen::Vector3d e1 = b - a, e2 = c - a, h = d.cross(e2);
+        const double det = e1.dot(h);
+        if (std::fabs(det) < 1e-300) continue;
+        const Eigen::Vector3d s = p - a;
+        const double u = s.dot(h) / det;
+        if (u < 0 || u > 1) continue;
+        const Eigen::Vector3d q = s.cross(e1);
+        const double v = d.dot(q) / det;
+        if (v < 0 || u + v > 1) continue;
+        if (e2.dot(q) / det > 0) ++crossings;
+    }
+    return crossings % 2 == 1;
+}
+
+std::string count(size_t n, const char *one, const char *many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+} // namespace
+
+MeshReport check_and_repair(TriangleMesh &m) {
+    MeshReport r;
+    r.faces_in = m.faces.size();
+    const Eigen::Vector3d span = m.vertices.empty()
+                                     ? Eigen::Vector3d::Zero()
+                                     : Eigen::Vector3d(m.max_corner() - m.min_corner());
+    const double tiny = 1e-20 * std::max(1e-300, span.squaredNorm());
+
+    // Degenerate faces.
+    std::vector<std::array<int, 3>> kept;
+    for (const auto &f : m.faces) {
+        const double a2 = (m.vertices[f[1]] - m.vertices[f[0]])
+                              .cross(m.vertices[f[2]] - m.vertices[f[0]])
+                              .squaredNorm();
+        if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2] || !(a2 > tiny)) {
+            ++r.degenerate;
+            continue;
+        }
+        kept.push_back(f);
+    }
+    // Duplicates and opposite pairs, by vertex set.
+    std::map<std::array<int, 3>, std::pair<std::vector<size_t>, std::vector<size_t>>> groups;
+    for (size_t i = 0; i < kept.size(); ++i) {
+        std::array<int, 3> key = kept[i];
+        std::sort(key.begin(), key.end());
+        // Even permutations of the sorted triple keep the orientation.
+        const auto &f = kept[i];
+        const bool even = (f[0] == key[0] && f[1] == key[1]) ||
+                          (f[0] == key[1] && f[1] == key[2]) || (f[0] == key[2] && f[1] == key[0]);
+        (even ? groups[key].first : groups[key].second).push_back(i);
+    }
+    std::vector<std::array<int, 3>> unique;
+    for (const auto &[key, g] : groups) {
+        const auto &[plus, minus] = g;
+        r.duplicates +=
+            (plus.empty() ? 0 : plus.size() - 1) + (minus.empty() ? 0 : minus.size() - 1);
+        if (!plus.empty() && !minus.empty()) {
+            ++r.opposite_pairs; // a zero-thickness sheet: no volume, no wetted side
+            continue;
+        }
+        unique.push_back(kept[plus.empty() ? minus[0] : plus[0]]);
+    }
+    m.faces = unique;
+    if (r.degenerate)
+        r.messages.push_back("removed " +
+                             count(r.degenerate, "degenerate face", "degenerate faces") +
+                             " (repeated vertex or zero area)");
+    if (r.duplicates)
+        r.messages.push_back("removed " + count(r.duplicates, "duplicate face", "duplicate faces"));
+    if (r.opposite_pairs)
+        r.messages.push_back(
+            "removed " + count(r.opposite_pairs, "pair", "pairs") +
+            " of coincident faces with opposite orientation (zero-thickness sheets)");
+
+    // Parts, by shared edges.
+    auto edges = edge_map(m);
+    std::vector<int> parent(m.faces.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (const auto &[e, uses] : edges)
+        for (size_t k = 1; k < uses.size(); ++k)
+            parent[static_cast<size_t>(find(parent, uses[k].face))] = find(parent, uses[0].face);
+    std::map<int, std::vector<int>> parts;
+    for (size_t f = 0; f < m.faces.size(); ++f)
+        parts[find(parent, static_cast<int>(f))].push_back(static_cast<int>(f));
+    r.parts = parts.size();
+
+    // Consistent orientation inside each part, across edges with two faces.
+    std::vector<std::vector<std::pair<int, Edge>>> neighbours(m.faces.size());
+    for (const auto &[e, uses] : edges)
+        if (uses.size() == 2) {
+            neighbours[static_cast<size_t>(uses[0].face)].push_back({uses[1].face, e});
+            neighbours[static_cast<size_t>(uses[1].face)].push_back({uses[0].face, e});
+        }
+    auto direction = [&](int f, const Edge &e) {
+        const auto &t = m.faces[static_cast<size_t>(f)];
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[static_cast<size_t>(k)], b = t[static_cast<size_t>((k + 1) % 3)];
+            if (std::min(a, b) == e.first && std::max(a, b) == e.second) return a < b ? 1 : -1;
+        }
+        return 0;
+    };
+    std::vector<char> seen(m.faces.size(), 0);
+    for (auto &[root, faces] : parts) {
+        bool flipped_any = false;
+        std::queue<int> q;
+        q.push(faces[0]);
+        seen[static_cast<size_t>(faces[0])] = 1;
+        while (!q.empty()) {
+            const int f = q.front();
+            q.pop();
+            for (const auto &[g, e] : neighbours[static_cast<size_t>(f)]) {
+                if (seen[static_cast<size_t>(g)]) continue;
+                seen[static_cast<size_t>(g)] = 1;
+                if (direction(f, e) == direction(g, e)) { // both run the edge the same way
+                    std::swap(m.faces[static_cast<size_t>(g)][1],
+                              m.faces[static_cast<size_t>(g)][2]);
+                    flipped_any = true;
+                }
+                q.push(g);
+            }
+        }
+        if (flipped_any) ++r.parts_reoriented;
+    }
+    edges = edge_map(m);
+    std::map<int, bool> closed;
+    for (const auto &[e, uses] : edges) {
+        if (uses.size() == 1) ++r.open_edges;
+        if (uses.size() > 2) ++r.non_manifold_edges;
+        for (const auto &u : uses) {
+            const int p = find(parent, u.face);
+            if (!closed.count(p)) closed[p] = true;
+            if (uses.size() != 2) closed[p] = false;
+        }
+    }
+    // Closed parts: normals outwards (positive volume), except for a shell
+    // that lies inside another closed part, whose inward normals make it a
+    // cavity (RexROV has one). Their signed volumes add up.
+    std::vector<std::pair<int, TriangleMesh>> closed_parts;
+    for (auto &[root, faces] : parts) {
+        if (!closed[root]) continue;
+        TriangleMesh part;
+        part.vertices = m.vertices;
+        for (int f : faces) part.faces.push_back(m.faces[static_cast<size_t>(f)]);
+        closed_parts.push_back({root, std::move(part)});
+    }
+    double vol = 0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (auto &[root, part] : closed_parts) {
+        ++r.closed_parts;
+        const auto &faces = parts[root];
+        double v = part.signed_volume();
+        bool cavity = false;
+        if (v < 0) {
+            const Eigen::Vector3d probe = m.vertices[static_cast<size_t>(part.faces[0][0])];
+            for (const auto &[other, shell] : closed_parts)
+                if (other != root && contains(shell, probe)) cavity = true;
+        }
+        if (cavity) {
+            ++r.cavities;
+        } else if (v < 0) {
+            for (int f : faces)
+                std::swap(m.faces[static_cast<size_t>(f)][1], m.faces[static_cast<size_t>(f)][2]);
+            for (auto &f : part.faces) std::swap(f[1], f[2]);
+            v = -v;
+            ++r.parts_inverted;
+        }
+        vol += v;
+        moment += v * part.volume_centroid();
+    }
+    if (r.cavities)
+        r.messages.push_back(count(r.cavities, "closed shell lies", "closed shells lie") +
+                             " inside another with inward normals: kept as cavities");
+    if (r.parts_reoriented)
+        r.messages.push_back("re-oriented faces in " + count(r.parts_reoriented, "part", "parts") +
+                             " for consistent normals");
+    if (r.parts_inverted)
+        r.messages.push_back("flipped " + count(r.parts_inverted, "part", "parts") +
+                             " whose normals pointed inwards");
+    if (r.open_edges)
+        r.messages.push_back(count(r.open_edges, "open edge remains", "open edges remain") +
+                             " (holes: not repaired)");
+    if (r.non_manifold_edges)
+        r.messages.push_back(
+            count(r.non_manifold_edges, "non-manifold edge remains", "non-manifold edges remain") +
+            " (shared by more than two faces: not repaired)");
+    if (r.parts > 1)
+        r.messages.push_back(count(r.parts, "disconnected part", "disconnected parts") + ", " +
+                             std::to_string(r.closed_parts) + " closed");
+    r.faces_out = m.faces.size();
+    r.volume_m3 = vol;
+    r.centre_of_buoyancy = vol > 0 ? Eigen::Vector3d(moment / vol) : Eigen::Vector3d::Zero();
+    r.wetted_area_m2 = m.area();
+    r.watertight =
+        r.open_edges == 0 && r.non_manifold_edges == 0 && r.closed_parts == r.parts && r.parts > 0;
+    if (r.messages.empty())
+        r.messages.push_back("clean: closed, manifold, consistently oriented outwards");
+    return r;
+}
+
+} // namespace undertow::waves

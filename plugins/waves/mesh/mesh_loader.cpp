@@ -1,0 +1,155 @@
+#include "undertow/waves/mesh_loader.hpp"
+
+#include <Eigen/Geometry>
+
+#include <sys/stat.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <tuple>
+
+#include "undertow/sdk/error.hpp"
+
+namespace undertow::waves {
+
+namespace {
+
+constexpr long long kMaxFileBytes = 512LL << 20;
+
+Eigen::Vector3d axis(const std::string &s, const std::string &path, const char *key) {
+    if (s.size() == 2 && (s[0] == '+' || s[0] == '-') && s[1] >= 'x' && s[1] <= 'z') {
+        Eigen::Vector3d a = Eigen::Vector3d::Zero();
+        a[s[1] - 'x'] = s[0] == '+' ? 1.0 : -1.0;
+        return a;
+    }
+    throw Error(ENV_ERROR,
+                "mesh '" + path + "': " + key + " \"" + s + "\" is not one of +x -x +y -y +z -z");
+}
+
+// assimp's PLY reader loops forever on a header without a proper
+// end_header line (found by fuzz_mesh), so PLY headers are checked here
+// first: every line a known keyword, ending in end_header.
+bool ply_header_ok(const std::string &path, std::string &why) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    if (!std::getline(in, line)) return why = "empty file", false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line != "ply") return why = "a .ply file must start with \"ply\"", false;
+    for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line == "end_header") return true;
+        const std::string word = line.substr(0, line.find(' '));
+        if (word != "format" && word != "element" && word != "property" && word != "comment" &&
+            word != "obj_info")
+            return why = "PLY header line \"" + line.substr(0, 40) + "\" is not a PLY keyword",
+                   false;
+    }
+    return why = "PLY header has no end_header line", false;
+}
+
+void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent,
+             std::vector<Eigen::Vector3d> &soup, int depth = 0) {
+    if (depth > 256) throw Error(ENV_ERROR, "the scene graph nests deeper than 256 nodes");
+    const aiMatrix4x4 m = parent * node->mTransformation;
+    for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+        if (!scene->mMeshes || node->mMeshes[i] >= scene->mNumMeshes) continue;
+        const aiMesh *mesh = scene->mMeshes[node->mMeshes[i]];
+        if (!mesh || !mesh->mVertices || !mesh->mFaces) continue;
+        for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+            const aiFace &face = mesh->mFaces[f];
+            if (face.mNumIndices < 3 || !face.mIndices) continue; // points and lines carry no area
+            bool in_range = true;
+            for (unsigned k = 0; k < face.mNumIndices; ++k)
+                in_range &= face.mIndices[k] < mesh->mNumVertices;
+            if (!in_range) throw Error(ENV_ERROR, "a face refers to a vertex that does not exist");
+            const aiVector3D p0 = m * mesh->mVertices[face.mIndices[0]];
+            // A fan: exact for the convex polygons mesh files hold.
+            for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {
+                const aiVector3D p1 = m * mesh->mVertices[face.mIndices[k]];
+                const aiVector3D p2 = m * mesh->mVertices[face.mIndices[k + 1]];
+                soup.emplace_back(p0.x, p0.y, p0.z);
+                soup.emplace_back(p1.x, p1.y, p1.z);
+                soup.emplace_back(p2.x, p2.y, p2.z);
+            }
+        }
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c)
+        if (node->mChildren && node->mChildren[c])
+            collect(scene, node->mChildren[c], m, soup, depth + 1);
+}
+
+} // namespace
+
+TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
+    auto fail = [&](const std::string &what) {
+        return Error(ENV_ERROR, "mesh '" + path + "': " + what);
+    };
+    struct stat st {};
+    if (stat(path.c_str(), &st) != 0) throw fail(std::strerror(errno));
+    if (!S_ISREG(st.st_mode)) throw fail("not a regular file");
+    if (st.st_size > kMaxFileBytes) throw fail("larger than 512 MiB");
+    if (!(frame.unit_scale > 0) || !std::isfinite(frame.unit_scale))
+        throw fail("unit scale must be finite and > 0");
+    const Eigen::Vector3d fwd = axis(frame.forward_axis, path, "forward axis"),
+                          up = axis(frame.up_axis, path, "up axis");
+    if (std::fabs(fwd.dot(up)) > 0.5) throw fail("forward and up axes must differ");
+    Eigen::Matrix3d R; // rows: body x, y, z in mesh coordinates
+    R.row(0) = fwd.transpose();
+    R.row(2) = up.transpose();
+    R.row(1) = up.cross(fwd).transpose(); // left = up x forward
+
+    if (path.size() > 4 && (path.compare(path.size() - 4, 4, ".ply") == 0 ||
+                            path.compare(path.size() - 4, 4, ".PLY") == 0)) {
+        std::string why;
+        if (!ply_header_ok(path, why)) throw fail(why);
+    }
+    Assimp::Importer importer;
+    // Welding is done below by position; assimp's own would keep STL faces
+    // apart because their normals differ.
+    // No post-processing: assimp's steps abort() on out-of-range face indices
+    // (a PLY found by fuzz_mesh), so indices are checked and polygons fanned
+    // into triangles here instead.
+    const aiScene *scene = importer.ReadFile(path, 0);
+    if (!scene || !scene->mRootNode)
+        throw fail(std::string("assimp: ") + importer.GetErrorString());
+    std::vector<Eigen::Vector3d> soup;
+    try {
+        collect(scene, scene->mRootNode, aiMatrix4x4(), soup);
+    } catch (const Error &e) {
+        throw fail(e.what());
+    }
+    if (soup.size() < 3) throw fail("no triangles");
+    for (const auto &p : soup)
+        if (!p.allFinite()) throw fail("a vertex is not finite");
+
+    return weld_soup(soup, R, frame.unit_scale, frame.origin_m);
+}
+
+TriangleMesh weld_soup(const std::vector<Eigen::Vector3d> &soup, const Eigen::Matrix3d &R,
+                       double unit_scale, const Eigen::Vector3d &origin) {
+    TriangleMesh mesh;
+    if (soup.empty()) return mesh;
+    Eigen::Vector3d lo = soup[0], hi = soup[0];
+    for (const auto &p : soup) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const double size = std::max((hi - lo).maxCoeff(), 1e-300);
+    const double quantum = 1e-9 * size;
+    std::map<std::tuple<long long, long long, long long>, int> index;
+    auto weld = [&](const Eigen::Vector3d &p) {
+        const auto key = std::make_tuple(std::llround((p.x() - lo.x()) / quantum),
+                                         std::llround((p.y() - lo.y()) / quantum),
+                                         std::llround((p.z() - lo.z()) / quantum));
+        auto [it, fresh] = index.try_emplace(key, static_cast<int>(mesh.vertices.size()));
+        if (fresh) mesh.vertices.push_back(R * p * unit_scale - origin);
+        return it->second;
+    };
+    for (size_t i = 0; i + 2 < soup.size(); i += 3)
+        mesh.faces.push_back({weld(soup[i]), weld(soup[i + 1]), weld(soup[i + 2])});
+    return mesh;
+}
+
+} // namespace undertow::waves

@@ -1,0 +1,370 @@
+#include "undertow/waves/section_slicer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+
+#include "undertow/sdk/error.hpp"
+
+namespace undertow::waves {
+
+namespace {
+
+int find_root(std::vector<int> &parent, int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+}
+
+double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+// Signed area and centroid of a closed polygon (shoelace).
+void polygon_area(const std::vector<Eigen::Vector2d> &p, double &area, Eigen::Vector2d &centroid) {
+    double a = 0;
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (size_t i = 0, n = p.size(); i < n; ++i) {
+        const auto &u = p[i], &v = p[(i + 1) % n];
+        const double w = cross2(u, v);
+        a += w;
+        c += w * (u + v);
+    }
+    area = 0.5 * a;
+    centroid = std::fabs(a) > 0 ? Eigen::Vector2d(c / (3.0 * a))
+                                : Eigen::Vector2d(p.empty() ? Eigen::Vector2d::Zero() : p[0]);
+}
+
+// Winding-number test; points on the boundary count as outside.
+bool inside_polygon(const std::vector<Eigen::Vector2d> &poly, const Eigen::Vector2d &q) {
+    int winding = 0;
+    for (size_t i = 0, n = poly.size(); i < n; ++i) {
+        const auto &a = poly[i], &b = poly[(i + 1) % n];
+        const double side = cross2(b - a, q - a);
+        if (a.y() <= q.y()) {
+            if (b.y() > q.y() && side > 0) ++winding;
+        } else if (b.y() <= q.y() && side < 0) {
+            --winding;
+        }
+    }
+    return winding != 0;
+}
+
+// Drops repeated points and points on the straight line through their
+// neighbours: a cut through a quad's diagonal, or a vertex on the plane,
+// leaves them, and the panel method wants no needle panels.
+void simplify_loop(std::vector<Eigen::Vector2d> &p) {
+    double extent = 0;
+    for (const auto &q : p) extent = std::max(extent, q.cwiseAbs().maxCoeff());
+    const double tiny = 1e-12 * (1.0 + extent);
+    std::vector<Eigen::Vector2d> q;
+    q.reserve(p.size());
+    for (const auto &v : p)
+        if (q.empty() || (v - q.back()).norm() > tiny) q.push_back(v);
+    while (q.size() > 1 && (q.front() - q.back()).norm() <= tiny) q.pop_back();
+    // Points on a straight run lie on the line of their kept neighbours, so
+    // all of them can go in one pass. Mesh files store single precision, so
+    // "straight" allows a turn of 1e-6 rad.
+    const size_t n = q.size();
+    p.clear();
+    for (size_t i = 0; i < n && n >= 3; ++i) {
+        const Eigen::Vector2d &a = q[(i + n - 1) % n], &b = q[i], &c = q[(i + 1) % n];
+        if (std::fabs(cross2(b - a, c - b)) > 1e-6 * (b - a).norm() * (c - b).norm())
+            p.push_back(b);
+    }
+}
+
+struct EdgeKey {
+    int lo, hi;
+    bool operator==(const EdgeKey &o) const { return lo == o.lo && hi == o.hi; }
+};
+struct EdgeKeyHash {
+    size_t operator()(const EdgeKey &k) const {
+        return std::hash<uint64_t>()((uint64_t(uint32_t(k.lo)) << 32) | uint32_t(k.hi));
+    }
+};
+
+} // namespace
+
+std::vector<int> face_parts(const TriangleMesh &mesh) {
+    std::vector<int> parent(mesh.vertices.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (const auto &f : mesh.faces) {
+        const int a = find_root(parent, f[0]);
+        parent[find_root(parent, f[1])] = a;
+        parent[find_root(parent, f[2])] = a;
+    }
+    std::map<int, int> id;
+    std::vector<int> part(mesh.faces.size());
+    for (size_t i = 0; i < mesh.faces.size(); ++i) {
+        const int r = find_root(parent, mesh.faces[i][0]);
+        part[i] = id.emplace(r, static_cast<int>(id.size())).first->second;
+    }
+    return part;
+}
+
+Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_face,
+                    const std::vector<int> &faces, int hull_part, const EmbreeSolid &solid,
+                    double x, double width, SliceReport &report) {
+    Section s;
+    s.x = x;
+    s.width = width;
+
+    // Each cut triangle gives one segment between two edge crossings. A
+    // crossing is named by its edge, and computed from the edge's ordered
+    // ends, so the two faces sharing an edge agree on it bit for bit.
+    // Vertices on the plane count as in front of it (a symbolic
+    // perturbation): the cut stays a set of closed loops.
+    std::unordered_map<EdgeKey, int, EdgeKeyHash> node_of_edge;
+    node_of_edge.reserve(2 * faces.size());
+    std::vector<Eigen::Vector2d> nodes;
+    nodes.reserve(faces.size());
+    struct Seg {
+        int n0, n1, part;
+    };
+    std::vector<Seg> segs;
+    auto node = [&](int i, int j) {
+        const EdgeKey k{std::min(i, j), std::max(i, j)};
+        auto [it, fresh] = node_of_edge.emplace(k, static_cast<int>(nodes.size()));
+        if (fresh) {
+            const Eigen::Vector3d &p = mesh.vertices[k.lo], &q = mesh.vertices[k.hi];
+            const double t = (x - p.x()) / (q.x() - p.x());
+            nodes.emplace_back(p.y() + t * (q.y() - p.y()), p.z() + t * (q.z() - p.z()));
+        }
+        return it->second;
+    };
+    for (int fi : faces) {
+        const auto &f = mesh.faces[fi];
+        bool front[3];
+        for (int k = 0; k < 3; ++k) front[k] = mesh.vertices[f[k]].x() >= x;
+        if (front[0] == front[1] && front[1] == front[2]) continue;
+        int ends[2], m = 0;
+        for (int k = 0; k < 3; ++k) {
+            const int a = f[k], b = f[(k + 1) % 3];
+            if (front[k] != front[(k + 1) % 3]) ends[m++] = node(a, b);
+        }
+        segs.push_back({ends[0], ends[1], part_of_face[fi]});
+    }
+    if (segs.empty()) {
+        ++report.empty_sections;
+        return s;
+    }
+
+    // Chain segments into loops through the shared crossings.
+    std::vector<std::vector<int>> at(nodes.size());
+    for (size_t i = 0; i < segs.size(); ++i) {
+        at[segs[i].n0].push_back(static_cast<int>(i));
+        at[segs[i].n1].push_back(static_cast<int>(i));
+    }
+    std::vector<char> used(segs.size(), 0);
+    struct Chain {
+        std::vector<int> nodes;
+        int part;
+        bool closed;
+    };
+    std::vector<Chain> chains;
+    auto next_segment = [&](int n) {
+        for (int si : at[n])
+            if (!used[si]) return si;
+        return -1;
+    };
+    for (size_t start = 0; start < segs.size(); ++start) {
+        if (used[start]) continue;
+        // Walk one way, then the other, so an open chain is found whole.
+        used[start] = 1;
+        std::vector<int> fwd{segs[start].n0, segs[start].n1};
+        for (int si; (si = next_segment(fwd.back())) >= 0;) {
+            used[si] = 1;
+            fwd.push_back(segs[si].n0 == fwd.back() ? segs[si].n1 : segs[si].n0);
+            if (fwd.back() == fwd.front()) break;
+        }
+        bool closed = fwd.back() == fwd.front();
+        if (!closed) {
+            std::vector<int> back{fwd.front()};
+            for (int si; (si = next_segment(back.back())) >= 0;) {
+                used[si] = 1;
+                back.push_back(segs[si].n0 == back.back() ? segs[si].n1 : segs[si].n0);
+            }
+            std::reverse(back.begin(), back.end());
+            back.pop_back();
+            back.insert(back.end(), fwd.begin(), fwd.end());
+            fwd.swap(back);
+            closed = fwd.back() == fwd.front();
+        }
+        if (closed) fwd.pop_back();
+        chains.push_back({std::move(fwd), segs[start].part, closed});
+    }
+
+    // Open chains (open mesh edges) are joined end to nearest end, then
+    // closed: a gap in a cut is bridged by a straight line and said.
+    std::vector<Chain> open;
+    std::vector<Chain> loops;
+    for (auto &c : chains) (c.closed ? loops : open).push_back(std::move(c));
+    while (!open.empty()) {
+        Chain c = std::move(open.back());
+        open.pop_back();
+        for (;;) {
+            const Eigen::Vector2d tail = nodes[c.nodes.back()];
+            double best = (nodes[c.nodes.front()] - tail).norm();
+            int best_i = -1;
+            bool reverse = false;
+            for (size_t i = 0; i < open.size(); ++i) {
+                const double d0 = (nodes[open[i].nodes.front()] - tail).norm();
+                const double d1 = (nodes[open[i].nodes.back()] - tail).norm();
+                if (d0 < best) best = d0, best_i = static_cast<int>(i), reverse = false;
+                if (d1 < best) best = d1, best_i = static_cast<int>(i), reverse = true;
+            }
+            report.largest_gap_m = std::max(report.largest_gap_m, best);
+            if (best_i < 0) break;
+            Chain o = std::move(open[best_i]);
+            open.erase(open.begin() + best_i);
+            if (reverse) std::reverse(o.nodes.begin(), o.nodes.end());
+            c.nodes.insert(c.nodes.end(), o.nodes.begin(), o.nodes.end());
+        }
+        ++report.open_cuts_closed;
+        c.closed = false;
+        loops.push_back(std::move(c));
+    }
+
+    // Orient each loop counter-clockwise and ask Embree which side is solid:
+    // a loop around no solid is a cavity or a tunnel, not displaced water.
+    for (auto &c : loops) {
+        if (c.nodes.size() < 3) continue;
+        Contour k;
+        k.part = c.part;
+        k.appendage = c.part != hull_part;
+        k.closed_by_gap = !c.closed;
+        for (int n : c.nodes) k.points.push_back(nodes[n]);
+        simplify_loop(k.points);
+        if (k.points.size() < 3) continue;
+        double area;
+        polygon_area(k.points, area, k.centroid);
+        if (area == 0) continue;
+        if (area < 0) std::reverse(k.points.begin(), k.points.end());
+        k.area = std::fabs(area);
+        // Probe just inside the longest edge.
+        size_t longest = 0;
+        double len = -1;
+        for (size_t i = 0; i < k.points.size(); ++i) {
+            const double l = (k.points[(i + 1) % k.points.size()] - k.points[i]).norm();
+            if (l > len) len = l, longest = i;
+        }
+        const Eigen::Vector2d a = k.points[longest], b = k.points[(longest + 1) % k.points.size()];
+        const Eigen::Vector2d d = (b - a) / len;
+        const Eigen::Vector2d inward(-d.y(), d.x());
+        const double eps = std::min(0.05 * len, 0.05 * std::sqrt(k.area));
+        const Eigen::Vector2d probe = 0.5 * (a + b) + eps * inward;
+        if (!solid.inside(Eigen::Vector3d(x, probe.x(), probe.y()))) {
+            ++report.hole_contours;
+            continue;
+        }
+        s.contours.push_back(std::move(k));
+    }
+    report.contours += s.contours.size();
+    for (const auto &k : s.contours) report.appendage_contours += k.appendage;
+
+    // The union's boundary: drop the pieces of a contour inside another. A
+    // bounding box test first spares most of the polygon tests.
+    std::vector<Eigen::AlignedBox2d> boxes;
+    for (const auto &k : s.contours) {
+        Eigen::AlignedBox2d b;
+        for (const auto &q : k.points) b.extend(q);
+        boxes.push_back(b);
+    }
+    for (size_t ci = 0; ci < s.contours.size(); ++ci) {
+        const auto &pts = s.contours[ci].points;
+        for (size_t i = 0; i < pts.size(); ++i) {
+            Panel p;
+            p.a = pts[i];
+            p.b = pts[(i + 1) % pts.size()];
+            p.length = (p.b - p.a).norm();
+            if (p.length == 0) continue;
+            const Eigen::Vector2d d = (p.b - p.a) / p.length;
+            p.normal = Eigen::Vector2d(d.y(), -d.x());
+            p.contour = static_cast<int>(ci);
+            bool covered = false;
+            for (size_t cj = 0; cj < s.contours.size() && !covered; ++cj)
+                covered = cj != ci && boxes[cj].contains(p.midpoint()) &&
+                          inside_polygon(s.contours[cj].points, p.midpoint());
+            if (!covered) s.panels.push_back(p);
+        }
+    }
+    // Area and centroid of the union from its boundary (divergence theorem).
+    double a2 = 0;
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto &p : s.panels) {
+        const double w = cross2(p.a, p.b);
+        a2 += w;
+        c += w * (p.a + p.b);
+    }
+    s.area = 0.5 * a2;
+    if (a2 > 0) s.centroid = c / (3.0 * a2);
+    for (const auto &p : s.panels)
+        s.max_radius =
+            std::max({s.max_radius, (p.a - s.centroid).norm(), (p.b - s.centroid).norm()});
+    return s;
+}
+
+SlicedBody slice_body(const TriangleMesh &mesh, const EmbreeSolid &solid, int strips) {
+    if (strips < 1)
+        throw Error(ENV_ERROR, "strips must be at least 1, got " + std::to_string(strips));
+    if (mesh.faces.empty()) throw Error(ENV_ERROR, "the mesh has no faces to slice");
+    SlicedBody body;
+    const std::vector<int> part = face_parts(mesh);
+    {
+        // The hull is the part of the largest volume.
+        std::vector<double> vol;
+        for (size_t i = 0; i < mesh.faces.size(); ++i) {
+            if (part[i] >= static_cast<int>(vol.size())) vol.resize(part[i] + 1, 0.0);
+            const auto &f = mesh.faces[i];
+            vol[part[i]] +=
+                mesh.vertices[f[0]].dot(mesh.vertices[f[1]].cross(mesh.vertices[f[2]])) / 6.0;
+        }
+        body.hull_part = static_cast<int>(
+            std::max_element(vol.begin(), vol.end(),
+                             [](double a, double b) { return std::fabs(a) < std::fabs(b); }) -
+            vol.begin());
+    }
+    body.x_min = mesh.min_corner().x();
+    body.x_max = mesh.max_corner().x();
+    const double dx = (body.x_max - body.x_min) / strips;
+
+    // Planes are parallel and visited in order, so a sweep over faces sorted
+    // by their smallest x finds every face a plane cuts without a search.
+    std::vector<double> hi(mesh.faces.size());
+    std::vector<std::pair<double, int>> by_lo(mesh.faces.size());
+    for (size_t i = 0; i < mesh.faces.size(); ++i) {
+        const auto &f = mesh.faces[i];
+        const double a = mesh.vertices[f[0]].x(), b = mesh.vertices[f[1]].x(),
+                     c = mesh.vertices[f[2]].x();
+        by_lo[i] = {std::min({a, b, c}), static_cast<int>(i)};
+        hi[i] = std::max({a, b, c});
+    }
+    std::sort(by_lo.begin(), by_lo.end());
+    std::vector<int> active;
+    size_t next = 0;
+    for (int i = 0; i < strips; ++i) {
+        const double x = body.x_min + (i + 0.5) * dx;
+        while (next < by_lo.size() && by_lo[next].first <= x)
+            active.push_back(by_lo[next++].second);
+        std::erase_if(active, [&](int f) { return hi[f] < x; });
+        body.sections.push_back(
+            cut_section(mesh, part, active, body.hull_part, solid, x, dx, body.report));
+    }
+    auto &r = body.report;
+    if (r.open_cuts_closed)
+        r.messages.push_back("closed " + std::to_string(r.open_cuts_closed) +
+                             " open cut(s) left by open mesh edges; widest gap bridged " +
+                             std::to_string(r.largest_gap_m * 1000.0) + " mm");
+    if (r.hole_contours)
+        r.messages.push_back("dropped " + std::to_string(r.hole_contours) +
+                             " contour(s) around no solid (a cavity or a tunnel): a section is "
+                             "the displaced area inside its outer contours");
+    if (r.empty_sections)
+        r.messages.push_back(std::to_string(r.empty_sections) +
+                             " plane(s) cut nothing (the body has a gap along x)");
+    return body;
+}
+
+} // namespace undertow::waves

@@ -1,0 +1,410 @@
+#include "undertow/waves/strip_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "strip/section_added_mass.hpp"
+#include "strip/section_free_surface.hpp"
+#include "undertow/waves/linear_wave.hpp"
+
+namespace undertow::waves {
+
+namespace {
+
+constexpr cplx I(0.0, 1.0);
+
+cplx expi(double phase) { return {std::cos(phase), std::sin(phase)}; }
+
+// Group velocity in depth h (infinite: deep water).
+double group_velocity(double omega, double k, double depth) {
+    const double kh = k * depth;
+    if (!std::isfinite(depth) || kh > 20.0) return 0.5 * omega / k;
+    return 0.5 * omega / k * (1.0 + 2.0 * kh / std::sinh(2.0 * kh));
+}
+
+// Section displacement (y, z) per unit body mode: sway + x yaw, heave - x pitch.
+Eigen::Matrix<double, 2, 6> section_map(double x) {
+    Eigen::Matrix<double, 2, 6> t = Eigen::Matrix<double, 2, 6>::Zero();
+    t(0, 1) = 1.0;
+    t(0, 5) = x;
+    t(1, 2) = 1.0;
+    t(1, 4) = -x;
+    return t;
+}
+
+// Linear extrapolation of a sectional value to the body's end, kept from
+// overshooting below zero on the diagonal (a coefficient of a vanishing end).
+Eigen::Matrix2d extrapolate_end(const Eigen::Matrix2d &end, const Eigen::Matrix2d &next) {
+    Eigen::Matrix2d e = 1.5 * end - 0.5 * next;
+    for (int i = 0; i < 2; ++i)
+        if (e(i, i) < 0) e(i, i) = 0;
+    return e;
+}
+
+} // namespace
+
+// Depths outside the water column (above the mean surface, below the bottom)
+// are taken at its edge: the incident wave is not defined there, and cosh of
+// a depth far below the bottom overflows (found by fuzz_eval). The validity
+// warnings say when the body is out of the water or in the seabed.
+// A unit wave with the caller's k: the dispersion relation is solved once
+// per frequency, in the model's own gravity.
+RegularWave StripModel::unit_wave(double omega, double k) const {
+    return RegularWave{1.0, omega, 0.0, water_.depth, 0.0, water_.gravity, k};
+}
+
+double StripModel::in_water(double z) const { return std::clamp(z, -water_.depth, 0.0); }
+
+StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::vector<Fin> fins,
+                       Water water, StripOptions options)
+    : sections_(body.sections), fins_(std::move(fins)), water_(water), options_(options),
+      x_min_(body.x_min), x_max_(body.x_max) {
+    // Two Gauss points per panel: exact for the linear part of the pressure
+    // along a panel, which is far shorter than a wavelength.
+    const double g = 0.5 / std::sqrt(3.0);
+    for (const auto &s : sections_) {
+        std::vector<Quad> q;
+        q.reserve(2 * s.panels.size());
+        for (const auto &p : s.panels) {
+            for (double t : {0.5 - g, 0.5 + g}) {
+                const Eigen::Vector2d r = p.a + t * (p.b - p.a);
+                q.push_back(
+                    {r.x(), r.y(), 0.5 * p.length * p.normal.x(), 0.5 * p.length * p.normal.y()});
+            }
+        }
+        quad_.push_back(std::move(q));
+        // The panel solve is the costly part of a model; a Froude-Krylov-only
+        // model skips it.
+        added_mass_.push_back(
+            options_.diffraction
+                ? waves::section_added_mass(s.panels, water_.density, options_.max_panels)
+                : Eigen::Matrix2d::Zero());
+        max_radius_ = std::max(max_radius_, s.max_radius);
+    }
+    for (const auto &f : mesh.faces) {
+        const Eigen::Vector3d &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]],
+                              &c = mesh.vertices[f[2]];
+        mesh_point_.push_back((a + b + c) / 3.0);
+        mesh_normal_area_.push_back(0.5 * (b - a).cross(c - a));
+    }
+    z_min_ = mesh.min_corner().z();
+    z_max_ = mesh.max_corner().z();
+}
+
+std::vector<Eigen::Matrix2d> StripModel::damping_at(double omega_e, double submergence) const {
+    const size_t n = sections_.size();
+    if (!(omega_e > 1e-9)) return std::vector<Eigen::Matrix2d>(n, Eigen::Matrix2d::Zero());
+    const auto key = std::make_pair(omega_e, submergence);
+    {
+        std::lock_guard lock(cache_mutex_);
+        if (auto it = damping_cache_.find(key); it != damping_cache_.end()) return it->second;
+    }
+    // The 2-D section in beam waves at the encounter frequency: its exciting
+    // force X (Froude-Krylov plus added mass times the incident acceleration)
+    // for waves from either side gives the wave damping by the Haskind
+    // (energy) relation b_jk = Re Σ± X_j X_k* / (4 ρ g c_g).
+    const RegularWave w = unit_wave(omega_e, wave_number(omega_e, water_.depth, water_.gravity));
+    const double k = w.k, rho = water_.density, gr = water_.gravity;
+    const double cg = group_velocity(omega_e, k, water_.depth);
+    const double amp = gr * k / omega_e;
+    std::vector<Eigen::Matrix2d> b(n, Eigen::Matrix2d::Zero());
+    for (size_t i = 0; i < n; ++i) {
+        for (double side : {1.0, -1.0}) {
+            cplx fy = 0, fz = 0;
+            for (const Quad &q : quad_[i]) {
+                const cplx p = rho * gr * w.C(in_water(q.z - submergence)) * expi(-side * k * q.y);
+                fy -= p * q.wy;
+                fz -= p * q.wz;
+            }
+            const Eigen::Vector2d &c = sections_[i].centroid;
+            const double zc = in_water(c.y() - submergence);
+            const cplx e = expi(-side * k * c.x());
+            const cplx vy = side * amp * w.C(zc) * e, vz = I * amp * w.S(zc) * e;
+            const Eigen::Matrix2d &a = added_mass_[i];
+            const cplx xy = fy + I * omega_e * (a(0, 0) * vy + a(0, 1) * vz);
+            const cplx xz = fz + I * omega_e * (a(1, 0) * vy + a(1, 1) * vz);
+            const cplx x[2] = {xy, xz};
+            for (int r = 0; r < 2; ++r)
+                for (int s = 0; s < 2; ++s) b[i](r, s) += std::real(x[r] * std::conj(x[s]));
+        }
+        b[i] /= 4.0 * rho * gr * cg;
+    }
+    std::lock_guard lock(cache_mutex_);
+    if (damping_cache_.size() > 4096) damping_cache_.clear();
+    damping_cache_.emplace(key, b);
+    return b;
+}
+
+Eigen::Matrix2d StripModel::section_damping(size_t i, double omega_e, double submergence) const {
+    return damping_at(omega_e, submergence).at(i);
+}
+
+std::pair<Eigen::Matrix2d, Eigen::Matrix2d>
+StripModel::section_free_surface(size_t i, double omega, double submergence) const {
+    const SectionCoefficients c = section_coefficients_deep_free_surface(
+        sections_.at(i).panels, water_.density, water_.gravity, omega, submergence);
+    return {c.added_mass, c.damping};
+}
+
+StripModel::Coefficients StripModel::coefficients_at(double omega_e, double submergence,
+                                                     bool allow_free_surface) const {
+    if (!options_.deep_free_surface || !allow_free_surface || !(omega_e > 1e-9))
+        return {added_mass_, damping_at(omega_e, submergence)};
+    const auto key = std::make_pair(omega_e, submergence);
+    {
+        std::lock_guard lock(cache_mutex_);
+        if (auto it = free_surface_cache_.find(key); it != free_surface_cache_.end())
+            return it->second;
+    }
+    Coefficients c;
+    for (const auto &s : sections_) {
+        const SectionCoefficients f = section_coefficients_deep_free_surface(
+            s.panels, water_.density, water_.gravity, omega_e, submergence);
+        c.a.push_back(f.added_mass);
+        c.b.push_back(f.damping);
+    }
+    std::lock_guard lock(cache_mutex_);
+    if (free_surface_cache_.size() > 1024) free_surface_cache_.clear();
+    free_surface_cache_.emplace(key, c);
+    return c;
+}
+
+StripModel::HullTerms StripModel::hull_terms(double k, double omega, double heading,
+                                             double submergence, double omega_e_for_damping,
+                                             bool allow_free_surface) const {
+    HullTerms h;
+    const RegularWave w = unit_wave(omega, k);
+    const double rho = water_.density, gr = water_.gravity;
+    const double cb = std::cos(heading), sb = std::sin(heading);
+    const double amp = gr * k / omega;
+
+    // Whole-mesh Froude-Krylov: -∫ p n dS and -∫ p (r × n) dS.
+    for (size_t f = 0; f < mesh_point_.size(); ++f) {
+        const Eigen::Vector3d &r = mesh_point_[f], &na = mesh_normal_area_[f];
+        const cplx p =
+            rho * gr * w.C(in_water(r.z() - submergence)) * expi(-k * (r.x() * cb + r.y() * sb));
+        const Eigen::Vector3d m = r.cross(na);
+        for (int j = 0; j < 3; ++j) {
+            h.fk3d[j] -= p * na[j];
+            h.fk3d[3 + j] -= p * m[j];
+        }
+    }
+
+    const size_t n = sections_.size();
+    Coefficients co;
+    if (options_.diffraction)
+        co = coefficients_at(omega_e_for_damping, submergence, allow_free_surface);
+    const std::vector<Eigen::Matrix2d> &b = co.b, &am = co.a;
+    const double we = omega_e_for_damping > 1e-9 ? omega_e_for_damping : 0.0;
+    // Sectional coefficient c = a - i b / ω_e, so that (i ω_e) c = i ω_e a + b.
+    const double scale_a = options_.added_mass_scale, scale_b = options_.wave_damping_scale;
+    auto coefficient = [&](size_t i) -> Eigen::Matrix2cd {
+        Eigen::Matrix2cd c = scale_a * am[i].cast<cplx>();
+        if (we > 0) c -= I * scale_b * b[i].cast<cplx>() / we;
+        return c;
+    };
+    auto incident = [&](double x, const Eigen::Vector2d &c) -> Eigen::Vector2cd {
+        const double zc = in_water(c.y() - submergence);
+        const cplx e = expi(-k * (x * cb + c.x() * sb));
+        return {amp * w.C(zc) * e * sb, I * amp * w.S(zc) * e};
+    };
+    for (size_t i = 0; i < n; ++i) {
+        const Section &s = sections_[i];
+        if (s.panels.empty()) continue;
+        const double x = s.x, dx = s.width;
+        const cplx ex = expi(-k * x * cb);
+        cplx fy = 0, fz = 0;
+        for (const Quad &q : quad_[i]) {
+            const cplx p = rho * gr * w.C(in_water(q.z - submergence)) * expi(-k * q.y * sb);
+            fy -= p * q.wy;
+            fz -= p * q.wz;
+        }
+        fy *= ex * dx;
+        fz *= ex * dx;
+        h.fk[1] += fy;
+        h.fk[2] += fz;
+        h.fk[4] -= x * fz;
+        h.fk[5] += x * fy;
+
+        if (!options_.diffraction) continue;
+        // Momentum of the fluid the section carries, (iω_e - U ∂x)(c v):
+        // the iω part at zero speed, and per unit U the -ik cos β part and,
+        // with the forward-speed terms, the moment of -U ∂x integrated by parts.
+        const Eigen::Vector2cd m = coefficient(i) * incident(x, s.centroid) * dx;
+        h.d0[1] += I * omega * m[0];
+        h.d0[2] += I * omega * m[1];
+        h.d0[4] -= x * I * omega * m[1];
+        h.d0[5] += x * I * omega * m[0];
+        const cplx conv = -I * k * cb;
+        h.d1[1] += conv * m[0];
+        h.d1[2] += conv * m[1];
+        h.d1[4] -= x * conv * m[1];
+        h.d1[5] += x * conv * m[0];
+        if (options_.forward_speed_terms) {
+            h.d1[4] -= m[1];
+            h.d1[5] += m[0];
+        }
+    }
+    if (options_.diffraction && options_.forward_speed_terms && n >= 2) {
+        // End terms: -U [c v]_aft^fore for the forces, and its moments.
+        auto end = [&](size_t e, size_t next, double xe) -> Eigen::Vector2cd {
+            Eigen::Matrix2cd c = scale_a * extrapolate_end(am[e], am[next]).cast<cplx>();
+            if (we > 0) c -= I * scale_b * extrapolate_end(b[e], b[next]).cast<cplx>() / we;
+            return c * incident(xe, sections_[e].centroid);
+        };
+        const Eigen::Vector2cd ma = end(0, 1, x_min_), mf = end(n - 1, n - 2, x_max_);
+        h.d1[1] -= mf[0] - ma[0];
+        h.d1[2] -= mf[1] - ma[1];
+        h.d1[4] += x_max_ * mf[1] - x_min_ * ma[1];
+        h.d1[5] -= x_max_ * mf[0] - x_min_ * ma[0];
+    }
+    if (!options_.froude_krylov) {
+        h.fk = {};
+    } else {
+        h.fk[0] = h.fk3d[0];
+        h.fk[3] = h.fk3d[3];
+    }
+    return h;
+}
+
+ModeVector StripModel::fin_terms(double k, double omega, double heading, double submergence) const {
+    ModeVector out{};
+    if (!options_.fins) return out;
+    const RegularWave w = unit_wave(omega, k);
+    const double amp = water_.gravity * k / omega;
+    const double cb = std::cos(heading), sb = std::sin(heading);
+    for (const Fin &f : fins_) {
+        const Eigen::Vector3d &r = f.position;
+        const double z = in_water(r.z() - submergence);
+        const cplx e = expi(-k * (r.x() * cb + r.y() * sb));
+        const Eigen::Vector3cd v(amp * w.C(z) * e * cb, amp * w.C(z) * e * sb,
+                                 I * amp * w.S(z) * e);
+        const cplx vn = f.normal.cast<cplx>().dot(v);
+        const Eigen::Vector3cd force = 0.5 * water_.density * f.area * f.lift_slope *
+                                       options_.fin_lift_scale * vn * f.normal.cast<cplx>();
+        const Eigen::Vector3cd moment = r.cast<cplx>().cross(force);
+        for (int j = 0; j < 3; ++j) {
+            out[j] += force[j];
+            out[3 + j] += moment[j];
+        }
+    }
+    return out;
+}
+
+TransferTerms StripModel::transfer(const WaveCondition &c) const {
+    TransferTerms t;
+    t.k = wave_number(c.omega, water_.depth, water_.gravity);
+    t.omega_e = encounter_frequency(c.omega, t.k, c.speed, c.heading);
+    const HullTerms h =
+        hull_terms(t.k, c.omega, c.heading, c.submergence, std::fabs(t.omega_e), true);
+    const ModeVector f = fin_terms(t.k, c.omega, c.heading, c.submergence);
+    for (int j = 0; j < 6; ++j) {
+        t.froude_krylov[j] = h.fk[j];
+        t.froude_krylov_3d[j] = h.fk3d[j];
+        t.diffraction[j] = h.d0[j] + c.speed * h.d1[j];
+        t.fins[j] = std::fabs(c.speed) * f[j];
+        t.total[j] = t.froude_krylov[j] + t.diffraction[j] + t.fins[j];
+    }
+    return t;
+}
+
+StripModel::SpeedSplit StripModel::speed_split(double omega, double heading, double submergence,
+                                               double nominal_speed) const {
+    const double k = wave_number(omega, water_.depth, water_.gravity);
+    const double we = std::fabs(encounter_frequency(omega, k, nominal_speed, heading));
+    const HullTerms h = hull_terms(k, omega, heading, submergence, we, false);
+    SpeedSplit s;
+    s.fins1 = fin_terms(k, omega, heading, submergence);
+    for (int j = 0; j < 6; ++j) {
+        s.hull0[j] = h.fk[j] + h.d0[j];
+        s.hull1[j] = h.d1[j];
+    }
+    return s;
+}
+
+Radiation StripModel::radiation(const WaveCondition &c, bool allow_free_surface) const {
+    Radiation r;
+    const double k = wave_number(c.omega, water_.depth, water_.gravity);
+    const double we = std::fabs(encounter_frequency(c.omega, k, c.speed, c.heading));
+    const Coefficients co = coefficients_at(we, c.submergence, allow_free_surface);
+    const std::vector<Eigen::Matrix2d> &b = co.b, &am = co.a;
+    for (size_t i = 0; i < sections_.size(); ++i) {
+        const auto t = section_map(sections_[i].x);
+        r.added_mass += t.transpose() * am[i] * t * sections_[i].width;
+        r.damping += t.transpose() * b[i] * t * sections_[i].width;
+    }
+    const double U = c.speed;
+    if (!options_.forward_speed_terms || U == 0 || sections_.size() < 2 || !(we > 1e-9)) return r;
+    // STF's forward-speed terms (Salvesen, Tuck and Faltinsen 1970, table 1),
+    // with the aft-end section values a_A, b_A at x_A.
+    const Eigen::Matrix2d aA = extrapolate_end(am[0], am[1]);
+    const Eigen::Matrix2d bA = extrapolate_end(b[0], b[1]);
+    const double xA = x_min_, w2 = we * we;
+    const Matrix6d A0 = r.added_mass, B0 = r.damping;
+    Matrix6d &A = r.added_mass, &B = r.damping;
+    // Heave and pitch (modes 2, 4 here).
+    {
+        const double a = aA(1, 1), bb = bA(1, 1);
+        A(2, 2) = A0(2, 2) - U / w2 * bb;
+        B(2, 2) = B0(2, 2) + U * a;
+        A(2, 4) = A0(2, 4) - U / w2 * B0(2, 2) + U / w2 * xA * bb - U * U / w2 * a;
+        B(2, 4) = B0(2, 4) + U * A0(2, 2) - U * xA * a - U * U / w2 * bb;
+        A(4, 2) = A0(4, 2) + U / w2 * B0(2, 2) - U / w2 * xA * bb;
+        B(4, 2) = B0(4, 2) - U * A0(2, 2) + U * xA * a;
+        A(4, 4) = A0(4, 4) + U * U / w2 * A0(2, 2) - U / w2 * xA * xA * bb + U * U / w2 * xA * a;
+        B(4, 4) = B0(4, 4) + U * U / w2 * B0(2, 2) + U * xA * xA * a + U * U / w2 * xA * bb;
+    }
+    // Sway and yaw (modes 1, 5): yaw displaces a section by +x, pitch by -x.
+    {
+        const double a = aA(0, 0), bb = bA(0, 0);
+        A(1, 1) = A0(1, 1) - U / w2 * bb;
+        B(1, 1) = B0(1, 1) + U * a;
+        A(1, 5) = A0(1, 5) + U / w2 * B0(1, 1) - U / w2 * xA * bb + U * U / w2 * a;
+        B(1, 5) = B0(1, 5) - U * A0(1, 1) + U * xA * a + U * U / w2 * bb;
+        A(5, 1) = A0(5, 1) - U / w2 * B0(1, 1) + U / w2 * xA * bb;
+        B(5, 1) = B0(5, 1) + U * A0(1, 1) - U * xA * a;
+        A(5, 5) = A0(5, 5) + U * U / w2 * A0(1, 1) - U / w2 * xA * xA * bb + U * U / w2 * xA * a;
+        B(5, 5) = B0(5, 5) + U * U / w2 * B0(1, 1) + U * xA * xA * a + U * U / w2 * xA * bb;
+    }
+    return r;
+}
+
+Matrix6d StripModel::added_mass_infinite() const {
+    // Infinite-fluid sectional added mass does not depend on frequency, and
+    // the wave damping vanishes as ω grows, so A(∞) is the zero-speed strip sum.
+    Matrix6d a = Matrix6d::Zero();
+    for (size_t i = 0; i < sections_.size(); ++i) {
+        const auto t = section_map(sections_[i].x);
+        a += t.transpose() * added_mass_[i] * t * sections_[i].width;
+    }
+    return a;
+}
+
+std::vector<Matrix6d> StripModel::impulse_response(double submergence, double dt, size_t n) const {
+    // B(ω) falls like exp(-2 k f) with f the depth of the body's top, so the
+    // integral stops where that is e^-30; 2000 trapezoids resolve it.
+    const double top = std::max(submergence - z_max_, 0.02);
+    const double omega_max = std::min(std::sqrt(15.0 * water_.gravity / top), 60.0);
+    const size_t m = 2000;
+    const double dw = omega_max / static_cast<double>(m);
+    std::vector<Matrix6d> b(m + 1, Matrix6d::Zero());
+    for (size_t j = 1; j <= m; ++j) {
+        WaveCondition c;
+        c.omega = static_cast<double>(j) * dw;
+        c.submergence = submergence;
+        b[j] = radiation(c, false).damping;
+    }
+    std::vector<Matrix6d> k(n, Matrix6d::Zero());
+    for (size_t i = 0; i < n; ++i) {
+        const double t = static_cast<double>(i) * dt;
+        for (size_t j = 1; j <= m; ++j) {
+            const double wgt = (j == m ? 0.5 : 1.0) * dw;
+            k[i] += b[j] * (wgt * std::cos(static_cast<double>(j) * dw * t));
+        }
+        k[i] *= 2.0 / std::numbers::pi;
+    }
+    return k;
+}
+
+} // namespace undertow::waves

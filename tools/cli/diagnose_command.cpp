@@ -1,0 +1,232 @@
+// undertow diagnose --config MODEL.json --data FILE [--holdout F] [--seed N] [--report DIR]
+// [--json] undertow synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "currents/diagnose_currents.hpp"
+#include "records/current_record.hpp"
+#include "records/wave_record.hpp"
+#include "undertow/sdk/error.hpp"
+#include "waves/diagnose_waves.hpp"
+#include "waves/wave_synthesis.hpp"
+
+namespace {
+
+struct Args {
+    std::string model_path, data, report, out;
+    double holdout = 0.3, noise = 0.02;
+    unsigned long long seed = 1;
+    bool json = false, quiet = false;
+    std::vector<double> omegas, headings, speeds, submergences;
+    double depth = 0; // 0: the default grid's
+};
+
+// "a,b,c" as numbers; false on anything else.
+bool parse_list(const std::string &s, std::vector<double> &out) {
+    out.clear();
+    std::stringstream ss(s);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+        char *end = nullptr;
+        const double v = std::strtod(cell.c_str(), &end);
+        if (cell.empty() || *end || !std::isfinite(v)) return false;
+        out.push_back(v);
+    }
+    return !out.empty();
+}
+
+// Returns 0, or the exit status of a usage error (already reported).
+int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a) {
+    for (size_t i = 1; i < args.size(); ++i) {
+        const std::string &o = args[i];
+        auto value = [&](std::string &v) {
+            if (i + 1 >= args.size()) {
+                std::cerr << "undertow " << cmd << ": " << o << " needs a value\n";
+                return false;
+            }
+            v = args[++i];
+            return true;
+        };
+        // A number in (lo, hi), or [lo, hi) when lo is allowed.
+        auto number = [&](double &x, double lo, double hi, bool lo_allowed, const char *what) {
+            std::string v;
+            if (!value(v)) return false;
+            char *end = nullptr;
+            x = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end || !((x > lo || (lo_allowed && x == lo)) && x < hi)) {
+                std::cerr << "undertow " << cmd << ": " << o << " wants " << what << ", got " << v
+                          << "\n";
+                return false;
+            }
+            return true;
+        };
+        std::string v;
+        if (o == "--config") {
+            if (!value(a.model_path)) return 2;
+        } else if (o == "--data" && cmd == "diagnose") {
+            if (!value(a.data)) return 2;
+        } else if (o == "--report" && cmd == "diagnose") {
+            if (!value(a.report)) return 2;
+        } else if (o == "--out" && cmd == "synthesize-waves") {
+            if (!value(a.out)) return 2;
+        } else if (o == "--json" && cmd == "diagnose") {
+            a.json = true;
+        } else if (o == "--quiet" && cmd == "diagnose") {
+            a.quiet = true;
+        } else if (o == "--holdout" && cmd == "diagnose") {
+            if (!number(a.holdout, 0, 1, false, "a fraction in (0, 1)")) return 2;
+        } else if (o == "--noise" && cmd == "synthesize-waves") {
+            if (!number(a.noise, 0, 10, true, "a fraction in [0, 10)")) return 2;
+        } else if (cmd == "synthesize-waves" && (o == "--omegas" || o == "--headings" ||
+                                                 o == "--speeds" || o == "--submergences")) {
+            if (!value(v)) return 2;
+            auto &list = o == "--omegas"     ? a.omegas
+                         : o == "--headings" ? a.headings
+                         : o == "--speeds"   ? a.speeds
+                                             : a.submergences;
+            if (!parse_list(v, list)) {
+                std::cerr << "undertow synthesize-waves: " << o
+                          << " wants numbers separated by commas, got " << v << "\n";
+                return 2;
+            }
+        } else if (o == "--depth" && cmd == "synthesize-waves") {
+            if (!number(a.depth, 0, 1e5, false, "a water depth in m")) return 2;
+        } else if (o == "--seed") {
+            if (!value(v)) return 2;
+            char *end = nullptr;
+            a.seed = std::strtoull(v.c_str(), &end, 10);
+            if (v.empty() || *end || v[0] == '-') {
+                std::cerr << "undertow " << cmd << ": --seed wants a whole number, got " << v
+                          << "\n";
+                return 2;
+            }
+        } else {
+            std::cerr << "undertow " << cmd << ": unknown option " << o << "\n";
+            return 2;
+        }
+    }
+    return 0;
+}
+
+nlohmann::json read_json(const std::string &path, const char *what) {
+    std::ifstream in(path);
+    if (!in) throw undertow::Error(ENV_ERROR, path + ": cannot read the " + what);
+    try {
+        return nlohmann::json::parse(in);
+    } catch (const std::exception &e) {
+        throw undertow::Error(ENV_ERROR, path + ": " + e.what());
+    }
+}
+
+// {"plugin": NAME, "config": {...}}, or "config_file": a plugin
+// configuration beside the model file, so one configuration serves both.
+nlohmann::json read_model(const std::string &path) {
+    nlohmann::json m = read_json(path, "model file");
+    if (m.is_object() && m.contains("config_file")) {
+        if (m.contains("config"))
+            throw undertow::Error(ENV_ERROR,
+                                  path + ": give \"config\" or \"config_file\", not both");
+        if (!m["config_file"].is_string())
+            throw undertow::Error(ENV_ERROR, path + ": \"config_file\" must be a path");
+        std::filesystem::path f = m["config_file"].get<std::string>();
+        if (f.is_relative()) f = std::filesystem::path(path).parent_path() / f;
+        m["config"] = read_json(f.string(), "configuration");
+        m.erase("config_file");
+    }
+    return m;
+}
+
+void print_summary(const nlohmann::json &r, const std::string &unit) {
+    std::cout << "baseline held-out RMS " << r["heldout_rms_before"].get<double>() << unit << "\n";
+    if (r["causes"].empty()) std::cout << "no cause pays on held-out data\n";
+    for (const auto &c : r["causes"])
+        std::cout << "cause: " << c["effect"].get<std::string>() << " " << c["parameters"].dump()
+                  << "  held-out RMS " << c["heldout_rms_before"].get<double>() << " -> "
+                  << c["heldout_rms_after"].get<double>() << unit << "\n  ("
+                  << c["evidence"].get<std::string>() << ")\n";
+    std::cout << "extended model through the ABI: held-out RMS "
+              << r["heldout_rms_after"].get<double>() << unit << ", gain x"
+              << r["gain"].get<double>() << "\n";
+    if (r.contains("report")) std::cout << "report: " << r["report"].get<std::string>() << "\n";
+}
+
+} // namespace
+
+int cmd_diagnose(const std::vector<std::string> &args) {
+    Args a;
+    if (int s = parse("diagnose", args, a)) return s;
+    if (a.model_path.empty() || a.data.empty()) {
+        std::cerr << "undertow diagnose: needs --config MODEL.json and --data FILE\n";
+        return 2;
+    }
+    try {
+        const nlohmann::json model = read_model(a.model_path);
+        undertow::diagnose::DiagnoseOptions o;
+        o.holdout = a.holdout;
+        o.report_dir = a.report;
+        if (!a.quiet)
+            o.progress = [](const std::string &m) { std::cerr << "diagnose: " << m << std::endl; };
+        const bool waves = model.is_object() && model.value("plugin", "") == "waves";
+        nlohmann::json r;
+        if (waves) {
+            const auto rec = undertow::diagnose::read_wave_record(a.data, a.holdout);
+            r = undertow::diagnose::diagnose_waves(model, rec, o, a.seed);
+        } else {
+            if (undertow::diagnose::looks_like_wave_record(a.data))
+                throw undertow::Error(ENV_ERROR, a.data +
+                                                     ": wave-load data needs a waves plugin "
+                                                     "model, and " +
+                                                     a.model_path + " is not one");
+            const auto rec = undertow::diagnose::read_current_record(a.data);
+            r = undertow::diagnose::diagnose_currents(model, rec, o);
+        }
+        if (a.json)
+            std::cout << r.dump(2) << "\n";
+        else
+            print_summary(r, waves ? " (relative)" : " m/s");
+        return 0;
+    } catch (const std::exception &e) {
+        std::cerr << "undertow diagnose: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+int cmd_synthesize_waves(const std::vector<std::string> &args) {
+    Args a;
+    if (int s = parse("synthesize-waves", args, a)) return s;
+    if (a.model_path.empty() || a.out.empty()) {
+        std::cerr << "undertow synthesize-waves: needs --config MODEL.json and --out FILE\n";
+        return 2;
+    }
+    try {
+        const nlohmann::json model = read_model(a.model_path);
+        if (!model.is_object() || model.value("plugin", "") != "waves")
+            throw undertow::Error(ENV_ERROR, a.model_path + ": needs {\"plugin\": \"waves\", ...}");
+        auto grid = undertow::diagnose::default_wave_grid();
+        if (!a.omegas.empty()) grid.omegas = a.omegas;
+        if (!a.headings.empty()) grid.headings_deg = a.headings;
+        if (!a.speeds.empty()) grid.speeds = a.speeds;
+        if (!a.submergences.empty()) grid.submergences = a.submergences;
+        if (a.depth > 0) grid.depth = a.depth;
+        const auto rec = undertow::diagnose::synthesize_wave_table(
+            model.value("config", nlohmann::json::object()), grid, a.noise, a.seed);
+        undertow::diagnose::write_wave_table(
+            rec, a.out,
+            {"made by undertow synthesize-waves from " + a.model_path,
+             "noise " + std::to_string(a.noise) + " of each mode's RMS load, seed " +
+                 std::to_string(a.seed)});
+        std::cerr << "wrote " << rec.rows.size() << " measurements to " << a.out << "\n";
+        return 0;
+    } catch (const std::exception &e) {
+        std::cerr << "undertow synthesize-waves: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,16 @@
+# undertow diagnose: measured data against a model through the ABI, causes,
+# the extended configuration, the gain (docs/diagnose.md).
+# records/ reads measurements, currents/ and waves/ hold each diagnosis,
+# common/ what both share.
+add_library(undertow_diagnose STATIC
+  records/csv_table.cpp records/current_record.cpp records/wave_record.cpp
+  currents/current_effects.cpp currents/diagnose_currents.cpp
+  waves/wave_model.cpp waves/wave_effects.cpp waves/diagnose_waves.cpp waves/wave_synthesis.cpp
+  common/report_markdown.cpp)
+target_include_directories(undertow_diagnose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(undertow_diagnose PUBLIC nlohmann_json::nlohmann_json undertow undertow_plugin_sdk
+                      PRIVATE undertow_currents_model undertow_waves_model undertow_analysis)
+if(UNDERTOW_BUILD_FIGURES)
+  target_link_libraries(undertow_diagnose PRIVATE undertow_render)
+  target_compile_definitions(undertow_diagnose PRIVATE UNDERTOW_DIAGNOSE_FIGURES)
+endif()

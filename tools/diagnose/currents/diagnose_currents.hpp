@@ -1,0 +1,31 @@
+// undertow diagnose for currents: simulate a record with the configured
+// model through the plugins' ABI, show what it gets wrong, name the causes
+// one at a time while each pays on held-out data, write the extended model
+// as a currents plugin configuration, and measure it through the ABI.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "records/current_record.hpp"
+
+namespace undertow::diagnose {
+
+struct DiagnoseOptions {
+    double holdout = 0.3;   // the last fraction of the record in time
+    double min_gain = 0.02; // a cause must cut the penalised held-out mean square by this much
+    std::string report_dir; // empty: no report
+    size_t threads = 0;     // wave loads: threads sweeping the conditions (0: up to 2); the
+                            // answer is the same for any
+    // Wave loads take seconds to minutes: each stage is told here (may be empty).
+    std::function<void(const std::string &)> progress;
+};
+
+// model: {"plugin": NAME, "config": {...}}. Throws undertow::Error with the
+// reason for a model that cannot be built or a record too short to judge.
+nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecord &rec,
+                                 const DiagnoseOptions &o);
+
+} // namespace undertow::diagnose

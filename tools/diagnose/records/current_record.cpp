@@ -1,0 +1,115 @@
+#include "records/current_record.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "records/csv_table.hpp"
+#include "undertow/currents/netcdf_grid.hpp"
+#include "undertow/currents/station_series.hpp"
+#include "undertow/sdk/error.hpp"
+
+namespace undertow::diagnose {
+
+namespace {
+
+[[noreturn]] void fail(const std::string &file, const std::string &what) {
+    throw Error(ENV_ERROR, file + ": " + what);
+}
+
+CurrentRecord read_csv(const std::string &path, std::istream &in) {
+    const CsvTable table(path, in,
+                         {{"t", "s"},
+                          {"x", "m"},
+                          {"y", "m"},
+                          {"z", "m"},
+                          {"u", "m_s"},
+                          {"v", "m_s"},
+                          {"w", "m_s", false}},
+                         "t_s,x_m,y_m,z_m,u_m_s,v_m_s[,w_m_s]");
+    CurrentRecord r;
+    r.file = path;
+    std::vector<double> *dst[6] = {&r.t, &r.x, &r.y, &r.z, &r.u, &r.v};
+    const char *names[6] = {"t", "x", "y", "z", "u", "v"};
+    for (size_t i = 0; i < table.size(); ++i) {
+        for (int k = 0; k < 6; ++k) dst[k]->push_back(table.number(i, names[k]));
+        if (table.has("w")) table.number(i, "w"); // read, so that a bad cell is an error
+        if (r.t.size() > 1 && !(r.t.back() > r.t[r.t.size() - 2]))
+            table.fail(i, "t", "times must increase");
+    }
+    return r;
+}
+
+// A CF NetCDF grid (a forecast's fields, an HF radar's totals): every
+// unmasked cell of every time slice is a measurement, placed in the local
+// east-north frame about the grid's centre, times from its first slice.
+CurrentRecord read_netcdf(const std::string &path) {
+    currents::NetcdfGridOptions o;
+    o.path = path;
+    const auto first = currents::NetcdfGridReader::first_time(path);
+    o.epoch_unix_s = first.value_or(0.0);
+    const currents::NetcdfGridReader grid(o);
+    const currents::GridAxes &ax = grid.axes();
+    CurrentRecord r;
+    r.file = path;
+    r.epoch_unix_s = o.epoch_unix_s;
+    r.has_epoch = first.has_value();
+    r.lat_deg = grid.origin().lat0_deg;
+    r.has_latitude = true;
+    const size_t nz = std::max<size_t>(1, ax.depth_m.size()), ny = ax.y_m.size(),
+                 nx = ax.x_m.size();
+    const size_t nt = std::max<size_t>(1, ax.time_s.size());
+    for (size_t it = 0; it < nt; ++it) {
+        const currents::GridSlice s = grid.read_slice(it);
+        const double t = ax.time_s.empty() ? 0.0 : ax.time_s[it];
+        for (size_t k = 0; k < nz; ++k)
+            for (size_t j = 0; j < ny; ++j)
+                for (size_t i = 0; i < nx; ++i) {
+                    const size_t c = (k * ny + j) * nx + i;
+                    if (!std::isfinite(s.u[c]) || !std::isfinite(s.v[c])) continue;
+                    r.t.push_back(t), r.x.push_back(ax.x_m[i]), r.y.push_back(ax.y_m[j]);
+                    r.z.push_back(ax.depth_m.empty() ? 0.0 : -ax.depth_m[k]);
+                    r.u.push_back(s.u[c]), r.v.push_back(s.v[c]);
+                }
+    }
+    if (r.t.empty()) fail(path, "every cell of the grid is masked: no measurement");
+    return r;
+}
+
+bool is_netcdf(std::istream &in) {
+    char magic[4] = {0, 0, 0, 0};
+    in.read(magic, 4);
+    in.clear();
+    in.seekg(0);
+    return (magic[0] == 'C' && magic[1] == 'D' && magic[2] == 'F') ||
+           (magic[0] == '\x89' && magic[1] == 'H' && magic[2] == 'D' && magic[3] == 'F');
+}
+
+} // namespace
+
+CurrentRecord read_current_record(const std::string &path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(path, "cannot read the file");
+    if (is_netcdf(in)) return read_netcdf(path);
+    const int first = in.peek();
+    if (first == '{') {
+        const currents::StationRecord s = currents::read_noaa_station_json(path);
+        CurrentRecord r;
+        r.file = path;
+        r.epoch_unix_s = s.unix_s.front();
+        r.has_epoch = true;
+        r.lat_deg = s.lat_deg;
+        r.has_latitude = true;
+        for (size_t i = 0; i < s.unix_s.size(); ++i) {
+            r.t.push_back(s.unix_s[i] - r.epoch_unix_s);
+            r.x.push_back(0), r.y.push_back(0), r.z.push_back(0);
+            r.u.push_back(s.east_m_s[i]), r.v.push_back(s.north_m_s[i]);
+        }
+        return r;
+    }
+    return read_csv(path, in);
+}
+
+} // namespace undertow::diagnose

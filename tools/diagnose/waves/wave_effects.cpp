@@ -1,0 +1,189 @@
+#include "waves/wave_effects.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <Eigen/Dense>
+
+namespace undertow::diagnose {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Effect {
+    const char *name;
+    double WaveParameters::*field;
+    bool linear;
+    double lo, hi, step; // the search of a nonlinear one
+    const char *key;     // the plugin's calibration key it becomes
+    double unit;         // field = key's value × unit
+    const char *signature;
+};
+
+const Effect kEffects[] = {
+    {"diffraction_inertia", &WaveParameters::added_mass, true, 0, 0, 0, "added_mass_scale", 1,
+     "an added-mass force moves with the acceleration"},
+    {"radiation_damping", &WaveParameters::wave_damping, true, 0, 0, 0, "wave_damping_scale", 1,
+     "a wave-damping force moves with the velocity"},
+    {"fin_lift", &WaveParameters::fin_lift, true, 0, 0, 0, "fin_lift_scale", 1,
+     "fin lift is there only at forward speed, and grows with it"},
+    {"time_delay", &WaveParameters::sensor_delay, false, -1.5, 1.5, 0.01, "sensor_delay_s", 1,
+     "every mode's phase falls in proportion to the encounter frequency, as a lag of the sensor "
+     "makes it"},
+    {"amplitude_scale", &WaveParameters::amplitude_scale, true, 0, 0, 0, "wave_amplitude_scale", 1,
+     "every mode's amplitude is off by one factor at every frequency and heading"},
+    // Each point of these two is a sweep of the plugin over every condition.
+    {"heading_offset", &WaveParameters::heading_offset, false, -40 * kDeg, 40 * kDeg, 8 * kDeg,
+     "heading_offset_deg", kDeg,
+     "the error follows the heading, as waves from elsewhere than stated make it"},
+    {"doppler_current", &WaveParameters::current, false, -1.0, 1.0, 0.2, "current_along_waves_m_s",
+     1,
+     "the loads follow a wavenumber shifted from the still-water one, as a current along the "
+     "waves makes it"},
+};
+
+const Effect *find(const std::string &name) {
+    for (const Effect &e : kEffects)
+        if (name == e.name) return &e;
+    return nullptr;
+}
+
+} // namespace
+
+std::vector<std::string> wave_effect_names() {
+    std::vector<std::string> out;
+    for (const Effect &e : kEffects) out.emplace_back(e.name);
+    return out;
+}
+
+double WaveFit::error(const std::vector<cplx> &pred, bool heldout) const {
+    double s = 0;
+    size_t n = 0;
+    for (size_t r = 0; r < rec.rows.size(); ++r) {
+        if ((train[r] != 0) == heldout || weight[r] == 0) continue;
+        s += weight[r] * std::norm(rec.rows[r].load - pred[r]);
+        ++n;
+    }
+    return n ? s / static_cast<double>(n) : 0.0;
+}
+
+std::optional<WaveParameters> fit_wave_effect(const std::string &name, const WaveFit &fit,
+                                              WaveParameters p, std::string &why) {
+    const Effect *e = find(name);
+    if (!e) {
+        why = "unknown effect";
+        return std::nullopt;
+    }
+    if (e->linear) {
+        // The load is linear in the number: col = pred(1) - pred(0).
+        WaveParameters p0 = p, p1 = p;
+        p0.*(e->field) = 0;
+        p1.*(e->field) = 1;
+        const auto b = fit.model.predict(p0), c = fit.model.predict(p1);
+        double num = 0, den = 0, scale = 0;
+        for (size_t r = 0; r < fit.rec.rows.size(); ++r) {
+            const cplx col = c[r] - b[r];
+            scale += fit.weight[r] * std::norm(c[r]);
+            if (!fit.train[r]) continue;
+            num += fit.weight[r] * std::real(std::conj(col) * (fit.rec.rows[r].load - b[r]));
+            den += fit.weight[r] * std::norm(col);
+        }
+        if (!(den > 1e-12 * std::max(scale, 1e-300))) {
+            why = name == "fin_lift" ? "the fins carry no load here (no forward speed in the data)"
+                                     : "the term carries no load at these conditions";
+            return std::nullopt;
+        }
+        p.*(e->field) = std::max(0.0, num / den);
+        return p;
+    }
+    // A grid over the range, then golden section around the best point.
+    auto cost = [&](double v) {
+        WaveParameters q = p;
+        q.*(e->field) = v;
+        if (!fit.model.admissible(q)) return std::numeric_limits<double>::infinity();
+        return fit.error(fit.model.predict(q), false);
+    };
+    double best = p.*(e->field), best_cost = cost(best);
+    const int n = static_cast<int>(std::lround((e->hi - e->lo) / e->step));
+    for (int i = 0; i <= n; ++i) {
+        const double v = e->lo + i * e->step, c = cost(v);
+        if (c < best_cost) best = v, best_cost = c;
+    }
+    if (!std::isfinite(best_cost)) {
+        why = "no value in the search range is admissible";
+        return std::nullopt;
+    }
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    double a = best - e->step, b = best + e->step;
+    double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = cost(x1), f2 = cost(x2);
+    for (int it = 0; it < 14; ++it) {
+        if (f1 < f2)
+            b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = cost(x1);
+        else
+            a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = cost(x2);
+    }
+    const double v = f1 < f2 ? x1 : x2;
+    if (std::min(f1, f2) < best_cost) best = v;
+    p.*(e->field) = best;
+    return p;
+}
+
+WaveParameters refit_wave_effects(const std::vector<std::string> &names, const WaveFit &fit,
+                                  WaveParameters p) {
+    std::vector<const Effect *> scales, others;
+    for (const auto &n : names)
+        if (const Effect *e = find(n))
+            (e->linear && e->field != &WaveParameters::amplitude_scale ? scales : others)
+                .push_back(e);
+    const size_t rows = fit.rec.rows.size();
+    for (int round = 0; round < 3; ++round) {
+        if (!scales.empty()) {
+            WaveParameters zero = p;
+            for (const Effect *e : scales) zero.*(e->field) = 0;
+            const auto b = fit.model.predict(zero);
+            std::vector<std::vector<cplx>> col;
+            for (const Effect *e : scales) {
+                WaveParameters one = zero;
+                one.*(e->field) = 1;
+                auto c = fit.model.predict(one);
+                for (size_t r = 0; r < rows; ++r) c[r] -= b[r];
+                col.push_back(std::move(c));
+            }
+            const size_t m = scales.size();
+            Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);
+            Eigen::VectorXd y = Eigen::VectorXd::Zero(m);
+            for (size_t r = 0; r < rows; ++r) {
+                if (!fit.train[r]) continue;
+                const cplx d = fit.rec.rows[r].load - b[r];
+                for (size_t i = 0; i < m; ++i) {
+                    y[i] += fit.weight[r] * std::real(std::conj(col[i][r]) * d);
+                    for (size_t j = 0; j < m; ++j)
+                        A(i, j) += fit.weight[r] * std::real(std::conj(col[i][r]) * col[j][r]);
+                }
+            }
+            const Eigen::VectorXd x = A.colPivHouseholderQr().solve(y);
+            if (x.allFinite())
+                for (size_t i = 0; i < m; ++i) p.*(scales[i]->field) = std::max(0.0, x[i]);
+        }
+        for (const Effect *e : others) {
+            std::string why;
+            if (auto q = fit_wave_effect(e->name, fit, p, why)) p = *q;
+        }
+    }
+    return p;
+}
+
+nlohmann::json wave_effect_parameters(const std::string &name, const WaveParameters &p) {
+    const Effect *e = find(name);
+    if (!e) return nlohmann::json::object();
+    return {{e->key, p.*(e->field) / e->unit}};
+}
+
+std::string wave_effect_signature(const std::string &name) {
+    const Effect *e = find(name);
+    return e ? e->signature : "";
+}
+
+} // namespace undertow::diagnose

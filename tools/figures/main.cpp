@@ -1,0 +1,90 @@
+// undertow-figures: draws the project's figures offscreen into PNG files.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "currents_figures.hpp"
+#include "undertow/sdk/error.hpp"
+#include "vortex_figures.hpp"
+
+namespace {
+
+const char *kUsage =
+    R"(usage: undertow-figures vortex   [--config FILE] [--out DIR] [--json] [--quiet]
+       undertow-figures currents [--data-dir DIR] [--out DIR] [--json] [--quiet]
+
+Draws the vortex field's figures as PNG files (OSMesa, offscreen):
+  vortex_field_surface.png        speed, arrows and vortex centres at z = 0
+  vortex_layers_depth.png         the "study" layers from 0 to 1000 m with centres
+  vortex_speed_step_vs_smooth.png speed at a point over 20 minutes, both time modes
+  vortex_drifter.png              drifter orbits, RK4 against the seed's Euler
+Draws the data-driven currents' figures (files from --data-dir):
+  currents_rtofs_vs_vortex.png    RTOFS surface field beside the calibrated vortex field
+  currents_tide_vs_station.png    harmonic tide fitted to NOAA s08010 against later data
+
+Options:
+  --config FILE   vortex plugin configuration (JSON or SDF); default: built-in
+  --out DIR       output folder (default: figures), created if missing
+  --data-dir DIR  folder with the shared data files (default: ../shared/data)
+  --json          print what was drawn and measured as JSON on stdout
+  --quiet         no progress on stderr
+  -h, --help      this help
+Exit status: 0 success, 1 failure, 2 bad usage.
+)";
+
+} // namespace
+
+int main(int argc, char **argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    std::string what, config = "{}", out = "figures", data_dir = "../shared/data";
+    bool json = false, quiet = false;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string &a = args[i];
+        if (a == "-h" || a == "--help") {
+            std::cout << kUsage;
+            return 0;
+        } else if (a == "--json") {
+            json = true;
+        } else if (a == "--quiet") {
+            quiet = true;
+        } else if ((a == "--config" || a == "--out" || a == "--data-dir") && i + 1 < args.size()) {
+            if (a == "--data-dir") {
+                data_dir = args[++i];
+            } else if (a == "--out") {
+                out = args[++i];
+            } else {
+                std::ifstream in(args[++i]);
+                if (!in) {
+                    std::cerr << "undertow-figures: cannot read " << args[i] << "\n";
+                    return 1;
+                }
+                std::stringstream ss;
+                ss << in.rdbuf();
+                config = ss.str();
+            }
+        } else if (what.empty() && !a.empty() && a[0] != '-') {
+            what = a;
+        } else {
+            std::cerr << "undertow-figures: unexpected argument " << a << "\n" << kUsage;
+            return 2;
+        }
+    }
+    if (what != "vortex" && what != "currents") {
+        std::cerr << kUsage;
+        return 2;
+    }
+    try {
+        std::filesystem::create_directories(out);
+        nlohmann::json r = what == "vortex"
+                               ? undertow::figures::vortex_figures(config, out, !quiet)
+                               : undertow::figures::currents_figures(data_dir, out, !quiet);
+        if (json) std::cout << r.dump(2) << "\n";
+    } catch (const std::exception &e) {
+        std::cerr << "undertow-figures: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,329 @@
+// mesh2forces: a vehicle mesh in, wave loads out. Slices the mesh into
+// strips and prints, per mode, the amplitude and phase of each strip-theory
+// term and of the total, for one frequency or a sweep; writes figures.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "undertow/sdk/error.hpp"
+#include "undertow/waves/validity.hpp"
+#include "undertow/waves/waves_config.hpp"
+#ifdef UNDERTOW_WITH_FIGURES
+#include "wave_figures.hpp"
+#endif
+
+namespace {
+
+using namespace undertow::waves;
+constexpr double kPi = std::numbers::pi;
+const char *kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+const char *kUsage =
+    R"(usage: mesh2forces MESH [--config FILE] [--omega W | --period T] [--amplitude A]
+                   [--heading DEG] [--depth H] [--submergence S] [--speed U]
+                   [--strips N] [--sweep W0:W1:N] [--coefficients MODEL]
+                   [--figures DIR] [--json] [--quiet]
+
+Wave loads on a submerged vehicle by strip theory on sections cut from its
+mesh: Froude-Krylov, diffraction (sectional added mass and damping) and fin
+lift, per mode, as amplitude and phase (the load is amplitude * cos(w_e t +
+phase) when the elevation at the body origin is A cos(w_e t)).
+
+  MESH              a mesh file assimp reads (STL, OBJ, PLY, Collada, glTF) in
+                    body FLU metres, or builtin:remus100 (also remus100_hull,
+                    cylinder, spheroid_4, spheroid_8, spheroid_16, sphere)
+  --config FILE     a wave plugin configuration (JSON; docs/waves.md): mesh
+                    frame, water, terms, fins; the options below override it
+  --omega W         absolute wave frequency, rad/s (default 1)
+  --period T        wave period, s (instead of --omega)
+  --amplitude A     wave amplitude, m (default 1: loads per metre)
+  --heading DEG     beta: 0 following, 90 beam (waves travelling to the
+                    body's left), 180 head seas (default 90)
+  --depth H         water depth, m (default: deep water)
+  --submergence S   depth of the body origin below the mean surface, m, > 0
+                    (default 2)
+  --speed U         forward speed, m/s (default 0)
+  --strips N        number of strips, 2-500 (default 40)
+  --sweep W0:W1:N   N frequencies from W0 to W1 rad/s instead of one
+  --coefficients M  section added mass and damping: infinite_fluid (default:
+                    frequency-independent, Haskind damping) or
+                    deep_free_surface (2-D radiation problem with the free
+                    surface, per frequency and submergence; slower)
+  --figures DIR     write PNG figures into DIR
+  --json            one JSON object on stdout
+  --quiet           no progress on stderr
+  -h, --help        this help
+Exit status: 0 success (warnings included), 1 failure, 2 bad usage.
+)";
+
+struct Args {
+    std::string mesh, config, figures, coefficients;
+    double omega = 1.0, amplitude = 1.0, heading_deg = 90, submergence = 2.0, speed = 0.0;
+    double depth = INFINITY;
+    bool depth_set = false, strips_set = false, json = false, quiet = false;
+    int strips = 40;
+    bool sweep = false;
+    double w0 = 0, w1 = 0;
+    int nw = 0;
+};
+
+[[noreturn]] void usage_error(const std::string &msg) {
+    std::cerr << "mesh2forces: " << msg << "\n(see mesh2forces --help)\n";
+    std::exit(2);
+}
+
+double number(const char *flag, const char *text) {
+    char *end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (!text[0] || *end || !std::isfinite(v))
+        usage_error(std::string(flag) + ": not a number: " + text);
+    return v;
+}
+
+Args parse(int argc, char **argv) {
+    Args a;
+    bool have_omega = false, have_period = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string s = argv[i];
+        auto value = [&]() -> const char * {
+            if (i + 1 >= argc) usage_error(s + " needs a value");
+            return argv[++i];
+        };
+        if (s == "-h" || s == "--help") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else if (s == "--config")
+            a.config = value();
+        else if (s == "--omega")
+            a.omega = number("--omega", value()), have_omega = true;
+        else if (s == "--period") {
+            const double t = number("--period", value());
+            if (!(t > 0)) usage_error("--period must be > 0");
+            a.omega = 2 * kPi / t;
+            have_period = true;
+        } else if (s == "--amplitude")
+            a.amplitude = number("--amplitude", value());
+        else if (s == "--heading")
+            a.heading_deg = number("--heading", value());
+        else if (s == "--depth")
+            a.depth = number("--depth", value()), a.depth_set = true;
+        else if (s == "--submergence")
+            a.submergence = number("--submergence", value());
+        else if (s == "--speed")
+            a.speed = number("--speed", value());
+        else if (s == "--strips") {
+            a.strips = static_cast<int>(number("--strips", value()));
+            a.strips_set = true;
+        } else if (s == "--sweep") {
+            const std::string v = value();
+            double x0, x1;
+            int n;
+            char tail;
+            if (std::sscanf(v.c_str(), "%lf:%lf:%d%c", &x0, &x1, &n, &tail) != 3 || !(x0 > 0) ||
+                !(x1 > x0) || n < 2)
+                usage_error("--sweep wants W0:W1:N with 0 < W0 < W1 and N >= 2, got " + v);
+            a.sweep = true, a.w0 = x0, a.w1 = x1, a.nw = n;
+        } else if (s == "--coefficients") {
+            a.coefficients = value();
+            if (a.coefficients != "infinite_fluid" && a.coefficients != "deep_free_surface")
+                usage_error("--coefficients is infinite_fluid or deep_free_surface, not " +
+                            a.coefficients);
+        } else if (s == "--figures")
+            a.figures = value();
+        else if (s == "--json")
+            a.json = true;
+        else if (s == "--quiet")
+            a.quiet = true;
+        else if (!s.empty() && s[0] == '-')
+            usage_error("unknown option " + s);
+        else if (a.mesh.empty())
+            a.mesh = s;
+        else
+            usage_error("one mesh only (got " + a.mesh + " and " + s + ")");
+    }
+    if (have_omega && have_period) usage_error("give --omega or --period, not both");
+    if (!(a.omega > 0)) usage_error("--omega must be > 0");
+    if (!(a.submergence > 0)) usage_error("--submergence must be > 0 (depth below the surface)");
+    if (a.depth_set && !(a.depth > 0)) usage_error("--depth must be > 0");
+    if (a.strips < 2 || a.strips > 500) usage_error("--strips must be in [2, 500]");
+    if (a.mesh.empty() && a.config.empty()) usage_error("no MESH given");
+    return a;
+}
+
+nlohmann::json term_json(cplx z, double amplitude) {
+    return {{"amplitude", amplitude * std::abs(z)},
+            {"phase_deg", std::abs(z) > 0 ? std::arg(z) * 180 / kPi : 0.0}};
+}
+
+nlohmann::json modes_json(const TransferTerms &t, double amplitude) {
+    nlohmann::json modes = nlohmann::json::array();
+    for (int j = 0; j < 6; ++j)
+        modes.push_back({{"mode", kModes[j]},
+                         {"unit", j < 3 ? "N" : "N m"},
+                         {"froude_krylov", term_json(t.froude_krylov[j], amplitude)},
+                         {"diffraction", term_json(t.diffraction[j], amplitude)},
+                         {"fins", term_json(t.fins[j], amplitude)},
+                         {"total", term_json(t.total[j], amplitude)}});
+    return modes;
+}
+
+void print_table(const TransferTerms &t, double omega, double amplitude) {
+    std::printf("omega %.4g rad/s  k %.4g 1/m  omega_e %.4g rad/s  (amplitude, phase deg)\n", omega,
+                t.k, t.omega_e);
+    std::printf("%-6s %-5s %22s %22s %22s %22s\n", "mode", "unit", "froude_krylov", "diffraction",
+                "fins", "total");
+    for (int j = 0; j < 6; ++j) {
+        std::printf("%-6s %-5s", kModes[j], j < 3 ? "N" : "N m");
+        for (const ModeVector *v : {&t.froude_krylov, &t.diffraction, &t.fins, &t.total}) {
+            const cplx z = (*v)[j];
+            std::printf(" %12.5g %8.2f", amplitude * std::abs(z),
+                        std::abs(z) > 0 ? std::arg(z) * 180 / kPi : 0.0);
+        }
+        std::printf("\n");
+    }
+}
+
+int run(const Args &a) {
+    std::string config = "{}";
+    if (!a.config.empty()) {
+        std::ifstream in(a.config);
+        if (!in) throw undertow::Error(ENV_ERROR, a.config + ": cannot read the configuration");
+        std::stringstream ss;
+        ss << in.rdbuf();
+        config = ss.str();
+    }
+    undertow::Config cfg = undertow::Config::parse(config);
+    WavesSetup s = read_waves_config(cfg);
+    cfg.check_all_keys_used();
+    if (!a.mesh.empty()) s.mesh = a.mesh;
+    if (a.depth_set) s.water.depth = a.depth;
+    if (a.strips_set || a.config.empty()) s.strips = a.strips;
+    if (!a.coefficients.empty())
+        s.options.deep_free_surface = a.coefficients == "deep_free_surface";
+    const bool talk = !a.quiet && !a.json;
+    if (!a.quiet)
+        std::cerr << "mesh2forces: loading and slicing " << s.mesh << " into " << s.strips
+                  << " strips\n";
+    VehicleBody v = build_vehicle(s);
+    if (talk)
+        for (const auto &m : v.messages) std::cerr << "mesh2forces: " << m << "\n";
+
+    const double heading = a.heading_deg * kPi / 180;
+    std::vector<double> omegas;
+    if (a.sweep)
+        for (int i = 0; i < a.nw; ++i) omegas.push_back(a.w0 + (a.w1 - a.w0) * i / (a.nw - 1));
+    else
+        omegas.push_back(a.omega);
+    std::vector<std::pair<double, TransferTerms>> results;
+    const bool tty = isatty(2);
+    for (size_t i = 0; i < omegas.size(); ++i) {
+        results.push_back(
+            {omegas[i], v.model->transfer({omegas[i], heading, a.speed, a.submergence})});
+        if (!a.quiet && omegas.size() > 1) {
+            const size_t step = std::max<size_t>(1, omegas.size() / 10);
+            if (tty)
+                std::cerr << "\rmesh2forces: sweep " << i + 1 << "/" << omegas.size() << std::flush;
+            else if ((i + 1) % step == 0 || i + 1 == omegas.size())
+                std::cerr << "mesh2forces: sweep " << i + 1 << "/" << omegas.size() << "\n";
+        }
+    }
+    if (tty && !a.quiet && omegas.size() > 1) std::cerr << "\n";
+    double kmax = 0;
+    for (auto &r : results) kmax = std::max(kmax, r.second.k);
+    std::vector<std::string> warnings = body_warnings(*v.model, s.limits);
+    for (auto &w : coefficient_warnings(*v.model, s.options.deep_free_surface))
+        warnings.push_back(w);
+    for (auto &w : condition_warnings(*v.model, s.limits, a.submergence, kmax))
+        warnings.push_back(w);
+
+    std::vector<std::string> figures;
+#ifdef UNDERTOW_WITH_FIGURES
+    if (!a.figures.empty()) {
+        std::filesystem::create_directories(a.figures);
+        std::vector<undertow::mesh2forces::SweepPoint> sweep;
+        for (auto &r : results) sweep.push_back({r.first, r.second});
+        const std::string name = std::filesystem::path(s.mesh).filename().string();
+        for (auto &f : undertow::mesh2forces::transfer_figures(
+                 sweep, a.amplitude,
+                 name + ", heading " + std::to_string(static_cast<int>(a.heading_deg)) + " deg",
+                 a.figures))
+            figures.push_back(f);
+        figures.push_back(undertow::mesh2forces::strips_figure(v, name, a.figures));
+        figures.push_back(undertow::mesh2forces::section_figure(v, a.figures));
+        figures.push_back(undertow::mesh2forces::pressure_figure(s.water, a.amplitude, a.figures));
+    }
+#else
+    if (!a.figures.empty())
+        throw undertow::Error(ENV_ERROR, "built without figures (UNDERTOW_BUILD_FIGURES=OFF)");
+#endif
+
+    if (a.json) {
+        nlohmann::json j;
+        j["mesh"] = s.mesh;
+        j["condition"] = {{"amplitude_m", a.amplitude},
+                          {"heading_deg", a.heading_deg},
+                          {"water_depth_m", std::isfinite(s.water.depth)
+                                                ? nlohmann::json(s.water.depth)
+                                                : nlohmann::json("deep")},
+                          {"submergence_m", a.submergence},
+                          {"speed_m_s", a.speed},
+                          {"strips", s.strips}};
+        j["mesh_report"] = {
+            {"volume_m3", v.mesh_report.volume_m3},
+            {"wetted_area_m2", v.mesh_report.wetted_area_m2},
+            {"centre_of_buoyancy_m",
+             {v.mesh_report.centre_of_buoyancy.x(), v.mesh_report.centre_of_buoyancy.y(),
+              v.mesh_report.centre_of_buoyancy.z()}},
+            {"fins", v.model->fins().size()},
+            {"messages", v.messages}};
+        j["warnings"] = warnings;
+        if (a.sweep) {
+            j["sweep"] = nlohmann::json::array();
+            for (auto &r : results)
+                j["sweep"].push_back({{"omega_rad_s", r.first},
+                                      {"omega_e_rad_s", r.second.omega_e},
+                                      {"k_1_m", r.second.k},
+                                      {"modes", modes_json(r.second, a.amplitude)}});
+        } else {
+            j["omega_rad_s"] = results[0].first;
+            j["omega_e_rad_s"] = results[0].second.omega_e;
+            j["k_1_m"] = results[0].second.k;
+            j["modes"] = modes_json(results[0].second, a.amplitude);
+        }
+        j["figures"] = figures;
+        std::cout << j.dump(2) << "\n";
+    } else {
+        std::printf("%s: volume %.5g m^3, %zu strips, %zu fin(s); amplitude %g m, heading %g deg, "
+                    "submergence %g m, speed %g m/s, %s\n",
+                    s.mesh.c_str(), v.mesh_report.volume_m3, v.sliced.sections.size(),
+                    v.model->fins().size(), a.amplitude, a.heading_deg, a.submergence, a.speed,
+                    std::isfinite(s.water.depth)
+                        ? ("depth " + std::to_string(s.water.depth) + " m").c_str()
+                        : "deep water");
+        for (auto &r : results) print_table(r.second, r.first, a.amplitude);
+        for (auto &w : warnings) std::printf("warning: %s\n", w.c_str());
+        for (auto &f : figures) std::printf("figure: %s\n", f.c_str());
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+    const Args a = parse(argc, argv);
+    try {
+        return run(a);
+    } catch (const std::exception &e) {
+        std::cerr << "mesh2forces: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,191 @@
+#include "wave_figures.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "render/figure.hpp"
+#include "undertow/waves/linear_wave.hpp"
+
+namespace undertow::mesh2forces {
+
+namespace {
+
+using namespace undertow::render;
+constexpr double kPi = std::numbers::pi;
+const char *kModeNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+const char *kModeUnits[6] = {"N/m", "N/m", "N/m", "N m/m", "N m/m", "N m/m"};
+const Color kGreen{0.1f, 0.6f, 0.3f, 1};
+
+std::string fmt(double v, const char *f = "%.3g") {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+} // namespace
+
+std::vector<std::string> transfer_figures(const std::vector<SweepPoint> &sweep, double amplitude,
+                                          const std::string &title, const std::string &dir) {
+    std::vector<std::string> out;
+    if (sweep.size() < 2) return out;
+    for (int mode : {1, 2, 4, 5}) {
+        std::vector<double> w;
+        std::vector<double> amp[4], ph[4];
+        for (const auto &p : sweep) {
+            w.push_back(p.omega);
+            const waves::ModeVector *t[4] = {&p.terms.froude_krylov, &p.terms.diffraction,
+                                             &p.terms.fins, &p.terms.total};
+            for (int k = 0; k < 4; ++k) {
+                amp[k].push_back(amplitude * std::abs((*t[k])[mode]));
+                ph[k].push_back(std::abs((*t[k])[mode]) > 0 ? std::arg((*t[k])[mode]) * 180 / kPi
+                                                            : NAN);
+            }
+        }
+        double amax = 0;
+        for (auto &a : amp)
+            for (double x : a) amax = std::max(amax, x);
+        if (amax <= 0) amax = 1;
+        Canvas c(1000, 900);
+        c.clear(kWhite);
+        const Color colors[4] = {kBlue, kOrange, kGreen, kBlack};
+        const char *names[4] = {"Froude-Krylov", "diffraction", "fins", "total"};
+        Axes top(c, 120, 70, 940, 440, w.front(), w.back(), 0, amax * 1.08);
+        for (int k = 0; k < 4; ++k) top.line(w, amp[k], colors[k], k == 3 ? 2.6f : 1.8f);
+        top.frame("wave frequency omega [rad/s]",
+                  std::string(kModeNames[mode]) + " amplitude [" + kModeUnits[mode] + "]",
+                  title + ": " + kModeNames[mode]);
+        top.legend({{names[0], colors[0]},
+                    {names[1], colors[1]},
+                    {names[2], colors[2]},
+                    {names[3], colors[3]}});
+        Axes bottom(c, 120, 520, 940, 820, w.front(), w.back(), -180, 180);
+        for (int k = 0; k < 4; ++k) bottom.crosses(w, ph[k], colors[k], k == 3 ? 5.0 : 3.5);
+        bottom.frame("wave frequency omega [rad/s]", "phase lead over the crest [deg]", "");
+        const std::string path = dir + "/transfer_" + kModeNames[mode] + ".png";
+        c.save_png(path);
+        out.push_back(path);
+    }
+    return out;
+}
+
+std::string strips_figure(const waves::VehicleBody &v, const std::string &title,
+                          const std::string &dir) {
+    const auto &m = v.mesh;
+    const Eigen::Vector3d lo = m.min_corner(), hi = m.max_corner();
+    const double pad = 0.05 * (hi.x() - lo.x());
+    Canvas c(1200, 900);
+    c.clear(kWhite);
+    // Side (x, z) and plan (x, y) views of the mesh, strips as lines.
+    auto view = [&](double py0, double py1, int axis, const char *ylabel, const char *t) {
+        const double y0 = lo[axis] - pad, y1 = hi[axis] + pad;
+        Axes ax(c, 120, py0, 1140, py1, lo.x() - pad, hi.x() + pad, y0, y1);
+        std::vector<Point> tri;
+        for (const auto &f : m.faces)
+            for (int k = 0; k < 3; ++k)
+                tri.push_back({ax.px(m.vertices[f[k]].x()), ax.py(m.vertices[f[k]][axis])});
+        c.triangles(tri, Color{0.75f, 0.8f, 0.88f, 1});
+        std::vector<Point> lines;
+        for (const auto &s : v.sliced.sections) {
+            double a = 1e9, b = -1e9;
+            for (const auto &p : s.panels) {
+                const double u = axis == 2 ? p.a.y() : p.a.x();
+                a = std::min(a, u), b = std::max(b, u);
+            }
+            if (a > b) continue;
+            lines.push_back({ax.px(s.x), ax.py(a)});
+            lines.push_back({ax.px(s.x), ax.py(b)});
+        }
+        c.segments(lines, kBlue, 1.2f);
+        std::vector<double> fx, fy;
+        for (const auto &f : v.model->fins())
+            fx.push_back(f.position.x()), fy.push_back(f.position[axis]);
+        ax.crosses(fx, fy, kRed, 7);
+        ax.frame("body x (forward) [m]", ylabel, t);
+    };
+    view(60, 420, 2, "body z (up) [m]",
+         (title + ": " + std::to_string(v.sliced.sections.size()) +
+          " strips (blue), fins' lift points (red)")
+             .c_str());
+    view(490, 830, 1, "body y (left) [m]", "plan view");
+    const std::string path = dir + "/strips.png";
+    c.save_png(path);
+    return path;
+}
+
+std::string section_figure(const waves::VehicleBody &v, const std::string &dir) {
+    // The section with the most contours (through the fins, on the REMUS).
+    const waves::Section *best = &v.sliced.sections.front();
+    for (const auto &s : v.sliced.sections)
+        if (s.contours.size() > best->contours.size() ||
+            (s.contours.size() == best->contours.size() && s.area > best->area))
+            best = &s;
+    double r = 1e-9;
+    for (const auto &p : best->panels) r = std::max({r, std::fabs(p.a.x()), std::fabs(p.a.y())});
+    r *= 1.2;
+    Canvas c(1000, 1000);
+    c.clear(kWhite);
+    Axes ax(c, 130, 70, 930, 870, -r, r, -r, r);
+    std::vector<Point> tri;
+    for (const auto &k : best->contours)
+        for (size_t i = 0; i < k.points.size(); ++i) {
+            const auto &p = k.points[i], &q = k.points[(i + 1) % k.points.size()];
+            tri.push_back({ax.px(k.centroid.x()), ax.py(k.centroid.y())});
+            tri.push_back({ax.px(p.x()), ax.py(p.y())});
+            tri.push_back({ax.px(q.x()), ax.py(q.y())});
+        }
+    c.triangles(tri, Color{0.85f, 0.88f, 0.93f, 1});
+    for (const auto &k : best->contours) {
+        std::vector<double> ys, zs;
+        for (const auto &p : k.points) ys.push_back(p.x()), zs.push_back(p.y());
+        ys.push_back(k.points.front().x()), zs.push_back(k.points.front().y());
+        ax.line(ys, zs, k.appendage ? kOrange : kBlue, 2.0f);
+    }
+    std::vector<double> xs, ys, us, vs;
+    for (const auto &p : best->panels) {
+        const Eigen::Vector2d m = p.midpoint();
+        xs.push_back(m.x()), ys.push_back(m.y()), us.push_back(p.normal.x()),
+            vs.push_back(p.normal.y());
+    }
+    ax.arrows(xs, ys, us, vs, 0.08 * r, kRed);
+    ax.frame("body y (left) [m]", "body z (up) [m]",
+             "section at x = " + fmt(best->x, "%.3f") +
+                 " m: " + std::to_string(best->contours.size()) +
+                 " contours (hull blue, fins orange), outward normals (red)");
+    const std::string path = dir + "/section.png";
+    c.save_png(path);
+    return path;
+}
+
+std::string pressure_figure(const waves::Water &water, double amplitude, const std::string &dir) {
+    Canvas c(1000, 800);
+    c.clear(kWhite);
+    const double zmax = 30;
+    Axes ax(c, 130, 70, 760, 730, 0, water.density * water.gravity * amplitude * 1.05, -zmax, 0);
+    const Color colors[4] = {kBlue, kOrange, kGreen, kRed};
+    std::vector<std::pair<std::string, Color>> legend;
+    int i = 0;
+    for (double omega : {0.5, 1.0, 1.5, 2.5}) {
+        const auto w = waves::RegularWave::make(amplitude, omega, 0.0, water.depth);
+        std::vector<double> p, z;
+        for (int j = 0; j <= 300; ++j) {
+            const double zz = -zmax * j / 300.0;
+            z.push_back(zz);
+            p.push_back(water.density * water.gravity * amplitude * w.C(zz));
+        }
+        ax.line(p, z, colors[i], 2.0f);
+        legend.push_back(
+            {"omega " + fmt(omega) + " rad/s, lambda " + fmt(2 * kPi / w.k, "%.1f") + " m",
+             colors[i]});
+        ++i;
+    }
+    ax.frame("dynamic pressure amplitude rho g A C(z) [Pa]", "depth z [m]",
+             "pressure against submergence, A = " + fmt(amplitude) + " m, " +
+                 (std::isfinite(water.depth) ? "depth " + fmt(water.depth) + " m"
+                                             : std::string("deep water")));
+    ax.legend(legend);
+    const std::string path = dir + "/pressure_submergence.png";
+    c.save_png(path);
+    return path;
+}
+
+} // namespace undertow::mesh2forces

@@ -1,0 +1,27 @@
+// The figures of mesh2forces: transfer functions against frequency, the
+// mesh with its strips, one section's contour and normals, and dynamic
+// pressure against submergence (the seed's Figure 18, consistently labelled).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "undertow/waves/strip_model.hpp"
+#include "undertow/waves/vehicle_body.hpp"
+
+namespace undertow::mesh2forces {
+
+struct SweepPoint {
+    double omega;
+    waves::TransferTerms terms;
+};
+
+// Each writes one PNG and returns its path.
+std::vector<std::string> transfer_figures(const std::vector<SweepPoint> &sweep, double amplitude,
+                                          const std::string &title, const std::string &dir);
+std::string strips_figure(const waves::VehicleBody &v, const std::string &title,
+                          const std::string &dir);
+std::string section_figure(const waves::VehicleBody &v, const std::string &dir);
+std::string pressure_figure(const waves::Water &water, double amplitude, const std::string &dir);
+
+} // namespace undertow::mesh2forces
