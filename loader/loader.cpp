@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
+#include <list>
 #include <new>
 #include <string>
 #include <vector>
@@ -36,21 +37,69 @@ struct undertow_plugin {
 struct undertow_env {
     undertow_plugin *plugin;
     env_model *model;
+    uint64_t id; // never reused, unlike the address, so no message outlives its env
 };
 
 namespace {
 
-std::string &loader_error() {
-    thread_local std::string message;
-    return message;
+// The one error store: per thread, one message per env (id 0: the calls
+// that have no env yet). Both the loader's own failures and the plugin's
+// messages land here, so undertow_last_error never answers with a message
+// older than the call that failed. A list keeps each string where it is
+// while others come and go; the least recently failed env is forgotten
+// first once a thread has failed on many.
+constexpr size_t kErrorSlotsPerThread = 64;
+struct ErrorSlot {
+    uint64_t env_id;
+    std::string message;
+};
+std::list<ErrorSlot> &error_slots() {
+    thread_local std::list<ErrorSlot> slots;
+    return slots;
+}
+std::atomic<uint64_t> next_env_id{1};
+
+std::string &error_slot(uint64_t env_id) {
+    auto &slots = error_slots();
+    for (auto it = slots.begin(); it != slots.end(); ++it)
+        if (it->env_id == env_id) {
+            slots.splice(slots.begin(), slots, it);
+            return slots.front().message;
+        }
+    slots.push_front(ErrorSlot{env_id, {}});
+    if (slots.size() > kErrorSlotsPerThread) slots.pop_back();
+    return slots.front().message;
 }
 
-env_status fail(const std::string &msg) {
+const char *stored_error(uint64_t env_id) {
+    for (const ErrorSlot &slot : error_slots())
+        if (slot.env_id == env_id) return slot.message.c_str();
+    return "";
+}
+
+env_status fail(uint64_t env_id, env_status status, const std::string &msg) {
     try {
-        loader_error() = msg;
+        error_slot(env_id) = msg;
     } catch (...) {
     }
-    return ENV_ERROR;
+    return status;
+}
+env_status fail(const std::string &msg) { return fail(0, ENV_ERROR, msg); }
+env_status fail(const undertow_env *env, const std::string &msg) {
+    return fail(env ? env->id : 0, ENV_ERROR, msg);
+}
+
+// After a forwarded call: a status that is not OK keeps the plugin's message.
+env_status keep_plugin_message(const undertow_env *env, env_status st) {
+    if (st == ENV_OK) return st;
+    const char *m = nullptr;
+    try {
+        m = env->plugin->last_error(env->model);
+    } catch (...) {
+    }
+    return fail(env->id, st,
+                m && *m ? m
+                        : "the plugin gave status " + std::to_string(st) + " without a message");
 }
 
 void release(undertow_plugin *p) {
@@ -285,7 +334,7 @@ ENV_EXPORT env_status undertow_env_create(undertow_plugin *plugin, const char *c
                         : why);
     }
     try {
-        auto *e = new undertow_env{plugin, model};
+        auto *e = new undertow_env{plugin, model, next_env_id.fetch_add(1)};
         plugin->refs.fetch_add(1);
         *out = e;
     } catch (...) {
@@ -327,9 +376,9 @@ ENV_EXPORT env_status undertow_env_current_eval(undertow_env *env, double t, siz
                                                 const double *xyz, double *uvw) {
     if (!env) return fail("undertow_env_current_eval: env is NULL");
     try {
-        return env->plugin->current_eval(env->model, t, n, xyz, uvw);
+        return keep_plugin_message(env, env->plugin->current_eval(env->model, t, n, xyz, uvw));
     } catch (...) {
-        return fail("undertow_env_current_eval: the plugin threw an exception");
+        return fail(env, "undertow_env_current_eval: the plugin threw an exception");
     }
 }
 
@@ -337,12 +386,12 @@ ENV_EXPORT env_status undertow_env_current_gradient(undertow_env *env, double t,
                                                     const double *xyz, double *grad) {
     if (!env) return fail("undertow_env_current_gradient: env is NULL");
     if (!env->plugin->current_gradient)
-        return fail("undertow_env_current_gradient: plugin serves interface 1.0, which has no "
-                    "gradient");
+        return fail(env, "undertow_env_current_gradient: plugin serves interface 1.0, which has "
+                         "no gradient");
     try {
-        return env->plugin->current_gradient(env->model, t, n, xyz, grad);
+        return keep_plugin_message(env, env->plugin->current_gradient(env->model, t, n, xyz, grad));
     } catch (...) {
-        return fail("undertow_env_current_gradient: the plugin threw an exception");
+        return fail(env, "undertow_env_current_gradient: the plugin threw an exception");
     }
 }
 
@@ -351,13 +400,13 @@ ENV_EXPORT env_status undertow_env_current_gradient(undertow_env *env, double t,
 #define UNDERTOW_FORWARD_12(NAME, FIELD, ...)                                                      \
     if (!env) return fail(NAME ": env is NULL");                                                   \
     if (!env->plugin->FIELD)                                                                       \
-        return fail(NAME ": the plugin serves interface 1." +                                      \
-                    std::to_string(ENV_VERSION_MINOR(env->plugin->info.version)) +                 \
-                    ", which has no " #FIELD);                                                     \
+        return fail(env, NAME ": the plugin serves interface 1." +                                 \
+                             std::to_string(ENV_VERSION_MINOR(env->plugin->info.version)) +        \
+                             ", which has no " #FIELD);                                            \
     try {                                                                                          \
-        return env->plugin->FIELD(env->model, __VA_ARGS__);                                        \
+        return keep_plugin_message(env, env->plugin->FIELD(env->model, __VA_ARGS__));              \
     } catch (...) {                                                                                \
-        return fail(NAME ": the plugin threw an exception");                                       \
+        return fail(env, NAME ": the plugin threw an exception");                                  \
     }
 
 ENV_EXPORT env_status undertow_env_wave_kinematics(undertow_env *env, double t, size_t n,
@@ -384,20 +433,14 @@ ENV_EXPORT env_status undertow_env_wave_eval(undertow_env *env, double t,
                                              const env_body_state *body, double wrench[6]) {
     if (!env) return fail("undertow_env_wave_eval: env is NULL");
     try {
-        return env->plugin->wave_eval(env->model, t, body, wrench);
+        return keep_plugin_message(env, env->plugin->wave_eval(env->model, t, body, wrench));
     } catch (...) {
-        return fail("undertow_env_wave_eval: the plugin threw an exception");
+        return fail(env, "undertow_env_wave_eval: the plugin threw an exception");
     }
 }
 
 ENV_EXPORT const char *undertow_last_error(const undertow_env *env) {
-    if (!env) return loader_error().c_str();
-    try {
-        const char *m = env->plugin->last_error(env->model);
-        if (m && *m) return m;
-    } catch (...) {
-    }
-    return loader_error().c_str();
+    return stored_error(env ? env->id : 0);
 }
 
 } // extern "C"

@@ -77,9 +77,12 @@ ENV_EXPORT env_status undertow_env_wave_impulse_response(undertow_env *env, doub
                                                          double dt, size_t n,
                                                          double *added_mass_inf, double *kernel);
 
-/* Message of the calling thread's last failure on env, or, with env NULL,
- * of its last failed undertow_plugin_open / undertow_env_create /
- * undertow_env_open. Never NULL. */
+/* Message of the calling thread's last failed or warned call on env (the
+ * loader's own reason, or the plugin's message, whichever came last), or,
+ * with env NULL, of its last failed undertow_plugin_open /
+ * undertow_env_create / undertow_env_open. "" when there is none; never
+ * NULL. Valid until this thread's next call on the same env. A thread keeps
+ * the messages of the 64 envs it failed on most recently. */
 ENV_EXPORT const char *undertow_last_error(const undertow_env *env);
 
 #ifdef __cplusplus

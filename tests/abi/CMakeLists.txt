@@ -8,6 +8,7 @@ endfunction()
 undertow_bad_plugin(version_out_of_range)
 undertow_bad_plugin(throws_everywhere)
 undertow_bad_plugin(missing_symbol)
+undertow_bad_plugin(old_interface)
 
 undertow_add_gtest(abi_handshake_test handshake_test.cpp)
 target_link_libraries(abi_handshake_test PRIVATE undertow_headers ${CMAKE_DL_LIBS})

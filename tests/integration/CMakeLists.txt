@@ -1,6 +1,7 @@
 undertow_add_gtest(loader_test loader_test.cpp)
 target_link_libraries(loader_test PRIVATE undertow)
-add_dependencies(loader_test undertow_uniform version_out_of_range throws_everywhere missing_symbol)
+add_dependencies(loader_test undertow_uniform version_out_of_range throws_everywhere missing_symbol
+                 old_interface)
 
 undertow_add_gtest(uniform_plugin_test uniform_plugin_test.cpp)
 target_link_libraries(uniform_plugin_test PRIVATE undertow)

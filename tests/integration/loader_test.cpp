@@ -169,3 +169,28 @@ TEST(Loader, CreateFailurePassesThePluginMessageOn) {
               std::string::npos)
         << undertow_last_error(nullptr);
 }
+
+// One error store: the message is always that of the call that failed last on
+// this env, whether the loader or the plugin refused it, and envs keep theirs apart.
+TEST(Loader, LastErrorIsTheLatestFailureOnThatEnv) {
+    undertow_plugin *p = nullptr;
+    ASSERT_EQ(undertow_plugin_open(UNDERTOW_BAD_PLUGIN_DIR "/libold_interface.so", &p), ENV_OK)
+        << undertow_last_error(nullptr);
+    undertow_env *a = nullptr, *b = nullptr;
+    ASSERT_EQ(undertow_env_create(p, "{}", nullptr, &a), ENV_OK);
+    ASSERT_EQ(undertow_env_create(p, "{}", nullptr, &b), ENV_OK);
+    EXPECT_STREQ(undertow_last_error(a), "");
+    double xyz[3] = {0, 0, -1}, out[4];
+    EXPECT_EQ(undertow_env_current_eval(a, 0.0, 1, xyz, out), ENV_ERROR);
+    EXPECT_STREQ(undertow_last_error(a), "old plugin: no currents here");
+    EXPECT_EQ(undertow_env_current_gradient(a, 0.0, 1, xyz, out), ENV_ERROR);
+    EXPECT_NE(std::string(undertow_last_error(a)).find("interface 1.0"), std::string::npos)
+        << undertow_last_error(a);
+    EXPECT_STREQ(undertow_last_error(b), "");
+    EXPECT_EQ(undertow_env_current_eval(b, 0.0, 1, xyz, out), ENV_ERROR);
+    EXPECT_STREQ(undertow_last_error(b), "old plugin: no currents here");
+    EXPECT_NE(std::string(undertow_last_error(a)).find("interface 1.0"), std::string::npos);
+    undertow_env_destroy(a);
+    undertow_env_destroy(b);
+    undertow_plugin_close(p);
+}
