@@ -54,6 +54,26 @@ typedef int32_t env_status;
 #define ENV_ERROR 3   /* call failed; outputs untouched or NaN; model usable */
 #define ENV_FATAL 4   /* model unusable; only env_destroy is allowed */
 
+/* The name of a status ("ENV_OK" ... "ENV_FATAL"; "ENV_UNKNOWN_STATUS" for
+ * any other value), for log lines. Static storage, never NULL. Inline, so
+ * that it adds nothing to any library's symbols. */
+static inline const char *env_status_string(env_status status) {
+    switch (status) {
+    case ENV_OK:
+        return "ENV_OK";
+    case ENV_WARNING:
+        return "ENV_WARNING";
+    case ENV_DISCARD:
+        return "ENV_DISCARD";
+    case ENV_ERROR:
+        return "ENV_ERROR";
+    case ENV_FATAL:
+        return "ENV_FATAL";
+    default:
+        return "ENV_UNKNOWN_STATUS";
+    }
+}
+
 /* Capability bits reported in env_plugin_info.capabilities. */
 #define ENV_CAP_CURRENTS 0x1u         /* env_current_eval works (1.0) */
 #define ENV_CAP_WAVES 0x2u            /* env_wave_eval works (1.0) */
@@ -114,32 +134,40 @@ typedef struct env_body_state {
 
 /* ---- Entry points (interface 1.0) ------------------------------------- */
 
+/* Each signature is written once, as a function type, in the way of FMI 3:
+ * env_X_FN is the type of entry point env_X, and env_X_TYPE a pointer to it
+ * (what dlsym gives a host). */
+
 typedef struct env_model env_model; /* opaque, one per env_create */
 
 /* Negotiate the interface. Returns ENV_OK and fills info, or ENV_ERROR when
  * no version in [loader->min_version, loader->max_version] is served.
  * Thread-safe; no model needed. */
-ENV_EXPORT env_status env_get_info(const env_loader_info *loader, env_plugin_info *info);
-typedef env_status (*env_get_info_TYPE)(const env_loader_info *, env_plugin_info *);
+typedef env_status env_get_info_FN(const env_loader_info *loader, env_plugin_info *info);
+ENV_EXPORT env_get_info_FN env_get_info;
+typedef env_get_info_FN *env_get_info_TYPE;
 
 /* Build a model from a configuration: a JSON object, or an SDF <plugin>
  * element (a string whose first non-blank character is '<'). "{}" gives
  * every documented default. On failure *out_model is NULL and
  * env_last_error(NULL) tells why. Thread-safe. */
-ENV_EXPORT env_status env_create(const char *config, const env_host_callbacks *host,
+typedef env_status env_create_FN(const char *config, const env_host_callbacks *host,
                                  env_model **out_model);
-typedef env_status (*env_create_TYPE)(const char *, const env_host_callbacks *, env_model **);
+ENV_EXPORT env_create_FN env_create;
+typedef env_create_FN *env_create_TYPE;
 
 /* Free a model. NULL is a no-op. No other call on the model may be running. */
-ENV_EXPORT void env_destroy(env_model *model);
-typedef void (*env_destroy_TYPE)(env_model *);
+typedef void env_destroy_FN(env_model *model);
+ENV_EXPORT env_destroy_FN env_destroy;
+typedef env_destroy_FN *env_destroy_TYPE;
 
 /* The message of the calling thread's most recent failed or warned call on
  * model (model NULL: the calling thread's last env_create failure). Never
  * NULL; "" when there is none. Valid until this thread's next call on the
  * same model. */
-ENV_EXPORT const char *env_last_error(const env_model *model);
-typedef const char *(*env_last_error_TYPE)(const env_model *);
+typedef const char *env_last_error_FN(const env_model *model);
+ENV_EXPORT env_last_error_FN env_last_error;
+typedef env_last_error_FN *env_last_error_TYPE;
 
 /* Current velocity at n points.
  *   xyz: 3n doubles, interleaved x0 y0 z0 x1 ..., world ENU, m (borrowed).
@@ -149,27 +177,34 @@ typedef const char *(*env_last_error_TYPE)(const env_model *);
  * that point and ENV_DISCARD, the other points are evaluated. Non-finite t,
  * or |t| > 1e15 s, is ENV_ERROR. Safe to call from many threads on one model
  * at once. */
-ENV_EXPORT env_status env_current_eval(env_model *model, double t, size_t n, const double *xyz,
+typedef env_status env_current_eval_FN(env_model *model, double t, size_t n, const double *xyz,
                                        double *uvw);
-typedef env_status (*env_current_eval_TYPE)(env_model *, double, size_t, const double *, double *);
+ENV_EXPORT env_current_eval_FN env_current_eval;
+typedef env_current_eval_FN *env_current_eval_TYPE;
 
 /* Wave load on a body at time t.
+ *   body: the waves plugin reads position (all three), the heading (yaw)
+ *   taken from orientation, and the surge speed linear_velocity[0]; roll,
+ *   pitch, sway and heave velocities and angular_velocity are not read: the
+ *   load is that on the level body moving ahead (strip theory's captive
+ *   load; the body's own motion enters through env_wave_radiation).
  *   wrench: Fx Fy Fz Mx My Mz written in body FLU, N and N m, moments about
  *   the body origin.
  * Safe to call from many threads on one model at once. */
-ENV_EXPORT env_status env_wave_eval(env_model *model, double t, const env_body_state *body,
+typedef env_status env_wave_eval_FN(env_model *model, double t, const env_body_state *body,
                                     double wrench[6]);
-typedef env_status (*env_wave_eval_TYPE)(env_model *, double, const env_body_state *, double *);
+ENV_EXPORT env_wave_eval_FN env_wave_eval;
+typedef env_wave_eval_FN *env_wave_eval_TYPE;
 
 /* ---- Entry points added in interface 1.1 ------------------------------- */
 
 /* Horizontal velocity gradient at n points, analytic.
  *   grad: 4n doubles, caller-owned: du/dx du/dy dv/dx dv/dy per point, world
  *   ENU, 1/s. Same point rules as env_current_eval. Thread-safe. */
-ENV_EXPORT env_status env_current_gradient(env_model *model, double t, size_t n, const double *xyz,
+typedef env_status env_current_gradient_FN(env_model *model, double t, size_t n, const double *xyz,
                                            double *grad);
-typedef env_status (*env_current_gradient_TYPE)(env_model *, double, size_t, const double *,
-                                                double *);
+ENV_EXPORT env_current_gradient_FN env_current_gradient;
+typedef env_current_gradient_FN *env_current_gradient_TYPE;
 
 /* ---- Entry points added in interface 1.2 ------------------------------- */
 
@@ -178,10 +213,10 @@ typedef env_status (*env_current_gradient_TYPE)(env_model *, double, size_t, con
  *   xyz: 3n doubles, world ENU, m. vel, acc: 3n doubles each, caller-owned,
  *   world ENU, m/s and m/s². Points above the mean surface get the value at
  *   z = 0 (linear theory). Same point rules as env_current_eval. Thread-safe. */
-ENV_EXPORT env_status env_wave_kinematics(env_model *model, double t, size_t n, const double *xyz,
+typedef env_status env_wave_kinematics_FN(env_model *model, double t, size_t n, const double *xyz,
                                           double *vel, double *acc);
-typedef env_status (*env_wave_kinematics_TYPE)(env_model *, double, size_t, const double *,
-                                               double *, double *);
+ENV_EXPORT env_wave_kinematics_FN env_wave_kinematics;
+typedef env_wave_kinematics_FN *env_wave_kinematics_TYPE;
 
 /* One regular wave meeting the body, for the frequency-domain entry points.
  * The body is level, at rest in the waves but for its forward speed. */
@@ -213,28 +248,29 @@ typedef struct env_wave_condition {
  *   term is Re{X e^{i w_e t}} when the incident elevation at the body origin
  *   is cos(w_e t), w_e the encounter frequency: |X| is the amplitude and
  *   arg X the phase lead over the crest. Thread-safe. */
-ENV_EXPORT env_status env_wave_transfer(env_model *model, const env_wave_condition *condition,
+typedef env_status env_wave_transfer_FN(env_model *model, const env_wave_condition *condition,
                                         double *out);
-typedef env_status (*env_wave_transfer_TYPE)(env_model *, const env_wave_condition *, double *);
+ENV_EXPORT env_wave_transfer_FN env_wave_transfer;
+typedef env_wave_transfer_FN *env_wave_transfer_TYPE;
 
 /* Radiation: the load that the body's own oscillation causes,
  * F = -A(w_e) accel - B(w_e) vel, at the condition's encounter frequency.
  *   added_mass, damping: 36 doubles each, row-major 6 x 6 over the modes
  *   above (kg, kg m, kg m^2; kg/s, kg m/s, kg m^2/s). Thread-safe. */
-ENV_EXPORT env_status env_wave_radiation(env_model *model, const env_wave_condition *condition,
+typedef env_status env_wave_radiation_FN(env_model *model, const env_wave_condition *condition,
                                          double *added_mass, double *damping);
-typedef env_status (*env_wave_radiation_TYPE)(env_model *, const env_wave_condition *, double *,
-                                              double *);
+ENV_EXPORT env_wave_radiation_FN env_wave_radiation;
+typedef env_wave_radiation_FN *env_wave_radiation_TYPE;
 
 /* Cummins form for hosts that step in time, at zero speed:
  *   F(t) = -A_inf accel(t) - integral_0^t K(s) vel(t - s) ds.
  *   added_mass_inf: 36 doubles (row-major 6 x 6); kernel: 36 n doubles, K at
  *   t = i dt for i = 0 .. n-1 (kg/s^2 and the like). submergence in m > 0,
  *   dt in s > 0, n <= 1e6. Thread-safe. */
-ENV_EXPORT env_status env_wave_impulse_response(env_model *model, double submergence, double dt,
+typedef env_status env_wave_impulse_response_FN(env_model *model, double submergence, double dt,
                                                 size_t n, double *added_mass_inf, double *kernel);
-typedef env_status (*env_wave_impulse_response_TYPE)(env_model *, double, double, size_t, double *,
-                                                     double *);
+ENV_EXPORT env_wave_impulse_response_FN env_wave_impulse_response;
+typedef env_wave_impulse_response_FN *env_wave_impulse_response_TYPE;
 
 #ifdef __cplusplus
 }
