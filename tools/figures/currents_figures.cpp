@@ -51,6 +51,10 @@ void panel(Canvas &c, double px0, double py0, double size, const std::vector<dou
                 au.push_back(u[j * nx + i]), av.push_back(v[j * nx + i]);
             }
     ax.arrows(ax_, ay_, au, av, 4.0 * dx / 1000 / vmax, kWhite);
+    const auto ref = nice_ticks(0, vmax, 3);
+    const double ref_speed = ref.size() > 1 ? ref[1] : vmax;
+    ax.reference_arrow(ref_speed, 4.0 * dx / 1000 / vmax,
+                       tick_label(ref_speed, ref_speed / 10) + " m/s", kBlack);
     ax.frame("x (east) [km]", "y (north) [km]", title);
 }
 

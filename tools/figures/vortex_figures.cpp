@@ -85,7 +85,12 @@ nlohmann::json field_surface(const VortexFieldParams &p, const std::string &path
             ax_x.push_back(x0 + (x1 - x0) * (i + 0.5) / 28);
             ax_y.push_back(y0 + (y1 - y0) * (j + 0.5) / 28);
         }
-    ax.arrows(ax_x, ax_y, a.u, a.v, 0.8 * (x1 - x0) / 28 / std::max(1e-9, max_of(a.speed)), kWhite);
+    const double arrow_scale = 0.8 * (x1 - x0) / 28 / std::max(1e-9, max_of(a.speed));
+    ax.arrows(ax_x, ax_y, a.u, a.v, arrow_scale, kWhite);
+    const auto ref = nice_ticks(0, max_of(a.speed), 3);
+    const double ref_speed = ref.size() > 1 ? ref[1] : max_of(a.speed);
+    ax.reference_arrow(ref_speed, arrow_scale, tick_label(ref_speed, ref_speed / 10) + " m/s",
+                       kBlack);
     centres(ax, f, 0, 0.0);
     ax.frame("x (east) [m]", "y (north) [m]",
              "Current at the surface, t = 0 s, seed " + std::to_string(p.seed) + ", " +

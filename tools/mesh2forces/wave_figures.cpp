@@ -58,7 +58,9 @@ std::vector<std::string> transfer_figures(const std::vector<SweepPoint> &sweep, 
                     {names[1], colors[1]},
                     {names[2], colors[2]},
                     {names[3], colors[3]}});
-        Axes bottom(c, 120, 520, 940, 820, w.front(), w.back(), -180, 180);
+        // A little past ±180° so that a phase at the wrap is not hidden on the frame.
+        Axes bottom(c, 120, 520, 940, 820, w.front(), w.back(), -200, 200);
+        bottom.y_tick_step(90);
         for (int k = 0; k < 4; ++k) bottom.crosses(w, ph[k], colors[k], k == 3 ? 5.0 : 3.5);
         bottom.frame("wave frequency omega [rad/s]", "phase lead over the crest [deg]", "");
         const std::string path = dir + "/transfer_" + kModeNames[mode] + ".png";

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "render/figure.hpp"
 
@@ -36,6 +37,31 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     return out;
 }
 
+std::vector<double> ticks_every(double lo, double hi, double step) {
+    std::vector<double> out;
+    if (!(step > 0) || !(hi >= lo)) return {lo};
+    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
+        out.push_back(std::fabs(v) < 1e-12 * step ? 0.0 : v);
+    return out;
+}
+
+void break_at_gaps(std::vector<double> &xs, std::vector<std::vector<double> *> ys,
+                   double max_step) {
+    std::vector<double> x2;
+    std::vector<std::vector<double>> y2(ys.size());
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (size_t i = 0; i < xs.size(); ++i) {
+        if (i > 0 && xs[i] - xs[i - 1] > max_step) {
+            x2.push_back(nan);
+            for (auto &y : y2) y.push_back(nan);
+        }
+        x2.push_back(xs[i]);
+        for (size_t k = 0; k < ys.size(); ++k) y2[k].push_back((*ys[k])[i]);
+    }
+    xs = std::move(x2);
+    for (size_t k = 0; k < ys.size(); ++k) *ys[k] = std::move(y2[k]);
+}
+
 std::string tick_label(double v, double step) {
     int decimals = 0;
     while (decimals < 6 && std::fabs(step * std::pow(10.0, decimals) -
@@ -54,7 +80,8 @@ void Axes::frame(const std::string &xlabel, const std::string &ylabel, const std
     const double fs = 14.0;
     c_.polyline({{px0_, py0_}, {px1_, py0_}, {px1_, py1_}, {px0_, py1_}, {px0_, py0_}}, kBlack,
                 1.2f);
-    std::vector<double> xt = nice_ticks(x0_, x1_), yt = nice_ticks(y0_, y1_);
+    std::vector<double> xt = nice_ticks(x0_, x1_),
+                        yt = y_step_ > 0 ? ticks_every(y0_, y1_, y_step_) : nice_ticks(y0_, y1_);
     std::vector<Point> ticks;
     const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ys = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
     for (double v : xt) {
@@ -90,9 +117,16 @@ void Axes::heatmap(int nx, int ny, const std::vector<double> &values, double vmi
 void Axes::line(const std::vector<double> &xs, const std::vector<double> &ys, Color c,
                 float width) {
     std::vector<Point> pts;
-    for (size_t i = 0; i < xs.size(); ++i) pts.push_back({px(xs[i]), py(ys[i])});
     c_.clip(px0_, py0_, px1_, py1_);
-    c_.polyline(pts, c, width);
+    for (size_t i = 0; i <= xs.size(); ++i) {
+        if (i == xs.size() || !std::isfinite(xs[i]) || !std::isfinite(ys[i])) {
+            if (pts.size() > 1) c_.polyline(pts, c, width);
+            pts.clear();
+            continue;
+        }
+        pts.push_back({px(xs[i]), py(ys[i])});
+        note(pts.back().x, pts.back().y);
+    }
     c_.unclip();
 }
 
@@ -101,6 +135,7 @@ void Axes::crosses(const std::vector<double> &xs, const std::vector<double> &ys,
     std::vector<Point> seg;
     for (size_t i = 0; i < xs.size(); ++i) {
         const double X = px(xs[i]), Y = py(ys[i]);
+        note(X, Y);
         seg.insert(seg.end(), {{X - s, Y - s}, {X + s, Y + s}, {X - s, Y + s}, {X + s, Y - s}});
     }
     c_.clip(px0_, py0_, px1_, py1_);
@@ -129,13 +164,38 @@ void Axes::arrows(const std::vector<double> &xs, const std::vector<double> &ys,
     c_.unclip();
 }
 
+void Axes::note(double X, double Y) {
+    if (X >= px0_ && X <= px1_ && Y >= py0_ && Y <= py1_) drawn_.push_back({X, Y});
+}
+
+void Axes::reference_arrow(double value, double data_per_unit, const std::string &label, Color c) {
+    const double L = std::fabs(px(x0_ + value * data_per_unit) - px(x0_));
+    const double X0 = px0_ + 14, Y = py1_ - 16;
+    c_.fill_rect(px0_ + 4, Y - 16, X0 + L + 16 + c_.text_width(label, 13) + 8, py1_ - 4,
+                 {1, 1, 1, 0.85f});
+    const double h = std::min(7.0, 0.4 * L);
+    c_.segments({{X0, Y}, {X0 + L - h * 0.5, Y}}, c, 1.6f);
+    c_.triangles({{X0 + L, Y}, {X0 + L - h, Y - h * 0.45}, {X0 + L - h, Y + h * 0.45}}, c);
+    c_.text(X0 + L + 8, Y + 5, label, 13, kBlack);
+}
+
 void Axes::legend(const std::vector<std::pair<std::string, Color>> &entries) {
     const double fs = 13, row = 20;
     double w = 0;
     for (const auto &e : entries) w = std::max(w, c_.text_width(e.first, fs));
-    const double x0 = px1_ - w - 52, y0 = py0_ + 8;
-    c_.fill_rect(x0, y0, px1_ - 8, y0 + row * static_cast<double>(entries.size()) + 8,
-                 {1, 1, 1, 0.85f});
+    const double bw = w + 44, bh = row * static_cast<double>(entries.size()) + 8;
+    // The four corners, top right first; the one over the fewest points wins.
+    double x0 = px1_ - bw - 8, y0 = py0_ + 8;
+    size_t fewest = SIZE_MAX;
+    for (const auto &[cx, cy] :
+         {std::pair{px1_ - bw - 8, py0_ + 8}, std::pair{px0_ + 8, py0_ + 8},
+          std::pair{px1_ - bw - 8, py1_ - bh - 8}, std::pair{px0_ + 8, py1_ - bh - 8}}) {
+        size_t covered = 0;
+        for (const Point &p : drawn_)
+            covered += p.x >= cx - 4 && p.x <= cx + bw + 4 && p.y >= cy - 4 && p.y <= cy + bh + 4;
+        if (covered < fewest) fewest = covered, x0 = cx, y0 = cy;
+    }
+    c_.fill_rect(x0, y0, x0 + bw, y0 + bh, {1, 1, 1, 0.85f});
     for (size_t i = 0; i < entries.size(); ++i) {
         const double y = y0 + 14 + row * static_cast<double>(i);
         c_.segments({{x0 + 6, y - 4}, {x0 + 32, y - 4}}, entries[i].second, 3.0f);

@@ -72,8 +72,11 @@ class Axes {
     double py(double y) const { return py1_ - (y - y0_) / (y1_ - y0_) * (py1_ - py0_); }
 
     void frame(const std::string &xlabel, const std::string &ylabel, const std::string &title);
+    // Ticks every `step` on the y axis instead of the automatic ones (phases: 90).
+    void y_tick_step(double step) { y_step_ = step; }
     // values[j * nx + i] at cell (i, j), j = 0 at y0 (bottom).
     void heatmap(int nx, int ny, const std::vector<double> &values, double vmin, double vmax);
+    // A NaN in either coordinate breaks the line, so a gap stays a gap.
     void line(const std::vector<double> &xs, const std::vector<double> &ys, Color c,
               float width = 1.8f);
     void crosses(const std::vector<double> &xs, const std::vector<double> &ys, Color c,
@@ -81,11 +84,18 @@ class Axes {
     void arrows(const std::vector<double> &xs, const std::vector<double> &ys,
                 const std::vector<double> &us, const std::vector<double> &vs, double data_per_unit,
                 Color c);
+    // An arrow of `value` (in the data units the arrows were drawn in, with
+    // the same data_per_unit) and its label, in the bottom-left corner.
+    void reference_arrow(double value, double data_per_unit, const std::string &label, Color c);
+    // In the corner of the plot that covers the fewest of the points drawn so far.
     void legend(const std::vector<std::pair<std::string, Color>> &entries);
 
   private:
+    void note(double X, double Y); // a drawn point, in pixels, for the legend's placement
     Canvas &c_;
     double px0_, py0_, px1_, py1_, x0_, x1_, y0_, y1_;
+    double y_step_ = 0;
+    std::vector<Point> drawn_;
 };
 
 // A vertical colour bar with ticks and a label.
@@ -94,6 +104,12 @@ void colorbar(Canvas &c, double px0, double py0, double px1, double py1, double 
 
 // Round tick positions covering [lo, hi].
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+// Multiples of step within [lo, hi].
+std::vector<double> ticks_every(double lo, double hi, double step);
+
+// A copy of (xs, ys) with a NaN point wherever x jumps by more than max_step,
+// so that Axes::line does not join across a gap in a record.
+void break_at_gaps(std::vector<double> &xs, std::vector<std::vector<double> *> ys, double max_step);
 std::string tick_label(double v, double step);
 
 } // namespace undertow::render

@@ -1,0 +1,122 @@
+#include "currents/current_report.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "common/report_markdown.hpp"
+#ifdef UNDERTOW_DIAGNOSE_FIGURES
+#include "render/figure.hpp"
+#endif
+
+namespace undertow::diagnose {
+
+namespace {
+
+#ifdef UNDERTOW_DIAGNOSE_FIGURES
+// Per channel: the whole record, and six days from the start of the held-out part.
+void draw_channels(std::ostream &md, const std::string &dir, const CurrentRecord &rec,
+                   size_t n_train, const CurrentSeries &s) {
+    using namespace undertow::render;
+    const size_t n = rec.size();
+    for (int ch = 0; ch < 2; ++ch) {
+        // The whole record, and six days from the start of the held-out part.
+        Canvas c(1200, 1000);
+        c.clear(kWhite);
+        // A grid record has many positions per time: its figure is the
+        // mean over the positions at each time.
+        std::vector<double> times, meas, base, extd;
+        {
+            const auto &m0 = ch == 0 ? rec.u : rec.v;
+            const auto &b0 = ch == 0 ? s.base_u : s.base_v;
+            const auto &e0 = ch == 0 ? s.ext_u : s.ext_v;
+            size_t count = 0;
+            for (size_t i = 0; i < n; ++i) {
+                if (i == 0 || rec.t[i] != rec.t[i - 1]) {
+                    if (count > 1) {
+                        const double k = static_cast<double>(count);
+                        meas.back() /= k, base.back() /= k, extd.back() /= k;
+                    }
+                    times.push_back(rec.t[i]), meas.push_back(0), base.push_back(0),
+                        extd.push_back(0), count = 0;
+                }
+                meas.back() += m0[i], base.back() += b0[i], extd.back() += e0[i], ++count;
+            }
+            if (count > 1) {
+                const double k = static_cast<double>(count);
+                meas.back() /= k, base.back() /= k, extd.back() /= k;
+            }
+        }
+        const bool averaged = times.size() < n;
+        const size_t m = times.size();
+        double lo = 1e9, hi = -1e9;
+        for (size_t i = 0; i < m; ++i)
+            lo = std::min({lo, meas[i], extd[i]}), hi = std::max({hi, meas[i], extd[i]});
+        lo -= 0.05, hi += 0.05;
+        const double split = (rec.t[n_train] - rec.t.front()) / 86400;
+        const double days = (rec.t.back() - rec.t.front()) / 86400;
+        auto panel = [&](double py0, double py1, double d0, double d1, size_t stride,
+                         const std::string &title) {
+            Axes ax(c, 110, py0, 1160, py1, d0, d1, lo, hi);
+            std::vector<double> td, mm, b, x;
+            for (size_t i = 0; i < times.size(); i += stride) {
+                const double d = (times[i] - rec.t.front()) / 86400;
+                if (d < d0 || d > d1) continue;
+                td.push_back(d), mm.push_back(meas[i]), b.push_back(base[i]), x.push_back(extd[i]);
+            }
+            // A record's gaps (a mooring turned around, a month without data)
+            // stay gaps: no line joins samples more than ten typical steps apart.
+            if (td.size() > 2) {
+                std::vector<double> steps(td.size() - 1);
+                for (size_t i = 1; i < td.size(); ++i) steps[i - 1] = td[i] - td[i - 1];
+                std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+                break_at_gaps(td, {&mm, &b, &x}, 10 * steps[steps.size() / 2]);
+            }
+            ax.line(td, mm, kGrey, 1.4f);
+            ax.line(td, b, kOrange, 1.6f);
+            ax.line(td, x, kBlue, 1.6f);
+            if (split >= d0 && split <= d1) ax.line({split, split}, {lo, hi}, kRed, 2.0f);
+            ax.legend({{"measured", kGrey},
+                       {"baseline model", kOrange},
+                       {"extended model", kBlue},
+                       {"held-out from here", kRed}});
+            ax.frame("time since the first sample [days]",
+                     std::string(ch == 0 ? "u (east)" : "v (north)") +
+                         (averaged ? ", mean over the grid's cells [m/s]" : " [m/s]"),
+                     title);
+        };
+        panel(60, 440, 0, days, std::max<size_t>(1, m / 3000),
+              "measured against simulated, the whole record");
+        panel(560, 940, split, std::min(days, split + 6), 1,
+              "the held-out part (its first six days at most)");
+        const std::string f = dir + (ch == 0 ? "/diagnose_u.png" : "/diagnose_v.png");
+        c.save_png(f);
+        md << "\n![" << (ch == 0 ? "u" : "v") << "]("
+           << std::filesystem::path(f).filename().string() << ")\n";
+    }
+}
+#endif
+
+} // namespace
+
+std::string write_current_report(const std::string &dir, const CurrentRecord &rec,
+                                 const std::string &plugin, size_t n_train,
+                                 const nlohmann::json &out, const CurrentSeries &series) {
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "/report.md";
+    std::ofstream md(path);
+    const size_t n = rec.size();
+    md << "# undertow diagnose: " << rec.file << "\n\n"
+       << "Model: `" << plugin << "`; " << n << " samples, the last " << n - n_train
+       << " held out (from t = " << rec.t[n_train] << " s).\n\n";
+    write_rms_table(md, "held-out RMS vector error (m/s)", out, 6);
+    write_causes_markdown(md, out["causes"], out["extended_config"]);
+#ifdef UNDERTOW_DIAGNOSE_FIGURES
+    draw_channels(md, dir, rec, n_train, series);
+#else
+    (void)series;
+#endif
+    return path;
+}
+
+} // namespace undertow::diagnose

@@ -1,0 +1,169 @@
+#include "waves/wave_report.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "common/report_markdown.hpp"
+#include "waves/wave_error.hpp"
+#ifdef UNDERTOW_DIAGNOSE_FIGURES
+#include "render/figure.hpp"
+#endif
+
+namespace undertow::diagnose {
+
+namespace {
+
+#ifdef UNDERTOW_DIAGNOSE_FIGURES
+// Amplitude ratio and phase error against ω per mode, and for the mode the
+// baseline gets most wrong (and heave, the seed's) measured against simulated.
+void draw_wave_figures(std::ostream &md, const std::string &dir, const WaveRecord &rec,
+                       const nlohmann::json &out, const WaveSeries &s) {
+    using namespace undertow::render;
+    const size_t n = rec.rows.size();
+    const auto &fb = out["baseline"]["against_frequency"];
+    const auto &fa = out["extended_against_frequency"];
+    const Color mode_colors[6] = {kGrey, viridis(0.75), kBlue, viridis(0.0), kOrange, kRed};
+    double wmin = 1e9, wmax = 0;
+    for (const auto &m : rec.rows) wmin = std::min(wmin, m.omega), wmax = std::max(wmax, m.omega);
+    const double pad = 0.05 * std::max(wmax - wmin, 0.1);
+    {
+        // Amplitude ratio and phase error against ω, baseline and extended.
+        Canvas c(1300, 1000);
+        c.clear(kWhite);
+        for (int panel = 0; panel < 2; ++panel) {
+            const char *key = panel == 0 ? "amplitude_ratio" : "phase_error_deg";
+            double lo = panel == 0 ? 1.0 : 0.0, hi = lo;
+            for (const auto *f : {&fb, &fa})
+                for (const auto &[mode, list] : f->items())
+                    for (const auto &e : list)
+                        lo = std::min(lo, e[key].get<double>()),
+                        hi = std::max(hi, e[key].get<double>());
+            const double span = std::max(hi - lo, panel == 0 ? 0.1 : 5.0);
+            lo -= 0.08 * span, hi += 0.08 * span;
+            Axes ax(c, 120, 60 + panel * 480, 1260, 440 + panel * 480, wmin - pad, wmax + pad, lo,
+                    hi);
+            // Phases of a wide spread read best on quarter turns.
+            if (panel == 1 && hi - lo > 180) ax.y_tick_step(90);
+            std::vector<std::pair<std::string, Color>> legend;
+            for (const auto &[mode, list] : fb.items()) {
+                int j = 0;
+                while (kWaveModes[j] != mode) ++j;
+                std::vector<double> xs, yb, ya;
+                for (const auto &e : list) xs.push_back(e["omega_rad_s"]), yb.push_back(e[key]);
+                for (const auto &e : fa[mode]) ya.push_back(e[key]);
+                ax.crosses(xs, yb, mode_colors[j], 5);
+                if (ya.size() == xs.size()) ax.line(xs, ya, mode_colors[j], 2.0f);
+                legend.push_back({mode, mode_colors[j]});
+            }
+            const double ideal = panel == 0 ? 1.0 : 0.0;
+            ax.line({wmin - pad, wmax + pad}, {ideal, ideal}, kBlack, 1.0f);
+            legend.push_back({"crosses: baseline, lines: extended", kBlack});
+            ax.legend(legend);
+            ax.frame("wave frequency omega [rad/s]",
+                     panel == 0 ? "simulated / measured amplitude"
+                                : "phase error, simulated - measured [deg]",
+                     panel == 0 ? "amplitude ratio per mode against frequency"
+                                : "phase error per mode against frequency");
+        }
+        c.save_png(dir + "/diagnose_waves_ratio_phase.png");
+        md << "\n![amplitude ratio and phase error](diagnose_waves_ratio_phase.png)\n";
+    }
+    // Per mode, measured against simulated and the residual: the mode
+    // the baseline gets most wrong, and heave, the seed's.
+    std::vector<int> shown;
+    {
+        double worst = -1;
+        int worst_mode = -1;
+        for (const auto &[name, b] : out["baseline"]["by_channel"].items()) {
+            int j = 0;
+            while (kWaveModes[j] != name) ++j;
+            double se = 0, mm = 0;
+            for (size_t r = 0; r < n; ++r)
+                if (rec.rows[r].mode == j && s.weight[r] > 0)
+                    se += std::norm(rec.rows[r].load - s.base[r]),
+                        mm += std::norm(rec.rows[r].load);
+            if (mm > 0 && se / mm > worst) worst = se / mm, worst_mode = j;
+        }
+        if (worst_mode >= 0) shown.push_back(worst_mode);
+        if (worst_mode != 2 && out["baseline"]["by_channel"].contains("heave")) shown.push_back(2);
+    }
+    for (const int mode : shown) {
+        std::vector<double> xs, meas, sb, sa, rb, ra;
+        double hi = 0, rhi = 0;
+        for (size_t r = 0; r < n; ++r) {
+            if (rec.rows[r].mode != mode) continue;
+            const double a = rec.rows[r].wave_amplitude;
+            xs.push_back(rec.rows[r].omega);
+            meas.push_back(std::abs(rec.rows[r].load) / a);
+            sb.push_back(std::abs(s.base[r]) / a), sa.push_back(std::abs(s.after[r]) / a);
+            rb.push_back(std::abs(rec.rows[r].load - s.base[r]) / a);
+            ra.push_back(std::abs(rec.rows[r].load - s.after[r]) / a);
+            hi = std::max({hi, meas.back(), sb.back(), sa.back()});
+            rhi = std::max({rhi, rb.back(), ra.back()});
+        }
+        Canvas c(1300, 1000);
+        c.clear(kWhite);
+        const std::string unit = std::string(kWaveUnits[mode]) + "/m";
+        Axes top(c, 120, 60, 1260, 440, wmin - pad, wmax + pad, 0, 1.1 * std::max(hi, 1e-12));
+        top.crosses(xs, meas, kGrey, 8);
+        top.crosses(xs, sb, kOrange, 4);
+        top.crosses(xs, sa, kBlue, 4);
+        top.legend({{"measured", kGrey}, {"baseline model", kOrange}, {"extended model", kBlue}});
+        top.frame("wave frequency omega [rad/s]",
+                  std::string(kWaveModes[mode]) + " load per wave amplitude [" + unit + "]",
+                  "measured against simulated, every condition");
+        Axes bottom(c, 120, 540, 1260, 920, wmin - pad, wmax + pad, 0, 1.1 * std::max(rhi, 1e-12));
+        bottom.crosses(xs, rb, kOrange, 5);
+        bottom.crosses(xs, ra, kBlue, 5);
+        bottom.legend(
+            {{"residual of the baseline", kOrange}, {"residual of the extended model", kBlue}});
+        bottom.frame("wave frequency omega [rad/s]", "|measured - simulated| [" + unit + "]",
+                     "the residual, before and after");
+        const std::string f = std::string("diagnose_waves_") + kWaveModes[mode] + ".png";
+        c.save_png(dir + "/" + f);
+        md << "\n![" << kWaveModes[mode] << "](" << f << ")\n";
+    }
+}
+#endif
+
+} // namespace
+
+std::string write_wave_report(const std::string &dir, const WaveRecord &rec,
+                              const nlohmann::json &out, const WaveSeries &series) {
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "/report.md";
+    std::ofstream md(path);
+    const size_t n = rec.rows.size();
+    const size_t n_held = out["data"]["heldout"].get<size_t>();
+    md << "# undertow diagnose: " << rec.file << "\n\n"
+       << "Model: `waves`; " << n << " measurements ("
+       << (rec.time_series ? "fitted from a time series" : "a frequency table") << "), " << n_held
+       << " held out (" << out["data"]["split"].get<std::string>() << ").\n"
+       << "Errors are relative: each mode's complex error over its RMS measured load.\n\n";
+    write_rms_table(md, "held-out relative RMS", out, 4);
+    md << "## Per mode, held out\n\n| mode | baseline RMS | amplitude ratio | phase error "
+          "(deg) | extended RMS | amplitude ratio | phase error (deg) "
+          "|\n|---|---|---|---|---|---|---|\n";
+    for (const auto &[mode, b] : out["heldout_before"]["by_channel"].items()) {
+        const auto &a = out["heldout_after"]["by_channel"][mode];
+        md << "| " << mode << " | " << b["rms"].get<double>() << " " << b["unit"].get<std::string>()
+           << " | " << fixed(b["amplitude_ratio"]) << " | " << fixed(b["phase_error_deg"], 1)
+           << " | " << a["rms"].get<double>() << " " << a["unit"].get<std::string>() << " | "
+           << fixed(a["amplitude_ratio"]) << " | " << fixed(a["phase_error_deg"], 1) << " |\n";
+    }
+    const auto &ph = out["residual"]["phase_against_incident"];
+    md << "\nThe baseline's residual is "
+       << fixed(100 * ph["acceleration_fraction"].get<double>(), 0)
+       << " % in phase with the incident acceleration and "
+       << fixed(100 * ph["velocity_fraction"].get<double>(), 0) << " % with the velocity.\n\n";
+    write_causes_markdown(md, out["causes"], out["extended_config"]);
+#ifdef UNDERTOW_DIAGNOSE_FIGURES
+    draw_wave_figures(md, dir, rec, out, series);
+#else
+    (void)series;
+#endif
+    return path;
+}
+
+} // namespace undertow::diagnose

@@ -1,0 +1,25 @@
+// report.md and its figures for a wave-load diagnosis: the held-out error
+// from the baseline through each cause to the extended model, per mode, the
+// residual's phase, the causes and the extended configuration, with figures
+// of the amplitude ratio and phase error against frequency.
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "records/wave_record.hpp"
+
+namespace undertow::diagnose {
+
+struct WaveSeries {
+    std::vector<std::complex<double>> base, after; // per row, the baseline's and extended load
+    std::vector<double> weight;                    // per row, 0 for a channel left out
+};
+
+std::string write_wave_report(const std::string &dir, const WaveRecord &rec,
+                              const nlohmann::json &out, const WaveSeries &series);
+
+} // namespace undertow::diagnose
