@@ -18,3 +18,14 @@ if(UNDERTOW_BUILD_TESTS)
            COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank2.csv --omegas 1 --headings 90 --speeds 0 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data cli_tank2.csv")
   set_tests_properties(cli_diagnose_refuses_wave_data_for_a_current_model PROPERTIES WILL_FAIL TRUE)
 endif()
+if(UNDERTOW_BUILD_TESTS)
+  # Text mode gives a NaN's reason, as --json's "message" does.
+  add_test(NAME cli_eval_text_says_why_a_point_is_nan
+           COMMAND undertow_cli eval uniform --at nan,0,-1 --at 0,0,-1)
+  set_tests_properties(cli_eval_text_says_why_a_point_is_nan PROPERTIES
+                       PASS_REGULAR_EXPRESSION "DISCARD: .*non-finite")
+  # info names the interface 1.2 capabilities.
+  add_test(NAME cli_info_waves_lists_its_capabilities COMMAND undertow_cli info waves)
+  set_tests_properties(cli_info_waves_lists_its_capabilities PROPERTIES
+                       PASS_REGULAR_EXPRESSION "wave-kinematics wave-transfer wave-radiation wave-impulse-response")
+endif()

@@ -55,28 +55,14 @@ struct Env {
     ~Env() { undertow_env_destroy(env); }
 };
 
-std::string status_name(env_status s) {
-    switch (s) {
-    case ENV_OK:
-        return "OK";
-    case ENV_WARNING:
-        return "WARNING";
-    case ENV_DISCARD:
-        return "DISCARD";
-    case ENV_ERROR:
-        return "ERROR";
-    case ENV_FATAL:
-        return "FATAL";
-    default:
-        return "status " + std::to_string(s);
-    }
-}
 
 std::string capabilities(uint32_t c) {
     std::string s;
     if (c & ENV_CAP_CURRENTS) s += "currents ";
     if (c & ENV_CAP_CURRENT_GRADIENT) s += "current-gradient ";
     if (c & ENV_CAP_WAVES) s += "waves ";
+    if (c & ENV_CAP_WAVE_KINEMATICS) s += "wave-kinematics ";
+    if (c & ENV_CAP_WAVE_TRANSFER) s += "wave-transfer wave-radiation wave-impulse-response ";
     if (!s.empty()) s.pop_back();
     return s;
 }
@@ -140,7 +126,7 @@ int evaluate(const std::string &plugin, const std::string &config, double t,
     const env_plugin_info *info = undertow_plugin_get_info(undertow_env_plugin(e.env));
     out = {{"plugin", info->plugin_id},
            {"t_s", t},
-           {"status", status_name(st)},
+           {"status", std::string(env_status_string(st)).substr(4)},
            {"points", nlohmann::json::array()}};
     if (st != ENV_OK) out["message"] = undertow_last_error(e.env);
     for (size_t i = 0; i < n; ++i) {
@@ -164,6 +150,10 @@ void print_table(const nlohmann::json &r) {
                     p["uvw_m_s"][1].get<double>(), p["uvw_m_s"][2].get<double>(),
                     p["speed_m_s"].get<double>());
     }
+    // A NaN above has its reason here, as in --json's "message".
+    if (r.contains("message"))
+        std::printf("  %s: %s\n", r["status"].get<std::string>().c_str(),
+                    r["message"].get<std::string>().c_str());
 }
 
 int cmd_demo(bool json) {

@@ -11,6 +11,18 @@ pub const ENV_DISCARD: env_status = 2;
 pub const ENV_ERROR: env_status = 3;
 pub const ENV_FATAL: env_status = 4;
 
+/// The name of a status, as env.h's inline env_status_string.
+pub fn env_status_string(status: env_status) -> &'static str {
+    match status {
+        ENV_OK => "ENV_OK",
+        ENV_WARNING => "ENV_WARNING",
+        ENV_DISCARD => "ENV_DISCARD",
+        ENV_ERROR => "ENV_ERROR",
+        ENV_FATAL => "ENV_FATAL",
+        _ => "ENV_UNKNOWN_STATUS",
+    }
+}
+
 pub const ENV_CAP_CURRENTS: u32 = 0x1;
 pub const ENV_CAP_WAVES: u32 = 0x2;
 pub const ENV_CAP_CURRENT_GRADIENT: u32 = 0x4;
@@ -147,6 +159,12 @@ mod layout {
         assert_eq!(offset_of!(env_wave_condition, heading), 16);
         assert_eq!(offset_of!(env_wave_condition, speed), 24);
         assert_eq!(offset_of!(env_wave_condition, submergence), 32);
+    }
+
+    #[test]
+    fn status_names() {
+        assert_eq!(env_status_string(ENV_DISCARD), "ENV_DISCARD");
+        assert_eq!(env_status_string(17), "ENV_UNKNOWN_STATUS");
     }
 
     #[test]

@@ -23,7 +23,7 @@ pub struct Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} (status {})", self.message, self.status)
+        write!(f, "{} ({})", self.message, sys::env_status_string(self.status))
     }
 }
 
@@ -49,6 +49,61 @@ struct Api {
     current: sys::env_current_eval_TYPE,
     gradient: Option<sys::env_current_gradient_TYPE>,
     wave: sys::env_wave_eval_TYPE,
+    v12: Option<Api12>,
+}
+
+// The interface 1.2 entry points, all or none.
+struct Api12 {
+    kinematics: sys::env_wave_kinematics_TYPE,
+    transfer: sys::env_wave_transfer_TYPE,
+    radiation: sys::env_wave_radiation_TYPE,
+    impulse_response: sys::env_wave_impulse_response_TYPE,
+}
+
+/// One regular wave meeting a level body, as `env_wave_condition`: omega the
+/// absolute frequency (rad/s), heading from body +x about +z (rad: 0
+/// following seas, pi head seas), speed along body +x (m/s), submergence of
+/// the body origin below the mean surface (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveCondition {
+    pub omega: f64,
+    pub heading: f64,
+    pub speed: f64,
+    pub submergence: f64,
+}
+
+impl WaveCondition {
+    fn raw(&self) -> sys::env_wave_condition {
+        sys::env_wave_condition {
+            struct_size: std::mem::size_of::<sys::env_wave_condition>() as u32,
+            reserved0: 0,
+            omega: self.omega,
+            heading: self.heading,
+            speed: self.speed,
+            submergence: self.submergence,
+        }
+    }
+}
+
+/// Complex transfer functions per metre of wave amplitude, by term
+/// (`sys::ENV_WAVE_TERM_*`) and mode (surge .. yaw, body FLU, N and N m):
+/// `[term][mode] = (re, im)`; the load is Re{X e^{i w_e t}} for an
+/// elevation cos(w_e t) at the body origin.
+pub type Transfer = [[(f64, f64); 6]; 4];
+
+/// Radiation coefficients, row-major 6 x 6 over the modes: added mass
+/// (kg, kg m, kg m^2) and damping (kg/s, kg m/s, kg m^2/s).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Radiation {
+    pub added_mass: [[f64; 6]; 6],
+    pub damping: [[f64; 6]; 6],
+}
+
+/// The Cummins form: A(inf) and the kernel K at t = i dt (6 x 6 each).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImpulseResponse {
+    pub added_mass_inf: [[f64; 6]; 6],
+    pub kernel: Vec<[[f64; 6]; 6]>,
 }
 
 /// A plugin library, opened and handshaken.
@@ -111,12 +166,22 @@ impl Plugin {
             } else {
                 None
             };
+            let v12 = if info.version >= sys::env_make_version(1, 2) {
+                Some(Api12 {
+                    kinematics: sym!(b"env_wave_kinematics\0", sys::env_wave_kinematics_TYPE),
+                    transfer: sym!(b"env_wave_transfer\0", sys::env_wave_transfer_TYPE),
+                    radiation: sym!(b"env_wave_radiation\0", sys::env_wave_radiation_TYPE),
+                    impulse_response: sym!(b"env_wave_impulse_response\0", sys::env_wave_impulse_response_TYPE),
+                })
+            } else {
+                None
+            };
             Ok(Plugin {
                 id: text(info.plugin_id),
                 version: text(info.plugin_version),
                 interface: info.version,
                 capabilities: info.capabilities,
-                api: Arc::new(Api { _lib: lib, create, destroy, last_error, current, gradient, wave }),
+                api: Arc::new(Api { _lib: lib, create, destroy, last_error, current, gradient, wave, v12 }),
             })
         }
     }
@@ -219,6 +284,61 @@ impl Model {
         let mut w = [0.0; 6];
         let st = unsafe { (self.api.wave)(self.raw, t, &b, w.as_mut_ptr()) };
         self.check(st).map(|_| w)
+    }
+}
+
+impl Model {
+    fn v12(&self, what: &str) -> Result<&Api12> {
+        self.api.v12.as_ref().ok_or_else(|| Error {
+            status: sys::ENV_ERROR,
+            message: format!("the plugin serves an interface older than 1.2, which has no {}", what),
+        })
+    }
+
+    /// Incident wave orbital velocity and acceleration (world ENU, m/s and
+    /// m/s^2) at points (world ENU, m).
+    pub fn wave_kinematics(&self, t: f64, points: &[[f64; 3]]) -> Result<(Vec<[f64; 3]>, Vec<[f64; 3]>, Outcome)> {
+        let f = self.v12("wave kinematics")?.kinematics;
+        let mut vel = vec![[0.0; 3]; points.len()];
+        let mut acc = vec![[0.0; 3]; points.len()];
+        let st = unsafe {
+            f(self.raw, t, points.len(), points.as_ptr() as *const f64, vel.as_mut_ptr() as *mut f64,
+              acc.as_mut_ptr() as *mut f64)
+        };
+        self.check(st).map(|o| (vel, acc, o))
+    }
+
+    /// Every term's transfer function at one regular wave.
+    pub fn wave_transfer(&self, c: &WaveCondition) -> Result<(Transfer, Outcome)> {
+        let f = self.v12("wave transfer")?.transfer;
+        let mut raw = [0.0f64; 48];
+        let st = unsafe { f(self.raw, &c.raw(), raw.as_mut_ptr()) };
+        let o = self.check(st)?;
+        let mut out: Transfer = [[(0.0, 0.0); 6]; 4];
+        for (term, row) in out.iter_mut().enumerate() {
+            for (mode, x) in row.iter_mut().enumerate() {
+                *x = (raw[(term * 6 + mode) * 2], raw[(term * 6 + mode) * 2 + 1]);
+            }
+        }
+        Ok((out, o))
+    }
+
+    /// Added mass and damping at the condition's encounter frequency.
+    pub fn wave_radiation(&self, c: &WaveCondition) -> Result<Radiation> {
+        let f = self.v12("wave radiation")?.radiation;
+        let mut a = [[0.0f64; 6]; 6];
+        let mut b = [[0.0f64; 6]; 6];
+        let st = unsafe { f(self.raw, &c.raw(), a.as_mut_ptr() as *mut f64, b.as_mut_ptr() as *mut f64) };
+        self.check(st).map(|_| Radiation { added_mass: a, damping: b })
+    }
+
+    /// A(inf) and n samples of the Cummins kernel, dt s apart, at zero speed.
+    pub fn wave_impulse_response(&self, submergence: f64, dt: f64, n: usize) -> Result<ImpulseResponse> {
+        let f = self.v12("wave impulse response")?.impulse_response;
+        let mut a = [[0.0f64; 6]; 6];
+        let mut k = vec![[[0.0f64; 6]; 6]; n];
+        let st = unsafe { f(self.raw, submergence, dt, n, a.as_mut_ptr() as *mut f64, k.as_mut_ptr() as *mut f64) };
+        self.check(st).map(|_| ImpulseResponse { added_mass_inf: a, kernel: k })
     }
 }
 

@@ -1,6 +1,6 @@
 use std::sync::{Arc, Mutex};
 
-use undertow::{plugin_path, Outcome, Plugin};
+use undertow::{plugin_path, Outcome, Plugin, WaveCondition};
 
 #[test]
 fn uniform_returns_its_vector_and_discards_bad_points() {
@@ -56,4 +56,31 @@ fn a_model_is_shared_across_threads() {
     for h in handles {
         assert_eq!(h.join().unwrap(), reference);
     }
+}
+
+#[test]
+fn wave_calls_of_interface_1_2() {
+    let p = Plugin::open(plugin_path("waves")).unwrap();
+    let m = p.create(r#"{"strips": 20}"#).unwrap();
+    let c = WaveCondition { omega: 1.5, heading: std::f64::consts::FRAC_PI_2, speed: 0.0, submergence: 2.0 };
+    let (x, _) = m.wave_transfer(&c).unwrap();
+    let total = x[undertow_sys::ENV_WAVE_TERM_TOTAL];
+    // The total is the sum of the terms, mode by mode.
+    for mode in 0..6 {
+        let sum: f64 = (0..3).map(|t| x[t][mode].0).sum();
+        assert!((sum - total[mode].0).abs() <= 1e-9 * (1.0 + total[mode].0.abs()));
+    }
+    assert!(total[1].0.hypot(total[1].1) > 0.0, "beam seas push sideways");
+    let r = m.wave_radiation(&c).unwrap();
+    assert!(r.added_mass[2][2] > 0.0 && r.damping[2][2] >= 0.0);
+    let h = m.wave_impulse_response(2.0, 0.1, 16).unwrap();
+    assert_eq!(h.kernel.len(), 16);
+    assert!(h.added_mass_inf[2][2] > 0.0);
+    let (v, a, _) = m.wave_kinematics(0.0, &[[0.0, 0.0, -2.0]]).unwrap();
+    assert!(v[0].iter().chain(a[0].iter()).all(|x| x.is_finite()));
+    let bad = WaveCondition { submergence: -1.0, ..c };
+    assert!(m.wave_transfer(&bad).is_err());
+    // A plugin without waves says so with its message.
+    let u = Plugin::open(plugin_path("uniform")).unwrap().create("{}").unwrap();
+    assert!(u.wave_transfer(&c).is_err());
 }
