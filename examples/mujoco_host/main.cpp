@@ -263,6 +263,7 @@ nlohmann::json waves(const std::string &mesh, const std::string &out, bool &ok, 
     Run runs[2];
     double zmin[2] = {1e9, 1e9}, zmax[2] = {-1e9, -1e9}, pmin[2] = {1e9, 1e9},
            pmax[2] = {-1e9, -1e9};
+    double held_depth[2] = {0, 0}; // mean depth of the origin over the last two periods, m
     for (int r = 0; r < 2; ++r) {
         HostOptions o;
         o.waves_config = wave_cfg;
@@ -272,20 +273,33 @@ nlohmann::json waves(const std::string &mesh, const std::string &out, bool &ok, 
         o.mjcf_out = out + "/remus100.xml";
         MujocoHost h(o);
         const double M = h.params().mass + h.folded().translational;
-        const double W = 2 * std::numbers::pi / 40.0; // a soft mooring: 40 s period
-        // Held at 3 m: soft springs on the origin's position, the rotations free.
+        // Held at 3 m: springs on the origin's position with integral action
+        // in depth, the rotations free. The loads of second order that a
+        // pitching body's body-frame damping makes (surge damping turned by
+        // the pitch, a few newtons on the mean) would otherwise pull it down
+        // by tens of centimetres on any spring soft enough not to stiffen the
+        // heave response: the integral takes that mean, the spring's 15 s
+        // period stays far from the wave's 2.9 s.
+        const double W = 2 * std::numbers::pi / 15.0;
+        const double wt =
+            h.params().mass * h.params().g - h.params().rho * h.params().g * h.params().volume;
+        double depth_integral = 0, last_t = 0; // m s
         auto moor = [&](size_t, const BodyKinematics &k) {
             const Eigen::Vector3d v = k.orientation.toRotationMatrix() * k.velocity;
             const Eigen::Vector3d d = k.position - Eigen::Vector3d(0, 0, -3);
-            const double wt =
-                h.params().mass * h.params().g - h.params().rho * h.params().g * h.params().volume;
+            depth_integral += d.z() * (h.time() - last_t);
+            last_t = h.time();
+            const double Wi = W / 3; // the integral's rate, below the spring's
             return std::array<double, 6>{-M * W * W * d.x() - 2 * M * W * v.x(),
                                          -M * W * W * d.y() - 2 * M * W * v.y(),
-                                         -M * W * W * d.z() - 2 * M * W * v.z() + wt,
+                                         -M * W * W * d.z() - 2 * M * W * v.z() -
+                                             M * W * W * Wi * depth_integral + wt,
                                          0,
                                          0,
                                          0};
         };
+        double mean_z = 0;
+        size_t mean_count = 0;
         for (int s = 0; s < 6000; ++s) {
             h.step(moor);
             const auto k = h.kinematics(0);
@@ -300,17 +314,21 @@ nlohmann::json waves(const std::string &mesh, const std::string &out, bool &ok, 
             if (h.time() > 60 - 2 * 2 * std::numbers::pi / 2.2) {
                 zmin[r] = std::min(zmin[r], k.position.z()),
                 zmax[r] = std::max(zmax[r], k.position.z());
+                mean_z += k.position.z(), ++mean_count;
                 pmin[r] = std::min(pmin[r], pitch), pmax[r] = std::max(pmax[r], pitch);
             }
         }
+        held_depth[r] = -mean_z / static_cast<double>(std::max<size_t>(mean_count, 1));
         if (!quiet)
             std::cerr << "undertow-mujoco-host: waves (" << (r ? "with" : "without")
                       << " radiation) done\n";
     }
     const double heave_amp[2] = {(zmax[0] - zmin[0]) / 2, (zmax[1] - zmin[1]) / 2};
     const double pitch_amp[2] = {(pmax[0] - pmin[0]) / 2, (pmax[1] - pmin[1]) / 2};
-    // Added mass makes the same wave load move the body less.
-    const bool check = heave_amp[1] < heave_amp[0] && heave_amp[1] > 0;
+    // Added mass makes the same wave load move the body less; and held means
+    // held: the mean depth within 3 cm of 3 m in both runs.
+    const bool check = heave_amp[1] < heave_amp[0] && heave_amp[1] > 0 &&
+                       std::fabs(held_depth[0] - 3) < 0.03 && std::fabs(held_depth[1] - 3) < 0.03;
     ok = ok && check;
     Canvas c(1100, 900);
     c.clear(kWhite);
@@ -327,18 +345,21 @@ nlohmann::json waves(const std::string &mesh, const std::string &out, bool &ok, 
     a.legend(
         {{"captive wave load only", kOrange}, {"with radiation (A(inf) + Cummins memory)", kBlue}});
     a.frame("time [s]", "heave about -3 m [m]",
-            "REMUS held at 3 m by a soft mooring, regular head wave A 0.3 m, omega 2.2 rad/s");
+            "REMUS held at 3 m by a soft mooring with integral action, regular head wave A 0.3 m, "
+            "omega 2.2 rad/s");
     Axes b(c, 110, 500, 1060, 840, 0, 60, -hp, hp);
     b.line(runs[0].t, runs[0].pitch, kOrange, 1.8f);
     b.line(runs[1].t, runs[1].pitch, kBlue, 1.8f);
     b.frame("time [s]", "pitch [deg]", "");
     c.save_png(out + "/mujoco_waves.png");
-    return {{"heave_amplitude_m",
-             {{"without_radiation", heave_amp[0]}, {"with_radiation", heave_amp[1]}}},
-            {"pitch_amplitude_rad",
-             {{"without_radiation", pitch_amp[0]}, {"with_radiation", pitch_amp[1]}}},
-            {"check", check},
-            {"figure", out + "/mujoco_waves.png"}};
+    return {
+        {"heave_amplitude_m",
+         {{"without_radiation", heave_amp[0]}, {"with_radiation", heave_amp[1]}}},
+        {"pitch_amplitude_rad",
+         {{"without_radiation", pitch_amp[0]}, {"with_radiation", pitch_amp[1]}}},
+        {"mean_depth_m", {{"without_radiation", held_depth[0]}, {"with_radiation", held_depth[1]}}},
+        {"check", check},
+        {"figure", out + "/mujoco_waves.png"}};
 }
 
 } // namespace

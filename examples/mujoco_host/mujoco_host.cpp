@@ -123,8 +123,17 @@ void MujocoHost::step(const ExtraLoad &extra) {
             double ww[6];
             if (undertow_env_wave_eval(waves_, d_->time, &b, ww) >= ENV_ERROR)
                 throw std::runtime_error(std::string("waves: ") + undertow_last_error(waves_));
-            const Eigen::Vector3d f = R * Eigen::Vector3d(ww[0], ww[1], ww[2]);
-            const Eigen::Vector3d m = R * Eigen::Vector3d(ww[3], ww[4], ww[5]);
+            // The wrench is the linear load on the level body at its heading
+            // (env.h): it turns with the yaw only. Turning it with the pitch
+            // too would make a mean force of second order, surge load times
+            // pitch, that linear theory does not contain: with the body
+            // pitching in phase with the surge load in head seas it pulled
+            // the moored vehicle down by half a metre a minute.
+            const double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()),
+                                          1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+            const Eigen::Matrix3d Rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).matrix();
+            const Eigen::Vector3d f = Rz * Eigen::Vector3d(ww[0], ww[1], ww[2]);
+            const Eigen::Vector3d m = Rz * Eigen::Vector3d(ww[3], ww[4], ww[5]);
             for (int c = 0; c < 3; ++c) w[c] += f[c], w[3 + c] += m[c];
         }
         if (!memory_.empty()) {
