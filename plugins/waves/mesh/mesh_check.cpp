@@ -65,15 +65,14 @@ std::string count(size_t n, const char *one, const char *many) {
 
 } // namespace
 
-MeshReport check_and_repair(TriangleMesh &m) {
-    MeshReport r;
-    r.faces_in = m.faces.size();
+namespace {
+
+// Faces with a repeated vertex or next to no area.
+void drop_degenerate(TriangleMesh &m, MeshReport &r) {
     const Eigen::Vector3d span = m.vertices.empty()
                                      ? Eigen::Vector3d::Zero()
                                      : Eigen::Vector3d(m.max_corner() - m.min_corner());
     const double tiny = 1e-20 * std::max(1e-300, span.squaredNorm());
-
-    // Degenerate faces.
     std::vector<std::array<int, 3>> kept;
     for (const auto &f : m.faces) {
         const double a2 = (m.vertices[f[1]] - m.vertices[f[0]])
@@ -85,13 +84,19 @@ MeshReport check_and_repair(TriangleMesh &m) {
         }
         kept.push_back(f);
     }
-    // Duplicates and opposite pairs, by vertex set.
+    m.faces = std::move(kept);
+}
+
+// Duplicates and opposite pairs, by vertex set: a duplicate is dropped, an
+// opposite pair is a zero-thickness sheet (no volume, no wetted side) and
+// both go.
+void drop_duplicates(TriangleMesh &m, MeshReport &r) {
     std::map<std::array<int, 3>, std::pair<std::vector<size_t>, std::vector<size_t>>> groups;
-    for (size_t i = 0; i < kept.size(); ++i) {
-        std::array<int, 3> key = kept[i];
+    for (size_t i = 0; i < m.faces.size(); ++i) {
+        std::array<int, 3> key = m.faces[i];
         std::sort(key.begin(), key.end());
         // Even permutations of the sorted triple keep the orientation.
-        const auto &f = kept[i];
+        const auto &f = m.faces[i];
         const bool even = (f[0] == key[0] && f[1] == key[1]) ||
                           (f[0] == key[1] && f[1] == key[2]) || (f[0] == key[2] && f[1] == key[0]);
         (even ? groups[key].first : groups[key].second).push_back(i);
@@ -102,36 +107,37 @@ MeshReport check_and_repair(TriangleMesh &m) {
         r.duplicates +=
             (plus.empty() ? 0 : plus.size() - 1) + (minus.empty() ? 0 : minus.size() - 1);
         if (!plus.empty() && !minus.empty()) {
-            ++r.opposite_pairs; // a zero-thickness sheet: no volume, no wetted side
+            ++r.opposite_pairs;
             continue;
         }
-        unique.push_back(kept[plus.empty() ? minus[0] : plus[0]]);
+        unique.push_back(m.faces[plus.empty() ? minus[0] : plus[0]]);
     }
-    m.faces = unique;
-    if (r.degenerate)
-        r.messages.push_back("removed " +
-                             count(r.degenerate, "degenerate face", "degenerate faces") +
-                             " (repeated vertex or zero area)");
-    if (r.duplicates)
-        r.messages.push_back("removed " + count(r.duplicates, "duplicate face", "duplicate faces"));
-    if (r.opposite_pairs)
-        r.messages.push_back(
-            "removed " + count(r.opposite_pairs, "pair", "pairs") +
-            " of coincident faces with opposite orientation (zero-thickness sheets)");
+    m.faces = std::move(unique);
+}
 
-    // Parts, by shared edges.
-    auto edges = edge_map(m);
-    std::vector<int> parent(m.faces.size());
-    std::iota(parent.begin(), parent.end(), 0);
+struct Parts {
+    std::vector<int> parent;            // union-find over faces
+    std::map<int, std::vector<int>> of; // root -> faces
+};
+
+// Parts, by shared edges.
+Parts connected_parts(const TriangleMesh &m, const std::map<Edge, std::vector<EdgeUse>> &edges) {
+    Parts p;
+    p.parent.resize(m.faces.size());
+    std::iota(p.parent.begin(), p.parent.end(), 0);
     for (const auto &[e, uses] : edges)
         for (size_t k = 1; k < uses.size(); ++k)
-            parent[static_cast<size_t>(find(parent, uses[k].face))] = find(parent, uses[0].face);
-    std::map<int, std::vector<int>> parts;
+            p.parent[static_cast<size_t>(find(p.parent, uses[k].face))] =
+                find(p.parent, uses[0].face);
     for (size_t f = 0; f < m.faces.size(); ++f)
-        parts[find(parent, static_cast<int>(f))].push_back(static_cast<int>(f));
-    r.parts = parts.size();
+        p.of[find(p.parent, static_cast<int>(f))].push_back(static_cast<int>(f));
+    return p;
+}
 
-    // Consistent orientation inside each part, across edges with two faces.
+// Consistent orientation inside each part, across edges with two faces: a
+// breadth-first walk flips each neighbour that runs a shared edge the same way.
+void orient_consistently(TriangleMesh &m, const std::map<Edge, std::vector<EdgeUse>> &edges,
+                         const Parts &parts, MeshReport &r) {
     std::vector<std::vector<std::pair<int, Edge>>> neighbours(m.faces.size());
     for (const auto &[e, uses] : edges)
         if (uses.size() == 2) {
@@ -147,7 +153,7 @@ MeshReport check_and_repair(TriangleMesh &m) {
         return 0;
     };
     std::vector<char> seen(m.faces.size(), 0);
-    for (auto &[root, faces] : parts) {
+    for (const auto &[root, faces] : parts.of) {
         bool flipped_any = false;
         std::queue<int> q;
         q.push(faces[0]);
@@ -158,7 +164,7 @@ MeshReport check_and_repair(TriangleMesh &m) {
             for (const auto &[g, e] : neighbours[static_cast<size_t>(f)]) {
                 if (seen[static_cast<size_t>(g)]) continue;
                 seen[static_cast<size_t>(g)] = 1;
-                if (direction(f, e) == direction(g, e)) { // both run the edge the same way
+                if (direction(f, e) == direction(g, e)) {
                     std::swap(m.faces[static_cast<size_t>(g)][1],
                               m.faces[static_cast<size_t>(g)][2]);
                     flipped_any = true;
@@ -168,23 +174,32 @@ MeshReport check_and_repair(TriangleMesh &m) {
         }
         if (flipped_any) ++r.parts_reoriented;
     }
-    edges = edge_map(m);
+}
+
+// Open and non-manifold edges, and which parts are closed.
+std::map<int, bool> closed_parts_of(const TriangleMesh &m, Parts &parts, MeshReport &r) {
     std::map<int, bool> closed;
-    for (const auto &[e, uses] : edges) {
+    for (const auto &[e, uses] : edge_map(m)) {
         if (uses.size() == 1) ++r.open_edges;
         if (uses.size() > 2) ++r.non_manifold_edges;
         for (const auto &u : uses) {
-            const int p = find(parent, u.face);
+            const int p = find(parts.parent, u.face);
             if (!closed.count(p)) closed[p] = true;
             if (uses.size() != 2) closed[p] = false;
         }
     }
-    // Closed parts: normals outwards (positive volume), except for a shell
-    // that lies inside another closed part, whose inward normals make it a
-    // cavity (RexROV has one). Their signed volumes add up.
+    return closed;
+}
+
+// Closed parts: normals outwards (positive volume), except for a shell
+// that lies inside another closed part, whose inward normals make it a
+// cavity (RexROV has one). Their signed volumes add up to the volume and
+// its centroid.
+void orient_outwards(TriangleMesh &m, const Parts &parts, const std::map<int, bool> &closed,
+                     MeshReport &r) {
     std::vector<std::pair<int, TriangleMesh>> closed_parts;
-    for (auto &[root, faces] : parts) {
-        if (!closed[root]) continue;
+    for (const auto &[root, faces] : parts.of) {
+        if (!closed.at(root)) continue;
         TriangleMesh part;
         part.vertices = m.vertices;
         for (int f : faces) part.faces.push_back(m.faces[static_cast<size_t>(f)]);
@@ -194,7 +209,6 @@ MeshReport check_and_repair(TriangleMesh &m) {
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
     for (auto &[root, part] : closed_parts) {
         ++r.closed_parts;
-        const auto &faces = parts[root];
         double v = part.signed_volume();
         bool cavity = false;
         if (v < 0) {
@@ -205,7 +219,7 @@ MeshReport check_and_repair(TriangleMesh &m) {
         if (cavity) {
             ++r.cavities;
         } else if (v < 0) {
-            for (int f : faces)
+            for (int f : parts.of.at(root))
                 std::swap(m.faces[static_cast<size_t>(f)][1], m.faces[static_cast<size_t>(f)][2]);
             for (auto &f : part.faces) std::swap(f[1], f[2]);
             v = -v;
@@ -214,33 +228,56 @@ MeshReport check_and_repair(TriangleMesh &m) {
         vol += v;
         moment += v * part.volume_centroid();
     }
-    if (r.cavities)
-        r.messages.push_back(count(r.cavities, "closed shell lies", "closed shells lie") +
-                             " inside another with inward normals: kept as cavities");
-    if (r.parts_reoriented)
-        r.messages.push_back("re-oriented faces in " + count(r.parts_reoriented, "part", "parts") +
-                             " for consistent normals");
-    if (r.parts_inverted)
-        r.messages.push_back("flipped " + count(r.parts_inverted, "part", "parts") +
-                             " whose normals pointed inwards");
-    if (r.open_edges)
-        r.messages.push_back(count(r.open_edges, "open edge remains", "open edges remain") +
-                             " (holes: not repaired)");
-    if (r.non_manifold_edges)
-        r.messages.push_back(
-            count(r.non_manifold_edges, "non-manifold edge remains", "non-manifold edges remain") +
-            " (shared by more than two faces: not repaired)");
-    if (r.parts > 1)
-        r.messages.push_back(count(r.parts, "disconnected part", "disconnected parts") + ", " +
-                             std::to_string(r.closed_parts) + " closed");
-    r.faces_out = m.faces.size();
     r.volume_m3 = vol;
     r.centre_of_buoyancy = vol > 0 ? Eigen::Vector3d(moment / vol) : Eigen::Vector3d::Zero();
+}
+
+// What was repaired and what remains, in sentences.
+void describe(MeshReport &r) {
+    auto say = [&](size_t n, const std::string &s) {
+        if (n) r.messages.push_back(s);
+    };
+    say(r.degenerate, "removed " + count(r.degenerate, "degenerate face", "degenerate faces") +
+                          " (repeated vertex or zero area)");
+    say(r.duplicates, "removed " + count(r.duplicates, "duplicate face", "duplicate faces"));
+    say(r.opposite_pairs,
+        "removed " + count(r.opposite_pairs, "pair", "pairs") +
+            " of coincident faces with opposite orientation (zero-thickness sheets)");
+    say(r.cavities, count(r.cavities, "closed shell lies", "closed shells lie") +
+                        " inside another with inward normals: kept as cavities");
+    say(r.parts_reoriented, "re-oriented faces in " + count(r.parts_reoriented, "part", "parts") +
+                                " for consistent normals");
+    say(r.parts_inverted,
+        "flipped " + count(r.parts_inverted, "part", "parts") + " whose normals pointed inwards");
+    say(r.open_edges,
+        count(r.open_edges, "open edge remains", "open edges remain") + " (holes: not repaired)");
+    say(r.non_manifold_edges,
+        count(r.non_manifold_edges, "non-manifold edge remains", "non-manifold edges remain") +
+            " (shared by more than two faces: not repaired)");
+    say(r.parts > 1, count(r.parts, "disconnected part", "disconnected parts") + ", " +
+                         std::to_string(r.closed_parts) + " closed");
+    if (r.messages.empty())
+        r.messages.push_back("clean: closed, manifold, consistently oriented outwards");
+}
+
+} // namespace
+
+MeshReport check_and_repair(TriangleMesh &m) {
+    MeshReport r;
+    r.faces_in = m.faces.size();
+    drop_degenerate(m, r);
+    drop_duplicates(m, r);
+    const auto edges = edge_map(m);
+    Parts parts = connected_parts(m, edges);
+    r.parts = parts.of.size();
+    orient_consistently(m, edges, parts, r);
+    const std::map<int, bool> closed = closed_parts_of(m, parts, r);
+    orient_outwards(m, parts, closed, r);
+    describe(r);
+    r.faces_out = m.faces.size();
     r.wetted_area_m2 = m.area();
     r.watertight =
         r.open_edges == 0 && r.non_manifold_edges == 0 && r.closed_parts == r.parts && r.parts > 0;
-    if (r.messages.empty())
-        r.messages.push_back("clean: closed, manifold, consistently oriented outwards");
     return r;
 }
 

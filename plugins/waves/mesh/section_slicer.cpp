@@ -104,26 +104,36 @@ std::vector<int> face_parts(const TriangleMesh &mesh) {
     return part;
 }
 
-Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_face,
-                    const std::vector<int> &faces, int hull_part, const EmbreeSolid &solid,
-                    double x, double width, SliceReport &report) {
-    Section s;
-    s.x = x;
-    s.width = width;
+namespace {
 
+struct Seg {
+    int n0, n1, part;
+};
+// The plane's cut through the faces: crossings on edges, and one segment
+// per cut face between two of them.
+struct Cut {
+    std::vector<Eigen::Vector2d> nodes; // (y, z) of each crossing
+    std::vector<Seg> segs;
+};
+struct Chain {
+    std::vector<int> nodes;
+    int part;
+    bool closed;
+};
+
+Cut cut_faces(const TriangleMesh &mesh, const std::vector<int> &part_of_face,
+              const std::vector<int> &faces, double x) {
     // Each cut triangle gives one segment between two edge crossings. A
     // crossing is named by its edge, and computed from the edge's ordered
     // ends, so the two faces sharing an edge agree on it bit for bit.
     // Vertices on the plane count as in front of it (a symbolic
     // perturbation): the cut stays a set of closed loops.
+    Cut cut;
     std::unordered_map<EdgeKey, int, EdgeKeyHash> node_of_edge;
     node_of_edge.reserve(2 * faces.size());
-    std::vector<Eigen::Vector2d> nodes;
+    std::vector<Eigen::Vector2d> &nodes = cut.nodes;
     nodes.reserve(faces.size());
-    struct Seg {
-        int n0, n1, part;
-    };
-    std::vector<Seg> segs;
+    std::vector<Seg> &segs = cut.segs;
     auto node = [&](int i, int j) {
         const EdgeKey k{std::min(i, j), std::max(i, j)};
         auto [it, fresh] = node_of_edge.emplace(k, static_cast<int>(nodes.size()));
@@ -146,23 +156,18 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
         }
         segs.push_back({ends[0], ends[1], part_of_face[fi]});
     }
-    if (segs.empty()) {
-        ++report.empty_sections;
-        return s;
-    }
+    return cut;
+}
 
-    // Chain segments into loops through the shared crossings.
-    std::vector<std::vector<int>> at(nodes.size());
+// Chain segments into loops through the shared crossings.
+std::vector<Chain> chain_segments(const Cut &cut) {
+    const std::vector<Seg> &segs = cut.segs;
+    std::vector<std::vector<int>> at(cut.nodes.size());
     for (size_t i = 0; i < segs.size(); ++i) {
         at[segs[i].n0].push_back(static_cast<int>(i));
         at[segs[i].n1].push_back(static_cast<int>(i));
     }
     std::vector<char> used(segs.size(), 0);
-    struct Chain {
-        std::vector<int> nodes;
-        int part;
-        bool closed;
-    };
     std::vector<Chain> chains;
     auto next_segment = [&](int n) {
         for (int si : at[n])
@@ -196,8 +201,13 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
         chains.push_back({std::move(fwd), segs[start].part, closed});
     }
 
-    // Open chains (open mesh edges) are joined end to nearest end, then
-    // closed: a gap in a cut is bridged by a straight line and said.
+    return chains;
+}
+
+// Open chains (open mesh edges) are joined end to nearest end, then
+// closed: a gap in a cut is bridged by a straight line and said.
+std::vector<Chain> close_chains(std::vector<Chain> chains,
+                                const std::vector<Eigen::Vector2d> &nodes, SliceReport &report) {
     std::vector<Chain> open;
     std::vector<Chain> loops;
     for (auto &c : chains) (c.closed ? loops : open).push_back(std::move(c));
@@ -227,9 +237,16 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
         loops.push_back(std::move(c));
     }
 
-    // Orient each loop counter-clockwise and ask Embree which side is solid:
-    // a loop around no solid is a cavity or a tunnel, not displaced water.
-    for (auto &c : loops) {
+    return loops;
+}
+
+// Orient each loop counter-clockwise and ask Embree which side is solid:
+// a loop around no solid is a cavity or a tunnel, not displaced water.
+std::vector<Contour> solid_contours(const std::vector<Chain> &loops,
+                                    const std::vector<Eigen::Vector2d> &nodes, int hull_part,
+                                    const EmbreeSolid &solid, double x, SliceReport &report) {
+    std::vector<Contour> contours;
+    for (const auto &c : loops) {
         if (c.nodes.size() < 3) continue;
         Contour k;
         k.part = c.part;
@@ -259,21 +276,23 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
             ++report.hole_contours;
             continue;
         }
-        s.contours.push_back(std::move(k));
+        contours.push_back(std::move(k));
     }
-    report.contours += s.contours.size();
-    for (const auto &k : s.contours) report.appendage_contours += k.appendage;
+    return contours;
+}
 
-    // The union's boundary: drop the pieces of a contour inside another. A
-    // bounding box test first spares most of the polygon tests.
+// The union's boundary: the pieces of each contour that lie inside no other.
+// A bounding box test first spares most of the polygon tests.
+std::vector<Panel> union_boundary(const std::vector<Contour> &contours) {
+    std::vector<Panel> panels;
     std::vector<Eigen::AlignedBox2d> boxes;
-    for (const auto &k : s.contours) {
+    for (const auto &k : contours) {
         Eigen::AlignedBox2d b;
         for (const auto &q : k.points) b.extend(q);
         boxes.push_back(b);
     }
-    for (size_t ci = 0; ci < s.contours.size(); ++ci) {
-        const auto &pts = s.contours[ci].points;
+    for (size_t ci = 0; ci < contours.size(); ++ci) {
+        const auto &pts = contours[ci].points;
         for (size_t i = 0; i < pts.size(); ++i) {
             Panel p;
             p.a = pts[i];
@@ -284,12 +303,33 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
             p.normal = Eigen::Vector2d(d.y(), -d.x());
             p.contour = static_cast<int>(ci);
             bool covered = false;
-            for (size_t cj = 0; cj < s.contours.size() && !covered; ++cj)
+            for (size_t cj = 0; cj < contours.size() && !covered; ++cj)
                 covered = cj != ci && boxes[cj].contains(p.midpoint()) &&
-                          inside_polygon(s.contours[cj].points, p.midpoint());
-            if (!covered) s.panels.push_back(p);
+                          inside_polygon(contours[cj].points, p.midpoint());
+            if (!covered) panels.push_back(p);
         }
     }
+    return panels;
+}
+
+} // namespace
+
+Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_face,
+                    const std::vector<int> &faces, int hull_part, const EmbreeSolid &solid,
+                    double x, double width, SliceReport &report) {
+    Section s;
+    s.x = x;
+    s.width = width;
+    const Cut cut = cut_faces(mesh, part_of_face, faces, x);
+    if (cut.segs.empty()) {
+        ++report.empty_sections;
+        return s;
+    }
+    const std::vector<Chain> loops = close_chains(chain_segments(cut), cut.nodes, report);
+    s.contours = solid_contours(loops, cut.nodes, hull_part, solid, x, report);
+    report.contours += s.contours.size();
+    for (const auto &k : s.contours) report.appendage_contours += k.appendage;
+    s.panels = union_boundary(s.contours);
     // Area and centroid of the union from its boundary (divergence theorem).
     double a2 = 0;
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
