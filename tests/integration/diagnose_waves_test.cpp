@@ -35,11 +35,13 @@ const nlohmann::json kBaseline = {
     {"plugin", "waves"},
     {"config", {{"strips", 20}, {"terms", {{"diffraction", false}, {"fins", false}}}}}};
 
-// 9 frequencies, 4 headings, at rest and at 1.5 m/s, 0.75 and 2 m down:
-// near the surface the wave damping is large enough to see through 2 % noise.
+// 7 frequencies, 4 headings, at rest and at 1.5 m/s, 0.75 and 2 m down (560
+// measurements): near the surface the wave damping is large enough to see
+// through 2 % noise. Five frequencies were tried and lose the seed's story;
+// the campaign below uses the same table.
 WaveTableGrid test_grid() {
     WaveTableGrid g = default_wave_grid();
-    g.omegas = {0.6, 0.9, 1.2, 1.5, 1.8, 2.1, 2.4, 2.7, 3.0};
+    g.omegas = {0.6, 1.0, 1.4, 1.8, 2.2, 2.6, 3.0};
     g.headings_deg = {0, 60, 120, 180};
     g.submergences = {0.75, 2.0};
     return g;

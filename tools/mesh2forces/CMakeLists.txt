@@ -13,9 +13,16 @@ if(UNDERTOW_BUILD_TESTS)
   set_tests_properties(mesh2forces_bad_usage PROPERTIES WILL_FAIL TRUE)
   add_test(NAME mesh2forces_missing_mesh COMMAND mesh2forces /nonexistent/hull.stl)
   set_tests_properties(mesh2forces_missing_mesh PROPERTIES WILL_FAIL TRUE)
-  # The JSON a program reads: one object per mode with every term, and the figures.
-  add_test(NAME mesh2forces_json_and_figures
-           COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet --figures ${CMAKE_BINARY_DIR}/test-figures/mesh2forces | /usr/bin/python3 -c \"import json,sys,os; d=json.load(sys.stdin); m=d['sweep'][3]['modes']; assert [x['mode'] for x in m]==['surge','sway','heave','roll','pitch','yaw']; assert all(k in m[2] for k in ('froude_krylov','diffraction','fins','total')); assert m[2]['fins']['amplitude']>0; assert all(os.path.getsize(f)>10000 for f in d['figures']) and len(d['figures'])==7\"")
+  # The JSON a program reads: one object per mode with every term, and the
+  # figures where they are built (not in the sanitized builds).
+  set(_check_json "import json,sys,os; d=json.load(sys.stdin); m=d['sweep'][3]['modes']; assert [x['mode'] for x in m]==['surge','sway','heave','roll','pitch','yaw']; assert all(k in m[2] for k in ('froude_krylov','diffraction','fins','total')); assert m[2]['fins']['amplitude']>0")
+  if(UNDERTOW_BUILD_FIGURES)
+    add_test(NAME mesh2forces_json_and_figures
+             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet --figures ${CMAKE_BINARY_DIR}/test-figures/mesh2forces | /usr/bin/python3 -c \"${_check_json}; assert all(os.path.getsize(f)>10000 for f in d['figures']) and len(d['figures'])==7\"")
+  else()
+    add_test(NAME mesh2forces_json
+             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet | /usr/bin/python3 -c \"${_check_json}\"")
+  endif()
   add_test(NAME mesh2forces_real_mesh_rexrov
            COMMAND sh -c "$<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR}/../shared/meshes/rexrov_no_props.stl --submergence 10 --json --quiet | grep -q 'not slender'")
 endif()
