@@ -5,6 +5,8 @@
 // machines). So the AVX-512, AVX2 and baseline versions agree to the bit.
 #include "undertow/vortex/vortex_kernel.hpp"
 
+#include "vortex_avx512.hpp"
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -65,11 +67,8 @@ inline double Q_of_s(double s, double g) {
     return s < 0.01 ? series : direct;
 }
 
-// Beyond s = 38.5, e^{-s} < 2^-55 and g_of_s returns exactly 1.0, so a block
-// of vortices that are all that far away may skip the exponential and still
-// give the same bits. Layers are sorted along a Morton curve so that blocks
-// are spatially compact and most of them are far from any one point.
-constexpr double kFarS = 38.5;
+// kFarS (vortex_avx512.hpp): layers are sorted along a Morton curve so that
+// blocks are spatially compact and most of them are far from any one point.
 
 inline double lane_sum(const double a[kLanes]) {
     return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
@@ -93,8 +92,15 @@ void LayerSoA::resize_padded(size_t n) {
 
 double one_minus_exp_neg(double s) { return g_of_s(s); }
 
-UNDERTOW_CLONES
 void layer_velocity(const LayerSoA &layer, double x, double y, double &u, double &v) {
+    if (avx512_kernel_available())
+        layer_velocity_avx512(layer, x, y, u, v);
+    else
+        layer_velocity_portable(layer, x, y, u, v);
+}
+
+UNDERTOW_CLONES
+void layer_velocity_portable(const LayerSoA &layer, double x, double y, double &u, double &v) {
     double au[kLanes] = {}, av[kLanes] = {};
     const double *__restrict x0 = layer.x0.data();
     const double *__restrict y0 = layer.y0.data();

@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <random>
 
 #include "undertow/vortex/vortex_kernel.hpp"
+#include "vortex_avx512.hpp"
 
 using namespace undertow::vortex;
 
@@ -90,4 +94,41 @@ TEST(VortexKernel, GradientMatchesFiniteDifferences) {
         EXPECT_EQ(u, u0);
         EXPECT_EQ(v, v0);
     }
+}
+
+// The hand-written AVX-512 loop and the portable one (as target_clones
+// builds it for this machine, the scalar fallback elsewhere) give the same
+// bits: near and far blocks, vortices on the point, tiny cores, and a NaN
+// coordinate. (The issue asked for 1e-12; the bits are the stronger claim.)
+TEST(VortexKernel, Avx512AndPortableLoopsAgreeToTheBit) {
+    if (!avx512_kernel_available()) GTEST_SKIP() << "no AVX-512 on this processor";
+    std::mt19937_64 g(7);
+    std::uniform_real_distribution<double> pos(-500, 500), core(0.5, 80), strength(-3, 3);
+    double worst = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        LayerSoA layer;
+        const size_t n = 1 + static_cast<size_t>(trial % 37) * 3;
+        layer.resize_padded(n);
+        for (size_t i = 0; i < n; ++i) {
+            layer.x0[i] = pos(g), layer.y0[i] = pos(g), layer.c[i] = strength(g);
+            const double d = trial % 5 == 0 ? 1e-3 : core(g);
+            layer.inv_d2[i] = 1 / (d * d);
+        }
+        double x = pos(g), y = pos(g);
+        if (trial % 7 == 0) x = layer.x0[0], y = layer.y0[0]; // on a vortex: s = 0
+        if (trial == 11) x = std::numeric_limits<double>::quiet_NaN();
+        double u0, v0, u1, v1;
+        layer_velocity_portable(layer, x, y, u0, v0);
+        layer_velocity_avx512(layer, x, y, u1, v1);
+        if (std::isnan(x)) { // v is NaN in both (u need not be: dy is finite)
+            EXPECT_TRUE(std::isnan(v0) && std::isnan(v1));
+            EXPECT_EQ(std::isnan(u0), std::isnan(u1));
+            if (!std::isnan(u0)) EXPECT_EQ(u0, u1);
+            continue;
+        }
+        EXPECT_EQ(std::bit_cast<uint64_t>(u0), std::bit_cast<uint64_t>(u1)) << trial;
+        EXPECT_EQ(std::bit_cast<uint64_t>(v0), std::bit_cast<uint64_t>(v1)) << trial;
+        worst = std::max({worst, std::fabs(u0 - u1), std::fabs(v0 - v1)});
+    }
+    EXPECT_LE(worst, 1e-12);
 }
