@@ -10,6 +10,11 @@
 #include <cstdint>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// GCC 12's AVX-512 intrinsics pass an undefined vector as the unused
+// merge source, which its own -Wmaybe-uninitialized then reports.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
 #define UNDERTOW_HAVE_AVX512_KERNEL 1
 #endif
@@ -49,8 +54,8 @@ UNDERTOW_AVX512 inline __m512d g_of_s(__m512d s) {
         p = _mm512_fmadd_pd(p, r, _mm512_set1_pd(coefficient));
     p = _mm512_mul_pd(p, r);
     const __m512i bits = _mm512_castpd_si512(kd_shifted);
-    const __m512d two_n = _mm512_castsi512_pd(
-        _mm512_sllv_epi64(_mm512_add_epi64(bits, _mm512_set1_epi64(1023)), _mm512_set1_epi64(52)));
+    const __m512d two_n =
+        _mm512_castsi512_pd(_mm512_slli_epi64(_mm512_add_epi64(bits, _mm512_set1_epi64(1023)), 52));
     return negate(_mm512_fmadd_pd(two_n, p, _mm512_sub_pd(two_n, _mm512_set1_pd(1.0))));
 }
 
