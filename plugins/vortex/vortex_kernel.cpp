@@ -22,34 +22,26 @@ namespace undertow::vortex {
 
 namespace {
 
-// 1 - e^{-s} without branches. e^{-s} = 2^n (1 + p(r)) with n = round(-s/ln2),
-// r = -s - n ln2 in [-ln2/2, ln2/2] and p(r) = expm1(r) by its Taylor series
-// to r^12 (truncation below 2e-16). Then 1 - e^{-s} = -((2^n - 1) + 2^n p):
-// for n = 0 this is -p(r), free of the cancellation that makes 1 - exp(-s)
-// lose all digits as s -> 0.
+// 1 - e^{-s} without branches. e^{-s} = 2^n T_j (1 + p(r)) with
+// m = 8n + j = round(-8s/ln2), T_j = 2^{j/8} from a table, r = -s - m ln2/8
+// in [-ln2/16, ln2/16] and p(r) = expm1(r) by its Taylor series to r^8
+// (truncation below 1e-17 relative). Then 1 - e^{-s} = -((2^n T_j - 1) +
+// 2^n T_j p): for m = 0 this is -p(r), free of the cancellation that makes
+// 1 - exp(-s) lose all digits as s -> 0. vortex_kernel_avx512.cpp does the
+// same operations lane by lane.
 inline double g_of_s(double s) {
     double x = -s;
     x = x < -700.0 ? -700.0 : x;
-    const double shifter = 6755399441055744.0; // 1.5 * 2^52: rounds to an integer
-    const double kd_shifted = std::fma(x, 1.4426950408889634, shifter);
-    const double kd = kd_shifted - shifter;
-    const double r = std::fma(kd, -1.9082149292705877e-10, std::fma(kd, -0.6931471803691238, x));
-    double p = 1.0 / 479001600.0;
-    p = std::fma(p, r, 1.0 / 39916800.0);
-    p = std::fma(p, r, 1.0 / 3628800.0);
-    p = std::fma(p, r, 1.0 / 362880.0);
-    p = std::fma(p, r, 1.0 / 40320.0);
-    p = std::fma(p, r, 1.0 / 5040.0);
-    p = std::fma(p, r, 1.0 / 720.0);
-    p = std::fma(p, r, 1.0 / 120.0);
-    p = std::fma(p, r, 1.0 / 24.0);
-    p = std::fma(p, r, 1.0 / 6.0);
-    p = std::fma(p, r, 0.5);
-    p = std::fma(p, r, 1.0);
+    const double kd_shifted = std::fma(x, kExpEighthsPerUnit, kExpShifter);
+    const double kd = kd_shifted - kExpShifter;
+    const double r = std::fma(kd, kExpEighthLow, std::fma(kd, kExpEighthHigh, x));
+    double p = kExpTaylor[0];
+    for (int i = 1; i < 8; ++i) p = std::fma(p, r, kExpTaylor[i]);
     p = p * r; // expm1(r)
     const uint64_t bits = std::bit_cast<uint64_t>(kd_shifted);
-    const double two_n = std::bit_cast<double>((bits + 1023u) << 52);
-    return -std::fma(two_n, p, two_n - 1.0);
+    const double two_n_t =
+        std::bit_cast<double>(((bits >> 3) + kExpBias) << 52) * kExpTable[bits & 7];
+    return -std::fma(two_n_t, p, two_n_t - 1.0);
 }
 
 // G(s) = (1 - e^{-s})/s, with G(0) = 1.

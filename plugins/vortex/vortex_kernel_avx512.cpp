@@ -42,21 +42,20 @@ UNDERTOW_AVX512 inline __m512d g_of_s(__m512d s) {
     __m512d x = negate(s);
     const __m512d lowest = _mm512_set1_pd(-700.0);
     x = _mm512_mask_blend_pd(_mm512_cmp_pd_mask(x, lowest, _CMP_LT_OQ), x, lowest);
-    const __m512d shifter = _mm512_set1_pd(6755399441055744.0);
-    const __m512d kd_shifted = _mm512_fmadd_pd(x, _mm512_set1_pd(1.4426950408889634), shifter);
+    const __m512d shifter = _mm512_set1_pd(kExpShifter);
+    const __m512d kd_shifted = _mm512_fmadd_pd(x, _mm512_set1_pd(kExpEighthsPerUnit), shifter);
     const __m512d kd = _mm512_sub_pd(kd_shifted, shifter);
-    const __m512d r = _mm512_fmadd_pd(kd, _mm512_set1_pd(-1.9082149292705877e-10),
-                                      _mm512_fmadd_pd(kd, _mm512_set1_pd(-0.6931471803691238), x));
-    __m512d p = _mm512_set1_pd(1.0 / 479001600.0);
-    for (const double coefficient :
-         {1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0,
-          1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0})
-        p = _mm512_fmadd_pd(p, r, _mm512_set1_pd(coefficient));
+    const __m512d r = _mm512_fmadd_pd(kd, _mm512_set1_pd(kExpEighthLow),
+                                      _mm512_fmadd_pd(kd, _mm512_set1_pd(kExpEighthHigh), x));
+    __m512d p = _mm512_set1_pd(kExpTaylor[0]);
+    for (int i = 1; i < 8; ++i) p = _mm512_fmadd_pd(p, r, _mm512_set1_pd(kExpTaylor[i]));
     p = _mm512_mul_pd(p, r);
     const __m512i bits = _mm512_castpd_si512(kd_shifted);
-    const __m512d two_n =
-        _mm512_castsi512_pd(_mm512_slli_epi64(_mm512_add_epi64(bits, _mm512_set1_epi64(1023)), 52));
-    return negate(_mm512_fmadd_pd(two_n, p, _mm512_sub_pd(two_n, _mm512_set1_pd(1.0))));
+    const __m512d two_n = _mm512_castsi512_pd(_mm512_slli_epi64(
+        _mm512_add_epi64(_mm512_srli_epi64(bits, 3), _mm512_set1_epi64(kExpBias)), 52));
+    const __m512d table = _mm512_loadu_pd(kExpTable);
+    const __m512d two_n_t = _mm512_mul_pd(two_n, _mm512_permutexvar_pd(bits, table));
+    return negate(_mm512_fmadd_pd(two_n_t, p, _mm512_sub_pd(two_n_t, _mm512_set1_pd(1.0))));
 }
 
 // G_of_s: g / s, and 1 where s is not positive.
@@ -77,18 +76,50 @@ UNDERTOW_AVX512 void layer_velocity_avx512(const LayerSoA &layer, double x, doub
     const double *x0 = layer.x0.data(), *y0 = layer.y0.data(), *c = layer.c.data(),
                  *k = layer.inv_d2.data();
     const size_t n = layer.size();
-    for (size_t i = 0; i < n; i += kLanes) {
-        const __m512d dx = _mm512_sub_pd(X, _mm512_loadu_pd(x0 + i));
-        const __m512d dy = _mm512_sub_pd(Y, _mm512_loadu_pd(y0 + i));
+    struct Block {
+        __m512d dx, dy, s, ck;
+        bool far;
+    };
+    auto block = [&](size_t i) UNDERTOW_AVX512 {
+        Block b;
+        b.dx = _mm512_sub_pd(X, _mm512_loadu_pd(x0 + i));
+        b.dy = _mm512_sub_pd(Y, _mm512_loadu_pd(y0 + i));
         const __m512d ki = _mm512_loadu_pd(k + i);
-        const __m512d s = _mm512_mul_pd(_mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)), ki);
-        const __m512d ck = _mm512_mul_pd(_mm512_loadu_pd(c + i), ki);
+        b.s = _mm512_mul_pd(_mm512_fmadd_pd(b.dx, b.dx, _mm512_mul_pd(b.dy, b.dy)), ki);
+        b.ck = _mm512_mul_pd(_mm512_loadu_pd(c + i), ki);
         // "Near" is "not beyond kFarS", as the portable loop counts it (NaN is near).
-        const bool all_far = _mm512_cmp_pd_mask(s, far, _CMP_GT_OQ) == 0xFF;
-        const __m512d f = all_far ? _mm512_mul_pd(ck, _mm512_div_pd(one, s))
-                                  : _mm512_mul_pd(ck, G_of_s(s, g_of_s(s)));
-        au = _mm512_fmadd_pd(negate(f), dy, au);
-        av = _mm512_fmadd_pd(f, dx, av);
+        b.far = _mm512_cmp_pd_mask(b.s, far, _CMP_GT_OQ) == 0xFF;
+        return b;
+    };
+    auto add = [&](const Block &b, __m512d f) UNDERTOW_AVX512 {
+        au = _mm512_fmadd_pd(negate(f), b.dy, au);
+        av = _mm512_fmadd_pd(f, b.dx, av);
+    };
+    // Two blocks a round, so that the two exponentials' Horner chains, each
+    // bound by the multiply-add latency, overlap. On a block that is all far
+    // the exponential gives g = 1 exactly, so either path gives its bits;
+    // the sums still take the blocks in order.
+    size_t i = 0;
+    for (; i + 2 * kLanes <= n; i += 2 * kLanes) {
+        const Block a = block(i), b = block(i + kLanes);
+        if (a.far == b.far) { // both far, or both near: the same straight line twice
+            const __m512d fa = a.far ? _mm512_mul_pd(a.ck, _mm512_div_pd(one, a.s))
+                                     : _mm512_mul_pd(a.ck, G_of_s(a.s, g_of_s(a.s)));
+            const __m512d fb = b.far ? _mm512_mul_pd(b.ck, _mm512_div_pd(one, b.s))
+                                     : _mm512_mul_pd(b.ck, G_of_s(b.s, g_of_s(b.s)));
+            add(a, fa);
+            add(b, fb);
+        } else {
+            add(a, a.far ? _mm512_mul_pd(a.ck, _mm512_div_pd(one, a.s))
+                         : _mm512_mul_pd(a.ck, G_of_s(a.s, g_of_s(a.s))));
+            add(b, b.far ? _mm512_mul_pd(b.ck, _mm512_div_pd(one, b.s))
+                         : _mm512_mul_pd(b.ck, G_of_s(b.s, g_of_s(b.s))));
+        }
+    }
+    for (; i < n; i += kLanes) {
+        const Block a = block(i);
+        add(a, a.far ? _mm512_mul_pd(a.ck, _mm512_div_pd(one, a.s))
+                     : _mm512_mul_pd(a.ck, G_of_s(a.s, g_of_s(a.s))));
     }
     alignas(64) double lu[kLanes], lv[kLanes];
     _mm512_store_pd(lu, au);
