@@ -55,7 +55,6 @@ struct Env {
     ~Env() { undertow_env_destroy(env); }
 };
 
-
 std::string capabilities(uint32_t c) {
     std::string s;
     if (c & ENV_CAP_CURRENTS) s += "currents ";
