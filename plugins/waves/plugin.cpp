@@ -42,10 +42,10 @@ class WavesModel final : public undertow::Model {
         return warn_if_needed(-p.z(), table_.max_k());
     }
 
-    env_status wave_kinematics(double t, std::span<const double> xyz,
-                               std::span<double> va) const override {
+    env_status wave_kinematics(double t, std::span<const double> xyz, std::span<double> vel,
+                               std::span<double> acc) const override {
         for (size_t i = 0; i < xyz.size() / 3; ++i)
-            table_.kinematics(t, &xyz[3 * i], &va[6 * i], &va[6 * i + 3]);
+            table_.kinematics(t, &xyz[3 * i], &vel[3 * i], &acc[3 * i]);
         return ENV_OK;
     }
 

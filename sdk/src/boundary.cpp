@@ -1,10 +1,14 @@
 // The one place where C calls become C++ calls: argument checks, the
 // exception guard and the per-thread error messages of env_last_error.
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <new>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -99,20 +103,39 @@ template <class Fn> env_status guarded(const env_model *m, const char *what, Fn 
     }
 }
 
+bool finite_all(const double *v, size_t n) {
+    for (size_t i = 0; i < n; ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
+
+// Points with a non-finite coordinate are set aside this many at a time, so
+// that a batch with one bad point costs no copy of the batch.
+constexpr size_t kChunkPoints = 4096;
+
 // Shared by the point-wise evals: checks the call, then hands the model only
 // finite points; points with a non-finite coordinate get NaN and DISCARD.
-template <class Eval>
+// K output buffers, each with its stride in doubles per point. A clean batch
+// is evaluated in place; otherwise the good points go through in chunks of
+// kChunkPoints.
+template <size_t K, class Eval>
 env_status pointwise(env_model *model, const char *what, double t, size_t n, const double *xyz,
-                     double *out, size_t out_stride, Eval &&eval) noexcept {
+                     const std::array<double *, K> &out, const std::array<size_t, K> &stride,
+                     Eval &&eval) noexcept {
     if (!model) return fail(nullptr, ENV_ERROR, std::string(what) + ": model is NULL");
     if (n == 0) return ENV_OK;
-    if (n > std::numeric_limits<size_t>::max() / 8)
+    // The largest buffer the call touches, in bytes, must be addressable.
+    size_t widest = 3;
+    for (size_t s : stride) widest = std::max(widest, s);
+    if (n > std::numeric_limits<size_t>::max() / (sizeof(double) * widest))
         return fail(model, ENV_ERROR,
                     std::string(what) + ": n = " + std::to_string(n) +
                         " points overflows the buffer size");
     if (!xyz) return fail(model, ENV_ERROR, std::string(what) + ": xyz is NULL with n > 0");
-    if (!out)
-        return fail(model, ENV_ERROR, std::string(what) + ": output buffer is NULL with n > 0");
+    for (double *o : out)
+        if (!o)
+            return fail(model, ENV_ERROR,
+                        std::string(what) + ": an output buffer is NULL with n > 0");
     if (!std::isfinite(t))
         return fail(model, ENV_ERROR, std::string(what) + ": time t is not finite");
     if (std::fabs(t) > kMaxAbsTime)
@@ -120,44 +143,102 @@ env_status pointwise(env_model *model, const char *what, double t, size_t n, con
                     std::string(what) + ": time t = " + std::to_string(t) +
                         " s is beyond +-1e15 s from the epoch");
     return guarded(model, what, [&]() -> env_status {
-        size_t bad = 0, first_bad = 0;
-        for (size_t i = 0; i < 3 * n; ++i)
-            if (!std::isfinite(xyz[i])) {
-                if (bad++ == 0) first_bad = i / 3;
+        size_t bad = 0, first_bad = 0; // points with a non-finite coordinate
+        for (size_t p = 0; p < n; ++p)
+            if (!(std::isfinite(xyz[3 * p]) && std::isfinite(xyz[3 * p + 1]) &&
+                  std::isfinite(xyz[3 * p + 2]))) {
+                if (bad++ == 0) first_bad = p;
             }
-        if (bad == 0)
-            return eval(t, std::span<const double>(xyz, 3 * n),
-                        std::span<double>(out, out_stride * n));
-        std::vector<double> good_xyz;
+        auto spans = [&](std::array<double *, K> base, size_t points) {
+            std::array<std::span<double>, K> s;
+            for (size_t k = 0; k < K; ++k) s[k] = std::span<double>(base[k], stride[k] * points);
+            return s;
+        };
+        // A point whose input is finite but whose output is not is discarded
+        // with the reason, never returned as valid.
+        auto non_finite_results = [&](size_t b, size_t e) {
+            size_t count = 0;
+            for (size_t p = b; p < e; ++p) {
+                const double *q = xyz + 3 * p;
+                if (!(std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2]))) continue;
+                bool ok = true;
+                for (size_t k = 0; k < K; ++k)
+                    ok = ok && finite_all(out[k] + stride[k] * p, stride[k]);
+                if (!ok) {
+                    ++count;
+                    for (size_t k = 0; k < K; ++k)
+                        for (size_t c = 0; c < stride[k]; ++c)
+                            out[k][stride[k] * p + c] = std::numeric_limits<double>::quiet_NaN();
+                }
+            }
+            return count;
+        };
+        auto judged = [&](env_status st) {
+            if (st >= ENV_DISCARD) return st;
+            const size_t lost = non_finite_results(0, n);
+            if (lost == 0 && bad == 0) return st;
+            std::string m;
+            if (bad)
+                m = std::to_string(bad) + " of " + std::to_string(n) +
+                    " points have a non-finite coordinate (first at index " +
+                    std::to_string(first_bad) + ")";
+            if (lost)
+                m += (m.empty() ? "" : "; ") + std::to_string(lost) + " of " + std::to_string(n) +
+                     " points gave a non-finite result (beyond the model's range)";
+            report(m + "; their output is NaN");
+            return ENV_DISCARD;
+        };
+        if (bad == 0) return judged(eval(t, std::span<const double>(xyz, 3 * n), spans(out, n)));
+        std::vector<double> chunk_xyz;
+        std::array<std::vector<double>, K> chunk_out;
         std::vector<size_t> index;
-        for (size_t p = 0; p < n; ++p) {
+        chunk_xyz.reserve(3 * kChunkPoints);
+        index.reserve(kChunkPoints);
+        env_status worst = ENV_OK;
+        auto flush = [&]() {
+            if (index.empty()) return;
+            std::array<double *, K> base;
+            for (size_t k = 0; k < K; ++k) {
+                chunk_out[k].resize(stride[k] * index.size());
+                base[k] = chunk_out[k].data();
+            }
+            worst = std::max(worst, eval(t, chunk_xyz, spans(base, index.size())));
+            for (size_t j = 0; j < index.size(); ++j)
+                for (size_t k = 0; k < K; ++k)
+                    std::memcpy(out[k] + stride[k] * index[j], chunk_out[k].data() + stride[k] * j,
+                                stride[k] * sizeof(double));
+            chunk_xyz.clear();
+            index.clear();
+        };
+        for (size_t p = 0; p < n && worst < ENV_DISCARD; ++p) {
             const double *q = xyz + 3 * p;
             if (std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2])) {
-                good_xyz.insert(good_xyz.end(), q, q + 3);
+                chunk_xyz.insert(chunk_xyz.end(), q, q + 3);
                 index.push_back(p);
+                if (index.size() == kChunkPoints) flush();
             } else {
-                for (size_t k = 0; k < out_stride; ++k)
-                    out[out_stride * p + k] = std::numeric_limits<double>::quiet_NaN();
+                for (size_t k = 0; k < K; ++k)
+                    for (size_t c = 0; c < stride[k]; ++c)
+                        out[k][stride[k] * p + c] = std::numeric_limits<double>::quiet_NaN();
             }
         }
-        std::vector<double> good_out(out_stride * index.size());
-        env_status st = ENV_OK;
-        if (!index.empty()) st = eval(t, good_xyz, good_out);
-        for (size_t j = 0; j < index.size(); ++j)
-            std::memcpy(out + out_stride * index[j], good_out.data() + out_stride * j,
-                        out_stride * sizeof(double));
-        if (st >= ENV_DISCARD) return st;
-        report(std::to_string(n - index.size()) + " of " + std::to_string(n) +
-               " points have a non-finite coordinate (first at index " + std::to_string(first_bad) +
-               "); their output is NaN");
-        return ENV_DISCARD;
+        flush();
+        return judged(worst);
     });
 }
 
-bool finite_all(const double *v, size_t n) {
-    for (size_t i = 0; i < n; ++i)
-        if (!std::isfinite(v[i])) return false;
-    return true;
+// No non-finite number leaves with a status below ERROR: a result the model
+// could not give is an error with the reason, whatever the model said.
+env_status check_outputs(const env_model *model, const char *what, env_status st,
+                         std::initializer_list<std::pair<const double *, size_t>> outputs) {
+    if (st >= ENV_ERROR) return st;
+    for (const auto &[v, n] : outputs)
+        if (!finite_all(v, n))
+            return fail(model, ENV_ERROR,
+                        std::string(what) +
+                            ": the model gave a non-finite result for finite input (an input "
+                            "beyond the model's range?); nothing valid was written");
+    return st;
 }
 
 } // namespace
@@ -179,7 +260,8 @@ env_status Model::current_gradient(double, std::span<const double>, std::span<do
 env_status Model::wave(double, const env_body_state &, double *) const {
     throw Error(ENV_ERROR, "this plugin has no wave loads (capability ENV_CAP_WAVES not set)");
 }
-env_status Model::wave_kinematics(double, std::span<const double>, std::span<double>) const {
+env_status Model::wave_kinematics(double, std::span<const double>, std::span<double>,
+                                  std::span<double>) const {
     throw Error(ENV_ERROR,
                 "this plugin has no wave kinematics (capability ENV_CAP_WAVE_KINEMATICS not set)");
 }
@@ -292,18 +374,18 @@ const char *last_error(const env_model *model) noexcept {
 
 env_status current_eval(env_model *model, double t, size_t n, const double *xyz,
                         double *uvw) noexcept {
-    return pointwise(model, "env_current_eval", t, n, xyz, uvw, 3,
-                     [&](double tt, std::span<const double> p, std::span<double> o) {
-                         return model->model->current(tt, p, o);
-                     });
+    return pointwise<1>(model, "env_current_eval", t, n, xyz, {uvw}, {3},
+                        [&](double tt, std::span<const double> p, auto o) {
+                            return model->model->current(tt, p, o[0]);
+                        });
 }
 
 env_status current_gradient(env_model *model, double t, size_t n, const double *xyz,
                             double *grad) noexcept {
-    return pointwise(model, "env_current_gradient", t, n, xyz, grad, 4,
-                     [&](double tt, std::span<const double> p, std::span<double> o) {
-                         return model->model->current_gradient(tt, p, o);
-                     });
+    return pointwise<1>(model, "env_current_gradient", t, n, xyz, {grad}, {4},
+                        [&](double tt, std::span<const double> p, auto o) {
+                            return model->model->current_gradient(tt, p, o[0]);
+                        });
 }
 
 env_status wave_eval(env_model *model, double t, const env_body_state *body,
@@ -328,37 +410,29 @@ env_status wave_eval(env_model *model, double t, const env_body_state *body,
         return fail(model, ENV_ERROR,
                     "env_wave_eval: orientation is not a unit quaternion (|q|^2 = " +
                         std::to_string(qn) + ")");
-    return guarded(model, "env_wave_eval", [&]() { return model->model->wave(t, *body, wrench); });
+    // Physical ranges: no vehicle moves at 100 m/s or turns at 100 rad/s,
+    // and a position beyond 1e8 m from the origin is off the planet.
+    for (int c = 0; c < 3; ++c)
+        if (std::fabs(body->linear_velocity[c]) > 100 ||
+            std::fabs(body->angular_velocity[c]) > 100 || std::fabs(body->position[c]) > 1e8)
+            return fail(model, ENV_ERROR,
+                        "env_wave_eval: body state out of range (|velocity| <= 100 m/s, "
+                        "|angular velocity| <= 100 rad/s, |position| <= 1e8 m per component)");
+    const env_status st =
+        guarded(model, "env_wave_eval", [&]() { return model->model->wave(t, *body, wrench); });
+    return check_outputs(model, "env_wave_eval", st, {{wrench, 6}});
 }
 
 env_status wave_kinematics(env_model *model, double t, size_t n, const double *xyz, double *vel,
                            double *acc) noexcept {
     if (!model) return fail(nullptr, ENV_ERROR, "env_wave_kinematics: model is NULL");
     if (n == 0) return ENV_OK;
-    if (!xyz || !vel || !acc)
-        return fail(model, ENV_ERROR, "env_wave_kinematics: xyz, vel or acc is NULL with n > 0");
-    if (n > (size_t(1) << 32))
-        return fail(model, ENV_ERROR,
-                    "env_wave_kinematics: n = " + std::to_string(n) +
-                        " points is too many for one call");
-    // The model writes velocity and acceleration side by side; the caller
-    // gets them in its two buffers.
-    std::vector<double> both;
-    try {
-        both.resize(6 * n);
-    } catch (...) {
-        return fail(model, ENV_ERROR, "env_wave_kinematics: out of memory");
-    }
-    const env_status st = pointwise(model, "env_wave_kinematics", t, n, xyz, both.data(), 6,
-                                    [&](double tt, std::span<const double> p, std::span<double> o) {
-                                        return model->model->wave_kinematics(tt, p, o);
-                                    });
-    if (st >= ENV_ERROR) return st;
-    for (size_t i = 0; i < n; ++i) {
-        std::memcpy(vel + 3 * i, &both[6 * i], 3 * sizeof(double));
-        std::memcpy(acc + 3 * i, &both[6 * i + 3], 3 * sizeof(double));
-    }
-    return st;
+    // Validated before anything is allocated; nothing is (the model writes
+    // into the caller's two buffers).
+    return pointwise<2>(model, "env_wave_kinematics", t, n, xyz, {vel, acc}, {3, 3},
+                        [&](double tt, std::span<const double> p, auto o) {
+                            return model->model->wave_kinematics(tt, p, o[0], o[1]);
+                        });
 }
 
 namespace {
@@ -389,8 +463,9 @@ env_status wave_transfer(env_model *model, const env_wave_condition *c, double *
     if (!model) return fail(nullptr, ENV_ERROR, "env_wave_transfer: model is NULL");
     if (!out) return fail(model, ENV_ERROR, "env_wave_transfer: out is NULL");
     if (env_status st = check_condition(model, "env_wave_transfer", c)) return st;
-    return guarded(model, "env_wave_transfer",
-                   [&]() { return model->model->wave_transfer(*c, out); });
+    const env_status st =
+        guarded(model, "env_wave_transfer", [&]() { return model->model->wave_transfer(*c, out); });
+    return check_outputs(model, "env_wave_transfer", st, {{out, 48}});
 }
 
 env_status wave_radiation(env_model *model, const env_wave_condition *c, double *added_mass,
@@ -399,8 +474,10 @@ env_status wave_radiation(env_model *model, const env_wave_condition *c, double 
     if (!added_mass || !damping)
         return fail(model, ENV_ERROR, "env_wave_radiation: added_mass or damping is NULL");
     if (env_status st = check_condition(model, "env_wave_radiation", c)) return st;
-    return guarded(model, "env_wave_radiation",
-                   [&]() { return model->model->wave_radiation(*c, added_mass, damping); });
+    const env_status st = guarded(model, "env_wave_radiation", [&]() {
+        return model->model->wave_radiation(*c, added_mass, damping);
+    });
+    return check_outputs(model, "env_wave_radiation", st, {{added_mass, 36}, {damping, 36}});
 }
 
 env_status wave_impulse_response(env_model *model, double submergence, double dt, size_t n,
@@ -418,9 +495,11 @@ env_status wave_impulse_response(env_model *model, double submergence, double dt
                     "env_wave_impulse_response: submergence must be in (0, 1e5] m");
     if (!std::isfinite(dt) || !(dt > 0) || dt > 1e4)
         return fail(model, ENV_ERROR, "env_wave_impulse_response: dt must be in (0, 1e4] s");
-    return guarded(model, "env_wave_impulse_response", [&]() {
+    const env_status st = guarded(model, "env_wave_impulse_response", [&]() {
         return model->model->wave_impulse_response(submergence, dt, n, added_mass_inf, kernel);
     });
+    return check_outputs(model, "env_wave_impulse_response", st,
+                         {{added_mass_inf, 36}, {kernel, 36 * n}});
 }
 
 } // namespace boundary

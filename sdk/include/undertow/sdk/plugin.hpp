@@ -28,9 +28,9 @@ class Model {
     virtual env_status current_gradient(double t, std::span<const double> xyz,
                                         std::span<double> grad) const;
     virtual env_status wave(double t, const env_body_state &body, double wrench[6]) const;
-    // Interface 1.2. vel_acc holds 6 doubles per point: velocity, then acceleration.
-    virtual env_status wave_kinematics(double t, std::span<const double> xyz,
-                                       std::span<double> vel_acc) const;
+    // Interface 1.2: 3 doubles per point in each of vel and acc.
+    virtual env_status wave_kinematics(double t, std::span<const double> xyz, std::span<double> vel,
+                                       std::span<double> acc) const;
     virtual env_status wave_transfer(const env_wave_condition &c, double out[48]) const;
     virtual env_status wave_radiation(const env_wave_condition &c, double added_mass[36],
                                       double damping[36]) const;
