@@ -16,6 +16,9 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR AND UNDERTOW_BUILD_FIGURES)
              COMMAND undertow_mujoco_host --mesh ${PROJECT_SOURCE_DIR}/meshes/remus100.stl
                      --out ${CMAKE_BINARY_DIR}/test-figures/mujoco --minutes 5 --json --quiet)
     add_test(NAME mujoco_host_help COMMAND undertow_mujoco_host --help)
+    # Issue 18 item 21: these crashed (SIGSEGV, SIGFPE); now usage errors, status 2.
+    add_test(NAME mujoco_host_refuses_run_lengths_out_of_range
+             COMMAND sh -c "for m in 1e6 0.0001 x; do $<TARGET_FILE:undertow_mujoco_host> --mesh ${PROJECT_SOURCE_DIR}/meshes/remus100.stl --minutes $m --quiet >/dev/null 2>&1; s=$?; [ $s -eq 2 ] || { echo \"--minutes $m gave exit $s\"; exit 1; }; done")
   endif()
 else()
   message(STATUS "MuJoCo not found: examples/mujoco_host is not built")

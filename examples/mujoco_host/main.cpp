@@ -3,6 +3,7 @@
 // writes their figures. A demonstration and an integration test of the ABI
 // inside a real physics engine, not a replacement for Gazebo.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <numbers>
@@ -31,7 +32,7 @@ Undertow's wave wrench, applied through xfrc_applied each step. Runs:
   speed    current speed seen by a drifting vehicle, step against smooth evolution
   waves    heave and pitch held at 3 m under a regular wave, with and without radiation
 and writes a PNG for each into DIR (default mujoco-figures).
-  --minutes M   length of the drift and speed runs (default 20)
+  --minutes M   length of the drift and speed runs, 1-600 (default 20)
   --json        results as one JSON object on stdout
 Exit status: 0 all checks held, 1 a check failed or a run could not be made, 2 bad usage.
 )";
@@ -384,9 +385,19 @@ int main(int argc, char **argv) {
             mesh = value();
         else if (a == "--out")
             out = value();
-        else if (a == "--minutes")
-            minutes = std::atof(value().c_str());
-        else if (a == "--json")
+        else if (a == "--minutes") {
+            // Read whole: atof took "1e6" (a run of two years, whose step
+            // count overflowed an int) and "0.0001" (no step, then a division
+            // by zero). One to 600 minutes is what the runs are for.
+            const std::string v = value();
+            char *end = nullptr;
+            minutes = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end || !(minutes >= 1 && minutes <= 600)) {
+                std::cerr << "undertow-mujoco-host: --minutes must be in [1, 600], got " << v
+                          << "\n";
+                return 2;
+            }
+        } else if (a == "--json")
             json = true;
         else if (a == "--quiet")
             quiet = true;
@@ -395,8 +406,8 @@ int main(int argc, char **argv) {
             return 2;
         }
     }
-    if (mesh.empty() || !(minutes > 0)) {
-        std::cerr << "undertow-mujoco-host: --mesh is required and --minutes must be > 0\n";
+    if (mesh.empty()) {
+        std::cerr << "undertow-mujoco-host: --mesh is required\n";
         return 2;
     }
     try {

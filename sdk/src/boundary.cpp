@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "undertow/sdk/limits.hpp"
 #include "undertow/sdk/plugin.hpp"
 
 struct env_model {
@@ -444,17 +445,11 @@ env_status check_condition(const env_model *model, const char *what, const env_w
                         std::to_string(c->struct_size) +
                         " is smaller than sizeof(env_wave_condition) = " +
                         std::to_string(sizeof(env_wave_condition)));
-    // Below 1e-6 rad/s (a period of 72 days) there is no wave, and the wave
-    // number underflows to zero (found by fuzz_eval: omega = 1e-323).
-    if (!std::isfinite(c->omega) || !(c->omega >= 1e-6) || c->omega > 1e3)
-        return fail(model, ENV_ERROR, std::string(what) + ": omega must be in [1e-6, 1000] rad/s");
-    if (!std::isfinite(c->heading) || std::fabs(c->heading) > 1e3)
-        return fail(model, ENV_ERROR,
-                    std::string(what) + ": heading must be finite, |heading| <= 1000 rad");
-    if (!std::isfinite(c->speed) || std::fabs(c->speed) > 100)
-        return fail(model, ENV_ERROR, std::string(what) + ": speed must be finite, |U| <= 100 m/s");
-    if (!std::isfinite(c->submergence) || !(c->submergence > 0) || c->submergence > 1e5)
-        return fail(model, ENV_ERROR, std::string(what) + ": submergence must be in (0, 1e5] m");
+    // Below 1e-6 rad/s there is no wave, and the wave number underflows to
+    // zero (found by fuzz_eval: omega = 1e-323).
+    const std::string problem =
+        limits::wave_condition_problem(c->omega, c->heading, c->speed, c->submergence);
+    if (!problem.empty()) return fail(model, ENV_ERROR, std::string(what) + ": " + problem);
     return ENV_OK;
 }
 } // namespace

@@ -29,3 +29,8 @@ if(UNDERTOW_BUILD_TESTS)
   set_tests_properties(cli_info_waves_lists_its_capabilities PROPERTIES
                        PASS_REGULAR_EXPRESSION "wave-kinematics wave-transfer wave-radiation wave-impulse-response")
 endif()
+if(UNDERTOW_BUILD_TESTS)
+  # Issue 18 item 15: a plugin path with a Latin-1 byte aborted `info --json`.
+  add_test(NAME cli_info_json_survives_a_latin1_path
+           COMMAND sh -c "d=$(printf '${CMAKE_CURRENT_BINARY_DIR}/caf\\351') && mkdir -p \"$d\" && cp ${UNDERTOW_PLUGIN_DIR}/libundertow_uniform.so \"$d/\" && $<TARGET_FILE:undertow_cli> info \"$d/libundertow_uniform.so\" --json | /usr/bin/python3 -c 'import json,sys; d=json.load(sys.stdin); assert d[\"id\"]==\"undertow.uniform\"'")
+endif()

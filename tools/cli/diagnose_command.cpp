@@ -189,7 +189,7 @@ int cmd_diagnose(const std::vector<std::string> &args) {
             r = undertow::diagnose::diagnose_currents(model, rec, o);
         }
         if (a.json)
-            std::cout << r.dump(2) << "\n";
+            std::cout << r.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
         else
             print_summary(r, waves ? " (relative)" : " m/s");
         return 0;

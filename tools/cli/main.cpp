@@ -95,7 +95,7 @@ int cmd_info(const std::string &plugin, bool json) {
                                               std::to_string(ENV_VERSION_MINOR(i->version))},
                             {"capabilities", capabilities(i->capabilities)},
                             {"path", undertow_plugin_path(p)}};
-        std::cout << j.dump(2) << "\n";
+        std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
         std::cout << i->plugin_id << " " << i->plugin_version << " (interface "
                   << ENV_VERSION_MAJOR(i->version) << "." << ENV_VERSION_MINOR(i->version)
@@ -182,7 +182,8 @@ int cmd_demo(bool json) {
             std::printf("\n");
         }
     }
-    if (json) std::cout << all.dump(2) << "\n";
+    if (json)
+        std::cout << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return kExitOk;
 }
 
@@ -191,7 +192,7 @@ int cmd_demo(bool json) {
 int cmd_diagnose(const std::vector<std::string> &args);         // diagnose_command.cpp
 int cmd_synthesize_waves(const std::vector<std::string> &args); // diagnose_command.cpp
 
-int main(int argc, char **argv) {
+int run(int argc, char **argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     for (const auto &a : args) {
         if (a == "-h" || a == "--help") {
@@ -280,11 +281,24 @@ int main(int argc, char **argv) {
             return kExitFailure;
         }
         if (json)
-            std::cout << r.dump(2) << "\n";
+            std::cout << r.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
         else
             print_table(r);
         return kExitOk;
     }
     std::cerr << "undertow: unknown command '" << cmd << "'\n" << kUsage;
     return kExitUsage;
+}
+
+// No exception leaves as an abort: exit 1 with the message. JSON output
+// replaces bytes that are not UTF-8 (a Latin-1 path) rather than throwing.
+int main(int argc, char **argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::exception &e) {
+        std::cerr << "undertow: " << e.what() << "\n";
+    } catch (...) {
+        std::cerr << "undertow: unexpected failure\n";
+    }
+    return kExitFailure;
 }

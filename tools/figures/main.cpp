@@ -81,7 +81,8 @@ int main(int argc, char **argv) {
         nlohmann::json r = what == "vortex"
                                ? undertow::figures::vortex_figures(config, out, !quiet)
                                : undertow::figures::currents_figures(data_dir, out, !quiet);
-        if (json) std::cout << r.dump(2) << "\n";
+        if (json)
+            std::cout << r.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } catch (const std::exception &e) {
         std::cerr << "undertow-figures: " << e.what() << "\n";
         return 1;

@@ -11,6 +11,10 @@ if(UNDERTOW_BUILD_TESTS)
   add_test(NAME mesh2forces_help COMMAND mesh2forces --help)
   add_test(NAME mesh2forces_bad_usage COMMAND mesh2forces builtin:remus100 --omega -1)
   set_tests_properties(mesh2forces_bad_usage PROPERTIES WILL_FAIL TRUE)
+  # Issue 18 items 8 and 12: each is refused with usage status 2, none is
+  # taken as it is, wrapped or truncated (a crash or a hang would not give 2).
+  add_test(NAME mesh2forces_refuses_out_of_range_arguments
+           COMMAND sh -c "for a in '--sweep 0.3:5:100000000' '--sweep 0.3:5:4294967298' '--speed 1e300' '--depth 1e-300' '--omega 1e-300' '--amplitude -1' '--strips 2.9'; do timeout 20 $<TARGET_FILE:mesh2forces> builtin:remus100 $a --quiet >/dev/null 2>&1; s=$?; [ $s -eq 2 ] || { echo \"$a gave exit $s\"; exit 1; }; done")
   add_test(NAME mesh2forces_missing_mesh COMMAND mesh2forces /nonexistent/hull.stl)
   set_tests_properties(mesh2forces_missing_mesh PROPERTIES WILL_FAIL TRUE)
   # The JSON a program reads: one object per mode with every term, and the

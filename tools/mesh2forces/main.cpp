@@ -1,8 +1,10 @@
 // mesh2forces: a vehicle mesh in, wave loads out. Slices the mesh into
 // strips and prints, per mode, the amplitude and phase of each strip-theory
 // term and of the total, for one frequency or a sweep; writes figures.
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -11,10 +13,12 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/limits.hpp"
 #include "undertow/waves/validity.hpp"
 #include "undertow/waves/waves_config.hpp"
 #ifdef UNDERTOW_WITH_FIGURES
@@ -53,7 +57,7 @@ phase) when the elevation at the body origin is A cos(w_e t)).
                     (default 2)
   --speed U         forward speed, m/s (default 0)
   --strips N        number of strips, 2-500 (default 40)
-  --sweep W0:W1:N   N frequencies from W0 to W1 rad/s instead of one
+  --sweep W0:W1:N   N frequencies (2-10000) from W0 to W1 rad/s instead of one
   --coefficients M  section added mass and damping: infinite_fluid (default:
                     frequency-independent, Haskind damping) or
                     deep_free_surface (2-D radiation problem with the free
@@ -81,11 +85,26 @@ struct Args {
     std::exit(2);
 }
 
+// A sweep is for figures and tables: past this many frequencies it is a mistake.
+constexpr long kMaxSweepPoints = 10000;
+
 double number(const char *flag, const char *text) {
     char *end = nullptr;
     const double v = std::strtod(text, &end);
     if (!text[0] || *end || !std::isfinite(v))
         usage_error(std::string(flag) + ": not a number: " + text);
+    return v;
+}
+
+// A whole number in [lo, hi], read whole: "2.9" and "4294967298" are refused,
+// not truncated or wrapped.
+long whole(const char *flag, const std::string &text, long lo, long hi) {
+    char *end = nullptr;
+    errno = 0;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end || errno == ERANGE || v < lo || v > hi)
+        usage_error(std::string(flag) + " wants a whole number in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "], got " + text);
     return v;
 }
 
@@ -121,17 +140,19 @@ Args parse(int argc, char **argv) {
         else if (s == "--speed")
             a.speed = number("--speed", value());
         else if (s == "--strips") {
-            a.strips = static_cast<int>(number("--strips", value()));
+            a.strips = static_cast<int>(whole("--strips", value(), 2, 500));
             a.strips_set = true;
         } else if (s == "--sweep") {
             const std::string v = value();
-            double x0, x1;
-            int n;
-            char tail;
-            if (std::sscanf(v.c_str(), "%lf:%lf:%d%c", &x0, &x1, &n, &tail) != 3 || !(x0 > 0) ||
-                !(x1 > x0) || n < 2)
+            const size_t c0 = v.find(':'), c1 = c0 == std::string::npos ? c0 : v.find(':', c0 + 1);
+            if (c1 == std::string::npos)
                 usage_error("--sweep wants W0:W1:N with 0 < W0 < W1 and N >= 2, got " + v);
-            a.sweep = true, a.w0 = x0, a.w1 = x1, a.nw = n;
+            const double x0 = number("--sweep W0", v.substr(0, c0).c_str());
+            const double x1 = number("--sweep W1", v.substr(c0 + 1, c1 - c0 - 1).c_str());
+            const long n = whole("--sweep N", v.substr(c1 + 1), 2, kMaxSweepPoints);
+            if (!(x0 > 0) || !(x1 > x0))
+                usage_error("--sweep wants W0:W1:N with 0 < W0 < W1 and N >= 2, got " + v);
+            a.sweep = true, a.w0 = x0, a.w1 = x1, a.nw = static_cast<int>(n);
         } else if (s == "--coefficients") {
             a.coefficients = value();
             if (a.coefficients != "infinite_fluid" && a.coefficients != "deep_free_surface")
@@ -151,9 +172,19 @@ Args parse(int argc, char **argv) {
             usage_error("one mesh only (got " + a.mesh + " and " + s + ")");
     }
     if (have_omega && have_period) usage_error("give --omega or --period, not both");
-    if (!(a.omega > 0)) usage_error("--omega must be > 0");
-    if (!(a.submergence > 0)) usage_error("--submergence must be > 0 (depth below the surface)");
-    if (a.depth_set && !(a.depth > 0)) usage_error("--depth must be > 0");
+    // The same ranges as the ABI's frequency-domain entry points, since this
+    // tool builds the model without passing through them.
+    for (const double w :
+         a.sweep ? std::vector<double>{a.w0, a.w1} : std::vector<double>{a.omega}) {
+        const std::string problem = undertow::limits::wave_condition_problem(
+            w, a.heading_deg * kPi / 180, a.speed, a.submergence);
+        if (!problem.empty()) usage_error(problem);
+    }
+    if (!(a.amplitude > 0) || a.amplitude > undertow::limits::kWaveAmplitudeMax)
+        usage_error("--amplitude must be in (0, 100] m");
+    if (a.depth_set && !(a.depth >= undertow::limits::kWaterDepthMin &&
+                         a.depth <= undertow::limits::kWaterDepthMax))
+        usage_error("--depth must be in [0.01, 1e5] m");
     if (a.strips < 2 || a.strips > 500) usage_error("--strips must be in [2, 500]");
     if (a.mesh.empty() && a.config.empty()) usage_error("no MESH given");
     return a;
@@ -300,7 +331,7 @@ int run(const Args &a) {
             j["modes"] = modes_json(results[0].second, a.amplitude);
         }
         j["figures"] = figures;
-        std::cout << j.dump(2) << "\n";
+        std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
         std::printf("%s: volume %.5g m^3, %zu strips, %zu fin(s); amplitude %g m, heading %g deg, "
                     "submergence %g m, speed %g m/s, %s\n",

@@ -1,0 +1,23 @@
+// The physical ranges of a wave condition, checked alike by every door: the
+// ABI's frequency-domain entry points and the tools that build the model
+// directly (mesh2forces). Beyond them the model has no meaning, and its
+// numbers overflow (fuzz findings in docs/hardening.md).
+#pragma once
+
+#include <string>
+
+namespace undertow::limits {
+
+inline constexpr double kOmegaMin = 1e-6;        // rad/s: a period of 72 days
+inline constexpr double kOmegaMax = 1e3;         // rad/s
+inline constexpr double kHeadingMax = 1e3;       // |rad|
+inline constexpr double kSpeedMax = 100;         // |m/s|
+inline constexpr double kSubmergenceMax = 1e5;   // m
+inline constexpr double kWaterDepthMin = 0.01;   // m, as the waves configuration
+inline constexpr double kWaterDepthMax = 1e5;    // m
+inline constexpr double kWaveAmplitudeMax = 100; // m
+
+// "" when the condition is in range, else the reason, naming the quantity.
+std::string wave_condition_problem(double omega, double heading, double speed, double submergence);
+
+} // namespace undertow::limits
