@@ -164,7 +164,8 @@ typedef env_destroy_FN *env_destroy_TYPE;
 /* The message of the calling thread's most recent failed or warned call on
  * model (model NULL: the calling thread's last env_create failure). Never
  * NULL; "" when there is none. Valid until this thread's next call on the
- * same model. */
+ * same model; a thread keeps the messages of the 64 models it used most
+ * recently (a call that fails or warns, or this function, is a use). */
 typedef const char *env_last_error_FN(const env_model *model);
 ENV_EXPORT env_last_error_FN env_last_error;
 typedef env_last_error_FN *env_last_error_TYPE;

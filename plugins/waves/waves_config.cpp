@@ -5,6 +5,7 @@
 
 #include "mesh/builtin_meshes.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/limits.hpp"
 
 namespace undertow::waves {
 
@@ -82,14 +83,19 @@ WavesSetup read_waves_config(const Config &c) {
         s.sea.tp = sea.number("tp_s", 8.0, 1.0, 30.0);
         s.sea.gamma = kind == "jonswap" ? sea.number("gamma", 3.3, 0.0, 20.0) : 1.0;
         s.sea.spreading_s = sea.number("spreading_s", 10.0, 0.0, 1000.0);
-        s.sea.frequencies = static_cast<int>(sea.integer("frequencies", 64, 1, 4096));
+        s.sea.frequencies =
+            static_cast<int>(sea.integer("frequencies", 64, 1, limits::kSeaComponentsMax));
         s.sea.directions = static_cast<int>(sea.integer("directions", 1, 1, 256));
         s.sea.omega_min = sea.number("omega_min_rad_s", 0.0, 0.0, 100.0);
         s.sea.omega_max = sea.number("omega_max_rad_s", 0.0, 0.0, 100.0);
         s.sea.seed = static_cast<uint64_t>(sea.integer("seed", 1, 0, INT64_MAX));
-        if (static_cast<long long>(s.sea.frequencies) * s.sea.directions > 65536)
-            throw Error(ENV_ERROR, sea.path_of("frequencies") +
-                                       ": frequencies x directions exceeds 65536 components");
+        if (static_cast<long long>(s.sea.frequencies) * s.sea.directions >
+            limits::kSeaComponentsMax)
+            throw Error(ENV_ERROR, sea.path_of("frequencies") + ": frequencies x directions = " +
+                                       std::to_string(s.sea.frequencies * s.sea.directions) +
+                                       " exceeds the limit of " +
+                                       std::to_string(limits::kSeaComponentsMax) +
+                                       " sea components");
     }
 
     const Config nom = c.child("nominal");

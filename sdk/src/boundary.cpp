@@ -7,6 +7,7 @@
 #include <cstring>
 #include <initializer_list>
 #include <limits>
+#include <list>
 #include <new>
 #include <span>
 #include <string>
@@ -32,31 +33,42 @@ std::atomic<uint64_t> g_next_uid{1};
 constexpr double kMaxAbsTime = 1e15;
 
 // Messages are kept per thread so that concurrent evals on one model never
-// race on a shared string; a handful of models per thread is enough for the
-// "what went wrong just now" question the function answers.
+// race on a shared string. A thread keeps the messages of the kSlots models
+// it used most recently (setting or reading a message counts as use); a list
+// keeps each string where it is while others come and go, so a pointer
+// env_last_error gave stays valid until this thread's next call on that
+// model, or until it has used kSlots other models since.
 struct ErrorSlots {
-    static constexpr size_t kSlots = 16;
+    static constexpr size_t kSlots = 64;
+    struct Slot {
+        uint64_t uid;
+        std::string message;
+    };
     std::string create_error;
-    uint64_t uid[kSlots] = {};
-    std::string message[kSlots];
-    size_t next = 0;
+    std::list<Slot> recent; // most recently used first
     std::string pending;
     bool has_pending = false;
 
-    void set(uint64_t id, std::string msg) {
-        for (size_t i = 0; i < kSlots; ++i)
-            if (uid[i] == id) {
-                message[i] = std::move(msg);
-                return;
+    std::list<Slot>::iterator touch(uint64_t id) {
+        for (auto it = recent.begin(); it != recent.end(); ++it)
+            if (it->uid == id) {
+                recent.splice(recent.begin(), recent, it);
+                return recent.begin();
             }
-        uid[next] = id;
-        message[next] = std::move(msg);
-        next = (next + 1) % kSlots;
+        return recent.end();
     }
-    const char *get(uint64_t id) const {
-        for (size_t i = 0; i < kSlots; ++i)
-            if (uid[i] == id) return message[i].c_str();
-        return "";
+    void set(uint64_t id, std::string msg) {
+        auto it = touch(id);
+        if (it == recent.end()) {
+            recent.push_front(Slot{id, {}});
+            if (recent.size() > kSlots) recent.pop_back();
+            it = recent.begin();
+        }
+        it->message = std::move(msg);
+    }
+    const char *get(uint64_t id) {
+        auto it = touch(id);
+        return it == recent.end() ? "" : it->message.c_str();
     }
 };
 

@@ -1,5 +1,9 @@
 #include "undertow/sdk/config.hpp"
 
+#include <set>
+
+#include "undertow/sdk/limits.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -61,9 +65,27 @@ Config Config::parse(const std::string &text) {
         c.state_->notes = std::move(notes);
         return c;
     }
+    // Two rules at the door, for every plugin: nesting is shallow (a config
+    // nested thousands deep overflowed the stack of the source builder), and
+    // a key appears once per object (JSON would let the last one win silently).
+    std::vector<std::set<std::string>> keys_of_open_objects;
+    const auto check = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json &parsed) {
+        using E = nlohmann::json::parse_event_t;
+        if (depth > limits::kConfigNestingMax)
+            throw Error(ENV_ERROR, "configuration nests deeper than " +
+                                       std::to_string(limits::kConfigNestingMax) + " levels");
+        if (event == E::object_start) keys_of_open_objects.emplace_back();
+        if (event == E::object_end && !keys_of_open_objects.empty())
+            keys_of_open_objects.pop_back();
+        if (event == E::key && !keys_of_open_objects.empty() &&
+            !keys_of_open_objects.back().insert(parsed.get<std::string>()).second)
+            throw Error(ENV_ERROR, "configuration key '" + parsed.get<std::string>() +
+                                       "' appears twice in one object");
+        return true;
+    };
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(text);
+        j = nlohmann::json::parse(text, check);
     } catch (const nlohmann::json::exception &e) {
         // parse_error, and out_of_range for numbers beyond double (found by fuzz_sdf).
         throw Error(ENV_ERROR, std::string("configuration is not valid JSON: ") + e.what());

@@ -36,5 +36,5 @@ add_dependencies(diagnose_waves_test undertow_waves)
 add_dependencies(undertow_concurrency_tests concurrency_test diagnose_waves_test)
 
 undertow_add_gtest(hardening_test hardening_test.cpp)
-target_link_libraries(hardening_test PRIVATE undertow)
+target_link_libraries(hardening_test PRIVATE undertow ${CMAKE_DL_LIBS})
 add_dependencies(hardening_test undertow_uniform undertow_waves)

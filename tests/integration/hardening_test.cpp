@@ -4,6 +4,7 @@
 // it, and lets no non-finite number leave with a status below ERROR.
 #include <gtest/gtest.h>
 
+#include <dlfcn.h>
 #include <sys/resource.h>
 
 #include <cmath>
@@ -94,4 +95,70 @@ TEST(Hardening, AnAbsurdBodyStateIsAnErrorNotANaNWrench) {
     b.linear_velocity[0] = 2.0;
     EXPECT_LE(undertow_env_wave_eval(env.e, 1.0, &b, w), ENV_WARNING) << message(env);
     for (double x : w) EXPECT_TRUE(std::isfinite(x));
+}
+
+// Item 18: the code capped a sea at 65536 components where the documents say
+// 2048 (8192 took 95 s to build).
+TEST(Hardening, SeaComponentsAreCappedAtTheDocumented2048) {
+    undertow_env *e = nullptr;
+    EXPECT_EQ(undertow_env_open("waves",
+                                R"({"strips": 10, "sea": {"spectrum": "jonswap", "frequencies": 64,
+                                    "directions": 64}})",
+                                nullptr, &e),
+              ENV_ERROR);
+    EXPECT_EQ(e, nullptr);
+    EXPECT_NE(std::string(undertow_last_error(nullptr)).find("limit of 2048"), std::string::npos)
+        << undertow_last_error(nullptr);
+}
+
+// Item 1: grid sources nested through "fallback" some 6000 deep overflowed the
+// stack in env_create (300 was enough on a 512 KiB thread).
+TEST(Hardening, DeepNestingIsRefusedAtTheDoor) {
+    std::string config = R"({"type": "uniform"})";
+    for (int i = 0; i < 300; ++i)
+        config = R"({"type": "grid", "path": "x.nc", "outside": "fallback", "fallback": )" +
+                 config + "}";
+    config = R"({"sources": [)" + config + "]}";
+    undertow_env *e = nullptr;
+    EXPECT_EQ(undertow_env_open("currents", config.c_str(), nullptr, &e), ENV_ERROR);
+    EXPECT_NE(std::string(undertow_last_error(nullptr)).find("nests deeper than 32"),
+              std::string::npos)
+        << undertow_last_error(nullptr);
+}
+
+// Item 19: a key given twice was resolved silently (the last won).
+TEST(Hardening, ADuplicateKeyIsAnError) {
+    undertow_env *e = nullptr;
+    EXPECT_EQ(undertow_env_open("uniform", R"({"velocity": [1, 0, 0], "velocity": [0, 1, 0]})",
+                                nullptr, &e),
+              ENV_ERROR);
+    EXPECT_NE(std::string(undertow_last_error(nullptr)).find("'velocity' appears twice"),
+              std::string::npos)
+        << undertow_last_error(nullptr);
+}
+
+// Item 13: env_last_error's slots were evicted first in, first out after 16
+// other models, so the pointer it gave was freed; now the 64 least recently
+// used go, and a model in use keeps its message.
+TEST(Hardening, LastErrorKeepsTheMessagesOfTheModelsInUse) {
+    void *h = dlopen(UNDERTOW_PLUGIN_DIR "/libundertow_uniform.so", RTLD_NOW | RTLD_LOCAL);
+    ASSERT_NE(h, nullptr) << dlerror();
+    auto create = reinterpret_cast<env_create_TYPE>(dlsym(h, "env_create"));
+    auto destroy = reinterpret_cast<env_destroy_TYPE>(dlsym(h, "env_destroy"));
+    auto eval = reinterpret_cast<env_current_eval_TYPE>(dlsym(h, "env_current_eval"));
+    auto last_error = reinterpret_cast<env_last_error_TYPE>(dlsym(h, "env_last_error"));
+    std::vector<env_model *> models(40, nullptr);
+    for (auto &m : models) ASSERT_EQ(create("{}", nullptr, &m), ENV_OK);
+    double xyz[3] = {0, 0, -1}, uvw[3];
+    EXPECT_EQ(eval(models[0], std::nan(""), 1, xyz, uvw), ENV_ERROR);
+    const char *kept = last_error(models[0]);
+    const std::string said = kept;
+    ASSERT_NE(said.find("not finite"), std::string::npos) << said;
+    for (size_t i = 1; i < models.size(); ++i) {
+        EXPECT_EQ(eval(models[i], std::nan(""), 1, xyz, uvw), ENV_ERROR);
+        EXPECT_EQ(std::string(last_error(models[0])), said) << "after " << i << " other models";
+    }
+    EXPECT_EQ(std::string(kept), said); // the same storage, never freed meanwhile
+    for (auto *m : models) destroy(m);
+    dlclose(h);
 }

@@ -16,6 +16,12 @@ inline constexpr double kSubmergenceMax = 1e5;   // m
 inline constexpr double kWaterDepthMin = 0.01;   // m, as the waves configuration
 inline constexpr double kWaterDepthMax = 1e5;    // m
 inline constexpr double kWaveAmplitudeMax = 100; // m
+// Each sea component is tabulated over the relative heading when a model is
+// built: 2048 take seconds, 8192 took 95 s.
+inline constexpr long long kSeaComponentsMax = 2048;
+// Levels of objects and arrays in a JSON configuration (the deepest real one
+// has five: a composed current's grid source with its fallback's fields).
+inline constexpr int kConfigNestingMax = 32;
 
 // "" when the condition is in range, else the reason, naming the quantity.
 std::string wave_condition_problem(double omega, double heading, double speed, double submergence);
