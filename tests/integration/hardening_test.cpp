@@ -6,9 +6,12 @@
 
 #include <dlfcn.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -161,4 +164,27 @@ TEST(Hardening, LastErrorKeepsTheMessagesOfTheModelsInUse) {
     EXPECT_EQ(std::string(kept), said); // the same storage, never freed meanwhile
     for (auto *m : models) destroy(m);
     dlclose(h);
+}
+
+// Item 2: the PLY guard looked at the file name, assimp at the content: a
+// malformed PLY header named x.dat, x.Ply or x hung env_create for ever.
+TEST(Hardening, APlyHeaderIsCheckedWhateverTheFileIsCalled) {
+    std::ifstream in(UNDERTOW_SOURCE_DIR "/tests/fuzz/corpus/mesh/regression-ply-header-hang",
+                     std::ios::binary);
+    ASSERT_TRUE(in);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    bytes.erase(0, 1); // the fuzzer's format byte
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("undertow_hardening_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    for (const char *name : {"x.dat", "x.Ply", "x"}) {
+        const std::string path = (dir / name).string();
+        std::ofstream(path, std::ios::binary) << bytes;
+        const std::string config = R"({"mesh": ")" + path + R"(", "strips": 10})";
+        undertow_env *e = nullptr;
+        EXPECT_EQ(undertow_env_open("waves", config.c_str(), nullptr, &e), ENV_ERROR) << name;
+        EXPECT_NE(std::string(undertow_last_error(nullptr)).find("PLY"), std::string::npos)
+            << name << ": " << undertow_last_error(nullptr);
+    }
+    std::filesystem::remove_all(dir);
 }

@@ -6,6 +6,7 @@
 
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -50,6 +51,25 @@ bool ply_header_ok(const std::string &path, std::string &why) {
                    false;
     }
     return why = "PLY header has no end_header line", false;
+}
+
+// assimp picks its PLY reader by content, not by name: a file whose first
+// 200 bytes hold "ply" as a word. The guard above must see every file that
+// reader may get, whatever it is called (a ".dat" or no extension at all
+// hung mesh2forces and env_create).
+bool assimp_may_read_as_ply(const std::string &path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[200];
+    in.read(head, sizeof head);
+    const std::string s(head, static_cast<size_t>(in.gcount()));
+    auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; };
+    for (size_t i = 0; i + 3 <= s.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(s[i])) == 'p' &&
+            std::tolower(static_cast<unsigned char>(s[i + 1])) == 'l' &&
+            std::tolower(static_cast<unsigned char>(s[i + 2])) == 'y' &&
+            (i == 0 || !word_char(s[i - 1])) && (i + 3 == s.size() || !word_char(s[i + 3])))
+            return true;
+    return false;
 }
 
 void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent,
@@ -103,10 +123,11 @@ TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
     R.row(2) = up.transpose();
     R.row(1) = up.cross(fwd).transpose(); // left = up x forward
 
-    if (path.size() > 4 && (path.compare(path.size() - 4, 4, ".ply") == 0 ||
-                            path.compare(path.size() - 4, 4, ".PLY") == 0)) {
+    if (assimp_may_read_as_ply(path)) {
         std::string why;
-        if (!ply_header_ok(path, why)) throw fail(why);
+        if (!ply_header_ok(path, why))
+            throw fail(why + " (the file holds \"ply\" in its first 200 bytes, so it is read as "
+                             "PLY whatever its name)");
     }
     Assimp::Importer importer;
     // Welding is done below by position; assimp's own would keep STL faces
