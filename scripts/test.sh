@@ -45,9 +45,12 @@ stage "fuzz targets (${fuzz_seconds} s each, on the asan build)"
 bash tests/fuzz/run_fuzzers.sh "$fuzz_seconds" build-asan
 
 stage "tsan: build (concurrency tests only)"
+# -O1 -g1: this build's cost is its compile time (its tests take seconds), and
+# ThreadSanitizer's reports need function names and lines, not full debug info.
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_C_COMPILER=clang -DUNDERTOW_SANITIZE=thread -DUNDERTOW_BUILD_BENCHMARKS=OFF \
-  -DUNDERTOW_BUILD_FIGURES=OFF -DUNDERTOW_BUILD_EXAMPLES=OFF >/dev/null
+  -DUNDERTOW_BUILD_FIGURES=OFF -DUNDERTOW_BUILD_EXAMPLES=OFF \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" >/dev/null
 cmake --build build-tsan -j"$jobs" --target undertow_concurrency_tests
 
 stage "tsan: tests"
