@@ -84,6 +84,148 @@ std::optional<double> NetcdfGridReader::first_time(const std::string &path) {
     }
 }
 
+namespace {
+
+Error nc_error(const std::string &path, const std::string &what) {
+    return Error(ENV_ERROR, "NetCDF file '" + path + "': " + what);
+}
+
+// A velocity variable: the name set in the configuration, then the CF
+// standard_name, then the long_name, then the usual short names.
+NetcdfVariable find_velocity(int ncid, const std::string &path, const std::string &forced,
+                             const char *dir, const std::vector<std::string> &stds,
+                             const std::vector<std::string> &names, bool required) {
+    const auto fail = [&](const std::string &what) { return nc_error(path, what); };
+    int nvars = 0;
+    nc_inq_nvars(ncid, &nvars);
+    NetcdfVariable v;
+    if (!forced.empty()) {
+        if (nc_inq_varid(ncid, forced.c_str(), &v.id) != NC_NOERR)
+            throw fail("no variable named '" + forced + "' (set in the configuration)");
+        v.found_by = "name set in the configuration";
+    }
+    for (int i = 0; i < nvars && v.id < 0; ++i)
+        if (auto s = text_att(ncid, i, "standard_name"))
+            for (const auto &want : stds)
+                if (lower(*s) == want) {
+                    v.id = i;
+                    v.found_by = "standard_name " + *s;
+                }
+    for (int i = 0; i < nvars && v.id < 0; ++i)
+        if (auto s = text_att(ncid, i, "long_name")) {
+            const std::string l = lower(*s);
+            if (l.find(dir) != std::string::npos && l.find("velocity") != std::string::npos &&
+                l.find("error") == std::string::npos &&
+                l.find("uncertainty") == std::string::npos) {
+                v.id = i;
+                v.found_by = "long_name \"" + *s + "\"";
+            }
+        }
+    for (const auto &nm : names)
+        if (v.id < 0 && nc_inq_varid(ncid, nm.c_str(), &v.id) == NC_NOERR)
+            v.found_by = "name";
+        else if (v.id < 0)
+            v.id = -1;
+    if (v.id < 0) {
+        if (!required) return v;
+        throw fail(std::string("no ") + dir +
+                   " velocity variable (looked for standard_name, long_name "
+                   "and the names " +
+                   [&] {
+                       std::string s;
+                       for (auto &n : names) s += n + " ";
+                       return s;
+                   }() +
+                   ")");
+    }
+    v.name = var_name(ncid, v.id);
+    v.scale = num_att(ncid, v.id, "scale_factor").value_or(1.0);
+    v.offset = num_att(ncid, v.id, "add_offset").value_or(0.0);
+    v.fill = num_att(ncid, v.id, "_FillValue");
+    v.missing = num_att(ncid, v.id, "missing_value");
+    v.valid_min = num_att(ncid, v.id, "valid_min");
+    v.valid_max = num_att(ncid, v.id, "valid_max");
+    if (!v.valid_min && num_att(ncid, v.id, "valid_range", 1)) {
+        v.valid_min = num_att(ncid, v.id, "valid_range", 0);
+        v.valid_max = num_att(ncid, v.id, "valid_range", 1);
+    }
+    if (auto units = text_att(ncid, v.id, "units")) {
+        auto sc = velocity_unit_scale(*units);
+        if (!sc)
+            throw fail("variable '" + v.name + "' has units \"" + *units +
+                       "\", not a velocity Undertow knows (m/s, cm/s, mm/s, knots)");
+        v.unit_scale = *sc;
+    } else {
+        v.found_by += "; no units attribute, taken as m/s";
+    }
+    return v;
+}
+
+// A dimension's coordinate variable, its name and values, checked for length
+// before anything is allocated (a header may claim anything: fuzz_files).
+std::pair<std::string, std::vector<double>> read_coordinate(int ncid, const std::string &path,
+                                                            int dim, const std::string &forced) {
+    const auto fail = [&](const std::string &what) { return nc_error(path, what); };
+    char dname[NC_MAX_NAME + 1] = {};
+    size_t len = 0;
+    nc_inq_dim(ncid, dim, dname, &len);
+    std::string name = forced.empty() ? dname : forced;
+    if (len > kMaxAxisLength)
+        throw fail("dimension '" + std::string(dname) + "' has " + std::to_string(len) +
+                   " entries, more than the limit of " + std::to_string(kMaxAxisLength));
+    int cid = -1;
+    if (nc_inq_varid(ncid, name.c_str(), &cid) != NC_NOERR)
+        throw fail("dimension '" + std::string(dname) + "' has no coordinate variable");
+    std::vector<double> vals(len);
+    if (len > 0 && nc_get_var_double(ncid, cid, vals.data()) != NC_NOERR)
+        throw fail("cannot read coordinate '" + name + "'");
+    for (double x : vals)
+        if (!std::isfinite(x)) throw fail("coordinate '" + name + "' has a non-finite value");
+    return {name, vals};
+}
+
+// Makes a coordinate ascending; true when the file stores it descending.
+bool make_ascending(std::vector<double> &a, const std::string &name, const std::string &path) {
+    const auto fail = [&](const std::string &what) { return nc_error(path, what); };
+    if (a.size() < 2) return false;
+    const bool desc = a[1] < a[0];
+    if (desc) std::reverse(a.begin(), a.end());
+    for (size_t i = 1; i < a.size(); ++i)
+        if (!(a[i] > a[i - 1])) throw fail("coordinate '" + name + "' is not strictly monotonic");
+    return desc;
+}
+
+// The time axis in Unix seconds, from CF units "<unit> since <date>" on the
+// standard calendar, increasing.
+std::vector<double> read_times_unix(int ncid, const std::string &path, int dim,
+                                    const std::string &forced) {
+    const auto fail = [&](const std::string &what) { return nc_error(path, what); };
+    auto [tn, tv] = read_coordinate(ncid, path, dim, forced);
+    int cid = -1;
+    nc_inq_varid(ncid, tn.c_str(), &cid);
+    const auto units = text_att(ncid, cid, "units");
+    if (!units) throw fail("time '" + tn + "' has no units");
+    const auto cf = parse_cf_time_unit(*units);
+    if (!cf)
+        throw fail("time '" + tn + "' has units \"" + *units + "\", not \"<unit> since <date>\"");
+    const std::string cal = lower(text_att(ncid, cid, "calendar").value_or("standard"));
+    if (cal != "standard" && cal != "gregorian" && cal != "proleptic_gregorian")
+        throw fail("time '" + tn + "' uses the calendar \"" + cal +
+                   "\"; only standard/gregorian is supported");
+    std::vector<double> times_unix;
+    for (double x : tv) {
+        const double u = cf->reference_unix_s + x * cf->seconds_per_unit;
+        if (!(std::fabs(u) <= 1e15))
+            throw fail("time '" + tn + "' has a value beyond +-1e15 s from 1970");
+        times_unix.push_back(u);
+    }
+    for (size_t i = 1; i < times_unix.size(); ++i)
+        if (!(times_unix[i] > times_unix[i - 1])) throw fail("time '" + tn + "' is not increasing");
+    return times_unix;
+}
+
+} // namespace
+
 NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
     require_regular_file(path_, "NetCDF file");
     {
@@ -108,75 +250,10 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         }
     } closer{this};
 
-    int nvars = 0;
-    nc_inq_nvars(ncid_, &nvars);
-
-    // Velocity variables: configured name, then CF standard_name, then
-    // long_name, then the usual short names.
     auto find_velocity = [&](const std::string &forced, const char *dir,
-                             std::vector<std::string> stds, std::vector<std::string> names,
-                             bool required) -> Var {
-        Var v;
-        if (!forced.empty()) {
-            if (nc_inq_varid(ncid_, forced.c_str(), &v.id) != NC_NOERR)
-                throw fail("no variable named '" + forced + "' (set in the configuration)");
-            v.found_by = "name set in the configuration";
-        }
-        for (int i = 0; i < nvars && v.id < 0; ++i)
-            if (auto s = text_att(ncid_, i, "standard_name"))
-                for (const auto &want : stds)
-                    if (lower(*s) == want) {
-                        v.id = i;
-                        v.found_by = "standard_name " + *s;
-                    }
-        for (int i = 0; i < nvars && v.id < 0; ++i)
-            if (auto s = text_att(ncid_, i, "long_name")) {
-                const std::string l = lower(*s);
-                if (l.find(dir) != std::string::npos && l.find("velocity") != std::string::npos &&
-                    l.find("error") == std::string::npos &&
-                    l.find("uncertainty") == std::string::npos) {
-                    v.id = i;
-                    v.found_by = "long_name \"" + *s + "\"";
-                }
-            }
-        for (const auto &nm : names)
-            if (v.id < 0 && nc_inq_varid(ncid_, nm.c_str(), &v.id) == NC_NOERR)
-                v.found_by = "name";
-            else if (v.id < 0)
-                v.id = -1;
-        if (v.id < 0) {
-            if (!required) return v;
-            throw fail(std::string("no ") + dir +
-                       " velocity variable (looked for standard_name, long_name "
-                       "and the names " +
-                       [&] {
-                           std::string s;
-                           for (auto &n : names) s += n + " ";
-                           return s;
-                       }() +
-                       ")");
-        }
-        v.name = var_name(ncid_, v.id);
-        v.scale = num_att(ncid_, v.id, "scale_factor").value_or(1.0);
-        v.offset = num_att(ncid_, v.id, "add_offset").value_or(0.0);
-        v.fill = num_att(ncid_, v.id, "_FillValue");
-        v.missing = num_att(ncid_, v.id, "missing_value");
-        v.valid_min = num_att(ncid_, v.id, "valid_min");
-        v.valid_max = num_att(ncid_, v.id, "valid_max");
-        if (!v.valid_min && num_att(ncid_, v.id, "valid_range", 1)) {
-            v.valid_min = num_att(ncid_, v.id, "valid_range", 0);
-            v.valid_max = num_att(ncid_, v.id, "valid_range", 1);
-        }
-        if (auto units = text_att(ncid_, v.id, "units")) {
-            auto sc = velocity_unit_scale(*units);
-            if (!sc)
-                throw fail("variable '" + v.name + "' has units \"" + *units +
-                           "\", not a velocity Undertow knows (m/s, cm/s, mm/s, knots)");
-            v.unit_scale = *sc;
-        } else {
-            v.found_by += "; no units attribute, taken as m/s";
-        }
-        return v;
+                             const std::vector<std::string> &stds,
+                             const std::vector<std::string> &names, bool required) {
+        return undertow::currents::find_velocity(ncid_, path_, forced, dir, stds, names, required);
     };
     u_ = find_velocity(o.u, "eastward",
                        {"eastward_sea_water_velocity", "surface_eastward_sea_water_velocity",
@@ -201,35 +278,11 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
     if (vnd != ndims_ || !std::equal(dims, dims + ndims_, vdims))
         throw fail("'" + u_.name + "' and '" + v_.name + "' do not share their dimensions");
 
-    auto coord = [&](int dim,
-                     const std::string &forced) -> std::pair<std::string, std::vector<double>> {
-        char dname[NC_MAX_NAME + 1] = {};
-        size_t len = 0;
-        nc_inq_dim(ncid_, dim, dname, &len);
-        std::string name = forced.empty() ? dname : forced;
-        // Checked before anything is allocated: a header may claim anything
-        // (found by fuzz_files).
-        if (len > kMaxAxisLength)
-            throw fail("dimension '" + std::string(dname) + "' has " + std::to_string(len) +
-                       " entries, more than the limit of " + std::to_string(kMaxAxisLength));
-        int cid = -1;
-        if (nc_inq_varid(ncid_, name.c_str(), &cid) != NC_NOERR)
-            throw fail("dimension '" + std::string(dname) + "' has no coordinate variable");
-        std::vector<double> vals(len);
-        if (len > 0 && nc_get_var_double(ncid_, cid, vals.data()) != NC_NOERR)
-            throw fail("cannot read coordinate '" + name + "'");
-        for (double x : vals)
-            if (!std::isfinite(x)) throw fail("coordinate '" + name + "' has a non-finite value");
-        return {name, vals};
+    auto coord = [&](int dim, const std::string &forced) {
+        return read_coordinate(ncid_, path_, dim, forced);
     };
-    auto ascending = [&](std::vector<double> &a, const std::string &name) -> bool {
-        if (a.size() < 2) return false;
-        const bool desc = a[1] < a[0];
-        if (desc) std::reverse(a.begin(), a.end());
-        for (size_t i = 1; i < a.size(); ++i)
-            if (!(a[i] > a[i - 1]))
-                throw fail("coordinate '" + name + "' is not strictly monotonic");
-        return desc;
+    auto ascending = [&](std::vector<double> &a, const std::string &name) {
+        return make_ascending(a, name, path_);
     };
     auto [lon_name, lon] = coord(dims[ndims_ - 1], o.lon);
     auto [lat_name, lat] = coord(dims[ndims_ - 2], o.lat);
@@ -274,29 +327,7 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
     }
     std::vector<double> times_unix = {0.0};
     if (next == 0) {
-        auto [tn, tv] = coord(dims[0], o.time);
-        int cid = -1;
-        nc_inq_varid(ncid_, tn.c_str(), &cid);
-        const auto units = text_att(ncid_, cid, "units");
-        if (!units) throw fail("time '" + tn + "' has no units");
-        const auto cf = parse_cf_time_unit(*units);
-        if (!cf)
-            throw fail("time '" + tn + "' has units \"" + *units +
-                       "\", not \"<unit> since <date>\"");
-        const std::string cal = lower(text_att(ncid_, cid, "calendar").value_or("standard"));
-        if (cal != "standard" && cal != "gregorian" && cal != "proleptic_gregorian")
-            throw fail("time '" + tn + "' uses the calendar \"" + cal +
-                       "\"; only standard/gregorian is supported");
-        times_unix.clear();
-        for (double x : tv) {
-            const double u = cf->reference_unix_s + x * cf->seconds_per_unit;
-            if (!(std::fabs(u) <= 1e15))
-                throw fail("time '" + tn + "' has a value beyond +-1e15 s from 1970");
-            times_unix.push_back(u);
-        }
-        for (size_t i = 1; i < times_unix.size(); ++i)
-            if (!(times_unix[i] > times_unix[i - 1]))
-                throw fail("time '" + tn + "' is not increasing");
+        times_unix = read_times_unix(ncid_, path_, dims[0], o.time);
         has_time_dim_ = true;
         nt_ = times_unix.size();
     }

@@ -88,16 +88,16 @@ WaveRecord read_frequency_table(const std::string &path, std::istream &in) {
     return r;
 }
 
-WaveRecord read_time_series(const std::string &path, std::istream &in, double holdout) {
-    std::vector<CsvColumn> schema = {{"t", "s"}, {"eta", "m"}};
-    for (const auto &c : kLoadColumns) schema.push_back({c[0], c[1], false});
-    const CsvTable t(path, in, schema, kSeriesHeader);
-    std::vector<int> modes;
-    for (int j = 0; j < 6; ++j)
-        if (t.has(kLoadColumns[j][0])) modes.push_back(j);
-    if (modes.empty()) fail(path, std::string("no load column (expected ") + kSeriesHeader + ")");
+// The conditions of a time series, each a number in its unit; omega may
+// list several frequencies.
+struct SeriesConditions {
+    double heading = 0, speed = 0, submergence = 0, depth = 0;
+    std::vector<double> omegas;
+    size_t line_omega = 0;
+};
 
-    // The conditions, each a number in its unit; omega may list several.
+SeriesConditions read_series_conditions(const std::string &path, const CsvTable &t) {
+    SeriesConditions sc;
     const auto &cond = t.conditions();
     const char *known[] = {"omega_rad_s", "heading_deg", "water_depth_m", "submergence_m",
                            "speed_m_s"};
@@ -124,10 +124,12 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
         return v;
     };
     const double heading = number("heading_deg") * kDeg, speed = number("speed_m_s");
+    sc.heading = heading, sc.speed = speed;
     if (std::fabs(speed) > 100)
         fail(path, "row " + std::to_string(need("speed_m_s").second) +
                        ": a speed beyond 100 m/s is not a vehicle's");
     const double submergence = number("submergence_m");
+    sc.submergence = submergence;
     double depth = 0;
     const auto &[depth_text, depth_line] = need("water_depth_m");
     if (!parse_depth(depth_text, depth))
@@ -136,7 +138,8 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
     if (!(submergence > 0) || submergence >= depth)
         fail(path, "row " + std::to_string(need("submergence_m").second) +
                        ": the body origin must lie between the surface and the bottom");
-    std::vector<double> omegas;
+    sc.depth = depth;
+    std::vector<double> &omegas = sc.omegas;
     {
         const auto &[s, line] = need("omega_rad_s");
         std::string cell;
@@ -150,11 +153,101 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
             omegas.push_back(w);
         }
     }
-    const size_t line_omega = need("omega_rad_s").second;
+    sc.line_omega = need("omega_rad_s").second;
+    return sc;
+}
+
+// Each part must hold two periods of the slowest encounter, resolve every
+// pair of encounter frequencies (Rayleigh) and hold ten samples an unknown.
+void check_part(const std::string &path, int part, double span, size_t samples,
+                const SeriesConditions &sc, const std::vector<double> &we, size_t unknowns) {
+    const std::vector<double> &omegas = sc.omegas;
+    const size_t nf = omegas.size(), line_omega = sc.line_omega;
+    for (size_t i = 0; i < nf; ++i) {
+        if (std::fabs(we[i]) * span < 4 * std::numbers::pi)
+            fail(path, std::string("the ") + (part ? "held-out" : "training") + " part spans " +
+                           std::to_string(span) + " s: too short to fit the wave of " +
+                           std::to_string(omegas[i]) + " rad/s (two encounter periods needed)");
+        for (size_t j = 0; j < i; ++j)
+            if (std::fabs(std::fabs(we[i]) - std::fabs(we[j])) * span < 2 * std::numbers::pi)
+                fail(path, "row " + std::to_string(line_omega) + ": the waves of " +
+                               std::to_string(omegas[j]) + " and " + std::to_string(omegas[i]) +
+                               " rad/s are met too close in frequency to tell apart in the " +
+                               (part ? "held-out" : "training") + " part");
+    }
+    if (samples < 10 * unknowns)
+        fail(path, std::string("the ") + (part ? "held-out" : "training") + " part has " +
+                       std::to_string(samples) + " samples, too few to fit (need " +
+                       std::to_string(10 * unknowns) + ")");
+}
+
+// The mean and each encounter frequency's cos and sin by least squares
+// (column-pivoted QR) on samples [b, e), for the elevation and each load
+// channel: a row per channel and frequency, the load per unit of the fitted
+// wave amplitude, in the crest's phase.
+void fit_part(const std::string &path, int part, size_t b, size_t e,
+              const std::vector<double> &time, const std::vector<double> &eta,
+              const std::vector<std::vector<double>> &load, const std::vector<int> &modes,
+              const SeriesConditions &sc, const std::vector<double> &we, WaveRecord &r) {
+    const size_t nf = sc.omegas.size(), unknowns = 2 * nf + 1;
+    Eigen::MatrixXd X(e - b, unknowns);
+    for (size_t i = b; i < e; ++i) {
+        X(i - b, 0) = 1;
+        for (size_t f = 0; f < nf; ++f) {
+            X(i - b, 1 + 2 * f) = std::cos(we[f] * time[i]);
+            X(i - b, 2 + 2 * f) = std::sin(we[f] * time[i]);
+        }
+    }
+    const auto qr = X.colPivHouseholderQr();
+    auto fit = [&](const std::vector<double> &y) {
+        Eigen::VectorXd v(e - b);
+        for (size_t i = b; i < e; ++i) v[i - b] = y[i];
+        const Eigen::VectorXd c = qr.solve(v);
+        // a cos + b sin = Re{(a - i b) e^{i ω_e t}}
+        std::vector<std::complex<double>> out(nf);
+        for (size_t f = 0; f < nf; ++f) out[f] = {c[1 + 2 * f], -c[2 + 2 * f]};
+        return out;
+    };
+    const auto eta_c = fit(eta);
+    for (size_t m = 0; m < modes.size(); ++m) {
+        const auto l = fit(load[m]);
+        for (size_t f = 0; f < nf; ++f) {
+            const double a = std::abs(eta_c[f]);
+            if (!(a > 0))
+                fail(path,
+                     "the elevation has no wave at " + std::to_string(sc.omegas[f]) + " rad/s");
+            WaveMeasurement w;
+            w.omega = sc.omegas[f];
+            w.wave_amplitude = a;
+            w.heading = sc.heading;
+            w.depth = sc.depth;
+            w.submergence = sc.submergence;
+            w.speed = sc.speed;
+            w.mode = modes[m];
+            w.load = l[f] * std::conj(eta_c[f]) / a;
+            w.line = sc.line_omega;
+            w.part = part;
+            r.rows.push_back(w);
+        }
+    }
+}
+
+WaveRecord read_time_series(const std::string &path, std::istream &in, double holdout) {
+    std::vector<CsvColumn> schema = {{"t", "s"}, {"eta", "m"}};
+    for (const auto &c : kLoadColumns) schema.push_back({c[0], c[1], false});
+    const CsvTable t(path, in, schema, kSeriesHeader);
+    std::vector<int> modes;
+    for (int j = 0; j < 6; ++j)
+        if (t.has(kLoadColumns[j][0])) modes.push_back(j);
+    if (modes.empty()) fail(path, std::string("no load column (expected ") + kSeriesHeader + ")");
+
+    const SeriesConditions sc = read_series_conditions(path, t);
+    const std::vector<double> &omegas = sc.omegas;
+    const size_t line_omega = sc.line_omega;
     std::vector<double> we(omegas.size());
     for (size_t i = 0; i < omegas.size(); ++i) {
-        const double k = waves::wave_number(omegas[i], depth);
-        we[i] = waves::encounter_frequency(omegas[i], k, speed, heading);
+        const double k = waves::wave_number(omegas[i], sc.depth);
+        we[i] = waves::encounter_frequency(omegas[i], k, sc.speed, sc.heading);
         if (!(std::fabs(we[i]) >= 1e-3))
             fail(path, "row " + std::to_string(line_omega) + ": the wave of " +
                            std::to_string(omegas[i]) +
@@ -188,64 +281,8 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
             fail(path, std::string("the ") + (part ? "held-out" : "training") +
                            " part holds fewer than two samples");
         const double span = time[e - 1] - time[b];
-        // Each part must hold two periods of the slowest encounter, and
-        // resolve every pair of encounter frequencies (Rayleigh).
-        for (size_t i = 0; i < nf; ++i) {
-            if (std::fabs(we[i]) * span < 4 * std::numbers::pi)
-                fail(path, std::string("the ") + (part ? "held-out" : "training") + " part spans " +
-                               std::to_string(span) + " s: too short to fit the wave of " +
-                               std::to_string(omegas[i]) + " rad/s (two encounter periods needed)");
-            for (size_t j = 0; j < i; ++j)
-                if (std::fabs(std::fabs(we[i]) - std::fabs(we[j])) * span < 2 * std::numbers::pi)
-                    fail(path, "row " + std::to_string(line_omega) + ": the waves of " +
-                                   std::to_string(omegas[j]) + " and " + std::to_string(omegas[i]) +
-                                   " rad/s are met too close in frequency to tell apart in the " +
-                                   (part ? "held-out" : "training") + " part");
-        }
-        if (e - b < 10 * unknowns)
-            fail(path, std::string("the ") + (part ? "held-out" : "training") + " part has " +
-                           std::to_string(e - b) + " samples, too few to fit (need " +
-                           std::to_string(10 * unknowns) + ")");
-        Eigen::MatrixXd X(e - b, unknowns);
-        for (size_t i = b; i < e; ++i) {
-            X(i - b, 0) = 1;
-            for (size_t f = 0; f < nf; ++f) {
-                X(i - b, 1 + 2 * f) = std::cos(we[f] * time[i]);
-                X(i - b, 2 + 2 * f) = std::sin(we[f] * time[i]);
-            }
-        }
-        const auto qr = X.colPivHouseholderQr();
-        auto fit = [&](const std::vector<double> &y) {
-            Eigen::VectorXd v(e - b);
-            for (size_t i = b; i < e; ++i) v[i - b] = y[i];
-            const Eigen::VectorXd c = qr.solve(v);
-            // a cos + b sin = Re{(a - i b) e^{i ω_e t}}
-            std::vector<std::complex<double>> out(nf);
-            for (size_t f = 0; f < nf; ++f) out[f] = {c[1 + 2 * f], -c[2 + 2 * f]};
-            return out;
-        };
-        const auto eta_c = fit(eta);
-        for (size_t m = 0; m < modes.size(); ++m) {
-            const auto l = fit(load[m]);
-            for (size_t f = 0; f < nf; ++f) {
-                const double a = std::abs(eta_c[f]);
-                if (!(a > 0))
-                    fail(path,
-                         "the elevation has no wave at " + std::to_string(omegas[f]) + " rad/s");
-                WaveMeasurement w;
-                w.omega = omegas[f];
-                w.wave_amplitude = a;
-                w.heading = heading;
-                w.depth = depth;
-                w.submergence = submergence;
-                w.speed = speed;
-                w.mode = modes[m];
-                w.load = l[f] * std::conj(eta_c[f]) / a;
-                w.line = line_omega;
-                w.part = part;
-                r.rows.push_back(w);
-            }
-        }
+        check_part(path, part, span, e - b, sc, we, unknowns);
+        fit_part(path, part, b, e, time, eta, load, modes, sc, we, r);
     }
     return r;
 }

@@ -18,6 +18,15 @@ struct NetcdfGridOptions {
     double epoch_unix_s = 0.0;               // model t = 0
 };
 
+// A velocity variable of the file: how it was found, and how its stored
+// numbers become m/s.
+struct NetcdfVariable {
+    int id = -1;
+    std::string name, found_by;
+    double scale = 1.0, offset = 0.0, unit_scale = 1.0;
+    std::optional<double> fill, missing, valid_min, valid_max;
+};
+
 class NetcdfGridReader final : public GridReader {
   public:
     // Throws undertow::Error naming the file and the problem.
@@ -35,12 +44,7 @@ class NetcdfGridReader final : public GridReader {
     static std::optional<double> first_time(const std::string &path);
 
   private:
-    struct Var {
-        int id = -1;
-        std::string name, found_by;
-        double scale = 1.0, offset = 0.0, unit_scale = 1.0;
-        std::optional<double> fill, missing, valid_min, valid_max;
-    };
+    using Var = NetcdfVariable;
     void read_var(const Var &v, size_t it, std::vector<float> &out) const;
 
     std::string path_;
