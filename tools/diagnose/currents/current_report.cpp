@@ -6,6 +6,7 @@
 
 #include "common/report_markdown.hpp"
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
+#include "common/report_figures.hpp"
 #include "render/figure.hpp"
 #endif
 
@@ -72,14 +73,13 @@ void draw_channels(std::ostream &md, const std::string &dir, const CurrentRecord
                 std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
                 break_at_gaps(td, {&mm, &b, &x}, 10 * steps[steps.size() / 2]);
             }
-            ax.line(td, mm, kGrey, 1.4f);
-            ax.line(td, b, kOrange, 1.6f);
-            ax.line(td, x, kBlue, 1.6f);
-            if (split >= d0 && split <= d1) ax.line({split, split}, {lo, hi}, kRed, 2.0f);
-            ax.legend({{"measured", kGrey},
-                       {"baseline model", kOrange},
-                       {"extended model", kBlue},
-                       {"held-out from here", kRed}});
+            ax.line(td, mm, kMeasuredColor, 1.4f);
+            ax.line(td, b, kBaselineColor, 1.6f);
+            ax.line(td, x, kExtendedColor, 1.6f);
+            if (split >= d0 && split <= d1) ax.line({split, split}, {lo, hi}, kHeldOutColor, 2.0f);
+            auto legend = measured_and_models_legend();
+            legend.push_back({"held-out from here", kHeldOutColor});
+            ax.legend(legend);
             ax.frame("time since the first sample [days]",
                      std::string(ch == 0 ? "u (east)" : "v (north)") +
                          (averaged ? ", mean over the grid's cells [m/s]" : " [m/s]"),

@@ -7,6 +7,7 @@
 #include "common/report_markdown.hpp"
 #include "waves/wave_error.hpp"
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
+#include "common/report_figures.hpp"
 #include "render/figure.hpp"
 #endif
 
@@ -106,18 +107,18 @@ void draw_wave_figures(std::ostream &md, const std::string &dir, const WaveRecor
         c.clear(kWhite);
         const std::string unit = std::string(kWaveUnits[mode]) + "/m";
         Axes top(c, 120, 60, 1260, 440, wmin - pad, wmax + pad, 0, 1.1 * std::max(hi, 1e-12));
-        top.crosses(xs, meas, kGrey, 8);
-        top.crosses(xs, sb, kOrange, 4);
-        top.crosses(xs, sa, kBlue, 4);
-        top.legend({{"measured", kGrey}, {"baseline model", kOrange}, {"extended model", kBlue}});
+        top.crosses(xs, meas, kMeasuredColor, 8);
+        top.crosses(xs, sb, kBaselineColor, 4);
+        top.crosses(xs, sa, kExtendedColor, 4);
+        top.legend(measured_and_models_legend());
         top.frame("wave frequency omega [rad/s]",
                   std::string(kWaveModes[mode]) + " load per wave amplitude [" + unit + "]",
                   "measured against simulated, every condition");
         Axes bottom(c, 120, 540, 1260, 920, wmin - pad, wmax + pad, 0, 1.1 * std::max(rhi, 1e-12));
-        bottom.crosses(xs, rb, kOrange, 5);
-        bottom.crosses(xs, ra, kBlue, 5);
-        bottom.legend(
-            {{"residual of the baseline", kOrange}, {"residual of the extended model", kBlue}});
+        bottom.crosses(xs, rb, kBaselineColor, 5);
+        bottom.crosses(xs, ra, kExtendedColor, 5);
+        bottom.legend({{"residual of the baseline", kBaselineColor},
+                       {"residual of the extended model", kExtendedColor}});
         bottom.frame("wave frequency omega [rad/s]", "|measured - simulated| [" + unit + "]",
                      "the residual, before and after");
         const std::string f = std::string("diagnose_waves_") + kWaveModes[mode] + ".png";

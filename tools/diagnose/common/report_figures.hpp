@@ -1,0 +1,26 @@
+// The figure conventions both diagnoses' reports share, so that a reader
+// learns them once: the measurement in grey, the baseline model in orange,
+// the extended model in blue, the start of the held-out part in red.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/figure.hpp"
+
+namespace undertow::diagnose {
+
+inline constexpr render::Color kMeasuredColor = render::kGrey;
+inline constexpr render::Color kBaselineColor = render::kOrange;
+inline constexpr render::Color kExtendedColor = render::kBlue;
+inline constexpr render::Color kHeldOutColor = render::kRed;
+
+// The legend of a measured-against-simulated panel.
+inline std::vector<std::pair<std::string, render::Color>> measured_and_models_legend() {
+    return {{"measured", kMeasuredColor},
+            {"baseline model", kBaselineColor},
+            {"extended model", kExtendedColor}};
+}
+
+} // namespace undertow::diagnose
