@@ -28,7 +28,19 @@ for target in "${targets[@]}"; do
   for d in ${corpora[$target]}; do cp tests/fuzz/corpus/$d/* "$work/corpus/"; done
   echo "== $target for $seconds s"
   # A fixed seed keeps the CI run repeatable; set UNDERTOW_FUZZ_SEED=0 for a random one.
-  (cd "$work" && "$bin/$target" -seed="${UNDERTOW_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
-     -print_final_stats=1 corpus 2>&1 | tail -n 12)
+  # A finding prints its whole report (the stack of a timeout runs to 30
+  # frames); a clean run only its statistics.
+  if ! (cd "$work" && "$bin/$target" -seed="${UNDERTOW_FUZZ_SEED:-1}" -max_total_time="$seconds" \
+        -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 corpus >log 2>&1); then
+    grep -v -e '^#[0-9]' -e '^INFO:' "$work/log" | tail -n 150
+    echo "== $target found a problem: its input is in $work (crash-*, timeout-*, oom-*)"
+    # CI machines do not outlive the run: the input goes into the log too.
+    for f in "$work"/crash-* "$work"/timeout-* "$work"/oom-* "$work"/slow-unit-*; do
+      [[ -f $f && $(stat -c %s "$f") -le 65536 ]] || continue
+      echo "== $(basename "$f") in base64:" && base64 -w 100 "$f"
+    done
+    exit 1
+  fi
+  tail -n 8 "$work/log"
 done
 echo "== fuzzing finished: no crash"

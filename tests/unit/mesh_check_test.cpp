@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/limits.hpp"
 #include "undertow/waves/mesh_check.hpp"
 #include "undertow/waves/mesh_loader.hpp"
 
@@ -207,5 +208,88 @@ TEST(MeshLoad, NanVerticesAndBadPlyHeadersAreRefused) {
            "ader\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
     e = load_error((dir / "hang.ply").string());
     EXPECT_NE(e.find("not a PLY keyword"), std::string::npos) << e;
+    fs::remove_all(dir);
+}
+
+namespace {
+
+// An OBJ of n×n×n unit cubes with gaps between them; in every second cube a
+// smaller one with inward faces: a cavity each.
+void write_boxes(const fs::path &p, int n) {
+    std::ofstream out(p);
+    long long base = 1;
+    auto cube = [&](double x, double y, double z, double a, bool inward) {
+        for (int k = 0; k < 8; ++k)
+            out << "v " << x + a * (k & 1) << ' ' << y + a * ((k >> 1) & 1) << ' '
+                << z + a * ((k >> 2) & 1) << '\n';
+        // Outward quads of the cube with corners numbered by their bits.
+        static const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                        {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+        for (const auto &q : quads) {
+            out << 'f';
+            for (int k = 0; k < 4; ++k) out << ' ' << base + q[inward ? 3 - k : k];
+            out << '\n';
+        }
+        base += 8;
+    };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (int k = 0; k < n; ++k) {
+                cube(2.0 * i, 2.0 * j, 2.0 * k, 1.0, false);
+                if ((i + j + k) % 2 == 0)
+                    cube(2.0 * i + 0.25, 2.0 * j + 0.25, 2.0 * k + 0.25, 0.5, true);
+            }
+}
+
+} // namespace
+
+// Issue 18 item 5: each closed part used to copy every vertex, and every
+// inward shell was ray-tested against every other part, so 20000 small boxes
+// took 7.6 GB. Now the work grows with the faces.
+TEST(MeshCheck, ManyClosedPartsWithCavitiesAreCheckedInLinearMemory) {
+    const fs::path p =
+        fs::temp_directory_path() / ("undertow_boxes_" + std::to_string(getpid()) + ".obj");
+    const int n = 22; // 10648 cubes, 5324 of them with a cavity
+    write_boxes(p, n);
+    TriangleMesh m = load_mesh(p.string());
+    MeshReport r = check_and_repair(m);
+    const size_t cubes = static_cast<size_t>(n * n * n), cavities = (cubes + 1) / 2;
+    EXPECT_EQ(r.parts, cubes + cavities);
+    EXPECT_EQ(r.closed_parts, cubes + cavities);
+    EXPECT_EQ(r.cavities, cavities);
+    EXPECT_EQ(r.parts_inverted, 0u);
+    EXPECT_TRUE(r.watertight);
+    EXPECT_NEAR(r.volume_m3, cubes * 1.0 - cavities * 0.125, 1e-9 * cubes);
+    fs::remove(p);
+}
+
+// Issue 18 item 5: a polygon was fanned into triangles before degenerate ones
+// were dropped (a 40 MB one-polygon OBJ took 2.1 GB). Fan triangles that
+// repeat a vertex are not made, and the fan is counted against the triangle
+// limit before any is made.
+TEST(MeshLoad, PolygonsAreCountedBeforeTheyAreFanned) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("undertow_mesh_fan_" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    {
+        std::ofstream out(dir / "repeated.obj");
+        out << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3";
+        for (int k = 0; k < 300000; ++k) out << " 3";
+        out << '\n';
+    }
+    TriangleMesh m = load_mesh((dir / "repeated.obj").string());
+    EXPECT_EQ(m.faces.size(), 1u); // only (1 2 3): every later fan triangle repeats point 3
+    {
+        std::ofstream out(dir / "huge.obj");
+        // One corner more than the limit allows: the count is of the fan,
+        // before the repeats are seen.
+        out << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1";
+        for (long long k = 0; k < undertow::limits::kMeshTrianglesMax + 2; ++k)
+            out << (k % 2 ? " 3" : " 2");
+        out << '\n';
+    }
+    const std::string e = load_error((dir / "huge.obj").string());
+    EXPECT_NE(e.find("more than the limit of 2000000"), std::string::npos) << e;
+    EXPECT_NE(e.find("huge.obj"), std::string::npos) << e;
     fs::remove_all(dir);
 }

@@ -36,15 +36,17 @@ int find(std::vector<int> &p, int x) {
     return x;
 }
 
-// Ray parity: is p inside the closed shell? The ray's direction is skewed so
-// that it does not run along the axis-aligned edges of box-like meshes.
-bool contains(const TriangleMesh &shell, const Eigen::Vector3d &p) {
+// Ray parity: is p inside the closed shell made of these faces? The ray's
+// direction is skewed so that it does not run along the axis-aligned edges of
+// box-like meshes.
+bool contains(const TriangleMesh &m, const std::vector<int> &shell, const Eigen::Vector3d &p) {
     const Eigen::Vector3d d = Eigen::Vector3d(1.0, 0.3137, 0.1723).normalized();
     int crossings = 0;
-    for (const auto &f : shell.faces) {
-        const Eigen::Vector3d &a = shell.vertices[static_cast<size_t>(f[0])],
-                              &b = shell.vertices[static_cast<size_t>(f[1])],
-                              &c = shell.vertices[static_cast<size_t>(f[2])];
+    for (int fi : shell) {
+        const auto &f = m.faces[static_cast<size_t>(fi)];
+        const Eigen::Vector3d &a = m.vertices[static_cast<size_t>(f[0])],
+                              &b = m.vertices[static_cast<size_t>(f[1])],
+                              &c = m.vertices[static_cast<size_t>(f[2])];
         const Eigen::Vector3d e1 = b - a, e2 = c - a, h = d.cross(e2);
         const double det = e1.dot(h);
         if (std::fabs(det) < 1e-300) continue;
@@ -191,42 +193,74 @@ std::map<int, bool> closed_parts_of(const TriangleMesh &m, Parts &parts, MeshRep
     return closed;
 }
 
+// A closed part's integrals and extent, from its faces alone: a copy of the
+// vertices per part made loading quadratic in the number of parts (20000
+// small boxes took 7.6 GB).
+struct ClosedPart {
+    int root;
+    const std::vector<int> *faces;
+    double volume = 0;                                // signed, by the divergence theorem
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero(); // volume times centroid
+    Eigen::AlignedBox3d box;
+};
+
+ClosedPart measure(const TriangleMesh &m, int root, const std::vector<int> &faces) {
+    ClosedPart c{root, &faces};
+    for (int fi : faces) {
+        const auto &f = m.faces[static_cast<size_t>(fi)];
+        const Eigen::Vector3d &a = m.vertices[static_cast<size_t>(f[0])],
+                              &b = m.vertices[static_cast<size_t>(f[1])],
+                              &d = m.vertices[static_cast<size_t>(f[2])];
+        const double dv = a.dot(b.cross(d)) / 6.0;
+        c.volume += dv;
+        c.moment += dv * (a + b + d) / 4.0;
+        c.box.extend(a), c.box.extend(b), c.box.extend(d);
+    }
+    return c;
+}
+
 // Closed parts: normals outwards (positive volume), except for a shell
 // that lies inside another closed part, whose inward normals make it a
 // cavity (RexROV has one). Their signed volumes add up to the volume and
-// its centroid.
+// its centroid. Only shells whose box holds the probe are ray-tested, found
+// by a sweep over the boxes sorted by their lower x.
 void orient_outwards(TriangleMesh &m, const Parts &parts, const std::map<int, bool> &closed,
                      MeshReport &r) {
-    std::vector<std::pair<int, TriangleMesh>> closed_parts;
-    for (const auto &[root, faces] : parts.of) {
-        if (!closed.at(root)) continue;
-        TriangleMesh part;
-        part.vertices = m.vertices;
-        for (int f : faces) part.faces.push_back(m.faces[static_cast<size_t>(f)]);
-        closed_parts.push_back({root, std::move(part)});
-    }
+    std::vector<ClosedPart> closed_parts;
+    for (const auto &[root, faces] : parts.of)
+        if (closed.at(root)) closed_parts.push_back(measure(m, root, faces));
+    std::vector<size_t> by_low_x(closed_parts.size());
+    std::iota(by_low_x.begin(), by_low_x.end(), size_t{0});
+    std::sort(by_low_x.begin(), by_low_x.end(), [&](size_t a, size_t b) {
+        return closed_parts[a].box.min().x() < closed_parts[b].box.min().x();
+    });
+    auto inside_another = [&](const ClosedPart &part) {
+        const Eigen::Vector3d probe =
+            m.vertices[static_cast<size_t>(m.faces[static_cast<size_t>((*part.faces)[0])][0])];
+        for (size_t k : by_low_x) {
+            const ClosedPart &other = closed_parts[k];
+            if (other.box.min().x() > probe.x()) break;
+            if (other.root != part.root && other.box.contains(probe) &&
+                contains(m, *other.faces, probe))
+                return true;
+        }
+        return false;
+    };
     double vol = 0;
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-    for (auto &[root, part] : closed_parts) {
+    for (auto &part : closed_parts) {
         ++r.closed_parts;
-        double v = part.signed_volume();
-        bool cavity = false;
-        if (v < 0) {
-            const Eigen::Vector3d probe = m.vertices[static_cast<size_t>(part.faces[0][0])];
-            for (const auto &[other, shell] : closed_parts)
-                if (other != root && contains(shell, probe)) cavity = true;
-        }
-        if (cavity) {
+        if (part.volume < 0 && inside_another(part)) {
             ++r.cavities;
-        } else if (v < 0) {
-            for (int f : parts.of.at(root))
+        } else if (part.volume < 0) {
+            for (int f : *part.faces)
                 std::swap(m.faces[static_cast<size_t>(f)][1], m.faces[static_cast<size_t>(f)][2]);
-            for (auto &f : part.faces) std::swap(f[1], f[2]);
-            v = -v;
+            part.volume = -part.volume;
+            part.moment = -part.moment;
             ++r.parts_inverted;
         }
-        vol += v;
-        moment += v * part.volume_centroid();
+        vol += part.volume;
+        moment += part.moment;
     }
     r.volume_m3 = vol;
     r.centre_of_buoyancy = vol > 0 ? Eigen::Vector3d(moment / vol) : Eigen::Vector3d::Zero();

@@ -4,6 +4,7 @@
 
 #include <sys/stat.h>
 
+#include <array>
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <cctype>
@@ -11,10 +12,10 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <map>
-#include <tuple>
+#include <numeric>
 
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/limits.hpp"
 
 namespace undertow::waves {
 
@@ -72,6 +73,19 @@ bool assimp_may_read_as_ply(const std::string &path) {
     return false;
 }
 
+// Triangles the fan of every face would make, counted before any is made:
+// a 40 MB one-polygon OBJ took 2.1 GB.
+unsigned long long fan_triangles(const aiScene *scene) {
+    unsigned long long n = 0;
+    for (unsigned i = 0; scene->mMeshes && i < scene->mNumMeshes; ++i) {
+        const aiMesh *mesh = scene->mMeshes[i];
+        if (!mesh || !mesh->mFaces) continue;
+        for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+            if (mesh->mFaces[f].mNumIndices >= 3) n += mesh->mFaces[f].mNumIndices - 2;
+    }
+    return n;
+}
+
 void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent,
              std::vector<Eigen::Vector3d> &soup, int depth = 0) {
     if (depth > 256) throw Error(ENV_ERROR, "the scene graph nests deeper than 256 nodes");
@@ -80,6 +94,11 @@ void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent
         if (!scene->mMeshes || node->mMeshes[i] >= scene->mNumMeshes) continue;
         const aiMesh *mesh = scene->mMeshes[node->mMeshes[i]];
         if (!mesh || !mesh->mVertices || !mesh->mFaces) continue;
+        // Nodes may place one mesh many times.
+        if (soup.size() / 3 > static_cast<size_t>(limits::kMeshTrianglesMax))
+            throw Error(ENV_ERROR, "the scene places more than " +
+                                       std::to_string(limits::kMeshTrianglesMax) +
+                                       " triangles, the limit");
         for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace &face = mesh->mFaces[f];
             if (face.mNumIndices < 3 || !face.mIndices) continue; // points and lines carry no area
@@ -88,10 +107,14 @@ void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent
                 in_range &= face.mIndices[k] < mesh->mNumVertices;
             if (!in_range) throw Error(ENV_ERROR, "a face refers to a vertex that does not exist");
             const aiVector3D p0 = m * mesh->mVertices[face.mIndices[0]];
-            // A fan: exact for the convex polygons mesh files hold.
+            // A fan: exact for the convex polygons mesh files hold. A triangle
+            // with two corners at one point has no area and is not made at
+            // all (assimp gives every corner its own vertex, so the test is on
+            // positions, not indices).
             for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {
                 const aiVector3D p1 = m * mesh->mVertices[face.mIndices[k]];
                 const aiVector3D p2 = m * mesh->mVertices[face.mIndices[k + 1]];
+                if (p0 == p1 || p1 == p2 || p0 == p2) continue;
                 soup.emplace_back(p0.x, p0.y, p0.z);
                 soup.emplace_back(p1.x, p1.y, p1.z);
                 soup.emplace_back(p2.x, p2.y, p2.z);
@@ -138,6 +161,10 @@ TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
     const aiScene *scene = importer.ReadFile(path, 0);
     if (!scene || !scene->mRootNode)
         throw fail(std::string("assimp: ") + importer.GetErrorString());
+    const unsigned long long triangles = fan_triangles(scene);
+    if (triangles > static_cast<unsigned long long>(limits::kMeshTrianglesMax))
+        throw fail(std::to_string(triangles) + " triangles, more than the limit of " +
+                   std::to_string(limits::kMeshTrianglesMax));
     std::vector<Eigen::Vector3d> soup;
     try {
         collect(scene, scene->mRootNode, aiMatrix4x4(), soup);
@@ -159,17 +186,36 @@ TriangleMesh weld_soup(const std::vector<Eigen::Vector3d> &soup, const Eigen::Ma
     for (const auto &p : soup) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     const double size = std::max((hi - lo).maxCoeff(), 1e-300);
     const double quantum = 1e-9 * size;
-    std::map<std::tuple<long long, long long, long long>, int> index;
-    auto weld = [&](const Eigen::Vector3d &p) {
-        const auto key = std::make_tuple(std::llround((p.x() - lo.x()) / quantum),
-                                         std::llround((p.y() - lo.y()) / quantum),
-                                         std::llround((p.z() - lo.z()) / quantum));
-        auto [it, fresh] = index.try_emplace(key, static_cast<int>(mesh.vertices.size()));
-        if (fresh) mesh.vertices.push_back(R * p * unit_scale - origin);
-        return it->second;
-    };
+    // Corners on the same lattice point are one vertex. Sorting the corners by
+    // point keeps memory to a few words per corner (a tree of points took
+    // about ten times the soup), and numbering each point where it first
+    // appears keeps the vertex order of the file.
+    using Key = std::array<long long, 3>;
+    std::vector<Key> keys(soup.size());
+    for (size_t i = 0; i < soup.size(); ++i)
+        keys[i] = {std::llround((soup[i].x() - lo.x()) / quantum),
+                   std::llround((soup[i].y() - lo.y()) / quantum),
+                   std::llround((soup[i].z() - lo.z()) / quantum)};
+    std::vector<size_t> order(soup.size());
+    std::iota(order.begin(), order.end(), size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](size_t a, size_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+    std::vector<size_t> first(soup.size()); // each corner's first corner on its point
+    for (size_t k = 0; k < order.size(); ++k)
+        first[order[k]] =
+            k > 0 && keys[order[k]] == keys[order[k - 1]] ? first[order[k - 1]] : order[k];
+    std::vector<int> vertex_of(soup.size(), -1);
+    std::vector<int> corner_vertex(soup.size());
+    for (size_t i = 0; i < soup.size(); ++i) {
+        int &v = vertex_of[first[i]];
+        if (v < 0) {
+            v = static_cast<int>(mesh.vertices.size());
+            mesh.vertices.push_back(R * soup[i] * unit_scale - origin);
+        }
+        corner_vertex[i] = v;
+    }
     for (size_t i = 0; i + 2 < soup.size(); i += 3)
-        mesh.faces.push_back({weld(soup[i]), weld(soup[i + 1]), weld(soup[i + 2])});
+        mesh.faces.push_back({corner_vertex[i], corner_vertex[i + 1], corner_vertex[i + 2]});
     return mesh;
 }
 

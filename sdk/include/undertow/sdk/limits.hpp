@@ -19,6 +19,10 @@ inline constexpr double kWaveAmplitudeMax = 100; // m
 // Each sea component is tabulated over the relative heading when a model is
 // built: 2048 take seconds, 8192 took 95 s.
 inline constexpr long long kSeaComponentsMax = 2048;
+// Triangles of a vehicle mesh after polygons are fanned: about 0.5 kB each
+// while it is checked and repaired, so the limit needs about 1 GB. Hull
+// meshes in use have 10^3 to 10^5.
+inline constexpr long long kMeshTrianglesMax = 2'000'000;
 // Levels of objects and arrays in a JSON configuration (the deepest real one
 // has five: a composed current's grid source with its fallback's fields).
 inline constexpr int kConfigNestingMax = 32;
