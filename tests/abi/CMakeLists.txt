@@ -39,3 +39,10 @@ if(ABIDIFF AND ABIDW)
 else()
   message(WARNING "abigail-tools not found: the ABI gate test is not built")
 endif()
+
+# The C compiler's layout of env.h's structs, for the Python package's test.
+add_executable(abi_struct_layout struct_layout.c)
+target_link_libraries(abi_struct_layout PRIVATE undertow_headers)
+if(UNDERTOW_SANITIZE)
+  set_target_properties(abi_struct_layout PROPERTIES LINKER_LANGUAGE CXX)
+endif()
