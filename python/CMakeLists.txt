@@ -34,3 +34,13 @@ if(UNDERTOW_BUILD_TESTS AND NOT UNDERTOW_SANITIZE AND NOT UNDERTOW_FUZZ)
     set_tests_properties(python_pytest PROPERTIES TIMEOUT 900)
   endif()
 endif()
+
+if(UNDERTOW_BUILD_TESTS AND NOT UNDERTOW_SANITIZE AND NOT UNDERTOW_FUZZ AND NOT _python_missing)
+  add_test(NAME example_python_drift_ensemble
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${UNDERTOW_PYTHON_DIR}
+            ${UNDERTOW_PYTHON} ${PROJECT_SOURCE_DIR}/examples/python/drift_ensemble.py
+            --members 4 --hours 0.25 --out ${PROJECT_BINARY_DIR}/drift_ensemble.png --json
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(example_python_drift_ensemble PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "\"vehicle_arrival_probability\"")
+endif()

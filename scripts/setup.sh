@@ -3,7 +3,8 @@
 # (or through sudo).
 #   setup.sh main   what the libraries, plugins and tools need (the demo)
 #   setup.sh        everything: also the tests, sanitizers, fuzzers,
-#                   benchmarks, the ABI gate, the Rust and MuJoCo examples
+#                   benchmarks, the ABI gate, the Rust and MuJoCo examples,
+#                   the Python package (Debian's python3-* only) and its tests
 set -euo pipefail
 main=(
   build-essential cmake pkg-config
@@ -14,6 +15,8 @@ tests=(
   clang libclang-rt-14-dev clang-format netcdf-bin
   libgtest-dev libgmock-dev libbenchmark-dev abigail-tools
   cargo rustc librust-libloading-dev libmujoco-dev
+  python3 python3-cffi python3-numpy python3-xarray python3-netcdf4 python3-distributed
+  python3-pytest python3-matplotlib
 )
 packages=("${main[@]}")
 if [[ ${1:-all} != main ]]; then packages+=("${tests[@]}"); fi
