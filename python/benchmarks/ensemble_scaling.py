@@ -2,7 +2,9 @@
 """Scaling of a drift ensemble on Dask: the same ensemble on 1 and 2 worker
 processes of a LocalCluster (best of --repeats each, measured in this run),
 against the machine's own ceiling for two processes (the same members run by
-two plain processes, no Dask, against one), and the scheduler's overhead per
+two plain processes, no Dask, against one), the 1-worker run again with the
+client, scheduler and worker confined to one core (strong scaling: the cores
+doubled), and the scheduler's overhead per
 task (no-op tasks on one worker).
 
     PYTHONPATH=build/python python/benchmarks/ensemble_scaling.py [--json]
@@ -11,6 +13,7 @@ task (no-op tasks on one worker).
 import argparse
 import json
 import multiprocessing
+import os
 import sys
 import time
 
@@ -25,7 +28,19 @@ def _noop(x):
     return x
 
 
-def timed_drift(workers, members, steps, repeats):
+def timed_drift(workers, members, steps, repeats, cores=None):
+    """Best time of the ensemble on `workers` worker processes; with cores,
+    the client, scheduler and workers are confined to that many cores."""
+    everything = os.sched_getaffinity(0)
+    if cores:
+        os.sched_setaffinity(0, sorted(everything)[:cores])  # inherited by the worker processes
+    try:
+        return _timed_drift(workers, members, steps, repeats)
+    finally:
+        os.sched_setaffinity(0, everything)
+
+
+def _timed_drift(workers, members, steps, repeats):
     starts = np.array(STARTS)
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
@@ -90,12 +105,14 @@ def main():
     # 10 ms; on two cores it takes time from the work (docs/ensembles.md).
     dask.config.set({"distributed.worker.profile.enabled": False})
     one, tasks, r1 = timed_drift(1, a.members, a.steps, a.repeats)
+    one_core, _, _ = timed_drift(1, a.members, a.steps, a.repeats, cores=1)
     two, _, r2 = timed_drift(2, a.members, a.steps, a.repeats)
     ceiling = two_process_ceiling(a.members, a.steps, a.repeats)
     overhead = scheduler_overhead(2000)
     out = {
         "members": a.members, "steps": a.steps, "tasks": tasks,
         "seconds_1_worker": one, "seconds_2_workers": two, "speedup_2_workers": one / two,
+        "seconds_1_worker_on_1_core": one_core, "speedup_2_cores_over_1": one_core / two,
         "speedup_2_plain_processes": ceiling, "efficiency_vs_plain_processes": one / two / ceiling,
         "seconds_per_task_1_worker": one / tasks, "scheduler_overhead_s_per_task": overhead,
         "same_bits": bool(np.array_equal(r1.position.values, r2.position.values)),
@@ -104,7 +121,8 @@ def main():
         print(json.dumps(out, indent=2))
     else:
         print(f"{a.members} members x {a.steps} steps in {tasks} tasks: 1 worker {one:.2f} s, 2 workers {two:.2f} s, "
-              f"speed-up {one / two:.2f} (two plain processes: {ceiling:.2f}); a task takes {one / tasks * 1e3:.0f} ms, the scheduler adds "
+              f"speed-up {one / two:.2f} (two plain processes: {ceiling:.2f}); 1 worker with everything on one core "
+              f"{one_core:.2f} s, 2 workers on 2 cores {one_core / two:.2f} x that; a task takes {one / tasks * 1e3:.0f} ms, the scheduler adds "
               f"{overhead * 1e3:.2f} ms per task; same bits: {out['same_bits']}")
     return 0
 
