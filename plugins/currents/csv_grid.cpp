@@ -63,10 +63,20 @@ CsvGridReader::CsvGridReader(const std::string &path, const CsvColumns &c, doubl
     while (std::getline(in, line)) {
         ++line_no;
         if (line.empty() || line[0] == '#') continue;
+        // A spreadsheet's UTF-8 byte-order mark would hide the first
+        // column's name (the time column, usually).
+        if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
         header = split(line);
         break;
     }
     if (header.empty()) throw fail("no header row");
+    const std::pair<const char *, const std::string *> named[] = {
+        {"time", &c.time}, {"x", &c.x}, {"y", &c.y}, {"z", &c.z},
+        {"u", &c.u},       {"v", &c.v}, {"w", &c.w}};
+    for (const auto &[key, name] : named)
+        if (!name->empty() && column(header, *name, {}) < 0)
+            throw fail("no column named '" + *name + "' (set in variables." + key +
+                       "; header: " + line.substr(0, 200) + ")");
     const int ct = column(header, c.time, {"timestamp", "time", "t", "t_s"});
     const int cx = column(header, c.x, {"x", "x_m"});
     const int cy = column(header, c.y, {"y", "y_m"});
@@ -79,6 +89,7 @@ CsvGridReader::CsvGridReader(const std::string &path, const CsvColumns &c, doubl
         throw fail("no velocity columns (looked for flow_x/vx/u and flow_y/vy/v)");
     struct Row {
         double t, x, y, z, u, v, w;
+        size_t line;
     };
     std::vector<Row> rows;
     const size_t kMaxRows = 20000000;
@@ -101,7 +112,7 @@ CsvGridReader::CsvGridReader(const std::string &path, const CsvColumns &c, doubl
             return x;
         };
         rows.push_back({get(ct, 0.0), get(cx, 0.0), get(cy, 0.0), get(cz, 0.0), get(cu, 0.0),
-                        get(cv, 0.0), get(cw, 0.0)});
+                        get(cv, 0.0), get(cw, 0.0), line_no});
         if (rows.size() > kMaxRows) throw fail("more than 2e7 rows");
     }
     if (rows.empty()) throw fail("no data rows");
@@ -124,14 +135,24 @@ CsvGridReader::CsvGridReader(const std::string &path, const CsvColumns &c, doubl
     slices_.assign(
         nt, GridSlice{std::vector<float>(nx * ny * nz, nan), std::vector<float>(nx * ny * nz, nan),
                       cw >= 0 ? std::vector<float>(nx * ny * nz, nan) : std::vector<float>()});
+    // A node given twice is an error, not the last row winning: without a
+    // time column, a series of a station becomes one node given many times.
+    std::vector<size_t> line_of(nt * nx * ny * nz, 0);
     for (const Row &r : rows) {
         const size_t it = index_of(t, r.t), ix = index_of(axes_.x_m, r.x),
                      iy = index_of(axes_.y_m, r.y);
         const size_t iz = nz - 1 - index_of(z, r.z);
         const size_t k = (iz * ny + iy) * nx + ix;
-        slices_[it].u[k] = static_cast<float>(r.u);
-        slices_[it].v[k] = static_cast<float>(r.v);
-        if (cw >= 0) slices_[it].w[k] = static_cast<float>(r.w);
+        size_t &first = line_of[it * nx * ny * nz + k];
+        if (first)
+            throw fail(
+                "lines " + std::to_string(first) + " and " + std::to_string(r.line) +
+                " give the same node (t, x, y, z)" +
+                (ct < 0 ? "; there is no time column (looked for timestamp, time, t, t_s)" : ""));
+        first = r.line;
+        slices_[it].u[k] = stored_velocity(r.u);
+        slices_[it].v[k] = stored_velocity(r.v);
+        if (cw >= 0) slices_[it].w[k] = stored_velocity(r.w);
     }
     if (nz == 1) axes_.depth_m.clear();
     for (double x : t) axes_.time_s.push_back(x - time_offset_s);

@@ -90,6 +90,31 @@ Error nc_error(const std::string &path, const std::string &what) {
     return Error(ENV_ERROR, "NetCDF file '" + path + "': " + what);
 }
 
+std::optional<double> default_fill(int ncid, int varid) {
+    nc_type type = NC_NAT;
+    if (nc_inq_vartype(ncid, varid, &type) != NC_NOERR) return std::nullopt;
+    switch (type) {
+    case NC_BYTE:
+        return NC_FILL_BYTE;
+    case NC_SHORT:
+        return NC_FILL_SHORT;
+    case NC_INT:
+        return NC_FILL_INT;
+    case NC_FLOAT:
+        return NC_FILL_FLOAT;
+    case NC_DOUBLE:
+        return NC_FILL_DOUBLE;
+    case NC_UBYTE:
+        return NC_FILL_UBYTE;
+    case NC_USHORT:
+        return NC_FILL_USHORT;
+    case NC_UINT:
+        return NC_FILL_UINT;
+    default:
+        return std::nullopt;
+    }
+}
+
 // A velocity variable: the name set in the configuration, then the CF
 // standard_name, then the long_name, then the usual short names.
 NetcdfVariable find_velocity(int ncid, const std::string &path, const std::string &forced,
@@ -142,6 +167,9 @@ NetcdfVariable find_velocity(int ncid, const std::string &path, const std::strin
     v.scale = num_att(ncid, v.id, "scale_factor").value_or(1.0);
     v.offset = num_att(ncid, v.id, "add_offset").value_or(0.0);
     v.fill = num_att(ncid, v.id, "_FillValue");
+    // Without _FillValue, values never written hold the library's default
+    // fill for the type (9.97e36 for floats), which is data to no reader.
+    if (!v.fill) v.fill = default_fill(ncid, v.id);
     v.missing = num_att(ncid, v.id, "missing_value");
     v.valid_min = num_att(ncid, v.id, "valid_min");
     v.valid_max = num_att(ncid, v.id, "valid_max");
@@ -400,8 +428,7 @@ void NetcdfGridReader::read_var(const Var &v, size_t it, std::vector<float> &out
                              ii = flip_lon_ ? nx_ - 1 - i : i;
                 const float r = raw[(kk * ny_ + jj) * nx_ + ii];
                 out[(k * ny_ + j) * nx_ + i] =
-                    is_missing(r) ? nanf
-                                  : static_cast<float>((r * v.scale + v.offset) * v.unit_scale);
+                    is_missing(r) ? nanf : stored_velocity((r * v.scale + v.offset) * v.unit_scale);
             }
 }
 

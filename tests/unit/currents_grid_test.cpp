@@ -366,3 +366,98 @@ TEST(CsvGrid, ReadsAGzSimStyleFile) {
             << e.what();
     }
 }
+
+namespace {
+
+// A 2 x 2 node, one-time CSV grid whose node (100, 100) holds `corner`.
+fs::path four_nodes(const std::string &name, const std::string &corner, const char *bom = "") {
+    const fs::path f = scratch(name);
+    std::ofstream o(f);
+    o << bom << "time,x,y,u,v\n0,0,0,0.1,0.2\n0,100,0,0.1,0.2\n0,0,100,0.1,0.2\n0,100,100,"
+      << corner << ",0.2\n";
+    return f;
+}
+
+std::string csv_error(const fs::path &f, const CsvColumns &c = {}) {
+    try {
+        CsvGridReader r(f.string(), c, 0.0);
+    } catch (const undertow::Error &e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+// Issue 18 item 9: 1e39 became float infinity, and came back as NaN with
+// ENV_OK even where its node had weight 0 (0 x inf). A velocity beyond
+// kGridVelocityMax_m_s is stored as masked.
+TEST(CsvGrid, AValueBeyondAnyCurrentIsMaskedNotInfinite) {
+    GriddedCurrent g(
+        std::make_unique<CsvGridReader>(four_nodes("huge.csv", "1e39").string(), CsvColumns{}, 0.0),
+        GridOptions{});
+    const Probe far_corner = at(g, 0, 0, 0); // the huge node has weight 0 here
+    ASSERT_TRUE(far_corner.ok);
+    EXPECT_DOUBLE_EQ(far_corner.u, static_cast<double>(0.1f));
+    EXPECT_FALSE(at(g, 0, 60, 60).ok); // it counts here: masked, discarded
+}
+
+// Issue 18 item 10: a byte-order mark hid the time column, and a time column
+// named in the configuration but absent was ignored; either way the series
+// collapsed into one static slice, the last row of each node winning.
+TEST(CsvGrid, AMissingTimeColumnOrATwiceGivenNodeIsAnError) {
+    const fs::path series = scratch("series.csv");
+    std::ofstream(series) << "\xEF\xBB\xBFtime,x,y,u,v\n0,0,0,0.1,0.2\n3600,0,0,0.3,0.4\n";
+    GriddedCurrent g(std::make_unique<CsvGridReader>(series.string(), CsvColumns{}, 0.0),
+                     GridOptions{});
+    EXPECT_NEAR(at(g, 1800, 0, 0).u, 0.2, 1e-7); // the BOM is skipped: two times
+
+    CsvColumns named;
+    named.time = "when";
+    std::string e = csv_error(series, named);
+    EXPECT_NE(e.find("no column named 'when' (set in variables.time"), std::string::npos) << e;
+
+    const fs::path no_time = scratch("no_time.csv");
+    std::ofstream(no_time) << "stamp,x,y,u,v\n0,0,0,0.1,0.2\n3600,0,0,0.3,0.4\n";
+    e = csv_error(no_time);
+    EXPECT_NE(e.find("lines 2 and 3 give the same node"), std::string::npos) << e;
+    EXPECT_NE(e.find("there is no time column"), std::string::npos) << e;
+}
+
+// Issue 18 item 9: a NetCDF variable without _FillValue holds the library's
+// default fill (9.97e36) where nothing was written; it came back as a
+// current of 9.97e36 m/s with ENV_OK. So did a scale_factor that overflows.
+TEST(NetcdfGrid, DefaultFillAndOverflowingScaleAreMasked) {
+    const std::string path = scratch("default_fill.nc").string();
+    int nc, dy, dx, vy, vx, vu, vv;
+    ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER, &nc), NC_NOERR);
+    nc_def_dim(nc, "lat", 2, &dy);
+    nc_def_dim(nc, "lon", 2, &dx);
+    nc_def_var(nc, "lat", NC_DOUBLE, 1, &dy, &vy);
+    nc_def_var(nc, "lon", NC_DOUBLE, 1, &dx, &vx);
+    int dims[2] = {dy, dx};
+    nc_def_var(nc, "u", NC_FLOAT, 2, dims, &vu);
+    nc_def_var(nc, "v", NC_FLOAT, 2, dims, &vv);
+    const double huge_scale = 1e300;
+    nc_put_att_double(nc, vv, "scale_factor", NC_DOUBLE, 1, &huge_scale);
+    nc_enddef(nc);
+    const double lat[2] = {45.0, 45.01}, lon[2] = {-10.0, -9.99};
+    nc_put_var_double(nc, vy, lat);
+    nc_put_var_double(nc, vx, lon);
+    const size_t start[2] = {0, 0}, three[2] = {1, 2}, one[2] = {1, 1};
+    const float u_written[2] = {0.1f, 0.2f}, u_third = 0.3f; // (1, 1) is never written
+    nc_put_vara_float(nc, vu, start, three, u_written);
+    const size_t third[2] = {1, 0};
+    nc_put_vara_float(nc, vu, third, one, &u_third);
+    const float v_values[4] = {0, 0, 0, 1e-3f}; // 1e-3 x 1e300 overflows a float
+    nc_put_var_float(nc, vv, v_values);
+    nc_close(nc);
+
+    NetcdfGridOptions n;
+    n.path = path;
+    const GridAxes a = NetcdfGridReader(n).axes();
+    GriddedCurrent g = open_nc(path);
+    EXPECT_TRUE(at(g, 0, a.x_m[0], a.y_m[0]).ok);
+    EXPECT_FALSE(at(g, 0, a.x_m[1], a.y_m[1]).ok); // the unwritten (and overflowing) node
+    EXPECT_FALSE(at(g, 0, 0.5 * (a.x_m[0] + a.x_m[1]), 0.5 * (a.y_m[0] + a.y_m[1])).ok);
+}

@@ -4,6 +4,9 @@
 // window cache, so memory is bounded by the window, not the record.
 #pragma once
 
+#include <cmath>
+#include <limits>
+
 #include <memory>
 #include <mutex>
 #include <string>
@@ -24,6 +27,19 @@ struct GridAxes {
 struct GridSlice {
     std::vector<float> u, v, w;
 };
+
+// Faster than any ocean current by far, slower than any fill value: a value
+// beyond it is no measurement (a fill the file does not declare, an
+// overflowing scale_factor, 1e39 narrowed to float infinity).
+inline constexpr double kGridVelocityMax_m_s = 100.0;
+
+// A velocity as a slice stores it: NaN (masked) unless finite and within
+// kGridVelocityMax_m_s, so that no infinity reaches the interpolation, where
+// even a corner of weight 0 would make the result NaN.
+inline float stored_velocity(double v_m_s) {
+    return std::fabs(v_m_s) <= kGridVelocityMax_m_s ? static_cast<float>(v_m_s)
+                                                    : std::numeric_limits<float>::quiet_NaN();
+}
 
 class GridReader {
   public:
