@@ -10,7 +10,8 @@ add_library(undertow_plugin_sdk STATIC
   src/config.cpp
   src/sdf_config.cpp
   src/logger.cpp
-  src/limits.cpp)
+  src/limits.cpp
+  src/regular_file.cpp)
 target_include_directories(undertow_plugin_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                      $<INSTALL_INTERFACE:include>)
 target_link_libraries(undertow_plugin_sdk PUBLIC undertow_headers nlohmann_json::nlohmann_json

@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "regular_file.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/regular_file.hpp"
 
 namespace undertow::currents {
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "netcdf_header_check.hpp"
-#include "regular_file.hpp"
 #include "undertow/currents/time_utc.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/regular_file.hpp"
 
 namespace undertow::currents {
 

@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "regular_file.hpp"
 #include "undertow/currents/time_utc.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/regular_file.hpp"
 
 namespace undertow::currents {
 
@@ -20,12 +20,10 @@ StationRecord read_noaa_station_json(const std::string &path) {
     auto fail = [&](const std::string &what) {
         return Error(ENV_ERROR, "station file '" + path + "': " + what);
     };
-    require_regular_file(path, "station file");
-    std::ifstream in(path);
-    if (!in) throw fail("cannot open");
+    const std::string text = read_regular_file(path, "station file");
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(in);
+        j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception &e) {
         throw fail(std::string("not valid JSON: ") + e.what());
     }

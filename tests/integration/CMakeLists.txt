@@ -37,4 +37,10 @@ add_dependencies(undertow_concurrency_tests concurrency_test diagnose_waves_test
 
 undertow_add_gtest(hardening_test hardening_test.cpp)
 target_link_libraries(hardening_test PRIVATE undertow ${CMAKE_DL_LIBS})
-add_dependencies(hardening_test undertow_uniform undertow_waves)
+add_dependencies(hardening_test undertow_uniform undertow_waves undertow_currents)
+
+# Issue 18 item 3: the tools' file doors against a FIFO, /dev/zero and a folder.
+add_test(NAME cli_file_doors_refuse_fifos_devices_and_folders
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_file_doors.sh $<TARGET_FILE:undertow_cli>
+          $<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_file_doors_refuse_fifos_devices_and_folders PROPERTIES TIMEOUT 300)

@@ -6,6 +6,7 @@
 
 #include <dlfcn.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -186,5 +187,39 @@ TEST(Hardening, APlyHeaderIsCheckedWhateverTheFileIsCalled) {
         EXPECT_NE(std::string(undertow_last_error(nullptr)).find("PLY"), std::string::npos)
             << name << ": " << undertow_last_error(nullptr);
     }
+    std::filesystem::remove_all(dir);
+}
+
+// Item 3: a FIFO blocked a reader for ever and /dev/zero filled memory. Every
+// file a configuration names goes through one door that lets only a regular
+// file of bounded size in, and says what the path is instead.
+TEST(Hardening, EveryFileDoorRefusesFifosDevicesAndFolders) {
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("undertow_doors_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string fifo = (dir / "pipe").string();
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const struct {
+        const char *plugin, *config, *words;
+    } doors[] = {
+        {"currents", R"({"sources": [{"type": "grid", "file": "PATH"}]})", "NetCDF file"},
+        {"currents", R"({"sources": [{"type": "grid", "file": "PATH", "format": "csv"}]})",
+         "CSV file"},
+        {"currents", R"({"sources": [{"type": "station", "file": "PATH"}]})", "station file"},
+        {"waves", R"({"mesh": "PATH", "strips": 10})", "mesh"},
+    };
+    for (const auto &door : doors)
+        for (const std::string &path : {fifo, std::string("/dev/zero"), dir.string()}) {
+            std::string config = door.config;
+            config.replace(config.find("PATH"), 4, path);
+            undertow_env *e = nullptr;
+            EXPECT_EQ(undertow_env_open(door.plugin, config.c_str(), nullptr, &e), ENV_ERROR)
+                << config;
+            const std::string m = undertow_last_error(nullptr);
+            EXPECT_NE(m.find(door.words), std::string::npos) << m;
+            const char *kind = path == fifo ? "pipe" : path == dir.string() ? "folder" : "device";
+            EXPECT_NE(m.find(kind), std::string::npos) << m;
+            undertow_env_destroy(e);
+        }
     std::filesystem::remove_all(dir);
 }

@@ -15,6 +15,7 @@
 #include "records/current_record.hpp"
 #include "records/wave_record.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/regular_file.hpp"
 #include "waves/diagnose_waves.hpp"
 #include "waves/wave_synthesis.hpp"
 
@@ -117,10 +118,9 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
 }
 
 nlohmann::json read_json(const std::string &path, const char *what) {
-    std::ifstream in(path);
-    if (!in) throw undertow::Error(ENV_ERROR, path + ": cannot read the " + what);
+    const std::string text = undertow::read_regular_file(path, what);
     try {
-        return nlohmann::json::parse(in);
+        return nlohmann::json::parse(text);
     } catch (const std::exception &e) {
         throw undertow::Error(ENV_ERROR, path + ": " + e.what());
     }

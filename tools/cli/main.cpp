@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "undertow/loader.h"
+#include "undertow/sdk/error.hpp"
+#include "undertow/sdk/regular_file.hpp"
 
 namespace {
 
@@ -66,13 +68,15 @@ std::string capabilities(uint32_t c) {
     return s;
 }
 
-bool read_file(const std::string &path, std::string &out) {
-    std::ifstream in(path);
-    if (!in) return false;
-    std::stringstream ss;
-    ss << in.rdbuf();
-    out = ss.str();
-    return true;
+// The configuration file's text, or false with the reason in why.
+bool read_file(const std::string &path, std::string &out, std::string &why) {
+    try {
+        out = undertow::read_regular_file(path, "configuration");
+        return true;
+    } catch (const undertow::Error &e) {
+        why = e.what();
+        return false;
+    }
 }
 
 bool parse_point(const std::string &s, double p[3]) {
@@ -229,8 +233,9 @@ int run(int argc, char **argv) {
             json = true;
         } else if (a == "--config") {
             std::string path = value("--config");
-            if (!read_file(path, config)) {
-                std::cerr << "undertow: cannot read " << path << "\n";
+            std::string why;
+            if (!read_file(path, config, why)) {
+                std::cerr << "undertow: " << why << "\n";
                 return kExitFailure;
             }
         } else if (a == "--config-json") {

@@ -8,6 +8,7 @@
 
 #include "currents_figures.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/regular_file.hpp"
 #include "vortex_figures.hpp"
 
 namespace {
@@ -56,14 +57,12 @@ int main(int argc, char **argv) {
             } else if (a == "--out") {
                 out = args[++i];
             } else {
-                std::ifstream in(args[++i]);
-                if (!in) {
-                    std::cerr << "undertow-figures: cannot read " << args[i] << "\n";
+                try {
+                    config = undertow::read_regular_file(args[++i], "configuration");
+                } catch (const undertow::Error &e) {
+                    std::cerr << "undertow-figures: " << e.what() << "\n";
                     return 1;
                 }
-                std::stringstream ss;
-                ss << in.rdbuf();
-                config = ss.str();
             }
         } else if (what.empty() && !a.empty() && a[0] != '-') {
             what = a;

@@ -19,6 +19,7 @@
 
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/limits.hpp"
+#include "undertow/sdk/regular_file.hpp"
 #include "undertow/waves/validity.hpp"
 #include "undertow/waves/waves_config.hpp"
 #ifdef UNDERTOW_WITH_FIGURES
@@ -226,11 +227,7 @@ void print_table(const TransferTerms &t, double omega, double amplitude) {
 int run(const Args &a) {
     std::string config = "{}";
     if (!a.config.empty()) {
-        std::ifstream in(a.config);
-        if (!in) throw undertow::Error(ENV_ERROR, a.config + ": cannot read the configuration");
-        std::stringstream ss;
-        ss << in.rdbuf();
-        config = ss.str();
+        config = undertow::read_regular_file(a.config, "configuration");
     }
     undertow::Config cfg = undertow::Config::parse(config);
     WavesSetup s = read_waves_config(cfg);

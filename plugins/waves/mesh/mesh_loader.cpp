@@ -2,26 +2,24 @@
 
 #include <Eigen/Geometry>
 
-#include <sys/stat.h>
-
 #include <array>
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <fstream>
 #include <numeric>
 
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/limits.hpp"
+#include "undertow/sdk/regular_file.hpp"
 
 namespace undertow::waves {
 
 namespace {
 
-constexpr long long kMaxFileBytes = 512LL << 20;
+constexpr std::uintmax_t kMaxFileBytes = 512ull << 20;
 
 Eigen::Vector3d axis(const std::string &s, const std::string &path, const char *key) {
     if (s.size() == 2 && (s[0] == '+' || s[0] == '-') && s[1] >= 'x' && s[1] <= 'z') {
@@ -132,10 +130,7 @@ TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
     auto fail = [&](const std::string &what) {
         return Error(ENV_ERROR, "mesh '" + path + "': " + what);
     };
-    struct stat st {};
-    if (stat(path.c_str(), &st) != 0) throw fail(std::strerror(errno));
-    if (!S_ISREG(st.st_mode)) throw fail("not a regular file");
-    if (st.st_size > kMaxFileBytes) throw fail("larger than 512 MiB");
+    require_regular_file(path, "mesh", kMaxFileBytes);
     if (!(frame.unit_scale > 0) || !std::isfinite(frame.unit_scale))
         throw fail("unit scale must be finite and > 0");
     const Eigen::Vector3d fwd = axis(frame.forward_axis, path, "forward axis"),

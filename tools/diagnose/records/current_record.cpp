@@ -10,6 +10,7 @@
 #include "undertow/currents/netcdf_grid.hpp"
 #include "undertow/currents/station_series.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/regular_file.hpp"
 
 namespace undertow::diagnose {
 
@@ -90,6 +91,7 @@ bool is_netcdf(std::istream &in) {
 } // namespace
 
 CurrentRecord read_current_record(const std::string &path) {
+    require_regular_file(path, "data file");
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(path, "cannot read the file");
     if (is_netcdf(in)) return read_netcdf(path);

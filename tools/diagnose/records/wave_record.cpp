@@ -12,6 +12,7 @@
 
 #include "records/csv_table.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/regular_file.hpp"
 #include "undertow/waves/linear_wave.hpp"
 
 namespace undertow::diagnose {
@@ -313,6 +314,7 @@ size_t number_conditions(const WaveRecord &rec, std::vector<size_t> &of) {
 }
 
 bool looks_like_wave_record(const std::string &path) {
+    require_regular_file(path, "data file");
     std::ifstream in(path);
     const std::string h = header_of(in);
     return h.find("omega_rad_s") != std::string::npos || h.find("eta_m") != std::string::npos ||
@@ -320,6 +322,7 @@ bool looks_like_wave_record(const std::string &path) {
 }
 
 WaveRecord read_wave_record(const std::string &path, double holdout) {
+    require_regular_file(path, "data file");
     std::ifstream probe(path);
     if (!probe) fail(path, "cannot read the file");
     const std::string h = header_of(probe);
