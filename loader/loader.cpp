@@ -2,6 +2,7 @@
 #include "undertow/loader.h"
 
 #include <dlfcn.h>
+#include <sys/stat.h>
 
 #include <unistd.h>
 
@@ -119,7 +120,21 @@ std::string own_directory() {
     return ".";
 }
 
-bool file_exists(const std::string &p) { return access(p.c_str(), R_OK) == 0; }
+bool is_regular_file(const std::string &p) {
+    struct stat st {};
+    return stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+// The file itself, by an absolute path without links: what is checked is
+// what dlopen opens (a bare "x.so" would send dlopen through the library
+// search path, to another file than the one checked in the working folder).
+std::string absolute(const std::string &p) {
+    char *r = realpath(p.c_str(), nullptr);
+    if (!r) return p; // missing: the ELF check says so
+    std::string s = r;
+    std::free(r);
+    return s;
+}
 
 bool looks_like_path(const std::string &s) {
     return s.find('/') != std::string::npos ||
@@ -152,14 +167,17 @@ bool resolve(const std::string &name, std::string &out, std::string &tried) {
     std::string own = own_directory();
     dirs.push_back(own + "/plugins");
     dirs.push_back(own + "/undertow/plugins");
-    for (const std::string &d : dirs) {
-        std::string candidate = d + "/libundertow_" + name + ".so";
-        tried += (tried.empty() ? "" : ", ") + candidate;
-        if (file_exists(candidate)) {
-            out = candidate;
+    // A folder (or anything but a file) of the plugin's name is passed over.
+    constexpr size_t kNamed = 8; // folders named in the message; the rest counted
+    for (size_t i = 0; i < dirs.size(); ++i) {
+        std::string candidate = dirs[i] + "/libundertow_" + name + ".so";
+        if (i < kNamed) tried += (tried.empty() ? "" : ", ") + candidate;
+        if (is_regular_file(candidate)) {
+            out = absolute(candidate);
             return true;
         }
     }
+    if (dirs.size() > kNamed) tried += " and " + std::to_string(dirs.size() - kNamed) + " more";
     return false;
 }
 
@@ -181,7 +199,7 @@ env_status open_plugin(const char *name_or_path, undertow_plugin **out) {
     std::string request = name_or_path;
     std::string path;
     if (looks_like_path(request)) {
-        path = request;
+        path = absolute(request);
     } else {
         if (!valid_name(request))
             return fail("undertow_plugin_open: \"" + request +

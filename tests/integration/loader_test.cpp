@@ -194,3 +194,47 @@ TEST(Loader, LastErrorIsTheLatestFailureOnThatEnv) {
     undertow_env_destroy(b);
     undertow_plugin_close(p);
 }
+
+// Issue 18 item 16: a bare "x.so" was checked in the working folder but
+// opened by dlopen through the library search path, another file. Now the
+// checked file is opened, by its absolute path.
+TEST(Loader, ABareSoNameOpensTheFileThatWasChecked) {
+    const fs::path dir = scratch("bare");
+    fs::create_directories(dir);
+    fs::copy_file(UNDERTOW_PLUGIN_DIR "/libundertow_uniform.so", dir / "libbare_uniform.so",
+                  fs::copy_options::overwrite_existing);
+    const fs::path before = fs::current_path();
+    fs::current_path(dir);
+    undertow_plugin *p = nullptr;
+    EXPECT_EQ(undertow_plugin_open("libbare_uniform.so", &p), ENV_OK)
+        << undertow_last_error(nullptr);
+    if (p) EXPECT_EQ(std::string(undertow_plugin_path(p)), (dir / "libbare_uniform.so").string());
+    undertow_plugin_close(p);
+    fs::current_path(before);
+}
+
+// Issue 18 item 16: a folder called libundertow_X.so early in the path
+// stopped the search; 10^5 path entries made a 5 MB message.
+TEST(Loader, TheSearchPassesOverFoldersAndItsMessageStaysShort) {
+    const fs::path decoy = scratch("decoy"), real = scratch("real");
+    fs::create_directories(decoy / "libundertow_searched.so");
+    fs::create_directories(real);
+    fs::copy_file(UNDERTOW_PLUGIN_DIR "/libundertow_uniform.so", real / "libundertow_searched.so",
+                  fs::copy_options::overwrite_existing);
+    std::string var = decoy.string() + ":" + real.string();
+    setenv("UNDERTOW_PLUGIN_PATH", var.c_str(), 1);
+    undertow_plugin *p = nullptr;
+    EXPECT_EQ(undertow_plugin_open("searched", &p), ENV_OK) << undertow_last_error(nullptr);
+    if (p)
+        EXPECT_EQ(std::string(undertow_plugin_path(p)),
+                  (real / "libundertow_searched.so").string());
+    undertow_plugin_close(p);
+
+    std::string many;
+    for (int i = 0; i < 100000; ++i) many += "/nonexistent/folder_" + std::to_string(i) + ":";
+    setenv("UNDERTOW_PLUGIN_PATH", many.c_str(), 1);
+    const std::string e = open_error("not_there");
+    EXPECT_LT(e.size(), 2000u) << e.substr(0, 300); // 8 folders named, 99994 counted
+    EXPECT_NE(e.find("and 99994 more"), std::string::npos) << e.substr(0, 600);
+    unsetenv("UNDERTOW_PLUGIN_PATH");
+}
