@@ -44,3 +44,10 @@ add_test(NAME cli_file_doors_refuse_fifos_devices_and_folders
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_file_doors.sh $<TARGET_FILE:undertow_cli>
           $<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_file_doors_refuse_fifos_devices_and_folders PROPERTIES TIMEOUT 300)
+
+# Issue 18 item 17: no file replaced without --force, failed writes exit 1
+# and leave nothing.
+add_test(NAME cli_outputs_never_destroy
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs_never_destroy.sh $<TARGET_FILE:undertow_cli>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_outputs_never_destroy PROPERTIES TIMEOUT 600)

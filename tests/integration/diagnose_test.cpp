@@ -209,6 +209,7 @@ TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {
         model;
     DiagnoseOptions o;
     o.report_dir = (std::filesystem::temp_directory_path() / "undertow_diagnose_noaa").string();
+    o.overwrite_report = true; // this test's own folder, from its earlier runs
     const auto r = diagnose_currents(model, rec, o);
     ASSERT_FALSE(r["causes"].empty());
     EXPECT_EQ(r["causes"][0]["effect"], "tide");

@@ -13,9 +13,9 @@ if(UNDERTOW_BUILD_TESTS)
   # The wave-load loop on the command line: a small table from the full model,
   # diagnosed from the Froude-Krylov-only one, read back as JSON.
   add_test(NAME cli_diagnose_waves_names_the_added_mass
-           COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank.csv --omegas 0.8,1.4,2.0,2.6 --headings 0,90,180 --seed 3 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_fk_only_model.json --data cli_tank.csv --json > cli_tank.json && grep -q '\"effect\": \"diffraction_inertia\"' cli_tank.json")
+           COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank.csv --force --omegas 0.8,1.4,2.0,2.6 --headings 0,90,180 --seed 3 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_fk_only_model.json --data cli_tank.csv --json > cli_tank.json && grep -q '\"effect\": \"diffraction_inertia\"' cli_tank.json")
   add_test(NAME cli_diagnose_refuses_wave_data_for_a_current_model
-           COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank2.csv --omegas 1 --headings 90 --speeds 0 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data cli_tank2.csv")
+           COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank2.csv --force --omegas 1 --headings 90 --speeds 0 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data cli_tank2.csv")
   set_tests_properties(cli_diagnose_refuses_wave_data_for_a_current_model PROPERTIES WILL_FAIL TRUE)
 endif()
 if(UNDERTOW_BUILD_TESTS)

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "currents/diagnose_currents.hpp"
+#include "output/output_files.hpp"
 #include "records/current_record.hpp"
 #include "records/wave_record.hpp"
 #include "undertow/sdk/error.hpp"
@@ -25,7 +26,7 @@ struct Args {
     std::string model_path, data, report, out;
     double holdout = 0.3, noise = 0.02;
     unsigned long long seed = 1;
-    bool json = false, quiet = false;
+    bool json = false, quiet = false, force = false;
     std::vector<double> omegas, headings, speeds, submergences;
     double depth = 0; // 0: the default grid's
 };
@@ -74,6 +75,8 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
             if (!value(a.model_path)) return 2;
         } else if (o == "--data" && cmd == "diagnose") {
             if (!value(a.data)) return 2;
+        } else if (o == "--force") {
+            a.force = true;
         } else if (o == "--report" && cmd == "diagnose") {
             if (!value(a.report)) return 2;
         } else if (o == "--out" && cmd == "synthesize-waves") {
@@ -172,6 +175,7 @@ int cmd_diagnose(const std::vector<std::string> &args) {
         undertow::diagnose::DiagnoseOptions o;
         o.holdout = a.holdout;
         o.report_dir = a.report;
+        o.overwrite_report = a.force;
         if (!a.quiet)
             o.progress = [](const std::string &m) { std::cerr << "diagnose: " << m << std::endl; };
         const bool waves = model.is_object() && model.value("plugin", "") == "waves";
@@ -218,11 +222,15 @@ int cmd_synthesize_waves(const std::vector<std::string> &args) {
         if (a.depth > 0) grid.depth = a.depth;
         const auto rec = undertow::diagnose::synthesize_wave_table(
             model.value("config", nlohmann::json::object()), grid, a.noise, a.seed);
+        const std::filesystem::path out(a.out);
+        undertow::output::OutputFiles files(
+            out.has_parent_path() ? out.parent_path().string() : ".", a.force);
         undertow::diagnose::write_wave_table(
-            rec, a.out,
+            rec, files.path_for(out.filename().string()),
             {"made by undertow synthesize-waves from " + a.model_path,
              "noise " + std::to_string(a.noise) + " of each mode's RMS load, seed " +
                  std::to_string(a.seed)});
+        files.commit();
         std::cerr << "wrote " << rec.rows.size() << " measurements to " << a.out << "\n";
         return 0;
     } catch (const std::exception &e) {

@@ -28,17 +28,20 @@ Commands:
   info PLUGIN [--json]          handshake with a plugin (name or path) and
                                 print its id, version and capabilities
   diagnose --config MODEL.json --data FILE [--holdout F] [--report DIR] [--json]
-       [--seed N] [--quiet]     simulate measured currents or wave loads
+       [--seed N] [--quiet] [--force]
+                                simulate measured currents or wave loads
                                 with a model, name what it misses, extend
                                 it, measure the gain on held-out data
                                 (docs/diagnose.md); progress on stderr
-                                unless --quiet
+                                unless --quiet; a report replaces files
+                                in DIR only with --force
   synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]
        [--omegas W,..] [--headings DEG,..] [--speeds U,..]
-       [--submergences S,..] [--depth H]
+       [--submergences S,..] [--depth H] [--force]
                                 a wave-load table made by a waves model
                                 through the ABI, plus noise (default 0.02
-                                of each mode's RMS load)
+                                of each mode's RMS load); replaces FILE
+                                only with --force
   eval PLUGIN [--config FILE | --config-json TEXT] [--t SECONDS]
        --at X,Y,Z [--at ...] [--json]
                                 current velocity (world ENU, m/s) at points

@@ -10,7 +10,7 @@ add_library(undertow_diagnose STATIC
   waves/diagnose_waves.cpp waves/wave_synthesis.cpp
   common/report_markdown.cpp common/cause_selection.cpp)
 target_include_directories(undertow_diagnose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(undertow_diagnose PUBLIC nlohmann_json::nlohmann_json undertow undertow_plugin_sdk
+target_link_libraries(undertow_diagnose PUBLIC nlohmann_json::nlohmann_json undertow undertow_plugin_sdk undertow_output
                       PRIVATE undertow_currents_model undertow_waves_model undertow_analysis)
 if(UNDERTOW_BUILD_FIGURES)
   target_link_libraries(undertow_diagnose PRIVATE undertow_render)

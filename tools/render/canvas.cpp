@@ -268,7 +268,8 @@ void Canvas::save_png(const std::string &path) {
     }
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
-    std::fclose(f);
+    // The last buffer is written here: a full disk shows at close.
+    if (std::fclose(f) != 0) throw std::runtime_error("write failed: " + path);
 }
 
 } // namespace undertow::render

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "common/report_markdown.hpp"
+#include "output/output_files.hpp"
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
 #include "common/report_figures.hpp"
 #include "render/figure.hpp"
@@ -16,7 +17,7 @@ namespace {
 
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
 // Per channel: the whole record, and six days from the start of the held-out part.
-void draw_channels(std::ostream &md, const std::string &dir, const CurrentRecord &rec,
+void draw_channels(std::ostream &md, output::OutputFiles &files, const CurrentRecord &rec,
                    size_t n_train, const CurrentSeries &s) {
     using namespace undertow::render;
     const size_t n = rec.size();
@@ -89,21 +90,20 @@ void draw_channels(std::ostream &md, const std::string &dir, const CurrentRecord
               "measured against simulated, the whole record");
         panel(560, 940, split, std::min(days, split + 6), 1,
               "the held-out part (its first six days at most)");
-        const std::string f = dir + (ch == 0 ? "/diagnose_u.png" : "/diagnose_v.png");
-        c.save_png(f);
-        md << "\n![" << (ch == 0 ? "u" : "v") << "]("
-           << std::filesystem::path(f).filename().string() << ")\n";
+        const std::string f = ch == 0 ? "diagnose_u.png" : "diagnose_v.png";
+        c.save_png(files.path_for(f));
+        md << "\n![" << (ch == 0 ? "u" : "v") << "](" << f << ")\n";
     }
 }
 #endif
 
 } // namespace
 
-std::string write_current_report(const std::string &dir, const CurrentRecord &rec,
+std::string write_current_report(const std::string &dir, bool overwrite, const CurrentRecord &rec,
                                  const std::string &plugin, size_t n_train,
                                  const nlohmann::json &out, const CurrentSeries &series) {
-    std::filesystem::create_directories(dir);
-    const std::string path = dir + "/report.md";
+    output::OutputFiles files(dir, overwrite);
+    const std::string path = files.path_for("report.md");
     std::ofstream md(path);
     const size_t n = rec.size();
     md << "# undertow diagnose: " << rec.file << "\n\n"
@@ -112,11 +112,13 @@ std::string write_current_report(const std::string &dir, const CurrentRecord &re
     write_rms_table(md, "held-out RMS vector error (m/s)", out, 6);
     write_causes_markdown(md, out["causes"], out["extended_config"]);
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
-    draw_channels(md, dir, rec, n_train, series);
+    draw_channels(md, files, rec, n_train, series);
 #else
     (void)series;
 #endif
-    return path;
+    output::close_checked(md, files.final_path("report.md"));
+    files.commit();
+    return files.final_path("report.md");
 }
 
 } // namespace undertow::diagnose

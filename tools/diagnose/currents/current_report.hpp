@@ -18,8 +18,8 @@ struct CurrentSeries {
 };
 
 // Writes dir/report.md (and the PNGs where figures are built) from the
-// diagnosis `out`; returns the report's path.
-std::string write_current_report(const std::string &dir, const CurrentRecord &rec,
+// diagnosis `out`, all or nothing (tools/output); returns the report's path.
+std::string write_current_report(const std::string &dir, bool overwrite, const CurrentRecord &rec,
                                  const std::string &plugin, size_t n_train,
                                  const nlohmann::json &out, const CurrentSeries &series);
 

@@ -168,7 +168,8 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     out["gain"] = before / after.rms;
     out["residual_noise_m_s"] = after.rms / std::sqrt(2.0); // per channel, what is left
     if (!o.report_dir.empty())
-        out["report"] = write_current_report(o.report_dir, rec, plugin, n_train, out, series);
+        out["report"] = write_current_report(o.report_dir, o.overwrite_report, rec, plugin, n_train,
+                                             out, series);
     return out;
 }
 

@@ -17,8 +17,9 @@ struct DiagnoseOptions {
     double holdout = 0.3;   // the last fraction of the record in time
     double min_gain = 0.02; // a cause must cut the penalised held-out mean square by this much
     std::string report_dir; // empty: no report
-    size_t threads = 0;     // wave loads: threads sweeping the conditions (0: up to 2); the
-                            // answer is the same for any
+    bool overwrite_report = false; // replace files already in report_dir (--force)
+    size_t threads = 0;            // wave loads: threads sweeping the conditions (0: up to 2); the
+                                   // answer is the same for any
     // Wave loads take seconds to minutes: each stage is told here (may be empty).
     std::function<void(const std::string &)> progress;
 };

@@ -190,7 +190,8 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
     out["rms_meaning"] =
         "relative: each mode's complex load error over its RMS measured training load";
     if (!o.report_dir.empty())
-        out["report"] = write_wave_report(o.report_dir, rec, out, {base, after, weight});
+        out["report"] =
+            write_wave_report(o.report_dir, o.overwrite_report, rec, out, {base, after, weight});
     return out;
 }
 

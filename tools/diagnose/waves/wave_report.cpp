@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "common/report_markdown.hpp"
+#include "output/output_files.hpp"
 #include "waves/wave_error.hpp"
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
 #include "common/report_figures.hpp"
@@ -18,7 +19,7 @@ namespace {
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
 // Amplitude ratio and phase error against ω per mode, and for the mode the
 // baseline gets most wrong (and heave, the seed's) measured against simulated.
-void draw_wave_figures(std::ostream &md, const std::string &dir, const WaveRecord &rec,
+void draw_wave_figures(std::ostream &md, output::OutputFiles &files, const WaveRecord &rec,
                        const nlohmann::json &out, const WaveSeries &s) {
     using namespace undertow::render;
     const size_t n = rec.rows.size();
@@ -67,7 +68,7 @@ void draw_wave_figures(std::ostream &md, const std::string &dir, const WaveRecor
                      panel == 0 ? "amplitude ratio per mode against frequency"
                                 : "phase error per mode against frequency");
         }
-        c.save_png(dir + "/diagnose_waves_ratio_phase.png");
+        c.save_png(files.path_for("diagnose_waves_ratio_phase.png"));
         md << "\n![amplitude ratio and phase error](diagnose_waves_ratio_phase.png)\n";
     }
     // Per mode, measured against simulated and the residual: the mode
@@ -122,7 +123,7 @@ void draw_wave_figures(std::ostream &md, const std::string &dir, const WaveRecor
         bottom.frame("wave frequency omega [rad/s]", "|measured - simulated| [" + unit + "]",
                      "the residual, before and after");
         const std::string f = std::string("diagnose_waves_") + kWaveModes[mode] + ".png";
-        c.save_png(dir + "/" + f);
+        c.save_png(files.path_for(f));
         md << "\n![" << kWaveModes[mode] << "](" << f << ")\n";
     }
 }
@@ -130,10 +131,10 @@ void draw_wave_figures(std::ostream &md, const std::string &dir, const WaveRecor
 
 } // namespace
 
-std::string write_wave_report(const std::string &dir, const WaveRecord &rec,
+std::string write_wave_report(const std::string &dir, bool overwrite, const WaveRecord &rec,
                               const nlohmann::json &out, const WaveSeries &series) {
-    std::filesystem::create_directories(dir);
-    const std::string path = dir + "/report.md";
+    output::OutputFiles files(dir, overwrite);
+    const std::string path = files.path_for("report.md");
     std::ofstream md(path);
     const size_t n = rec.rows.size();
     const size_t n_held = out["data"]["heldout"].get<size_t>();
@@ -160,11 +161,13 @@ std::string write_wave_report(const std::string &dir, const WaveRecord &rec,
        << fixed(100 * ph["velocity_fraction"].get<double>(), 0) << " % with the velocity.\n\n";
     write_causes_markdown(md, out["causes"], out["extended_config"]);
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
-    draw_wave_figures(md, dir, rec, out, series);
+    draw_wave_figures(md, files, rec, out, series);
 #else
     (void)series;
 #endif
-    return path;
+    output::close_checked(md, files.final_path("report.md"));
+    files.commit();
+    return files.final_path("report.md");
 }
 
 } // namespace undertow::diagnose

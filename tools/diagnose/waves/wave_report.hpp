@@ -19,7 +19,9 @@ struct WaveSeries {
     std::vector<double> weight;                    // per row, 0 for a channel left out
 };
 
-std::string write_wave_report(const std::string &dir, const WaveRecord &rec,
+// Writes dir/report.md and its PNGs, all or nothing (tools/output); returns
+// the report's path.
+std::string write_wave_report(const std::string &dir, bool overwrite, const WaveRecord &rec,
                               const nlohmann::json &out, const WaveSeries &series);
 
 } // namespace undertow::diagnose

@@ -1,5 +1,7 @@
 #include "waves/wave_synthesis.hpp"
 
+#include "output/output_files.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -84,7 +86,7 @@ void write_wave_table(const WaveRecord &rec, const std::string &path,
         out << "," << m.submergence << "," << m.speed << "," << kWaveModes[m.mode] << ","
             << std::abs(m.load) << "," << std::arg(m.load) / kDeg << "\n";
     }
-    if (!out) throw Error(ENV_ERROR, path + ": write failed");
+    output::close_checked(out, path);
 }
 
 } // namespace undertow::diagnose
