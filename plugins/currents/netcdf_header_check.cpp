@@ -106,6 +106,10 @@ bool check_classic_netcdf_header(const std::string &path, std::string &why) {
     const int v = head[3];
     if (v != 1 && v != 2 && v != 5)
         return why = "unknown classic NetCDF version " + std::to_string(v), false;
+    // A file shorter than the header buffer has set eof, and a stream in
+    // that state cannot seek: without clear() tellg gave -1, and no bound
+    // below was ever checked.
+    in.clear();
     in.seekg(0, std::ios::end);
     const uint64_t file_size = static_cast<uint64_t>(in.tellg());
     Reader r(std::move(head), v);
@@ -113,6 +117,7 @@ bool check_classic_netcdf_header(const std::string &path, std::string &why) {
     if (!r.count(numrecs)) return why = "truncated header", false;
     // Dimensions.
     if (!r.u32(tag) || !r.count(n)) return why = "truncated dimension list", false;
+    std::vector<bool> is_record_dim; // the unlimited dimension has length 0 here
     if (!(tag == 0 && n == 0)) {
         if (tag != 0x0A) return why = "bad dimension list tag", false;
         if (n > r.remaining() / 8) return why = "dimension count larger than the file", false;
@@ -120,6 +125,7 @@ bool check_classic_netcdf_header(const std::string &path, std::string &why) {
             uint64_t len;
             if (!name(r, why) || !r.count(len))
                 return why.empty() ? (why = "truncated dimension"), false : false;
+            is_record_dim.push_back(len == 0);
         }
     }
     if (!attributes(r, why)) return false;
@@ -128,20 +134,42 @@ bool check_classic_netcdf_header(const std::string &path, std::string &why) {
     if (tag == 0 && n == 0) return true;
     if (tag != 0x0B) return why = "bad variable list tag", false;
     if (n > r.remaining() / 16) return why = "variable count larger than the file", false;
+    // Where each variable's data ends, to tell a truncated file from one with
+    // strange values (a cut-off file read as zeros looked "not increasing").
+    struct Extent {
+        uint64_t begin, vsize;
+        bool record;
+    };
+    std::vector<Extent> extents;
+    uint64_t record_size = 0;
     for (uint64_t i = 0; i < n; ++i) {
         uint64_t ndims, type, size, vsize, begin;
         if (!name(r, why)) return false;
         if (!r.count(ndims) || ndims > 1024 || ndims > r.remaining() / 4)
             return why = "bad number of dimensions of a variable", false;
+        bool record = false;
         for (uint64_t d = 0; d < ndims; ++d) {
             uint64_t id;
             if (!r.count(id)) return why = "truncated variable", false;
+            if (d == 0 && id < is_record_dim.size() && is_record_dim[id]) record = true;
         }
         if (!attributes(r, why)) return false;
         if (!r.u32(type) || !type_size(type, size)) return why = "bad variable type", false;
         if (!r.count(vsize) || !r.offset(begin)) return why = "truncated variable", false;
         if (begin > file_size)
             return why = "a variable's data starts beyond the end of the file", false;
+        extents.push_back({begin, vsize, record});
+        if (record) record_size += vsize;
+    }
+    for (const Extent &e : extents) {
+        if (e.vsize >= 0xFFFFFFFCull) continue; // CDF-1/2 write this for a size too large to hold
+        const uint64_t records = e.record ? numrecs : 1;
+        if (records == 0) continue;
+        const uint64_t end = e.begin + (records - 1) * (e.record ? record_size : 0) + e.vsize;
+        if (end > file_size)
+            return why = "truncated: the header puts data up to byte " + std::to_string(end) +
+                         ", and the file has " + std::to_string(file_size),
+                   false;
     }
     return true;
 }

@@ -127,14 +127,16 @@ int64_t Config::integer(const std::string &key, int64_t fallback, int64_t min, i
     const nlohmann::json *v = find(key);
     if (!v) return fallback;
     int64_t x = 0;
-    if (v->is_number_integer()) {
-        x = v->get<int64_t>();
-    } else if (v->is_number_unsigned()) {
+    // Unsigned first: nlohmann counts an unsigned number as an integer too,
+    // and 2^64 - 1 read as int64_t was reported as "-1".
+    if (v->is_number_unsigned()) {
         uint64_t u = v->get<uint64_t>();
         if (u > static_cast<uint64_t>(INT64_MAX))
             fail(key, std::to_string(u) + " is out of range [" + std::to_string(min) + ", " +
                           std::to_string(max) + "]");
         x = static_cast<int64_t>(u);
+    } else if (v->is_number_integer()) {
+        x = v->get<int64_t>();
     } else if (v->is_number_float()) {
         double d = v->get<double>();
         if (!(std::floor(d) == d) || std::fabs(d) > 9.0e15)

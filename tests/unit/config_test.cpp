@@ -108,3 +108,12 @@ TEST(Config, NumberBeyondDoubleIsAJsonErrorNotACrash) {
     e = error_of([] { Config::parse(R"({"seed": 1e999})"); });
     EXPECT_NE(e.find("not valid JSON"), std::string::npos) << e;
 }
+
+// Issue 18 item 22: an unsigned number beyond int64 was read as a signed
+// one and reported as "-1".
+TEST(Config, AnUnsignedNumberIsReportedAsWritten) {
+    Config c = Config::parse(R"({"seed": 18446744073709551615, "small": 9223372036854775807})");
+    std::string e = error_of([&] { c.integer("seed", 1, 0, INT64_MAX); });
+    EXPECT_NE(e.find("18446744073709551615 is out of range"), std::string::npos) << e;
+    EXPECT_EQ(c.integer("small", 1, 0, INT64_MAX), INT64_MAX);
+}

@@ -461,3 +461,23 @@ TEST(NetcdfGrid, DefaultFillAndOverflowingScaleAreMasked) {
     EXPECT_FALSE(at(g, 0, a.x_m[1], a.y_m[1]).ok); // the unwritten (and overflowing) node
     EXPECT_FALSE(at(g, 0, 0.5 * (a.x_m[0] + a.x_m[1]), 0.5 * (a.y_m[0] + a.y_m[1])).ok);
 }
+
+// Issue 18 item 22: a NetCDF file cut short was read as zeros and reported
+// as "time is not increasing"; the header says how long the file must be.
+TEST(NetcdfErrors, ATruncatedFileIsCalledTruncated) {
+    const fs::path cut = scratch("truncated.nc");
+    {
+        std::ifstream in(kRtofs, std::ios::binary);
+        std::string head(20000, '\0');
+        in.read(head.data(), static_cast<std::streamsize>(head.size()));
+        std::ofstream(cut, std::ios::binary) << head;
+    }
+    try {
+        open_nc(cut.string());
+        FAIL() << "a truncated file was read";
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("truncated: the header puts data up to byte"),
+                  std::string::npos)
+            << e.what();
+    }
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "common/cause_selection.hpp"
 #include "common/model_instance.hpp"
@@ -16,6 +17,13 @@
 namespace undertow::diagnose {
 
 namespace {
+
+// 1e-09, not std::to_string's 0.000000.
+std::string format_fraction(double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+}
 
 // The model's current at every sample, through env_current_eval, in
 // batches that share a time.
@@ -66,9 +74,11 @@ size_t training_count(const CurrentRecord &rec, double holdout) {
         while (n_train < n && rec.t[n_train] < split) ++n_train;
     }
     if (n_train < 20 || n - n_train < 10)
-        throw Error(ENV_ERROR,
-                    rec.file + ": " + std::to_string(n) +
-                        " samples are too few to fit on one part and judge on the other (need 30)");
+        throw Error(ENV_ERROR, rec.file + ": the " + std::to_string(n) +
+                                   " samples split by time into " + std::to_string(n_train) +
+                                   " to fit and " + std::to_string(n - n_train) +
+                                   " held out (the last " + format_fraction(holdout) +
+                                   " of the span); need at least 20 and 10");
     return n_train;
 }
 
