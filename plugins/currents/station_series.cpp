@@ -43,6 +43,7 @@ StationRecord read_noaa_station_json(const std::string &path) {
         r.lon_deg = std::atof(str("lon").c_str());
     }
     std::map<double, std::pair<double, double>> samples;
+    std::map<double, std::string> key_of; // a time written twice ("K" and "K.0") is an error
     for (auto it = j["s"].begin(); it != j["s"].end(); ++it) {
         char *end = nullptr;
         const double ms = std::strtod(it.key().c_str(), &end);
@@ -57,6 +58,10 @@ StationRecord read_noaa_station_json(const std::string &path) {
         const double s = it->get<double>(), dir = d->get<double>();
         if (!std::isfinite(s) || !std::isfinite(dir) || s < 0 || s > 1000)
             throw fail("sample at " + it.key() + " is out of range");
+        const auto [first, fresh] = key_of.try_emplace(ms / 1000.0, it.key());
+        if (!fresh)
+            throw fail("time keys \"" + first->second + "\" and \"" + it.key() +
+                       "\" are the same time: a series holds each time once");
         samples[ms / 1000.0] = {s, dir};
     }
     if (samples.size() < 2) throw fail("fewer than two complete samples");

@@ -83,6 +83,11 @@ nlohmann::json sdf_plugin_to_json(const std::string &xml, std::vector<std::strin
     if (!root || std::string(root->Name()) != "plugin")
         throw Error(ENV_ERROR, "SDF configuration must be one <plugin> element, got <" +
                                    std::string(root ? root->Name() : "") + ">");
+    // XML allows one root; tinyxml2 reads on past it, and a second <plugin>
+    // was dropped without a word.
+    if (const auto *second = root->NextSiblingElement())
+        throw Error(ENV_ERROR, "SDF configuration must be one <plugin> element; a second <" +
+                                   std::string(second->Name()) + "> follows it");
     nlohmann::json out = nlohmann::json::object();
     std::map<std::string, int> seen;
     for (const auto *c = root->FirstChildElement(); c; c = c->NextSiblingElement())

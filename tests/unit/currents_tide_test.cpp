@@ -185,3 +185,24 @@ TEST(Station, MalformedFilesAreNamedErrors) {
         }
     }
 }
+
+// Issue 18 item 19: "1000" and "1000.0" are one time; one of the two samples
+// was kept without a word.
+TEST(Station, ATimeWrittenTwiceIsAnError) {
+    const std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
+                             "/undertow_twice_station.json";
+    FILE *f = std::fopen(path.c_str(), "w");
+    std::fputs(R"({"s": {"1000": 10, "1000.0": 20, "2000": 30},)"
+               R"( "d": {"1000": 0, "1000.0": 90, "2000": 0}})",
+               f);
+    std::fclose(f);
+    try {
+        read_noaa_station_json(path);
+        FAIL() << "a time given twice was accepted";
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("\"1000\" and \"1000.0\" are the same time"),
+                  std::string::npos)
+            << e.what();
+    }
+    std::remove(path.c_str());
+}

@@ -49,6 +49,17 @@ TEST(SdfConfig, MalformedXmlAndWrongRootAreErrors) {
     }
 }
 
+// Issue 18 item 19: a second root element was dropped without a word.
+TEST(SdfConfig, ASecondRootIsAnError) {
+    try {
+        Config::parse("<plugin><seed>1</seed></plugin><plugin><seed>2</seed></plugin>");
+        FAIL() << "a second <plugin> was accepted";
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("a second <plugin> follows it"), std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(SdfConfig, UnknownElementIsNamed) {
     Config c = Config::parse("<plugin><vortex_count>3</vortex_count></plugin>");
     try {
