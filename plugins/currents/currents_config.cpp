@@ -1,10 +1,12 @@
 #include "currents_config.hpp"
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 
 #include "csv_grid.hpp"
+
 #include "field_sources.hpp"
 #include "undertow/currents/netcdf_grid.hpp"
 #include "undertow/currents/ocean_terms.hpp"
@@ -17,6 +19,15 @@
 namespace undertow::currents {
 
 namespace {
+
+// Sources of one composed model: far more than any real composition (the
+// largest example has six), few enough to build in milliseconds.
+constexpr long long kSourcesMax = 1024;
+
+std::string source_type(const Config &c) {
+    return c.choice("type", "",
+                    {"uniform", "vortex", "grid", "tide", "station", "noise", "inertial", "shear"});
+}
 
 struct Context {
     std::string data_dir; // base of relative file paths; empty: the working folder
@@ -166,8 +177,7 @@ std::unique_ptr<CurrentSource> make_station(const Config &c, const Context &ctx)
 }
 
 std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx) {
-    const std::string type = c.choice(
-        "type", "", {"uniform", "vortex", "grid", "tide", "station", "noise", "inertial", "shear"});
+    const std::string type = source_type(c);
     if (type == "uniform") {
         std::vector<double> v = c.numbers("velocity", {0, 0, 0}, 3, -100, 100);
         return std::make_unique<UniformSource>(std::array<double, 3>{v[0], v[1], v[2]});
@@ -260,8 +270,39 @@ BuiltModel build_currents(const Config &c) {
         ctx.origin =
             LocalTangentPlane(o.number("lat_deg", 0, -90, 90), o.number("lon_deg", 0, -360, 360));
     }
+    // One budget for the whole model, counted before any source is built:
+    // the vortex plugin's limit on vortex terms holds for the sum over all
+    // vortex sources (500 sources of 2e6 each took 7.6 GB), and the number of
+    // sources is bounded (10^6 uniform sources took 2 GB and 71 s).
+    const std::vector<Config> sources = c.list("sources");
+    if (sources.size() > static_cast<size_t>(kSourcesMax))
+        throw Error(ENV_ERROR, "config key 'sources': " + std::to_string(sources.size()) +
+                                   " sources, more than the limit of " +
+                                   std::to_string(kSourcesMax));
+    long long vortex_terms = 0, built = 0;
+    // A grid's fallback is a source too, with its own fallback in turn.
+    std::function<void(const Config &)> count = [&](const Config &s) {
+        if (++built > kSourcesMax)
+            throw Error(ENV_ERROR, "config key 'sources': more than " +
+                                       std::to_string(kSourcesMax) +
+                                       " sources with the grids' fallbacks, the limit");
+        const std::string type = s.has("type") ? source_type(s) : "";
+        if (type == "vortex") {
+            const vortex::VortexFieldParams p = vortex::read_vortex_config(s.child("config"));
+            vortex_terms += static_cast<long long>(p.vortices_max) * p.layers;
+            if (vortex_terms > vortex::kMaxVortexTerms)
+                throw Error(ENV_ERROR, "config key 'sources': the vortex sources hold " +
+                                           std::to_string(vortex_terms) +
+                                           " vortices (vortices_per_layer x layers) up to '" +
+                                           s.path_of("config") + "', more than the limit of " +
+                                           std::to_string(vortex::kMaxVortexTerms) +
+                                           " for the whole model");
+        }
+        if (type == "grid" && s.has("fallback")) count(s.child("fallback"));
+    };
+    for (const Config &s : sources) count(s);
     std::vector<Term> terms;
-    for (const Config &s : c.list("sources")) {
+    for (const Config &s : sources) {
         Term t;
         t.weight = s.number("weight", 1.0, -1e3, 1e3);
         const Config r = s.child("region");

@@ -223,3 +223,37 @@ TEST(Hardening, EveryFileDoorRefusesFifosDevicesAndFolders) {
         }
     std::filesystem::remove_all(dir);
 }
+
+// Item 4: the 2e6 vortex limit held per source, so 500 vortex sources took
+// 7.6 GB, and the number of sources had no limit (10^6 uniform sources: 2 GB,
+// 71 s). One budget for the whole model, fallbacks included, counted before
+// anything is built.
+TEST(Hardening, OneBudgetHoldsForAllSourcesOfAModel) {
+    const std::string big =
+        R"({"type": "vortex", "config": {"vortices_per_layer": 100000, "layers": 15}})";
+    std::string nested = big;
+    for (int i = 0; i < 3; ++i)
+        nested = R"({"type": "grid", "file": "x.nc", "outside": "fallback", "fallback": )" +
+                 nested + "}";
+    std::string many = R"({"sources": [)";
+    for (int i = 0; i < 2000; ++i) many += std::string(i ? ", " : "") + R"({"type": "uniform"})";
+    many += "]}";
+    const long before = peak_rss_kib();
+    const struct {
+        std::string config;
+        const char *words;
+    } cases[] = {
+        {R"({"sources": [)" + big + ", " + big + "]}", "3000000 vortices"},
+        {R"({"sources": [)" + nested + ", " + big + "]}", "3000000 vortices"},
+        {many, "2000 sources, more than the limit of 1024"},
+    };
+    for (const auto &c : cases) {
+        undertow_env *e = nullptr;
+        EXPECT_EQ(undertow_env_open("currents", c.config.c_str(), nullptr, &e), ENV_ERROR);
+        EXPECT_NE(std::string(undertow_last_error(nullptr)).find(c.words), std::string::npos)
+            << undertow_last_error(nullptr);
+        undertow_env_destroy(e);
+    }
+    // Refused before a vortex was drawn: 3e6 vortices would take about 200 MB.
+    EXPECT_LT(peak_rss_kib() - before, 100 * 1024);
+}
