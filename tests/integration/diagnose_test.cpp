@@ -15,6 +15,7 @@
 
 #include "currents/diagnose_currents.hpp"
 #include "records/current_record.hpp"
+#include "records/record_limits.hpp"
 #include "undertow/loader.h"
 #include "undertow/sdk/plugin.hpp"
 
@@ -279,4 +280,26 @@ TEST(DiagnoseBadInput, ErrorsNameTheFileRowAndColumn) {
     } catch (const undertow::Error &e) {
         EXPECT_NE(std::string(e.what()).find("one time"), std::string::npos) << e.what();
     }
+}
+
+// Issue 18 item 6: diagnose kept every CSV cell of any size of file (a
+// 10^7-row CSV took 400 s and 3.4 GB). It reads at most kRecordRowsMax rows,
+// and says so at the first row past it.
+TEST(DiagnoseRecords, ARecordPastTheRowLimitIsRefusedWhileItIsRead) {
+    const auto path = std::filesystem::temp_directory_path() /
+                      ("undertow_rows_" + std::to_string(getpid()) + ".csv");
+    {
+        std::ofstream out(path);
+        out << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n";
+        for (size_t i = 0; i <= undertow::diagnose::kRecordRowsMax; ++i)
+            out << i << ",0,0,-5,0.1,0.2\n";
+    }
+    try {
+        read_current_record(path.string());
+        FAIL() << "a record past the limit was read";
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("more than 1000000 rows"), std::string::npos)
+            << e.what();
+    }
+    std::filesystem::remove(path);
 }

@@ -1,5 +1,7 @@
 #include "records/csv_table.hpp"
 
+#include "records/record_limits.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -96,6 +98,9 @@ CsvTable::CsvTable(const std::string &file, std::istream &in, const std::vector<
         if (cells.size() != header_.size())
             fail("row " + std::to_string(n) + ": " + std::to_string(cells.size()) +
                  " cells, the header has " + std::to_string(header_.size()));
+        if (cells_.size() == kRecordRowsMax)
+            fail("more than " + std::to_string(kRecordRowsMax) +
+                 " rows, the most diagnose reads (docs/hardening.md)");
         cells_.push_back(std::move(cells));
         line_.push_back(n);
     }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "records/csv_table.hpp"
+#include "records/record_limits.hpp"
 #include "undertow/currents/netcdf_grid.hpp"
 #include "undertow/currents/station_series.hpp"
 #include "undertow/sdk/error.hpp"
@@ -62,6 +63,10 @@ CurrentRecord read_netcdf(const std::string &path) {
     const size_t nz = std::max<size_t>(1, ax.depth_m.size()), ny = ax.y_m.size(),
                  nx = ax.x_m.size();
     const size_t nt = std::max<size_t>(1, ax.time_s.size());
+    if (nt * nz > kRecordCellsMax / (ny * nx))
+        fail(path, std::to_string(nt) + " times x " + std::to_string(nz) + " depths x " +
+                       std::to_string(ny) + " x " + std::to_string(nx) + " cells, more than the " +
+                       std::to_string(kRecordCellsMax) + " diagnose looks at");
     for (size_t it = 0; it < nt; ++it) {
         const currents::GridSlice s = grid.read_slice(it);
         const double t = ax.time_s.empty() ? 0.0 : ax.time_s[it];
@@ -70,6 +75,9 @@ CurrentRecord read_netcdf(const std::string &path) {
                 for (size_t i = 0; i < nx; ++i) {
                     const size_t c = (k * ny + j) * nx + i;
                     if (!std::isfinite(s.u[c]) || !std::isfinite(s.v[c])) continue;
+                    if (r.t.size() == kRecordRowsMax)
+                        fail(path, "more than " + std::to_string(kRecordRowsMax) +
+                                       " unmasked cells, the most diagnose reads");
                     r.t.push_back(t), r.x.push_back(ax.x_m[i]), r.y.push_back(ax.y_m[j]);
                     r.z.push_back(ax.depth_m.empty() ? 0.0 : -ax.depth_m[k]);
                     r.u.push_back(s.u[c]), r.v.push_back(s.v[c]);
