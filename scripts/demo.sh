@@ -21,7 +21,7 @@ if [[ " $* " != *" --json "* ]]; then
   echo "== wave loads on the built-in REMUS 100, 2 m deep at 1.5 m/s, bow-quartering seas (per m of amplitude)"
   ./build/bin/mesh2forces builtin:remus100 --omega 2 --heading 135 --submergence 2 --speed 1.5 --quiet
   ./build/bin/mesh2forces builtin:remus100 --heading 135 --submergence 2 --speed 1.5 --quiet \
-    --sweep 0.3:5:40 --figures build/figures > /dev/null
-  ./build/bin/undertow-figures vortex --out build/figures
+    --sweep 0.3:5:40 --figures build/figures --force > /dev/null
+  ./build/bin/undertow-figures vortex --out build/figures --force
   echo "figures written to build/figures/"
 fi

@@ -49,5 +49,5 @@ set_tests_properties(cli_file_doors_refuse_fifos_devices_and_folders PROPERTIES 
 # and leave nothing.
 add_test(NAME cli_outputs_never_destroy
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs_never_destroy.sh $<TARGET_FILE:undertow_cli>
-          ${PROJECT_SOURCE_DIR})
+          ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mesh2forces>)
 set_tests_properties(cli_outputs_never_destroy PROPERTIES TIMEOUT 600)

@@ -3,9 +3,9 @@
 # write that fails exits 1, and nothing partial is left behind. A full disk
 # is made with a file-size limit (ulimit -f, SIGXFSZ ignored so that write
 # returns EFBIG as on ENOSPC).
-#   cli_outputs_never_destroy.sh UNDERTOW SOURCE_DIR
+#   cli_outputs_never_destroy.sh UNDERTOW SOURCE_DIR [MESH2FORCES]
 set -uo pipefail
-undertow=$1 src=$2
+undertow=$1 src=$2 mesh2forces=${3:-}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 model="$src/examples/configs/waves_full_model.json"
@@ -55,6 +55,25 @@ for kb in "${limits[@]}"; do
   [[ -z $(ls -A "$dir/full_report_$kb") ]] ||
     fail "a partial report was left at $kb KB: $(ls -A "$dir/full_report_$kb")"
 done
+
+# mesh2forces --figures: a figure set appears whole or not at all, and
+# replaces nothing without --force (skipped where figures are not built).
+if [[ -n $mesh2forces ]]; then
+  m2f=("$mesh2forces" builtin:remus100 --sweep 0.5:3:4 --quiet)
+  if "${m2f[@]}" --figures "$dir/figs" >/dev/null 2>&1; then
+    echo "an older figure" >"$dir/older.png"
+    cp "$dir/older.png" "$dir/figs/strips.png"
+    before=$(ls "$dir/figs" | sort)
+    out=$("${m2f[@]}" --figures "$dir/figs" 2>&1)
+    [[ $? -eq 1 && $out == *"exists; give --force"* ]] || fail "mesh2forces replaced a figure: $out"
+    cmp -s "$dir/older.png" "$dir/figs/strips.png" || fail "the older figure was changed"
+    [[ $(ls -A "$dir/figs" | sort) == "$before" ]] || fail "mesh2forces left files: $(ls -A "$dir/figs")"
+    "${m2f[@]}" --figures "$dir/figs" --force >/dev/null 2>&1 || fail "mesh2forces --force failed"
+    ! cmp -s "$dir/older.png" "$dir/figs/strips.png" || fail "--force did not replace the figure"
+  else
+    echo "mesh2forces draws no figures in this build: its part skipped"
+  fi
+fi
 
 if ((failures)); then exit 1; fi
 echo "no file replaced without --force, every failed write exited 1 and left nothing"

@@ -12,9 +12,9 @@ if(UNDERTOW_BUILD_FIGURES)
   undertow_add_gtest(render_test render_test.cpp)
   target_link_libraries(render_test PRIVATE undertow_render)
   add_test(NAME figures_vortex_tool
-           COMMAND undertow_figures vortex --quiet --json --out ${CMAKE_BINARY_DIR}/test-figures)
+           COMMAND undertow_figures vortex --quiet --json --force --out ${CMAKE_BINARY_DIR}/test-figures)
   add_test(NAME figures_currents_tool
-           COMMAND undertow_figures currents --quiet --json --data-dir ${PROJECT_SOURCE_DIR}/../shared/data
+           COMMAND undertow_figures currents --quiet --json --force --data-dir ${PROJECT_SOURCE_DIR}/../shared/data
                    --out ${CMAKE_BINARY_DIR}/test-figures)
 endif()
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "currents_figures.hpp"
+#include "output/output_files.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/regular_file.hpp"
 #include "vortex_figures.hpp"
@@ -14,8 +15,8 @@
 namespace {
 
 const char *kUsage =
-    R"(usage: undertow-figures vortex   [--config FILE] [--out DIR] [--json] [--quiet]
-       undertow-figures currents [--data-dir DIR] [--out DIR] [--json] [--quiet]
+    R"(usage: undertow-figures vortex   [--config FILE] [--out DIR] [--force] [--json] [--quiet]
+       undertow-figures currents [--data-dir DIR] [--out DIR] [--force] [--json] [--quiet]
 
 Draws the vortex field's figures as PNG files (OSMesa, offscreen):
   vortex_field_surface.png        speed, arrows and vortex centres at z = 0
@@ -28,7 +29,9 @@ Draws the data-driven currents' figures (files from --data-dir):
 
 Options:
   --config FILE   vortex plugin configuration (JSON or SDF); default: built-in
-  --out DIR       output folder (default: figures), created if missing
+  --out DIR       output folder (default: figures), created if missing; the
+                  figures appear there together once all are drawn
+  --force         replace figures already in the output folder
   --data-dir DIR  folder with the shared data files (default: ../shared/data)
   --json          print what was drawn and measured as JSON on stdout
   --quiet         no progress on stderr
@@ -41,7 +44,7 @@ Exit status: 0 success, 1 failure, 2 bad usage.
 int main(int argc, char **argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     std::string what, config = "{}", out = "figures", data_dir = "../shared/data";
-    bool json = false, quiet = false;
+    bool json = false, quiet = false, force = false;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
         if (a == "-h" || a == "--help") {
@@ -51,6 +54,8 @@ int main(int argc, char **argv) {
             json = true;
         } else if (a == "--quiet") {
             quiet = true;
+        } else if (a == "--force") {
+            force = true;
         } else if ((a == "--config" || a == "--out" || a == "--data-dir") && i + 1 < args.size()) {
             if (a == "--data-dir") {
                 data_dir = args[++i];
@@ -76,10 +81,16 @@ int main(int argc, char **argv) {
         return 2;
     }
     try {
-        std::filesystem::create_directories(out);
+        undertow::output::OutputFiles files(out, force);
+        const std::string dir = files.staging();
         nlohmann::json r = what == "vortex"
-                               ? undertow::figures::vortex_figures(config, out, !quiet)
-                               : undertow::figures::currents_figures(data_dir, out, !quiet);
+                               ? undertow::figures::vortex_figures(config, dir, !quiet)
+                               : undertow::figures::currents_figures(data_dir, dir, !quiet);
+        files.commit();
+        for (auto &f : r)
+            if (f.contains("file"))
+                f["file"] = files.final_path(
+                    std::filesystem::path(f["file"].get<std::string>()).filename().string());
         if (json)
             std::cout << r.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } catch (const std::exception &e) {

@@ -1,6 +1,6 @@
 # mesh2forces: a mesh in, wave loads and figures out (docs/waves.md).
 add_executable(mesh2forces main.cpp)
-target_link_libraries(mesh2forces PRIVATE undertow_waves_model nlohmann_json::nlohmann_json)
+target_link_libraries(mesh2forces PRIVATE undertow_waves_model undertow_output nlohmann_json::nlohmann_json)
 if(UNDERTOW_BUILD_FIGURES)
   target_sources(mesh2forces PRIVATE wave_figures.cpp)
   target_link_libraries(mesh2forces PRIVATE undertow_render)
@@ -22,7 +22,7 @@ if(UNDERTOW_BUILD_TESTS)
   set(_check_json "import json,sys,os; d=json.load(sys.stdin); m=d['sweep'][3]['modes']; assert [x['mode'] for x in m]==['surge','sway','heave','roll','pitch','yaw']; assert all(k in m[2] for k in ('froude_krylov','diffraction','fins','total')); assert m[2]['fins']['amplitude']>0")
   if(UNDERTOW_BUILD_FIGURES)
     add_test(NAME mesh2forces_json_and_figures
-             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet --figures ${CMAKE_BINARY_DIR}/test-figures/mesh2forces | /usr/bin/python3 -c \"${_check_json}; assert all(os.path.getsize(f)>10000 for f in d['figures']) and len(d['figures'])==7\"")
+             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet --force --figures ${CMAKE_BINARY_DIR}/test-figures/mesh2forces | /usr/bin/python3 -c \"${_check_json}; assert all(os.path.getsize(f)>10000 for f in d['figures']) and len(d['figures'])==7\"")
   else()
     add_test(NAME mesh2forces_json
              COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet | /usr/bin/python3 -c \"${_check_json}\"")

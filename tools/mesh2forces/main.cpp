@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output/output_files.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/limits.hpp"
 #include "undertow/sdk/regular_file.hpp"
@@ -63,7 +64,9 @@ phase) when the elevation at the body origin is A cos(w_e t)).
                     frequency-independent, Haskind damping) or
                     deep_free_surface (2-D radiation problem with the free
                     surface, per frequency and submergence; slower)
-  --figures DIR     write PNG figures into DIR
+  --figures DIR     write PNG figures into DIR (all or none; files already
+                    there are replaced only with --force)
+  --force           replace figures already in DIR
   --json            one JSON object on stdout
   --quiet           no progress on stderr
   -h, --help        this help
@@ -74,7 +77,7 @@ struct Args {
     std::string mesh, config, figures, coefficients;
     double omega = 1.0, amplitude = 1.0, heading_deg = 90, submergence = 2.0, speed = 0.0;
     double depth = INFINITY;
-    bool depth_set = false, strips_set = false, json = false, quiet = false;
+    bool depth_set = false, strips_set = false, json = false, quiet = false, force = false;
     int strips = 40;
     bool sweep = false;
     double w0 = 0, w1 = 0;
@@ -163,6 +166,8 @@ Args parse(int argc, char **argv) {
             a.figures = value();
         else if (s == "--json")
             a.json = true;
+        else if (s == "--force")
+            a.force = true;
         else if (s == "--quiet")
             a.quiet = true;
         else if (!s.empty() && s[0] == '-')
@@ -276,18 +281,21 @@ int run(const Args &a) {
     std::vector<std::string> figures;
 #ifdef UNDERTOW_WITH_FIGURES
     if (!a.figures.empty()) {
-        std::filesystem::create_directories(a.figures);
+        undertow::output::OutputFiles files(a.figures, a.force);
+        const std::string dir = files.staging();
         std::vector<undertow::mesh2forces::SweepPoint> sweep;
         for (auto &r : results) sweep.push_back({r.first, r.second});
         const std::string name = std::filesystem::path(s.mesh).filename().string();
         for (auto &f : undertow::mesh2forces::transfer_figures(
                  sweep, a.amplitude,
                  name + ", heading " + std::to_string(static_cast<int>(a.heading_deg)) + " deg",
-                 a.figures))
+                 dir))
             figures.push_back(f);
-        figures.push_back(undertow::mesh2forces::strips_figure(v, name, a.figures));
-        figures.push_back(undertow::mesh2forces::section_figure(v, a.figures));
-        figures.push_back(undertow::mesh2forces::pressure_figure(s.water, a.amplitude, a.figures));
+        figures.push_back(undertow::mesh2forces::strips_figure(v, name, dir));
+        figures.push_back(undertow::mesh2forces::section_figure(v, dir));
+        figures.push_back(undertow::mesh2forces::pressure_figure(s.water, a.amplitude, dir));
+        files.commit();
+        for (auto &f : figures) f = files.final_path(std::filesystem::path(f).filename().string());
     }
 #else
     if (!a.figures.empty())

@@ -24,7 +24,13 @@ class OutputFiles {
     std::string path_for(const std::string &name);
     // The final path of a name given to path_for.
     std::string final_path(const std::string &name) const;
-    // Renames every temporary into place; throws on the first failure.
+    // A temporary folder for writers that name their own files inside a
+    // folder (figure sets): whatever they leave there is moved into place
+    // by commit, under the same rule.
+    std::string staging();
+    // Checks that nothing would be replaced without leave, then renames every
+    // temporary into place; throws before moving anything when a file is in
+    // the way, and on the first failed rename.
     void commit();
 
   private:
@@ -32,6 +38,7 @@ class OutputFiles {
     bool overwrite_;
     bool committed_ = false;
     std::vector<std::string> names_;
+    std::string staging_; // empty until asked for
 };
 
 // Throws undertow::Error "<path>: write failed (<errno text>)" when the
