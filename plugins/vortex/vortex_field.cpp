@@ -156,18 +156,31 @@ VortexField::Perturbation VortexField::perturbation(int i, double t) const {
     return d;
 }
 
-std::vector<Vortex> VortexField::vortices_at(int layer, double t) const {
+// A vortex's perturbation is the same in every layer (it is drawn from the
+// vortex's index and the time only): computed once per time, not once per
+// layer, which at 20 layers of 10^5 vortices cost 2-25 s for each new time.
+std::vector<VortexField::Perturbation> VortexField::perturbations(double t) const {
+    std::vector<Perturbation> d(static_cast<size_t>(count_));
+    for (int i = 0; i < count_; ++i) d[static_cast<size_t>(i)] = perturbation(i, t);
+    return d;
+}
+
+std::vector<Vortex> VortexField::evolved(int layer, const std::vector<Perturbation> &d) const {
     std::vector<Vortex> out = base_[static_cast<size_t>(layer)];
     const auto [xmin, xmax, ymin, ymax] = p_.domain_m;
-    for (int i = 0; i < count_; ++i) {
-        const Perturbation d = perturbation(i, t);
-        Vortex &v = out[static_cast<size_t>(i)];
-        v.x = reflect_into(v.x + d.dx, xmin, xmax);
-        v.y = reflect_into(v.y + d.dy, ymin, ymax);
-        v.strength = reflect_into(v.strength + d.dstrength, p_.circulation_min, p_.circulation_max);
-        v.core = reflect_into(v.core + d.dcore, p_.core_radius_min, p_.core_radius_max);
+    for (size_t i = 0; i < out.size(); ++i) {
+        Vortex &v = out[i];
+        v.x = reflect_into(v.x + d[i].dx, xmin, xmax);
+        v.y = reflect_into(v.y + d[i].dy, ymin, ymax);
+        v.strength =
+            reflect_into(v.strength + d[i].dstrength, p_.circulation_min, p_.circulation_max);
+        v.core = reflect_into(v.core + d[i].dcore, p_.core_radius_min, p_.core_radius_max);
     }
     return out;
+}
+
+std::vector<Vortex> VortexField::vortices_at(int layer, double t) const {
+    return evolved(layer, perturbations(t));
 }
 
 // Position along a Z-order curve over the domain (1024 cells a side).
@@ -188,11 +201,19 @@ std::shared_ptr<const FieldState> VortexField::build_state(double t) const {
     auto state = std::make_shared<FieldState>();
     state->layers.resize(static_cast<size_t>(p_.layers));
     const double to_c = p_.velocity_scale / kTwoPi;
+    const std::vector<Perturbation> d = perturbations(t);
     for (int k = 0; k < p_.layers; ++k) {
-        std::vector<Vortex> vs = vortices_at(k, t);
-        std::stable_sort(vs.begin(), vs.end(), [&](const Vortex &a, const Vortex &b) {
-            return morton_key(a) < morton_key(b);
-        });
+        std::vector<Vortex> vs = evolved(k, d);
+        // Z-order for cache locality: the key of each vortex computed once
+        // (in the comparator it was computed 2 log n times per vortex, most of
+        // a new time's cost), ties kept in index order as a stable sort would.
+        std::vector<std::pair<uint64_t, uint32_t>> order(vs.size());
+        for (size_t i = 0; i < vs.size(); ++i)
+            order[i] = {morton_key(vs[i]), static_cast<uint32_t>(i)};
+        std::sort(order.begin(), order.end());
+        std::vector<Vortex> sorted(vs.size());
+        for (size_t i = 0; i < vs.size(); ++i) sorted[i] = vs[order[i].second];
+        vs = std::move(sorted);
         LayerSoA &L = state->layers[static_cast<size_t>(k)];
         L.resize_padded(vs.size());
         for (size_t i = 0; i < vs.size(); ++i) {

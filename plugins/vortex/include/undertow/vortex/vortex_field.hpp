@@ -53,6 +53,8 @@ class VortexField {
         double dx, dy, dstrength, dcore;
     };
     Perturbation perturbation(int i, double t) const;
+    std::vector<Perturbation> perturbations(double t) const; // of every vortex, at t
+    std::vector<Vortex> evolved(int layer, const std::vector<Perturbation> &d) const;
     std::shared_ptr<const FieldState> state_at(double t) const;
     std::shared_ptr<const FieldState> build_state(double t) const;
     uint64_t cache_key(double t) const;
