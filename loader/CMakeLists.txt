@@ -2,6 +2,8 @@
 # It sits beside the plugin SDK, not inside it: no plugin links it.
 add_library(undertow SHARED loader.cpp elf_check.cpp)
 target_link_libraries(undertow PUBLIC undertow_headers PRIVATE ${CMAKE_DL_LIBS})
+# The SDK's header-only message store (recent_messages.hpp), nothing linked.
+target_include_directories(undertow PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
 set_target_properties(undertow PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 1)
 target_link_options(undertow PRIVATE
   -Wl,--version-script=${PROJECT_SOURCE_DIR}/abi/libundertow.map ${UNDERTOW_NO_UNDEFINED})

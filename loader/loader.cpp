@@ -10,12 +10,12 @@
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
-#include <list>
 #include <new>
 #include <string>
 #include <vector>
 
 #include "elf_check.hpp"
+#include "undertow/sdk/recent_messages.hpp"
 
 struct undertow_plugin {
     std::atomic<int> refs{1};
@@ -46,41 +46,16 @@ namespace {
 // The one error store: per thread, one message per env (id 0: the calls
 // that have no env yet). Both the loader's own failures and the plugin's
 // messages land here, so undertow_last_error never answers with a message
-// older than the call that failed. A list keeps each string where it is
-// while others come and go; the least recently failed env is forgotten
-// first once a thread has failed on many.
-constexpr size_t kErrorSlotsPerThread = 64;
-struct ErrorSlot {
-    uint64_t env_id;
-    std::string message;
-};
-std::list<ErrorSlot> &error_slots() {
-    thread_local std::list<ErrorSlot> slots;
-    return slots;
+// older than the call that failed.
+undertow::RecentMessages &error_store() {
+    thread_local undertow::RecentMessages store;
+    return store;
 }
 std::atomic<uint64_t> next_env_id{1};
 
-std::string &error_slot(uint64_t env_id) {
-    auto &slots = error_slots();
-    for (auto it = slots.begin(); it != slots.end(); ++it)
-        if (it->env_id == env_id) {
-            slots.splice(slots.begin(), slots, it);
-            return slots.front().message;
-        }
-    slots.push_front(ErrorSlot{env_id, {}});
-    if (slots.size() > kErrorSlotsPerThread) slots.pop_back();
-    return slots.front().message;
-}
-
-const char *stored_error(uint64_t env_id) {
-    for (const ErrorSlot &slot : error_slots())
-        if (slot.env_id == env_id) return slot.message.c_str();
-    return "";
-}
-
 env_status fail(uint64_t env_id, env_status status, const std::string &msg) {
     try {
-        error_slot(env_id) = msg;
+        error_store().slot(env_id) = msg;
     } catch (...) {
     }
     return status;
@@ -458,7 +433,7 @@ ENV_EXPORT env_status undertow_env_wave_eval(undertow_env *env, double t,
 }
 
 ENV_EXPORT const char *undertow_last_error(const undertow_env *env) {
-    return stored_error(env ? env->id : 0);
+    return error_store().find(env ? env->id : 0);
 }
 
 } // extern "C"

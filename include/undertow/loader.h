@@ -82,7 +82,8 @@ ENV_EXPORT env_status undertow_env_wave_impulse_response(undertow_env *env, doub
  * with env NULL, of its last failed undertow_plugin_open /
  * undertow_env_create / undertow_env_open. "" when there is none; never
  * NULL. Valid until this thread's next call on the same env. A thread keeps
- * the messages of the 64 envs it failed on most recently. */
+ * the messages of the 64 envs it used most recently (a call that fails or
+ * warns, or this function, is a use), as env_last_error does. */
 ENV_EXPORT const char *undertow_last_error(const undertow_env *env);
 
 #ifdef __cplusplus

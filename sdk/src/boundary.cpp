@@ -7,7 +7,6 @@
 #include <cstring>
 #include <initializer_list>
 #include <limits>
-#include <list>
 #include <new>
 #include <span>
 #include <string>
@@ -15,6 +14,7 @@
 
 #include "undertow/sdk/limits.hpp"
 #include "undertow/sdk/plugin.hpp"
+#include "undertow/sdk/recent_messages.hpp"
 
 struct env_model {
     uint64_t uid;
@@ -33,43 +33,12 @@ std::atomic<uint64_t> g_next_uid{1};
 constexpr double kMaxAbsTime = 1e15;
 
 // Messages are kept per thread so that concurrent evals on one model never
-// race on a shared string. A thread keeps the messages of the kSlots models
-// it used most recently (setting or reading a message counts as use); a list
-// keeps each string where it is while others come and go, so a pointer
-// env_last_error gave stays valid until this thread's next call on that
-// model, or until it has used kSlots other models since.
+// race on a shared string (undertow/sdk/recent_messages.hpp).
 struct ErrorSlots {
-    static constexpr size_t kSlots = 64;
-    struct Slot {
-        uint64_t uid;
-        std::string message;
-    };
     std::string create_error;
-    std::list<Slot> recent; // most recently used first
+    RecentMessages recent;
     std::string pending;
     bool has_pending = false;
-
-    std::list<Slot>::iterator touch(uint64_t id) {
-        for (auto it = recent.begin(); it != recent.end(); ++it)
-            if (it->uid == id) {
-                recent.splice(recent.begin(), recent, it);
-                return recent.begin();
-            }
-        return recent.end();
-    }
-    void set(uint64_t id, std::string msg) {
-        auto it = touch(id);
-        if (it == recent.end()) {
-            recent.push_front(Slot{id, {}});
-            if (recent.size() > kSlots) recent.pop_back();
-            it = recent.begin();
-        }
-        it->message = std::move(msg);
-    }
-    const char *get(uint64_t id) {
-        auto it = touch(id);
-        return it == recent.end() ? "" : it->message.c_str();
-    }
 };
 
 ErrorSlots &slots() {
@@ -80,7 +49,7 @@ ErrorSlots &slots() {
 void set_model_error(const env_model *m, const std::string &msg) noexcept {
     try {
         if (m)
-            slots().set(m->uid, msg);
+            slots().recent.slot(m->uid) = msg;
         else
             slots().create_error = msg;
     } catch (...) {
@@ -379,7 +348,7 @@ void destroy(env_model *model) noexcept {
 const char *last_error(const env_model *model) noexcept {
     try {
         if (!model) return slots().create_error.c_str();
-        return slots().get(model->uid);
+        return slots().recent.find(model->uid);
     } catch (...) {
         return "";
     }

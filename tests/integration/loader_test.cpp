@@ -208,7 +208,9 @@ TEST(Loader, ABareSoNameOpensTheFileThatWasChecked) {
     undertow_plugin *p = nullptr;
     EXPECT_EQ(undertow_plugin_open("libbare_uniform.so", &p), ENV_OK)
         << undertow_last_error(nullptr);
-    if (p) EXPECT_EQ(std::string(undertow_plugin_path(p)), (dir / "libbare_uniform.so").string());
+    if (p) {
+        EXPECT_EQ(std::string(undertow_plugin_path(p)), (dir / "libbare_uniform.so").string());
+    }
     undertow_plugin_close(p);
     fs::current_path(before);
 }
@@ -225,9 +227,10 @@ TEST(Loader, TheSearchPassesOverFoldersAndItsMessageStaysShort) {
     setenv("UNDERTOW_PLUGIN_PATH", var.c_str(), 1);
     undertow_plugin *p = nullptr;
     EXPECT_EQ(undertow_plugin_open("searched", &p), ENV_OK) << undertow_last_error(nullptr);
-    if (p)
+    if (p) {
         EXPECT_EQ(std::string(undertow_plugin_path(p)),
                   (real / "libundertow_searched.so").string());
+    }
     undertow_plugin_close(p);
 
     std::string many;

@@ -71,17 +71,6 @@ std::string capabilities(uint32_t c) {
     return s;
 }
 
-// The configuration file's text, or false with the reason in why.
-bool read_file(const std::string &path, std::string &out, std::string &why) {
-    try {
-        out = undertow::read_regular_file(path, "configuration");
-        return true;
-    } catch (const undertow::Error &e) {
-        why = e.what();
-        return false;
-    }
-}
-
 bool parse_point(const std::string &s, double p[3]) {
     char extra = 0;
     return std::sscanf(s.c_str(), "%lf,%lf,%lf%c", &p[0], &p[1], &p[2], &extra) == 3;
@@ -235,12 +224,8 @@ int run(int argc, char **argv) {
         if (a == "--json") {
             json = true;
         } else if (a == "--config") {
-            std::string path = value("--config");
-            std::string why;
-            if (!read_file(path, config, why)) {
-                std::cerr << "undertow: " << why << "\n";
-                return kExitFailure;
-            }
+            // A file that is no configuration throws: main's guard exits 1 with why.
+            config = undertow::read_regular_file(value("--config"), "configuration");
         } else if (a == "--config-json") {
             config = value("--config-json");
         } else if (a == "--t") {

@@ -179,9 +179,12 @@ void orient_consistently(TriangleMesh &m, const std::map<Edge, std::vector<EdgeU
 }
 
 // Open and non-manifold edges, and which parts are closed.
-std::map<int, bool> closed_parts_of(const TriangleMesh &m, Parts &parts, MeshReport &r) {
+// Re-orienting swaps vertices within faces: each edge keeps its faces, so
+// the edge map made before it still holds.
+std::map<int, bool> closed_parts_of(const std::map<Edge, std::vector<EdgeUse>> &edges, Parts &parts,
+                                    MeshReport &r) {
     std::map<int, bool> closed;
-    for (const auto &[e, uses] : edge_map(m)) {
+    for (const auto &[e, uses] : edges) {
         if (uses.size() == 1) ++r.open_edges;
         if (uses.size() > 2) ++r.non_manifold_edges;
         for (const auto &u : uses) {
@@ -197,15 +200,17 @@ std::map<int, bool> closed_parts_of(const TriangleMesh &m, Parts &parts, MeshRep
 // vertices per part made loading quadratic in the number of parts (20000
 // small boxes took 7.6 GB).
 struct ClosedPart {
-    int root;
-    const std::vector<int> *faces;
+    int root = 0;
+    const std::vector<int> *faces = nullptr;
     double volume = 0;                                // signed, by the divergence theorem
     Eigen::Vector3d moment = Eigen::Vector3d::Zero(); // volume times centroid
     Eigen::AlignedBox3d box;
 };
 
 ClosedPart measure(const TriangleMesh &m, int root, const std::vector<int> &faces) {
-    ClosedPart c{root, &faces};
+    ClosedPart c;
+    c.root = root;
+    c.faces = &faces;
     for (int fi : faces) {
         const auto &f = m.faces[static_cast<size_t>(fi)];
         const Eigen::Vector3d &a = m.vertices[static_cast<size_t>(f[0])],
@@ -305,7 +310,7 @@ MeshReport check_and_repair(TriangleMesh &m) {
     Parts parts = connected_parts(m, edges);
     r.parts = parts.of.size();
     orient_consistently(m, edges, parts, r);
-    const std::map<int, bool> closed = closed_parts_of(m, parts, r);
+    const std::map<int, bool> closed = closed_parts_of(edges, parts, r);
     orient_outwards(m, parts, closed, r);
     describe(r);
     r.faces_out = m.faces.size();
