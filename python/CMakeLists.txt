@@ -19,8 +19,7 @@ if(UNDERTOW_BUILD_TESTS AND NOT UNDERTOW_SANITIZE AND NOT UNDERTOW_FUZZ)
   execute_process(COMMAND ${UNDERTOW_PYTHON} -c "import cffi, numpy, xarray, distributed, pytest, netCDF4"
     RESULT_VARIABLE _python_missing OUTPUT_QUIET ERROR_QUIET)
   set(_python_env PYTHONPATH=${UNDERTOW_PYTHON_DIR} UNDERTOW_PLUGIN_PATH=${UNDERTOW_PLUGIN_DIR}
-      UNDERTOW_STRUCT_LAYOUT=$<TARGET_FILE:abi_struct_layout> UNDERTOW_CLI=$<TARGET_FILE:undertow_cli>
-      UNDERTOW_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+      UNDERTOW_STRUCT_LAYOUT=$<TARGET_FILE:abi_struct_layout> UNDERTOW_CLI=$<TARGET_FILE:undertow_cli>)
   if(_python_missing)
     # Not skipped in silence: the suite fails until the packages are there.
     add_test(NAME python_pytest COMMAND ${CMAKE_COMMAND} -E echo

@@ -170,6 +170,13 @@ class Model:
             raise UndertowError(status, message, what)
         return status, message
 
+    def _call_warned(self, what, function, *args):
+        """A call with one result: WARNING and DISCARD become a warning at
+        the caller of the public method."""
+        status, message = self._call(what, function, *args)
+        if status in (WARNING, DISCARD):
+            warnings.warn(UndertowWarning(f"{what}: {message}"), stacklevel=3)
+
     def _point_call(self, what, function, t, xyz, widths):
         a = _points(xyz)
         outs = [np.empty((a.shape[0], w)) for w in widths]
@@ -218,9 +225,7 @@ class Model:
                 raise ValueError(f"wave_wrench: {key} needs {len(default)} numbers, got {value.size}")
             getattr(body, key)[0 : len(default)] = value.tolist()
         wrench = np.empty(6)
-        status, message = self._call("wave_wrench", lib.undertow_env_wave_eval, float(t), body, _buffer(wrench))
-        if status in (WARNING, DISCARD):
-            warnings.warn(UndertowWarning(f"wave_wrench: {message}"), stacklevel=2)
+        self._call_warned("wave_wrench", lib.undertow_env_wave_eval, float(t), body, _buffer(wrench))
         return wrench
 
     @staticmethod
@@ -235,25 +240,21 @@ class Model:
         rows TERMS, columns MODES (N/m, then N m/m). omega rad/s absolute,
         heading rad (0 following seas, pi head seas), speed m/s, submergence m."""
         out = np.empty(len(TERMS) * len(MODES) * 2)
-        status, message = self._call(
+        self._call_warned(
             "wave_transfer", lib.undertow_env_wave_transfer, self._condition(omega, heading, speed, submergence), _buffer(out)
         )
-        if status in (WARNING, DISCARD):
-            warnings.warn(UndertowWarning(f"wave_transfer: {message}"), stacklevel=2)
         return out.view(np.complex128).reshape(len(TERMS), len(MODES))
 
     def radiation(self, omega, heading=0.0, speed=0.0, submergence=5.0):
         """Added mass A and damping B (6, 6) each at the encounter frequency."""
         added_mass, damping = np.empty((6, 6)), np.empty((6, 6))
-        status, message = self._call(
+        self._call_warned(
             "radiation",
             lib.undertow_env_wave_radiation,
             self._condition(omega, heading, speed, submergence),
             _buffer(added_mass),
             _buffer(damping),
         )
-        if status in (WARNING, DISCARD):
-            warnings.warn(UndertowWarning(f"radiation: {message}"), stacklevel=2)
         return added_mass, damping
 
     def impulse_response(self, submergence, dt, n):
@@ -263,7 +264,7 @@ class Model:
         if n < 0:
             raise ValueError("impulse_response: n must be >= 0")
         added_mass_inf, kernel = np.empty((6, 6)), np.empty((n, 6, 6))
-        status, message = self._call(
+        self._call_warned(
             "impulse_response",
             lib.undertow_env_wave_impulse_response,
             float(submergence),
@@ -272,8 +273,6 @@ class Model:
             _buffer(added_mass_inf),
             _buffer(kernel),
         )
-        if status in (WARNING, DISCARD):
-            warnings.warn(UndertowWarning(f"impulse_response: {message}"), stacklevel=2)
         return added_mass_inf, kernel
 
     # -- xarray --------------------------------------------------------
