@@ -52,11 +52,17 @@ bool ply_header_ok(const std::string &path, std::string &why) {
     return why = "PLY header has no end_header line", false;
 }
 
-// assimp picks its PLY reader by content, not by name: a file whose first
-// 200 bytes hold "ply" as a word. The guard above must see every file that
-// reader may get, whatever it is called (a ".dat" or no extension at all
-// hung mesh2forces and env_create).
+// assimp gives a file to its PLY reader by name (".ply", any case) and by
+// content (a file whose first 200 bytes hold "ply" as a word). The guard
+// above must see every file that reader may get: a ".dat" holding "ply"
+// hung mesh2forces and env_create, and so did a ".ply" whose first line is
+// "plyply" (found by fuzz_mesh in CI).
 bool assimp_may_read_as_ply(const std::string &path) {
+    if (path.size() >= 4) {
+        std::string ext = path.substr(path.size() - 4);
+        for (char &ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        if (ext == ".ply") return true;
+    }
     std::ifstream in(path, std::ios::binary);
     char head[200];
     in.read(head, sizeof head);
