@@ -150,8 +150,8 @@ TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
     if (assimp_may_read_as_ply(path)) {
         std::string why;
         if (!ply_header_ok(path, why))
-            throw fail(why + " (the file holds \"ply\" in its first 200 bytes, so it is read as "
-                             "PLY whatever its name)");
+            throw fail(why + " (assimp reads it as PLY, by its name or by \"ply\" in its first "
+                             "200 bytes)");
     }
     Assimp::Importer importer;
     // Welding is done below by position; assimp's own would keep STL faces
