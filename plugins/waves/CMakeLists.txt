@@ -8,12 +8,13 @@ find_package(embree 3 REQUIRED)
 add_library(undertow_waves_model STATIC
   mesh/triangle_mesh.cpp mesh/mesh_loader.cpp mesh/mesh_check.cpp mesh/embree_solid.cpp
   mesh/section_slicer.cpp mesh/builtin_meshes.cpp
+  panel/source_triangle.cpp panel/panel_patches.cpp panel/potential_flow_3d.cpp panel/flow_cache.cpp
   strip/section_added_mass.cpp strip/section_free_surface.cpp strip/exponential_integral.cpp
-  strip/strip_model.cpp strip/fin_placement.cpp strip/vehicle_body.cpp strip/validity.cpp
+  strip/strip_model.cpp strip/far_field_damping.cpp strip/fin_placement.cpp strip/vehicle_body.cpp strip/validity.cpp
   sea/linear_wave.cpp sea/sea_state.cpp sea/calibration.cpp sea/wave_load_table.cpp
   waves_config.cpp)
 undertow_model_interface(waves)
-target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk
+target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk Threads::Threads
                       PRIVATE assimp::assimp embree undertow_mesh_bodies)
 
 undertow_add_plugin(waves plugin.cpp)

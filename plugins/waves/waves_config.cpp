@@ -43,6 +43,9 @@ WavesSetup read_waves_config(const Config &c) {
     s.options.deep_free_surface =
         c.choice("section_coefficients", "infinite_fluid",
                  {"infinite_fluid", "deep_free_surface"}) == "deep_free_surface";
+    s.options.corrections_3d = c.choice("corrections", "3d", {"3d", "none"}) == "3d";
+    // The 3-D solve is dense: 4000 panels take about 1.3 s and 250 MB.
+    s.options.flow_panels = static_cast<size_t>(c.integer("flow_panels", 3000, 100, 4000));
 
     const Config fins = c.child("fins");
     s.fins.from_mesh = fins.boolean("from_mesh", true);

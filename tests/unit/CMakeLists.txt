@@ -37,3 +37,6 @@ undertow_add_gtest(strip_theory_test strip_theory_test.cpp)
 target_link_libraries(strip_theory_test PRIVATE undertow_waves_internals undertow_mesh_bodies)
 target_compile_definitions(strip_theory_test PRIVATE UNDERTOW_MESHES="${PROJECT_SOURCE_DIR}/meshes"
                            UNDERTOW_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
+
+undertow_add_gtest(potential_flow_3d_test potential_flow_3d_test.cpp)
+target_link_libraries(potential_flow_3d_test PRIVATE undertow_waves_model undertow_mesh_bodies)

@@ -226,7 +226,11 @@ TEST(CylinderFroudeKrylov, ConvergesWithMeshResolution) {
 }
 
 TEST(Diffraction, LongWaveLimitGivesInertiaCoefficientTwo) {
-    VehicleBody v = build(kMeshes + "/cylinder.stl", 40);
+    // Strips alone: each section a circle with C_a = 1 (the 3-D flow about
+    // the cylinder's flat ends lowers it, potential_flow_3d_test).
+    StripOptions strips;
+    strips.corrections_3d = false;
+    VehicleBody v = build(kMeshes + "/cylinder.stl", 40, Water{}, strips);
     const TransferTerms t = v.model->transfer({0.3, kPi / 2, 0.0, 20.0}); // k r = 9e-4
     for (int j : {1, 2}) {
         const double cm =
@@ -264,7 +268,10 @@ TEST(Diffraction, StripSumsApproachLambAsSpheroidsGetSlender) {
     };
     double last_gap = 1;
     for (int ratio : {4, 8, 16}) {
-        VehicleBody v = build(kMeshes + "/spheroid_" + std::to_string(ratio) + ".stl", 80);
+        StripOptions strips;
+        strips.corrections_3d = false;
+        VehicleBody v =
+            build(kMeshes + "/spheroid_" + std::to_string(ratio) + ".stl", 80, Water{}, strips);
         const double a22 = v.model->added_mass_infinite()(1, 1);
         const double strip = a22 / (1025.0 * v.mesh_report.volume_m3);
         EXPECT_NEAR(strip, 1.0, 0.02) << ratio;

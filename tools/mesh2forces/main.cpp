@@ -37,11 +37,12 @@ const char *kUsage =
     R"(usage: mesh2forces MESH [--config FILE] [--omega W | --period T] [--amplitude A]
                    [--heading DEG] [--depth H] [--submergence S] [--speed U]
                    [--strips N] [--sweep W0:W1:N] [--coefficients MODEL]
+                   [--corrections 3d|none] [--compare] [--radiation]
                    [--figures DIR] [--json] [--quiet]
 
 Wave loads on a submerged vehicle by strip theory on sections cut from its
-mesh: Froude-Krylov, diffraction (sectional added mass and damping) and fin
-lift, per mode, as amplitude and phase (the load is amplitude * cos(w_e t +
+mesh, corrected in 3-D by the body's potential flow on the same mesh:
+Froude-Krylov, diffraction and fin lift, per mode, as amplitude and phase (the load is amplitude * cos(w_e t +
 phase) when the elevation at the body origin is A cos(w_e t)).
 
   MESH              a mesh file assimp reads (STL, OBJ, PLY, Collada, glTF) in
@@ -64,6 +65,13 @@ phase) when the elevation at the body origin is A cos(w_e t)).
                     frequency-independent, Haskind damping) or
                     deep_free_surface (2-D radiation problem with the free
                     surface, per frequency and submergence; slower)
+  --corrections C   3d (default: the zero-speed diffraction, added mass and
+                    damping from a 3-D source-panel solution on the mesh;
+                    Froude-Krylov moments from the whole mesh) or none
+                    (strip theory alone)
+  --compare         also print the loads with the other --corrections setting
+  --radiation       also print the added mass A(w) and damping B(w) (6 x 6, at
+                    each frequency, zero speed unless --speed) and A(inf)
   --figures DIR     write PNG figures into DIR (all or none; files already
                     there are replaced only with --force)
   --force           replace figures already in DIR
@@ -74,7 +82,8 @@ Exit status: 0 success (warnings included), 1 failure, 2 bad usage.
 )";
 
 struct Args {
-    std::string mesh, config, figures, coefficients;
+    std::string mesh, config, figures, coefficients, corrections;
+    bool compare = false, radiation = false;
     double omega = 1.0, amplitude = 1.0, heading_deg = 90, submergence = 2.0, speed = 0.0;
     double depth = INFINITY;
     bool depth_set = false, strips_set = false, json = false, quiet = false, force = false;
@@ -162,7 +171,15 @@ Args parse(int argc, char **argv) {
             if (a.coefficients != "infinite_fluid" && a.coefficients != "deep_free_surface")
                 usage_error("--coefficients is infinite_fluid or deep_free_surface, not " +
                             a.coefficients);
-        } else if (s == "--figures")
+        } else if (s == "--corrections") {
+            a.corrections = value();
+            if (a.corrections != "3d" && a.corrections != "none")
+                usage_error("--corrections is 3d or none, not " + a.corrections);
+        } else if (s == "--compare")
+            a.compare = true;
+        else if (s == "--radiation")
+            a.radiation = true;
+        else if (s == "--figures")
             a.figures = value();
         else if (s == "--json")
             a.json = true;
@@ -229,6 +246,25 @@ void print_table(const TransferTerms &t, double omega, double amplitude) {
     }
 }
 
+nlohmann::json matrix_json(const Matrix6d &m) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (int i = 0; i < 6; ++i) {
+        nlohmann::json row = nlohmann::json::array();
+        for (int j = 0; j < 6; ++j) row.push_back(m(i, j));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+void print_matrix(const char *name, const char *unit, const Matrix6d &m) {
+    std::printf("%s (%s; row: load mode, column: motion mode)\n", name, unit);
+    for (int i = 0; i < 6; ++i) {
+        std::printf("  %-6s", kModes[i]);
+        for (int j = 0; j < 6; ++j) std::printf(" %12.5g", m(i, j));
+        std::printf("\n");
+    }
+}
+
 int run(const Args &a) {
     std::string config = "{}";
     if (!a.config.empty()) {
@@ -242,6 +278,7 @@ int run(const Args &a) {
     if (a.strips_set || a.config.empty()) s.strips = a.strips;
     if (!a.coefficients.empty())
         s.options.deep_free_surface = a.coefficients == "deep_free_surface";
+    if (!a.corrections.empty()) s.options.corrections_3d = a.corrections == "3d";
     const bool talk = !a.quiet && !a.json;
     if (!a.quiet)
         std::cerr << "mesh2forces: loading and slicing " << s.mesh << " into " << s.strips
@@ -249,6 +286,19 @@ int run(const Args &a) {
     VehicleBody v = build_vehicle(s);
     if (talk)
         for (const auto &m : v.messages) std::cerr << "mesh2forces: " << m << "\n";
+    if (talk && v.model->flow())
+        std::cerr << "mesh2forces: 3-D solution on " << v.model->flow()->report().panels
+                  << " panels (" << v.model->flow()->report().iterations << " iterations)\n";
+    // The other setting, for --compare: the same mesh and sections.
+    std::unique_ptr<StripModel> other;
+    if (a.compare) {
+        StripOptions o = s.options;
+        o.corrections_3d = !o.corrections_3d;
+        other = std::make_unique<StripModel>(v.sliced, v.mesh, v.model->fins(), s.water, o,
+                                             v.solid.get());
+    }
+    const char *this_setting = s.options.corrections_3d ? "3d" : "none";
+    const char *other_setting = s.options.corrections_3d ? "none" : "3d";
 
     const double heading = a.heading_deg * kPi / 180;
     std::vector<double> omegas;
@@ -256,11 +306,12 @@ int run(const Args &a) {
         for (int i = 0; i < a.nw; ++i) omegas.push_back(a.w0 + (a.w1 - a.w0) * i / (a.nw - 1));
     else
         omegas.push_back(a.omega);
-    std::vector<std::pair<double, TransferTerms>> results;
+    std::vector<std::pair<double, TransferTerms>> results, compared;
     const bool tty = isatty(2);
     for (size_t i = 0; i < omegas.size(); ++i) {
-        results.push_back(
-            {omegas[i], v.model->transfer({omegas[i], heading, a.speed, a.submergence})});
+        const WaveCondition c{omegas[i], heading, a.speed, a.submergence};
+        results.push_back({omegas[i], v.model->transfer(c)});
+        if (other) compared.push_back({omegas[i], other->transfer(c)});
         if (!a.quiet && omegas.size() > 1) {
             const size_t step = std::max<size_t>(1, omegas.size() / 10);
             if (tty)
@@ -335,6 +386,28 @@ int run(const Args &a) {
             j["k_1_m"] = results[0].second.k;
             j["modes"] = modes_json(results[0].second, a.amplitude);
         }
+        j["corrections"] = this_setting;
+        if (other) {
+            nlohmann::json cmp = nlohmann::json::array();
+            for (auto &r : compared)
+                cmp.push_back(
+                    {{"omega_rad_s", r.first}, {"modes", modes_json(r.second, a.amplitude)}});
+            j["compare"] = {{"corrections", other_setting}, {"points", cmp}};
+        }
+        if (a.radiation) {
+            nlohmann::json rad = nlohmann::json::array();
+            for (double w : omegas) {
+                const Radiation r = v.model->radiation({w, heading, a.speed, a.submergence});
+                rad.push_back({{"omega_rad_s", w},
+                               {"added_mass", matrix_json(r.added_mass)},
+                               {"damping", matrix_json(r.damping)}});
+            }
+            j["radiation"] = {{"units",
+                               "added mass kg, kg m, kg m^2; damping kg/s, kg m/s, kg m^2/s; "
+                               "[i][j]: load in mode i per motion of mode j"},
+                              {"points", rad},
+                              {"added_mass_infinite", matrix_json(v.model->added_mass_infinite())}};
+        }
         j["figures"] = figures;
         std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
@@ -345,7 +418,22 @@ int run(const Args &a) {
                     std::isfinite(s.water.depth)
                         ? ("depth " + std::to_string(s.water.depth) + " m").c_str()
                         : "deep water");
+        std::printf("corrections: %s\n", this_setting);
         for (auto &r : results) print_table(r.second, r.first, a.amplitude);
+        if (other) {
+            std::printf("\ncorrections: %s (--compare)\n", other_setting);
+            for (auto &r : compared) print_table(r.second, r.first, a.amplitude);
+        }
+        if (a.radiation) {
+            for (double w : omegas) {
+                const Radiation r = v.model->radiation({w, heading, a.speed, a.submergence});
+                std::printf("\nradiation at omega %.4g rad/s, speed %g m/s\n", w, a.speed);
+                print_matrix("added mass A", "kg, kg m, kg m^2", r.added_mass);
+                print_matrix("damping B", "kg/s, kg m/s, kg m^2/s", r.damping);
+            }
+            std::printf("\n");
+            print_matrix("added mass A(inf)", "kg, kg m, kg m^2", v.model->added_mass_infinite());
+        }
         for (auto &w : warnings) std::printf("warning: %s\n", w.c_str());
         for (auto &f : figures) std::printf("figure: %s\n", f.c_str());
     }

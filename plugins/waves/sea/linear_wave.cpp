@@ -1,5 +1,6 @@
 #include "undertow/waves/linear_wave.hpp"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -21,6 +22,12 @@ double wave_number(double omega, double depth, double g) {
         if (std::fabs(step) < 1e-15 * k) break;
     }
     return k;
+}
+
+double group_velocity(double omega, double k, double depth) {
+    const double kh = k * depth;
+    if (!std::isfinite(depth) || kh > 20.0) return 0.5 * omega / k;
+    return 0.5 * omega / k * (1.0 + 2.0 * kh / std::sinh(2.0 * kh));
 }
 
 double wave_number_in_current(double omega, double depth, double current, double &sigma, double g) {

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "strip/far_field_damping.hpp"
 #include "strip/section_added_mass.hpp"
 #include "strip/section_free_surface.hpp"
+#include "undertow/waves/embree_solid.hpp"
 #include "undertow/waves/linear_wave.hpp"
 
 namespace undertow::waves {
@@ -15,13 +17,6 @@ namespace {
 constexpr cplx I(0.0, 1.0);
 
 cplx expi(double phase) { return {std::cos(phase), std::sin(phase)}; }
-
-// Group velocity in depth h (infinite: deep water).
-double group_velocity(double omega, double k, double depth) {
-    const double kh = k * depth;
-    if (!std::isfinite(depth) || kh > 20.0) return 0.5 * omega / k;
-    return 0.5 * omega / k * (1.0 + 2.0 * kh / std::sinh(2.0 * kh));
-}
 
 // Section displacement (y, z) per unit body mode: sway + x yaw, heave - x pitch.
 Eigen::Matrix<double, 2, 6> section_map(double x) {
@@ -56,8 +51,10 @@ RegularWave StripModel::unit_wave(double omega, double k) const {
 
 double StripModel::in_water(double z) const { return std::clamp(z, -water_.depth, 0.0); }
 
+StripModel::~StripModel() = default;
+
 StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::vector<Fin> fins,
-                       Water water, StripOptions options)
+                       Water water, StripOptions options, const EmbreeSolid *solid)
     : sections_(body.sections), fins_(std::move(fins)), water_(water), options_(options),
       x_min_(body.x_min), x_max_(body.x_max) {
     // Two Gauss points per panel: exact for the linear part of the pressure
@@ -90,6 +87,33 @@ StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::ve
     }
     z_min_ = mesh.min_corner().z();
     z_max_ = mesh.max_corner().z();
+    if (!options_.diffraction || !options_.corrections_3d) return;
+    // A face whose outer side lies inside the solid (a fin's root within the
+    // hull) touches no water: a point just off it, along its normal, is
+    // inside another part.
+    std::vector<bool> skip(mesh.faces.size(), false);
+    if (solid) {
+        const double offset = 1e-4 * (mesh.max_corner() - mesh.min_corner()).norm();
+        for (size_t f = 0; f < mesh.faces.size(); ++f) {
+            const double a = mesh_normal_area_[f].norm();
+            if (a > 0) skip[f] = solid->inside(mesh_point_[f] + offset / a * mesh_normal_area_[f]);
+        }
+    }
+    flow_ = shared_potential_flow(mesh, skip, water_.density, options_.flow_panels);
+}
+
+Matrix6d StripModel::damping_3d(double omega_e, double submergence) const {
+    if (!flow_ || !(omega_e > 1e-9)) return Matrix6d::Zero();
+    const auto key = std::make_pair(omega_e, submergence);
+    {
+        std::lock_guard lock(cache_mutex_);
+        if (auto it = damping_3d_cache_.find(key); it != damping_3d_cache_.end()) return it->second;
+    }
+    const Matrix6d b = far_field_damping(flow_->panels(), water_, omega_e, submergence);
+    std::lock_guard lock(cache_mutex_);
+    if (damping_3d_cache_.size() > 4096) damping_3d_cache_.clear();
+    damping_3d_cache_.emplace(key, b);
+    return b;
 }
 
 std::vector<Eigen::Matrix2d> StripModel::damping_at(double omega_e, double submergence) const {
@@ -179,16 +203,26 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
     const double cb = std::cos(heading), sb = std::sin(heading);
     const double amp = gr * k / omega;
 
-    // Whole-mesh Froude-Krylov: -∫ p n dS and -∫ p (r × n) dS.
+    // Whole-mesh Froude-Krylov: -∫ p n dS and -∫ p (r × n) dS. With the 3-D
+    // solution, the zero-speed diffraction by Haskind's relation,
+    // X_j = -iωρ ∫ φ_j ∂φ_I/∂n dS, φ_j the radiation potential of mode j:
+    // the scattered potential itself is never needed.
+    const bool haskind = flow_ && options_.diffraction;
+    ModeVector haskind_d{};
     for (size_t f = 0; f < mesh_point_.size(); ++f) {
         const Eigen::Vector3d &r = mesh_point_[f], &na = mesh_normal_area_[f];
-        const cplx p =
-            rho * gr * w.C(in_water(r.z() - submergence)) * expi(-k * (r.x() * cb + r.y() * sb));
+        const double z = in_water(r.z() - submergence);
+        const cplx e = expi(-k * (r.x() * cb + r.y() * sb));
+        const cplx p = rho * gr * w.C(z) * e;
         const Eigen::Vector3d m = r.cross(na);
         for (int j = 0; j < 3; ++j) {
             h.fk3d[j] -= p * na[j];
             h.fk3d[3 + j] -= p * m[j];
         }
+        if (!haskind) continue;
+        const Vector6d &phi = flow_->face_potential(f);
+        const cplx vn = amp * e * (w.C(z) * (cb * na.x() + sb * na.y()) + I * w.S(z) * na.z());
+        for (int j = 0; j < 6; ++j) haskind_d[j] -= I * omega * rho * phi[j] * vn;
     }
 
     const size_t n = sections_.size();
@@ -232,10 +266,12 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
         // the iω part at zero speed, and per unit U the -ik cos β part and,
         // with the forward-speed terms, the moment of -U ∂x integrated by parts.
         const Eigen::Vector2cd m = coefficient(i) * incident(x, s.centroid) * dx;
-        h.d0[1] += I * omega * m[0];
-        h.d0[2] += I * omega * m[1];
-        h.d0[4] -= x * I * omega * m[1];
-        h.d0[5] += x * I * omega * m[0];
+        if (!haskind) {
+            h.d0[1] += I * omega * m[0];
+            h.d0[2] += I * omega * m[1];
+            h.d0[4] -= x * I * omega * m[1];
+            h.d0[5] += x * I * omega * m[0];
+        }
         const cplx conv = -I * k * cb;
         h.d1[1] += conv * m[0];
         h.d1[2] += conv * m[1];
@@ -259,11 +295,17 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
         h.d1[4] += x_max_ * mf[1] - x_min_ * ma[1];
         h.d1[5] -= x_max_ * mf[0] - x_min_ * ma[0];
     }
+    if (haskind)
+        for (int j = 0; j < 6; ++j) h.d0[j] = scale_a * haskind_d[j];
     if (!options_.froude_krylov) {
         h.fk = {};
     } else {
         h.fk[0] = h.fk3d[0];
         h.fk[3] = h.fk3d[3];
+        if (options_.corrections_3d) {
+            h.fk[4] = h.fk3d[4];
+            h.fk[5] = h.fk3d[5];
+        }
     }
     return h;
 }
@@ -329,10 +371,24 @@ Radiation StripModel::radiation(const WaveCondition &c, bool allow_free_surface)
     const double we = std::fabs(encounter_frequency(c.omega, k, c.speed, c.heading));
     const Coefficients co = coefficients_at(we, c.submergence, allow_free_surface);
     const std::vector<Eigen::Matrix2d> &b = co.b, &am = co.a;
-    for (size_t i = 0; i < sections_.size(); ++i) {
-        const auto t = section_map(sections_[i].x);
-        r.added_mass += t.transpose() * am[i] * t * sections_[i].width;
-        r.damping += t.transpose() * b[i] * t * sections_[i].width;
+    if (flow_) {
+        r.added_mass = flow_->added_mass();
+        r.damping = damping_3d(we, c.submergence);
+        // The free surface's effect on the added mass, from the sections:
+        // what the 2-D free-surface problem adds to each section's
+        // unbounded-fluid value (an approximation: the ends' 3-D flow sees
+        // the surface as the middle does).
+        if (options_.deep_free_surface && allow_free_surface && we > 1e-9)
+            for (size_t i = 0; i < sections_.size(); ++i) {
+                const auto t = section_map(sections_[i].x);
+                r.added_mass += t.transpose() * (am[i] - added_mass_[i]) * t * sections_[i].width;
+            }
+    } else {
+        for (size_t i = 0; i < sections_.size(); ++i) {
+            const auto t = section_map(sections_[i].x);
+            r.added_mass += t.transpose() * am[i] * t * sections_[i].width;
+            r.damping += t.transpose() * b[i] * t * sections_[i].width;
+        }
     }
     const double U = c.speed;
     if (!options_.forward_speed_terms || U == 0 || sections_.size() < 2 || !(we > 1e-9)) return r;
@@ -371,8 +427,10 @@ Radiation StripModel::radiation(const WaveCondition &c, bool allow_free_surface)
 }
 
 Matrix6d StripModel::added_mass_infinite() const {
-    // Infinite-fluid sectional added mass does not depend on frequency, and
-    // the wave damping vanishes as ω grows, so A(∞) is the zero-speed strip sum.
+    // Infinite-fluid added mass does not depend on frequency, and the wave
+    // damping vanishes as ω grows, so A(∞) is the zero-speed 3-D added mass
+    // or strip sum.
+    if (flow_) return flow_->added_mass();
     Matrix6d a = Matrix6d::Zero();
     for (size_t i = 0; i < sections_.size(); ++i) {
         const auto t = section_map(sections_[i].x);
@@ -389,11 +447,21 @@ std::vector<Matrix6d> StripModel::impulse_response(double submergence, double dt
     const size_t m = 2000;
     const double dw = omega_max / static_cast<double>(m);
     std::vector<Matrix6d> b(m + 1, Matrix6d::Zero());
-    for (size_t j = 1; j <= m; ++j) {
+    // The 3-D damping costs a sum over headings per frequency: it is taken
+    // every tenth frequency and interpolated between (B is smooth on that
+    // scale: its narrowest peak spans a tenth of ω_max).
+    const size_t stride = flow_ ? 10 : 1;
+    for (size_t j = stride; j <= m; j += stride) {
         WaveCondition c;
         c.omega = static_cast<double>(j) * dw;
         c.submergence = submergence;
         b[j] = radiation(c, false).damping;
+    }
+    for (size_t j = 1; j <= m; ++j) {
+        if (j % stride == 0) continue;
+        const size_t j0 = j - j % stride, j1 = std::min(m, j0 + stride);
+        const double t = static_cast<double>(j - j0) / static_cast<double>(j1 - j0);
+        b[j] = (1 - t) * b[j0] + t * b[j1];
     }
     // Only the entries some B(ω) holds (a body symmetric port and starboard
     // couples surge, heave and pitch apart from sway, roll and yaw: 10 of

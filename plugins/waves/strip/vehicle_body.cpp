@@ -26,7 +26,8 @@ VehicleBody build_vehicle(TriangleMesh mesh, const std::string &name, int strips
         v.messages.push_back(name + ": " + std::to_string(all.size()) +
                              " fin(s) found as appendage parts of the mesh");
     all.insert(all.end(), fins.extra.begin(), fins.extra.end());
-    v.model = std::make_unique<StripModel>(v.sliced, v.mesh, std::move(all), water, options);
+    v.model = std::make_unique<StripModel>(v.sliced, v.mesh, std::move(all), water, options,
+                                           v.solid.get());
     return v;
 }
 

@@ -27,6 +27,9 @@ double wave_number_in_current(double omega, double depth, double current, double
 
 // ω_e = ω - k U cos β for a body moving at U along its x axis, β the wave
 // heading relative to that axis (0 following seas, π head seas).
+// Group velocity in depth h (infinite: deep water), m/s.
+double group_velocity(double omega, double k, double depth);
+
 inline double encounter_frequency(double omega, double k, double speed, double heading) {
     return omega - k * speed * std::cos(heading);
 }

@@ -13,6 +13,7 @@
 #include <complex>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include <Eigen/Geometry>
 
 #include "undertow/waves/linear_wave.hpp"
+#include "undertow/waves/potential_flow_3d.hpp"
 #include "undertow/waves/section_slicer.hpp"
 #include "undertow/waves/triangle_mesh.hpp"
 
@@ -27,7 +29,6 @@ namespace undertow::waves {
 
 using cplx = std::complex<double>;
 using ModeVector = std::array<cplx, 6>;
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 struct Water {
     double density = 1025.0;                                // kg/m³
@@ -53,9 +54,14 @@ struct Fin {
 
 struct TransferTerms {
     double k = 0, omega_e = 0;
-    ModeVector froude_krylov{};    // strips for sway, heave, pitch, yaw; whole mesh for surge, roll
+    // Strips for sway and heave; the whole mesh for surge and roll, and with
+    // the 3-D corrections for pitch and yaw too.
+    ModeVector froude_krylov{};
     ModeVector froude_krylov_3d{}; // incident pressure over the whole mesh, every mode
-    ModeVector diffraction{};      // sectional added mass and damping times the incident flow
+    // Zero speed: the 3-D potentials by Haskind's relation (corrections on),
+    // or the sectional added mass and damping times the incident flow. The
+    // forward-speed part is STF's, from the sections, in both.
+    ModeVector diffraction{};
     ModeVector fins{};
     ModeVector total{};
 };
@@ -80,12 +86,24 @@ struct StripOptions {
     // diffraction term, and the fins' lift, each times its scale. The
     // radiation matrices and the Cummins kernel keep the computed values.
     double added_mass_scale = 1, wave_damping_scale = 1, fin_lift_scale = 1;
+    // The 3-D corrections (`"corrections": "3d"`, the default): the body's
+    // potential flow on its own mesh gives the zero-speed diffraction, the
+    // added mass and, through Newman's far-field relation, the damping and
+    // the Cummins kernel; Froude-Krylov pitch and yaw come from the whole
+    // mesh. Off, the model is strip theory alone.
+    bool corrections_3d = true;
+    size_t flow_panels = 3000; // most panels of the 3-D solve
 };
+
+class EmbreeSolid;
 
 class StripModel {
   public:
+    // `solid`, when given, finds the faces that bound no fluid (a fin's root
+    // inside the hull) for the 3-D solve to leave out.
     StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::vector<Fin> fins, Water water,
-               StripOptions options);
+               StripOptions options, const EmbreeSolid *solid = nullptr);
+    ~StripModel();
 
     TransferTerms transfer(const WaveCondition &c) const;
 
@@ -116,6 +134,8 @@ class StripModel {
     const std::vector<Section> &sections() const { return sections_; }
     const std::vector<Fin> &fins() const { return fins_; }
     const Water &water() const { return water_; }
+    // The 3-D solution, or null when the corrections are off.
+    const PotentialFlow3d *flow() const { return flow_.get(); }
     double length() const { return x_max_ - x_min_; }
     double max_section_radius() const { return max_radius_; }
     double z_min() const { return z_min_; }
@@ -132,6 +152,7 @@ class StripModel {
                          double omega_e_for_damping, bool allow_free_surface) const;
     ModeVector fin_terms(double k, double omega, double heading, double submergence) const;
     std::vector<Eigen::Matrix2d> damping_at(double omega_e, double submergence) const;
+    Matrix6d damping_3d(double omega_e, double submergence) const;
     double in_water(double z) const;
     RegularWave unit_wave(double omega, double k) const;
     // Added mass and damping of every section at (ω_e, submergence), from
@@ -146,6 +167,7 @@ class StripModel {
     std::vector<Eigen::Matrix2d> added_mass_;
     // Whole-mesh quadrature: point, and outward normal times area.
     std::vector<Eigen::Vector3d> mesh_point_, mesh_normal_area_;
+    std::shared_ptr<const PotentialFlow3d> flow_;
     std::vector<Fin> fins_;
     Water water_;
     StripOptions options_;
@@ -156,6 +178,7 @@ class StripModel {
     mutable std::mutex cache_mutex_;
     mutable std::map<std::pair<double, double>, std::vector<Eigen::Matrix2d>> damping_cache_;
     mutable std::map<std::pair<double, double>, Coefficients> free_surface_cache_;
+    mutable std::map<std::pair<double, double>, Matrix6d> damping_3d_cache_;
 };
 
 } // namespace undertow::waves

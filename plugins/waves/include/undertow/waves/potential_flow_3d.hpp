@@ -1,0 +1,71 @@
+// The 3-D flow about the body that strip theory approximates section by
+// section: constant-strength Rankine source panels (Hess and Smith 1964) on
+// the body's own mesh, fins included, in unbounded fluid. Solved once per
+// mesh for the six rigid-body radiation potentials; from them follow the
+// added mass, the diffraction load by Haskind's relation and, with the
+// exciting load over all headings, the wave damping (far_field_damping.hpp).
+//
+// Unbounded fluid: the free surface and the bottom are left out of the
+// potentials. For a body two diameters or more below the surface the BEM's
+// added mass varies with frequency by under 1 % (docs/waves.md).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "undertow/waves/triangle_mesh.hpp"
+
+namespace undertow::waves {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+struct FlowPanel {
+    Eigen::Vector3d point;       // area centroid, body FLU, m
+    Eigen::Vector3d area_normal; // Σ n dS over the panel, outward, m²
+    Eigen::Vector3d area_moment; // Σ r × n dS about the body origin, m³
+    Vector6d potential;          // φ_j per unit velocity of mode j, m (rotations: m² per rad/s)
+};
+
+struct FlowSolveReport {
+    size_t faces = 0, panels = 0, faces_inside = 0;
+    int iterations = 0;   // GMRES iterations, summed over the six modes
+    double residual = 0;  // largest relative residual of the six
+    double asymmetry = 0; // |A - Aᵀ| / |A|: the discretisation's own error estimate
+};
+
+class PotentialFlow3d {
+  public:
+    // `skip_face[f]` leaves face f out (a fin's root inside the hull: it
+    // bounds no fluid). The mesh is body FLU, outward normals.
+    PotentialFlow3d(const TriangleMesh &mesh, const std::vector<bool> &skip_face, double density,
+                    size_t max_panels);
+
+    const Matrix6d &added_mass() const { return added_mass_; } // kg, kg m, kg m²
+    const std::vector<FlowPanel> &panels() const { return panels_; }
+    // The potentials of the panel that holds face f (zero for a skipped face).
+    const Vector6d &face_potential(size_t f) const { return face_potential_[f]; }
+    const FlowSolveReport &report() const { return report_; }
+
+  private:
+    std::vector<FlowPanel> panels_;
+    std::vector<Vector6d> face_potential_;
+    Matrix6d added_mass_ = Matrix6d::Zero();
+    FlowSolveReport report_;
+};
+
+} // namespace undertow::waves
+
+namespace undertow::waves {
+
+// The solution for this mesh, skip list, density and panel count, solved once
+// per process: models built again for the same mesh (a sweep, undertow
+// diagnose's instances, a host's reconfiguration) share it. The latest eight
+// are kept. Thread-safe; the same inputs give the same bits whoever solved them.
+std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh &mesh,
+                                                             const std::vector<bool> &skip_face,
+                                                             double density, size_t max_panels);
+
+} // namespace undertow::waves

@@ -1,0 +1,202 @@
+#include "undertow/waves/potential_flow_3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+#include <Eigen/Dense>
+
+#include "panel/panel_patches.hpp"
+#include "panel/source_triangle.hpp"
+
+namespace undertow::waves {
+
+namespace {
+
+// A patch farther than this many of its radii from a point acts as one
+// source at its centroid: about its area centroid the patch has no dipole
+// moment, so the error falls like (radius / distance)².
+constexpr double kFarRadii = 4.0;
+constexpr size_t kFacesPerPanel = 4;
+
+struct Influence {
+    Eigen::MatrixXd normal_velocity; // K: row i, column j, with the jump ½ on the diagonal
+    Eigen::MatrixXd potential;       // S
+};
+
+// Column by column (a source patch's effect on every collocation point), so
+// that the column-major matrices are written in order, and the columns split
+// between two threads: each entry is computed the same way on any count.
+Influence assemble(const TriangleMesh &mesh, const std::vector<Patch> &patches) {
+    const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
+    Influence m{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n)};
+    auto columns = [&](Eigen::Index j0, Eigen::Index j1) {
+        for (Eigen::Index j = j0; j < j1; ++j) {
+            const Patch &pj = patches[static_cast<size_t>(j)];
+            const double far = kFarRadii * pj.radius, a = pj.area / (4.0 * std::numbers::pi);
+            double *potential = m.potential.col(j).data(),
+                   *normal = m.normal_velocity.col(j).data();
+            for (Eigen::Index i = 0; i < n; ++i) {
+                const Patch &pi = patches[static_cast<size_t>(i)];
+                const Eigen::Vector3d r = pi.collocation - pj.centroid;
+                const double d2 = r.squaredNorm();
+                if (i != j && d2 > far * far) {
+                    const double d = std::sqrt(d2);
+                    potential[i] = -a / d;
+                    normal[i] = a * pi.normal.dot(r) / (d2 * d);
+                    continue;
+                }
+                SourceInfluence s;
+                for (int f : pj.faces) {
+                    const auto &t = mesh.faces[static_cast<size_t>(f)];
+                    const SourceInfluence e = source_triangle(
+                        mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]],
+                        pi.collocation, f == pi.collocation_face);
+                    s.potential += e.potential;
+                    s.velocity += e.velocity;
+                }
+                potential[i] = s.potential;
+                normal[i] = pi.normal.dot(s.velocity) + (i == j ? 0.5 : 0.0);
+            }
+        }
+    };
+    const Eigen::Index half = n / 2;
+    std::thread other(columns, half, n);
+    columns(0, half);
+    other.join();
+    return m;
+}
+
+// GMRES for the six right-hand sides at once, in lockstep, so that each
+// iteration reads the dense matrix once for all six (a matrix-vector product
+// of 3000 panels is bound by memory, not arithmetic). The exterior Neumann
+// problem is a second-kind equation whose eigenvalues cluster about ½: a few
+// tens of iterations reach 1e-10, where a dense factorisation of 3000 panels
+// would take seconds.
+struct GmresResult {
+    Eigen::MatrixXd x;
+    int iterations = 0;
+    double residual = 0; // the largest of the columns', relative
+};
+
+GmresResult gmres(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b, double tolerance,
+                  int max_iterations) {
+    const Eigen::Index n = b.rows(), m = b.cols();
+    GmresResult out{Eigen::MatrixXd::Zero(n, m), 0, 0};
+    const int depth = static_cast<int>(std::min<Eigen::Index>(max_iterations, n));
+    std::vector<Eigen::MatrixXd> basis; // basis[k]: column c is the k-th vector of system c
+    basis.reserve(static_cast<size_t>(depth) + 1);
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(depth) + 1, depth * m);
+    Eigen::MatrixXd cs = Eigen::MatrixXd::Zero(depth, m), sn = Eigen::MatrixXd::Zero(depth, m);
+    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(depth) + 1, m);
+    Eigen::VectorXd b_norm = b.colwise().norm().transpose();
+    std::vector<int> steps(static_cast<size_t>(m), 0); // Krylov dimension reached per system
+    std::vector<bool> done(static_cast<size_t>(m), false);
+    Eigen::MatrixXd v0(n, m);
+    for (Eigen::Index c = 0; c < m; ++c) {
+        done[static_cast<size_t>(c)] = !(b_norm(c) > 0);
+        v0.col(c) = done[static_cast<size_t>(c)] ? Eigen::VectorXd::Zero(n)
+                                                 : Eigen::VectorXd(b.col(c) / b_norm(c));
+        g(0, c) = b_norm(c);
+    }
+    basis.push_back(std::move(v0));
+    for (int k = 0; k < depth; ++k) {
+        if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) break;
+        Eigen::MatrixXd w = a * basis[static_cast<size_t>(k)];
+        ++out.iterations;
+        for (Eigen::Index c = 0; c < m; ++c) {
+            if (done[static_cast<size_t>(c)]) {
+                w.col(c).setZero();
+                continue;
+            }
+            auto hc = h.col(k * m + c);
+            for (int i = 0; i <= k; ++i) {
+                hc(i) = w.col(c).dot(basis[static_cast<size_t>(i)].col(c));
+                w.col(c) -= hc(i) * basis[static_cast<size_t>(i)].col(c);
+            }
+            hc(k + 1) = w.col(c).norm();
+            if (hc(k + 1) > 0) w.col(c) /= hc(k + 1);
+            for (int i = 0; i < k; ++i) {
+                const double t = cs(i, c) * hc(i) + sn(i, c) * hc(i + 1);
+                hc(i + 1) = -sn(i, c) * hc(i) + cs(i, c) * hc(i + 1);
+                hc(i) = t;
+            }
+            const double rho = std::hypot(hc(k), hc(k + 1));
+            cs(k, c) = hc(k) / rho;
+            sn(k, c) = hc(k + 1) / rho;
+            hc(k) = rho;
+            hc(k + 1) = 0;
+            g(k + 1, c) = -sn(k, c) * g(k, c);
+            g(k, c) = cs(k, c) * g(k, c);
+            steps[static_cast<size_t>(c)] = k + 1;
+            if (std::fabs(g(k + 1, c)) < tolerance * b_norm(c)) done[static_cast<size_t>(c)] = true;
+        }
+        basis.push_back(std::move(w));
+    }
+    for (Eigen::Index c = 0; c < m; ++c) {
+        const int kc = steps[static_cast<size_t>(c)];
+        if (kc == 0) continue;
+        Eigen::MatrixXd r(kc, kc);
+        for (int j = 0; j < kc; ++j) r.col(j) = h.col(j * m + c).head(kc);
+        const Eigen::VectorXd y = r.triangularView<Eigen::Upper>().solve(g.col(c).head(kc));
+        for (int j = 0; j < kc; ++j) out.x.col(c) += y(j) * basis[static_cast<size_t>(j)].col(c);
+        if (b_norm(c) > 0)
+            out.residual = std::max(out.residual, (b.col(c) - a * out.x.col(c)).norm() / b_norm(c));
+    }
+    return out;
+}
+
+} // namespace
+
+PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
+                                 double density, size_t max_panels) {
+    std::vector<int> faces;
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+        if (f >= skip_face.size() || !skip_face[f]) faces.push_back(static_cast<int>(f));
+    report_.faces = mesh.faces.size();
+    report_.faces_inside = mesh.faces.size() - faces.size();
+    // A panel of several faces carries the mesh's own curvature into its
+    // near field; a panel of one flat face does not, and the error of flat
+    // panels on a curved body falls only like their size (the sphere's
+    // added mass: 1.1-1.6 % high with one face per panel, 0.2-0.6 % with
+    // four to eight). Coarse meshes keep one face per panel up to 500.
+    const size_t wanted =
+        std::max(faces.size() / kFacesPerPanel, std::min<size_t>(faces.size(), 500));
+    const std::vector<Patch> patches = group_patches(mesh, faces, std::min(wanted, max_panels));
+    report_.panels = patches.size();
+    face_potential_.assign(mesh.faces.size(), Vector6d::Zero());
+    if (patches.empty()) return;
+
+    const Influence m = assemble(mesh, patches);
+    const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
+    Eigen::MatrixXd rhs(n, 6);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Patch &p = patches[static_cast<size_t>(i)];
+        rhs.row(i) << p.area_normal.transpose() / p.area, p.area_moment.transpose() / p.area;
+    }
+    const GmresResult s = gmres(m.normal_velocity, rhs, 1e-10, 400);
+    report_.iterations = s.iterations;
+    report_.residual = s.residual;
+    const Eigen::MatrixXd phi = m.potential * s.x;
+
+    panels_.resize(patches.size());
+    for (size_t i = 0; i < patches.size(); ++i) {
+        const Patch &p = patches[i];
+        FlowPanel &out = panels_[i];
+        out.point = p.centroid;
+        out.area_normal = p.area_normal;
+        out.area_moment = p.area_moment;
+        out.potential = phi.row(static_cast<Eigen::Index>(i)).transpose();
+        for (int f : p.faces) face_potential_[static_cast<size_t>(f)] = out.potential;
+        Vector6d normal;
+        normal << p.area_normal, p.area_moment;
+        // A_ij = -ρ ∫ φ_j n_i dS: the load in mode i per acceleration of mode j.
+        added_mass_ -= density * normal * out.potential.transpose();
+    }
+    const double size = added_mass_.norm();
+    report_.asymmetry = size > 0 ? (added_mass_ - added_mass_.transpose()).norm() / size : 0;
+    added_mass_ = 0.5 * (added_mass_ + added_mass_.transpose()).eval();
+}
+
+} // namespace undertow::waves

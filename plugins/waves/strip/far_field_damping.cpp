@@ -1,0 +1,71 @@
+#include "strip/far_field_damping.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "undertow/waves/linear_wave.hpp"
+
+namespace undertow::waves {
+
+namespace {
+constexpr std::complex<double> I(0.0, 1.0);
+} // namespace
+
+std::array<std::complex<double>, 6> panel_exciting_load(const std::vector<FlowPanel> &panels,
+                                                        const Water &water, double omega,
+                                                        double heading, double submergence) {
+    const double k = wave_number(omega, water.depth, water.gravity);
+    const RegularWave w{1.0, omega, 0.0, water.depth, 0.0, water.gravity, k};
+    const double rho = water.density, g = water.gravity, amp = g * k / omega;
+    const double cb = std::cos(heading), sb = std::sin(heading);
+    std::array<std::complex<double>, 6> x{};
+    for (const FlowPanel &p : panels) {
+        const double z = std::clamp(p.point.z() - submergence, -water.depth, 0.0);
+        const double phase = -k * (p.point.x() * cb + p.point.y() * sb);
+        const std::complex<double> e(std::cos(phase), std::sin(phase));
+        const std::complex<double> pressure = rho * g * w.C(z) * e;
+        const std::complex<double> vn =
+            amp * e *
+            (w.C(z) * (cb * p.area_normal.x() + sb * p.area_normal.y()) +
+             I * w.S(z) * p.area_normal.z());
+        for (int j = 0; j < 6; ++j) {
+            const double n = j < 3 ? p.area_normal[j] : p.area_moment[j - 3];
+            x[j] += -pressure * n - I * omega * rho * p.potential[j] * vn;
+        }
+    }
+    return x;
+}
+
+Matrix6d newman_damping(const std::vector<std::array<std::complex<double>, 6>> &x,
+                        const Water &water, double omega) {
+    Matrix6d b = Matrix6d::Zero();
+    if (x.empty() || !(omega > 0)) return b;
+    const double k = wave_number(omega, water.depth, water.gravity);
+    const double cg = group_velocity(omega, k, water.depth);
+    const double dbeta = 2 * std::numbers::pi / static_cast<double>(x.size());
+    for (const auto &xb : x)
+        for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j) b(i, j) += std::real(xb[i] * std::conj(xb[j]));
+    return b * (k / (8 * std::numbers::pi * water.density * water.gravity * cg) * dbeta);
+}
+
+Matrix6d far_field_damping(const std::vector<FlowPanel> &panels, const Water &water, double omega,
+                           double submergence) {
+    if (panels.empty() || !(omega > 1e-9)) return Matrix6d::Zero();
+    // X(β) holds harmonics up to k R in β, R the body's horizontal reach,
+    // and |X|² up to 2 k R: the trapezoidal rule with more headings than
+    // that is exact.
+    double reach = 0;
+    for (const FlowPanel &p : panels) reach = std::max(reach, p.point.head<2>().norm());
+    const double k = wave_number(omega, water.depth, water.gravity);
+    const int n = 2 * (12 + static_cast<int>(std::ceil(2 * k * reach)));
+    std::vector<std::array<std::complex<double>, 6>> x;
+    x.reserve(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i)
+        x.push_back(
+            panel_exciting_load(panels, water, omega, 2 * std::numbers::pi * i / n, submergence));
+    return newman_damping(x, water, omega);
+}
+
+} // namespace undertow::waves

@@ -1,0 +1,33 @@
+// The wave damping of a submerged body from its exciting load over all
+// headings (Newman 1962): the energy a body radiates moving in mode j is the
+// energy it would scatter from waves of every heading,
+//   B_ij = k / (8π ρ g c_g) ∫₀^{2π} Re{X_i(β) X_j*(β)} dβ,
+// X per metre of amplitude, c_g the group velocity in the water's depth (deep
+// water: ω k / (4π ρ g²)). The constant was checked against the BEM: with
+// the BEM's own X it gives the BEM's B (strip_corrections_test).
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include "undertow/waves/potential_flow_3d.hpp"
+#include "undertow/waves/strip_model.hpp"
+
+namespace undertow::waves {
+
+// The exciting load (Froude-Krylov plus Haskind's diffraction) of the panels
+// in a wave of heading β, per metre of amplitude, at the panel level.
+std::array<std::complex<double>, 6> panel_exciting_load(const std::vector<FlowPanel> &panels,
+                                                        const Water &water, double omega,
+                                                        double heading, double submergence);
+
+// B(ω) by the relation above, with enough headings for the trapezoidal rule
+// to be exact for the band-limited X(β) of a body of this size.
+Matrix6d far_field_damping(const std::vector<FlowPanel> &panels, const Water &water, double omega,
+                           double submergence);
+
+// The relation itself, for X given at n equally spaced headings from 0.
+Matrix6d newman_damping(const std::vector<std::array<std::complex<double>, 6>> &x,
+                        const Water &water, double omega);
+
+} // namespace undertow::waves

@@ -1,0 +1,72 @@
+// The 3-D source-panel solution against closed forms: the sphere's added
+// mass ½ ρ V in translation and none in rotation, and Lamb's coefficients of
+// prolate spheroids (longitudinal k1, transverse k2, rotational k').
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "bodies.hpp"
+#include "undertow/waves/mesh_loader.hpp"
+#include "undertow/waves/potential_flow_3d.hpp"
+
+using namespace undertow::waves;
+namespace meshes = undertow::meshes;
+
+namespace {
+
+constexpr double kRho = 1025.0;
+
+TriangleMesh mesh_of(const meshes::Soup &s) {
+    std::vector<Eigen::Vector3d> corners;
+    for (const auto &t : s.tris)
+        for (const auto &p : t) corners.emplace_back(p[0], p[1], p[2]);
+    return weld_soup(corners);
+}
+
+struct Lamb {
+    double k1, k2, k_rot;
+};
+// Lamb (1932, §373) for a prolate spheroid of semi-axes a > b.
+Lamb lamb(double a, double b) {
+    const double e = std::sqrt(1 - b * b / (a * a));
+    const double l = std::log((1 + e) / (1 - e));
+    const double alpha0 = 2 * (1 - e * e) / (e * e * e) * (0.5 * l - e);
+    const double beta0 = 1 / (e * e) - (1 - e * e) / (2 * e * e * e) * l;
+    const double e2 = e * e, d = beta0 - alpha0;
+    return {alpha0 / (2 - alpha0), beta0 / (2 - beta0),
+            e2 * e2 * d / ((2 - e2) * (2 * e2 - (2 - e2) * d))};
+}
+
+} // namespace
+
+TEST(PotentialFlow3d, SphereAddedMassIsHalfTheDisplacedMass) {
+    const double r = 0.1;
+    const TriangleMesh mesh = mesh_of(meshes::sphere(r, 96, 64));
+    const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const PotentialFlow3d flow(mesh, {}, kRho, 3000);
+    const Matrix6d &a = flow.added_mass();
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(a(j, j) / (0.5 * kRho * volume), 1.0, 0.01) << j;
+    // A sphere turning moves no fluid; couplings vanish by symmetry.
+    for (int j = 3; j < 6; ++j) EXPECT_LT(std::fabs(a(j, j)), 1e-3 * kRho * volume * r * r) << j;
+    EXPECT_LT(std::fabs(a(0, 1)) + std::fabs(a(1, 2)) + std::fabs(a(2, 4)), 1e-3 * kRho * volume);
+    EXPECT_LT(flow.report().residual, 1e-9);
+    EXPECT_LT(flow.report().asymmetry, 0.01);
+}
+
+TEST(PotentialFlow3d, ProlateSpheroidsMatchLamb) {
+    for (double ratio : {5.0, 10.0}) {
+        const double b = 0.1, a = ratio * b;
+        const TriangleMesh mesh = mesh_of(meshes::prolate_spheroid(a, b, 96, 160));
+        const PotentialFlow3d flow(mesh, {}, kRho, 3000);
+        const Matrix6d &m = flow.added_mass();
+        const double mass = kRho * 4.0 / 3.0 * std::numbers::pi * a * b * b;
+        const double inertia = mass * (a * a + b * b) / 5.0;
+        const Lamb k = lamb(a, b);
+        EXPECT_NEAR(m(0, 0) / mass / k.k1, 1.0, 0.03) << ratio;
+        EXPECT_NEAR(m(1, 1) / mass / k.k2, 1.0, 0.01) << ratio;
+        EXPECT_NEAR(m(2, 2) / mass / k.k2, 1.0, 0.01) << ratio;
+        EXPECT_NEAR(m(4, 4) / inertia / k.k_rot, 1.0, 0.02) << ratio;
+        EXPECT_NEAR(m(5, 5) / inertia / k.k_rot, 1.0, 0.02) << ratio;
+    }
+}
