@@ -1,0 +1,163 @@
+// The corrected strip theory against the 3-D BEM of ../shared/bem
+// (Capytaine, README there): the goals of issue 13, held on its three cases.
+// Loads: surge, sway and heave within 3 % and 2° wherever the BEM's load is
+// not negligible; pitch and yaw with a median within 3 %, and within 10 %
+// and 4° wherever the moment is at least a fifth of its largest for that
+// body. Radiation: A22, A33, A55, A66 within 3 %; B22, B33, B55 within 25 %
+// wherever B > 1e-3 A ω. And Newman's relation with the BEM's own exciting
+// loads gives the BEM's damping.
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <fstream>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "mesh/builtin_meshes.hpp"
+#include "strip/far_field_damping.hpp"
+#include "undertow/waves/vehicle_body.hpp"
+
+using namespace undertow::waves;
+using cplx = std::complex<double>;
+
+namespace {
+
+const std::string kBem = UNDERTOW_SHARED_BEM;
+constexpr double kDeg = std::numbers::pi / 180;
+
+nlohmann::json reference() {
+    std::ifstream in(kBem + "/reference.json");
+    EXPECT_TRUE(in.good()) << kBem << "/reference.json (../shared beside the repository)";
+    return nlohmann::json::parse(in);
+}
+
+cplx z(const nlohmann::json &v) { return {v[0].get<double>(), v[1].get<double>()}; }
+
+VehicleBody body_of(const nlohmann::json &c, const StripOptions &options = {}) {
+    const std::string mesh = c["undertow_mesh"].get<std::string>();
+    Water water{c["rho"].get<double>(), c["g"].get<double>()};
+    if (mesh.rfind("builtin:", 0) == 0)
+        return build_vehicle(builtin_mesh(mesh.substr(8)), mesh, 40, FinOptions{}, water, options);
+    return build_vehicle(kBem + "/" + mesh, MeshFrame{}, 40, FinOptions{}, water, options);
+}
+
+double phase_deg(cplx a, cplx b) { return std::abs(std::arg(a / b)) / kDeg; }
+
+} // namespace
+
+class BemCase : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(BemCase, ExcitingLoadsMeetTheGoals) {
+    const nlohmann::json ref = reference();
+    const nlohmann::json &c = ref["cases"][GetParam()];
+    VehicleBody v = body_of(c);
+    const double sub = c["submergence_m"].get<double>();
+    std::array<double, 6> largest{};
+    for (const auto &p : c["points"])
+        for (int j = 0; j < 6; ++j)
+            largest[j] =
+                std::max(largest[j], std::abs(z(p["froude_krylov"][j]) + z(p["diffraction"][j])));
+    std::array<std::vector<double>, 6> ratios;
+    for (const auto &p : c["points"]) {
+        const double w = p["omega"].get<double>(), beta = p["heading_deg"].get<double>() * kDeg;
+        const TransferTerms t = v.model->transfer({w, beta, 0.0, sub});
+        for (int j : {0, 1, 2, 4, 5}) {
+            const cplx bem = z(p["froude_krylov"][j]) + z(p["diffraction"][j]);
+            const cplx ours = t.total[j];
+            const std::string where = std::string(GetParam()) + " mode " + std::to_string(j) +
+                                      " omega " + std::to_string(w) + " heading " +
+                                      std::to_string(p["heading_deg"].get<double>());
+            if (j < 3) {
+                if (std::abs(bem) < 1e-3 * largest[j]) continue;
+                EXPECT_NEAR(std::abs(ours) / std::abs(bem), 1.0, 0.03) << where;
+                EXPECT_LT(phase_deg(ours, bem), 2.0) << where;
+                continue;
+            }
+            if (std::abs(bem) < 1e-3 * largest[j]) continue;
+            ratios[j].push_back(std::abs(ours) / std::abs(bem));
+            if (std::abs(bem) >= 0.2 * largest[j]) {
+                EXPECT_NEAR(std::abs(ours) / std::abs(bem), 1.0, 0.10) << where;
+                EXPECT_LT(phase_deg(ours, bem), 4.0) << where;
+            }
+        }
+    }
+    for (int j : {4, 5}) {
+        ASSERT_FALSE(ratios[j].empty());
+        std::nth_element(ratios[j].begin(), ratios[j].begin() + ratios[j].size() / 2,
+                         ratios[j].end());
+        EXPECT_NEAR(ratios[j][ratios[j].size() / 2], 1.0, 0.03) << GetParam() << " mode " << j;
+    }
+}
+
+TEST_P(BemCase, RadiationMeetsTheGoals) {
+    const nlohmann::json ref = reference();
+    const nlohmann::json &c = ref["cases"][GetParam()];
+    VehicleBody v = body_of(c);
+    const double sub = c["submergence_m"].get<double>();
+    for (const auto &r : c["radiation"]) {
+        const double w = r["omega"].get<double>();
+        const Radiation ours = v.model->radiation({w, 0.0, 0.0, sub});
+        for (int j : {1, 2, 4, 5}) {
+            const double a = r["added_mass"][j][j].get<double>();
+            EXPECT_NEAR(ours.added_mass(j, j) / a, 1.0, 0.03)
+                << GetParam() << " A" << j + 1 << j + 1 << " omega " << w;
+        }
+        for (int j : {1, 2, 4}) {
+            const double a = r["added_mass"][j][j].get<double>();
+            const double b = r["damping"][j][j].get<double>();
+            if (!(b > 1e-3 * a * w)) continue;
+            EXPECT_NEAR(ours.damping(j, j) / b, 1.0, 0.25)
+                << GetParam() << " B" << j + 1 << j + 1 << " omega " << w;
+        }
+    }
+}
+
+// The constant of Newman's relation, checked on the BEM's own numbers: its
+// exciting loads at headings 0-180° (the bodies are symmetric port and
+// starboard, so |X(-β)| = |X(β)|) give its damping.
+TEST_P(BemCase, NewmanRelationWithTheBemsLoadsGivesTheBemsDamping) {
+    const nlohmann::json ref = reference();
+    const nlohmann::json &c = ref["cases"][GetParam()];
+    Water water{c["rho"].get<double>(), c["g"].get<double>()};
+    for (const auto &r : c["radiation"]) {
+        const double w = r["omega"].get<double>();
+        if (w > 3.0) continue; // X(β) varies too fast for five headings beyond
+        std::vector<std::array<cplx, 6>> x;
+        for (const auto &p : c["points"])
+            if (p["omega"].get<double>() == w) {
+                std::array<cplx, 6> xb{};
+                for (int j = 0; j < 6; ++j)
+                    xb[j] = z(p["froude_krylov"][j]) + z(p["diffraction"][j]);
+                x.push_back(xb);
+            }
+        ASSERT_EQ(x.size(), 5u);
+        // The circle's eight headings 0, 45, ..., 315°: |X_j(360° - β)| =
+        // |X_j(β)|, and the trapezoidal rule is spectrally accurate on a period.
+        const std::vector<std::array<cplx, 6>> circle = {x[0], x[1], x[2], x[3],
+                                                         x[4], x[3], x[2], x[1]};
+        const Matrix6d b = newman_damping(circle, water, w);
+        for (int j : {1, 2, 4}) {
+            const double bem = r["damping"][j][j].get<double>();
+            EXPECT_NEAR(b(j, j) / bem, 1.0, 0.03) << GetParam() << " B" << j + 1 << " omega " << w;
+        }
+    }
+}
+
+// The goals can be missed: strip theory alone misses them on every case
+// (its pitch added mass 13-29 % high, its damping 3-70 times the BEM's).
+TEST_P(BemCase, StripsAloneMissTheRadiationGoals) {
+    const nlohmann::json ref = reference();
+    const nlohmann::json &c = ref["cases"][GetParam()];
+    StripOptions strips;
+    strips.corrections_3d = false;
+    VehicleBody v = body_of(c, strips);
+    const auto &r = c["radiation"][0];
+    const Radiation ours =
+        v.model->radiation({r["omega"].get<double>(), 0.0, 0.0, c["submergence_m"].get<double>()});
+    EXPECT_GT(std::fabs(ours.added_mass(4, 4) / r["added_mass"][4][4].get<double>() - 1), 0.03);
+    EXPECT_GT(ours.damping(2, 2) / r["damping"][2][2].get<double>(), 1.25);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bem, BemCase, ::testing::Values("spheroid_d1", "spheroid_d3", "remus_d2"));
