@@ -17,7 +17,11 @@ print(f"slice {tri:.0f} triangles into 200 strips: {ms('BM_Slice1e5Into200'):8.2
 print(f"  assimp load of that STL          : {ms('BM_AssimpLoad1e5'):8.2f} ms  (slicing is x{ms('BM_Slice1e5Into200')/ms('BM_AssimpLoad1e5'):.2f} of it)")
 print(f"  Embree BVH build                 : {ms('BM_EmbreeBuild1e5'):8.2f} ms")
 print(f"transfer 50 omegas x 8 headings     : {ms('BM_Transfer50x8Cached'):8.2f} ms  (goal < 1000 ms)")
-print(f"  first model build (REMUS, 40 strips, panel solves): {ms('BM_FirstModelBuildRemus40Strips'):8.2f} ms")
+print(f"  model build (REMUS, 40 strips, 3-D solution cached): {ms('BM_ModelBuildRemus40StripsFlowCached'):8.2f} ms")
+strips = ms('BM_ModelBuildRemus40StripsOnly')
+for n in (2000, 3000, 4000):
+    b = runs[f"BM_FlowSolve3dRemus/{n}"]
+    print(f"3-D solve, REMUS 100, {b.get('panels', n):.0f} panels  : {ms(f'BM_FlowSolve3dRemus/{n}'):8.2f} ms  (goal < 2000 ms; x{ms(f'BM_FlowSolve3dRemus/{n}')/strips:.2f} a strips-only model build, {strips:.0f} ms)")
 reg = ms("BM_WaveEvalRegular") * 1e3; irr = ms("BM_WaveEvalIrregular256") * 1e3; base = ms("BM_CosineSum256Baseline") * 1e3
 print(f"env_wave_eval, regular wave         : {reg:8.3f} us  (goal < 1 us)")
 print(f"env_wave_eval, 256 components       : {irr:8.3f} us  (goal < 20 us; x{irr/base:.1f} a bare 256-cosine sum, {base:.3f} us)")

@@ -2,7 +2,8 @@
 // same run: slicing a loaded 1e5-triangle mesh into 200 strips (against the
 // assimp load of the same file and the Embree build), 50 frequencies x 8
 // headings of transfer functions with cached section coefficients (against
-// the first, uncached model build), and env_wave_eval through the ABI for a
+// a model build), the 3-D solve of the corrections at 2000-4000 panels
+// (against a strips-only model build), and env_wave_eval through the ABI for a
 // regular wave and a 256-component sea (against a bare sum of cosines).
 #include <benchmark/benchmark.h>
 
@@ -15,6 +16,7 @@
 #include "undertow/loader.h"
 #include "undertow/waves/mesh_check.hpp"
 #include "undertow/waves/mesh_loader.hpp"
+#include "undertow/waves/potential_flow_3d.hpp"
 #include "undertow/waves/vehicle_body.hpp"
 
 using namespace undertow::waves;
@@ -65,16 +67,40 @@ void BM_Slice1e5Into200(benchmark::State &st) {
 }
 BENCHMARK(BM_Slice1e5Into200)->Unit(benchmark::kMillisecond);
 
-VehicleBody remus() {
+VehicleBody remus(const StripOptions &options = {}) {
     FinOptions fins;
     return build_vehicle(load_mesh(std::string(UNDERTOW_MESHES) + "/remus100.stl"), "remus100", 40,
-                         fins, Water{}, StripOptions{});
+                         fins, Water{}, options);
 }
 
-void BM_FirstModelBuildRemus40Strips(benchmark::State &st) {
+// A model build after the first for the same mesh: the 3-D solution comes
+// from the process's cache.
+void BM_ModelBuildRemus40StripsFlowCached(benchmark::State &st) {
     for (auto _ : st) benchmark::DoNotOptimize(remus());
 }
-BENCHMARK(BM_FirstModelBuildRemus40Strips)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ModelBuildRemus40StripsFlowCached)->Unit(benchmark::kMillisecond);
+
+// The baseline: strip theory alone (the section panel solves).
+void BM_ModelBuildRemus40StripsOnly(benchmark::State &st) {
+    StripOptions o;
+    o.corrections_3d = false;
+    for (auto _ : st) benchmark::DoNotOptimize(remus(o));
+}
+BENCHMARK(BM_ModelBuildRemus40StripsOnly)->Unit(benchmark::kMillisecond);
+
+// The 3-D solve itself, uncached, on the REMUS 100 with fins (about 16000
+// faces) grouped into at most this many panels.
+void BM_FlowSolve3dRemus(benchmark::State &st) {
+    static const TriangleMesh mesh = load_mesh(std::string(UNDERTOW_MESHES) + "/remus100.stl");
+    size_t panels = 0;
+    for (auto _ : st) {
+        const PotentialFlow3d flow(mesh, {}, 1025.0, static_cast<size_t>(st.range(0)));
+        panels = flow.report().panels;
+        benchmark::DoNotOptimize(flow.added_mass());
+    }
+    st.counters["panels"] = static_cast<double>(panels);
+}
+BENCHMARK(BM_FlowSolve3dRemus)->Arg(2000)->Arg(3000)->Arg(4000)->Unit(benchmark::kMillisecond);
 
 void BM_Transfer50x8Cached(benchmark::State &st) {
     static VehicleBody v = remus();
