@@ -9,6 +9,7 @@
 #include "bodies.hpp"
 #include "undertow/waves/mesh_loader.hpp"
 #include "undertow/waves/potential_flow_3d.hpp"
+#include "undertow/waves/vehicle_body.hpp"
 
 using namespace undertow::waves;
 namespace meshes = undertow::meshes;
@@ -69,4 +70,34 @@ TEST(PotentialFlow3d, ProlateSpheroidsMatchLamb) {
         EXPECT_NEAR(m(4, 4) / inertia / k.k_rot, 1.0, 0.02) << ratio;
         EXPECT_NEAR(m(5, 5) / inertia / k.k_rot, 1.0, 0.02) << ratio;
     }
+}
+
+// On a body slender enough for its ends not to matter, the corrections
+// change little: the corrected model reduces to strips (Lamb's k2 of an L/D
+// 20 spheroid is 0.9946). And at zero speed no speed term is left: the fins
+// carry no load and the radiation is the 3-D solution's own.
+TEST(Corrections, ReduceToStripsOnASlenderBodyAndLeaveNoSpeedTermAtRest) {
+    const TriangleMesh mesh = mesh_of(meshes::prolate_spheroid(2.0, 0.1, 64, 240));
+    StripOptions strips;
+    strips.corrections_3d = false;
+    FinOptions fins;
+    fins.extra.push_back(Fin{{-1.5, 0, 0}, {0, 0, 1}, 0.01, 3.0});
+    VehicleBody corrected = build_vehicle(mesh, "spheroid L/D 20", 80, fins, Water{}, {});
+    VehicleBody strip = build_vehicle(mesh, "spheroid L/D 20", 80, fins, Water{}, strips);
+    const WaveCondition rest{1.0, std::numbers::pi / 2, 0.0, 3.0};
+    const TransferTerms c = corrected.model->transfer(rest), s = strip.model->transfer(rest);
+    for (int j : {1, 2}) {
+        EXPECT_NEAR(std::abs(c.total[j]) / std::abs(s.total[j]), 1.0, 0.015) << j;
+        EXPECT_EQ(c.fins[j], std::complex<double>(0.0));
+    }
+    const Radiation r = corrected.model->radiation(rest);
+    EXPECT_EQ(r.added_mass, corrected.model->added_mass_infinite());
+    // 0.978 measured: the 3-D added mass of this long body at 3000 panels is
+    // low by about 2 % against Lamb's 0.9946 (panels about a third of the
+    // radius wide), within the 3 % goal of issue 13.
+    EXPECT_NEAR(r.added_mass(2, 2) / strip.model->radiation(rest).added_mass(2, 2), 1.0, 0.03);
+    // Moving, the speed terms are there, from the sections.
+    const WaveCondition moving{1.0, std::numbers::pi / 2, 1.5, 3.0};
+    EXPECT_NE(corrected.model->radiation(moving).added_mass, r.added_mass);
+    EXPECT_GT(std::abs(corrected.model->transfer(moving).fins[2]), 0.0);
 }
