@@ -13,6 +13,9 @@ if(UNDERTOW_BUILD_FIGURES)
   target_link_libraries(render_test PRIVATE undertow_render)
   add_test(NAME figures_vortex_tool
            COMMAND undertow_figures vortex --quiet --json --force --out ${CMAKE_BINARY_DIR}/test-figures)
+  add_test(NAME figures_bem_tool
+           COMMAND undertow_figures bem --quiet --json --force --bem-dir ${PROJECT_SOURCE_DIR}/../shared/bem
+                   --out ${CMAKE_BINARY_DIR}/test-figures)
   add_test(NAME figures_currents_tool
            COMMAND undertow_figures currents --quiet --json --force --data-dir ${PROJECT_SOURCE_DIR}/../shared/data
                    --out ${CMAKE_BINARY_DIR}/test-figures)

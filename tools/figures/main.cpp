@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bem_figures.hpp"
 #include "currents_figures.hpp"
 #include "output/output_files.hpp"
 #include "undertow/sdk/error.hpp"
@@ -17,6 +18,7 @@ namespace {
 const char *kUsage =
     R"(usage: undertow-figures vortex   [--config FILE] [--out DIR] [--force] [--json] [--quiet]
        undertow-figures currents [--data-dir DIR] [--out DIR] [--force] [--json] [--quiet]
+       undertow-figures bem      [--bem-dir DIR] [--out DIR] [--force] [--json] [--quiet]
 
 Draws the vortex field's figures as PNG files (OSMesa, offscreen):
   vortex_field_surface.png        speed, arrows and vortex centres at z = 0
@@ -26,6 +28,10 @@ Draws the vortex field's figures as PNG files (OSMesa, offscreen):
 Draws the data-driven currents' figures (files from --data-dir):
   currents_rtofs_vs_vortex.png    RTOFS surface field beside the calibrated vortex field
   currents_tide_vs_station.png    harmonic tide fitted to NOAA s08010 against later data
+Draws the wave loads against the 3-D BEM (reference.json in --bem-dir):
+  waves_against_bem_remus_d2.png  ratio and phase error of heave, sway, pitch
+  waves_against_bem_spheroid_d1.png  and yaw against omega per heading, with
+                                  the 3-D corrections and with strips alone
 
 Options:
   --config FILE   vortex plugin configuration (JSON or SDF); default: built-in
@@ -33,6 +39,7 @@ Options:
                   figures appear there together once all are drawn
   --force         replace figures already in the output folder
   --data-dir DIR  folder with the shared data files (default: ../shared/data)
+  --bem-dir DIR   folder with the BEM reference (default: ../shared/bem)
   --json          print what was drawn and measured as JSON on stdout
   --quiet         no progress on stderr
   -h, --help      this help
@@ -43,7 +50,8 @@ Exit status: 0 success, 1 failure, 2 bad usage.
 
 int main(int argc, char **argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
-    std::string what, config = "{}", out = "figures", data_dir = "../shared/data";
+    std::string what, config = "{}", out = "figures", data_dir = "../shared/data",
+                      bem_dir = "../shared/bem";
     bool json = false, quiet = false, force = false;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
@@ -56,8 +64,11 @@ int main(int argc, char **argv) {
             quiet = true;
         } else if (a == "--force") {
             force = true;
-        } else if ((a == "--config" || a == "--out" || a == "--data-dir") && i + 1 < args.size()) {
-            if (a == "--data-dir") {
+        } else if ((a == "--config" || a == "--out" || a == "--data-dir" || a == "--bem-dir") &&
+                   i + 1 < args.size()) {
+            if (a == "--bem-dir") {
+                bem_dir = args[++i];
+            } else if (a == "--data-dir") {
                 data_dir = args[++i];
             } else if (a == "--out") {
                 out = args[++i];
@@ -76,16 +87,17 @@ int main(int argc, char **argv) {
             return 2;
         }
     }
-    if (what != "vortex" && what != "currents") {
+    if (what != "vortex" && what != "currents" && what != "bem") {
         std::cerr << kUsage;
         return 2;
     }
     try {
         undertow::output::OutputFiles files(out, force);
         const std::string dir = files.staging();
-        nlohmann::json r = what == "vortex"
-                               ? undertow::figures::vortex_figures(config, dir, !quiet)
-                               : undertow::figures::currents_figures(data_dir, dir, !quiet);
+        nlohmann::json r = what == "vortex" ? undertow::figures::vortex_figures(config, dir, !quiet)
+                           : what == "currents"
+                               ? undertow::figures::currents_figures(data_dir, dir, !quiet)
+                               : undertow::figures::bem_figures(bem_dir, dir, !quiet);
         files.commit();
         for (auto &f : r)
             if (f.contains("file"))

@@ -165,7 +165,6 @@ PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<boo
         std::max(faces.size() / kFacesPerPanel, std::min<size_t>(faces.size(), 500));
     const std::vector<Patch> patches = group_patches(mesh, faces, std::min(wanted, max_panels));
     report_.panels = patches.size();
-    face_potential_.assign(mesh.faces.size(), Vector6d::Zero());
     if (patches.empty()) return;
 
     const Influence m = assemble(mesh, patches);
@@ -188,7 +187,6 @@ PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<boo
         out.area_normal = p.area_normal;
         out.area_moment = p.area_moment;
         out.potential = phi.row(static_cast<Eigen::Index>(i)).transpose();
-        for (int f : p.faces) face_potential_[static_cast<size_t>(f)] = out.potential;
         Vector6d normal;
         normal << p.area_normal, p.area_moment;
         // A_ij = -ρ ∫ φ_j n_i dS: the load in mode i per acceleration of mode j.

@@ -14,7 +14,8 @@ constexpr std::complex<double> I(0.0, 1.0);
 
 std::array<std::complex<double>, 6> panel_exciting_load(const std::vector<FlowPanel> &panels,
                                                         const Water &water, double omega,
-                                                        double heading, double submergence) {
+                                                        double heading, double submergence,
+                                                        bool with_froude_krylov) {
     const double k = wave_number(omega, water.depth, water.gravity);
     const RegularWave w{1.0, omega, 0.0, water.depth, 0.0, water.gravity, k};
     const double rho = water.density, g = water.gravity, amp = g * k / omega;
@@ -31,7 +32,8 @@ std::array<std::complex<double>, 6> panel_exciting_load(const std::vector<FlowPa
              I * w.S(z) * p.area_normal.z());
         for (int j = 0; j < 6; ++j) {
             const double n = j < 3 ? p.area_normal[j] : p.area_moment[j - 3];
-            x[j] += -pressure * n - I * omega * rho * p.potential[j] * vn;
+            x[j] -= I * omega * rho * p.potential[j] * vn;
+            if (with_froude_krylov) x[j] -= pressure * n;
         }
     }
     return x;

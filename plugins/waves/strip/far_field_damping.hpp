@@ -15,11 +15,15 @@
 
 namespace undertow::waves {
 
-// The exciting load (Froude-Krylov plus Haskind's diffraction) of the panels
-// in a wave of heading β, per metre of amplitude, at the panel level.
+// The exciting load of the panels in a wave of heading β, per metre of
+// amplitude: Haskind's diffraction X_j = -iωρ ∫ φ_j ∂φ_I/∂n dS (φ_j the
+// radiation potential of mode j, so the scattered potential is never
+// needed), plus the Froude-Krylov load when asked. The incident flow is
+// taken at each panel's centroid: a panel is far shorter than a wavelength.
 std::array<std::complex<double>, 6> panel_exciting_load(const std::vector<FlowPanel> &panels,
                                                         const Water &water, double omega,
-                                                        double heading, double submergence);
+                                                        double heading, double submergence,
+                                                        bool with_froude_krylov = true);
 
 // B(ω) by the relation above, with enough headings for the trapezoidal rule
 // to be exact for the band-limited X(β) of a body of this size.

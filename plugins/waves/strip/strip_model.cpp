@@ -203,27 +203,23 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
     const double cb = std::cos(heading), sb = std::sin(heading);
     const double amp = gr * k / omega;
 
-    // Whole-mesh Froude-Krylov: -∫ p n dS and -∫ p (r × n) dS. With the 3-D
-    // solution, the zero-speed diffraction by Haskind's relation,
-    // X_j = -iωρ ∫ φ_j ∂φ_I/∂n dS, φ_j the radiation potential of mode j:
-    // the scattered potential itself is never needed.
-    const bool haskind = flow_ && options_.diffraction;
-    ModeVector haskind_d{};
+    // Whole-mesh Froude-Krylov: -∫ p n dS and -∫ p (r × n) dS.
     for (size_t f = 0; f < mesh_point_.size(); ++f) {
         const Eigen::Vector3d &r = mesh_point_[f], &na = mesh_normal_area_[f];
-        const double z = in_water(r.z() - submergence);
-        const cplx e = expi(-k * (r.x() * cb + r.y() * sb));
-        const cplx p = rho * gr * w.C(z) * e;
+        const cplx p =
+            rho * gr * w.C(in_water(r.z() - submergence)) * expi(-k * (r.x() * cb + r.y() * sb));
         const Eigen::Vector3d m = r.cross(na);
         for (int j = 0; j < 3; ++j) {
             h.fk3d[j] -= p * na[j];
             h.fk3d[3 + j] -= p * m[j];
         }
-        if (!haskind) continue;
-        const Vector6d &phi = flow_->face_potential(f);
-        const cplx vn = amp * e * (w.C(z) * (cb * na.x() + sb * na.y()) + I * w.S(z) * na.z());
-        for (int j = 0; j < 6; ++j) haskind_d[j] -= I * omega * rho * phi[j] * vn;
     }
+    // With the 3-D solution, the zero-speed diffraction by Haskind's relation.
+    const bool haskind = flow_ && options_.diffraction;
+    std::array<cplx, 6> haskind_d{};
+    if (haskind)
+        haskind_d =
+            panel_exciting_load(flow_->panels(), water_, omega, heading, submergence, false);
 
     const size_t n = sections_.size();
     Coefficients co;

@@ -45,13 +45,10 @@ class PotentialFlow3d {
 
     const Matrix6d &added_mass() const { return added_mass_; } // kg, kg m, kg m²
     const std::vector<FlowPanel> &panels() const { return panels_; }
-    // The potentials of the panel that holds face f (zero for a skipped face).
-    const Vector6d &face_potential(size_t f) const { return face_potential_[f]; }
     const FlowSolveReport &report() const { return report_; }
 
   private:
     std::vector<FlowPanel> panels_;
-    std::vector<Vector6d> face_potential_;
     Matrix6d added_mass_ = Matrix6d::Zero();
     FlowSolveReport report_;
 };

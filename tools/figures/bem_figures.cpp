@@ -1,0 +1,115 @@
+#include "bem_figures.hpp"
+
+#include <cmath>
+#include <complex>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+
+#include "render/figure.hpp"
+#include "undertow/sdk/error.hpp"
+#include "undertow/sdk/regular_file.hpp"
+#include "undertow/waves/vehicle_body.hpp"
+#include "undertow/waves/waves_config.hpp"
+
+namespace undertow::figures {
+
+using namespace undertow::render;
+
+namespace {
+
+using cplx = std::complex<double>;
+constexpr double kDeg = std::numbers::pi / 180;
+const char *kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+cplx z(const nlohmann::json &v) { return {v[0].get<double>(), v[1].get<double>()}; }
+
+waves::VehicleBody body_for(const nlohmann::json &c, const std::string &bem_dir, bool corrected) {
+    Config cfg = Config::parse("{}");
+    waves::WavesSetup s = waves::read_waves_config(cfg);
+    const std::string mesh = c["undertow_mesh"].get<std::string>();
+    s.mesh = mesh.rfind("builtin:", 0) == 0 ? mesh : bem_dir + "/" + mesh;
+    s.water.density = c["rho"].get<double>();
+    s.water.gravity = c["g"].get<double>();
+    s.options.corrections_3d = corrected;
+    return waves::build_vehicle(s);
+}
+
+} // namespace
+
+nlohmann::json bem_figures(const std::string &bem_dir, const std::string &out_dir, bool progress) {
+    const nlohmann::json ref =
+        nlohmann::json::parse(read_regular_file(bem_dir + "/reference.json", "BEM reference"));
+    const std::vector<double> headings = ref["about"]["headings_deg"].get<std::vector<double>>();
+    const Color colours[5] = {kBlue, kOrange, kRed, {0.2f, 0.6f, 0.3f, 1}, {0.5f, 0.3f, 0.7f, 1}};
+    nlohmann::json out = nlohmann::json::array();
+    for (const char *name : {"remus_d2", "spheroid_d1"}) {
+        const nlohmann::json &c = ref["cases"][name];
+        if (progress) std::cerr << "undertow-figures: " << name << ": 3-D and strips-only models\n";
+        const waves::VehicleBody v3 = body_for(c, bem_dir, true), v2 = body_for(c, bem_dir, false);
+        const double sub = c["submergence_m"].get<double>();
+        Canvas canvas(1600, 1500);
+        canvas.clear(kWhite);
+        const int modes[4] = {2, 1, 4, 5};
+        double worst = 0;
+        for (int m = 0; m < 4; ++m) {
+            const int j = modes[m];
+            double largest = 0;
+            for (const auto &p : c["points"])
+                largest =
+                    std::max(largest, std::abs(z(p["froude_krylov"][j]) + z(p["diffraction"][j])));
+            const double top = 60 + 360 * m;
+            Axes ratio(canvas, 110, top, 760, top + 270, 0, 6.5, 0.8, 1.2);
+            Axes phase(canvas, 900, top, 1550, top + 270, 0, 6.5, -12, 12);
+            for (size_t h = 0; h < headings.size(); ++h) {
+                std::vector<double> w, r3, p3, r2, p2;
+                for (const auto &p : c["points"]) {
+                    if (p["heading_deg"].get<double>() != headings[h]) continue;
+                    const cplx bem = z(p["froude_krylov"][j]) + z(p["diffraction"][j]);
+                    // Loads under a thousandth of the largest are zero by
+                    // symmetry (sway in head seas): no ratio to draw.
+                    if (std::abs(bem) < 1e-3 * largest) continue;
+                    const double om = p["omega"].get<double>();
+                    const waves::WaveCondition cond{om, headings[h] * kDeg, 0.0, sub};
+                    const cplx a = v3.model->transfer(cond).total[j];
+                    const cplx b = v2.model->transfer(cond).total[j];
+                    w.push_back(om);
+                    r3.push_back(std::abs(a) / std::abs(bem));
+                    p3.push_back(std::arg(a / bem) / kDeg);
+                    r2.push_back(std::abs(b) / std::abs(bem));
+                    p2.push_back(std::arg(b / bem) / kDeg);
+                    if (std::abs(bem) >= 0.2 * largest)
+                        worst = std::max(worst, std::fabs(r3.back() - 1));
+                }
+                ratio.line(w, r3, colours[h], 2.0f);
+                ratio.crosses(w, r2, colours[h], 5.0);
+                phase.line(w, p3, colours[h], 2.0f);
+                phase.crosses(w, p2, colours[h], 5.0);
+            }
+            ratio.frame("wave frequency omega [rad/s]",
+                        std::string("|Undertow| / |BEM|, ") + kModes[j],
+                        std::string(name) + ": total " + kModes[j] + " load");
+            phase.frame("wave frequency omega [rad/s]",
+                        std::string("phase error [deg], ") + kModes[j],
+                        std::string(name) + ": total " + kModes[j] + " phase, Undertow - BEM");
+            if (m == 0) {
+                std::vector<std::pair<std::string, Color>> legend;
+                for (size_t h = 0; h < headings.size(); ++h)
+                    legend.push_back(
+                        {"heading " + std::to_string(static_cast<int>(headings[h])) + " deg",
+                         colours[h]});
+                ratio.legend(legend);
+            }
+        }
+        canvas.text(110, 1475,
+                    "lines: strip theory with the 3-D corrections (default); crosses: strip theory "
+                    "alone (corrections none). Values off the plot are clipped.",
+                    14, kGrey);
+        const std::string file = out_dir + "/waves_against_bem_" + name + ".png";
+        canvas.save_png(file);
+        out.push_back({{"file", file}, {"case", name}, {"worst_ratio_error_large_loads", worst}});
+    }
+    return out;
+}
+
+} // namespace undertow::figures
