@@ -119,6 +119,7 @@ WavesSetup read_waves_config(const Config &c) {
     s.limits.slender_ratio = v.number("slender_ratio", 3.0, 0.0, 1e3);
     s.limits.clearance_radii = v.number("clearance_radii", 2.0, 0.0, 1e3);
     s.limits.kr_max = v.number("kr_max", 0.5, 0.0, 1e3);
+    s.limits.cross_check = v.number("cross_check", 0.02, 0.0, 1.0);
     return s;
 }
 

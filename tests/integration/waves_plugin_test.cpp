@@ -212,10 +212,15 @@ TEST(WavesPlugin, SaysWhereStripTheoryStopsHolding) {
               std::string::npos);
     b = body_at(0, 0, -3, 0, 0);
     EXPECT_EQ(undertow_env_wave_eval(remus.env, 0, &b, w), ENV_OK);
+    // Short waves: the strips' diffraction (added mass times the incident
+    // flow at the section's centre) assumes k r small; the 3-D diffraction
+    // by Haskind's relation does not.
     env_wave_condition c = condition(12.0, kPi, 0, 3.0);
     double out[48];
-    EXPECT_EQ(undertow_env_wave_transfer(remus.env, &c, out), ENV_WARNING);
-    EXPECT_NE(std::string(undertow_last_error(remus.env)).find("is not small"), std::string::npos);
+    EXPECT_EQ(undertow_env_wave_transfer(remus.env, &c, out), ENV_OK);
+    Env strips(R"({"corrections": "none"})");
+    EXPECT_EQ(undertow_env_wave_transfer(strips.env, &c, out), ENV_WARNING);
+    EXPECT_NE(std::string(undertow_last_error(strips.env)).find("is not small"), std::string::npos);
 
     Env shallow(R"({"water": {"depth_m": 3.2}, "nominal": {"submergence_m": 3.0}})");
     b = body_at(0, 0, -3, 0, 0);
@@ -240,6 +245,13 @@ TEST(WavesPlugin, RealMeshesAreSlicedOrRefusedWithReasons) {
         EXPECT_LE(st, ENV_WARNING) << mesh << ": " << undertow_last_error(e.env);
         for (int i = 0; i < 48; ++i) EXPECT_TRUE(std::isfinite(out[i])) << mesh;
         EXPECT_GT(std::abs(term(out, ENV_WAVE_TERM_FROUDE_KRYLOV, 2)), 0.0) << mesh;
+        // The ECA A9's sections contradict its own mesh (issue 14): every
+        // call says so.
+        if (std::string(mesh) == "eca_a9.stl") {
+            EXPECT_EQ(st, ENV_WARNING);
+            EXPECT_NE(std::string(undertow_last_error(e.env)).find("cross-check failed"),
+                      std::string::npos);
+        }
         // The RexROV is a box: strip theory must say it does not hold.
         if (std::string(mesh) == "rexrov_no_props.stl") {
             EXPECT_EQ(st, ENV_WARNING);

@@ -14,6 +14,7 @@
 #include "strip/section_added_mass.hpp"
 #include "strip/section_free_surface.hpp"
 #include "undertow/waves/linear_wave.hpp"
+#include "undertow/waves/validity.hpp"
 #include "undertow/waves/vehicle_body.hpp"
 
 using namespace undertow::waves;
@@ -356,4 +357,36 @@ TEST(FreeSurface, StripModelUsesTheFrequencyDependentCoefficients) {
     EXPECT_NEAR(deep.added_mass(2, 2), inf.added_mass(2, 2), 0.01 * inf.added_mass(2, 2));
     const TransferTerms t = v.model->transfer({2.0, kPi / 2, 0.0, 0.3});
     for (int j = 0; j < 6; ++j) EXPECT_TRUE(std::isfinite(std::abs(t.total[j])));
+}
+
+// Issue 14: a mesh whose sections do not describe it is never used silently.
+// The ECA A9 (overlapping fin and hull shells) fails the cross-check of the
+// strips against the mesh's own integral and names the strips; meshes whose
+// sections hold pass it.
+TEST(CrossCheck, StripsAgainstTheWholeMeshWarnOnlyWhereTheyDisagree) {
+    const std::string shared = UNDERTOW_SHARED_MESHES;
+    StripOptions fk_only;
+    fk_only.diffraction = false;
+    for (const std::string name : {"lauv_body.stl", "rexrov_no_props.stl"}) {
+        VehicleBody v = build(shared + "/" + name, 40, Water{}, fk_only);
+        EXPECT_TRUE(cross_check_warnings(*v.model, ValidityLimits{}).empty()) << name;
+    }
+    VehicleBody remus = build(kMeshes + "/remus100.stl", 40, Water{}, fk_only);
+    EXPECT_TRUE(cross_check_warnings(*remus.model, ValidityLimits{}).empty());
+    VehicleBody eca = build(shared + "/eca_a9.stl", 40, Water{}, fk_only);
+    const auto w = cross_check_warnings(*eca.model, ValidityLimits{});
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(w[0].find("cross-check failed"), std::string::npos) << w[0];
+    EXPECT_NE(w[0].find("x = "), std::string::npos) << w[0];
+    // On a sound mesh each strip's area times width is the mesh's slab volume.
+    const std::vector<double> v = remus.model->strip_volumes_from_mesh();
+    double total = 0;
+    for (size_t i = 0; i < v.size(); ++i) {
+        const Section &s = remus.model->sections()[i];
+        total += v[i];
+        if (s.area > 0.5 * remus.model->sections()[v.size() / 2].area) {
+            EXPECT_NEAR(s.area * s.width / v[i], 1.0, 0.01) << i;
+        }
+    }
+    EXPECT_NEAR(total, remus.mesh_report.volume_m3, 1e-9);
 }

@@ -84,6 +84,8 @@ StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::ve
                               &c = mesh.vertices[f[2]];
         mesh_point_.push_back((a + b + c) / 3.0);
         mesh_normal_area_.push_back(0.5 * (b - a).cross(c - a));
+        mesh_x_extent_.emplace_back(std::min({a.x(), b.x(), c.x()}),
+                                    std::max({a.x(), b.x(), c.x()}));
     }
     z_min_ = mesh.min_corner().z();
     z_max_ = mesh.max_corner().z();
@@ -100,6 +102,22 @@ StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::ve
         }
     }
     flow_ = shared_potential_flow(mesh, skip, water_.density, options_.flow_panels);
+}
+
+std::vector<double> StripModel::strip_volumes_from_mesh() const {
+    std::vector<double> v(sections_.size(), 0.0);
+    for (size_t f = 0; f < mesh_point_.size(); ++f) {
+        const double dv = mesh_point_[f].z() * mesh_normal_area_[f].z();
+        const auto [lo, hi] = mesh_x_extent_[f];
+        for (size_t i = 0; i < sections_.size(); ++i) {
+            const double a = sections_[i].x - 0.5 * sections_[i].width;
+            const double b = sections_[i].x + 0.5 * sections_[i].width;
+            if (hi <= a || lo >= b) continue;
+            const double share = hi > lo ? (std::min(hi, b) - std::max(lo, a)) / (hi - lo) : 1.0;
+            v[i] += share * dv;
+        }
+    }
+    return v;
 }
 
 Matrix6d StripModel::damping_3d(double omega_e, double submergence) const {

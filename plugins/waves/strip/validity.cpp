@@ -23,10 +23,65 @@ std::vector<std::string> body_warnings(const StripModel &m, const ValidityLimits
     std::vector<std::string> w;
     const double d = equivalent_diameter(m);
     if (d > 0 && m.length() / d < l.slender_ratio)
-        w.push_back("not slender: length / equivalent diameter = " + fmt(m.length() / d) + " < " +
-                    fmt(l.slender_ratio) +
-                    "; strip theory's 2-D sections miss the 3-D flow around this body (a sphere's "
-                    "inertia coefficient is 1.5, strips give 2)");
+        w.push_back(
+            "not slender: length / equivalent diameter = " + fmt(m.length() / d) + " < " +
+            fmt(l.slender_ratio) +
+            (m.flow() ? "; the zero-speed loads are corrected in 3-D, but the forward-speed terms "
+                        "are strip theory's and the sections' Froude-Krylov sway and heave assume "
+                        "a slender body"
+                      : "; strip theory's 2-D sections miss the 3-D flow around this body (a "
+                        "sphere's inertia coefficient is 1.5, strips give 2)"));
+    for (auto &c : cross_check_warnings(m, l)) w.push_back(std::move(c));
+    return w;
+}
+
+std::vector<std::string> cross_check_warnings(const StripModel &m, const ValidityLimits &l) {
+    std::vector<std::string> w;
+    if (m.sections().empty() || !(m.length() > 0)) return w;
+    // Quartering waves six body lengths long (long enough that no phase
+    // along the body cancels the load), the body a length down: the strips'
+    // Froude-Krylov sway and heave against the mesh's own integral, which on
+    // a closed body are the same load.
+    const double k = 1.0 / m.length();
+    const double omega = std::sqrt(m.water().gravity * k * std::tanh(k * m.water().depth));
+    const TransferTerms t = m.transfer({omega, std::numbers::pi / 4, 0.0, m.length()});
+    double worst = 0;
+    int mode = 2;
+    for (int j : {1, 2}) {
+        const double ref = std::abs(t.froude_krylov_3d[j]);
+        if (!(ref > 0)) continue;
+        const double gap = std::abs(t.froude_krylov[j] - t.froude_krylov_3d[j]) / ref;
+        if (gap > worst) worst = gap, mode = j;
+    }
+    if (!(worst > l.cross_check)) return w;
+    // Where: the strips whose section area times width departs from the
+    // mesh's volume between their planes.
+    const std::vector<double> v = m.strip_volumes_from_mesh();
+    double largest = 0;
+    for (double x : v) largest = std::max(largest, std::fabs(x));
+    std::string where;
+    int named = 0, off = 0;
+    for (size_t i = 0; i < v.size(); ++i) {
+        const Section &s = m.sections()[i];
+        const double strip = s.area * s.width;
+        if (std::fabs(strip - v[i]) <= l.cross_check * std::max(std::fabs(v[i]), 0.05 * largest))
+            continue;
+        ++off;
+        if (named++ < 6)
+            where += (where.empty() ? "" : ", ") + std::string("x = ") + fmt(s.x) + " m (" +
+                     fmt(strip / (v[i] != 0 ? v[i] : 1), 3) + " x)";
+    }
+    w.push_back("cross-check failed: the strips' Froude-Krylov " +
+                std::string(mode == 1 ? "sway" : "heave") +
+                " differs from the mesh's own 3-D "
+                "integral by " +
+                fmt(100 * worst) + " % (limit " + fmt(100 * l.cross_check) +
+                " %); the loads of this mesh are not to be trusted. " +
+                (off ? std::to_string(off) +
+                           " strip(s) where the section area times the width "
+                           "departs from the mesh's volume between the planes: " +
+                           where
+                     : std::string("no strip's area departs from the mesh's volume")));
     return w;
 }
 
@@ -50,8 +105,9 @@ std::vector<std::string> condition_warnings(const StripModel &m, const ValidityL
     else if (top < l.clearance_radii * r)
         w.push_back("near the surface: the body's top is " + fmt(top) + " m below it, under " +
                     fmt(l.clearance_radii) +
-                    " section radii; the infinite-fluid section coefficients in use miss the free "
-                    "surface");
+                    (m.flow() ? " section radii; the 3-D potentials in use have no free surface"
+                              : " section radii; the infinite-fluid section coefficients in use "
+                                "miss the free surface"));
     const double h = m.water().depth;
     if (std::isfinite(h)) {
         const double bottom =
@@ -63,7 +119,8 @@ std::vector<std::string> condition_warnings(const StripModel &m, const ValidityL
             w.push_back("near the bottom: " + fmt(bottom) + " m of water under the body, under " +
                         fmt(l.clearance_radii) + " section radii");
     }
-    if (k_max * r > l.kr_max)
+    // The 3-D diffraction holds for any k r; only the strips' assumes it small.
+    if (!m.flow() && k_max * r > l.kr_max)
         w.push_back("k r = " + fmt(k_max * r) + " is not small (above " + fmt(l.kr_max) +
                     "): the section is not small against the wavelength, and diffraction as added "
                     "mass times the incident flow is an approximation");

@@ -132,6 +132,11 @@ class StripModel {
     std::pair<Eigen::Matrix2d, Eigen::Matrix2d> section_free_surface(size_t i, double omega,
                                                                      double submergence) const;
     const std::vector<Section> &sections() const { return sections_; }
+    // The mesh's own volume between each strip's planes, m³, from its faces
+    // (∫ z n_z dS: the cut planes add nothing), each face shared among the
+    // strips its x-extent spans. On a sound mesh it is the section area
+    // times the strip width.
+    std::vector<double> strip_volumes_from_mesh() const;
     const std::vector<Fin> &fins() const { return fins_; }
     const Water &water() const { return water_; }
     // The 3-D solution, or null when the corrections are off.
@@ -167,6 +172,7 @@ class StripModel {
     std::vector<Eigen::Matrix2d> added_mass_;
     // Whole-mesh quadrature: point, and outward normal times area.
     std::vector<Eigen::Vector3d> mesh_point_, mesh_normal_area_;
+    std::vector<std::pair<double, double>> mesh_x_extent_;
     std::shared_ptr<const PotentialFlow3d> flow_;
     std::vector<Fin> fins_;
     Water water_;

@@ -14,10 +14,18 @@ struct ValidityLimits {
     double slender_ratio = 3.0;   // length over equivalent diameter below this: not slender
     double clearance_radii = 2.0; // surface or bottom closer than this many section radii
     double kr_max = 0.5;          // k r above this: the section is not small
+    double cross_check = 0.02;    // strips against the whole mesh: relative gap allowed
 };
 
-// Warnings that hold for the body whatever the sea: "not slender".
+// Warnings that hold for the body whatever the sea: "not slender", and the
+// cross-check below.
 std::vector<std::string> body_warnings(const StripModel &m, const ValidityLimits &l);
+
+// The strips' Froude-Krylov sway and heave against the whole mesh's pressure
+// integral, which on a closed body give the same load: a gap over
+// `cross_check` says the sections do not describe the mesh, and names the
+// strips whose area departs from the mesh's volume between their planes.
+std::vector<std::string> cross_check_warnings(const StripModel &m, const ValidityLimits &l);
 
 // Said whenever the deep-water free-surface coefficients serve finite depth.
 std::vector<std::string> coefficient_warnings(const StripModel &m, bool deep_free_surface);
