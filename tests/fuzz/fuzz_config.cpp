@@ -10,8 +10,9 @@
 
 namespace {
 // The wave plugin builds the whole REMUS from "{}" (about a second under
-// ASan), which would leave the other plugins a tenth of the fuzzing time.
-// It gets a small body unless the input itself names the mesh or strips;
+// ASan, more with its 3-D solve), which would leave the other plugins a tenth
+// of the fuzzing time. It gets a small body without the 3-D corrections
+// unless the input itself names the mesh or strips;
 // "" means skip (text that is not a JSON object, such as SDF).
 std::string for_waves(const std::string &text) {
     if (text.find("strips") != std::string::npos || text.find("mesh") != std::string::npos)
@@ -20,6 +21,9 @@ std::string for_waves(const std::string &text) {
     if (!j.is_object()) return "";
     j["mesh"] = "builtin:cylinder";
     j["strips"] = 4;
+    // The 3-D solve (seconds under ASan) is the oracles' and the mesh
+    // fuzzers' to test; a changed density would redo it on every input.
+    if (!j.contains("corrections")) j["corrections"] = "none";
     return j.dump();
 }
 } // namespace

@@ -70,7 +70,10 @@ json waves_config(Choices &c) {
     static const long long strips[] = {2, 4, 8, 501, 1};
     static const long long frequencies[] = {1, 4, 2049, 65536};
     static const long long directions[] = {1, 3, 64};
-    json w = {{"mesh", "builtin:cylinder"}, {"strips", c.pick(strips)}};
+    static const char *corrections[] = {"none", "none", "none", "3d"};
+    json w = {{"mesh", "builtin:cylinder"},
+              {"strips", c.pick(strips)},
+              {"corrections", c.pick(corrections)}};
     if (c.flip())
         w["sea"] = {{"spectrum", "jonswap"},
                     {"significant_height_m", 1.0},
