@@ -51,3 +51,7 @@ add_test(NAME cli_outputs_never_destroy
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs_never_destroy.sh $<TARGET_FILE:undertow_cli>
           ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mesh2forces>)
 set_tests_properties(cli_outputs_never_destroy PROPERTIES TIMEOUT 600)
+
+# Issue 13: mesh2forces prints both settings and the radiation matrices.
+add_test(NAME mesh2forces_compare_and_radiation
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mesh2forces_compare.sh $<TARGET_FILE:mesh2forces>)
