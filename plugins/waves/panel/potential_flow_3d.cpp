@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <set>
 #include <thread>
 
 #include <Eigen/Dense>
@@ -147,7 +148,37 @@ GmresResult gmres(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b, double tol
     return out;
 }
 
+// Every vertex has its mirror image in y = 0, to a millionth of the mesh's
+// size (a neighbour cell is searched too, so rounding cannot split a pair).
+bool mirror_symmetric_vertices(const TriangleMesh &mesh) {
+    if (mesh.vertices.empty()) return false;
+    const double q = 1e-6 * (mesh.max_corner() - mesh.min_corner()).norm();
+    if (!(q > 0)) return false;
+    std::set<std::array<long long, 3>> at;
+    for (const auto &v : mesh.vertices)
+        at.insert({std::llround(v.x() / q), std::llround(v.y() / q), std::llround(v.z() / q)});
+    for (const auto &v : mesh.vertices) {
+        const std::array<long long, 3> k = {std::llround(v.x() / q), std::llround(-v.y() / q),
+                                            std::llround(v.z() / q)};
+        bool found = false;
+        for (long long dx = -1; dx <= 1 && !found; ++dx)
+            for (long long dy = -1; dy <= 1 && !found; ++dy)
+                for (long long dz = -1; dz <= 1 && !found; ++dz)
+                    found = at.count({k[0] + dx, k[1] + dy, k[2] + dz}) > 0;
+        if (!found) return false;
+    }
+    return true;
+}
+
 } // namespace
+
+Matrix6d PotentialFlow3d::mirror_symmetric(const Matrix6d &m) {
+    Matrix6d out = m;
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j)
+            if (kMirrorSign[i] != kMirrorSign[j]) out(i, j) = 0;
+    return out;
+}
 
 PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
                                  double density, size_t max_panels) {
@@ -195,6 +226,8 @@ PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<boo
     const double size = added_mass_.norm();
     report_.asymmetry = size > 0 ? (added_mass_ - added_mass_.transpose()).norm() / size : 0;
     added_mass_ = 0.5 * (added_mass_ + added_mass_.transpose()).eval();
+    report_.port_starboard = mirror_symmetric_vertices(mesh);
+    if (report_.port_starboard) added_mass_ = mirror_symmetric(added_mass_);
 }
 
 } // namespace undertow::waves

@@ -53,7 +53,7 @@ Matrix6d newman_damping(const std::vector<std::array<std::complex<double>, 6>> &
 }
 
 Matrix6d far_field_damping(const std::vector<FlowPanel> &panels, const Water &water, double omega,
-                           double submergence) {
+                           double submergence, bool symmetric) {
     if (panels.empty() || !(omega > 1e-9)) return Matrix6d::Zero();
     // X(β) holds harmonics up to k R in β, R the body's horizontal reach,
     // and |X|² up to 2 k R: the trapezoidal rule with more headings than
@@ -67,7 +67,22 @@ Matrix6d far_field_damping(const std::vector<FlowPanel> &panels, const Water &wa
     for (int i = 0; i < n; ++i)
         x.push_back(
             panel_exciting_load(panels, water, omega, 2 * std::numbers::pi * i / n, submergence));
-    return newman_damping(x, water, omega);
+    const Matrix6d b = newman_damping(x, water, omega);
+    return symmetric ? PotentialFlow3d::mirror_symmetric(b) : b;
+}
+
+std::array<std::complex<double>, 6> symmetric_exciting_load(const PotentialFlow3d &flow,
+                                                            const Water &water, double omega,
+                                                            double heading, double submergence,
+                                                            bool with_froude_krylov) {
+    auto x =
+        panel_exciting_load(flow.panels(), water, omega, heading, submergence, with_froude_krylov);
+    if (!flow.report().port_starboard) return x;
+    const auto m =
+        panel_exciting_load(flow.panels(), water, omega, -heading, submergence, with_froude_krylov);
+    for (int j = 0; j < 6; ++j)
+        x[j] = 0.5 * (x[j] + double(PotentialFlow3d::kMirrorSign[j]) * m[j]);
+    return x;
 }
 
 } // namespace undertow::waves

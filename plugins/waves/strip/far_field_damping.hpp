@@ -25,10 +25,18 @@ std::array<std::complex<double>, 6> panel_exciting_load(const std::vector<FlowPa
                                                         double heading, double submergence,
                                                         bool with_froude_krylov = true);
 
+// The same for the solution's panels, made symmetric port and starboard when
+// the body is (PotentialFlow3d::mirror_symmetric).
+std::array<std::complex<double>, 6> symmetric_exciting_load(const PotentialFlow3d &flow,
+                                                            const Water &water, double omega,
+                                                            double heading, double submergence,
+                                                            bool with_froude_krylov = true);
+
 // B(ω) by the relation above, with enough headings for the trapezoidal rule
-// to be exact for the band-limited X(β) of a body of this size.
+// to be exact for the band-limited X(β) of a body of this size; `symmetric`
+// drops the couplings a body symmetric port and starboard cannot have.
 Matrix6d far_field_damping(const std::vector<FlowPanel> &panels, const Water &water, double omega,
-                           double submergence);
+                           double submergence, bool symmetric = false);
 
 // The relation itself, for X given at n equally spaced headings from 0.
 Matrix6d newman_damping(const std::vector<std::array<std::complex<double>, 6>> &x,

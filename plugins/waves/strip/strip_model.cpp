@@ -127,7 +127,8 @@ Matrix6d StripModel::damping_3d(double omega_e, double submergence) const {
         std::lock_guard lock(cache_mutex_);
         if (auto it = damping_3d_cache_.find(key); it != damping_3d_cache_.end()) return it->second;
     }
-    const Matrix6d b = far_field_damping(flow_->panels(), water_, omega_e, submergence);
+    const Matrix6d b = far_field_damping(flow_->panels(), water_, omega_e, submergence,
+                                         flow_->report().port_starboard);
     std::lock_guard lock(cache_mutex_);
     if (damping_3d_cache_.size() > 4096) damping_3d_cache_.clear();
     damping_3d_cache_.emplace(key, b);
@@ -236,8 +237,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
     const bool haskind = flow_ && options_.diffraction;
     std::array<cplx, 6> haskind_d{};
     if (haskind)
-        haskind_d =
-            panel_exciting_load(flow_->panels(), water_, omega, heading, submergence, false);
+        haskind_d = symmetric_exciting_load(*flow_, water_, omega, heading, submergence, false);
 
     const size_t n = sections_.size();
     Coefficients co;

@@ -34,6 +34,9 @@ struct FlowSolveReport {
     int iterations = 0;   // GMRES iterations, summed over the six modes
     double residual = 0;  // largest relative residual of the six
     double asymmetry = 0; // |A - Aᵀ| / |A|: the discretisation's own error estimate
+    // The mesh is its own mirror image in y = 0 (every vertex has its
+    // mirror): its loads must be too, and are made so (mirror_symmetric()).
+    bool port_starboard = false;
 };
 
 class PotentialFlow3d {
@@ -46,6 +49,16 @@ class PotentialFlow3d {
     const Matrix6d &added_mass() const { return added_mass_; } // kg, kg m, kg m²
     const std::vector<FlowPanel> &panels() const { return panels_; }
     const FlowSolveReport &report() const { return report_; }
+
+    // The projection onto a body symmetric port and starboard: sway, roll and
+    // yaw (modes 1, 3, 5) change sign in the mirror, the rest do not, so a
+    // load in beta is the mean of itself and its mirror's in -beta, and a
+    // matrix loses its couplings between the two groups. The panels' own
+    // grouping is not symmetric, and without this it couples sway with pitch
+    // by its error (A25 = 0.021 kg m on the REMUS hull: 4° in its beam-sea
+    // pitch).
+    static constexpr int kMirrorSign[6] = {1, -1, 1, -1, 1, -1};
+    static Matrix6d mirror_symmetric(const Matrix6d &m);
 
   private:
     std::vector<FlowPanel> panels_;
