@@ -49,7 +49,8 @@ double phase_deg(cplx a, cplx b) { return std::abs(std::arg(a / b)) / kDeg; }
 
 class BemCase : public ::testing::TestWithParam<const char *> {};
 
-TEST_P(BemCase, ExcitingLoadsMeetTheGoals) {
+// One test per case, so that the 3-D solve is done once (seconds under ASan).
+TEST_P(BemCase, ExcitingLoadsAndRadiationMeetTheGoals) {
     const nlohmann::json ref = reference();
     const nlohmann::json &c = ref["cases"][GetParam()];
     VehicleBody v = body_of(c);
@@ -89,13 +90,8 @@ TEST_P(BemCase, ExcitingLoadsMeetTheGoals) {
                          ratios[j].end());
         EXPECT_NEAR(ratios[j][ratios[j].size() / 2], 1.0, 0.03) << GetParam() << " mode " << j;
     }
-}
 
-TEST_P(BemCase, RadiationMeetsTheGoals) {
-    const nlohmann::json ref = reference();
-    const nlohmann::json &c = ref["cases"][GetParam()];
-    VehicleBody v = body_of(c);
-    const double sub = c["submergence_m"].get<double>();
+    // Radiation.
     for (const auto &r : c["radiation"]) {
         const double w = r["omega"].get<double>();
         const Radiation ours = v.model->radiation({w, 0.0, 0.0, sub});
