@@ -23,6 +23,10 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUNDERTOW_BUILD_TESTS=ON 
 cmake --build build -j"$jobs"
 
 stage "plain: tests"
+# The waves plugin's 3-D solution, solved once per mesh for the whole suite
+# instead of once per test process (the same bits: flow_cache_gives_the_same_bits).
+flow_cache() { rm -rf "$1" && mkdir -p "$1" && export UNDERTOW_FLOW_CACHE=$PWD/$1; }
+flow_cache build/flow-cache
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 stage "asan+ubsan: build"
@@ -32,6 +36,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=
 cmake --build build-asan -j"$jobs"
 
 stage "asan+ubsan: tests"
+flow_cache build-asan/flow-cache
 # Left out here, run in the plain build: the ABI gate (it reads the plain
 # build's DWARF), and the repeats of the wave diagnosis that walk the same
 # code with other numbers (six of the seven hidden effects, the same-answer
@@ -54,5 +59,6 @@ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=
 cmake --build build-tsan -j"$jobs" --target undertow_concurrency_tests
 
 stage "tsan: tests"
+flow_cache build-tsan/flow-cache
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/tests/sanitizers/tsan.supp" \
   ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R 'Concurren' --no-tests=error

@@ -55,3 +55,7 @@ set_tests_properties(cli_outputs_never_destroy PROPERTIES TIMEOUT 600)
 # Issue 13: mesh2forces prints both settings and the radiation matrices.
 add_test(NAME mesh2forces_compare_and_radiation
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mesh2forces_compare.sh $<TARGET_FILE:mesh2forces>)
+
+# The 3-D solution's disk cache gives the bits of a solve, and survives damage.
+add_test(NAME flow_cache_gives_the_same_bits
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flow_cache.sh $<TARGET_FILE:mesh2forces>)

@@ -32,7 +32,16 @@ std::string temp_stl(const meshes::Soup &s, const std::string &name) {
     return path;
 }
 
-VehicleBody build(const std::string &path, int strips, Water water = {}, StripOptions o = {}) {
+// Strip theory alone unless a test asks for the 3-D corrections: this file
+// tests the strips (potential_flow_3d_test and bem_reference_test the rest).
+StripOptions strips_alone() {
+    StripOptions o;
+    o.corrections_3d = false;
+    return o;
+}
+
+VehicleBody build(const std::string &path, int strips, Water water = {},
+                  StripOptions o = strips_alone()) {
     // Cutting and the panel solve are what the tests time: the panel solve
     // only where a test asks for diffraction.
     FinOptions fins;

@@ -45,6 +45,10 @@ class PotentialFlow3d {
     // bounds no fluid). The mesh is body FLU, outward normals.
     PotentialFlow3d(const TriangleMesh &mesh, const std::vector<bool> &skip_face, double density,
                     size_t max_panels);
+    // A solution as it was solved before (read back from the disk cache).
+    PotentialFlow3d(std::vector<FlowPanel> panels, const Matrix6d &added_mass,
+                    const FlowSolveReport &report)
+        : panels_(std::move(panels)), added_mass_(added_mass), report_(report) {}
 
     const Matrix6d &added_mass() const { return added_mass_; } // kg, kg m, kg m²
     const std::vector<FlowPanel> &panels() const { return panels_; }
@@ -74,6 +78,11 @@ namespace undertow::waves {
 // per process: models built again for the same mesh (a sweep, undertow
 // diagnose's instances, a host's reconfiguration) share it. The latest eight
 // are kept. Thread-safe; the same inputs give the same bits whoever solved them.
+// With the environment variable UNDERTOW_FLOW_CACHE naming a folder, solutions
+// are also kept there, one file per input, and read back by later processes
+// (an ensemble's workers, a test suite): the same bits again. A file that is
+// not exactly what was written (truncated, another version, another mesh
+// behind a colliding name) is ignored and the body solved.
 std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh &mesh,
                                                              const std::vector<bool> &skip_face,
                                                              double density, size_t max_panels);
