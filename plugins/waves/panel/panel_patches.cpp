@@ -16,8 +16,7 @@ struct FaceGeometry {
 
 class Grouper {
   public:
-    Grouper(const TriangleMesh &mesh, std::vector<FaceGeometry> geometry)
-        : mesh_(mesh), geo_(std::move(geometry)) {}
+    explicit Grouper(std::vector<FaceGeometry> geometry) : geo_(std::move(geometry)) {}
 
     void split(std::vector<int>::iterator begin, std::vector<int>::iterator end, size_t parts,
                std::vector<Patch> &out) const {
@@ -30,7 +29,7 @@ class Grouper {
         lo.fill(std::numeric_limits<double>::infinity());
         hi.fill(-std::numeric_limits<double>::infinity());
         for (auto it = begin; it != end; ++it) {
-            const auto k = key(*it, 1.0);
+            const auto k = key(*it);
             for (int d = 0; d < 6; ++d) {
                 lo[d] = std::min(lo[d], k[d]);
                 hi[d] = std::max(hi[d], k[d]);
@@ -49,7 +48,7 @@ class Grouper {
         const size_t left_parts = parts / 2;
         const size_t left = std::clamp<size_t>(n * left_parts / parts, 1, n - 1);
         std::nth_element(begin, begin + static_cast<long>(left), end, [&](int a, int b) {
-            const double ka = key(a, 1.0)[axis], kb = key(b, 1.0)[axis];
+            const double ka = key(a)[axis], kb = key(b)[axis];
             return ka < kb || (ka == kb && a < b);
         });
         split(begin, begin + static_cast<long>(left), left_parts, out);
@@ -57,14 +56,11 @@ class Grouper {
     }
 
   private:
-    std::array<double, 6> key(int f, double normal_scale) const {
-        const FaceGeometry &g = geo_[f];
-        return {g.centroid.x(),
-                g.centroid.y(),
-                g.centroid.z(),
-                normal_scale * g.normal.x(),
-                normal_scale * g.normal.y(),
-                normal_scale * g.normal.z()};
+    // Position and orientation; split() weighs the orientation by the group's size.
+    std::array<double, 6> key(int f) const {
+        const FaceGeometry &g = geo_[static_cast<size_t>(f)];
+        return {g.centroid.x(), g.centroid.y(), g.centroid.z(),
+                g.normal.x(),   g.normal.y(),   g.normal.z()};
     }
 
     Patch make_patch(std::vector<int>::iterator begin, std::vector<int>::iterator end) const {
@@ -99,7 +95,6 @@ class Grouper {
         return p;
     }
 
-    const TriangleMesh &mesh_;
     std::vector<FaceGeometry> geo_;
 };
 
@@ -125,7 +120,7 @@ std::vector<Patch> group_patches(const TriangleMesh &mesh, const std::vector<int
     if (order.empty() || max_patches == 0) return out;
     const size_t parts = std::min(order.size(), max_patches);
     out.reserve(parts);
-    Grouper(mesh, std::move(geo)).split(order.begin(), order.end(), parts, out);
+    Grouper(std::move(geo)).split(order.begin(), order.end(), parts, out);
     return out;
 }
 
