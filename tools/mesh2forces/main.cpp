@@ -387,6 +387,13 @@ int run(const Args &a) {
             j["modes"] = modes_json(results[0].second, a.amplitude);
         }
         j["corrections"] = this_setting;
+        if (const PotentialFlow3d *f = v.model->flow())
+            j["flow_3d"] = {{"panels", f->report().panels},
+                            {"faces", f->report().faces},
+                            {"faces_inside_the_solid", f->report().faces_inside},
+                            {"iterations", f->report().iterations},
+                            {"relative_residual", f->report().residual},
+                            {"port_starboard_symmetric", f->report().port_starboard}};
         if (other) {
             nlohmann::json cmp = nlohmann::json::array();
             for (auto &r : compared)

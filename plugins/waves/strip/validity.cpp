@@ -32,6 +32,14 @@ std::vector<std::string> body_warnings(const StripModel &m, const ValidityLimits
                       : "; strip theory's 2-D sections miss the 3-D flow around this body (a "
                         "sphere's inertia coefficient is 1.5, strips give 2)"));
     for (auto &c : cross_check_warnings(m, l)) w.push_back(std::move(c));
+    // GMRES stops at 400 iterations: a solve that got there unconverged
+    // (panels of a sliver or a sheet) must not pass unsaid.
+    if (m.flow() && !(m.flow()->report().residual < 1e-6))
+        w.push_back("the 3-D solution did not converge: relative residual " +
+                    fmt(m.flow()->report().residual) + " after " +
+                    std::to_string(m.flow()->report().iterations) +
+                    " iterations; its diffraction, added mass and damping are not to be trusted "
+                    "(\"corrections\": \"none\" gives strips alone)");
     return w;
 }
 
