@@ -70,10 +70,10 @@ json waves_config(Choices &c) {
     static const long long strips[] = {2, 4, 8, 501, 1};
     static const long long frequencies[] = {1, 4, 2049, 65536};
     static const long long directions[] = {1, 3, 64};
-    static const char *corrections[] = {"none", "none", "none", "3d"};
-    json w = {{"mesh", "builtin:cylinder"},
-              {"strips", c.pick(strips)},
-              {"corrections", c.pick(corrections)}};
+    // Without the 3-D solve: its first run on a mesh takes over the 20 s
+    // per-input limit under the fuzzer's instrumentation (found in CI); the
+    // oracles and the mesh fuzzers test it.
+    json w = {{"mesh", "builtin:cylinder"}, {"strips", c.pick(strips)}, {"corrections", "none"}};
     if (c.flip())
         w["sea"] = {{"spectrum", "jonswap"},
                     {"significant_height_m", 1.0},
