@@ -11,7 +11,8 @@ add_library(undertow_plugin_sdk STATIC
   src/sdf_config.cpp
   src/logger.cpp
   src/limits.cpp
-  src/regular_file.cpp)
+  src/regular_file.cpp
+  src/netcdf_header_check.cpp)
 target_include_directories(undertow_plugin_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                      $<INSTALL_INTERFACE:include>)
 target_link_libraries(undertow_plugin_sdk PUBLIC undertow_headers nlohmann_json::nlohmann_json

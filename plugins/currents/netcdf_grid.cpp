@@ -8,9 +8,9 @@
 #include <mutex>
 #include <vector>
 
-#include "netcdf_header_check.hpp"
 #include "undertow/currents/time_utc.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/netcdf_header_check.hpp"
 #include "undertow/sdk/regular_file.hpp"
 
 namespace undertow::currents {

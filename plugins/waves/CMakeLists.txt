@@ -1,21 +1,26 @@
 find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
 
-# Wave physics, vehicle meshes and strip theory, free of the ABI, in three
+# Wave physics, vehicle meshes and strip theory, free of the ABI, in
 # layers: mesh/ (loading, checking, the Embree solid, slicing), strip/ (the
 # section problems and the strip sums), sea/ (waves, sea states, the
-# time-domain tables, calibration). The plugin, mesh2forces and the tests build on it.
+# time-domain tables, calibration), and database/ (a BEM code's tables as
+# the same kind of model). The plugin, mesh2forces and the tests build on it.
 add_library(undertow_waves_model STATIC
   mesh/triangle_mesh.cpp mesh/mesh_loader.cpp mesh/mesh_check.cpp mesh/embree_solid.cpp
   mesh/section_slicer.cpp mesh/builtin_meshes.cpp
   panel/source_triangle.cpp panel/panel_patches.cpp panel/potential_flow_3d.cpp panel/flow_cache.cpp
   strip/section_added_mass.cpp strip/section_free_surface.cpp strip/exponential_integral.cpp
   strip/strip_model.cpp strip/far_field_damping.cpp strip/fin_placement.cpp strip/vehicle_body.cpp strip/validity.cpp
-  sea/linear_wave.cpp sea/sea_state.cpp sea/calibration.cpp sea/wave_load_table.cpp
+  database/hydro_database.cpp database/capytaine_reader.cpp database/wamit_reader.cpp
+  database/monotone_cubic.cpp database/cubic_spline.cpp database/database_model.cpp
+  sea/linear_wave.cpp sea/sea_state.cpp sea/calibration.cpp sea/wave_load_table.cpp sea/radiation_kernel.cpp
   waves_config.cpp)
 undertow_model_interface(waves)
 target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk Threads::Threads
-                      PRIVATE assimp::assimp embree undertow_mesh_bodies)
+                      PRIVATE assimp::assimp embree undertow_mesh_bodies PkgConfig::NETCDF)
 
 undertow_add_plugin(waves plugin.cpp)
 target_link_libraries(undertow_waves PRIVATE undertow_waves_model)

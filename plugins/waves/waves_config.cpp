@@ -19,6 +19,21 @@ WavesSetup read_waves_config(const Config &c) {
     const std::string dir = c.text("data_dir", "");
     if (s.mesh.rfind("builtin:", 0) != 0 && !s.mesh.empty() && s.mesh[0] != '/' && !dir.empty())
         s.mesh = dir + "/" + s.mesh;
+    s.use_database = c.choice("model", "strips", {"strips", "database"}) == "database";
+    const Config db = c.child("database");
+    if (s.use_database) {
+        s.database.format = db.choice("format", "capytaine", {"capytaine", "wamit"});
+        s.database.path = db.text("path", "");
+        if (s.database.path.empty())
+            throw Error(ENV_ERROR, db.path_of("path") + ": the database file is needed");
+        if (s.database.path[0] != '/' && !dir.empty())
+            s.database.path = dir + "/" + s.database.path;
+        s.database.ulen = db.number("ulen_m", 1.0, 1e-6, 1e6);
+        s.database.motion_first = db.choice("wamit_indices", "force_motion",
+                                            {"force_motion", "motion_force"}) == "motion_force";
+    } else if (c.has("database"))
+        throw Error(ENV_ERROR,
+                    db.path_of("format") + ": a database block needs \"model\": \"database\"");
     const Config f = c.child("mesh_frame");
     s.frame.unit_scale = f.number("unit_scale", 1.0, 1e-9, 1e9);
     s.frame.forward_axis = f.choice("forward_axis", "+x", {"+x", "-x", "+y", "-y", "+z", "-z"});
@@ -31,6 +46,7 @@ WavesSetup read_waves_config(const Config &c) {
     s.options.max_panels = static_cast<size_t>(c.integer("max_panels", 256, 16, 4096));
 
     const Config w = c.child("water");
+    s.water_given = w.has("density_kg_m3") || w.has("gravity_m_s2") || w.has("depth_m");
     s.water.density = w.number("density_kg_m3", 1025.0, 1.0, 1e5);
     s.water.gravity = w.number("gravity_m_s2", 9.81, 0.1, 100.0);
     if (w.has("depth_m")) s.water.depth = w.number("depth_m", 0.0, 0.01, 1e5);
@@ -102,6 +118,7 @@ WavesSetup read_waves_config(const Config &c) {
     }
 
     const Config nom = c.child("nominal");
+    s.submergence_given = nom.has("submergence_m");
     s.submergence = nom.number("submergence_m", 2.0, 1e-3, 1e5);
     s.speed = nom.number("speed_m_s", 0.0, -100.0, 100.0);
 
@@ -128,6 +145,37 @@ VehicleBody build_vehicle(const WavesSetup &s) {
         return build_vehicle(builtin_mesh(s.mesh.substr(8)), s.mesh, s.strips, s.fins, s.water,
                              s.options);
     return build_vehicle(s.mesh, s.frame, s.strips, s.fins, s.water, s.options);
+}
+
+HydroDatabase load_database(WavesSetup &s) {
+    const DatabaseSpec &d = s.database;
+    if (d.format == "wamit") {
+        WamitSettings w;
+        w.ulen = d.ulen;
+        w.water = s.water;
+        w.submergence = s.submergence;
+        w.motion_first = d.motion_first;
+        return read_wamit(d.path, w);
+    }
+    HydroDatabase db = read_capytaine(d.path);
+    if (s.water_given) {
+        auto differ = [](double a, double b) {
+            return std::isinf(a) != std::isinf(b) ||
+                   (!std::isinf(a) && std::fabs(a - b) > 1e-9 * std::fabs(b));
+        };
+        if (differ(s.water.density, db.water.density) ||
+            differ(s.water.gravity, db.water.gravity) || differ(s.water.depth, db.water.depth))
+            throw Error(ENV_ERROR,
+                        "water: the configuration's water (" + std::to_string(s.water.density) +
+                            " kg/m3, " + std::to_string(s.water.gravity) + " m/s2, depth " +
+                            std::to_string(s.water.depth) + " m) is not the database's (" +
+                            std::to_string(db.water.density) + ", " +
+                            std::to_string(db.water.gravity) + ", " +
+                            std::to_string(db.water.depth) + ") in " + db.source);
+    }
+    s.water = db.water;
+    if (!s.submergence_given) s.submergence = db.submergence;
+    return db;
 }
 
 } // namespace undertow::waves

@@ -59,3 +59,8 @@ add_test(NAME mesh2forces_compare_and_radiation
 # The 3-D solution's disk cache gives the bits of a solve, and survives damage.
 add_test(NAME flow_cache_gives_the_same_bits
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flow_cache.sh $<TARGET_FILE:mesh2forces>)
+
+undertow_add_gtest(waves_database_test waves_database_test.cpp)
+target_link_libraries(waves_database_test PRIVATE undertow)
+target_compile_definitions(waves_database_test PRIVATE UNDERTOW_SHARED_BEM="${PROJECT_SOURCE_DIR}/../shared/bem")
+add_dependencies(waves_database_test undertow_waves)

@@ -47,3 +47,7 @@ target_link_libraries(potential_flow_3d_test PRIVATE undertow_waves_model undert
 undertow_add_gtest(bem_reference_test bem_reference_test.cpp)
 target_link_libraries(bem_reference_test PRIVATE undertow_waves_internals nlohmann_json::nlohmann_json)
 target_compile_definitions(bem_reference_test PRIVATE UNDERTOW_SHARED_BEM="${PROJECT_SOURCE_DIR}/../shared/bem")
+
+undertow_add_gtest(hydro_database_test hydro_database_test.cpp)
+target_link_libraries(hydro_database_test PRIVATE undertow_waves_internals nlohmann_json::nlohmann_json)
+target_compile_definitions(hydro_database_test PRIVATE UNDERTOW_SHARED_BEM="${PROJECT_SOURCE_DIR}/../shared/bem")

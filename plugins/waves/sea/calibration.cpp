@@ -23,8 +23,7 @@ WaveCondition water_frame(const Water &water, const Calibration &cal, WaveCondit
     return c;
 }
 
-TransferTerms calibrated_transfer(const StripModel &model, const Calibration &cal,
-                                  WaveCondition c) {
+TransferTerms calibrated_transfer(const WaveModel &model, const Calibration &cal, WaveCondition c) {
     TransferTerms t = model.transfer(water_frame(model.water(), cal, c));
     if (cal.sensor_delay != 0 || cal.amplitude_scale != 1) {
         const cplx f = reported_load_factor(cal, t.omega_e);

@@ -23,19 +23,14 @@ double WaveLoadTable::S(const Component &c, double z) const {
     return std::sinh(c.k * (z + depth_)) / std::cosh(c.k * depth_);
 }
 
-WaveLoadTable::WaveLoadTable(const StripModel &model, std::vector<WaveComponent> sea,
+WaveLoadTable::WaveLoadTable(const WaveModel &model, std::vector<WaveComponent> sea,
                              double submergence, double nominal_speed, const Calibration &cal,
                              const std::function<void(size_t, size_t)> &progress)
     : sea_(calibrated_sea(std::move(sea), cal)), depth_(model.water().depth),
       g_(model.water().gravity), z0_(-submergence), delay_(cal.sensor_delay) {
-    // The transfer is a smooth periodic function of the heading whose
-    // harmonics stop near k R (R the body's reach from its origin): it is
-    // computed at 2M+1 headings and interpolated trigonometrically onto the
-    // table, exactly for harmonics up to M.
-    double reach = 0;
-    for (const auto &s : model.sections())
-        reach = std::max(reach, std::hypot(std::fabs(s.x) + s.max_radius, s.centroid.norm()));
-    for (const auto &f : model.fins()) reach = std::max(reach, f.position.norm());
+    // The transfer is a smooth periodic function of the heading with M
+    // harmonics: it is computed at 2M+1 headings and interpolated
+    // trigonometrically onto the table, exactly for harmonics up to M.
     std::vector<cplx> basis;
     for (size_t n = 0; n < sea_.size(); ++n) {
         const WaveComponent &w = sea_[n];
@@ -50,7 +45,7 @@ WaveLoadTable::WaveLoadTable(const StripModel &model, std::vector<WaveComponent>
         c.sind = std::sin(w.direction);
         c.c0 = C(c, z0_);
         c.s0 = S(c, z0_);
-        const int M = std::min(static_cast<int>(std::ceil(c.k * reach)) + 6, (kHeadings - 1) / 2);
+        const int M = std::min(model.heading_harmonics(c.k), (kHeadings - 1) / 2);
         const int nb = 2 * M + 1;
         std::vector<std::array<cplx, 18>> samples(nb);
         for (int m = 0; m < nb; ++m) {

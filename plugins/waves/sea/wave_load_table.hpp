@@ -1,4 +1,4 @@
-// The time-domain wave load: the strip model's transfer functions for every
+// The time-domain wave load: the wave model's transfer functions for every
 // component of a sea, tabulated over the relative heading once, then summed
 // at each call for the body's position, yaw, depth and speed. This is what
 // makes env_wave_eval cheap enough to call every physics step.
@@ -13,7 +13,7 @@
 
 #include "undertow/waves/calibration.hpp"
 #include "undertow/waves/sea_state.hpp"
-#include "undertow/waves/strip_model.hpp"
+#include "undertow/waves/wave_model.hpp"
 
 namespace undertow::waves {
 
@@ -25,7 +25,7 @@ class WaveLoadTable {
     // damping is taken at that speed's encounter frequency) for the sea as
     // the calibration says it is. progress(done, total) is called after each
     // component.
-    WaveLoadTable(const StripModel &model, std::vector<WaveComponent> sea, double submergence,
+    WaveLoadTable(const WaveModel &model, std::vector<WaveComponent> sea, double submergence,
                   double nominal_speed, const Calibration &calibration = {},
                   const std::function<void(size_t, size_t)> &progress = nullptr);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "sea/radiation_kernel.hpp"
 #include "strip/far_field_damping.hpp"
 #include "strip/section_added_mass.hpp"
 #include "strip/section_free_surface.hpp"
@@ -365,8 +366,8 @@ TransferTerms StripModel::transfer(const WaveCondition &c) const {
     return t;
 }
 
-StripModel::SpeedSplit StripModel::speed_split(double omega, double heading, double submergence,
-                                               double nominal_speed) const {
+WaveModel::SpeedSplit StripModel::speed_split(double omega, double heading, double submergence,
+                                              double nominal_speed) const {
     const double k = wave_number(omega, water_.depth, water_.gravity);
     const double we = std::fabs(encounter_frequency(omega, k, nominal_speed, heading));
     const HullTerms h = hull_terms(k, omega, heading, submergence, we, false);
@@ -477,42 +478,15 @@ std::vector<Matrix6d> StripModel::impulse_response(double submergence, double dt
         const double t = static_cast<double>(j - j0) / static_cast<double>(j1 - j0);
         b[j] = (1 - t) * b[j0] + t * b[j1];
     }
-    // Only the entries some B(ω) holds (a body symmetric port and starboard
-    // couples surge, heave and pitch apart from sway, roll and yaw: 10 of
-    // 36), and cos(ω t_i) by rotating a phasor from an exact value at the
-    // start of each block of times instead of a cosine per term (n = 10^6
-    // took 80 s). The rotation's rounding grows with the block's length,
-    // 1024 steps: near 1e-14 of the largest term.
-    std::vector<int> live;
-    for (int e = 0; e < 36; ++e)
-        for (size_t j = 1; j <= m; ++j)
-            if (b[j].data()[e] != 0.0) {
-                live.push_back(e);
-                break;
-            }
-    std::vector<Matrix6d> k(n, Matrix6d::Zero());
-    constexpr size_t kBlock = 1024;
-    for (size_t i0 = 0; i0 < n; i0 += kBlock) {
-        const size_t i1 = std::min(n, i0 + kBlock);
-        for (size_t j = 1; j <= m; ++j) {
-            const double wgt = (j == m ? 0.5 : 1.0) * dw;
-            const double w = static_cast<double>(j) * dw;
-            const double turn_c = std::cos(w * dt), turn_s = std::sin(w * dt);
-            double c = std::cos(w * static_cast<double>(i0) * dt),
-                   sn = std::sin(w * static_cast<double>(i0) * dt);
-            const double *bj = b[j].data();
-            for (size_t i = i0; i < i1; ++i) {
-                double *ki = k[i].data();
-                const double f = wgt * c;
-                for (int e : live) ki[e] += bj[e] * f;
-                const double c_next = c * turn_c - sn * turn_s;
-                sn = c * turn_s + sn * turn_c;
-                c = c_next;
-            }
-        }
-    }
-    for (auto &ki : k) ki *= 2.0 / std::numbers::pi;
-    return k;
+    return radiation_kernel(b, dw, dt, n);
+}
+
+int StripModel::heading_harmonics(double k) const {
+    double reach = 0;
+    for (const auto &s : sections_)
+        reach = std::max(reach, std::hypot(std::fabs(s.x) + s.max_radius, s.centroid.norm()));
+    for (const auto &f : fins_) reach = std::max(reach, f.position.norm());
+    return static_cast<int>(std::ceil(k * reach)) + 6;
 }
 
 } // namespace undertow::waves

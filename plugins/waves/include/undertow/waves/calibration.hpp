@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "undertow/waves/sea_state.hpp"
-#include "undertow/waves/strip_model.hpp"
+#include "undertow/waves/wave_model.hpp"
 
 namespace undertow::waves {
 
@@ -37,7 +37,7 @@ std::complex<double> reported_load_factor(const Calibration &cal, double omega_e
 // sees: the model is solved in the water's frame at the intrinsic frequency,
 // the heading is turned by the offset, and every term is scaled and delayed
 // by e^{-i ω_e τ}.
-TransferTerms calibrated_transfer(const StripModel &model, const Calibration &cal, WaveCondition c);
+TransferTerms calibrated_transfer(const WaveModel &model, const Calibration &cal, WaveCondition c);
 
 // The sea as it really is: amplitudes scaled and directions turned.
 std::vector<WaveComponent> calibrated_sea(std::vector<WaveComponent> sea, const Calibration &cal);

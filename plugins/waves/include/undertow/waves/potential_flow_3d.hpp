@@ -16,11 +16,9 @@
 #include <Eigen/Core>
 
 #include "undertow/waves/triangle_mesh.hpp"
+#include "undertow/waves/wave_model.hpp"
 
 namespace undertow::waves {
-
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 struct FlowPanel {
     Eigen::Vector3d point;       // area centroid, body FLU, m

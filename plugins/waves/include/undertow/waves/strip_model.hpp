@@ -2,11 +2,7 @@
 // (Salvesen-Tuck-Faltinsen; Milgram's submerged-body form, as in the seed's
 // section 4.5), on sections cut from the body's own mesh. Every term is kept
 // apart and reported as a complex amplitude per mode, per metre of wave
-// amplitude, with the phase convention of physics.md section 1: the load is
-// Re{X e^{i ω_e t}} when the elevation at the body origin is Re{e^{i ω_e t}}.
-//
-// Modes, body FLU, about the body origin: 0 surge, 1 sway, 2 heave, 3 roll,
-// 4 pitch, 5 yaw (N and N m per m of amplitude).
+// amplitude, with the phases and modes of wave_model.hpp.
 #pragma once
 
 #include <array>
@@ -24,24 +20,9 @@
 #include "undertow/waves/potential_flow_3d.hpp"
 #include "undertow/waves/section_slicer.hpp"
 #include "undertow/waves/triangle_mesh.hpp"
+#include "undertow/waves/wave_model.hpp"
 
 namespace undertow::waves {
-
-using cplx = std::complex<double>;
-using ModeVector = std::array<cplx, 6>;
-
-struct Water {
-    double density = 1025.0;                                // kg/m³
-    double gravity = 9.81;                                  // m/s²
-    double depth = std::numeric_limits<double>::infinity(); // m; infinite: deep water
-};
-
-struct WaveCondition {
-    double omega = 1.0;       // absolute wave frequency, rad/s
-    double heading = 0.0;     // β, rad: 0 following, π/2 waves towards the body's left, π head
-    double speed = 0.0;       // U, m/s, forward along body x
-    double submergence = 1.0; // depth of the body origin below the mean surface, m
-};
 
 // A lifting surface: force ½ ρ |U| area C_Lα (n·v) along n, v the incident
 // orbital velocity at the fin's position.
@@ -50,25 +31,6 @@ struct Fin {
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, body FLU
     double area = 0;                                    // m²
     double lift_slope = 0;                              // 1/rad
-};
-
-struct TransferTerms {
-    double k = 0, omega_e = 0;
-    // Strips for sway and heave; the whole mesh for surge and roll, and with
-    // the 3-D corrections for pitch and yaw too.
-    ModeVector froude_krylov{};
-    ModeVector froude_krylov_3d{}; // incident pressure over the whole mesh, every mode
-    // Zero speed: the 3-D potentials by Haskind's relation (corrections on),
-    // or the sectional added mass and damping times the incident flow. The
-    // forward-speed part is STF's, from the sections, in both.
-    ModeVector diffraction{};
-    ModeVector fins{};
-    ModeVector total{};
-};
-
-struct Radiation {
-    Matrix6d added_mass = Matrix6d::Zero(); // kg, kg m, kg m²
-    Matrix6d damping = Matrix6d::Zero();    // kg/s, kg m/s, kg m²/s
 };
 
 struct StripOptions {
@@ -97,33 +59,28 @@ struct StripOptions {
 
 class EmbreeSolid;
 
-class StripModel {
+class StripModel final : public WaveModel {
   public:
     // `solid`, when given, finds the faces that bound no fluid (a fin's root
     // inside the hull) for the 3-D solve to leave out.
     StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::vector<Fin> fins, Water water,
                StripOptions options, const EmbreeSolid *solid = nullptr);
-    ~StripModel();
+    ~StripModel() override;
 
-    TransferTerms transfer(const WaveCondition &c) const;
-
-    // The load split by how it depends on the speed, for time-domain tables:
-    // hull(U) = hull0 + U·hull1 and fins(U) = |U|·fins1, with the sectional
-    // damping taken at the encounter frequency of `nominal_speed`.
-    struct SpeedSplit {
-        ModeVector hull0{}, hull1{}, fins1{};
-    };
+    TransferTerms transfer(const WaveCondition &c) const override;
+    // The sectional damping is taken at the encounter frequency of the
+    // nominal speed.
     SpeedSplit speed_split(double omega, double heading, double submergence,
-                           double nominal_speed) const;
+                           double nominal_speed) const override;
 
-    // Strip sums of sectional added mass and damping, with STF's forward-speed
-    // terms, at the encounter frequency of c. Surge and roll rows are zero.
-    // allow_free_surface false keeps the infinite-fluid coefficients.
-    Radiation radiation(const WaveCondition &c, bool allow_free_surface = true) const;
-    // Cummins: infinite-frequency added mass, and the radiation impulse
-    // response K(t) = (2/π) ∫ B(ω) cos ωt dω at t = i·dt, zero speed.
-    Matrix6d added_mass_infinite() const;
-    std::vector<Matrix6d> impulse_response(double submergence, double dt, size_t n) const;
+    // The 3-D matrices, or strip sums of sectional added mass and damping
+    // (surge and roll rows zero), with STF's forward-speed terms, at the
+    // encounter frequency of c. allow_free_surface false keeps the
+    // infinite-fluid coefficients.
+    Radiation radiation(const WaveCondition &c) const override { return radiation(c, true); }
+    Radiation radiation(const WaveCondition &c, bool allow_free_surface) const;
+    Matrix6d added_mass_infinite() const override;
+    std::vector<Matrix6d> impulse_response(double submergence, double dt, size_t n) const override;
 
     // Sectional coefficients (per metre) for tests and figures.
     const std::vector<Eigen::Matrix2d> &section_added_mass() const { return added_mass_; }
@@ -138,7 +95,9 @@ class StripModel {
     // times the strip width.
     std::vector<double> strip_volumes_from_mesh() const;
     const std::vector<Fin> &fins() const { return fins_; }
-    const Water &water() const { return water_; }
+    const Water &water() const override { return water_; }
+    // Harmonics stop near k R, R the body's reach from its origin.
+    int heading_harmonics(double k) const override;
     // The 3-D solution, or null when the corrections are off.
     const PotentialFlow3d *flow() const { return flow_.get(); }
     double length() const { return x_max_ - x_min_; }

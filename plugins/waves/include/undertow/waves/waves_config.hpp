@@ -6,6 +6,7 @@
 
 #include "undertow/sdk/config.hpp"
 #include "undertow/waves/calibration.hpp"
+#include "undertow/waves/hydro_database.hpp"
 #include "undertow/waves/mesh_loader.hpp"
 #include "undertow/waves/sea_state.hpp"
 #include "undertow/waves/strip_model.hpp"
@@ -14,7 +15,17 @@
 
 namespace undertow::waves {
 
+// `"model": "database"`: a BEM code's tables instead of strip theory.
+struct DatabaseSpec {
+    std::string format = "capytaine"; // or "wamit"
+    std::string path;
+    double ulen = 1.0;         // m, WAMIT's length scale
+    bool motion_first = false; // WAMIT .1 rows as Capytaine's exporter writes them
+};
+
 struct WavesSetup {
+    bool use_database = false;
+    DatabaseSpec database;
     std::string mesh = "builtin:remus100";
     MeshFrame frame;
     int strips = 40;
@@ -23,7 +34,10 @@ struct WavesSetup {
     FinOptions fins;
     SeaSpec sea;
     double submergence = 2.0; // nominal, m
-    double speed = 0.0;       // nominal, m/s
+    // Given in the configuration, not defaulted: a database that states its
+    // own water and depth holds them against these.
+    bool submergence_given = false, water_given = false;
+    double speed = 0.0; // nominal, m/s
     ValidityLimits limits;
     Calibration calibration;
 };
@@ -33,5 +47,10 @@ WavesSetup read_waves_config(const Config &c);
 
 // The vehicle the setup names: a built-in mesh or a file.
 VehicleBody build_vehicle(const WavesSetup &s);
+
+// The database the setup names. Its water and, where the configuration does
+// not give one, its submergence become the setup's; a configured value the
+// file contradicts is an error naming both.
+HydroDatabase load_database(WavesSetup &s);
 
 } // namespace undertow::waves

@@ -7,9 +7,9 @@
 
 #include <string>
 
-namespace undertow::currents {
+namespace undertow {
 
 // False, with the reason, when the header cannot be that of a valid file.
 bool check_classic_netcdf_header(const std::string &path, std::string &why);
 
-} // namespace undertow::currents
+} // namespace undertow

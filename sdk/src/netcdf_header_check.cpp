@@ -1,10 +1,10 @@
-#include "netcdf_header_check.hpp"
+#include "undertow/sdk/netcdf_header_check.hpp"
 
 #include <cstdint>
 #include <fstream>
 #include <vector>
 
-namespace undertow::currents {
+namespace undertow {
 
 namespace {
 
@@ -174,4 +174,4 @@ bool check_classic_netcdf_header(const std::string &path, std::string &why) {
     return true;
 }
 
-} // namespace undertow::currents
+} // namespace undertow
