@@ -16,11 +16,11 @@ if [[ $# -lt 2 ]]; then
     -DCMAKE_CXX_COMPILER=clang++ -DUNDERTOW_FUZZ=ON "-DUNDERTOW_SANITIZE=address;undefined" \
     -DUNDERTOW_BUILD_BENCHMARKS=OFF -DUNDERTOW_BUILD_FIGURES=OFF -DUNDERTOW_BUILD_EXAMPLES=OFF >/dev/null
 fi
-targets=(fuzz_config fuzz_config_tree fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice fuzz_records)
+targets=(fuzz_config fuzz_config_tree fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice fuzz_records fuzz_database)
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}" undertow_waves
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp
-declare -A corpora=([fuzz_config]="config" [fuzz_config_tree]="config_tree" [fuzz_sdf]="sdf" [fuzz_eval]="eval" [fuzz_files]="netcdf csv station" [fuzz_mesh]="mesh" [fuzz_slice]="slice" [fuzz_records]="records")
+declare -A corpora=([fuzz_config]="config" [fuzz_config_tree]="config_tree" [fuzz_sdf]="sdf" [fuzz_eval]="eval" [fuzz_files]="netcdf csv station" [fuzz_mesh]="mesh" [fuzz_slice]="slice" [fuzz_records]="records" [fuzz_database]="database")
 bin=$PWD/$build/bin
 for target in "${targets[@]}"; do
   work=$build/findings/$target

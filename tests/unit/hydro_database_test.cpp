@@ -13,6 +13,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <csignal>
+#include <unistd.h>
+
+#include "database/crash_contained.hpp"
 #include "mesh/builtin_meshes.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/waves/database_model.hpp"
@@ -349,4 +353,23 @@ TEST(HydroDatabase, BadFilesGiveErrorsNamingTheFileAndWhat) {
     e = error_of([&] { read_capytaine(spoiled("s/\"Yaw\"/\"Flex\"/g", "d.nc")); });
     EXPECT_NE(e.find("dof named yaw"), std::string::npos) << e;
     fs::remove_all(dir);
+}
+
+TEST(HydroDatabase, ALibraryCrashIsAnErrorNotTheHostsDeath) {
+    // What HDF5 does on some damaged files (fuzz_database found a bad free
+    // in its link iteration): the child dies, the caller gets an error.
+    std::string e = error_of(
+        [] { undertow::waves::run_crash_contained([] { std::raise(SIGSEGV); }, "damaged.nc"); });
+    EXPECT_NE(e.find("damaged.nc: the NetCDF/HDF5 library crashed"), std::string::npos) << e;
+    e = error_of([] { undertow::waves::run_crash_contained([] { _exit(77); }, "other.nc"); });
+    EXPECT_NE(e.find("failed reading it (exit 77)"), std::string::npos) << e;
+    // An ordinary refusal is the parent's own, with its own words.
+    e = error_of([] {
+        undertow::waves::run_crash_contained(
+            [] { throw undertow::Error(ENV_ERROR, "variable omega: missing"); }, "x.nc");
+    });
+    EXPECT_EQ(e, "variable omega: missing");
+    int runs = 0;
+    undertow::waves::run_crash_contained([&] { ++runs; }, "fine.nc");
+    EXPECT_EQ(runs, 1); // the child's run does not count here
 }

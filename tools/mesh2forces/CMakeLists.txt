@@ -1,5 +1,5 @@
 # mesh2forces: a mesh in, wave loads and figures out (docs/waves.md).
-add_executable(mesh2forces main.cpp)
+add_executable(mesh2forces main.cpp against_database.cpp)
 target_link_libraries(mesh2forces PRIVATE undertow_waves_model undertow_output nlohmann_json::nlohmann_json)
 if(UNDERTOW_BUILD_FIGURES)
   target_sources(mesh2forces PRIVATE wave_figures.cpp)
@@ -27,6 +27,10 @@ if(UNDERTOW_BUILD_TESTS)
     add_test(NAME mesh2forces_json
              COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet | /usr/bin/python3 -c \"${_check_json}\"")
   endif()
+  # --against: the REMUS hull's strips against the shared Capytaine file,
+  # every term and mode summarised, the total heave near the BEM's.
+  add_test(NAME mesh2forces_against_database
+           COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100_hull --against ${PROJECT_SOURCE_DIR}/../shared/bem/remus_d2_capytaine.nc --json --quiet | /usr/bin/python3 -c \"import json,sys; d=json.load(sys.stdin)['against']; s={(x['term'],x['mode']):x for x in d['summary']}; assert len(d['points'])==30 and len(d['radiation'])==6; h=s[('total','heave')]; assert abs(h['median_ratio']-1)<0.03, h; assert ('diffraction','surge') in s\"")
   add_test(NAME mesh2forces_real_mesh_rexrov
            COMMAND sh -c "$<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR}/../shared/meshes/rexrov_no_props.stl --submergence 10 --json --quiet | grep -q 'not slender'")
 endif()

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "against_database.hpp"
 #include "output/output_files.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/limits.hpp"
@@ -38,6 +39,7 @@ const char *kUsage =
                    [--heading DEG] [--depth H] [--submergence S] [--speed U]
                    [--strips N] [--sweep W0:W1:N] [--coefficients MODEL]
                    [--corrections 3d|none] [--compare] [--radiation]
+                   [--against DATABASE]
                    [--figures DIR] [--json] [--quiet]
 
 Wave loads on a submerged vehicle by strip theory on sections cut from its
@@ -72,6 +74,10 @@ phase) when the elevation at the body origin is A cos(w_e t)).
   --compare         also print the loads with the other --corrections setting
   --radiation       also print the added mass A(w) and damping B(w) (6 x 6, at
                     each frequency, zero speed unless --speed) and A(inf)
+  --against DB      also hold the model against a BEM database at its own
+                    frequencies, headings and depth, zero speed: a Capytaine
+                    NetCDF (.nc) or WAMIT files (their stem or any of them;
+                    ULEN 1, the manual's index order), per term and mode
   --figures DIR     write PNG figures into DIR (all or none; files already
                     there are replaced only with --force)
   --force           replace figures already in DIR
@@ -82,7 +88,7 @@ Exit status: 0 success (warnings included), 1 failure, 2 bad usage.
 )";
 
 struct Args {
-    std::string mesh, config, figures, coefficients, corrections;
+    std::string mesh, config, figures, coefficients, corrections, against;
     bool compare = false, radiation = false;
     double omega = 1.0, amplitude = 1.0, heading_deg = 90, submergence = 2.0, speed = 0.0;
     double depth = INFINITY;
@@ -175,7 +181,9 @@ Args parse(int argc, char **argv) {
             a.corrections = value();
             if (a.corrections != "3d" && a.corrections != "none")
                 usage_error("--corrections is 3d or none, not " + a.corrections);
-        } else if (s == "--compare")
+        } else if (s == "--against")
+            a.against = value();
+        else if (s == "--compare")
             a.compare = true;
         else if (s == "--radiation")
             a.radiation = true;
@@ -329,6 +337,14 @@ int run(const Args &a) {
     for (auto &w : condition_warnings(*v.model, s.limits, a.submergence, kmax))
         warnings.push_back(w);
 
+    nlohmann::json against;
+    if (!a.against.empty()) {
+        if (!a.quiet) std::cerr << "mesh2forces: holding the model against " << a.against << "\n";
+        const HydroDatabase db =
+            undertow::mesh2forces::load_against(a.against, s.water, a.submergence);
+        against = undertow::mesh2forces::against_database(*v.model, db);
+    }
+
     std::vector<std::string> figures;
 #ifdef UNDERTOW_WITH_FIGURES
     if (!a.figures.empty()) {
@@ -415,6 +431,7 @@ int run(const Args &a) {
                               {"points", rad},
                               {"added_mass_infinite", matrix_json(v.model->added_mass_infinite())}};
         }
+        if (!against.is_null()) j["against"] = against;
         j["figures"] = figures;
         std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
@@ -441,6 +458,7 @@ int run(const Args &a) {
             std::printf("\n");
             print_matrix("added mass A(inf)", "kg, kg m, kg m^2", v.model->added_mass_infinite());
         }
+        if (!against.is_null()) undertow::mesh2forces::print_against(against);
         for (auto &w : warnings) std::printf("warning: %s\n", w.c_str());
         for (auto &f : figures) std::printf("figure: %s\n", f.c_str());
     }

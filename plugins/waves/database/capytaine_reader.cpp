@@ -9,6 +9,7 @@
 #include <map>
 #include <numbers>
 
+#include "database/crash_contained.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/netcdf_header_check.hpp"
 #include "undertow/waves/hydro_database.hpp"
@@ -177,7 +178,9 @@ std::array<size_t, 6> dof_order(const Dataset &ds, const std::string &var) {
 
 } // namespace
 
-HydroDatabase read_capytaine(const std::string &path) {
+namespace {
+
+HydroDatabase read_dataset(const std::string &path) {
     Dataset ds(path);
     HydroDatabase db;
     db.source = path;
@@ -352,6 +355,14 @@ HydroDatabase read_capytaine(const std::string &path) {
                     c[inf[static_cast<size_t>(i)] * sc[0] + rad[static_cast<size_t>(j)] * sc[1]];
     }
     check_database(db);
+    return db;
+}
+
+} // namespace
+
+HydroDatabase read_capytaine(const std::string &path) {
+    HydroDatabase db;
+    run_crash_contained([&] { db = read_dataset(path); }, path);
     return db;
 }
 
