@@ -399,3 +399,41 @@ TEST(CrossCheck, StripsAgainstTheWholeMeshWarnOnlyWhereTheyDisagree) {
     }
     EXPECT_NEAR(total, remus.mesh_report.volume_m3, 1e-9);
 }
+
+TEST(CrossCheck, OverlappingPartsAreCutAsTheirUnion) {
+    // The ECA A9's 14 parts overlap (a sail and a mast stand in the hull,
+    // fins meet it). Cut as the union of its parts (Embree's parity taken
+    // part by part, contours split where they cross), its sections close,
+    // no plane comes out empty, and the Froude-Krylov loads settle with the
+    // strip count. In deep water |X_heave| = |X_surge| in following seas
+    // for any body (∂p/∂z = k p, ∂p/∂x = -i k p): the strips' heave against
+    // the whole-mesh surge.
+    const std::string shared = UNDERTOW_SHARED_MESHES;
+    StripOptions fk_only;
+    fk_only.diffraction = false;
+    std::vector<double> heave;
+    for (int n : {40, 120}) {
+        VehicleBody eca = build(shared + "/eca_a9.stl", n, Water{}, fk_only);
+        size_t empty = 0;
+        for (const Section &s : eca.model->sections()) {
+            empty += s.panels.empty();
+            Eigen::Vector2d closure = Eigen::Vector2d::Zero();
+            double perimeter = 0;
+            for (const Panel &p : s.panels) {
+                closure += p.normal * p.length;
+                perimeter += p.length;
+            }
+            EXPECT_LT(closure.norm(), 0.025 * perimeter) << "x = " << s.x;
+        }
+        EXPECT_EQ(empty, 0u);
+        const TransferTerms t = eca.model->transfer({1.0, 0.0, 0.0, 10.0});
+        heave.push_back(std::abs(t.froude_krylov[2]));
+        EXPECT_NEAR(heave.back() / std::abs(t.froude_krylov[0]), 1.0, 0.06) << n << " strips";
+        // The cross-check still fails, and says why: the mesh's integral
+        // counts the overlap of its parts twice.
+        const auto w = cross_check_warnings(*eca.model, ValidityLimits{});
+        ASSERT_EQ(w.size(), 1u);
+        EXPECT_NE(w[0].find("parts overlap"), std::string::npos) << w[0];
+    }
+    EXPECT_NEAR(heave[1] / heave[0], 1.0, 0.01);
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 #include <unordered_map>
 
 #include "undertow/sdk/error.hpp"
@@ -11,11 +12,6 @@
 namespace undertow::waves {
 
 namespace {
-
-int find_root(std::vector<int> &parent, int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-}
 
 double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
     return a.x() * b.y() - a.y() * b.x();
@@ -34,21 +30,6 @@ void polygon_area(const std::vector<Eigen::Vector2d> &p, double &area, Eigen::Ve
     area = 0.5 * a;
     centroid = std::fabs(a) > 0 ? Eigen::Vector2d(c / (3.0 * a))
                                 : Eigen::Vector2d(p.empty() ? Eigen::Vector2d::Zero() : p[0]);
-}
-
-// Winding-number test; points on the boundary count as outside.
-bool inside_polygon(const std::vector<Eigen::Vector2d> &poly, const Eigen::Vector2d &q) {
-    int winding = 0;
-    for (size_t i = 0, n = poly.size(); i < n; ++i) {
-        const auto &a = poly[i], &b = poly[(i + 1) % n];
-        const double side = cross2(b - a, q - a);
-        if (a.y() <= q.y()) {
-            if (b.y() > q.y() && side > 0) ++winding;
-        } else if (b.y() <= q.y() && side < 0) {
-            --winding;
-        }
-    }
-    return winding != 0;
 }
 
 // Drops repeated points and points on the straight line through their
@@ -84,27 +65,6 @@ struct EdgeKeyHash {
         return std::hash<uint64_t>()((uint64_t(uint32_t(k.lo)) << 32) | uint32_t(k.hi));
     }
 };
-
-} // namespace
-
-std::vector<int> face_parts(const TriangleMesh &mesh) {
-    std::vector<int> parent(mesh.vertices.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    for (const auto &f : mesh.faces) {
-        const int a = find_root(parent, f[0]);
-        parent[find_root(parent, f[1])] = a;
-        parent[find_root(parent, f[2])] = a;
-    }
-    std::map<int, int> id;
-    std::vector<int> part(mesh.faces.size());
-    for (size_t i = 0; i < mesh.faces.size(); ++i) {
-        const int r = find_root(parent, mesh.faces[i][0]);
-        part[i] = id.emplace(r, static_cast<int>(id.size())).first->second;
-    }
-    return part;
-}
-
-namespace {
 
 struct Seg {
     int n0, n1, part;
@@ -220,8 +180,12 @@ std::vector<Chain> close_chains(std::vector<Chain> chains,
             int best_i = -1;
             bool reverse = false;
             for (size_t i = 0; i < open.size(); ++i) {
-                const double d0 = (nodes[open[i].nodes.front()] - tail).norm();
-                const double d1 = (nodes[open[i].nodes.back()] - tail).norm();
+                // Another part's end counts four times as far: a chain is
+                // closed across its own gap before it is joined to a fin or
+                // a mast that happens to be nearer.
+                const double w = open[i].part == c.part ? 1.0 : 4.0;
+                const double d0 = w * (nodes[open[i].nodes.front()] - tail).norm();
+                const double d1 = w * (nodes[open[i].nodes.back()] - tail).norm();
                 if (d0 < best) best = d0, best_i = static_cast<int>(i), reverse = false;
                 if (d1 < best) best = d1, best_i = static_cast<int>(i), reverse = true;
             }
@@ -281,32 +245,88 @@ std::vector<Contour> solid_contours(const std::vector<Chain> &loops,
     return contours;
 }
 
-// The union's boundary: the pieces of each contour that lie inside no other.
-// A bounding box test first spares most of the polygon tests.
-std::vector<Panel> union_boundary(const std::vector<Contour> &contours) {
-    std::vector<Panel> panels;
-    std::vector<Eigen::AlignedBox2d> boxes;
-    for (const auto &k : contours) {
-        Eigen::AlignedBox2d b;
-        for (const auto &q : k.points) b.extend(q);
-        boxes.push_back(b);
+// The union's boundary, from every piece of every cut loop (bridged gaps
+// included): a piece bounds the solid when the solid lies on one side of it
+// and water on the other, which the Embree solid (the union of the mesh's
+// parts) decides just off its middle. So a fin root inside the hull, a
+// sheet with water on both sides and a second copy of a piece all drop out,
+// whatever the contours' own orientation, overlap or duplication; the
+// normal points to the water side.
+std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
+                                  const std::vector<Eigen::Vector2d> &nodes,
+                                  const EmbreeSolid &solid, double x, double size) {
+    // Every piece once, with its loop, then each cut where another crosses
+    // it: where two parts overlap, their contours cross, and the union's
+    // boundary turns there.
+    struct Piece {
+        Eigen::Vector2d a, b;
+        int loop;
+    };
+    std::vector<Piece> pieces;
+    std::set<std::pair<int, int>> seen;
+    for (size_t li = 0; li < loops.size(); ++li) {
+        const auto &n = loops[li].nodes;
+        for (size_t i = 0; i < n.size(); ++i) {
+            const int i0 = n[i], i1 = n[(i + 1) % n.size()];
+            if (i0 == i1 || nodes[i0] == nodes[i1] ||
+                !seen.insert({std::min(i0, i1), std::max(i0, i1)}).second)
+                continue;
+            pieces.push_back({nodes[i0], nodes[i1], static_cast<int>(li)});
+        }
     }
-    for (size_t ci = 0; ci < contours.size(); ++ci) {
-        const auto &pts = contours[ci].points;
-        for (size_t i = 0; i < pts.size(); ++i) {
+    std::vector<Eigen::AlignedBox2d> box(pieces.size());
+    for (size_t i = 0; i < pieces.size(); ++i) box[i].extend(pieces[i].a).extend(pieces[i].b);
+    std::vector<Panel> panels;
+    std::vector<double> cuts;
+    for (size_t i = 0; i < pieces.size(); ++i) {
+        const Eigen::Vector2d a = pieces[i].a, d = pieces[i].b - pieces[i].a;
+        cuts.assign({0.0, 1.0});
+        for (size_t j = 0; j < pieces.size(); ++j) {
+            if (j == i || !box[i].intersects(box[j])) continue;
+            const Eigen::Vector2d c = pieces[j].a, e = pieces[j].b - pieces[j].a;
+            const double den = cross2(d, e);
+            if (std::fabs(den) <= 1e-6 * d.norm() * e.norm()) {
+                // Parallel: on one line (a second part's copy of a piece, a
+                // sheet), cut at the other's ends so that the copies share
+                // their pieces and one of them is dropped below.
+                if (std::fabs(cross2(c - a, d)) > 1e-7 * d.norm() * size) continue;
+                for (const Eigen::Vector2d &q : {c, Eigen::Vector2d(c + e)}) {
+                    const double t = (q - a).dot(d) / d.squaredNorm();
+                    if (t > 1e-9 && t < 1 - 1e-9) cuts.push_back(t);
+                }
+                continue;
+            }
+            const double t = cross2(c - a, e) / den, u = cross2(c - a, d) / den;
+            if (t > 1e-9 && t < 1 - 1e-9 && u >= -1e-12 && u <= 1 + 1e-12) cuts.push_back(t);
+        }
+        std::sort(cuts.begin(), cuts.end());
+        for (size_t k = 0; k + 1 < cuts.size(); ++k) {
             Panel p;
-            p.a = pts[i];
-            p.b = pts[(i + 1) % pts.size()];
+            p.a = a + cuts[k] * d;
+            p.b = a + cuts[k + 1] * d;
             p.length = (p.b - p.a).norm();
             if (p.length == 0) continue;
-            const Eigen::Vector2d d = (p.b - p.a) / p.length;
-            p.normal = Eigen::Vector2d(d.y(), -d.x());
-            p.contour = static_cast<int>(ci);
-            bool covered = false;
-            for (size_t cj = 0; cj < contours.size() && !covered; ++cj)
-                covered = cj != ci && boxes[cj].contains(p.midpoint()) &&
-                          inside_polygon(contours[cj].points, p.midpoint());
-            if (!covered) panels.push_back(p);
+            const Eigen::Vector2d t = (p.b - p.a) / p.length;
+            const Eigen::Vector2d right(t.y(), -t.x());
+            const double eps = std::min(0.05 * p.length, 1e-4 * size);
+            const Eigen::Vector2d m = p.midpoint();
+            const bool in_right =
+                solid.inside(Eigen::Vector3d(x, m.x() + eps * right.x(), m.y() + eps * right.y()));
+            const bool in_left =
+                solid.inside(Eigen::Vector3d(x, m.x() - eps * right.x(), m.y() - eps * right.y()));
+            if (in_right == in_left) continue;
+            // One copy of a piece that two parts share.
+            const double same = 1e-6 * size;
+            if (std::any_of(panels.begin(), panels.end(), [&](const Panel &q) {
+                    return ((q.a - p.a).norm() < same && (q.b - p.b).norm() < same) ||
+                           ((q.a - p.b).norm() < same && (q.b - p.a).norm() < same);
+                }))
+                continue;
+            if (in_right) std::swap(p.a, p.b); // the solid on the left of a to b
+            const Eigen::Vector2d e = (p.b - p.a) / p.length;
+            p.normal = Eigen::Vector2d(e.y(), -e.x());
+            p.contour = pieces[i].loop;
+            panels.push_back(p);
         }
     }
     return panels;
@@ -329,7 +349,8 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
     s.contours = solid_contours(loops, cut.nodes, hull_part, solid, x, report);
     report.contours += s.contours.size();
     for (const auto &k : s.contours) report.appendage_contours += k.appendage;
-    s.panels = union_boundary(s.contours);
+    s.panels =
+        union_boundary(loops, cut.nodes, solid, x, (mesh.max_corner() - mesh.min_corner()).norm());
     // Area and centroid of the union from its boundary (divergence theorem).
     double a2 = 0;
     Eigen::Vector2d c = Eigen::Vector2d::Zero();

@@ -2,8 +2,36 @@
 
 #include <Eigen/Geometry>
 #include <limits>
+#include <map>
+#include <numeric>
 
 namespace undertow::waves {
+
+namespace {
+
+int find_root(std::vector<int> &parent, int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+}
+
+} // namespace
+
+std::vector<int> face_parts(const TriangleMesh &mesh) {
+    std::vector<int> parent(mesh.vertices.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (const auto &f : mesh.faces) {
+        const int a = find_root(parent, f[0]);
+        parent[find_root(parent, f[1])] = a;
+        parent[find_root(parent, f[2])] = a;
+    }
+    std::map<int, int> id;
+    std::vector<int> part(mesh.faces.size());
+    for (size_t i = 0; i < mesh.faces.size(); ++i) {
+        const int r = find_root(parent, mesh.faces[i][0]);
+        part[i] = id.emplace(r, static_cast<int>(id.size())).first->second;
+    }
+    return part;
+}
 
 double TriangleMesh::area() const {
     double a = 0;

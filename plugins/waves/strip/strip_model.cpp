@@ -80,29 +80,38 @@ StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::ve
                 : Eigen::Matrix2d::Zero());
         max_radius_ = std::max(max_radius_, s.max_radius);
     }
-    for (const auto &f : mesh.faces) {
+    z_min_ = mesh.min_corner().z();
+    z_max_ = mesh.max_corner().z();
+    // Only the 3-D solve needs to know the faces that touch no water.
+    const bool solve_3d = options_.diffraction && options_.corrections_3d;
+    whole_mesh_quadrature(mesh, solve_3d ? solid : nullptr);
+    if (!solve_3d) return;
+    std::vector<bool> skip(mesh.faces.size());
+    for (size_t f = 0; f < mesh.faces.size(); ++f) skip[f] = face_side_[f] == 0;
+    flow_ = shared_potential_flow(mesh, skip, water_.density, options_.flow_panels);
+}
+
+void StripModel::whole_mesh_quadrature(const TriangleMesh &mesh, const EmbreeSolid *solid) {
+    // The whole-mesh integrals are over every face as check_and_repair left
+    // it: on a mesh of overlapping parts they count the overlap twice, and
+    // the cross-check says so (validity.cpp). A face whose outer side lies
+    // inside the solid (a fin's root within the hull) touches no water: the
+    // 3-D solve leaves it out (face_side_ 0).
+    const double offset = 1e-4 * (mesh.max_corner() - mesh.min_corner()).norm();
+    face_side_.assign(mesh.faces.size(), 1);
+    for (size_t fi = 0; fi < mesh.faces.size(); ++fi) {
+        const auto &f = mesh.faces[fi];
         const Eigen::Vector3d &a = mesh.vertices[f[0]], &b = mesh.vertices[f[1]],
                               &c = mesh.vertices[f[2]];
         mesh_point_.push_back((a + b + c) / 3.0);
         mesh_normal_area_.push_back(0.5 * (b - a).cross(c - a));
         mesh_x_extent_.emplace_back(std::min({a.x(), b.x(), c.x()}),
                                     std::max({a.x(), b.x(), c.x()}));
+        const double area = mesh_normal_area_.back().norm();
+        if (solid && area > 0 &&
+            solid->inside(mesh_point_.back() + offset / area * mesh_normal_area_.back()))
+            face_side_[fi] = 0;
     }
-    z_min_ = mesh.min_corner().z();
-    z_max_ = mesh.max_corner().z();
-    if (!options_.diffraction || !options_.corrections_3d) return;
-    // A face whose outer side lies inside the solid (a fin's root within the
-    // hull) touches no water: a point just off it, along its normal, is
-    // inside another part.
-    std::vector<bool> skip(mesh.faces.size(), false);
-    if (solid) {
-        const double offset = 1e-4 * (mesh.max_corner() - mesh.min_corner()).norm();
-        for (size_t f = 0; f < mesh.faces.size(); ++f) {
-            const double a = mesh_normal_area_[f].norm();
-            if (a > 0) skip[f] = solid->inside(mesh_point_[f] + offset / a * mesh_normal_area_[f]);
-        }
-    }
-    flow_ = shared_potential_flow(mesh, skip, water_.density, options_.flow_panels);
 }
 
 std::vector<double> StripModel::strip_volumes_from_mesh() const {

@@ -79,6 +79,20 @@ std::vector<std::string> cross_check_warnings(const StripModel &m, const Validit
             where += (where.empty() ? "" : ", ") + std::string("x = ") + fmt(s.x) + " m (" +
                      fmt(strip / (v[i] != 0 ? v[i] : 1), 3) + " x)";
     }
+    // Overlapping parts (a fin through the hull, a mast standing in it): the
+    // sections are cut from their union, the mesh's own integral runs over
+    // every part's faces and counts the overlap twice.
+    double mesh_volume = 0, union_volume = 0;
+    for (size_t i = 0; i < v.size(); ++i) {
+        mesh_volume += v[i];
+        union_volume += m.sections()[i].area * m.sections()[i].width;
+    }
+    std::string overlap;
+    if (mesh_volume - union_volume > l.cross_check * mesh_volume)
+        overlap = " The mesh's parts overlap: their volumes add up to " + fmt(mesh_volume, 4) +
+                  " m^3, their union (what the sections cut) holds " + fmt(union_volume, 4) +
+                  " m^3; the mesh's integral counts the overlap twice, so part of the gap is "
+                  "the mesh's, not the strips'.";
     w.push_back("cross-check failed: the strips' Froude-Krylov " +
                 std::string(mode == 1 ? "sway" : "heave") +
                 " differs from the mesh's own 3-D "
@@ -89,7 +103,8 @@ std::vector<std::string> cross_check_warnings(const StripModel &m, const Validit
                            " strip(s) where the section area times the width "
                            "departs from the mesh's volume between the planes: " +
                            where
-                     : std::string("no strip's area departs from the mesh's volume")));
+                     : std::string("no strip's area departs from the mesh's volume")) +
+                overlap);
     return w;
 }
 

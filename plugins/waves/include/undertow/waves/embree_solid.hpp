@@ -1,6 +1,10 @@
 // Inside-or-outside queries against a triangle mesh through an Embree BVH,
-// by the parity of ray crossings. Works on meshes whose orientation cannot
-// be trusted, because parity ignores which way a face points.
+// by the parity of ray crossings, part by part: the solid is the union of
+// the mesh's closed parts (a fin that pierces the hull, a mast standing in
+// it), where one parity over every face would count their overlap as
+// water. The parts that are not closed are taken together, by one parity.
+// Works on meshes whose orientation cannot be trusted, because parity
+// ignores which way a face points.
 #pragma once
 
 #include <memory>
@@ -24,7 +28,9 @@ class EmbreeSolid {
     bool inside(const Eigen::Vector3d &p) const;
 
   private:
-    int crossings(const Eigen::Vector3d &p, const Eigen::Vector3d &dir) const;
+    // The ray from p along dir crosses the scene's faces an odd number of times.
+    bool odd_crossings(const void *scene, const Eigen::Vector3d &p,
+                       const Eigen::Vector3d &dir) const;
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

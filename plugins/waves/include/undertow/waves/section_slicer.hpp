@@ -39,7 +39,4 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
                     const std::vector<int> &faces, int hull_part, const EmbreeSolid &solid,
                     double x, double width, SliceReport &report);
 
-// Connected parts of the mesh (faces sharing a vertex), one id per face.
-std::vector<int> face_parts(const TriangleMesh &mesh);
-
 } // namespace undertow::waves

@@ -118,6 +118,7 @@ class StripModel final : public WaveModel {
     std::vector<Eigen::Matrix2d> damping_at(double omega_e, double submergence) const;
     Matrix6d damping_3d(double omega_e, double submergence) const;
     double in_water(double z) const;
+    void whole_mesh_quadrature(const TriangleMesh &mesh, const EmbreeSolid *solid);
     RegularWave unit_wave(double omega, double k) const;
     // Added mass and damping of every section at (ω_e, submergence), from
     // whichever model the options name; the free-surface ones are cached.
@@ -132,6 +133,7 @@ class StripModel final : public WaveModel {
     // Whole-mesh quadrature: point, and outward normal times area.
     std::vector<Eigen::Vector3d> mesh_point_, mesh_normal_area_;
     std::vector<std::pair<double, double>> mesh_x_extent_;
+    std::vector<int> face_side_; // 0: the face's outer side is inside the solid
     std::shared_ptr<const PotentialFlow3d> flow_;
     std::vector<Fin> fins_;
     Water water_;

@@ -20,4 +20,7 @@ struct TriangleMesh {
     Eigen::Vector3d max_corner() const;
 };
 
+// Connected parts of the mesh (faces sharing a vertex), one id per face.
+std::vector<int> face_parts(const TriangleMesh &mesh);
+
 } // namespace undertow::waves
