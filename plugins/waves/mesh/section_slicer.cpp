@@ -264,7 +264,60 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
     };
     std::vector<Piece> pieces;
     std::set<std::pair<int, int>> seen;
+    std::vector<Panel> panels;
+    // +1: the solid is on the left of a to b; -1: on the right; 0: on both
+    // sides or neither.
+    auto solid_side = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+        const double len = (b - a).norm();
+        const Eigen::Vector2d t = (b - a) / len, right(t.y(), -t.x());
+        const double eps = std::min(0.05 * len, 1e-4 * size);
+        const Eigen::Vector2d m = 0.5 * (a + b);
+        const bool in_right =
+            solid.inside(Eigen::Vector3d(x, m.x() + eps * right.x(), m.y() + eps * right.y()));
+        const bool in_left =
+            solid.inside(Eigen::Vector3d(x, m.x() - eps * right.x(), m.y() - eps * right.y()));
+        return in_right == in_left ? 0 : (in_left ? 1 : -1);
+    };
+    // A section that is one closed loop (most sections of most bodies: the
+    // hull alone) has the solid on one side all round: its straight runs are
+    // merged as the contours' are, and seven of its pieces vote on the side,
+    // which spares the queries per piece (they made a slice of 1e5 faces
+    // into 200 strips 25 times slower). Tried on every loop that no other
+    // loop's box touches, it changed the ECA A9's fins and was not kept.
+    std::vector<Eigen::AlignedBox2d> loop_box(loops.size());
+    for (size_t li = 0; li < loops.size(); ++li)
+        for (int n : loops[li].nodes) loop_box[li].extend(nodes[n]);
+    std::vector<bool> alone(loops.size(), false);
     for (size_t li = 0; li < loops.size(); ++li) {
+        bool a = loops.size() == 1 && loops[li].closed && !loop_box[li].isEmpty();
+        for (size_t lj = 0; lj < loops.size() && a; ++lj)
+            a = lj == li || !loop_box[li].intersects(loop_box[lj]);
+        alone[li] = a;
+        if (!a) continue;
+        std::vector<Eigen::Vector2d> pts;
+        for (int n : loops[li].nodes) pts.push_back(nodes[n]);
+        simplify_loop(pts);
+        if (pts.size() < 3) continue;
+        int vote = 0;
+        const size_t step = std::max<size_t>(1, pts.size() / 7);
+        for (size_t i = 0; i < pts.size(); i += step)
+            vote += solid_side(pts[i], pts[(i + 1) % pts.size()]);
+        if (vote == 0) continue;
+        for (size_t i = 0; i < pts.size(); ++i) {
+            Panel p;
+            p.a = pts[i];
+            p.b = pts[(i + 1) % pts.size()];
+            if (vote < 0) std::swap(p.a, p.b);
+            p.length = (p.b - p.a).norm();
+            if (p.length == 0) continue;
+            const Eigen::Vector2d e = (p.b - p.a) / p.length;
+            p.normal = Eigen::Vector2d(e.y(), -e.x());
+            p.contour = static_cast<int>(li);
+            panels.push_back(p);
+        }
+    }
+    for (size_t li = 0; li < loops.size(); ++li) {
+        if (alone[li]) continue;
         const auto &n = loops[li].nodes;
         for (size_t i = 0; i < n.size(); ++i) {
             const int i0 = n[i], i1 = n[(i + 1) % n.size()];
@@ -276,7 +329,6 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
     }
     std::vector<Eigen::AlignedBox2d> box(pieces.size());
     for (size_t i = 0; i < pieces.size(); ++i) box[i].extend(pieces[i].a).extend(pieces[i].b);
-    std::vector<Panel> panels;
     std::vector<double> cuts;
     for (size_t i = 0; i < pieces.size(); ++i) {
         const Eigen::Vector2d a = pieces[i].a, d = pieces[i].b - pieces[i].a;
