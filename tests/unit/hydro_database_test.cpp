@@ -373,3 +373,19 @@ TEST(HydroDatabase, ALibraryCrashIsAnErrorNotTheHostsDeath) {
     undertow::waves::run_crash_contained([&] { ++runs; }, "fine.nc");
     EXPECT_EQ(runs, 1); // the child's run does not count here
 }
+
+TEST(HydroDatabase, ShortWavesDeepDownGiveZeroNotNaN) {
+    // e^{kd} at 60 rad/s and 2 m is e^{734}: past a double. The loads there
+    // are nil, and must come out as numbers.
+    const DatabaseModel m(read_capytaine(kNc));
+    for (double w : {20.0, 60.0, 300.0}) {
+        const TransferTerms t = m.transfer({w, 0.3, 0.0, 2.0});
+        const TransferTerms up = m.transfer({w, 0.3, 0.0, 0.5});
+        const Radiation r = m.radiation({w, 0.3, 0.0, 2.0});
+        for (int j = 0; j < 6; ++j) {
+            EXPECT_TRUE(std::isfinite(std::abs(t.total[j]))) << w;
+            EXPECT_TRUE(std::isfinite(std::abs(up.total[j]))) << w;
+        }
+        EXPECT_TRUE(r.added_mass.allFinite() && r.damping.allFinite()) << w;
+    }
+}

@@ -14,6 +14,11 @@ namespace undertow::waves {
 namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
+// The interpolation works on X e^{kd} and B e^{2kd}; past e^{600} (short
+// waves deep down, where the loads are nil) the factor is held, so that it
+// never overflows to inf and gives inf times 0.
+double decay_undone(double exponent) { return std::exp(std::min(exponent, 600.0)); }
+
 // Modes that change sign in the port-starboard mirror: sway, roll, yaw.
 constexpr bool kOdd[6] = {false, true, false, true, false, true};
 
@@ -140,7 +145,7 @@ DatabaseModel::~DatabaseModel() = default;
 double DatabaseModel::depth_factor(double k, double submergence, int mode) const {
     const double z = -submergence, z0 = -db_.submergence, h = db_.water.depth;
     if (z == z0) return 1;
-    if (!std::isfinite(h) || k * h > 20) return std::exp(k * (z - z0));
+    if (!std::isfinite(h) || k * h > 20) return decay_undone(k * (z - z0));
     // Heave and pitch follow the vertical orbital motion, the rest the
     // horizontal (as the time-domain table scales them).
     if (mode == 2 || mode == 4) return std::sinh(k * (z + h)) / std::sinh(k * (z0 + h));
@@ -172,11 +177,11 @@ ModeVector DatabaseModel::excitation_at(const std::vector<ModeVector> &table, do
                 const cplx v = table[wi * nb + source_row_[h]][j];
                 at += wh[h] * (mirrored_[h] && kOdd[j] ? -v : v);
             }
-            x += ww[wi] * std::exp(k_[wi] * d) * at;
+            x += ww[wi] * decay_undone(k_[wi] * d) * at;
         }
         // Long waves: every exciting load goes with the wave's slope, k.
         if (omega < db_.omega.front()) x *= k / k_.front();
-        out[j] = x * std::exp(-k * d) * depth_factor(k, submergence, static_cast<int>(j));
+        out[j] = x / decay_undone(k * d) * depth_factor(k, submergence, static_cast<int>(j));
     }
     return out;
 }
@@ -218,10 +223,10 @@ Radiation DatabaseModel::radiation(const WaveCondition &c) const {
             b.resize(1);
             for (size_t n = 0; n < nw; ++n) {
                 a[n] = db_.added_mass[n](i, j);
-                b.push_back(db_.damping[n](i, j) * std::exp(2 * k_[n] * d));
+                b.push_back(db_.damping[n](i, j) * decay_undone(2 * k_[n] * d));
             }
             r.added_mass(i, j) = monotone_cubic(wa, a, we);
-            r.damping(i, j) = monotone_cubic(w, b, we) * std::exp(-2 * ke * d);
+            r.damping(i, j) = monotone_cubic(w, b, we) / decay_undone(2 * ke * d);
         }
     return r;
 }
