@@ -187,52 +187,6 @@ TEST(HydroDatabase, WamitFilesGiveTheNetcdfsValues) {
     EXPECT_GT(std::fabs(manual.added_mass[w2](2, 4) - nc.added_mass[w2](2, 4)), 1e-3 * 0.27);
 }
 
-TEST(HydroDatabase, TheModelReproducesTheNodesAndInterpolatesLikeTheMesh) {
-    const DatabaseModel m(read_capytaine(kNc));
-    const HydroDatabase &db = m.database();
-    EXPECT_TRUE(m.covers_every_heading()); // 0-180 and the mirror
-    for (size_t wi = 0; wi < db.omega.size(); ++wi) {
-        for (size_t h = 0; h < db.heading.size(); ++h) {
-            const TransferTerms t = m.transfer({db.omega[wi], db.heading[h], 0.0, 2.0});
-            for (int j = 0; j < 6; ++j) {
-                const cplx x = db.excitation[wi * 5 + h][j];
-                EXPECT_LE(std::abs(t.total[j] - x), 1e-12 * std::abs(x) + 1e-300);
-                EXPECT_LE(std::abs(t.diffraction[j] - db.diffraction[wi * 5 + h][j]),
-                          1e-12 * std::abs(db.diffraction[wi * 5 + h][j]) + 1e-300);
-            }
-        }
-        const Radiation r = m.radiation({db.omega[wi], 0.0, 0.0, 2.0});
-        EXPECT_LE((r.added_mass - db.added_mass[wi]).cwiseAbs().maxCoeff(), 1e-12 * 30);
-        EXPECT_LE((r.damping - db.damping[wi]).cwiseAbs().maxCoeff(),
-                  1e-12 * db.damping[wi].cwiseAbs().maxCoeff() + 1e-300);
-    }
-    // Between the nodes, against the incident pressure integrated over the
-    // REMUS hull's own mesh (independent of the BEM's table): at the nodes
-    // they agree within 0.5 % (FORMATS.md), between them within 2 %.
-    StripOptions o;
-    o.corrections_3d = false;
-    const VehicleBody v = build_vehicle(builtin_mesh("remus100_hull"), "builtin:remus100_hull", 40,
-                                        FinOptions{}, db.water, o);
-    for (double w : {1.5, 2.5, 3.5})
-        for (double beta : {22.5, 67.5, 112.5, 247.5})
-            for (int j : {0, 1, 2}) {
-                const WaveCondition c{w, beta * kDeg, 0.0, 2.0};
-                const cplx mesh = v.model->transfer(c).froude_krylov_3d[j];
-                const cplx ours = m.transfer(c).froude_krylov[j];
-                if (std::abs(mesh) < 0.05 * 100) continue; // under 5 % of the largest force
-                EXPECT_NEAR(std::abs(ours) / std::abs(mesh), 1.0, 0.02)
-                    << "mode " << j << " at " << w << " rad/s, " << beta << " deg";
-                EXPECT_LT(std::abs(std::arg(ours / mesh)), 2 * kDeg);
-            }
-    // The mirror: waves towards the right are those towards the left seen
-    // in a mirror.
-    const TransferTerms left = m.transfer({2.0, 90 * kDeg, 0.0, 2.0});
-    const TransferTerms right = m.transfer({2.0, 270 * kDeg, 0.0, 2.0});
-    EXPECT_NEAR(std::abs(right.total[1] + left.total[1]), 0.0, 1e-9 * std::abs(left.total[1]));
-    EXPECT_NEAR(std::abs(right.total[2] - left.total[2]), 0.0, 1e-9 * std::abs(left.total[2]));
-    EXPECT_TRUE(m.condition_warnings({2.0, 270 * kDeg, 0.0, 2.0}).empty());
-}
-
 TEST(HydroDatabase, TheModelAgreesWithTheReferenceWithinWhatItsMeshExplains) {
     // FORMATS.md: this 40-around mesh against the extrapolated reference,
     // excitation 0.996-1.038, A22/A33 +2.9 %, B22/B33 +3.8 %.
@@ -388,4 +342,52 @@ TEST(HydroDatabase, ShortWavesDeepDownGiveZeroNotNaN) {
         }
         EXPECT_TRUE(r.added_mass.allFinite() && r.damping.allFinite()) << w;
     }
+}
+
+// Last: it builds a mesh with Embree, whose worker thread a later fork
+// would inherit (crash_contained.hpp).
+TEST(HydroDatabase, TheModelReproducesTheNodesAndInterpolatesLikeTheMesh) {
+    const DatabaseModel m(read_capytaine(kNc));
+    const HydroDatabase &db = m.database();
+    EXPECT_TRUE(m.covers_every_heading()); // 0-180 and the mirror
+    for (size_t wi = 0; wi < db.omega.size(); ++wi) {
+        for (size_t h = 0; h < db.heading.size(); ++h) {
+            const TransferTerms t = m.transfer({db.omega[wi], db.heading[h], 0.0, 2.0});
+            for (int j = 0; j < 6; ++j) {
+                const cplx x = db.excitation[wi * 5 + h][j];
+                EXPECT_LE(std::abs(t.total[j] - x), 1e-12 * std::abs(x) + 1e-300);
+                EXPECT_LE(std::abs(t.diffraction[j] - db.diffraction[wi * 5 + h][j]),
+                          1e-12 * std::abs(db.diffraction[wi * 5 + h][j]) + 1e-300);
+            }
+        }
+        const Radiation r = m.radiation({db.omega[wi], 0.0, 0.0, 2.0});
+        EXPECT_LE((r.added_mass - db.added_mass[wi]).cwiseAbs().maxCoeff(), 1e-12 * 30);
+        EXPECT_LE((r.damping - db.damping[wi]).cwiseAbs().maxCoeff(),
+                  1e-12 * db.damping[wi].cwiseAbs().maxCoeff() + 1e-300);
+    }
+    // Between the nodes, against the incident pressure integrated over the
+    // REMUS hull's own mesh (independent of the BEM's table): at the nodes
+    // they agree within 0.5 % (FORMATS.md), between them within 2 %.
+    StripOptions o;
+    o.corrections_3d = false;
+    const VehicleBody v = build_vehicle(builtin_mesh("remus100_hull"), "builtin:remus100_hull", 40,
+                                        FinOptions{}, db.water, o);
+    for (double w : {1.5, 2.5, 3.5})
+        for (double beta : {22.5, 67.5, 112.5, 247.5})
+            for (int j : {0, 1, 2}) {
+                const WaveCondition c{w, beta * kDeg, 0.0, 2.0};
+                const cplx mesh = v.model->transfer(c).froude_krylov_3d[j];
+                const cplx ours = m.transfer(c).froude_krylov[j];
+                if (std::abs(mesh) < 0.05 * 100) continue; // under 5 % of the largest force
+                EXPECT_NEAR(std::abs(ours) / std::abs(mesh), 1.0, 0.02)
+                    << "mode " << j << " at " << w << " rad/s, " << beta << " deg";
+                EXPECT_LT(std::abs(std::arg(ours / mesh)), 2 * kDeg);
+            }
+    // The mirror: waves towards the right are those towards the left seen
+    // in a mirror.
+    const TransferTerms left = m.transfer({2.0, 90 * kDeg, 0.0, 2.0});
+    const TransferTerms right = m.transfer({2.0, 270 * kDeg, 0.0, 2.0});
+    EXPECT_NEAR(std::abs(right.total[1] + left.total[1]), 0.0, 1e-9 * std::abs(left.total[1]));
+    EXPECT_NEAR(std::abs(right.total[2] - left.total[2]), 0.0, 1e-9 * std::abs(left.total[2]));
+    EXPECT_TRUE(m.condition_warnings({2.0, 270 * kDeg, 0.0, 2.0}).empty());
 }

@@ -14,7 +14,10 @@ namespace undertow::waves {
 // and the reason; otherwise runs `attempt` here and returns. The child only
 // calls the library and _exit()s: glibc keeps malloc usable after fork, and
 // the NetCDF library is not thread-safe, so no other thread may be inside
-// it meanwhile (the plugin never calls it concurrently).
+// it meanwhile (the plugin never calls it concurrently). An allocator that
+// is not fork-safe can stall the child: ASan's did, once an Embree worker
+// thread existed in the process; the time limit then turns the stall into
+// an error after `seconds`, not a hang.
 void run_crash_contained(const std::function<void()> &attempt, const std::string &what,
                          double seconds = 20.0);
 
