@@ -30,15 +30,21 @@ for target in "${targets[@]}"; do
   # A fixed seed keeps the CI run repeatable; set UNDERTOW_FUZZ_SEED=0 for a random one.
   # A finding prints its whole report (the stack of a timeout runs to 30
   # frames); a clean run only its statistics.
+  # The timeout is above the 20 s in which a BEM database's reader gives up
+  # on a NetCDF library stuck on a damaged file (waves/database/crash_contained),
+  # so that the reader's own limit is what is tested.
   if ! (cd "$work" && "$bin/$target" -seed="${UNDERTOW_FUZZ_SEED:-1}" -max_total_time="$seconds" \
-        -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 corpus >log 2>&1); then
-    grep -v -e '^#[0-9]' -e '^INFO:' "$work/log" | tail -n 150
-    echo "== $target found a problem: its input is in $work (crash-*, timeout-*, oom-*)"
-    # CI machines do not outlive the run: the input goes into the log too.
+        -timeout=45 -rss_limit_mb=4096 -print_final_stats=1 corpus >log 2>&1); then
+    # CI machines do not outlive the run: the input goes into the log, and
+    # the report after it, so that a log's last lines say what was found.
     for f in "$work"/crash-* "$work"/timeout-* "$work"/oom-* "$work"/slow-unit-*; do
       [[ -f $f && $(stat -c %s "$f") -le 65536 ]] || continue
       echo "== $(basename "$f") in base64:" && base64 -w 100 "$f"
     done
+    echo "== $target's report:"
+    grep -v -e '^#[0-9]' -e '^INFO:' -e 'Suppressions used' -e '^ *count *bytes template' \
+      -e '^ *[0-9]* *[0-9]* [A-Za-z_.0-9]*$' -e '^-----' "$work/log" | tail -n 60
+    echo "== $target found a problem: its input is in $work (crash-*, timeout-*, oom-*)"
     exit 1
   fi
   tail -n 8 "$work/log"

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <csignal>
+#include <netcdf.h>
 #include <unistd.h>
 
 #include "database/crash_contained.hpp"
@@ -306,6 +307,32 @@ TEST(HydroDatabase, BadFilesGiveErrorsNamingTheFileAndWhat) {
     EXPECT_NE(e.find("NaN"), std::string::npos) << e;
     e = error_of([&] { read_capytaine(spoiled("s/\"Yaw\"/\"Flex\"/g", "d.nc")); });
     EXPECT_NE(e.find("dof named yaw"), std::string::npos) << e;
+    {
+        // A file that claims more values than any database holds (a damaged
+        // dataspace does this: HDF5 would serve fill values for all of
+        // them): refused before anything is allocated or read.
+        const std::string big = (dir / "big.nc").string();
+        int id = 0, d[3] = {}, v = 0;
+        ASSERT_EQ(nc_create(big.c_str(), NC_NETCDF4 | NC_CLOBBER, &id), NC_NOERR);
+        nc_def_dim(id, "omega", 5000000, &d[0]);
+        nc_def_dim(id, "radiating_dof", 6, &d[1]);
+        nc_def_dim(id, "influenced_dof", 6, &d[2]);
+        nc_def_var(id, "omega", NC_DOUBLE, 1, &d[0], &v);
+        nc_def_var(id, "added_mass", NC_DOUBLE, 3, d, &v);
+        const size_t chunk[3] = {1000, 6, 6};
+        nc_def_var_chunking(id, v, NC_CHUNKED, chunk);
+        nc_def_var_chunking(id, v - 1, NC_CHUNKED, chunk);
+        for (const char *name : {"rho", "g", "water_depth", "forward_speed"}) {
+            int s = 0;
+            nc_def_var(id, name, NC_DOUBLE, 0, nullptr, &s);
+            const double value = std::string(name) == "forward_speed" ? 0.0 : 1000.0;
+            nc_put_var_double(id, s, &value);
+        }
+        ASSERT_EQ(nc_close(id), NC_NOERR);
+        EXPECT_LT(fs::file_size(big), 100000u);
+        e = error_of([&] { read_capytaine(big); });
+        EXPECT_NE(e.find("too large for a hydrodynamic database"), std::string::npos) << e;
+    }
     fs::remove_all(dir);
 }
 

@@ -84,14 +84,21 @@ class Dataset {
         if (have.size() != want.size())
             fail(name, "has " + std::to_string(have.size()) + " dimensions, expected " +
                            std::to_string(want.size()) + join(want));
+        // A damaged file can claim any length (HDF5 then serves fill values
+        // lazily): the product is checked factor by factor, before anything
+        // is allocated or read, against what a database can hold (a
+        // thousand frequencies, 360 headings and 6 modes is 2.2 million).
+        constexpr size_t kMostValues = size_t{1} << 22;
         size_t total = 1;
         std::vector<size_t> len(have.size()), st(have.size());
         for (size_t i = 0; i < have.size(); ++i) len[i] = dim_length(have[i]);
         for (size_t i = have.size(); i-- > 0;) {
             st[i] = total;
+            if (len[i] > 0 && total > kMostValues / len[i])
+                fail(name, "is too large for a hydrodynamic database (over " +
+                               std::to_string(kMostValues) + " values)");
             total *= len[i];
         }
-        if (total > (size_t{1} << 26)) fail(name, "too large");
         if (stride) stride->assign(want.size(), 0);
         for (size_t w = 0; w < want.size(); ++w) {
             const auto it = std::find(have.begin(), have.end(), want[w]);
