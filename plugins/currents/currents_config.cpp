@@ -265,6 +265,14 @@ BuiltModel build_currents(const Config &c) {
         m.notes.push_back("no 'epoch' configured; t = 0 is the first data time, " +
                           format_iso8601_utc(*t));
     }
+    if (c.has("sensor")) {
+        const Config s = c.child("sensor");
+        m.sensor.compass_offset =
+            s.number("compass_offset_deg", 0, -180, 180) * std::numbers::pi / 180;
+        m.sensor.speed_gain = s.number("speed_gain", 1, 0, 100);
+        const std::vector<double> b = s.numbers("bias_m_s", {0, 0}, 2, -20, 20);
+        m.sensor.bias_u = b[0], m.sensor.bias_v = b[1];
+    }
     if (c.has("origin")) {
         const Config o = c.child("origin");
         ctx.origin =

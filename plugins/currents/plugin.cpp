@@ -13,6 +13,8 @@ class CurrentsModel final : public undertow::Model {
                        std::span<double> uvw) const override {
         std::vector<uint8_t> valid(xyz.size() / 3);
         m_.current->eval(t, xyz, uvw, valid);
+        if (!m_.sensor.exact())
+            for (size_t i = 0; i < valid.size(); ++i) m_.sensor.apply(uvw[3 * i], uvw[3 * i + 1]);
         size_t bad = 0, first = 0;
         for (size_t i = 0; i < valid.size(); ++i)
             if (!valid[i] && bad++ == 0) first = i;

@@ -131,6 +131,10 @@ WavesSetup read_waves_config(const Config &c) {
     s.calibration.amplitude_scale = cal.number("wave_amplitude_scale", 1.0, 0.0, 100.0);
     s.calibration.heading_offset = cal.number("heading_offset_deg", 0.0, -180.0, 180.0) * kDeg;
     s.calibration.current_along_waves = cal.number("current_along_waves_m_s", 0.0, -10.0, 10.0);
+    const auto gain = cal.numbers("channel_gain", {1, 1, 1, 1, 1, 1}, 6, 0.0, 100.0);
+    const auto phase = cal.numbers("channel_phase_deg", {0, 0, 0, 0, 0, 0}, 6, -180.0, 180.0);
+    for (size_t j = 0; j < 6; ++j)
+        s.calibration.channel_gain[j] = gain[j], s.calibration.channel_phase[j] = phase[j] * kDeg;
 
     const Config v = c.child("validity");
     s.limits.slender_ratio = v.number("slender_ratio", 3.0, 0.0, 1e3);

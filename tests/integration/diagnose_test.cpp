@@ -214,9 +214,79 @@ TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {
     const auto r = diagnose_currents(model, rec, o);
     ASSERT_FALSE(r["causes"].empty());
     EXPECT_EQ(r["causes"][0]["effect"], "tide");
-    EXPECT_LE(r["heldout_rms_after"].get<double>(), 0.16);
     EXPECT_GT(r["heldout_rms_before"].get<double>(), 0.4);
+    // The classical answer beside it, on the same split: a harmonic
+    // analysis of the record alone (35 constituents resolved, nodal
+    // corrections) gives 0.1459 m/s held out (numpy's least squares on the
+    // same constituents without nodal corrections: 0.1451).
+    const auto &classical = r["classical_harmonic_analysis"];
+    ASSERT_TRUE(classical["fitted"].get<bool>()) << classical.dump();
+    EXPECT_NEAR(classical["heldout_rms"].get<double>(), 0.146, 0.002);
+    // The extended model does at least as well: the random vortex field
+    // only adds error, and the tool says so by scaling it to nothing.
+    EXPECT_LE(r["heldout_rms_after"].get<double>(), classical["heldout_rms"].get<double>() + 1e-6);
+    bool scaled_away = false;
+    for (const auto &c : r["causes"])
+        if (c["effect"] == "baseline_scale")
+            scaled_away = c["parameters"]["scale"].get<double>() < 0.05;
+    EXPECT_TRUE(scaled_away) << r["causes"].dump(1);
+    // What is left is weather, not noise: significant, and said so.
+    EXPECT_TRUE(r["unexplained"]["significant"].get<bool>());
     EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/report.md"));
+}
+
+TEST(DiagnoseHonesty, ACompassOffsetIsASensorEffectAndNothingIsLeft) {
+    // The vortex field's own current, reported by a meter whose compass is
+    // 8 degrees off (turned counter-clockwise), with 2 cm/s noise.
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "undertow_diag_compass.csv").string();
+    {
+        undertow_env *env = nullptr;
+        ASSERT_EQ(undertow_env_open("vortex", kModel["config"].dump().c_str(), nullptr, &env),
+                  ENV_OK);
+        std::mt19937_64 rng(81);
+        std::normal_distribution<double> noise(0.0, 0.02);
+        const double a = 8 * kPi / 180;
+        std::ofstream out(path);
+        out << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n";
+        for (int i = 0; i < 2016; ++i) {
+            const double t = 600.0 * i, xyz[3] = {100 + 0.02 * t / 60, -50 + 0.01 * t / 60, -20};
+            double uvw[3];
+            undertow_env_current_eval(env, t, 1, xyz, uvw);
+            const double u = std::cos(a) * uvw[0] - std::sin(a) * uvw[1];
+            const double v = std::sin(a) * uvw[0] + std::cos(a) * uvw[1];
+            out << t << "," << xyz[0] << "," << xyz[1] << "," << xyz[2] << "," << u + noise(rng)
+                << "," << v + noise(rng) << "\n";
+        }
+        undertow_env_destroy(env);
+    }
+    const auto r = diagnose_currents(kModel, read_current_record(path), DiagnoseOptions{});
+    ASSERT_EQ(named(r), std::set<std::string>{"compass_offset"}) << r["causes"].dump(1);
+    EXPECT_NEAR(r["causes"][0]["parameters"]["compass_offset_deg"].get<double>(), 8.0, 0.5);
+    EXPECT_FALSE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
+    // The extended configuration's sensor block reproduces it through the ABI.
+    EXPECT_NEAR(r["extended_config"]["config"]["sensor"]["compass_offset_deg"].get<double>(), 8.0,
+                0.5);
+    EXPECT_NEAR(r["heldout_rms_after"].get<double>(), 0.02 * std::sqrt(2.0), 0.004);
+}
+
+TEST(DiagnoseHonesty, NoiseAloneIsNotSignificant) {
+    const auto r = run(draw({}, 909), 9, "noise_only");
+    EXPECT_TRUE(r["causes"].empty()) << r["causes"].dump(1);
+    ASSERT_TRUE(r["unexplained"]["judged"].get<bool>());
+    EXPECT_FALSE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
+    // 2 cm/s per channel is 2.8 cm/s of the vector.
+    EXPECT_NEAR(r["unexplained"]["noise_rms"].get<double>(), 0.028, 0.004);
+}
+
+TEST(DiagnoseHonesty, AMeanIsAMeanFlowOrABiasAndTheToolSaysItCannotTell) {
+    const auto r = run(draw({"mean_flow"}, 101), 1, "mean_or_bias");
+    ASSERT_EQ(r["causes"].size(), 1u) << r["causes"].dump(1);
+    EXPECT_FALSE(r["causes"][0]["certain"].get<bool>());
+    // A sensor's bias explains the record as well; a tide's mean may too,
+    // on 14 days.
+    const auto &alike = r["causes"][0]["alike"];
+    EXPECT_NE(std::find(alike.begin(), alike.end(), "channel_bias"), alike.end()) << alike;
 }
 
 TEST(DiagnoseReal, RtofsGridIsReadAsMeasurementsAndShowsAnInertialOscillation) {

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <random>
@@ -25,6 +26,7 @@
 #include "waves/wave_synthesis.hpp"
 
 using namespace undertow::diagnose;
+using cplx = std::complex<double>;
 
 namespace {
 
@@ -201,6 +203,138 @@ TEST(DiagnoseWaves, TheSeedsStoryFroudeKrylovOnlyAgainstTheFullModel) {
                     e == "radiation_damping" ? 0.15 : 0.03)
             << e;
     }
+}
+
+namespace {
+
+// A table made noiseless by `truth`, then changed row by row by `spoil`
+// (outside the plugin, as a faulty instrument would), then 2 % noise of
+// each mode's RMS load.
+WaveRecord spoiled_table(const nlohmann::json &truth, uint64_t seed,
+                         const std::function<cplx(const WaveMeasurement &)> &spoil) {
+    WaveRecord rec = synthesize_wave_table(truth, test_grid(), 0.0, seed);
+    std::map<int, std::pair<double, size_t>> rms;
+    for (auto &m : rec.rows) {
+        m.load = spoil(m);
+        auto &[s, n] = rms[m.mode];
+        s += std::norm(m.load), ++n;
+    }
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> normal;
+    for (auto &m : rec.rows) {
+        const auto &[s, n] = rms[m.mode];
+        const double sd = 0.02 * std::sqrt(s / static_cast<double>(n));
+        const double re = normal(rng), im = normal(rng);
+        m.load += sd * cplx(re, im);
+    }
+    return rec;
+}
+
+std::string kind_of(const std::string &effect) {
+    if (effect.rfind("channel_gain_", 0) == 0 || effect == "time_delay") return "sensor";
+    if (effect == "amplitude_scale" || effect == "heading_offset" || effect == "doppler_current")
+        return "sea_state";
+    return "model_term";
+}
+
+} // namespace
+
+TEST(DiagnoseWavesHonesty, AMiscalibratedHeaveCellIsAChannelGainAndNothingIsLeft) {
+    // The full model's loads, the heave channel alone read 0.9 times too
+    // small (a load cell's calibration), 2 % noise; the model is the full
+    // model itself. Before channel effects existed this named a current.
+    nlohmann::json full = kBaseline["config"];
+    full.erase("terms");
+    const WaveRecord rec = spoiled_table(
+        full, 61, [](const WaveMeasurement &m) { return m.mode == 2 ? 0.9 * m.load : m.load; });
+    const auto r = diagnose_waves({{"plugin", "waves"}, {"config", full}}, rec, DiagnoseOptions{});
+    ASSERT_EQ(named(r), std::set<std::string>{"channel_gain_heave"}) << r["causes"].dump(1);
+    const auto &p = r["causes"][0]["parameters"];
+    EXPECT_NEAR(p["channel_gain"].get<double>(), 0.9, 0.01);
+    EXPECT_NEAR(p["channel_phase_deg"].get<double>(), 0.0, 1.0);
+    EXPECT_TRUE(r["unexplained"]["judged"].get<bool>());
+    EXPECT_FALSE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
+    // The extended configuration carries it for the plugin.
+    EXPECT_NEAR(r["extended_config"]["config"]["calibration"]["channel_gain"][2].get<double>(), 0.9,
+                0.01);
+    EXPECT_LT(r["heldout_rms_after"].get<double>(), 0.035);
+}
+
+TEST(DiagnoseWavesHonesty, ALowPassOutsideTheLibraryIsNeverACauseThatDoesNotPay) {
+    // Every channel through a first-order low-pass, 1/(1 + i ω_e τ) with
+    // τ = 0.25 s: no effect of the library has this form (a delay has its
+    // phase, not its fall in amplitude). Data from the Froude-Krylov model
+    // itself, so that only the filter is to be found.
+    const double tau = 0.25;
+    const WaveRecord rec = spoiled_table(kBaseline["config"], 71, [&](const WaveMeasurement &m) {
+        const double k = m.omega * m.omega / 9.80665;
+        const double we = std::fabs(m.omega - k * m.speed * std::cos(m.heading));
+        return m.load / cplx(1.0, we * tau);
+    });
+    const auto r = diagnose_waves(kBaseline, rec, DiagnoseOptions{});
+    for (const auto &c : r["causes"]) {
+        // Each named cause paid significantly in its round.
+        const std::string e = c["effect"];
+        const auto &t = c["tried"][e];
+        EXPECT_GT(t["payment_z"].get<double>(), t["critical_z"].get<double>()) << e;
+        EXPECT_LT(c["heldout_rms_after"].get<double>(), c["heldout_rms_before"].get<double>());
+    }
+    // What is left is told truthfully: against the 2 % noise (2.8 % of a
+    // complex load), a remainder the test calls noise must be near it.
+    ASSERT_TRUE(r["unexplained"]["judged"].get<bool>());
+    const bool significant = r["unexplained"]["significant"];
+    const double left = r["heldout_rms_after"];
+    if (!significant) {
+        EXPECT_LT(left, 0.036) << r["unexplained"].dump(1);
+    } else {
+        EXPECT_GT(left, 0.03) << r["unexplained"].dump(1);
+    }
+    if (r["causes"].empty()) {
+        EXPECT_TRUE(significant);
+    }
+}
+
+TEST(DiagnoseWavesHonesty, OnTheBemsLoadsOnlyModelTermsAreNamedAndTheRestIsSaid) {
+    // Data nobody here made: the Capytaine BEM database of the REMUS hull
+    // (../shared/bem, excitation = Froude-Krylov + diffraction, zero speed,
+    // no noise), against the strips model of that hull. Its waves are
+    // exactly as stated and it has no sensor, so no sensor or sea-state
+    // effect may be named; what strips cannot carry is left unexplained.
+    auto config = [](const std::string &name) {
+        nlohmann::json c;
+        std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/" + name) >> c;
+        return c;
+    };
+    nlohmann::json bem = config("waves_database.json");
+    bem["data_dir"] = std::string(UNDERTOW_SOURCE_DIR) + "/../shared/bem";
+    WaveTableGrid g = default_wave_grid();
+    g.speeds = {0.0};
+    const WaveRecord rec = synthesize_wave_table(bem, g, 0.0, 1);
+    const nlohmann::json strips = {{"plugin", "waves"},
+                                   {"config", config("waves_remus_hull_strips.json")}};
+    const auto r = diagnose_waves(strips, rec, DiagnoseOptions{});
+    ASSERT_FALSE(r["causes"].empty());
+    for (const auto &c : r["causes"]) EXPECT_EQ(kind_of(c["effect"]), "model_term") << c.dump(1);
+    EXPECT_EQ(r["causes"][0]["effect"], "diffraction_inertia");
+    // The sectional added mass is 14 % above what the 3-D answer implies
+    // for this hull (docs/waves.md): measured 0.86.
+    EXPECT_NEAR(r["causes"][0]["parameters"]["added_mass_scale"].get<double>(), 0.86, 0.03);
+    const auto &u = r["unexplained"];
+    ASSERT_TRUE(u["judged"].get<bool>());
+    EXPECT_TRUE(u["significant"].get<bool>()) << u.dump(1);
+    // Located by mode: every mode strips theory gets wrong here.
+    EXPECT_GE(u["structured_modes"].size(), 3u) << u["structured_modes"];
+    EXPECT_TRUE(u["by_mode"]["heave"]["significant"].get<bool>());
+}
+
+TEST(DiagnoseWavesHonesty, NoiseAloneIsNotSignificant) {
+    const Hidden h = draw({}, 13);
+    const auto r = run(h, 14, "noise_alone");
+    EXPECT_TRUE(r["causes"].empty()) << r["causes"].dump(1);
+    ASSERT_TRUE(r["unexplained"]["judged"].get<bool>());
+    EXPECT_FALSE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
+    // The noise estimated from the data: 2 % per part, 2.8 % of the load.
+    EXPECT_NEAR(r["unexplained"]["noise_rms"].get<double>(), 0.028, 0.005);
 }
 
 TEST(DiagnoseWaves, TankTimeSeriesIsFittedByLeastSquaresAndDiagnosed) {

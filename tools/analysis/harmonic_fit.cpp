@@ -8,7 +8,8 @@
 namespace undertow::currents {
 
 HarmonicFit fit_harmonics(const std::vector<double> &t, const std::vector<double> &u,
-                          const std::vector<double> &v, const std::vector<std::string> &names) {
+                          const std::vector<double> &v, const std::vector<std::string> &names,
+                          const double *epoch_unix_s) {
     std::vector<const Constituent *> cs;
     for (const std::string &n : names) {
         const Constituent *c = find_constituent(n);
@@ -26,15 +27,22 @@ HarmonicFit fit_harmonics(const std::vector<double> &t, const std::vector<double
         const double tt = t[static_cast<size_t>(r)];
         A(r, 0) = 1.0;
         for (size_t k = 0; k < cs.size(); ++k) {
-            const double w = cs[k]->speed_deg_per_hour * M_PI / 180.0 / 3600.0;
-            A(r, static_cast<Eigen::Index>(1 + 2 * k)) = std::cos(w * tt);
-            A(r, static_cast<Eigen::Index>(2 + 2 * k)) = std::sin(w * tt);
+            double arg = cs[k]->speed_deg_per_hour * M_PI / 180.0 / 3600.0 * tt, f = 1.0;
+            if (epoch_unix_s) {
+                double un = 0;
+                nodal_correction(*cs[k], *epoch_unix_s + tt, f, un);
+                arg = (astronomical_argument_deg(*cs[k], *epoch_unix_s + tt) + un) * M_PI / 180.0;
+            }
+            A(r, static_cast<Eigen::Index>(1 + 2 * k)) = f * std::cos(arg);
+            A(r, static_cast<Eigen::Index>(2 + 2 * k)) = f * std::sin(arg);
         }
         b(r, 0) = u[static_cast<size_t>(r)];
         b(r, 1) = v[static_cast<size_t>(r)];
     }
     const Eigen::MatrixXd x = A.colPivHouseholderQr().solve(b);
     HarmonicFit f;
+    f.params.utc_phases = epoch_unix_s != nullptr;
+    if (epoch_unix_s) f.params.epoch_unix_s = *epoch_unix_s;
     f.params.mean_u = x(0, 0);
     f.params.mean_v = x(0, 1);
     for (size_t k = 0; k < cs.size(); ++k) {

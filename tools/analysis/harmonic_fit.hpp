@@ -1,6 +1,9 @@
 // Least-squares harmonic analysis of a current record: a mean plus cos/sin
-// terms of named constituents per axis, with phases relative to the model
-// epoch (t = 0). Irregular sampling and gaps are fine.
+// terms of named constituents per axis. Irregular sampling and gaps are
+// fine. Without an epoch, phases are relative to t = 0; with one (the UTC
+// instant of t = 0), each constituent's column carries its astronomical
+// argument V + u and nodal factor f at every sample, and the phases are
+// Greenwich lags, as tide tables and UTide give them.
 #pragma once
 
 #include <string>
@@ -17,6 +20,7 @@ struct HarmonicFit {
 
 // t in model seconds. Throws undertow::Error for an unknown name or too few samples.
 HarmonicFit fit_harmonics(const std::vector<double> &t, const std::vector<double> &u,
-                          const std::vector<double> &v, const std::vector<std::string> &names);
+                          const std::vector<double> &v, const std::vector<std::string> &names,
+                          const double *epoch_unix_s = nullptr);
 
 } // namespace undertow::currents

@@ -25,11 +25,11 @@ WaveCondition water_frame(const Water &water, const Calibration &cal, WaveCondit
 
 TransferTerms calibrated_transfer(const WaveModel &model, const Calibration &cal, WaveCondition c) {
     TransferTerms t = model.transfer(water_frame(model.water(), cal, c));
-    if (cal.sensor_delay != 0 || cal.amplitude_scale != 1) {
+    if (cal.sensor_delay != 0 || cal.amplitude_scale != 1 || !cal.channels_exact()) {
         const cplx f = reported_load_factor(cal, t.omega_e);
         for (ModeVector *m :
              {&t.froude_krylov, &t.froude_krylov_3d, &t.diffraction, &t.fins, &t.total})
-            for (cplx &x : *m) x *= f;
+            for (int j = 0; j < 6; ++j) (*m)[j] *= f * cal.channel_factor(j);
     }
     return t;
 }

@@ -51,9 +51,10 @@ WaveLoadTable::WaveLoadTable(const WaveModel &model, std::vector<WaveComponent> 
         for (int m = 0; m < nb; ++m) {
             const auto sp = model.speed_split(c.sigma, kTwoPi * m / nb, submergence, nominal_speed);
             for (int j = 0; j < 6; ++j) {
-                samples[m][j] = sp.hull0[j];
-                samples[m][6 + j] = sp.hull1[j];
-                samples[m][12 + j] = sp.fins1[j];
+                const cplx channel = cal.channel_factor(j);
+                samples[m][j] = channel * sp.hull0[j];
+                samples[m][6 + j] = channel * sp.hull1[j];
+                samples[m][12 + j] = channel * sp.fins1[j];
             }
         }
         std::vector<std::array<cplx, 18>> coef(nb);

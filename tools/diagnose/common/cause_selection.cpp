@@ -3,53 +3,101 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <optional>
+
+#include "common/significance.hpp"
 
 namespace undertow::diagnose {
 
-CauseSelection select_causes(std::vector<std::string> left, double current_mse,
-                             size_t heldout_count, double min_gain, const CauseSearch &search,
+CauseSelection select_causes(std::vector<std::string> left, std::vector<cplx> residual,
+                             double current_mse, const CauseJudging &judge,
+                             const CauseSearch &search,
                              const std::function<void(const std::string &)> &progress) {
     CauseSelection out;
     nlohmann::json tried = nlohmann::json::object();
-    const double held = static_cast<double>(std::max<size_t>(heldout_count, 1));
+    const double held = static_cast<double>(std::max<size_t>(judge.heldout.size(), 1));
     while (!left.empty()) {
+        const double z_star = critical_z(left.size(), judge.alpha);
+        std::map<std::string, EffectTrial> eligible;
         std::optional<std::string> best;
-        double best_score = current_mse;
+        double best_score = INFINITY;
         for (const std::string &effect : left) {
-            const EffectTrial t = search.trial(effect);
+            EffectTrial t = search.trial(effect);
             if (!t.fitted) {
                 tried[effect] = {{"fitted", false}, {"why", t.why}};
                 continue;
             }
-            // Each parameter must pay for itself on held-out data (an
-            // Akaike-like penalty on the held-out mean square).
+            const PaymentTest pay = test_payment(residual, t.residual, judge.weight, judge.heldout);
+            // Each parameter must also pay for itself (an Akaike-like
+            // penalty on the held-out mean square): a significant but tiny
+            // correction is not a cause.
             const double score = t.heldout_mse * (1 + 2.0 * t.parameter_count / held);
-            tried[effect] = {{"fitted", true},
-                             {"heldout_rms_after", std::sqrt(t.heldout_mse)},
-                             {"penalised_score", score}};
-            if (!t.parameters.is_null()) tried[effect]["parameters"] = t.parameters;
+            nlohmann::json &j = tried[effect];
+            j = {{"fitted", true},
+                 {"heldout_rms_after", std::sqrt(t.heldout_mse)},
+                 {"penalised_score", score},
+                 {"payment_z", pay.z},
+                 {"critical_z", z_star}};
+            if (!t.parameters.is_null()) j["parameters"] = t.parameters;
+            std::string verdict;
+            if (!(pay.gain > 0))
+                verdict = "does not lower the held-out error";
+            else if (!(pay.z > z_star))
+                verdict = "pays no more than what is left pays by chance (z below critical)";
+            else if (!(score < current_mse))
+                verdict = "its parameters do not pay for themselves (the held-out mean square "
+                          "with a penalty of 2 per parameter over the held-out count)";
+            else if (!(t.heldout_mse < (1 - judge.min_gain) * current_mse))
+                verdict = "below the minimum gain";
+            else if (!t.inadequate.empty())
+                verdict = t.inadequate;
+            if (!verdict.empty()) j["not_named_because"] = verdict;
             if (progress) {
-                char line[160];
-                std::snprintf(line, sizeof line, "round %zu: %s fitted, held-out RMS %.4g",
-                              out.causes.size() + 1, effect.c_str(), std::sqrt(t.heldout_mse));
+                char line[200];
+                std::snprintf(line, sizeof line,
+                              "round %zu: %s fitted, held-out RMS %.4g, z %.3g (critical %.3g)",
+                              out.causes.size() + 1, effect.c_str(), std::sqrt(t.heldout_mse),
+                              pay.z, z_star);
                 progress(line);
             }
+            if (!verdict.empty()) continue;
             if (score < best_score) best_score = score, best = effect;
+            eligible.emplace(effect, std::move(t));
         }
-        if (!best || best_score > (1 - min_gain) * current_mse) break;
-        const NamedCause c = search.name(*best);
-        out.causes.push_back({{"effect", *best},
-                              {"parameters", c.parameters},
-                              {"evidence", c.evidence},
-                              {"heldout_rms_before", std::sqrt(current_mse)},
-                              {"heldout_rms_after", std::sqrt(c.heldout_mse)},
-                              {"tried", tried}});
-        if (progress) progress("named " + *best);
+        if (!best) break;
+        // Effects the held-out data cannot tell from the best one.
+        std::vector<std::string> alike;
+        for (const auto &[name, t] : eligible) {
+            if (name == *best) continue;
+            const PaymentTest diff =
+                test_payment(t.residual, eligible.at(*best).residual, judge.weight, judge.heldout);
+            if (!(diff.z > z_star)) alike.push_back(name);
+        }
+        NamedCause c = search.name(*best);
+        nlohmann::json cause = {{"effect", *best},
+                                {"parameters", c.parameters},
+                                {"evidence", c.evidence},
+                                {"heldout_rms_before", std::sqrt(current_mse)},
+                                {"heldout_rms_after", std::sqrt(c.heldout_mse)},
+                                {"certain", alike.empty()},
+                                {"tried", tried}};
+        if (!alike.empty()) {
+            cause["alike"] = alike;
+            cause["evidence"] = c.evidence + ". The held-out data cannot tell it from " + [&] {
+                std::string s;
+                for (const auto &a : alike) s += (s.empty() ? "" : ", ") + a;
+                return s;
+            }() + ": a candidate, not a certain cause";
+        }
+        out.causes.push_back(cause);
+        if (progress)
+            progress("named " + *best + (alike.empty() ? "" : " (with candidates alike)"));
         tried = nlohmann::json::object();
         std::erase(left, *best);
         for (const std::string &r : c.retire) std::erase(left, r);
         current_mse = c.heldout_mse;
+        residual = std::move(c.residual);
     }
     out.not_named = tried;
     return out;

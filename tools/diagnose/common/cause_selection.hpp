@@ -1,10 +1,17 @@
 // The search both diagnoses share. Each round fits every effect not yet
-// named on what the model still gets wrong, scores it on the held-out part
-// with a penalty per fitted parameter, and names the best one while it pays
-// at least min_gain of the held-out mean square error. What an effect is and
-// how it is fitted belongs to each diagnosis; the rule that names it lives here.
+// named on what the model still gets wrong and judges it on the held-out
+// part. An effect is named only when it pays there significantly more than
+// what is left pays by chance (significance.hpp's payment test, Bonferroni
+// over the round's effects), when its parameters pay for themselves (an
+// Akaike-like penalty) and, for an effect that claims an exact form (a
+// sensor's or the sea's), when its form leaves no structure beyond noise.
+// Among those, the best penalised score is named; any other whose held-out
+// error is not significantly worse is a candidate beside it, and the cause
+// is then not certain. What an effect is and how it is fitted belongs to
+// each diagnosis; the rule that names it lives here.
 #pragma once
 
+#include <complex>
 #include <functional>
 #include <string>
 #include <vector>
@@ -15,17 +22,20 @@ namespace undertow::diagnose {
 
 struct EffectTrial {
     bool fitted = false;
-    std::string why;            // why it could not be fitted
-    double heldout_mse = 0;     // on the held-out part, with the effect added
-    double parameter_count = 1; // what the penalty counts
-    nlohmann::json parameters;  // shown with the trial (null: not shown)
+    std::string why;                            // why it could not be fitted
+    double heldout_mse = 0;                     // on the held-out part, with the effect added
+    double parameter_count = 1;                 // what the penalty counts
+    nlohmann::json parameters;                  // shown with the trial (null: not shown)
+    std::vector<std::complex<double>> residual; // every row, with the effect added
+    std::string inadequate; // non-empty: why its form is not what the data shows
 };
 
 struct NamedCause {
-    double heldout_mse = 0;          // after naming it (and any joint refit)
-    nlohmann::json parameters;       // names with units
-    std::string evidence;            // one sentence a reader can check
-    std::vector<std::string> retire; // effects it makes moot (a tide carries its mean)
+    double heldout_mse = 0;                     // after naming it (and any joint refit)
+    nlohmann::json parameters;                  // names with units
+    std::string evidence;                       // one sentence a reader can check
+    std::vector<std::string> retire;            // effects it makes moot (a tide carries its mean)
+    std::vector<std::complex<double>> residual; // every row, after naming it
 };
 
 struct CauseSearch {
@@ -36,13 +46,21 @@ struct CauseSearch {
     std::function<NamedCause(const std::string &effect)> name;
 };
 
+struct CauseJudging {
+    std::vector<double> weight;  // per row
+    std::vector<size_t> heldout; // the held-out rows, in their sequences' order
+    double alpha = 0.01;         // the level of each round's tests together
+    double min_gain = 0;         // and a floor on the relative fall of the held-out mean square
+};
+
 struct CauseSelection {
     nlohmann::json causes = nlohmann::json::array();     // in the order named
     nlohmann::json not_named = nlohmann::json::object(); // the last round's trials
 };
 
-CauseSelection select_causes(std::vector<std::string> effects, double baseline_heldout_mse,
-                             size_t heldout_count, double min_gain, const CauseSearch &search,
+CauseSelection select_causes(std::vector<std::string> effects,
+                             std::vector<std::complex<double>> residual, double heldout_mse,
+                             const CauseJudging &judging, const CauseSearch &search,
                              const std::function<void(const std::string &)> &progress);
 
 } // namespace undertow::diagnose

@@ -1,5 +1,6 @@
 #include "common/report_markdown.hpp"
 
+#include <fstream>
 #include <ios>
 
 namespace undertow::diagnose {
@@ -21,12 +22,45 @@ void write_rms_table(std::ostream &md, const std::string &what, const nlohmann::
 
 void write_causes_markdown(std::ostream &md, const nlohmann::json &causes,
                            const nlohmann::json &extended) {
-    if (causes.empty()) md << "No cause paid on held-out data: none is named.\n\n";
+    if (causes.empty())
+        md << "No effect of the library paid significantly on held-out data: none is named.\n\n";
     for (const auto &c : causes)
-        md << "## " << c["effect"].get<std::string>() << "\n\n"
+        md << "## " << c["effect"].get<std::string>()
+           << (c.value("certain", true) ? "" : " (a candidate)") << "\n\n"
            << c["evidence"].get<std::string>() << "\n\n```json\n"
            << c["parameters"].dump(2) << "\n```\n\n";
     md << "## Extended configuration\n\n```json\n" << extended.dump(2) << "\n```\n";
+}
+
+void write_extended_config(output::OutputFiles &files, const nlohmann::json &extended) {
+    std::ofstream out(files.path_for("extended_config.json"));
+    out << extended.dump(2) << "\n";
+    output::close_checked(out, files.final_path("extended_config.json"));
+}
+
+void write_unexplained_markdown(std::ostream &md, const nlohmann::json &u,
+                                const std::vector<std::pair<std::string, std::string>> &parts) {
+    md << "## What the library does not explain\n\n";
+    auto row = [&](const std::string &what, const nlohmann::json &t) {
+        md << "| " << what << " | " << t.value("rms", 0.0) << " | ";
+        if (!t.value("judged", false)) {
+            md << "- | - | not judged |\n";
+            return;
+        }
+        md << t["noise_rms"].get<double>() << " | " << t["statistic"].get<double>() << " (> "
+           << t["threshold"].get<double>() << ") | "
+           << (t["significant"].get<bool>() ? "**more than noise**" : "noise") << " |\n";
+    };
+    md << "| part | RMS left | noise RMS (estimated) | mean square / noise (99 % for noise) "
+          "| verdict |\n|---|---|---|---|---|\n";
+    row("all", u);
+    for (const auto &[key, heading] : parts)
+        if (u.contains(key))
+            for (const auto &[name, t] : u[key].items()) row(heading + " " + name, t);
+    md << "\n"
+       << u.value("meaning", "") << ". The noise is estimated from the data themselves ("
+       << u.value("noise_from", "second differences")
+       << " along frequency or time, where a model's error is smooth and noise is not).\n\n";
 }
 
 } // namespace undertow::diagnose

@@ -1,11 +1,16 @@
 // The part of a diagnosis report both halves write alike: the causes, each
-// with its evidence and parameters, and the extended configuration.
+// with its evidence and parameters, what is left unexplained, and the
+// extended configuration (in the report and as its own file).
 #pragma once
 
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "output/output_files.hpp"
 
 namespace undertow::diagnose {
 
@@ -16,5 +21,15 @@ void write_rms_table(std::ostream &md, const std::string &what, const nlohmann::
 
 void write_causes_markdown(std::ostream &md, const nlohmann::json &causes,
                            const nlohmann::json &extended);
+
+// extended_config.json beside report.md: {"plugin", "config"}, which
+// `undertow eval --config` and `undertow diagnose --config` load as written.
+void write_extended_config(output::OutputFiles &files, const nlohmann::json &extended);
+
+// "What the library does not explain": the diagnosis' `unexplained` block
+// (the remainder against the noise estimated from the data), and each of
+// its parts named in `parts` (key -> heading) as a table row.
+void write_unexplained_markdown(std::ostream &md, const nlohmann::json &unexplained,
+                                const std::vector<std::pair<std::string, std::string>> &parts);
 
 } // namespace undertow::diagnose

@@ -21,7 +21,12 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
     const double span = rec.t[n - 1] - rec.t[0];
     // Rayleigh: keep a constituent only if the training span separates it
     // from every one kept before it (ordered by usual size).
-    const char *order[] = {"M2", "K1", "S2", "O1", "N2", "M4", "K2", "P1", "Q1", "MS4", "M6"};
+    // Every constituent the plugin knows, roughly by usual size, as a
+    // harmonic analysis (UTide, T_TIDE) would offer them.
+    const char *order[] = {"M2",   "K1",  "S2",   "O1",  "N2",  "M4",  "K2",   "P1",   "Q1", "MS4",
+                           "M6",   "MN4", "S4",   "2N2", "MU2", "NU2", "L2",   "T2",   "J1", "OO1",
+                           "M3",   "MK3", "2MK3", "SN4", "MK4", "S6",  "2MS6", "2MN6", "M8", "LDA2",
+                           "EPS2", "R2",  "MSN2", "MM",  "MF",  "MSF", "SSA",  "SA"};
     std::vector<std::string> names;
     std::vector<double> speeds;
     for (const char *name : order) {
@@ -36,14 +41,17 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
               " h) resolves no tidal constituent";
         return std::nullopt;
     }
-    if (n < 4 * names.size() + 12) {
-        why = "too few samples (" + std::to_string(n) + ") to fit a mean and " +
-              std::to_string(names.size()) + " constituents";
+    // A short record keeps its largest constituents: four samples each.
+    while (!names.empty() && n < 4 * names.size() + 12) names.pop_back();
+    if (names.empty()) {
+        why = "too few samples (" + std::to_string(n) + ") to fit a mean and a constituent";
         return std::nullopt;
     }
     const std::vector<double> t(rec.t.begin(), rec.t.begin() + n), u(ru.begin(), ru.begin() + n),
         v(rv.begin(), rv.begin() + n);
-    const currents::HarmonicFit fit = currents::fit_harmonics(t, u, v, names);
+    // With the record's UTC epoch, nodal corrections and Greenwich phases.
+    const currents::HarmonicFit fit =
+        currents::fit_harmonics(t, u, v, names, rec.has_epoch ? &rec.epoch_unix_s : nullptr);
     const currents::TidalCurrent tide(fit.params);
     FittedEffect e;
     e.effect = "tide";
@@ -55,9 +63,13 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
                         {"v", {c.amp_v, c.phase_v_deg}}});
     e.parameters = {{"mean_m_s", {fit.params.mean_u, fit.params.mean_v}},
                     {"constituents", cons},
-                    {"units", "amplitudes m/s, phases deg relative to the epoch"}};
+                    {"units", fit.params.utc_phases
+                                  ? "amplitudes m/s (before the nodal factor), phases deg: "
+                                    "Greenwich lags (V + u)"
+                                  : "amplitudes m/s, phases deg relative to the epoch"}};
     e.source = {
         {"type", "tide"}, {"mean", {fit.params.mean_u, fit.params.mean_v}}, {"constituents", cons}};
+    if (fit.params.utc_phases) e.source["phases"] = "utc";
     for (double ti : rec.t) {
         double a, b;
         tide.at(ti, a, b);
@@ -189,16 +201,138 @@ std::optional<FittedEffect> fit_shear(const CurrentRecord &rec, const std::vecto
     return e;
 }
 
+// What (x, y) the residual asks of a prediction (pu, pv) as a complex
+// factor c, u + i v -> c (u + i v), by least squares on the training part.
+std::optional<cplx> factor_of(const std::vector<double> &pu, const std::vector<double> &pv,
+                              const CurrentRecord &rec, size_t n, std::string &why) {
+    cplx num = 0;
+    double den = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const cplx p(pu[i], pv[i]);
+        num += std::conj(p) * cplx(rec.u[i], rec.v[i]);
+        den += std::norm(p);
+    }
+    if (!(den > 1e-12 * static_cast<double>(n))) {
+        why = "the model predicts no current to scale or turn";
+        return std::nullopt;
+    }
+    return num / den;
+}
+
+std::optional<FittedEffect>
+fit_baseline_scale(const CurrentRecord &rec, const std::vector<double> &ru,
+                   const std::vector<double> &rv, const std::vector<double> &bu,
+                   const std::vector<double> &bv, size_t n, std::string &why) {
+    if (bu.size() != rec.size()) {
+        why = "no baseline prediction";
+        return std::nullopt;
+    }
+    // The scale is judged on the variation about the training means: a
+    // constant part of the baseline is the same as a mean flow, which a tide
+    // or mean_flow carries, and left in it the scale could not move.
+    double mbu = 0, mbv = 0, mru = 0, mrv = 0;
+    for (size_t i = 0; i < n; ++i) mbu += bu[i], mbv += bv[i], mru += ru[i], mrv += rv[i];
+    const double dn = static_cast<double>(n);
+    mbu /= dn, mbv /= dn, mru /= dn, mrv /= dn;
+    double num = 0, den = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const double a = bu[i] - mbu, b = bv[i] - mbv;
+        num += a * (ru[i] - mru) + b * (rv[i] - mrv), den += a * a + b * b;
+    }
+    if (!(den > 1e-12 * dn)) {
+        why = "the baseline's current does not vary here (a constant is a mean flow)";
+        return std::nullopt;
+    }
+    // The residual is measured - s0 B - others: it asks for (s - 1) more B.
+    const double s = std::max(0.0, 1 + num / den);
+    FittedEffect e;
+    e.effect = "baseline_scale";
+    e.parameter_count = 1;
+    e.baseline_scale = s;
+    // The baseline's mean stays as it was: a uniform source keeps what the
+    // scale takes of it.
+    e.parameters = {{"scale", s}, {"mean_kept_m_s", {(1 - s) * mbu, (1 - s) * mbv}}};
+    e.source = {{"type", "uniform"}, {"velocity", {(1 - s) * mbu, (1 - s) * mbv, 0.0}}};
+    for (size_t i = 0; i < rec.size(); ++i)
+        e.du.push_back((s - 1) * (bu[i] - mbu)), e.dv.push_back((s - 1) * (bv[i] - mbv));
+    e.evidence = s < 0.05 ? "the baseline's own current is uncorrelated with the record: it only "
+                            "adds error (scale " +
+                                std::to_string(s) + ")"
+                          : "the baseline's own current fits best at " + std::to_string(s) +
+                                " times its size";
+    return e;
+}
+
+std::optional<FittedEffect> fit_sensor(const std::string &name, const CurrentRecord &rec,
+                                       const std::vector<double> &ru, const std::vector<double> &rv,
+                                       size_t n, std::string &why) {
+    // The prediction without this effect is the measurement less the
+    // residual.
+    std::vector<double> pu(rec.size()), pv(rec.size());
+    for (size_t i = 0; i < rec.size(); ++i) pu[i] = rec.u[i] - ru[i], pv[i] = rec.v[i] - rv[i];
+    FittedEffect e;
+    e.effect = name;
+    cplx c = 1;
+    double bu = 0, bv = 0;
+    if (name == "channel_bias") {
+        if (n < 3) {
+            why = "too few samples to fit a bias";
+            return std::nullopt;
+        }
+        for (size_t i = 0; i < n; ++i) bu += ru[i], bv += rv[i];
+        bu /= static_cast<double>(n), bv /= static_cast<double>(n);
+        e.parameter_count = 2;
+        e.parameters = {{"bias_m_s", {bu, bv}}};
+        e.sensor = {{"bias_m_s", {bu, bv}}};
+        e.evidence = "a constant offset of " + std::to_string(std::hypot(bu, bv)) +
+                     " m/s in the instrument's channels";
+    } else {
+        const auto f = factor_of(pu, pv, rec, n, why);
+        if (!f) return std::nullopt;
+        e.parameter_count = 1;
+        if (name == "compass_offset") {
+            c = std::polar(1.0, std::arg(*f));
+            const double deg = std::arg(*f) * 180 / kPi;
+            e.parameters = {{"compass_offset_deg", deg}};
+            e.sensor = {{"compass_offset_deg", deg}};
+            e.evidence = "the record is the model turned " + std::to_string(deg) +
+                         " degrees counter-clockwise, as a compass offset makes it";
+        } else {
+            c = std::max(0.0, f->real());
+            e.parameters = {{"speed_gain", c.real()}};
+            e.sensor = {{"speed_gain", c.real()}};
+            e.evidence = "the record is " + std::to_string(c.real()) +
+                         " times the model's current in the model's direction, as a speed gain "
+                         "makes it";
+        }
+    }
+    for (size_t i = 0; i < rec.size(); ++i) {
+        const cplx d = (c - 1.0) * cplx(pu[i], pv[i]) + cplx(bu, bv);
+        e.du.push_back(d.real()), e.dv.push_back(d.imag());
+    }
+    return e;
+}
+
 } // namespace
 
 std::vector<std::string> current_effect_names() {
-    return {"tide", "mean_flow", "inertial_oscillation", "vertical_shear"};
+    return {"tide",           "mean_flow",      "inertial_oscillation", "vertical_shear",
+            "baseline_scale", "compass_offset", "speed_gain",           "channel_bias"};
+}
+
+std::string current_effect_kind(const std::string &name) {
+    return name == "compass_offset" || name == "speed_gain" || name == "channel_bias"
+               ? "sensor"
+               : "model_term";
 }
 
 std::optional<FittedEffect> fit_current_effect(const std::string &name, const CurrentRecord &rec,
                                                const std::vector<double> &ru,
                                                const std::vector<double> &rv, size_t n_train,
-                                               std::string &why) {
+                                               std::string &why, const std::vector<double> &bu,
+                                               const std::vector<double> &bv) {
+    if (name == "baseline_scale") return fit_baseline_scale(rec, ru, rv, bu, bv, n_train, why);
+    if (current_effect_kind(name) == "sensor") return fit_sensor(name, rec, ru, rv, n_train, why);
     if (name == "tide") return fit_tide(rec, ru, rv, n_train, why);
     if (name == "mean_flow") return fit_mean(rec, ru, rv, n_train, why);
     if (name == "inertial_oscillation") return fit_inertial(rec, ru, rv, n_train, why);

@@ -111,6 +111,17 @@ std::string write_current_report(const std::string &dir, bool overwrite, const C
        << " held out (from t = " << rec.t[n_train] << " s).\n\n";
     write_rms_table(md, "held-out RMS vector error (m/s)", out, 6);
     write_causes_markdown(md, out["causes"], out["extended_config"]);
+    write_unexplained_markdown(md, out["unexplained"], {{"by_channel", "channel"}});
+    if (out["classical_harmonic_analysis"].value("fitted", false))
+        md << "The classical answer beside it: a harmonic analysis of the record alone ("
+           << out["classical_harmonic_analysis"]["parameters"]["constituents"].size()
+           << " constituents resolved on the training part, nodal corrections) leaves "
+           << out["classical_harmonic_analysis"]["heldout_rms"].get<double>()
+           << " m/s held out; the extended model " << out["heldout_rms_after"].get<double>()
+           << " m/s.\n\n";
+    write_extended_config(files, out["extended_config"]);
+    md << "The extended configuration is also in `extended_config.json`: `undertow eval` and "
+          "`undertow diagnose --config` load it as written.\n\n";
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
     draw_channels(md, files, rec, n_train, series);
 #else

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "common/cause_selection.hpp"
 #include "common/model_instance.hpp"
+#include "common/significance.hpp"
 #include "currents/current_effects.hpp"
 #include "currents/current_report.hpp"
 #include "currents/current_residual.hpp"
@@ -82,16 +85,112 @@ size_t training_count(const CurrentRecord &rec, double holdout) {
     return n_train;
 }
 
-// The extended model: the baseline as it was plus the new terms, as one
+// The extended model: the baseline as it was (its weights scaled when
+// baseline_scale is named) plus the new terms and the sensor block, as one
 // currents plugin configuration.
 nlohmann::json extended_model(const std::string &plugin, const nlohmann::json &config,
                               const std::vector<FittedEffect> &chosen, const CurrentRecord &rec) {
     nlohmann::json ext = nlohmann::json::object();
     nlohmann::json sources = baseline_sources(plugin, config, ext);
-    for (const auto &e : chosen) sources.push_back(e.source);
+    for (const auto &e : chosen)
+        if (e.baseline_scale != 1)
+            for (auto &s : sources) s["weight"] = s.value("weight", 1.0) * e.baseline_scale;
+    for (const auto &e : chosen)
+        if (!e.source.is_null()) sources.push_back(e.source);
     ext["sources"] = sources;
+    for (const auto &e : chosen)
+        if (!e.sensor.is_null())
+            for (auto it = e.sensor.begin(); it != e.sensor.end(); ++it)
+                ext["sensor"][it.key()] = it.value();
     if (rec.has_epoch) ext["epoch"] = currents::format_iso8601_utc(rec.epoch_unix_s);
     return {{"plugin", "currents"}, {"config", ext}};
+}
+
+// The orders in which a current is smooth: each fixed position's samples
+// in time (a mooring, a grid cell, a profiler's bin), or, for an
+// instrument that moves (most positions seen once), the whole record in
+// time; split at gaps of over three times the record's usual step.
+Sequences current_sequences(const CurrentRecord &rec, size_t from, size_t to) {
+    std::map<std::tuple<double, double, double>, std::vector<size_t>> at;
+    for (size_t i = from; i < to; ++i) at[{rec.x[i], rec.y[i], rec.z[i]}].push_back(i);
+    if (2 * at.size() > to - from) {
+        std::vector<size_t> all(to - from);
+        for (size_t i = from; i < to; ++i) all[i - from] = i;
+        std::stable_sort(all.begin(), all.end(),
+                         [&](size_t a, size_t b) { return rec.t[a] < rec.t[b]; });
+        at.clear();
+        at[{0.0, 0.0, 0.0}] = std::move(all);
+    }
+    std::vector<double> steps;
+    for (const auto &[p, rows] : at)
+        for (size_t k = 1; k < rows.size(); ++k)
+            steps.push_back(rec.t[rows[k]] - rec.t[rows[k - 1]]);
+    double usual = 0;
+    if (!steps.empty()) {
+        std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+        usual = steps[steps.size() / 2];
+    }
+    Sequences out;
+    for (const auto &[p, rows] : at) {
+        std::vector<size_t> run;
+        for (size_t r : rows) {
+            if (!run.empty() && rec.t[r] - rec.t[run.back()] > 3 * usual)
+                out.push_back(std::move(run)), run.clear();
+            run.push_back(r);
+        }
+        if (!run.empty()) out.push_back(std::move(run));
+    }
+    return out;
+}
+
+std::vector<std::complex<double>> as_complex(const std::vector<double> &u,
+                                             const std::vector<double> &v) {
+    std::vector<std::complex<double>> z(u.size());
+    for (size_t i = 0; i < u.size(); ++i) z[i] = {u[i], v[i]};
+    return z;
+}
+
+// What the library leaves unexplained, over the record and by part.
+nlohmann::json unexplained_of(const CurrentRecord &rec, const std::vector<double> &xu,
+                              const std::vector<double> &xv, size_t n_train) {
+    const auto e = as_complex(xu, xv);
+    const std::vector<double> w(e.size(), 1.0);
+    const size_t n = rec.size();
+    const StructureTest all = test_structure(e, w, current_sequences(rec, 0, n));
+    nlohmann::json out = to_json(all);
+    out["units"] = "rms and noise_rms: m/s, vector (u and v together)";
+    out["training"] = to_json(test_structure(e, w, current_sequences(rec, 0, n_train)));
+    out["heldout"] = to_json(test_structure(e, w, current_sequences(rec, n_train, n)));
+    // By channel: u and v alone.
+    std::vector<std::complex<double>> eu(n), ev(n);
+    for (size_t i = 0; i < n; ++i) eu[i] = xu[i], ev[i] = xv[i];
+    out["by_channel"] = {{"u", to_json(test_structure(eu, w, current_sequences(rec, 0, n)))},
+                         {"v", to_json(test_structure(ev, w, current_sequences(rec, 0, n)))}};
+    out["meaning"] =
+        all.judged ? (all.significant
+                          ? "what is left is more than the noise estimated from the record (second "
+                            "differences in time): a cause the library does not hold"
+                          : "what is left is what noise of the estimated size leaves")
+                   : "the noise cannot be estimated from this record";
+    return out;
+}
+
+// Classical harmonic analysis of the record alone, as UTide or T_TIDE give
+// it: a mean and the constituents the training span resolves (Rayleigh),
+// least squares on the measured training part, nodal corrections; judged on
+// the held-out part like the model.
+nlohmann::json classical_answer(const CurrentRecord &rec, size_t n_train) {
+    std::string why;
+    const auto tide = fit_current_effect("tide", rec, rec.u, rec.v, n_train, why);
+    if (!tide) return {{"fitted", false}, {"why", why}};
+    double s = 0;
+    for (size_t i = n_train; i < rec.size(); ++i)
+        s += std::pow(rec.u[i] - tide->du[i], 2) + std::pow(rec.v[i] - tide->dv[i], 2);
+    return {{"fitted", true},
+            {"method", "least-squares harmonic analysis of the record alone: mean + the "
+                       "constituents the training span resolves (Rayleigh), nodal corrections"},
+            {"heldout_rms", std::sqrt(s / static_cast<double>(rec.size() - n_train))},
+            {"parameters", tide->parameters}};
 }
 
 } // namespace
@@ -129,38 +228,75 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     out["residual_rotary_peaks"] = rotary_peaks(rec, ru, rv, n_train);
     out["residual_by_depth"] = residual_by_depth(rec, ru, rv);
 
-    // 3. Name the causes while each pays on held-out data; each is fitted on
-    // what the ones before it left.
+    // 3. Name the causes while each pays significantly on held-out data;
+    // each is fitted on what the ones before it left, and after each the
+    // named ones are refitted in turn on what the others leave (backfitting),
+    // since a new one may explain what an earlier one borrowed.
     const double before = residual_stats(ru, rv, n_train, n).rms;
+    const std::vector<double> unit(n, 1.0);
+    const Sequences everywhere = current_sequences(rec, 0, n);
     std::map<std::string, FittedEffect> trials;
     std::vector<FittedEffect> chosen;
     CauseSearch search;
     search.trial = [&](const std::string &name) {
         EffectTrial t;
-        auto e = fit_current_effect(name, rec, ru, rv, n_train, t.why);
+        auto e =
+            fit_current_effect(name, rec, ru, rv, n_train, t.why, series.base_u, series.base_v);
         if (!e) return t;
         std::vector<double> au(n), av(n);
         for (size_t i = 0; i < n; ++i) au[i] = ru[i] - e->du[i], av[i] = rv[i] - e->dv[i];
         t.fitted = true;
         t.heldout_mse = std::pow(residual_stats(au, av, n_train, n).rms, 2);
         t.parameter_count = e->parameter_count;
+        t.parameters = e->parameters;
+        t.residual = as_complex(au, av);
+        // A sensor's effect is exact in form: with it, what is left must be
+        // noise.
+        if (current_effect_kind(name) == "sensor") {
+            const StructureTest left = test_structure(t.residual, unit, everywhere);
+            if (left.judged && left.significant)
+                t.inadequate = "a sensor effect, exact in form, that leaves structure noise does "
+                               "not explain (" +
+                               std::to_string(left.statistic) + " against " +
+                               std::to_string(left.threshold) + " for noise)";
+        }
         trials[name] = std::move(*e);
         return t;
     };
     search.name = [&](const std::string &name) {
         FittedEffect &e = trials.at(name);
         for (size_t i = 0; i < n; ++i) ru[i] -= e.du[i], rv[i] -= e.dv[i];
+        chosen.push_back(std::move(e));
+        for (int round = 0; round < 2 && chosen.size() > 1; ++round)
+            for (FittedEffect &k : chosen) {
+                for (size_t i = 0; i < n; ++i) ru[i] += k.du[i], rv[i] += k.dv[i];
+                std::string why;
+                if (auto again = fit_current_effect(k.effect, rec, ru, rv, n_train, why,
+                                                    series.base_u, series.base_v))
+                    k = std::move(*again);
+                for (size_t i = 0; i < n; ++i) ru[i] -= k.du[i], rv[i] -= k.dv[i];
+            }
         NamedCause c;
         c.heldout_mse = std::pow(residual_stats(ru, rv, n_train, n).rms, 2);
-        c.parameters = e.parameters;
-        c.evidence = e.evidence;
-        if (name == "tide") c.retire = {"mean_flow"}; // the tide carries its own mean
-        chosen.push_back(std::move(e));
+        c.parameters = chosen.back().parameters;
+        c.evidence = chosen.back().evidence;
+        c.residual = as_complex(ru, rv);
+        if (name == "tide") c.retire = {"mean_flow", "channel_bias"}; // the tide carries its mean
+        if (name == "mean_flow") c.retire = {"channel_bias"};
+        if (name == "channel_bias") c.retire = {"mean_flow"};
         return c;
     };
-    const CauseSelection sel = select_causes(current_effect_names(), before * before, n - n_train,
-                                             o.min_gain, search, say);
+    CauseJudging judge;
+    judge.weight = unit;
+    judge.min_gain = o.min_gain;
+    for (const auto &s : current_sequences(rec, n_train, n))
+        judge.heldout.insert(judge.heldout.end(), s.begin(), s.end());
+    const CauseSelection sel = select_causes(current_effect_names(), as_complex(ru, rv),
+                                             before * before, judge, search, say);
     out["causes"] = sel.causes;
+    // The parameters of every cause as they ended after the backfitting.
+    for (size_t k = 0; k < chosen.size(); ++k)
+        out["causes"][k]["parameters"] = chosen[k].parameters;
     out["not_named"] = sel.not_named;
 
     // 4-5. The extended model, loaded and measured through the ABI.
@@ -176,7 +312,8 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     out["heldout_rms_after"] = after.rms;
     out["heldout_after"] = to_json(after);
     out["gain"] = before / after.rms;
-    out["residual_noise_m_s"] = after.rms / std::sqrt(2.0); // per channel, what is left
+    out["unexplained"] = unexplained_of(rec, xu, xv, n_train);
+    out["classical_harmonic_analysis"] = classical_answer(rec, n_train);
     if (!o.report_dir.empty())
         out["report"] = write_current_report(o.report_dir, o.overwrite_report, rec, plugin, n_train,
                                              out, series);

@@ -15,7 +15,8 @@ namespace undertow::diagnose {
 
 struct DiagnoseOptions {
     double holdout = 0.3;   // the last fraction of the record in time
-    double min_gain = 0.02; // a cause must cut the penalised held-out mean square by this much
+    double min_gain = 0;    // a floor, beside the significance test, on the relative fall of the
+                            // held-out mean square
     std::string report_dir; // empty: no report
     bool overwrite_report = false; // replace files already in report_dir (--force)
     size_t threads = 0;            // wave loads: threads sweeping the conditions (0: up to 2); the

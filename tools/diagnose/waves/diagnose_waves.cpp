@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numbers>
+#include <tuple>
 
 #include "common/cause_selection.hpp"
+#include "common/significance.hpp"
 #include "undertow/sdk/error.hpp"
 #include "waves/wave_effects.hpp"
 #include "waves/wave_error.hpp"
@@ -61,6 +64,79 @@ nlohmann::json describe_residual(const WaveRecord &rec, const std::vector<cplx> 
              {{"acceleration_fraction", ph.acceleration},
               {"velocity_fraction", ph.velocity},
               {"phase_from_acceleration_deg", ph.phase_deg}}}};
+}
+
+// The rows along which a model's error is smooth: each mode at one
+// condition but the frequency, in order of frequency; only rows where
+// keep(r) holds and the mode is weighed.
+Sequences wave_sequences(const WaveRecord &rec, const std::vector<double> &weight,
+                         const std::function<bool(size_t)> &keep) {
+    std::map<std::tuple<int, double, double, double, double>, std::vector<size_t>> groups;
+    for (size_t r = 0; r < rec.rows.size(); ++r) {
+        const WaveMeasurement &m = rec.rows[r];
+        if (weight[r] == 0 || !keep(r)) continue;
+        groups[{m.mode, m.depth, m.heading, m.speed, m.submergence}].push_back(r);
+    }
+    Sequences out;
+    for (auto &[key, rows] : groups) {
+        std::sort(rows.begin(), rows.end(),
+                  [&](size_t a, size_t b) { return rec.rows[a].omega < rec.rows[b].omega; });
+        out.push_back(std::move(rows));
+    }
+    return out;
+}
+
+std::vector<cplx> residual_of(const WaveRecord &rec, const std::vector<cplx> &pred) {
+    std::vector<cplx> e(pred.size());
+    for (size_t r = 0; r < pred.size(); ++r) e[r] = rec.rows[r].load - pred[r];
+    return e;
+}
+
+// What the library leaves unexplained: the remainder against the noise
+// estimated from it, over every row and mode by mode, and where it sits.
+nlohmann::json unexplained_of(const WaveRecord &rec, const std::vector<cplx> &pred,
+                              const std::vector<double> &weight) {
+    const std::vector<cplx> e = residual_of(rec, pred);
+    const StructureTest all =
+        test_structure(e, weight, wave_sequences(rec, weight, [](size_t) { return true; }));
+    nlohmann::json out = to_json(all);
+    nlohmann::json modes = nlohmann::json::object();
+    std::vector<std::string> structured;
+    for (int j = 0; j < 6; ++j) {
+        const Sequences s =
+            wave_sequences(rec, weight, [&](size_t r) { return rec.rows[r].mode == j; });
+        if (s.empty()) continue;
+        const StructureTest t = test_structure(e, weight, s);
+        modes[kWaveModes[j]] = to_json(t);
+        if (t.judged && t.significant) structured.push_back(kWaveModes[j]);
+    }
+    out["by_mode"] = modes;
+    out["structured_modes"] = structured;
+    // Where the weighted square sits, by each condition's values.
+    auto share_by = [&](double WaveMeasurement::*field, double unit) {
+        std::map<double, double> s;
+        double total = 0;
+        for (size_t r = 0; r < e.size(); ++r) {
+            const double x = weight[r] * std::norm(e[r]);
+            s[rec.rows[r].*field / unit] += x, total += x;
+        }
+        nlohmann::json j = nlohmann::json::array();
+        for (const auto &[v, x] : s) j.push_back({v, total > 0 ? x / total : 0.0});
+        return j;
+    };
+    out["share_by_frequency_rad_s"] = share_by(&WaveMeasurement::omega, 1);
+    out["share_by_heading_deg"] = share_by(&WaveMeasurement::heading, kDeg);
+    out["share_by_submergence_m"] = share_by(&WaveMeasurement::submergence, 1);
+    out["share_by_speed_m_s"] = share_by(&WaveMeasurement::speed, 1);
+    out["meaning"] =
+        all.judged ? (all.significant
+                          ? "what is left is more than the noise estimated from the data: a cause "
+                            "the library does not hold, or a model error none of its effects "
+                            "carries"
+                          : "what is left is what noise of the estimated size leaves")
+                   : "the noise cannot be estimated from these data (too few neighbouring "
+                     "frequencies)";
+    return out;
 }
 
 // The extended configuration: the baseline with the fitted terms and
@@ -141,9 +217,53 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         EffectTrial t;
         auto q = fit_wave_effect(name, fit, p, t.why);
         if (!q) return t;
+        // With the linear parts of the causes named before it refitted
+        // beside it, and it fitted once more after them: a lag left out of
+        // an earlier fit is then not held against the lag itself. (The
+        // full joint refit, with new sweeps of the plugin, waits until it
+        // is named.)
+        if (!chosen.empty()) {
+            std::vector<std::string> with_it = chosen;
+            with_it.push_back(name);
+            WaveParameters joint = refit_wave_effects(with_it, fit, *q, true);
+            std::string why_not;
+            // A heading or a current is a new sweep of the plugin per value:
+            // those are fitted once here.
+            const bool sweeps = name == "heading_offset" || name == "doppler_current";
+            if (auto again = sweeps ? std::nullopt : fit_wave_effect(name, fit, joint, why_not))
+                joint = refit_wave_effects(with_it, fit, *again, true);
+            if (fit.error(predictor.predict(joint), false) <
+                fit.error(predictor.predict(*q), false))
+                q = joint;
+        }
         t.fitted = true;
-        t.heldout_mse = fit.error(predictor.predict(*q), true);
+        const std::vector<cplx> with = predictor.predict(*q);
+        t.heldout_mse = fit.error(with, true);
         t.parameters = wave_effect_parameters(name, *q);
+        t.residual = residual_of(rec, with);
+        t.parameter_count = name.rfind("channel_gain_", 0) == 0 ? 2 : 1;
+        // A sensor's or the sea's effect is exact in form: with it, the
+        // rows it acts on must look like noise.
+        const std::string kind = wave_effect_kind(name);
+        if (kind != "model_term") {
+            const auto &mode = t.parameters.contains("mode") ? t.parameters["mode"] : nullptr;
+            const int j = mode.is_string() ? static_cast<int>(std::find(kWaveModes, kWaveModes + 6,
+                                                                        mode.get<std::string>()) -
+                                                              kWaveModes)
+                                           : -1;
+            const StructureTest left =
+                test_structure(t.residual, weight, wave_sequences(rec, weight, [&](size_t r) {
+                                   return j < 0 || rec.rows[r].mode == j;
+                               }));
+            if (left.judged && left.significant)
+                t.inadequate = "a " + kind +
+                               " effect, exact in form, that leaves structure noise "
+                               "does not explain (" +
+                               fixed(left.statistic, 1) + " against " + fixed(left.threshold, 2) +
+                               " for noise" +
+                               (j >= 0 ? std::string(" in ") + kWaveModes[j] : std::string()) +
+                               "): the data show something else";
+        }
         trials[name] = *q;
         return t;
     };
@@ -160,14 +280,20 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         const double rms_before = std::sqrt(fit.error(pred, true));
         NamedCause c;
         c.heldout_mse = mse;
+        c.residual = residual_of(rec, next);
         c.parameters = wave_effect_parameters(name, q);
         c.evidence =
             evidence_of(name, phase_split(added, ref, we0, weight), rms_before, std::sqrt(mse));
         p = q, pred = next;
         return c;
     };
-    const CauseSelection sel =
-        select_causes(wave_effect_names(), before * before, n_held, o.min_gain, search, say);
+    CauseJudging judge;
+    judge.weight = weight;
+    judge.min_gain = o.min_gain;
+    for (const auto &s : wave_sequences(rec, weight, [&](size_t r) { return !train[r]; }))
+        judge.heldout.insert(judge.heldout.end(), s.begin(), s.end());
+    const CauseSelection sel = select_causes(wave_effect_names(), residual_of(rec, pred),
+                                             before * before, judge, search, say);
     out["causes"] = sel.causes;
     // The parameters of every cause as they ended after the joint refits.
     for (auto &c : out["causes"]) c["parameters"] = wave_effect_parameters(c["effect"], p);
@@ -187,6 +313,7 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
     out["heldout_after"] = error_of(rec, after, weight, train, 1);
     out["extended_against_frequency"] = against_frequency(rec, after, weight);
     out["gain"] = before / after_rms;
+    out["unexplained"] = unexplained_of(rec, after, weight);
     out["rms_meaning"] =
         "relative: each mode's complex load error over its RMS measured training load";
     if (!o.report_dir.empty())

@@ -50,12 +50,54 @@ const Effect *find(const std::string &name) {
     return nullptr;
 }
 
+const char *const kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+const std::string kChannelPrefix = "channel_gain_";
+
+// The mode of a channel effect's name, or -1.
+int channel_of(const std::string &name) {
+    if (name.rfind(kChannelPrefix, 0) != 0) return -1;
+    for (int j = 0; j < 6; ++j)
+        if (name.substr(kChannelPrefix.size()) == kModes[j]) return j;
+    return -1;
+}
+
+// One load channel's complex factor, by weighted least squares on its
+// training rows: the prediction is linear in it.
+std::optional<WaveParameters> fit_channel(int mode, const WaveFit &fit, WaveParameters p,
+                                          std::string &why) {
+    const size_t j = static_cast<size_t>(mode);
+    WaveParameters unit = p;
+    unit.channel[j] = 1;
+    const auto q = fit.model.predict(unit);
+    cplx num = 0;
+    double den = 0;
+    for (size_t r = 0; r < fit.rec.rows.size(); ++r) {
+        if (!fit.train[r] || fit.rec.rows[r].mode != mode || fit.weight[r] == 0) continue;
+        num += fit.weight[r] * std::conj(q[r]) * fit.rec.rows[r].load;
+        den += fit.weight[r] * std::norm(q[r]);
+    }
+    if (!(den > 0)) {
+        why = std::string("the ") + kModes[j] + " channel is not measured or left out";
+        return std::nullopt;
+    }
+    p.channel[j] = num / den;
+    return p;
+}
+
 } // namespace
 
 std::vector<std::string> wave_effect_names() {
     std::vector<std::string> out;
     for (const Effect &e : kEffects) out.emplace_back(e.name);
+    for (const char *m : kModes) out.push_back(kChannelPrefix + m);
     return out;
+}
+
+std::string wave_effect_kind(const std::string &name) {
+    if (channel_of(name) >= 0 || name == "time_delay") return "sensor";
+    if (name == "amplitude_scale" || name == "heading_offset" || name == "doppler_current")
+        return "sea_state";
+    return "model_term";
 }
 
 double WaveFit::error(const std::vector<cplx> &pred, bool heldout) const {
@@ -71,6 +113,7 @@ double WaveFit::error(const std::vector<cplx> &pred, bool heldout) const {
 
 std::optional<WaveParameters> fit_wave_effect(const std::string &name, const WaveFit &fit,
                                               WaveParameters p, std::string &why) {
+    if (const int mode = channel_of(name); mode >= 0) return fit_channel(mode, fit, p, why);
     const Effect *e = find(name);
     if (!e) {
         why = "unknown effect";
@@ -131,14 +174,18 @@ std::optional<WaveParameters> fit_wave_effect(const std::string &name, const Wav
 }
 
 WaveParameters refit_wave_effects(const std::vector<std::string> &names, const WaveFit &fit,
-                                  WaveParameters p) {
+                                  WaveParameters p, bool linear_only) {
     std::vector<const Effect *> scales, others;
-    for (const auto &n : names)
+    std::vector<int> channels;
+    for (const auto &n : names) {
+        if (const int mode = channel_of(n); mode >= 0) channels.push_back(mode);
         if (const Effect *e = find(n))
             (e->linear && e->field != &WaveParameters::amplitude_scale ? scales : others)
                 .push_back(e);
+    }
+    if (linear_only) std::erase_if(others, [](const Effect *e) { return !e->linear; });
     const size_t rows = fit.rec.rows.size();
-    for (int round = 0; round < 3; ++round) {
+    for (int round = 0; round < (linear_only ? 1 : 3); ++round) {
         if (!scales.empty()) {
             WaveParameters zero = p;
             for (const Effect *e : scales) zero.*(e->field) = 0;
@@ -171,17 +218,30 @@ WaveParameters refit_wave_effects(const std::vector<std::string> &names, const W
             std::string why;
             if (auto q = fit_wave_effect(e->name, fit, p, why)) p = *q;
         }
+        for (int mode : channels) {
+            std::string why;
+            if (auto q = fit_channel(mode, fit, p, why)) p = *q;
+        }
     }
     return p;
 }
 
 nlohmann::json wave_effect_parameters(const std::string &name, const WaveParameters &p) {
+    if (const int mode = channel_of(name); mode >= 0) {
+        const cplx f = p.channel[static_cast<size_t>(mode)];
+        return {{"mode", kModes[mode]},
+                {"channel_gain", std::abs(f)},
+                {"channel_phase_deg", std::arg(f) / kDeg}};
+    }
     const Effect *e = find(name);
     if (!e) return nlohmann::json::object();
     return {{e->key, p.*(e->field) / e->unit}};
 }
 
 std::string wave_effect_signature(const std::string &name) {
+    if (channel_of(name) >= 0)
+        return "one mode's load is off by one complex factor at every condition and the others "
+               "are not, as a load cell's gain or phase makes it";
     const Effect *e = find(name);
     return e ? e->signature : "";
 }

@@ -9,9 +9,12 @@
 //   amplitude_scale      calibration.wave_amplitude_scale  the wave probe's calibration
 //   heading_offset       calibration.heading_offset_deg    where the waves really come from
 //   doppler_current      calibration.current_along_waves_m_s  a current along the waves
+//   channel_gain_<mode>  calibration.channel_gain, channel_phase_deg  one load cell's gain
+//                        and phase (surge, sway, heave, roll, pitch, yaw)
 //
-// The first four enter the load linearly and are fitted in closed form; the
-// last three by a grid and golden-section search. Weighted least squares,
+// The first four and the channels enter the load linearly and are fitted in
+// closed form; the delay, heading and current by a grid and golden-section
+// search. Weighted least squares,
 // each mode's error relative to its measured RMS load.
 #pragma once
 
@@ -26,6 +29,10 @@
 namespace undertow::diagnose {
 
 std::vector<std::string> wave_effect_names();
+
+// What the effect is a claim about: "model_term" (the body's physics),
+// "sensor" (the load cell) or "sea_state" (the waves as stated).
+std::string wave_effect_kind(const std::string &name);
 
 // The weighted squared error of a prediction on the rows in `use`.
 struct WaveFit {
@@ -42,9 +49,10 @@ std::optional<WaveParameters> fit_wave_effect(const std::string &name, const Wav
                                               WaveParameters p, std::string &why);
 
 // Every named effect refitted together: the term scales jointly by linear
-// least squares, the others one at a time, three rounds.
+// least squares, the others one at a time, three rounds. linear_only: the
+// scales and channels alone, in one round (no new sweep of the plugin).
 WaveParameters refit_wave_effects(const std::vector<std::string> &names, const WaveFit &fit,
-                                  WaveParameters p);
+                                  WaveParameters p, bool linear_only = false);
 
 // The effect's parameters, named with units, as p has them.
 nlohmann::json wave_effect_parameters(const std::string &name, const WaveParameters &p);

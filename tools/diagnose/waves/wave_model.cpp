@@ -77,6 +77,8 @@ waves::Calibration calibration_of(const WaveParameters &p) {
     c.amplitude_scale = p.amplitude_scale;
     c.heading_offset = p.heading_offset;
     c.current_along_waves = p.current;
+    for (size_t j = 0; j < 6; ++j)
+        c.channel_gain[j] = std::abs(p.channel[j]), c.channel_phase[j] = std::arg(p.channel[j]);
     return c;
 }
 
@@ -96,6 +98,7 @@ WaveParameters wave_parameters_of(const nlohmann::json &config) {
     p.amplitude_scale = s.calibration.amplitude_scale;
     p.heading_offset = s.calibration.heading_offset;
     p.current = s.calibration.current_along_waves;
+    for (int j = 0; j < 6; ++j) p.channel[static_cast<size_t>(j)] = s.calibration.channel_factor(j);
     return p;
 }
 
@@ -119,6 +122,15 @@ nlohmann::json wave_config_with(const nlohmann::json &config, const WaveParamete
     set("wave_amplitude_scale", p.amplitude_scale, 1);
     set("heading_offset_deg", p.heading_offset / kDeg, 0);
     set("current_along_waves_m_s", p.current, 0);
+    bool channels = cal.contains("channel_gain") || cal.contains("channel_phase_deg");
+    for (const cplx &f : p.channel) channels = channels || f != cplx(1, 0);
+    if (channels) {
+        std::vector<double> gain, phase;
+        for (const cplx &f : p.channel)
+            gain.push_back(std::abs(f)), phase.push_back(std::arg(f) / kDeg);
+        cal["channel_gain"] = gain;
+        cal["channel_phase_deg"] = phase;
+    }
     if (cal.empty()) c.erase("calibration");
     return c;
 }
@@ -227,7 +239,8 @@ std::vector<cplx> WaveLoadPredictor::predict(const WaveParameters &p) const {
         const int j = m.mode;
         const cplx x = p.froude_krylov * c.fk[j] + p.added_mass * c.added_mass[j] +
                        p.wave_damping * c.damping[j] + p.fin_lift * c.fins[j];
-        out[r] = m.wave_amplitude * waves::reported_load_factor(cal, c.omega_e) * x;
+        out[r] = m.wave_amplitude * waves::reported_load_factor(cal, c.omega_e) *
+                 p.channel[static_cast<size_t>(j)] * x;
     }
     return out;
 }

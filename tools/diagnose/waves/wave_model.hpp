@@ -30,6 +30,8 @@ struct WaveParameters {
     double amplitude_scale = 1; // -
     double heading_offset = 0;  // rad
     double current = 0;         // m/s along the waves
+    // Per mode: the load cell's complex factor (gain e^{i phase}).
+    std::array<cplx, 6> channel{1, 1, 1, 1, 1, 1};
 };
 
 // What a waves plugin configuration says, in those numbers.

@@ -160,6 +160,10 @@ std::string write_wave_report(const std::string &dir, bool overwrite, const Wave
        << " % in phase with the incident acceleration and "
        << fixed(100 * ph["velocity_fraction"].get<double>(), 0) << " % with the velocity.\n\n";
     write_causes_markdown(md, out["causes"], out["extended_config"]);
+    write_unexplained_markdown(md, out["unexplained"], {{"by_mode", "mode"}});
+    write_extended_config(files, out["extended_config"]);
+    md << "The extended configuration is also in `extended_config.json`: `undertow eval` and "
+          "`undertow diagnose --config` load it as written.\n\n";
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
     draw_wave_figures(md, files, rec, out, series);
 #else

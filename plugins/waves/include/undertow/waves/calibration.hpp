@@ -5,6 +5,7 @@
 // wave the body meets and on the load it reports.
 #pragma once
 
+#include <array>
 #include <complex>
 #include <vector>
 
@@ -18,6 +19,19 @@ struct Calibration {
     double amplitude_scale = 1;     // the waves are this times the stated amplitude
     double heading_offset = 0;      // rad: the waves travel this much further counter-clockwise
     double current_along_waves = 0; // m/s: a uniform current along the waves' travel (Doppler)
+    // Per mode (surge..yaw): the load cell reports gain e^{i phase} times the
+    // true load of that mode (channel_gain).
+    std::array<double, 6> channel_gain{1, 1, 1, 1, 1, 1};
+    std::array<double, 6> channel_phase{}; // rad: the reported load leads the true one
+    std::complex<double> channel_factor(int mode) const {
+        return std::polar(channel_gain[static_cast<size_t>(mode)],
+                          channel_phase[static_cast<size_t>(mode)]);
+    }
+    bool channels_exact() const {
+        for (int j = 0; j < 6; ++j)
+            if (channel_factor(j) != std::complex<double>(1, 0)) return false;
+        return true;
+    }
 };
 
 // These two functions are the whole of the calibration's maths, for the
@@ -29,14 +43,15 @@ struct Calibration {
 WaveCondition water_frame(const Water &water, const Calibration &cal, WaveCondition c);
 
 // The reported load per unit of the load the stated wave makes, at encounter
-// frequency ω_e: the amplitude scale times the sensor delay's e^{-i ω_e τ}.
+// frequency ω_e: the amplitude scale times the sensor delay's e^{-i ω_e τ}
+// (every mode alike; the channels' own factors come on top).
 std::complex<double> reported_load_factor(const Calibration &cal, double omega_e);
 
 // The transfer terms (physics.md section 1 phases, per metre of the stated
 // amplitude) at a condition whose ω is the absolute frequency a fixed probe
 // sees: the model is solved in the water's frame at the intrinsic frequency,
-// the heading is turned by the offset, and every term is scaled and delayed
-// by e^{-i ω_e τ}.
+// the heading is turned by the offset, every term is scaled and delayed
+// by e^{-i ω_e τ}, and each mode takes its channel's factor.
 TransferTerms calibrated_transfer(const WaveModel &model, const Calibration &cal, WaveCondition c);
 
 // The sea as it really is: amplitudes scaled and directions turned.

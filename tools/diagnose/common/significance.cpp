@@ -1,0 +1,142 @@
+#include "common/significance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace undertow::diagnose {
+
+namespace {
+
+// A standard normal deviate, specified to the bit (std::normal_distribution
+// is not): Box-Muller on mt19937_64's 53-bit uniforms.
+double normal(std::mt19937_64 &rng) {
+    const double u1 = (static_cast<double>(rng() >> 11) + 1) * 0x1p-53;
+    const double u2 = static_cast<double>(rng() >> 11) * 0x1p-53;
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
+}
+
+struct Squares {
+    double mean = 0, noise = 0;
+    size_t rows = 0, count = 0;
+};
+
+Squares squares(const std::vector<cplx> &e, const std::vector<double> &w, const Sequences &seq) {
+    Squares s;
+    double sum = 0, diff = 0;
+    for (const auto &q : seq) {
+        for (size_t i = 0; i < q.size(); ++i) {
+            sum += w[q[i]] * std::norm(e[q[i]]), ++s.rows;
+            if (i + 2 >= q.size()) continue;
+            // A sequence stays in one mode, so its rows share one weight.
+            diff += w[q[i + 1]] * std::norm(e[q[i]] - 2.0 * e[q[i + 1]] + e[q[i + 2]]), ++s.count;
+        }
+    }
+    if (s.rows) s.mean = sum / static_cast<double>(s.rows);
+    if (s.count) s.noise = diff / (6.0 * static_cast<double>(s.count));
+    return s;
+}
+
+} // namespace
+
+NoiseEstimate white_noise(const std::vector<cplx> &e, const std::vector<double> &w,
+                          const Sequences &seq) {
+    const Squares s = squares(e, w, seq);
+    return {s.noise, s.count};
+}
+
+StructureTest test_structure(const std::vector<cplx> &e, const std::vector<double> &w,
+                             const Sequences &seq, double known_variance) {
+    StructureTest t;
+    const Squares s = squares(e, w, seq);
+    t.rows = s.rows;
+    t.rms = std::sqrt(s.mean);
+    const bool stated = known_variance > 0;
+    if (!stated && s.count < 10) return t;
+    t.judged = true;
+    t.noise_from = stated ? "stated uncertainty" : "second differences";
+    const double noise = stated ? known_variance : s.noise;
+    t.noise_rms = std::sqrt(noise);
+    t.statistic = noise > 0 ? s.mean / noise : (s.mean > 0 ? INFINITY : 0.0);
+    // The null distribution, by simulation on the same sequences.
+    std::mt19937_64 rng(1);
+    std::vector<cplx> z(e.size());
+    std::vector<double> unit(e.size(), 1.0);
+    std::vector<double> draws;
+    constexpr int kDraws = 400;
+    for (int d = 0; d < kDraws; ++d) {
+        for (const auto &q : seq)
+            for (size_t r : q) z[r] = cplx(normal(rng), normal(rng));
+        const Squares n = squares(z, unit, seq);
+        draws.push_back(stated ? n.mean / 2.0 : (n.noise > 0 ? n.mean / n.noise : 0.0));
+    }
+    std::sort(draws.begin(), draws.end());
+    t.threshold = draws[static_cast<size_t>(0.99 * kDraws)];
+    t.significant = t.statistic > t.threshold;
+    return t;
+}
+
+nlohmann::json to_json(const StructureTest &t) {
+    if (!t.judged)
+        return {{"judged", false},
+                {"why", "too few neighbouring measurements (10 second differences needed) to "
+                        "estimate the noise"},
+                {"rms", t.rms},
+                {"rows", t.rows}};
+    return {{"judged", true},
+            {"significant", t.significant},
+            {"statistic", t.statistic},
+            {"threshold", t.threshold},
+            {"statistic_meaning", "mean square of what is left over the noise variance; the "
+                                  "threshold is its 99th percentile for white noise"},
+            {"rms", t.rms},
+            {"noise_rms", t.noise_rms},
+            {"noise_from", t.noise_from},
+            {"rows", t.rows}};
+}
+
+PaymentTest test_payment(const std::vector<cplx> &before, const std::vector<cplx> &after,
+                         const std::vector<double> &w, const std::vector<size_t> &held) {
+    PaymentTest p;
+    const size_t n = held.size();
+    if (n == 0) return p;
+    // q: what the change δ takes out of the error before it; q0: the same
+    // projection of what is left after it, which is how much such a
+    // projection moves when there is nothing more to take out.
+    std::vector<double> q0(n);
+    double fall = 0, sum = 0, sum0 = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const size_t r = held[i];
+        const cplx d = before[r] - after[r];
+        fall += w[r] * (std::norm(before[r]) - std::norm(after[r]));
+        sum += 2 * w[r] * std::real(std::conj(d) * before[r]);
+        q0[i] = 2 * w[r] * std::real(std::conj(d) * after[r]);
+        sum0 += q0[i];
+    }
+    p.gain = fall / static_cast<double>(n);
+    const double mean0 = sum0 / static_cast<double>(n);
+    const size_t lags = std::min<size_t>(n - 1, static_cast<size_t>(std::ceil(std::sqrt(n))));
+    double var = 0;
+    for (size_t i = 0; i < n; ++i) var += (q0[i] - mean0) * (q0[i] - mean0);
+    for (size_t k = 1; k <= lags; ++k) {
+        double c = 0;
+        for (size_t i = k; i < n; ++i) c += (q0[i] - mean0) * (q0[i - k] - mean0);
+        var += 2 * (1 - static_cast<double>(k) / static_cast<double>(lags + 1)) * c;
+    }
+    var = std::max(var, 0.0);
+    p.z = var > 0 ? sum / std::sqrt(var) : (sum > 0 ? INFINITY : 0.0);
+    return p;
+}
+
+double critical_z(size_t comparisons, double alpha) {
+    const double tail = alpha / static_cast<double>(std::max<size_t>(comparisons, 1));
+    double lo = 0, hi = 40;
+    for (int i = 0; i < 200; ++i) {
+        const double mid = (lo + hi) / 2;
+        (0.5 * std::erfc(mid / std::numbers::sqrt2) > tail ? lo : hi) = mid;
+    }
+    return lo;
+}
+
+} // namespace undertow::diagnose
