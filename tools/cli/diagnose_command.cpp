@@ -179,6 +179,7 @@ int cmd_diagnose(const std::vector<std::string> &args) {
         if (!a.quiet)
             o.progress = [](const std::string &m) { std::cerr << "diagnose: " << m << std::endl; };
         const bool waves = model.is_object() && model.value("plugin", "") == "waves";
+        if (o.progress) o.progress("reading " + a.data);
         nlohmann::json r;
         if (waves) {
             const auto rec = undertow::diagnose::read_wave_record(a.data, a.holdout);

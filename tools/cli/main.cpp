@@ -42,10 +42,12 @@ Commands:
                                 through the ABI, plus noise (default 0.02
                                 of each mode's RMS load); replaces FILE
                                 only with --force
-  eval PLUGIN [--config FILE | --config-json TEXT] [--t SECONDS]
+  eval [PLUGIN] [--config FILE | --config-json TEXT] [--t SECONDS]
        --at X,Y,Z [--at ...] [--json]
                                 current velocity (world ENU, m/s) at points
-                                (world ENU, m) at time t (s since the epoch)
+                                (world ENU, m) at time t (s since the epoch);
+                                a model file {"plugin", "config"} (what
+                                diagnose writes) names its own plugin
 
 Options:
   -h, --help                    show this help and exit
@@ -263,8 +265,24 @@ int run(int argc, char **argv) {
         return cmd_info(plugin, json);
     }
     if (cmd == "eval") {
+        // A model file as undertow diagnose reads and writes it,
+        // {"plugin": NAME, "config": {...}} (extended_config.json), names its
+        // own plugin.
+        const nlohmann::json model = nlohmann::json::parse(config, nullptr, false);
+        if (model.is_object() && model.size() == 2 && model.contains("plugin") &&
+            model["plugin"].is_string() && model.contains("config") &&
+            model["config"].is_object()) {
+            if (!plugin.empty() && plugin != model["plugin"]) {
+                std::cerr << "undertow eval: the model file is for plugin "
+                          << model["plugin"].get<std::string>() << ", not " << plugin << "\n";
+                return kExitUsage;
+            }
+            plugin = model["plugin"];
+            config = model["config"].dump();
+        }
         if (plugin.empty() || xyz.empty()) {
-            std::cerr << "undertow eval: needs PLUGIN and at least one --at X,Y,Z\n";
+            std::cerr << "undertow eval: needs PLUGIN (or a model file naming it) and at least one "
+                         "--at X,Y,Z\n";
             return kExitUsage;
         }
         nlohmann::json r;

@@ -1,5 +1,6 @@
 #include "common/report_markdown.hpp"
 
+#include <cctype>
 #include <fstream>
 #include <ios>
 
@@ -57,8 +58,10 @@ void write_unexplained_markdown(std::ostream &md, const nlohmann::json &u,
     for (const auto &[key, heading] : parts)
         if (u.contains(key))
             for (const auto &[name, t] : u[key].items()) row(heading + " " + name, t);
+    std::string meaning = u.value("meaning", "");
+    if (!meaning.empty()) meaning[0] = static_cast<char>(std::toupper(meaning[0]));
     md << "\n"
-       << u.value("meaning", "") << ". The noise is estimated from the data themselves ("
+       << meaning << ". The noise is estimated from the data themselves ("
        << u.value("noise_from", "second differences")
        << " along frequency or time, where a model's error is smooth and noise is not).\n\n";
 }

@@ -5,6 +5,7 @@
 #include <complex>
 #include <map>
 #include <numbers>
+#include <string>
 
 namespace undertow::diagnose {
 
@@ -60,10 +61,27 @@ nlohmann::json rotary_peaks(const CurrentRecord &r, const std::vector<double> &r
     }
     std::sort(peaks.begin(), peaks.end(),
               [](const Peak &a, const Peak &b) { return a.amp > b.amp; });
-    for (size_t i = 0; i < peaks.size() && i < 6; ++i)
-        out.push_back({{"period_h", peaks[i].period_h},
-                       {"amplitude_m_s", peaks[i].amp},
-                       {"rotation", peaks[i].sense}});
+    // A record with gaps spreads each line into side lobes that are local
+    // maxima too (M2's hid K1 at the NOAA station). Strongest first, each
+    // line is fitted and taken out of the samples before the next is
+    // judged: a peak that loses over half its amplitude with the stronger
+    // lines gone was their side lobe.
+    const size_t step = std::max<size_t>(1, n / 4000);
+    std::vector<std::complex<double>> z;
+    std::vector<double> t;
+    for (size_t i = 0; i < n; i += step) z.emplace_back(ru[i], rv[i]), t.push_back(r.t[i]);
+    for (size_t k = 0; k < peaks.size() && k < 40 && out.size() < 6; ++k) {
+        const Peak &p = peaks[k];
+        const double sense = std::string(p.sense) == "clockwise" ? 1.0 : -1.0;
+        const double f = 2 * kPi / (p.period_h * 3600);
+        std::complex<double> c = 0;
+        for (size_t i = 0; i < z.size(); ++i) c += z[i] * std::polar(1.0, sense * f * t[i]);
+        c /= static_cast<double>(z.size());
+        if (std::abs(c) < 0.5 * p.amp) continue;
+        for (size_t i = 0; i < z.size(); ++i) z[i] -= c * std::polar(1.0, -sense * f * t[i]);
+        out.push_back(
+            {{"period_h", p.period_h}, {"amplitude_m_s", std::abs(c)}, {"rotation", p.sense}});
+    }
     return out;
 }
 
