@@ -26,7 +26,7 @@ target_link_libraries(waves_plugin_test PRIVATE undertow)
 add_dependencies(waves_plugin_test undertow_waves)
 
 undertow_add_gtest(diagnose_test diagnose_test.cpp)
-target_link_libraries(diagnose_test PRIVATE undertow_diagnose undertow)
+target_link_libraries(diagnose_test PRIVATE undertow_diagnose undertow PkgConfig::NETCDF)
 target_compile_definitions(diagnose_test PRIVATE UNDERTOW_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 add_dependencies(diagnose_test undertow_vortex undertow_currents)
 

@@ -4,6 +4,7 @@
 // must name the effect and recover its parameters, and name nothing when
 // there is nothing. Then the real NOAA record, and bad input.
 #include <gtest/gtest.h>
+#include <netcdf.h>
 
 #include <cmath>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "records/current_record.hpp"
 #include "records/record_limits.hpp"
 #include "undertow/loader.h"
+#include "undertow/sdk/error.hpp"
 #include "undertow/sdk/plugin.hpp"
 
 using namespace undertow::diagnose;
@@ -233,6 +235,81 @@ TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {
     // What is left is weather, not noise: significant, and said so.
     EXPECT_TRUE(r["unexplained"]["significant"].get<bool>());
     EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/report.md"));
+}
+
+TEST(DiagnoseReal, AnAdcpBurstIsReadAsProfilesAndItsMeanProfileReported) {
+    // A real Nortek Signature1000 burst in DOLfYN's NetCDF: 100 pings of 28
+    // bins, upward-looking from the sea floor at about 9.7 m.
+    const std::string path = std::string(UNDERTOW_SHARED_DATA) + "/adcp_sig1000_profile_burst.nc";
+    const CurrentRecord rec = read_current_record(path);
+    EXPECT_TRUE(rec.upward_looking);
+    EXPECT_NEAR(rec.instrument_depth_m, 9.715 * 0.9946, 0.01); // the mean pressure, in metres
+    // Bins 1.2 m to 8.7 m above it are under water; the 12 above the surface are not read.
+    std::set<double> depths(rec.z.begin(), rec.z.end());
+    EXPECT_EQ(depths.size(), 16u);
+    for (double z : rec.z) EXPECT_LT(z, 0.0);
+    // The shallowest bin's mean east velocity, from the file by a separate
+    // read (NetCDF's own API, NaN pings skipped).
+    int id = 0, var = 0;
+    ASSERT_EQ(nc_open(path.c_str(), NC_NOWRITE, &id), NC_NOERR);
+    ASSERT_EQ(nc_inq_varid(id, "vel", &var), NC_NOERR);
+    std::vector<float> vel(4 * 28 * 100);
+    ASSERT_EQ(nc_get_var_float(id, var, vel.data()), NC_NOERR);
+    nc_close(id);
+    double sum = 0;
+    int count = 0;
+    for (int t = 0; t < 100; ++t)
+        if (std::isfinite(vel[15 * 100 + t]) && std::isfinite(vel[(28 + 15) * 100 + t]))
+            sum += vel[15 * 100 + t], ++count;
+    nlohmann::json model;
+    std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/vortex_default.json") >>
+        model;
+    DiagnoseOptions o;
+    o.report_dir = (std::filesystem::temp_directory_path() / "undertow_diagnose_adcp").string();
+    o.overwrite_report = true;
+    const auto r = diagnose_currents(model, rec, o);
+    ASSERT_TRUE(r.contains("profile"));
+    const auto &p = r["profile"];
+    EXPECT_EQ(p["depths"].size(), 16u);
+    EXPECT_EQ(p["instrument"]["looking"], "up");
+    const auto &top = p["depths"].back(); // the shallowest, the 16th bin
+    EXPECT_EQ(top["samples"].get<double>(), count);
+    EXPECT_NEAR(top["measured_m_s"][0].get<double>(), sum / count, 1e-6);
+    // The flow grows towards the surface (northward, 0.22 to 0.35 m/s).
+    EXPECT_GT(p["measured_shear_1_s"]["dv_dz"].get<double>(), 0.01);
+    // What the vortex field misses first is that profile, named as a
+    // bottom boundary layer's power law, and it pays on the last 30 s.
+    ASSERT_FALSE(r["causes"].empty()) << r["not_named"].dump(1);
+    EXPECT_EQ(r["causes"][0]["effect"], "depth_profile");
+    const double alpha = r["causes"][0]["parameters"]["exponent"];
+    EXPECT_GT(alpha, 0.05);
+    EXPECT_LT(alpha, 0.5);
+    EXPECT_LT(r["heldout_rms_after"].get<double>(), 0.5 * r["heldout_rms_before"].get<double>());
+    EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/diagnose_profile.png"));
+    EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/extended_config.json"));
+}
+
+TEST(DiagnoseRecords, AProfileCsvRepeatsItsTimeAcrossDepths) {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "undertow_diag_profile.csv").string();
+    {
+        std::ofstream out(path);
+        out << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n0,0,0,-1,0.3,0\n0,0,0,-2,0.25,0\n60,0,0,-1,0.31,0\n"
+               "60,0,0,-2,0.24,0\n";
+    }
+    const CurrentRecord rec = read_current_record(path);
+    EXPECT_EQ(rec.size(), 4u);
+    {
+        std::ofstream out(path);
+        out << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n60,0,0,-1,0.3,0\n0,0,0,-2,0.25,0\n";
+    }
+    try {
+        read_current_record(path);
+        ADD_FAILURE() << "a time going back was read";
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("times must not decrease"), std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(DiagnoseHonesty, ACompassOffsetIsASensorEffectAndNothingIsLeft) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <random>
 
@@ -38,6 +40,44 @@ Squares squares(const std::vector<cplx> &e, const std::vector<double> &w, const 
     return s;
 }
 
+// The ratio's 99th percentile for white noise on sequences of these
+// lengths, by simulation (400 seeded draws). It depends on nothing else, so
+// a diagnosis that asks it for every trial on the same rows computes it
+// once.
+double null_threshold(const Sequences &seq, bool stated) {
+    std::vector<size_t> shape;
+    for (const auto &q : seq) shape.push_back(q.size());
+    shape.push_back(stated ? 1 : 0);
+    static std::mutex mutex;
+    static std::map<std::vector<size_t>, double> known;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (auto it = known.find(shape); it != known.end()) return it->second;
+        if (known.size() > 256) known.clear();
+    }
+    Sequences local;
+    size_t rows = 0;
+    for (const auto &q : seq) {
+        local.emplace_back(q.size());
+        for (size_t &r : local.back()) r = rows++;
+    }
+    std::mt19937_64 rng(1);
+    std::vector<cplx> z(rows);
+    const std::vector<double> unit(rows, 1.0);
+    std::vector<double> draws;
+    constexpr int kDraws = 400;
+    for (int d = 0; d < kDraws; ++d) {
+        for (auto &x : z) x = cplx(normal(rng), normal(rng));
+        const Squares n = squares(z, unit, local);
+        draws.push_back(stated ? n.mean / 2.0 : (n.noise > 0 ? n.mean / n.noise : 0.0));
+    }
+    std::sort(draws.begin(), draws.end());
+    const double threshold = draws[static_cast<size_t>(0.99 * kDraws)];
+    std::lock_guard<std::mutex> lock(mutex);
+    known.emplace(shape, threshold);
+    return threshold;
+}
+
 } // namespace
 
 NoiseEstimate white_noise(const std::vector<cplx> &e, const std::vector<double> &w,
@@ -59,20 +99,7 @@ StructureTest test_structure(const std::vector<cplx> &e, const std::vector<doubl
     const double noise = stated ? known_variance : s.noise;
     t.noise_rms = std::sqrt(noise);
     t.statistic = noise > 0 ? s.mean / noise : (s.mean > 0 ? INFINITY : 0.0);
-    // The null distribution, by simulation on the same sequences.
-    std::mt19937_64 rng(1);
-    std::vector<cplx> z(e.size());
-    std::vector<double> unit(e.size(), 1.0);
-    std::vector<double> draws;
-    constexpr int kDraws = 400;
-    for (int d = 0; d < kDraws; ++d) {
-        for (const auto &q : seq)
-            for (size_t r : q) z[r] = cplx(normal(rng), normal(rng));
-        const Squares n = squares(z, unit, seq);
-        draws.push_back(stated ? n.mean / 2.0 : (n.noise > 0 ? n.mean / n.noise : 0.0));
-    }
-    std::sort(draws.begin(), draws.end());
-    t.threshold = draws[static_cast<size_t>(0.99 * kDraws)];
+    t.threshold = null_threshold(seq, stated);
     t.significant = t.statistic > t.threshold;
     return t;
 }

@@ -313,11 +313,78 @@ std::optional<FittedEffect> fit_sensor(const std::string &name, const CurrentRec
     return e;
 }
 
+// A mean flow that grows with height above the sea floor as a power law,
+// (U, V) (h / h_ref)^α, h_ref the shallowest sample's height: the profile a
+// bottom boundary layer makes (1/7 the classical exponent).
+std::optional<FittedEffect> fit_power_profile(const CurrentRecord &rec,
+                                              const std::vector<double> &ru,
+                                              const std::vector<double> &rv, size_t n,
+                                              std::string &why) {
+    if (!std::isfinite(rec.seabed_depth_m)) {
+        why = "the sea floor's depth is not known (a bottom-mounted profiler gives it)";
+        return std::nullopt;
+    }
+    const double D = rec.seabed_depth_m;
+    double h_ref = 0, h_min = INFINITY;
+    for (size_t i = 0; i < n; ++i) {
+        const double h = D + rec.z[i];
+        h_ref = std::max(h_ref, h), h_min = std::min(h_min, h);
+    }
+    if (n < 10 || !(h_min > 0) || h_ref - h_min < 1.0) {
+        why = "the record does not span 1 m of height above the sea floor";
+        return std::nullopt;
+    }
+    auto fit_at = [&](double alpha, cplx &a) {
+        cplx num = 0;
+        double den = 0;
+        for (size_t i = 0; i < n; ++i) {
+            const double f = std::pow((D + rec.z[i]) / h_ref, alpha);
+            num += f * cplx(ru[i], rv[i]), den += f * f;
+        }
+        a = num / den;
+        double sse = 0;
+        for (size_t i = 0; i < n; ++i)
+            sse += std::norm(cplx(ru[i], rv[i]) - a * std::pow((D + rec.z[i]) / h_ref, alpha));
+        return sse;
+    };
+    double best = 0, best_sse = INFINITY;
+    cplx a;
+    for (int k = 0; k <= 200; ++k) {
+        const double alpha = 0.005 * k;
+        if (const double s = fit_at(alpha, a); s < best_sse) best_sse = s, best = alpha;
+    }
+    fit_at(best, a);
+    FittedEffect e;
+    e.effect = "depth_profile";
+    e.parameter_count = 3;
+    const double ref_depth = D - h_ref;
+    e.parameters = {{"mean_at_reference_m_s", {a.real(), a.imag()}},
+                    {"exponent", best},
+                    {"reference_depth_m", ref_depth},
+                    {"water_depth_m", D}};
+    e.source = {{"type", "tide"},
+                {"mean", {a.real(), a.imag()}},
+                {"constituents", nlohmann::json::array()},
+                {"depth_profile",
+                 {{"type", "power"},
+                  {"water_depth_m", D},
+                  {"reference_depth_m", ref_depth},
+                  {"exponent", best}}}};
+    for (size_t i = 0; i < rec.size(); ++i) {
+        const double f = std::pow(std::max(D + rec.z[i], 0.0) / h_ref, best);
+        e.du.push_back(f * a.real()), e.dv.push_back(f * a.imag());
+    }
+    e.evidence = "the residual's mean grows with height above the sea floor as h^" +
+                 std::to_string(best) + " (1/7 is a turbulent boundary layer's)";
+    return e;
+}
+
 } // namespace
 
 std::vector<std::string> current_effect_names() {
-    return {"tide",           "mean_flow",      "inertial_oscillation", "vertical_shear",
-            "baseline_scale", "compass_offset", "speed_gain",           "channel_bias"};
+    return {"tide",           "mean_flow",     "inertial_oscillation",
+            "vertical_shear", "depth_profile", "baseline_scale",
+            "compass_offset", "speed_gain",    "channel_bias"};
 }
 
 std::string current_effect_kind(const std::string &name) {
@@ -337,6 +404,7 @@ std::optional<FittedEffect> fit_current_effect(const std::string &name, const Cu
     if (name == "mean_flow") return fit_mean(rec, ru, rv, n_train, why);
     if (name == "inertial_oscillation") return fit_inertial(rec, ru, rv, n_train, why);
     if (name == "vertical_shear") return fit_shear(rec, ru, rv, n_train, why);
+    if (name == "depth_profile") return fit_power_profile(rec, ru, rv, n_train, why);
     why = "unknown effect " + name;
     return std::nullopt;
 }

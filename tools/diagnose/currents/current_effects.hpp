@@ -8,6 +8,9 @@
 //   inertial_oscillation  A e^{-i(f t - φ)}: clockwise in the north, f fitted,
 //                         with the latitude it implies
 //   vertical_shear        (du/dz, dv/dz) z, when the record spans depth
+//   depth_profile         a mean (U, V) (h / h_ref)^α with height h above the
+//                         sea floor (a bottom boundary layer), when the floor
+//                         is known (a bottom-mounted profiler)
 //   baseline_scale        the baseline's own sources times s >= 0 (their
 //                         weights), their training mean kept by a uniform
 //                         source: s = 0 says the baseline only adds error

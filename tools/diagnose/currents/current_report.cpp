@@ -95,6 +95,49 @@ void draw_channels(std::ostream &md, output::OutputFiles &files, const CurrentRe
         md << "\n![" << (ch == 0 ? "u" : "v") << "](" << f << ")\n";
     }
 }
+
+// A profiler's mean profile: east and north against depth, measured (with
+// ± one standard deviation over time) against the baseline and the
+// extended model.
+void draw_profile(std::ostream &md, output::OutputFiles &files, const nlohmann::json &profile) {
+    using namespace undertow::render;
+    Canvas c(1200, 700);
+    c.clear(kWhite);
+    const auto &d = profile["depths"];
+    double zlo = 1e9, zhi = -1e9, lo = 1e9, hi = -1e9;
+    for (const auto &p : d) {
+        zlo = std::min(zlo, p["z_m"].get<double>()), zhi = std::max(zhi, p["z_m"].get<double>());
+        for (int k = 0; k < 2; ++k) {
+            const double m = p["measured_m_s"][k], sd = p["measured_std_m_s"][k];
+            lo = std::min({lo, m - sd, p["extended_m_s"][k].get<double>(),
+                           p["baseline_m_s"][k].get<double>()});
+            hi = std::max({hi, m + sd, p["extended_m_s"][k].get<double>(),
+                           p["baseline_m_s"][k].get<double>()});
+        }
+    }
+    const double pad = 0.05 * (hi - lo) + 0.01, zpad = 0.05 * (zhi - zlo) + 0.1;
+    for (int k = 0; k < 2; ++k) {
+        const double px0 = k == 0 ? 110 : 700, px1 = k == 0 ? 560 : 1150;
+        Axes ax(c, px0, 60, px1, 620, lo - pad, hi + pad, zlo - zpad, zhi + zpad);
+        std::vector<double> z, m, b, x;
+        for (const auto &p : d) {
+            z.push_back(p["z_m"]), m.push_back(p["measured_m_s"][k]);
+            b.push_back(p["baseline_m_s"][k]), x.push_back(p["extended_m_s"][k]);
+            const double sd = p["measured_std_m_s"][k];
+            ax.line({m.back() - sd, m.back() + sd}, {z.back(), z.back()}, kMeasuredColor, 1.0f);
+        }
+        ax.crosses(m, z, kMeasuredColor, 6.0);
+        ax.line(b, z, kBaselineColor, 1.8f);
+        ax.line(x, z, kExtendedColor, 1.8f);
+        auto legend = measured_and_models_legend();
+        legend[0].first = "measured mean, +/- 1 std over time";
+        ax.legend(legend);
+        ax.frame(k == 0 ? "u (east) [m/s]" : "v (north) [m/s]", "z (up from the surface) [m]",
+                 k == 0 ? "mean profile, east" : "mean profile, north");
+    }
+    c.save_png(files.path_for("diagnose_profile.png"));
+    md << "\n![mean profile](diagnose_profile.png)\n";
+}
 #endif
 
 } // namespace
@@ -122,7 +165,19 @@ std::string write_current_report(const std::string &dir, bool overwrite, const C
     write_extended_config(files, out["extended_config"]);
     md << "The extended configuration is also in `extended_config.json`: `undertow eval` and "
           "`undertow diagnose --config` load it as written.\n\n";
+    if (out.contains("profile")) {
+        const auto &p = out["profile"];
+        md << "## Mean profile\n\n" << p["depths"].size() << " depths";
+        if (p.contains("instrument"))
+            md << ", from a " << p["instrument"]["looking"].get<std::string>()
+               << "ward-looking instrument at " << p["instrument"]["depth_m"].get<double>() << " m";
+        if (p.contains("measured_shear_1_s"))
+            md << "; measured shear du/dz " << p["measured_shear_1_s"]["du_dz"].get<double>()
+               << " 1/s, dv/dz " << p["measured_shear_1_s"]["dv_dz"].get<double>() << " 1/s";
+        md << ".\n";
+    }
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
+    if (out.contains("profile")) draw_profile(md, files, out["profile"]);
     draw_channels(md, files, rec, n_train, series);
 #else
     (void)series;

@@ -13,6 +13,7 @@
 #include "currents/current_effects.hpp"
 #include "currents/current_report.hpp"
 #include "currents/current_residual.hpp"
+#include "currents/mean_profile.hpp"
 #include "undertow/currents/time_utc.hpp"
 #include "undertow/loader.h"
 #include "undertow/sdk/error.hpp"
@@ -313,6 +314,7 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     out["heldout_after"] = to_json(after);
     out["gain"] = before / after.rms;
     out["unexplained"] = unexplained_of(rec, xu, xv, n_train);
+    if (auto p = mean_profile(rec, series)) out["profile"] = *p;
     out["classical_harmonic_analysis"] = classical_answer(rec, n_train);
     if (!o.report_dir.empty())
         out["report"] = write_current_report(o.report_dir, o.overwrite_report, rec, plugin, n_train,

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "records/csv_table.hpp"
+#include "records/dolfyn_profile.hpp"
 #include "records/record_limits.hpp"
 #include "undertow/currents/netcdf_grid.hpp"
 #include "undertow/currents/station_series.hpp"
@@ -38,8 +39,9 @@ CurrentRecord read_csv(const std::string &path, std::istream &in) {
     for (size_t i = 0; i < table.size(); ++i) {
         for (int k = 0; k < 6; ++k) dst[k]->push_back(table.number(i, names[k]));
         if (table.has("w")) table.number(i, "w"); // read, so that a bad cell is an error
-        if (r.t.size() > 1 && !(r.t.back() > r.t[r.t.size() - 2]))
-            table.fail(i, "t", "times must increase");
+        // A profile repeats its time at every depth; time never goes back.
+        if (r.t.size() > 1 && r.t.back() < r.t[r.t.size() - 2])
+            table.fail(i, "t", "times must not decrease");
     }
     return r;
 }
@@ -102,7 +104,8 @@ CurrentRecord read_current_record(const std::string &path) {
     require_regular_file(path, "data file");
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(path, "cannot read the file");
-    if (is_netcdf(in)) return read_netcdf(path);
+    if (is_netcdf(in))
+        return looks_like_dolfyn_profile(path) ? read_dolfyn_profile(path) : read_netcdf(path);
     const int first = in.peek();
     if (first == '{') {
         const currents::StationRecord s = currents::read_noaa_station_json(path);

@@ -1,9 +1,12 @@
 // Current measurements for undertow diagnose: a CSV with the header
 // t_s,x_m,y_m,z_m,u_m_s,v_m_s[,w_m_s] (world ENU, times in s from the
-// model's epoch), or a NOAA current-station JSON. Every problem is an
+// model's epoch, never decreasing: a profile repeats its time at each
+// depth), a NOAA current-station JSON, a CF NetCDF grid, or an ADCP's
+// profiles in DOLfYN's NetCDF (records/dolfyn_profile.hpp). Every problem is an
 // undertow::Error naming the file, and the row and column where there is one.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -16,6 +19,11 @@ struct CurrentRecord {
     bool has_epoch = false;
     double lat_deg = 0;
     bool has_latitude = false;
+    // A profiler's: where it sits, which way it looks, and the sea floor
+    // (NaN: not known).
+    double instrument_depth_m = NAN;
+    bool upward_looking = false;
+    double seabed_depth_m = NAN;
     size_t size() const { return t.size(); }
 };
 
