@@ -25,6 +25,19 @@ TEST(Tides, ConstituentPeriodsMatchTheTables) {
     EXPECT_EQ(find_constituent("X9"), nullptr);
 }
 
+TEST(Tides, CompoundAndShallowWaterSpeedsMatchTheTables) {
+    // NOAA CO-OPS harmonic constituent speeds, degrees per hour.
+    const std::pair<const char *, double> speeds[] = {
+        {"MK3", 44.0251729},  {"2MK3", 42.9271398}, {"SN4", 58.4397295},  {"MK4", 59.0662415},
+        {"S6", 90.0},         {"2MS6", 87.9682084}, {"2MN6", 86.4079380}, {"M8", 115.9364166},
+        {"LDA2", 29.4556253}, {"EPS2", 27.4238337}, {"R2", 30.0410667},   {"MSN2", 30.5443747}};
+    for (const auto &[name, speed] : speeds) {
+        const Constituent *c = find_constituent(name);
+        ASSERT_NE(c, nullptr) << name;
+        EXPECT_NEAR(c->speed_deg_per_hour, speed, 2e-6) << name;
+    }
+}
+
 TEST(Tides, AstronomicalArgumentAdvancesAtTheConstituentSpeed) {
     const double t0 = *parse_iso8601_utc("2017-01-01T00:00:00Z");
     for (const char *name : {"M2", "K1", "O1", "S2", "N2"}) {
