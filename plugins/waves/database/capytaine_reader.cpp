@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <numbers>
 
@@ -26,6 +27,9 @@ class Dataset {
     explicit Dataset(std::string path) : path_(std::move(path)) {
         std::string why;
         if (!check_classic_netcdf_header(path_, why)) fail("", why);
+        std::error_code ec;
+        file_bytes_ = static_cast<size_t>(std::filesystem::file_size(path_, ec));
+        if (ec) file_bytes_ = 0;
         const int st = nc_open(path_.c_str(), NC_NOWRITE, &id_);
         if (st != NC_NOERR) fail("", std::string("not a NetCDF file (") + nc_strerror(st) + ")");
     }
@@ -86,9 +90,13 @@ class Dataset {
                            std::to_string(want.size()) + join(want));
         // A damaged file can claim any length (HDF5 then serves fill values
         // lazily): the product is checked factor by factor, before anything
-        // is allocated or read, against what a database can hold (a
-        // thousand frequencies, 360 headings and 6 modes is 2.2 million).
-        constexpr size_t kMostValues = size_t{1} << 22;
+        // is allocated or read, against what a database can hold (a thousand
+        // frequencies, 360 headings, 6 modes and two parts is 4.3 million)
+        // and against what the file's bytes can: two values a byte allows
+        // sixteenfold compression of doubles, beyond what zlib does to
+        // hydrodynamic coefficients.
+        const size_t kMostValues =
+            std::min(size_t{1} << 24, std::max(size_t{1} << 16, 2 * file_bytes_));
         size_t total = 1;
         std::vector<size_t> len(have.size()), st(have.size());
         for (size_t i = 0; i < have.size(); ++i) len[i] = dim_length(have[i]);
@@ -96,7 +104,8 @@ class Dataset {
             st[i] = total;
             if (len[i] > 0 && total > kMostValues / len[i])
                 fail(name, "is too large for a hydrodynamic database (over " +
-                               std::to_string(kMostValues) + " values)");
+                               std::to_string(kMostValues) + " values for a file of " +
+                               std::to_string(file_bytes_) + " bytes)");
             total *= len[i];
         }
         if (stride) stride->assign(want.size(), 0);
@@ -158,6 +167,7 @@ class Dataset {
     }
     std::string path_;
     int id_ = -1;
+    size_t file_bytes_ = 0; // what the file's claims are checked against
 };
 
 std::string lower(std::string s) {
