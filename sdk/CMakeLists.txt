@@ -18,6 +18,13 @@ target_include_directories(undertow_plugin_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_
 target_link_libraries(undertow_plugin_sdk PUBLIC undertow_headers nlohmann_json::nlohmann_json
                       PRIVATE tinyxml2::tinyxml2)
 
+# NetCDF files read with the C library's own API (a BEM database, an
+# ADCP's profiles): only what needs it links it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
+add_library(undertow_netcdf_file STATIC src/netcdf_file.cpp)
+target_link_libraries(undertow_netcdf_file PUBLIC undertow_plugin_sdk PkgConfig::NETCDF)
+
 # Builds one plugin library libundertow_<name>.so into the plugin folder.
 function(undertow_add_plugin name)
   set(target undertow_${name})

@@ -21,7 +21,8 @@ add_library(undertow_waves_model STATIC
   waves_config.cpp)
 undertow_model_interface(waves)
 target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk Threads::Threads
-                      PRIVATE assimp::assimp embree undertow_mesh_bodies PkgConfig::NETCDF)
+                      PRIVATE assimp::assimp embree undertow_mesh_bodies undertow_netcdf_file
+                              PkgConfig::NETCDF)
 
 undertow_add_plugin(waves plugin.cpp)
 target_link_libraries(undertow_waves PRIVATE undertow_waves_model)

@@ -13,7 +13,7 @@ add_library(undertow_diagnose STATIC
 target_include_directories(undertow_diagnose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(undertow_diagnose PUBLIC nlohmann_json::nlohmann_json undertow undertow_plugin_sdk undertow_output
                       PRIVATE undertow_currents_model undertow_waves_model undertow_analysis
-                              PkgConfig::NETCDF)
+                              undertow_netcdf_file PkgConfig::NETCDF)
 if(UNDERTOW_BUILD_FIGURES)
   target_link_libraries(undertow_diagnose PRIVATE undertow_render)
   target_compile_definitions(undertow_diagnose PRIVATE UNDERTOW_DIAGNOSE_FIGURES)

@@ -12,7 +12,7 @@
 
 #include "database/crash_contained.hpp"
 #include "undertow/sdk/error.hpp"
-#include "undertow/sdk/netcdf_header_check.hpp"
+#include "undertow/sdk/netcdf_file.hpp"
 #include "undertow/waves/hydro_database.hpp"
 #include "undertow/waves/linear_wave.hpp"
 
@@ -22,59 +22,14 @@ namespace {
 
 constexpr const char *kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
-class Dataset {
+class Dataset : public NetcdfFile {
   public:
-    explicit Dataset(std::string path) : path_(std::move(path)) {
-        std::string why;
-        if (!check_classic_netcdf_header(path_, why)) fail("", why);
+    explicit Dataset(std::string path) : NetcdfFile(std::move(path)) {
         std::error_code ec;
-        file_bytes_ = static_cast<size_t>(std::filesystem::file_size(path_, ec));
+        file_bytes_ = static_cast<size_t>(std::filesystem::file_size(this->path(), ec));
         if (ec) file_bytes_ = 0;
-        const int st = nc_open(path_.c_str(), NC_NOWRITE, &id_);
-        if (st != NC_NOERR) fail("", std::string("not a NetCDF file (") + nc_strerror(st) + ")");
-    }
-    ~Dataset() {
-        if (id_ >= 0) nc_close(id_);
-    }
-    Dataset(const Dataset &) = delete;
-    Dataset &operator=(const Dataset &) = delete;
-
-    [[noreturn]] void fail(const std::string &var, const std::string &what) const {
-        throw Error(ENV_ERROR, path_ + (var.empty() ? "" : ": variable " + var) + ": " + what);
     }
 
-    bool has(const std::string &var) const {
-        int v = 0;
-        return nc_inq_varid(id_, var.c_str(), &v) == NC_NOERR;
-    }
-    int var(const std::string &name) const {
-        int v = 0;
-        if (nc_inq_varid(id_, name.c_str(), &v) != NC_NOERR) fail(name, "missing");
-        return v;
-    }
-    std::vector<std::string> dims(const std::string &name) const {
-        const int v = var(name);
-        int n = 0;
-        nc_inq_varndims(id_, v, &n);
-        if (n < 0 || n > NC_MAX_VAR_DIMS) fail(name, "bad dimension count");
-        std::vector<int> ids(static_cast<size_t>(n));
-        nc_inq_vardimid(id_, v, ids.data());
-        std::vector<std::string> out;
-        for (int d : ids) {
-            char buf[NC_MAX_NAME + 1] = {};
-            nc_inq_dimname(id_, d, buf);
-            out.emplace_back(buf);
-        }
-        return out;
-    }
-    size_t dim_length(const std::string &name) const {
-        int d = 0;
-        size_t len = 0;
-        if (nc_inq_dimid(id_, name.c_str(), &d) != NC_NOERR)
-            fail("", "dimension " + name + " missing");
-        nc_inq_dimlen(id_, d, &len);
-        return len;
-    }
     // The whole variable as doubles, after checking that its dimensions are
     // exactly `want` (in any order); `stride` gets each wanted dimension's
     // stride in the returned array.
@@ -82,7 +37,7 @@ class Dataset {
                                 std::vector<size_t> *stride = nullptr) const {
         const int v = var(name);
         nc_type type = 0;
-        nc_inq_vartype(id_, v, &type);
+        nc_inq_vartype(id(), v, &type);
         if (type != NC_DOUBLE && type != NC_FLOAT) fail(name, "not a floating-point variable");
         const auto have = dims(name);
         if (have.size() != want.size())
@@ -116,7 +71,7 @@ class Dataset {
             if (stride) (*stride)[w] = st[static_cast<size_t>(it - have.begin())];
         }
         std::vector<double> out(total);
-        if (total && nc_get_var_double(id_, v, out.data()) != NC_NOERR) fail(name, "unreadable");
+        if (total && nc_get_var_double(id(), v, out.data()) != NC_NOERR) fail(name, "unreadable");
         for (size_t i = 0; i < total; ++i)
             if (std::isnan(out[i]))
                 fail(name, "a missing value (NaN) at flat index " + std::to_string(i));
@@ -126,37 +81,18 @@ class Dataset {
     std::vector<std::string> strings(const std::string &name) const {
         const int v = var(name);
         nc_type type = 0;
-        nc_inq_vartype(id_, v, &type);
+        nc_inq_vartype(id(), v, &type);
         if (type != NC_STRING) fail(name, "not a string variable (NC_STRING)");
         const auto d = dims(name);
         if (d.size() != 1) fail(name, "expected one dimension");
         const size_t n = dim_length(d[0]);
         if (n > 64) fail(name, "too many labels");
         std::vector<char *> raw(n, nullptr);
-        if (n && nc_get_var_string(id_, v, raw.data()) != NC_NOERR) fail(name, "unreadable");
+        if (n && nc_get_var_string(id(), v, raw.data()) != NC_NOERR) fail(name, "unreadable");
         std::vector<std::string> out;
         for (char *s : raw) out.emplace_back(s ? s : "");
         if (n) nc_free_string(n, raw.data());
         return out;
-    }
-    std::string text_attribute(const std::string &var_name, const char *att) const {
-        const int v = var(var_name);
-        nc_type type = 0;
-        size_t len = 0;
-        if (nc_inq_att(id_, v, att, &type, &len) != NC_NOERR) return "";
-        if (type == NC_CHAR && len < 256) {
-            std::string s(len, '\0');
-            nc_get_att_text(id_, v, att, s.data());
-            return s;
-        }
-        if (type == NC_STRING && len == 1) {
-            char *p = nullptr;
-            nc_get_att_string(id_, v, att, &p);
-            std::string s = p ? p : "";
-            nc_free_string(1, &p);
-            return s;
-        }
-        return "";
     }
 
   private:
@@ -165,8 +101,6 @@ class Dataset {
         for (const auto &x : v) s += " " + x;
         return s;
     }
-    std::string path_;
-    int id_ = -1;
     size_t file_bytes_ = 0; // what the file's claims are checked against
 };
 

@@ -10,6 +10,7 @@
 #include "records/record_limits.hpp"
 #include "undertow/currents/time_utc.hpp"
 #include "undertow/sdk/error.hpp"
+#include "undertow/sdk/netcdf_file.hpp"
 #include "undertow/sdk/netcdf_header_check.hpp"
 
 namespace undertow::diagnose {
@@ -18,98 +19,21 @@ namespace {
 
 constexpr double kMetresPerDbar = 1e4 / (1025.0 * 9.80665);
 
-// An open file that closes itself; every failure names the file and what.
-class File {
-  public:
-    explicit File(const std::string &path) : path_(path) {
-        std::string why;
-        if (!check_classic_netcdf_header(path, why)) fail("", why);
-        if (nc_open(path.c_str(), NC_NOWRITE, &id_) != NC_NOERR) {
-            id_ = -1;
-            fail("", "not a NetCDF file the library can open");
-        }
+// The whole variable as doubles, its size checked before reading.
+std::vector<double> doubles(const NetcdfFile &f, const char *name) {
+    size_t total = 1;
+    for (const auto &d : f.dims(name)) {
+        const size_t n = f.dim_length(d);
+        if (n > 0 && total > kRecordCellsMax / n)
+            f.fail(name,
+                   "has more values than diagnose reads (" + std::to_string(kRecordCellsMax) + ")");
+        total *= n;
     }
-    ~File() {
-        if (id_ >= 0) nc_close(id_);
-    }
-    File(const File &) = delete;
-    File &operator=(const File &) = delete;
-
-    [[noreturn]] void fail(const std::string &var, const std::string &what) const {
-        throw Error(ENV_ERROR, path_ + ": " + (var.empty() ? "" : "variable " + var + ": ") + what);
-    }
-    bool has(const char *var) const {
-        int v = 0;
-        return nc_inq_varid(id_, var, &v) == NC_NOERR;
-    }
-    int var(const char *name) const {
-        int v = 0;
-        if (nc_inq_varid(id_, name, &v) != NC_NOERR) fail(name, "missing");
-        return v;
-    }
-    std::vector<std::string> dims(const char *name) const {
-        const int v = var(name);
-        int n = 0;
-        nc_inq_varndims(id_, v, &n);
-        if (n < 0 || n > 8) fail(name, "has an unreasonable number of dimensions");
-        std::vector<int> ids(static_cast<size_t>(n));
-        nc_inq_vardimid(id_, v, ids.data());
-        std::vector<std::string> out;
-        for (int d : ids) {
-            char buf[NC_MAX_NAME + 1] = {};
-            nc_inq_dimname(id_, d, buf);
-            out.emplace_back(buf);
-        }
-        return out;
-    }
-    size_t length(const std::string &dim) const {
-        int d = 0;
-        size_t n = 0;
-        if (nc_inq_dimid(id_, dim.c_str(), &d) != NC_NOERR)
-            fail("", "dimension " + dim + " missing");
-        nc_inq_dimlen(id_, d, &n);
-        return n;
-    }
-    // The whole variable as doubles, its size checked before reading.
-    std::vector<double> doubles(const char *name) const {
-        size_t total = 1;
-        for (const auto &d : dims(name)) {
-            const size_t n = length(d);
-            if (n > 0 && total > kRecordCellsMax / n)
-                fail(name, "has more values than diagnose reads (" +
-                               std::to_string(kRecordCellsMax) + ")");
-            total *= n;
-        }
-        std::vector<double> out(total);
-        if (total && nc_get_var_double(id_, var(name), out.data()) != NC_NOERR)
-            fail(name, "unreadable");
-        return out;
-    }
-    std::string text_attribute(const char *var_or_global, const char *att) const {
-        const int v = var_or_global ? var(var_or_global) : NC_GLOBAL;
-        nc_type type = 0;
-        size_t len = 0;
-        if (nc_inq_att(id_, v, att, &type, &len) != NC_NOERR) return "";
-        if (type == NC_CHAR && len < 4096) {
-            std::string s(len, '\0');
-            nc_get_att_text(id_, v, att, s.data());
-            return s.c_str();
-        }
-        if (type == NC_STRING && len == 1) {
-            char *s = nullptr;
-            nc_get_att_string(id_, v, att, &s);
-            std::string out = s ? s : "";
-            nc_free_string(1, &s);
-            return out;
-        }
-        return "";
-    }
-    int id() const { return id_; }
-
-  private:
-    std::string path_;
-    int id_ = -1;
-};
+    std::vector<double> out(total);
+    if (total && nc_get_var_double(f.id(), f.var(name), out.data()) != NC_NOERR)
+        f.fail(name, "unreadable");
+    return out;
+}
 
 } // namespace
 
@@ -126,39 +50,40 @@ bool looks_like_dolfyn_profile(const std::string &path) {
 }
 
 CurrentRecord read_dolfyn_profile(const std::string &path) {
-    const File f(path);
+    const NetcdfFile f(path);
     const std::vector<std::string> want = {"dir", "range", "time"};
     if (f.dims("vel") != want)
         f.fail("vel", "expected dimensions (dir, range, time), DOLfYN's layout");
-    const size_t nd = f.length("dir"), nr = f.length("range"), nt = f.length("time");
+    const size_t nd = f.dim_length("dir"), nr = f.dim_length("range"), nt = f.dim_length("time");
     if (nd < 2) f.fail("vel", "needs at least the east and north components");
     // The earth frame, or the velocities are not east and north.
-    const std::string frame = f.text_attribute(nullptr, "coord_sys");
+    const std::string frame = f.text_attribute("", "coord_sys");
     if (!frame.empty() && frame != "earth")
         f.fail("vel", "is in the \"" + frame +
                           "\" frame; diagnose needs earth (ENU) velocities: rotate them "
                           "(dolfyn.rotate2(ds, 'earth'))");
-    const std::vector<double> vel = f.doubles("vel"), range = f.doubles("range");
-    const std::vector<double> time = f.doubles("time");
+    const std::vector<double> vel = doubles(f, "vel"), range = doubles(f, "range");
+    const std::vector<double> time = doubles(f, "time");
     const std::string units = f.text_attribute("time", "units");
     if (units.rfind("seconds since 1970-01-01", 0) != 0)
         f.fail("time", "units \"" + units + "\": expected seconds since 1970-01-01");
     if (!f.has("pressure")) f.fail("pressure", "missing: the instrument's depth is not known");
-    const std::vector<double> pressure = f.doubles("pressure");
+    const std::vector<double> pressure = doubles(f, "pressure");
     const std::string punits = f.text_attribute("pressure", "units");
     if (punits != "dbar") f.fail("pressure", "units \"" + punits + "\": expected dbar");
 
     // Up or down.
     double up = 0;
-    const std::string orientation = f.text_attribute(nullptr, "orientation");
+    const std::string orientation = f.text_attribute("", "orientation");
     if (orientation == "up") {
         up = 1;
     } else if (orientation == "down") {
         up = -1;
     } else if (f.has("orientmat") && f.dims("orientmat").size() == 3 &&
                f.dims("orientmat")[2] == "time") {
-        const std::vector<double> m = f.doubles("orientmat");
-        const size_t n3 = f.length(f.dims("orientmat")[0]), n2 = f.length(f.dims("orientmat")[1]);
+        const std::vector<double> m = doubles(f, "orientmat");
+        const size_t n3 = f.dim_length(f.dims("orientmat")[0]),
+                     n2 = f.dim_length(f.dims("orientmat")[1]);
         if (n3 != 3 || n2 != 3) f.fail("orientmat", "expected 3 x 3 per time");
         double s = 0;
         for (size_t t = 0; t < nt; ++t) s += m[(2 * 3 + 2) * nt + t];
