@@ -356,6 +356,32 @@ TEST(DiagnoseHonesty, NoiseAloneIsNotSignificant) {
     EXPECT_NEAR(r["unexplained"]["noise_rms"].get<double>(), 0.028, 0.004);
 }
 
+TEST(DiagnoseHonesty, StatedUncertaintiesAreUsedForWhatIsLeft) {
+    // The same noise-only record, with its 2 cm/s stated per sample, and
+    // understated as 0.5 cm/s: the first is noise as stated, the second is
+    // more than the file says its noise is.
+    const std::string plain = make_record(draw({}, 919), 19, "stated");
+    auto with_std = [&](double sd, const std::string &name) {
+        std::ifstream in(plain);
+        const std::string path =
+            (std::filesystem::temp_directory_path() / ("undertow_diag_" + name + ".csv")).string();
+        std::ofstream out(path);
+        std::string line;
+        std::getline(in, line);
+        out << line << ",u_std_m_s,v_std_m_s\n";
+        while (std::getline(in, line)) out << line << "," << sd << "," << sd << "\n";
+        return path;
+    };
+    auto r = diagnose_currents(kModel, read_current_record(with_std(0.02, "stated_right")),
+                               DiagnoseOptions{});
+    EXPECT_EQ(r["unexplained"]["noise_from"], "stated uncertainty");
+    EXPECT_NEAR(r["unexplained"]["noise_rms"].get<double>(), 0.02 * std::sqrt(2.0), 1e-9);
+    EXPECT_FALSE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
+    r = diagnose_currents(kModel, read_current_record(with_std(0.005, "stated_low")),
+                          DiagnoseOptions{});
+    EXPECT_TRUE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
+}
+
 TEST(DiagnoseHonesty, AMeanIsAMeanFlowOrABiasAndTheToolSaysItCannotTell) {
     const auto r = run(draw({"mean_flow"}, 101), 1, "mean_or_bias");
     ASSERT_EQ(r["causes"].size(), 1u) << r["causes"].dump(1);

@@ -453,6 +453,32 @@ TEST(DiagnoseWaves, DISABLED_Campaign104Draws) {
     EXPECT_GE(none_clean * 100, 95 * nones);
 }
 
+TEST(DiagnoseWavesHonesty, AStatedUncertaintyIsUsedForWhatIsLeft) {
+    // 2 % noise, stated per row in amplitude_std (through the file format),
+    // then understated fourfold: noise as stated, then more than stated.
+    WaveRecord rec = synthesize_wave_table(kBaseline["config"], test_grid(), 0.02, 15);
+    std::map<int, std::pair<double, size_t>> rms;
+    for (const auto &m : rec.rows) {
+        auto &[s, n] = rms[m.mode];
+        s += std::norm(m.load), ++n;
+    }
+    auto run_with = [&](double fraction) {
+        for (auto &m : rec.rows) {
+            const auto &[s, n] = rms[m.mode];
+            m.load_std = fraction * std::sqrt(s / static_cast<double>(n));
+        }
+        const std::string path =
+            (std::filesystem::temp_directory_path() / "undertow_diag_waves_stated.csv").string();
+        write_wave_table(rec, path);
+        return diagnose_waves(kBaseline, read_wave_record(path), DiagnoseOptions{});
+    };
+    auto r = run_with(0.02);
+    EXPECT_EQ(r["unexplained"]["noise_from"], "stated uncertainty");
+    EXPECT_FALSE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
+    r = run_with(0.005);
+    EXPECT_TRUE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
+}
+
 TEST(DiagnoseWavesBadInput, ErrorsNameTheFileRowAndColumn) {
     auto error_of = [](const std::string &text) {
         const std::string path =

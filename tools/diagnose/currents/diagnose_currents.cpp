@@ -157,16 +157,29 @@ nlohmann::json unexplained_of(const CurrentRecord &rec, const std::vector<double
     const auto e = as_complex(xu, xv);
     const std::vector<double> w(e.size(), 1.0);
     const size_t n = rec.size();
-    const StructureTest all = test_structure(e, w, current_sequences(rec, 0, n));
+    // The file's own uncertainty, where it states one, instead of the
+    // noise estimated from the residual.
+    auto stated = [&](size_t from, size_t to, int channel) {
+        double s = 0;
+        if (rec.u_std.empty() || to <= from) return 0.0;
+        for (size_t i = from; i < to; ++i)
+            s += (channel != 1 ? rec.u_std[i] * rec.u_std[i] : 0.0) +
+                 (channel != 0 ? rec.v_std[i] * rec.v_std[i] : 0.0);
+        return s / static_cast<double>(to - from); // E|e|², e = u + i v or one channel
+    };
+    const StructureTest all = test_structure(e, w, current_sequences(rec, 0, n), stated(0, n, -1));
     nlohmann::json out = to_json(all);
     out["units"] = "rms and noise_rms: m/s, vector (u and v together)";
-    out["training"] = to_json(test_structure(e, w, current_sequences(rec, 0, n_train)));
-    out["heldout"] = to_json(test_structure(e, w, current_sequences(rec, n_train, n)));
+    out["training"] =
+        to_json(test_structure(e, w, current_sequences(rec, 0, n_train), stated(0, n_train, -1)));
+    out["heldout"] =
+        to_json(test_structure(e, w, current_sequences(rec, n_train, n), stated(n_train, n, -1)));
     // By channel: u and v alone.
     std::vector<std::complex<double>> eu(n), ev(n);
     for (size_t i = 0; i < n; ++i) eu[i] = xu[i], ev[i] = xv[i];
-    out["by_channel"] = {{"u", to_json(test_structure(eu, w, current_sequences(rec, 0, n)))},
-                         {"v", to_json(test_structure(ev, w, current_sequences(rec, 0, n)))}};
+    out["by_channel"] = {
+        {"u", to_json(test_structure(eu, w, current_sequences(rec, 0, n), stated(0, n, 0)))},
+        {"v", to_json(test_structure(ev, w, current_sequences(rec, 0, n), stated(0, n, 1)))}};
     out["meaning"] =
         all.judged ? (all.significant
                           ? "what is left is more than the noise estimated from the record (second "

@@ -30,8 +30,13 @@ CurrentRecord read_csv(const std::string &path, std::istream &in) {
                           {"z", "m"},
                           {"u", "m_s"},
                           {"v", "m_s"},
-                          {"w", "m_s", false}},
-                         "t_s,x_m,y_m,z_m,u_m_s,v_m_s[,w_m_s]");
+                          {"w", "m_s", false},
+                          {"u_std", "m_s", false},
+                          {"v_std", "m_s", false}},
+                         "t_s,x_m,y_m,z_m,u_m_s,v_m_s[,w_m_s][,u_std_m_s,v_std_m_s]");
+    if (table.has("u_std") != table.has("v_std"))
+        fail(path, "give the uncertainty of both channels (u_std_m_s and v_std_m_s) or neither");
+    const bool stated = table.has("u_std");
     CurrentRecord r;
     r.file = path;
     std::vector<double> *dst[6] = {&r.t, &r.x, &r.y, &r.z, &r.u, &r.v};
@@ -39,6 +44,14 @@ CurrentRecord read_csv(const std::string &path, std::istream &in) {
     for (size_t i = 0; i < table.size(); ++i) {
         for (int k = 0; k < 6; ++k) dst[k]->push_back(table.number(i, names[k]));
         if (table.has("w")) table.number(i, "w"); // read, so that a bad cell is an error
+        if (stated) {
+            r.u_std.push_back(table.number(i, "u_std")),
+                r.v_std.push_back(table.number(i, "v_std"));
+            if (!(r.u_std.back() >= 0))
+                table.fail(i, "u_std", "a standard deviation is not negative");
+            if (!(r.v_std.back() >= 0))
+                table.fail(i, "v_std", "a standard deviation is not negative");
+        }
         // A profile repeats its time at every depth; time never goes back.
         if (r.t.size() > 1 && r.t.back() < r.t[r.t.size() - 2])
             table.fail(i, "t", "times must not decrease");

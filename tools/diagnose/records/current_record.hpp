@@ -1,5 +1,6 @@
 // Current measurements for undertow diagnose: a CSV with the header
-// t_s,x_m,y_m,z_m,u_m_s,v_m_s[,w_m_s] (world ENU, times in s from the
+// t_s,x_m,y_m,z_m,u_m_s,v_m_s[,w_m_s][,u_std_m_s,v_std_m_s] (world ENU, the
+// last two the measurement's own standard deviation; times in s from the
 // model's epoch, never decreasing: a profile repeats its time at each
 // depth), a NOAA current-station JSON, a CF NetCDF grid, or an ADCP's
 // profiles in DOLfYN's NetCDF (records/dolfyn_profile.hpp). Every problem is an
@@ -15,7 +16,10 @@ namespace undertow::diagnose {
 struct CurrentRecord {
     std::string file;
     std::vector<double> t, x, y, z, u, v; // s, m, m/s
-    double epoch_unix_s = 0;              // what t = 0 is (NOAA: the first sample)
+    // The measurement's own standard deviation per sample, when the file
+    // states it (u_std_m_s, v_std_m_s); empty otherwise.
+    std::vector<double> u_std, v_std;
+    double epoch_unix_s = 0; // what t = 0 is (NOAA: the first sample)
     bool has_epoch = false;
     double lat_deg = 0;
     bool has_latitude = false;

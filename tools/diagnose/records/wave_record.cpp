@@ -50,7 +50,8 @@ WaveRecord read_frequency_table(const std::string &path, std::istream &in) {
                       {"speed", "m_s"},
                       {"mode", ""},
                       {"amplitude", ""},
-                      {"phase", "deg"}},
+                      {"phase", "deg"},
+                      {"amplitude_std", "", false}},
                      kFrequencyHeader);
     WaveRecord r;
     r.file = path;
@@ -82,6 +83,11 @@ WaveRecord read_frequency_table(const std::string &path, std::istream &in) {
         const double a = t.number(i, "amplitude");
         if (a < 0) t.fail(i, "amplitude", "an amplitude is not negative");
         m.load = std::polar(a, t.number(i, "phase") * kDeg);
+        if (t.has("amplitude_std")) {
+            m.load_std = t.number(i, "amplitude_std");
+            if (!(m.load_std >= 0))
+                t.fail(i, "amplitude_std", "a standard deviation is not negative");
+        }
         m.line = t.line(i);
         r.rows.push_back(m);
     }

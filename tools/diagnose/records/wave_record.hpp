@@ -2,7 +2,8 @@
 //  - a frequency-domain table, header
 //    omega_rad_s,wave_amplitude_m,heading_deg,water_depth_m,submergence_m,speed_m_s,mode,amplitude,phase_deg
 //    (any order; the load is amplitude cos(ω_e t + phase) when the incident
-//    elevation at the body origin is A cos(ω_e t); water_depth_m may be inf);
+//    elevation at the body origin is A cos(ω_e t); water_depth_m may be inf;
+//    an optional amplitude_std states each part's standard deviation);
 //  - a time series, header t_s,eta_m and any of fx_N,fy_N,fz_N,mx_Nm,my_Nm,mz_Nm
 //    (body FLU, about the body origin), with the conditions in `# key: value`
 //    lines before it: omega_rad_s (one or several absolute frequencies, the
@@ -30,8 +31,11 @@ struct WaveMeasurement {
     double speed = 0;                                       // m/s
     int mode = 0;                                           // 0 surge .. 5 yaw
     std::complex<double> load;                              // N or N m: amplitude e^{i phase}
-    size_t line = 0;                                        // where it came from, for messages
-    int part = -1; // time series: 0 the training part, 1 the held-out part
+    // The measurement's own standard deviation of the load's real and of
+    // its imaginary part (the table's optional amplitude_std); NaN: not given.
+    double load_std = std::numeric_limits<double>::quiet_NaN();
+    size_t line = 0; // where it came from, for messages
+    int part = -1;   // time series: 0 the training part, 1 the held-out part
 };
 
 struct WaveRecord {

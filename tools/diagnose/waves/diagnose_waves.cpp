@@ -97,8 +97,20 @@ std::vector<cplx> residual_of(const WaveRecord &rec, const std::vector<cplx> &pr
 nlohmann::json unexplained_of(const WaveRecord &rec, const std::vector<cplx> &pred,
                               const std::vector<double> &weight) {
     const std::vector<cplx> e = residual_of(rec, pred);
-    const StructureTest all =
-        test_structure(e, weight, wave_sequences(rec, weight, [](size_t) { return true; }));
+    // The table's own uncertainty where every row states it: E w|e|² of
+    // noise with that standard deviation in each part.
+    auto stated = [&](const Sequences &s) {
+        double sum = 0;
+        size_t n = 0;
+        for (const auto &q : s)
+            for (size_t r : q) {
+                if (!std::isfinite(rec.rows[r].load_std)) return 0.0;
+                sum += weight[r] * 2 * rec.rows[r].load_std * rec.rows[r].load_std, ++n;
+            }
+        return n ? sum / static_cast<double>(n) : 0.0;
+    };
+    const Sequences every = wave_sequences(rec, weight, [](size_t) { return true; });
+    const StructureTest all = test_structure(e, weight, every, stated(every));
     nlohmann::json out = to_json(all);
     nlohmann::json modes = nlohmann::json::object();
     std::vector<std::string> structured;
@@ -106,7 +118,7 @@ nlohmann::json unexplained_of(const WaveRecord &rec, const std::vector<cplx> &pr
         const Sequences s =
             wave_sequences(rec, weight, [&](size_t r) { return rec.rows[r].mode == j; });
         if (s.empty()) continue;
-        const StructureTest t = test_structure(e, weight, s);
+        const StructureTest t = test_structure(e, weight, s, stated(s));
         modes[kWaveModes[j]] = to_json(t);
         if (t.judged && t.significant) structured.push_back(kWaveModes[j]);
     }

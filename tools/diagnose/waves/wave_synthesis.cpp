@@ -74,8 +74,12 @@ void write_wave_table(const WaveRecord &rec, const std::string &path,
     std::ofstream out(path);
     if (!out) throw Error(ENV_ERROR, path + ": cannot write");
     for (const auto &c : comment) out << "# " << c << "\n";
+    // The stated uncertainty is written when every row has one.
+    bool stated = !rec.rows.empty();
+    for (const auto &m : rec.rows) stated = stated && std::isfinite(m.load_std);
     out << "omega_rad_s,wave_amplitude_m,heading_deg,water_depth_m,submergence_m,speed_m_s,mode,"
-           "amplitude,phase_deg\n";
+           "amplitude,phase_deg"
+        << (stated ? ",amplitude_std\n" : "\n");
     out.precision(17);
     for (const auto &m : rec.rows) {
         out << m.omega << "," << m.wave_amplitude << "," << m.heading / kDeg << ",";
@@ -84,7 +88,9 @@ void write_wave_table(const WaveRecord &rec, const std::string &path,
         else
             out << "inf";
         out << "," << m.submergence << "," << m.speed << "," << kWaveModes[m.mode] << ","
-            << std::abs(m.load) << "," << std::arg(m.load) / kDeg << "\n";
+            << std::abs(m.load) << "," << std::arg(m.load) / kDeg;
+        if (stated) out << "," << m.load_std;
+        out << "\n";
     }
     output::close_checked(out, path);
 }
