@@ -23,6 +23,7 @@
 #include "undertow/loader.h"
 #include "undertow/sdk/plugin.hpp"
 #include "waves/diagnose_waves.hpp"
+#include "waves/wave_effects.hpp"
 #include "waves/wave_synthesis.hpp"
 
 using namespace undertow::diagnose;
@@ -230,13 +231,6 @@ WaveRecord spoiled_table(const nlohmann::json &truth, uint64_t seed,
     return rec;
 }
 
-std::string kind_of(const std::string &effect) {
-    if (effect.rfind("channel_gain_", 0) == 0 || effect == "time_delay") return "sensor";
-    if (effect == "amplitude_scale" || effect == "heading_offset" || effect == "doppler_current")
-        return "sea_state";
-    return "model_term";
-}
-
 } // namespace
 
 TEST(DiagnoseWavesHonesty, AMiscalibratedHeaveCellIsAChannelGainAndNothingIsLeft) {
@@ -314,7 +308,8 @@ TEST(DiagnoseWavesHonesty, OnTheBemsLoadsOnlyModelTermsAreNamedAndTheRestIsSaid)
                                    {"config", config("waves_remus_hull_strips.json")}};
     const auto r = diagnose_waves(strips, rec, DiagnoseOptions{});
     ASSERT_FALSE(r["causes"].empty());
-    for (const auto &c : r["causes"]) EXPECT_EQ(kind_of(c["effect"]), "model_term") << c.dump(1);
+    for (const auto &c : r["causes"])
+        EXPECT_EQ(wave_effect_kind(c["effect"]), "model_term") << c.dump(1);
     EXPECT_EQ(r["causes"][0]["effect"], "diffraction_inertia");
     // The sectional added mass is 14 % above what the 3-D answer implies
     // for this hull (docs/waves.md): measured 0.86.

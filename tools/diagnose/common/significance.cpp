@@ -1,5 +1,7 @@
 #include "common/significance.hpp"
 
+#include "common/normal_deviate.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -10,14 +12,6 @@
 namespace undertow::diagnose {
 
 namespace {
-
-// A standard normal deviate, specified to the bit (std::normal_distribution
-// is not): Box-Muller on mt19937_64's 53-bit uniforms.
-double normal(std::mt19937_64 &rng) {
-    const double u1 = (static_cast<double>(rng() >> 11) + 1) * 0x1p-53;
-    const double u2 = static_cast<double>(rng() >> 11) * 0x1p-53;
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
-}
 
 struct Squares {
     double mean = 0, noise = 0;
@@ -67,7 +61,10 @@ double null_threshold(const Sequences &seq, bool stated) {
     std::vector<double> draws;
     constexpr int kDraws = 400;
     for (int d = 0; d < kDraws; ++d) {
-        for (auto &x : z) x = cplx(normal(rng), normal(rng));
+        for (auto &x : z) {
+            const double re = normal_deviate(rng), im = normal_deviate(rng);
+            x = cplx(re, im); // in this order, whatever the compiler's for arguments
+        }
         const Squares n = squares(z, unit, local);
         draws.push_back(stated ? n.mean / 2.0 : (n.noise > 0 ? n.mean / n.noise : 0.0));
     }

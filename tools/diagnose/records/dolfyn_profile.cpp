@@ -11,7 +11,6 @@
 #include "undertow/currents/time_utc.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/netcdf_file.hpp"
-#include "undertow/sdk/netcdf_header_check.hpp"
 
 namespace undertow::diagnose {
 
@@ -38,15 +37,12 @@ std::vector<double> doubles(const NetcdfFile &f, const char *name) {
 } // namespace
 
 bool looks_like_dolfyn_profile(const std::string &path) {
-    int id = 0;
-    std::string why;
-    if (!check_classic_netcdf_header(path, why)) return false;
-    if (nc_open(path.c_str(), NC_NOWRITE, &id) != NC_NOERR) return false;
-    int v = 0;
-    const bool yes =
-        nc_inq_varid(id, "vel", &v) == NC_NOERR && nc_inq_varid(id, "range", &v) == NC_NOERR;
-    nc_close(id);
-    return yes;
+    try {
+        const NetcdfFile f(path);
+        return f.has("vel") && f.has("range");
+    } catch (const Error &) {
+        return false; // not for this reader: the grid reader says why
+    }
 }
 
 CurrentRecord read_dolfyn_profile(const std::string &path) {

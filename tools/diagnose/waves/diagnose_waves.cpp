@@ -253,16 +253,12 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         t.heldout_mse = fit.error(with, true);
         t.parameters = wave_effect_parameters(name, *q);
         t.residual = residual_of(rec, with);
-        t.parameter_count = name.rfind("channel_gain_", 0) == 0 ? 2 : 1;
+        t.parameter_count = wave_effect_parameter_count(name);
         // A sensor's or the sea's effect is exact in form: with it, the
         // rows it acts on must look like noise.
         const std::string kind = wave_effect_kind(name);
         if (kind != "model_term") {
-            const auto &mode = t.parameters.contains("mode") ? t.parameters["mode"] : nullptr;
-            const int j = mode.is_string() ? static_cast<int>(std::find(kWaveModes, kWaveModes + 6,
-                                                                        mode.get<std::string>()) -
-                                                              kWaveModes)
-                                           : -1;
+            const int j = wave_effect_mode(name);
             const StructureTest left =
                 test_structure(t.residual, weight, wave_sequences(rec, weight, [&](size_t r) {
                                    return j < 0 || rec.rows[r].mode == j;

@@ -93,6 +93,10 @@ std::vector<std::string> wave_effect_names() {
     return out;
 }
 
+int wave_effect_mode(const std::string &name) { return channel_of(name); }
+
+int wave_effect_parameter_count(const std::string &name) { return channel_of(name) >= 0 ? 2 : 1; }
+
 std::string wave_effect_kind(const std::string &name) {
     if (channel_of(name) >= 0 || name == "time_delay") return "sensor";
     if (name == "amplitude_scale" || name == "heading_offset" || name == "doppler_current")

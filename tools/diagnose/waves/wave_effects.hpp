@@ -33,6 +33,10 @@ std::vector<std::string> wave_effect_names();
 // What the effect is a claim about: "model_term" (the body's physics),
 // "sensor" (the load cell) or "sea_state" (the waves as stated).
 std::string wave_effect_kind(const std::string &name);
+// The one mode a channel effect acts on (0 surge .. 5 yaw), -1 for the others.
+int wave_effect_mode(const std::string &name);
+// What the held-out penalty counts: 2 for a channel's complex factor, else 1.
+int wave_effect_parameter_count(const std::string &name);
 
 // The weighted squared error of a prediction on the rows in `use`.
 struct WaveFit {

@@ -1,5 +1,7 @@
 #include "waves/wave_synthesis.hpp"
 
+#include "common/normal_deviate.hpp"
+
 #include "output/output_files.hpp"
 
 #include <cmath>
@@ -16,14 +18,6 @@ namespace undertow::diagnose {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// Box-Muller on 53-bit uniforms: the same deviates with any standard
-// library (std::normal_distribution's algorithm is not specified).
-double normal(std::mt19937_64 &g) {
-    const double u1 = (static_cast<double>(g() >> 11) + 0.5) * 0x1.0p-53;
-    const double u2 = static_cast<double>(g() >> 11) * 0x1.0p-53;
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * std::numbers::pi * u2);
-}
 
 } // namespace
 
@@ -63,7 +57,7 @@ WaveRecord synthesize_wave_table(const nlohmann::json &config, const WaveTableGr
     for (size_t r = 0; r < loads.size(); ++r) {
         const auto &[s, n] = rms[rec.rows[r].mode];
         const double sd = noise * std::sqrt(s / static_cast<double>(n));
-        const double re = normal(rng), im = normal(rng);
+        const double re = normal_deviate(rng), im = normal_deviate(rng);
         rec.rows[r].load = loads[r] + sd * cplx(re, im);
     }
     return rec;
