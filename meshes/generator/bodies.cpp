@@ -119,6 +119,7 @@ Remus remus100(int around) {
     const double x_mid = -0.66, root = R::radius(m.cb_from_nose - x_mid) - 0.004;
     for (double ang : {0.0, 90.0, 180.0, 270.0})
         m.fins.append(fin({ang, x_mid, root, span + 0.004, chord, 0.12}, 24, 6));
+    m.fin_part = fin({90.0, 0.0, root, span + 0.004, chord, 0.12}, 24, 6);
     return m;
 }
 

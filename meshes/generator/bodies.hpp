@@ -25,6 +25,10 @@ Soup fin(const FinSpec &f, int chord_points, int span_points);
 
 struct Remus {
     Soup hull, fins;
+    // One fin as a file of its own, the upper rudder moved to x = 0: posed
+    // at x = -0.66 m and rolled by -90, 0, 90, 180 degrees it is each of
+    // the four fins.
+    Soup fin_part;
     double cb_from_nose;                       // m aft of the nose face: the body origin
     std::vector<double> station_xi, station_r; // the hull's rings
 };

@@ -12,7 +12,8 @@ using namespace undertow::meshes;
 int main(int argc, char **argv) {
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
         std::printf("usage: undertow-mesh-generator OUT_DIR [--json]\n"
-                    "Writes remus100.stl (hull and fins), remus100_hull.stl, cylinder.stl,\n"
+                    "Writes remus100.stl (hull and fins), remus100_hull.stl, remus100_fin.stl,\n"
+                    "cylinder.stl, "
                     "spheroid_4.stl, spheroid_8.stl, spheroid_16.stl and sphere.stl, in body FLU\n"
                     "metres with the origin at the centre of buoyancy (the centre, for the\n"
                     "simple bodies).\n");
@@ -31,6 +32,8 @@ int main(int argc, char **argv) {
         } items[] = {
             {"remus100.stl", all, "REMUS 100, Myring hull (Prestero 2001) and four fins"},
             {"remus100_hull.stl", r.hull, "REMUS 100 hull without fins"},
+            {"remus100_fin.stl", r.fin_part,
+             "REMUS 100 upper rudder at x = 0, to be posed at x = -0.66 m"},
             {"cylinder.stl", cylinder(0.0955, 2.0, 96, 40), "cylinder r 0.0955 m, length 2 m"},
             {"spheroid_4.stl", prolate_spheroid(0.4, 0.1, 96, 80),
              "prolate spheroid a/b = 4, b = 0.1 m"},

@@ -10,7 +10,7 @@ pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
 # the same kind of model). The plugin, mesh2forces and the tests build on it.
 add_library(undertow_waves_model STATIC
   mesh/triangle_mesh.cpp mesh/mesh_loader.cpp mesh/mesh_check.cpp mesh/embree_solid.cpp
-  mesh/section_slicer.cpp mesh/builtin_meshes.cpp
+  mesh/section_slicer.cpp mesh/builtin_meshes.cpp mesh/mesh_assembly.cpp
   panel/source_triangle.cpp panel/panel_patches.cpp panel/potential_flow_3d.cpp panel/flow_cache.cpp
   strip/section_added_mass.cpp strip/section_free_surface.cpp strip/exponential_integral.cpp
   strip/strip_model.cpp strip/far_field_damping.cpp strip/fin_placement.cpp strip/vehicle_body.cpp strip/validity.cpp

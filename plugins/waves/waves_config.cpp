@@ -11,14 +11,35 @@ namespace undertow::waves {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
+// More parts than any vehicle has; each is loaded and sliced.
+constexpr size_t kAppendagesMax = 64;
+
+MeshFrame read_mesh_frame(const Config &f) {
+    MeshFrame m;
+    m.unit_scale = f.number("unit_scale", 1.0, 1e-9, 1e9);
+    m.forward_axis = f.choice("forward_axis", "+x", {"+x", "-x", "+y", "-y", "+z", "-z"});
+    m.up_axis = f.choice("up_axis", "+z", {"+x", "-x", "+y", "-y", "+z", "-z"});
+    const auto o = f.numbers("origin_m", {0, 0, 0}, 3, -1e6, 1e6);
+    m.origin_m = Eigen::Vector3d(o[0], o[1], o[2]);
+    return m;
 }
+
+std::string relative_to(const std::string &path, const std::string &dir) {
+    if (path.rfind("builtin:", 0) == 0 || path.empty() || path[0] == '/' || dir.empty())
+        return path;
+    return dir + "/" + path;
+}
+
+TriangleMesh hull_mesh(const WavesSetup &s) {
+    if (s.mesh.rfind("builtin:", 0) == 0) return builtin_mesh(s.mesh.substr(8));
+    return load_mesh(s.mesh, s.frame);
+}
+} // namespace
 
 WavesSetup read_waves_config(const Config &c) {
     WavesSetup s;
-    s.mesh = c.text("mesh", s.mesh);
     const std::string dir = c.text("data_dir", "");
-    if (s.mesh.rfind("builtin:", 0) != 0 && !s.mesh.empty() && s.mesh[0] != '/' && !dir.empty())
-        s.mesh = dir + "/" + s.mesh;
+    s.mesh = relative_to(c.text("mesh", s.mesh), dir);
     s.use_database = c.choice("model", "strips", {"strips", "database"}) == "database";
     const Config db = c.child("database");
     if (s.use_database) {
@@ -34,12 +55,24 @@ WavesSetup read_waves_config(const Config &c) {
     } else if (c.has("database"))
         throw Error(ENV_ERROR,
                     db.path_of("format") + ": a database block needs \"model\": \"database\"");
-    const Config f = c.child("mesh_frame");
-    s.frame.unit_scale = f.number("unit_scale", 1.0, 1e-9, 1e9);
-    s.frame.forward_axis = f.choice("forward_axis", "+x", {"+x", "-x", "+y", "-y", "+z", "-z"});
-    s.frame.up_axis = f.choice("up_axis", "+z", {"+x", "-x", "+y", "-y", "+z", "-z"});
-    const auto o = f.numbers("origin_m", {0, 0, 0}, 3, -1e6, 1e6);
-    s.frame.origin_m = Eigen::Vector3d(o[0], o[1], o[2]);
+    s.frame = read_mesh_frame(c.child("mesh_frame"));
+    const auto parts = c.list("appendages");
+    if (parts.size() > kAppendagesMax)
+        throw Error(ENV_ERROR, c.path_of("appendages") + ": " + std::to_string(parts.size()) +
+                                   " parts, more than the " + std::to_string(kAppendagesMax) +
+                                   " allowed");
+    for (const Config &e : parts) {
+        AppendageSpec a;
+        a.mesh = relative_to(e.text("mesh", ""), dir);
+        if (a.mesh.empty())
+            throw Error(ENV_ERROR, e.path_of("mesh") + ": the part's mesh file is needed");
+        a.frame = read_mesh_frame(e.child("mesh_frame"));
+        const auto p = e.numbers("position_m", {0, 0, 0}, 3, -1e4, 1e4);
+        const auto r = e.numbers("rpy_deg", {0, 0, 0}, 3, -360, 360);
+        a.pose.position_m = Eigen::Vector3d(p[0], p[1], p[2]);
+        a.pose.rpy_rad = Eigen::Vector3d(r[0], r[1], r[2]) * kDeg;
+        s.appendages.push_back(std::move(a));
+    }
     // Each strip is one panel solve (about 10 ms): 500 keeps a model build
     // within seconds.
     s.strips = static_cast<int>(c.integer("strips", 40, 2, 500));
@@ -145,10 +178,17 @@ WavesSetup read_waves_config(const Config &c) {
 }
 
 VehicleBody build_vehicle(const WavesSetup &s) {
-    if (s.mesh.rfind("builtin:", 0) == 0)
-        return build_vehicle(builtin_mesh(s.mesh.substr(8)), s.mesh, s.strips, s.fins, s.water,
-                             s.options);
-    return build_vehicle(s.mesh, s.frame, s.strips, s.fins, s.water, s.options);
+    TriangleMesh body = hull_mesh(s);
+    std::string name = s.mesh;
+    for (const AppendageSpec &a : s.appendages) {
+        append_posed(body,
+                     a.mesh.rfind("builtin:", 0) == 0 ? builtin_mesh(a.mesh.substr(8))
+                                                      : load_mesh(a.mesh, a.frame),
+                     a.pose);
+    }
+    if (!s.appendages.empty())
+        name += " with " + std::to_string(s.appendages.size()) + " part file(s)";
+    return build_vehicle(std::move(body), name, s.strips, s.fins, s.water, s.options);
 }
 
 HydroDatabase load_database(WavesSetup &s) {

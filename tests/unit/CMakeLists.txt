@@ -32,7 +32,7 @@ target_link_libraries(meshes_test PRIVATE undertow_mesh_bodies)
 undertow_add_gtest(waves_test linear_wave_test.cpp)
 target_link_libraries(waves_test PRIVATE undertow_waves_model)
 
-undertow_add_gtest(mesh_check_test mesh_check_test.cpp)
+undertow_add_gtest(mesh_check_test mesh_check_test.cpp mesh_assembly_test.cpp)
 target_link_libraries(mesh_check_test PRIVATE undertow_waves_model)
 target_compile_definitions(mesh_check_test PRIVATE UNDERTOW_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
 

@@ -49,7 +49,9 @@ TEST(Meshes, RebuildingWritesTheCommittedBytes) {
                      "undertow: REMUS 100, Myring hull (Prestero 2001) and four fins");
     write_binary_stl(r.hull, (out / "remus100_hull.stl").string(),
                      "undertow: REMUS 100 hull without fins");
-    for (const char *f : {"remus100.stl", "remus100_hull.stl"})
+    write_binary_stl(r.fin_part, (out / "remus100_fin.stl").string(),
+                     "undertow: REMUS 100 upper rudder at x = 0, to be posed at x = -0.66 m");
+    for (const char *f : {"remus100.stl", "remus100_hull.stl", "remus100_fin.stl"})
         EXPECT_EQ(bytes(out / f), bytes(fs::path(UNDERTOW_SOURCE_DIR) / "meshes" / f))
             << f << " differs from a rebuild";
     fs::remove_all(out);

@@ -36,6 +36,7 @@ const char *kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 const char *kUsage =
     R"(usage: mesh2forces MESH [--config FILE] [--omega W | --period T] [--amplitude A]
+                   [--appendage PART@X,Y,Z[,ROLL,PITCH,YAW]]...
                    [--heading DEG] [--depth H] [--submergence S] [--speed U]
                    [--strips N] [--sweep W0:W1:N] [--coefficients MODEL]
                    [--corrections 3d|none] [--compare] [--radiation]
@@ -50,6 +51,11 @@ phase) when the elevation at the body origin is A cos(w_e t)).
   MESH              a mesh file assimp reads (STL, OBJ, PLY, Collada, glTF) in
                     body FLU metres, or builtin:remus100 (also remus100_hull,
                     cylinder, spheroid_4, spheroid_8, spheroid_16, sphere)
+  --appendage P@POSE a part shipped as a file of its own (a fin, a sail) posed
+                    onto the hull: its origin at X,Y,Z m in body FLU, turned
+                    by ROLL, PITCH, YAW degrees about fixed x, y, z (URDF
+                    order); repeat for each part; added to the configuration's
+                    "appendages"
   --config FILE     a wave plugin configuration (JSON; docs/waves.md): mesh
                     frame, water, terms, fins; the options below override it
   --omega W         absolute wave frequency, rad/s (default 1)
@@ -89,6 +95,7 @@ Exit status: 0 success (warnings included), 1 failure, 2 bad usage.
 
 struct Args {
     std::string mesh, config, figures, coefficients, corrections, against;
+    std::vector<AppendageSpec> appendages;
     bool compare = false, radiation = false;
     double omega = 1.0, amplitude = 1.0, heading_deg = 90, submergence = 2.0, speed = 0.0;
     double depth = INFINITY;
@@ -125,6 +132,31 @@ long whole(const char *flag, const std::string &text, long lo, long hi) {
         usage_error(std::string(flag) + " wants a whole number in [" + std::to_string(lo) + ", " +
                     std::to_string(hi) + "], got " + text);
     return v;
+}
+
+// PART@X,Y,Z[,ROLL,PITCH,YAW]: metres and degrees.
+AppendageSpec appendage(const std::string &text) {
+    const size_t at = text.rfind('@');
+    if (at == std::string::npos || at == 0)
+        usage_error("--appendage wants PART@X,Y,Z[,ROLL,PITCH,YAW], got " + text);
+    std::vector<double> v;
+    std::string rest = text.substr(at + 1);
+    for (size_t start = 0;;) {
+        const size_t comma = rest.find(',', start);
+        v.push_back(number("--appendage", rest.substr(start, comma - start).c_str()));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (v.size() != 3 && v.size() != 6)
+        usage_error("--appendage wants 3 or 6 numbers after @, got " + std::to_string(v.size()));
+    AppendageSpec p;
+    p.mesh = text.substr(0, at);
+    p.pose.position_m = Eigen::Vector3d(v[0], v[1], v[2]);
+    if (v.size() == 6) p.pose.rpy_rad = Eigen::Vector3d(v[3], v[4], v[5]) * kPi / 180;
+    for (int i = 0; i < 3; ++i)
+        if (std::abs(p.pose.position_m[i]) > 1e4 || (v.size() == 6 && std::abs(v[3 + i]) > 360))
+            usage_error("--appendage: position beyond 1e4 m or angle beyond 360 degrees: " + text);
+    return p;
 }
 
 Args parse(int argc, char **argv) {
@@ -181,7 +213,9 @@ Args parse(int argc, char **argv) {
             a.corrections = value();
             if (a.corrections != "3d" && a.corrections != "none")
                 usage_error("--corrections is 3d or none, not " + a.corrections);
-        } else if (s == "--against")
+        } else if (s == "--appendage")
+            a.appendages.push_back(appendage(value()));
+        else if (s == "--against")
             a.against = value();
         else if (s == "--compare")
             a.compare = true;
@@ -282,6 +316,7 @@ int run(const Args &a) {
     WavesSetup s = read_waves_config(cfg);
     cfg.check_all_keys_used();
     if (!a.mesh.empty()) s.mesh = a.mesh;
+    s.appendages.insert(s.appendages.end(), a.appendages.begin(), a.appendages.end());
     if (a.depth_set) s.water.depth = a.depth;
     if (a.strips_set || a.config.empty()) s.strips = a.strips;
     if (!a.coefficients.empty())

@@ -17,8 +17,8 @@ TriangleMesh from_soup(const meshes::Soup &s) {
 } // namespace
 
 std::vector<std::string> builtin_mesh_names() {
-    return {"remus100",   "remus100_hull", "cylinder", "spheroid_4",
-            "spheroid_8", "spheroid_16",   "sphere"};
+    return {"remus100",   "remus100_hull", "remus100_fin", "cylinder",
+            "spheroid_4", "spheroid_8",    "spheroid_16",  "sphere"};
 }
 
 // The same calls as the generator that wrote meshes/*.stl.
@@ -28,6 +28,7 @@ TriangleMesh builtin_mesh(const std::string &name) {
         if (name == "remus100") r.hull.append(r.fins);
         return from_soup(r.hull);
     }
+    if (name == "remus100_fin") return from_soup(meshes::remus100().fin_part);
     if (name == "cylinder") return from_soup(meshes::cylinder(0.0955, 2.0, 96, 40));
     if (name == "spheroid_4") return from_soup(meshes::prolate_spheroid(0.4, 0.1, 96, 80));
     if (name == "spheroid_8") return from_soup(meshes::prolate_spheroid(0.8, 0.1, 96, 120));

@@ -7,6 +7,7 @@
 #include "undertow/sdk/config.hpp"
 #include "undertow/waves/calibration.hpp"
 #include "undertow/waves/hydro_database.hpp"
+#include "undertow/waves/mesh_assembly.hpp"
 #include "undertow/waves/mesh_loader.hpp"
 #include "undertow/waves/sea_state.hpp"
 #include "undertow/waves/strip_model.hpp"
@@ -23,11 +24,19 @@ struct DatabaseSpec {
     bool motion_first = false; // WAMIT .1 rows as Capytaine's exporter writes them
 };
 
+// A mesh file of its own bolted onto the hull: fins, a sail, a dome.
+struct AppendageSpec {
+    std::string mesh;
+    MeshFrame frame; // the file's own units and axes, read as the hull's are
+    PartPose pose;   // where the mapped part sits in body FLU
+};
+
 struct WavesSetup {
     bool use_database = false;
     DatabaseSpec database;
     std::string mesh = "builtin:remus100";
     MeshFrame frame;
+    std::vector<AppendageSpec> appendages;
     int strips = 40;
     Water water;
     StripOptions options;
@@ -45,7 +54,8 @@ struct WavesSetup {
 // Throws undertow::Error naming the key.
 WavesSetup read_waves_config(const Config &c);
 
-// The vehicle the setup names: a built-in mesh or a file.
+// The vehicle the setup names: a built-in mesh or a file, with the
+// appendage files posed onto it.
 VehicleBody build_vehicle(const WavesSetup &s);
 
 // The database the setup names. Its water and, where the configuration does
