@@ -19,6 +19,7 @@
 #include <random>
 #include <set>
 
+#include "records/database_record.hpp"
 #include "records/wave_record.hpp"
 #include "undertow/loader.h"
 #include "undertow/sdk/plugin.hpp"
@@ -32,6 +33,7 @@ using cplx = std::complex<double>;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+const std::string kBemDir = std::string(UNDERTOW_SOURCE_DIR) + "/../shared/bem";
 
 // The seed's model: Froude-Krylov only, on a coarser cut for test speed.
 const nlohmann::json kBaseline = {
@@ -293,33 +295,94 @@ TEST(DiagnoseWavesHonesty, OnTheBemsLoadsOnlyModelTermsAreNamedAndTheRestIsSaid)
     // (../shared/bem, excitation = Froude-Krylov + diffraction, zero speed,
     // no noise), against the strips model of that hull. Its waves are
     // exactly as stated and it has no sensor, so no sensor or sea-state
-    // effect may be named; what strips cannot carry is left unexplained.
+    // effect may be named; what neither strips nor their 3-D corrections
+    // carry (about 1 %, docs/waves.md) is left unexplained.
     auto config = [](const std::string &name) {
         nlohmann::json c;
         std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/" + name) >> c;
         return c;
     };
-    nlohmann::json bem = config("waves_database.json");
-    bem["data_dir"] = std::string(UNDERTOW_SOURCE_DIR) + "/../shared/bem";
-    WaveTableGrid g = default_wave_grid();
-    g.speeds = {0.0};
-    const WaveRecord rec = synthesize_wave_table(bem, g, 0.0, 1);
+    // The file as undertow diagnose --data reads it: its own nodes, no
+    // interpolation by the plugin.
+    const WaveRecord rec = read_database_record(kBemDir + "/remus_d2_capytaine.nc");
     const nlohmann::json strips = {{"plugin", "waves"},
                                    {"config", config("waves_remus_hull_strips.json")}};
     const auto r = diagnose_waves(strips, rec, DiagnoseOptions{});
     ASSERT_FALSE(r["causes"].empty());
     for (const auto &c : r["causes"])
         EXPECT_EQ(wave_effect_kind(c["effect"]), "model_term") << c.dump(1);
-    EXPECT_EQ(r["causes"][0]["effect"], "diffraction_inertia");
-    // The sectional added mass is 14 % above what the 3-D answer implies
-    // for this hull (docs/waves.md): measured 0.86.
-    EXPECT_NEAR(r["causes"][0]["parameters"]["added_mass_scale"].get<double>(), 0.86, 0.03);
+    // The strips' own 3-D corrections first (held-out 0.078 -> 0.010 when
+    // measured), with what the 3-D solution on the mesh gives: its added
+    // masses against the BEM's at 2 rad/s (measured within 0.6 %; the
+    // strips' A22 is 9 % and A55 29 % high) and the heave-pitch coupling
+    // that strips miss (measured 0.288 kg m against 0.257).
+    const auto &first = r["causes"][0];
+    EXPECT_EQ(first["effect"], "corrections_3d") << first.dump(1);
+    EXPECT_EQ(first["parameters"]["corrections"], "3d");
+    EXPECT_LT(first["heldout_rms_after"].get<double>(),
+              0.2 * first["heldout_rms_before"].get<double>());
+    const auto &a3 = first["parameters"]["solution"]["corrected_3d"];
+    const auto &as = first["parameters"]["solution"]["strips"];
+    nlohmann::json ref;
+    std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/../shared/bem/reference.json") >> ref;
+    nlohmann::json bem_a;
+    for (const auto &x : ref["cases"]["remus_d2"]["radiation"])
+        if (x["omega"].get<double>() == 2.0) bem_a = x["added_mass"];
+    ASSERT_FALSE(bem_a.is_null());
+    const std::pair<const char *, std::pair<int, int>> diagonal[] = {{"A11_kg", {0, 0}},
+                                                                     {"A22_kg", {1, 1}},
+                                                                     {"A33_kg", {2, 2}},
+                                                                     {"A55_kg_m2", {4, 4}},
+                                                                     {"A66_kg_m2", {5, 5}}};
+    for (const auto &[key, ij] : diagonal) {
+        const double b = bem_a[ij.first][ij.second];
+        EXPECT_NEAR(a3[key].get<double>(), b, 0.01 * b) << key;
+    }
+    const double bem_a35 = bem_a[2][4];
+    EXPECT_NEAR(a3["A35_kg_m"].get<double>(), bem_a35, 0.15 * bem_a35);
+    EXPECT_GT(as["A55_kg_m2"].get<double>(), 1.2 * bem_a[4][4].get<double>()); // what they remove
+    EXPECT_LT(std::abs(as["A35_kg_m"].get<double>()), 0.05 * bem_a35);
     const auto &u = r["unexplained"];
     ASSERT_TRUE(u["judged"].get<bool>());
     EXPECT_TRUE(u["significant"].get<bool>()) << u.dump(1);
-    // Located by mode: every mode strips theory gets wrong here.
+    // Located by mode: what the corrected strips still miss, in most modes.
     EXPECT_GE(u["structured_modes"].size(), 3u) << u["structured_modes"];
     EXPECT_TRUE(u["by_mode"]["heave"]["significant"].get<bool>());
+}
+
+TEST(DiagnoseWavesRecords, ABemDatabaseIsMeasurementsInTheProjectsConventions) {
+    // Both formats of the one solution (FORMATS.md: 7 printed digits apart)
+    // give the same table: every frequency, direction and mode at the file's
+    // submergence and depth, zero speed, for 0.1 m waves.
+    const WaveRecord nc = read_database_record(kBemDir + "/remus_d2_capytaine.nc");
+    DatabaseRecordSettings w;
+    w.submergence = 2.0; // the WAMIT files do not hold it
+    const WaveRecord wamit = read_database_record(kBemDir + "/remus_d2_wamit.1", w);
+    ASSERT_EQ(nc.rows.size(), 6u * 5u * 6u);
+    ASSERT_EQ(wamit.rows.size(), nc.rows.size());
+    double largest = 0;
+    for (const auto &m : nc.rows) largest = std::max(largest, std::abs(m.load));
+    for (size_t r = 0; r < nc.rows.size(); ++r) {
+        const WaveMeasurement &a = nc.rows[r], &b = wamit.rows[r];
+        EXPECT_NEAR(a.omega, b.omega, 1e-6 * a.omega); // WAMIT writes periods
+        EXPECT_NEAR(a.heading, b.heading, 1e-12);
+        EXPECT_EQ(a.mode, b.mode);
+        EXPECT_TRUE(std::isinf(a.depth));
+        EXPECT_EQ(a.submergence, 2.0);
+        EXPECT_EQ(a.speed, 0.0);
+        EXPECT_EQ(a.wave_amplitude, 0.1);
+        EXPECT_LE(std::abs(a.load - b.load), 1e-6 * largest) << "row " << r;
+    }
+    // FORMATS.md's sample, heave at 2 rad/s in beam seas, in e^{+iωt}
+    // (the NetCDF's e^{-iωt} conjugated): -111.631 + 0.04601 i N per metre.
+    const auto heave = std::find_if(nc.rows.begin(), nc.rows.end(), [](const WaveMeasurement &m) {
+        return m.omega == 2.0 && std::abs(m.heading - kPi / 2) < 1e-9 && m.mode == 2;
+    });
+    ASSERT_NE(heave, nc.rows.end());
+    EXPECT_NEAR(heave->load.real(), -11.1631, 1e-4);
+    EXPECT_NEAR(heave->load.imag(), 0.004601, 1e-6);
+    EXPECT_TRUE(looks_like_database("a/b.nc") && looks_like_database("remus.3"));
+    EXPECT_FALSE(looks_like_database("loads.csv"));
 }
 
 TEST(DiagnoseWavesHonesty, NoiseAloneIsNotSignificant) {

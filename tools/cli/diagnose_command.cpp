@@ -14,6 +14,7 @@
 #include "currents/diagnose_currents.hpp"
 #include "output/output_files.hpp"
 #include "records/current_record.hpp"
+#include "records/database_record.hpp"
 #include "records/wave_record.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/regular_file.hpp"
@@ -182,8 +183,14 @@ int cmd_diagnose(const std::vector<std::string> &args) {
         if (o.progress) o.progress("reading " + a.data);
         nlohmann::json r;
         if (waves) {
-            const auto rec = undertow::diagnose::read_wave_record(a.data, a.holdout);
-            r = undertow::diagnose::diagnose_waves(model, rec, o, a.seed);
+            namespace d = undertow::diagnose;
+            // A BEM database is measurements too: the 3-D answer held against the model.
+            const auto rec =
+                d::looks_like_database(a.data)
+                    ? d::read_database_record(
+                          a.data, d::database_settings_of(model.value("config", nlohmann::json())))
+                    : d::read_wave_record(a.data, a.holdout);
+            r = d::diagnose_waves(model, rec, o, a.seed);
         } else {
             if (undertow::diagnose::looks_like_wave_record(a.data))
                 throw undertow::Error(ENV_ERROR, a.data +

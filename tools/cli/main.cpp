@@ -32,7 +32,9 @@ Commands:
                                 simulate measured currents or wave loads
                                 with a model, name what it misses, extend
                                 it, measure the gain on held-out data
-                                (docs/diagnose.md); progress on stderr
+                                (docs/diagnose.md); FILE may be a BEM
+                                database (Capytaine .nc, WAMIT .1/.3)
+                                for a waves model; progress on stderr
                                 unless --quiet; a report replaces files
                                 in DIR only with --force
   synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]

@@ -251,7 +251,7 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         t.fitted = true;
         const std::vector<cplx> with = predictor.predict(*q);
         t.heldout_mse = fit.error(with, true);
-        t.parameters = wave_effect_parameters(name, *q);
+        t.parameters = wave_effect_parameters(name, *q, &predictor);
         t.residual = residual_of(rec, with);
         t.parameter_count = wave_effect_parameter_count(name);
         // A sensor's or the sea's effect is exact in form: with it, the
@@ -289,7 +289,7 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         NamedCause c;
         c.heldout_mse = mse;
         c.residual = residual_of(rec, next);
-        c.parameters = wave_effect_parameters(name, q);
+        c.parameters = wave_effect_parameters(name, q, &predictor);
         c.evidence =
             evidence_of(name, phase_split(added, ref, we0, weight), rms_before, std::sqrt(mse));
         p = q, pred = next;
@@ -304,7 +304,8 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
                                              before * before, judge, search, say);
     out["causes"] = sel.causes;
     // The parameters of every cause as they ended after the joint refits.
-    for (auto &c : out["causes"]) c["parameters"] = wave_effect_parameters(c["effect"], p);
+    for (auto &c : out["causes"])
+        c["parameters"] = wave_effect_parameters(c["effect"], p, &predictor);
     out["not_named"] = sel.not_named;
 
     // 4-5. The extended model, loaded and measured through the ABI.

@@ -52,6 +52,7 @@ const Effect *find(const std::string &name) {
 
 const char *const kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 const std::string kChannelPrefix = "channel_gain_";
+const std::string kCorrections = "corrections_3d";
 
 // The mode of a channel effect's name, or -1.
 int channel_of(const std::string &name) {
@@ -90,12 +91,16 @@ std::vector<std::string> wave_effect_names() {
     std::vector<std::string> out;
     for (const Effect &e : kEffects) out.emplace_back(e.name);
     for (const char *m : kModes) out.push_back(kChannelPrefix + m);
+    out.push_back(kCorrections);
     return out;
 }
 
 int wave_effect_mode(const std::string &name) { return channel_of(name); }
 
-int wave_effect_parameter_count(const std::string &name) { return channel_of(name) >= 0 ? 2 : 1; }
+int wave_effect_parameter_count(const std::string &name) {
+    if (name == kCorrections) return 0; // derived from the mesh, not fitted
+    return channel_of(name) >= 0 ? 2 : 1;
+}
 
 std::string wave_effect_kind(const std::string &name) {
     if (channel_of(name) >= 0 || name == "time_delay") return "sensor";
@@ -118,6 +123,14 @@ double WaveFit::error(const std::vector<cplx> &pred, bool heldout) const {
 std::optional<WaveParameters> fit_wave_effect(const std::string &name, const WaveFit &fit,
                                               WaveParameters p, std::string &why) {
     if (const int mode = channel_of(name); mode >= 0) return fit_channel(mode, fit, p, why);
+    if (name == kCorrections) {
+        if (!fit.model.can_correct_3d() || p.corrections_3d > 0) {
+            why = "the baseline has the 3-D corrections already, or is a database";
+            return std::nullopt;
+        }
+        p.corrections_3d = 1;
+        return p;
+    }
     const Effect *e = find(name);
     if (!e) {
         why = "unknown effect";
@@ -230,7 +243,13 @@ WaveParameters refit_wave_effects(const std::vector<std::string> &names, const W
     return p;
 }
 
-nlohmann::json wave_effect_parameters(const std::string &name, const WaveParameters &p) {
+nlohmann::json wave_effect_parameters(const std::string &name, const WaveParameters &p,
+                                      const WaveLoadPredictor *model) {
+    if (name == kCorrections) {
+        nlohmann::json j = {{"corrections", p.corrections_3d > 0 ? "3d" : "none"}};
+        if (model) j["solution"] = model->corrections_3d_solution();
+        return j;
+    }
     if (const int mode = channel_of(name); mode >= 0) {
         const cplx f = p.channel[static_cast<size_t>(mode)];
         return {{"mode", kModes[mode]},
@@ -243,6 +262,9 @@ nlohmann::json wave_effect_parameters(const std::string &name, const WaveParamet
 }
 
 std::string wave_effect_signature(const std::string &name) {
+    if (name == kCorrections)
+        return "the loads differ from the strips' as the 3-D flow around the ends makes them: "
+               "the 3-D solution on the mesh, switched on, removes it";
     if (channel_of(name) >= 0)
         return "one mode's load is off by one complex factor at every condition and the others "
                "are not, as a load cell's gain or phase makes it";

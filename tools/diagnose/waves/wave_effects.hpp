@@ -11,6 +11,8 @@
 //   doppler_current      calibration.current_along_waves_m_s  a current along the waves
 //   channel_gain_<mode>  calibration.channel_gain, channel_phase_deg  one load cell's gain
 //                        and phase (surge, sway, heave, roll, pitch, yaw)
+//   corrections_3d       "corrections": "3d"   the 3-D solution on the mesh, switched on
+//                        (a baseline of strips alone; nothing is fitted)
 //
 // The first four and the channels enter the load linearly and are fitted in
 // closed form; the delay, heading and current by a grid and golden-section
@@ -58,8 +60,10 @@ std::optional<WaveParameters> fit_wave_effect(const std::string &name, const Wav
 WaveParameters refit_wave_effects(const std::vector<std::string> &names, const WaveFit &fit,
                                   WaveParameters p, bool linear_only = false);
 
-// The effect's parameters, named with units, as p has them.
-nlohmann::json wave_effect_parameters(const std::string &name, const WaveParameters &p);
+// The effect's parameters, named with units, as p has them; for
+// corrections_3d, what the 3-D solution gives (from `model`, when given).
+nlohmann::json wave_effect_parameters(const std::string &name, const WaveParameters &p,
+                                      const WaveLoadPredictor *model = nullptr);
 
 // What the effect looks like in the data, in words, for the evidence.
 std::string wave_effect_signature(const std::string &name);

@@ -1,5 +1,6 @@
 #include "waves/wave_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <numbers>
@@ -99,6 +100,7 @@ WaveParameters wave_parameters_of(const nlohmann::json &config) {
     p.heading_offset = s.calibration.heading_offset;
     p.current = s.calibration.current_along_waves;
     for (int j = 0; j < 6; ++j) p.channel[static_cast<size_t>(j)] = s.calibration.channel_factor(j);
+    p.corrections_3d = o.corrections_3d ? 1 : 0;
     return p;
 }
 
@@ -115,6 +117,7 @@ nlohmann::json wave_config_with(const nlohmann::json &config, const WaveParamete
         cal["wave_damping_scale"] = p.wave_damping;
     }
     if (p.fin_lift > 0) cal["fin_lift_scale"] = p.fin_lift;
+    if (p.corrections_3d > 0) c["corrections"] = "3d";
     auto set = [&](const char *key, double v, double neutral) {
         if (v != neutral || cal.contains(key)) cal[key] = v;
     };
@@ -146,9 +149,12 @@ nlohmann::json with_depth(nlohmann::json c, double depth) {
 
 struct WaveLoadPredictor::Instances {
     // Per water depth: the added mass alone, and the wave damping alone, in
-    // the diffraction term; every other term on and neutral.
-    std::map<double, std::pair<std::unique_ptr<ModelInstance>, std::unique_ptr<ModelInstance>>>
-        by_depth;
+    // the diffraction term; every other term on and neutral. With strips
+    // alone, the same two with the 3-D corrections.
+    struct Pair {
+        std::unique_ptr<ModelInstance> added_mass, damping;
+    };
+    std::map<double, Pair> by_depth, by_depth_3d;
 };
 
 WaveLoadPredictor::WaveLoadPredictor(const nlohmann::json &baseline, const WaveRecord &rec,
@@ -166,13 +172,46 @@ WaveLoadPredictor::WaveLoadPredictor(const nlohmann::json &baseline, const WaveR
     base["terms"]["froude_krylov"] = true;
     base["terms"]["diffraction"] = true;
     base["terms"]["fins"] = true;
+    const waves::WavesSetup setup = waves::read_waves_config(Config::from_json(base));
+    const bool strips_alone = !setup.use_database && !setup.options.corrections_3d;
     for (const WaveMeasurement *m : cond_) {
         if (env_->by_depth.count(m->depth)) continue;
         nlohmann::json a = with_depth(base, m->depth), b = a;
         a["calibration"] = {{"wave_damping_scale", 0.0}};
         b["calibration"] = {{"added_mass_scale", 0.0}};
         env_->by_depth[m->depth] = {open_waves(a), open_waves(b)};
+        if (!strips_alone) continue;
+        a["corrections"] = b["corrections"] = "3d";
+        env_->by_depth_3d[m->depth] = {open_waves(a), open_waves(b)};
     }
+}
+
+bool WaveLoadPredictor::can_correct_3d() const { return !env_->by_depth_3d.empty(); }
+
+nlohmann::json WaveLoadPredictor::corrections_3d_solution() const {
+    if (!can_correct_3d()) return nlohmann::json::object();
+    std::vector<double> omegas;
+    const WaveMeasurement *deepest = cond_.front();
+    for (const WaveMeasurement *m : cond_) {
+        omegas.push_back(m->omega);
+        if (m->submergence > deepest->submergence) deepest = m;
+    }
+    std::nth_element(omegas.begin(), omegas.begin() + omegas.size() / 2, omegas.end());
+    const env_wave_condition c{sizeof(env_wave_condition), 0, omegas[omegas.size() / 2], 0.0, 0.0,
+                               deepest->submergence};
+    auto added_mass = [&](undertow_env *e) {
+        double a[36], b[36];
+        if (undertow_env_wave_radiation(e, &c, a, b) >= ENV_ERROR)
+            throw Error(ENV_ERROR,
+                        std::string("model waves: radiation: ") + undertow_last_error(e));
+        return nlohmann::json{{"A11_kg", a[0]},     {"A22_kg", a[7]},
+                              {"A33_kg", a[14]},    {"A55_kg_m2", a[28]},
+                              {"A66_kg_m2", a[35]}, {"A35_kg_m", a[2 * 6 + 4]}};
+    };
+    return {{"omega_rad_s", c.omega},
+            {"submergence_m", c.submergence},
+            {"strips", added_mass(env_->by_depth.at(deepest->depth).added_mass->e)},
+            {"corrected_3d", added_mass(env_->by_depth_3d.at(deepest->depth).added_mass->e)}};
 }
 
 WaveLoadPredictor::~WaveLoadPredictor() = default;
@@ -198,15 +237,24 @@ const std::vector<WaveLoadPredictor::Terms> &WaveLoadPredictor::terms_at(double 
             t[i].omega_e = std::numeric_limits<double>::quiet_NaN();
             return;
         }
-        const auto &[a, b] = env_->by_depth.at(m.depth);
+        const Instances::Pair &pair = env_->by_depth.at(m.depth);
         double oa[48], ob[48];
-        transfer(a->e, c.omega, c.heading, m.speed, m.submergence, oa);
-        transfer(b->e, c.omega, c.heading, m.speed, m.submergence, ob);
+        transfer(pair.added_mass->e, c.omega, c.heading, m.speed, m.submergence, oa);
+        transfer(pair.damping->e, c.omega, c.heading, m.speed, m.submergence, ob);
         for (int j = 0; j < 6; ++j) {
             t[i].fk[j] = term(oa, ENV_WAVE_TERM_FROUDE_KRYLOV, j);
             t[i].added_mass[j] = term(oa, ENV_WAVE_TERM_DIFFRACTION, j);
             t[i].fins[j] = term(oa, ENV_WAVE_TERM_FINS, j);
             t[i].damping[j] = term(ob, ENV_WAVE_TERM_DIFFRACTION, j);
+        }
+        if (auto it = env_->by_depth_3d.find(m.depth); it != env_->by_depth_3d.end()) {
+            transfer(it->second.added_mass->e, c.omega, c.heading, m.speed, m.submergence, oa);
+            transfer(it->second.damping->e, c.omega, c.heading, m.speed, m.submergence, ob);
+            for (int j = 0; j < 6; ++j) {
+                t[i].fk_3d[j] = term(oa, ENV_WAVE_TERM_FROUDE_KRYLOV, j) - t[i].fk[j];
+                t[i].added_mass_3d[j] = term(oa, ENV_WAVE_TERM_DIFFRACTION, j) - t[i].added_mass[j];
+                t[i].damping_3d[j] = term(ob, ENV_WAVE_TERM_DIFFRACTION, j) - t[i].damping[j];
+            }
         }
         const double k = waves::wave_number(c.omega, water.depth, water.gravity);
         t[i].omega_e = waves::encounter_frequency(c.omega, k, m.speed, c.heading);
@@ -237,8 +285,11 @@ std::vector<cplx> WaveLoadPredictor::predict(const WaveParameters &p) const {
         const WaveMeasurement &m = rec_.rows[r];
         const Terms &c = t[condition_of_[r]];
         const int j = m.mode;
-        const cplx x = p.froude_krylov * c.fk[j] + p.added_mass * c.added_mass[j] +
-                       p.wave_damping * c.damping[j] + p.fin_lift * c.fins[j];
+        const double on = p.corrections_3d;
+        const cplx x = p.froude_krylov * (c.fk[j] + on * c.fk_3d[j]) +
+                       p.added_mass * (c.added_mass[j] + on * c.added_mass_3d[j]) +
+                       p.wave_damping * (c.damping[j] + on * c.damping_3d[j]) +
+                       p.fin_lift * c.fins[j];
         out[r] = m.wave_amplitude * waves::reported_load_factor(cal, c.omega_e) *
                  p.channel[static_cast<size_t>(j)] * x;
     }

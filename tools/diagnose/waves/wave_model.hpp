@@ -6,6 +6,8 @@
 // damping alone. The diffraction term is linear in the two, and the
 // delay, amplitude, heading and current act on the condition and the
 // result as the plugin's calibration block does (plugins/waves/calibration).
+// A baseline of strips alone ("corrections": "none") gets a second pair with
+// the 3-D corrections, so that switching them on is an effect as well.
 #pragma once
 
 #include <array>
@@ -32,6 +34,9 @@ struct WaveParameters {
     double current = 0;         // m/s along the waves
     // Per mode: the load cell's complex factor (gain e^{i phase}).
     std::array<cplx, 6> channel{1, 1, 1, 1, 1, 1};
+    // The plugin's 3-D corrections: 0 strips alone, 1 on. Not fitted: the
+    // 3-D solution on the mesh decides them.
+    double corrections_3d = 0;
 };
 
 // What a waves plugin configuration says, in those numbers.
@@ -58,10 +63,20 @@ class WaveLoadPredictor {
     std::vector<double> encounter(const WaveParameters &p) const;
     // False (with why) where the current blocks a measurement's waves.
     bool admissible(const WaveParameters &p, std::string *why = nullptr) const;
+    // True when the baseline is strips alone, so the 3-D corrections can be
+    // switched on.
+    bool can_correct_3d() const;
+    // What the 3-D solution changes, from env_wave_radiation on both
+    // pairs at the record's median frequency and its deepest submergence:
+    // the diagonal added masses and the heave-pitch coupling A35, strips
+    // and 3-D. Empty when !can_correct_3d().
+    nlohmann::json corrections_3d_solution() const;
 
   private:
     struct Terms {
         std::array<cplx, 6> fk, added_mass, damping, fins;
+        // What the 3-D corrections add to the first three (zero without them).
+        std::array<cplx, 6> fk_3d{}, added_mass_3d{}, damping_3d{};
         double omega_e = 0;
     };
     const std::vector<Terms> &terms_at(double heading_offset, double current) const;
