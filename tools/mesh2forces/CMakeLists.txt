@@ -29,8 +29,17 @@ if(UNDERTOW_BUILD_TESTS)
   endif()
   # --against: the REMUS hull's strips against the shared Capytaine file,
   # every term and mode summarised, the total heave near the BEM's.
-  add_test(NAME mesh2forces_against_database
-           COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100_hull --against ${PROJECT_SOURCE_DIR}/../shared/bem/remus_d2_capytaine.nc --json --quiet | /usr/bin/python3 -c \"import json,sys; d=json.load(sys.stdin)['against']; s={(x['term'],x['mode']):x for x in d['summary']}; assert len(d['points'])==30 and len(d['radiation'])==6; h=s[('total','heave')]; assert abs(h['median_ratio']-1)<0.03, h; assert ('diffraction','surge') in s\"")
+  # With --compare, strips alone beside it; with figures, the ratio and
+  # phase figure.
+  set(_against "${PROJECT_SOURCE_DIR}/../shared/bem/remus_d2_capytaine.nc")
+  set(_check_against "import json,sys,os; j=json.load(sys.stdin); d=j['against']; s={(x['term'],x['mode']):x for x in d['summary']}; assert len(d['points'])==30 and len(d['radiation'])==6; h=s[('total','heave')]; assert abs(h['median_ratio']-1)<0.03, h; assert ('diffraction','surge') in s; c={(x['term'],x['mode']):x for x in j['against_compared']['summary']}; assert c[('total','pitch')]['worst_ratio']<0.1")
+  if(UNDERTOW_BUILD_FIGURES)
+    add_test(NAME mesh2forces_against_database
+             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100_hull --against ${_against} --compare --json --quiet --force --figures ${CMAKE_BINARY_DIR}/test-figures/mesh2forces_against | /usr/bin/python3 -c \"${_check_against}; f=[x for x in j['figures'] if x.endswith('against_database.png')]; assert len(f)==1 and os.path.getsize(f[0])>50000\"")
+  else()
+    add_test(NAME mesh2forces_against_database
+             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100_hull --against ${_against} --compare --json --quiet | /usr/bin/python3 -c \"${_check_against}\"")
+  endif()
   add_test(NAME mesh2forces_real_mesh_rexrov
            COMMAND sh -c "$<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR}/../shared/meshes/rexrov_no_props.stl --submergence 10 --json --quiet | grep -q 'not slender'")
 endif()

@@ -372,12 +372,13 @@ int run(const Args &a) {
     for (auto &w : condition_warnings(*v.model, s.limits, a.submergence, kmax))
         warnings.push_back(w);
 
-    nlohmann::json against;
+    nlohmann::json against, against_compared;
     if (!a.against.empty()) {
         if (!a.quiet) std::cerr << "mesh2forces: holding the model against " << a.against << "\n";
         const HydroDatabase db =
             undertow::mesh2forces::load_against(a.against, s.water, a.submergence);
         against = undertow::mesh2forces::against_database(*v.model, db);
+        if (other) against_compared = undertow::mesh2forces::against_database(*other, db);
     }
 
     std::vector<std::string> figures;
@@ -396,6 +397,9 @@ int run(const Args &a) {
         figures.push_back(undertow::mesh2forces::strips_figure(v, name, dir));
         figures.push_back(undertow::mesh2forces::section_figure(v, dir));
         figures.push_back(undertow::mesh2forces::pressure_figure(s.water, a.amplitude, dir));
+        if (!against.is_null())
+            figures.push_back(undertow::mesh2forces::against_figure(
+                against, against_compared, this_setting, other_setting, dir));
         files.commit();
         for (auto &f : figures) f = files.final_path(std::filesystem::path(f).filename().string());
     }
@@ -467,6 +471,7 @@ int run(const Args &a) {
                               {"added_mass_infinite", matrix_json(v.model->added_mass_infinite())}};
         }
         if (!against.is_null()) j["against"] = against;
+        if (!against_compared.is_null()) j["against_compared"] = against_compared;
         j["figures"] = figures;
         std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
@@ -494,6 +499,10 @@ int run(const Args &a) {
             print_matrix("added mass A(inf)", "kg, kg m, kg m^2", v.model->added_mass_infinite());
         }
         if (!against.is_null()) undertow::mesh2forces::print_against(against);
+        if (!against_compared.is_null()) {
+            std::printf("\ncorrections: %s (--compare)", other_setting);
+            undertow::mesh2forces::print_against(against_compared);
+        }
         for (auto &w : warnings) std::printf("warning: %s\n", w.c_str());
         for (auto &f : figures) std::printf("figure: %s\n", f.c_str());
     }

@@ -1,6 +1,8 @@
 #include "wave_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "render/figure.hpp"
@@ -188,6 +190,103 @@ std::string pressure_figure(const waves::Water &water, double amplitude, const s
     const std::string path = dir + "/pressure_submergence.png";
     c.save_png(path);
     return path;
+}
+
+} // namespace undertow::mesh2forces
+
+namespace undertow::mesh2forces {
+
+namespace {
+
+struct AgainstLines {
+    std::vector<double> omega, ratio, dphase;
+};
+
+// Per heading, the total load of `mode` against the database's, skipping
+// loads under a thousandth of the mode's largest (zero by symmetry).
+std::vector<std::pair<double, AgainstLines>> against_lines(const nlohmann::json &against,
+                                                           int mode) {
+    double largest = 0;
+    auto z = [](const nlohmann::json &v) {
+        return std::complex<double>(v[0].get<double>(), v[1].get<double>());
+    };
+    for (const auto &p : against["points"])
+        largest = std::max(largest, std::abs(z(p["modes"][mode]["total"]["database"])));
+    std::vector<std::pair<double, AgainstLines>> out;
+    for (const auto &p : against["points"]) {
+        const double h = p["heading_deg"].get<double>();
+        auto it = std::find_if(out.begin(), out.end(), [&](const auto &e) { return e.first == h; });
+        if (it == out.end()) it = out.insert(out.end(), {h, {}});
+        const auto a = z(p["modes"][mode]["total"]["strips"]),
+                   b = z(p["modes"][mode]["total"]["database"]);
+        if (!(std::abs(b) >= 1e-3 * largest) || largest == 0) continue;
+        it->second.omega.push_back(p["omega_rad_s"].get<double>());
+        it->second.ratio.push_back(std::abs(a) / std::abs(b));
+        it->second.dphase.push_back(std::arg(a / b) * 180 / kPi);
+    }
+    std::sort(out.begin(), out.end(),
+              [](const auto &x, const auto &y) { return x.first < y.first; });
+    return out;
+}
+
+} // namespace
+
+std::string against_figure(const nlohmann::json &against, const nlohmann::json &compared,
+                           const std::string &setting, const std::string &other_setting,
+                           const std::string &dir) {
+    const Color colours[8] = {
+        kBlue, kOrange, kRed, kGreen, {0.5f, 0.3f, 0.7f, 1}, kBlack, kGrey, {0.6f, 0.4f, 0.1f, 1}};
+    const int modes[4] = {1, 2, 4, 5};
+    double wmax = 0;
+    for (const auto &p : against["points"]) wmax = std::max(wmax, p["omega_rad_s"].get<double>());
+    Canvas canvas(1600, 1500);
+    canvas.clear(kWhite);
+    for (int m = 0; m < 4; ++m) {
+        const int j = modes[m];
+        const auto lines = against_lines(against, j);
+        const auto others = compared.is_null() ? decltype(lines){} : against_lines(compared, j);
+        // The range the data need, within 0-3 and ±180°: a user's vehicle
+        // may be far off where the shared cases are within a few percent.
+        double r0 = 0.9, r1 = 1.1, p1 = 5;
+        for (const auto *set : {&lines, &others})
+            for (const auto &[h, l] : *set) {
+                for (double r : l.ratio) r0 = std::min(r0, r), r1 = std::max(r1, r);
+                for (double d : l.dphase) p1 = std::max(p1, std::fabs(d));
+            }
+        r0 = std::max(0.0, r0 - 0.05), r1 = std::min(3.0, r1 + 0.05),
+        p1 = std::min(180.0, p1 * 1.15);
+        const double top = 60 + 360 * m;
+        Axes ratio(canvas, 110, top, 760, top + 270, 0, wmax * 1.05, r0, r1);
+        Axes phase(canvas, 900, top, 1550, top + 270, 0, wmax * 1.05, -p1, p1);
+        std::vector<std::pair<std::string, Color>> legend;
+        for (size_t h = 0; h < lines.size(); ++h) {
+            const Color c = colours[h % 8];
+            ratio.line(lines[h].second.omega, lines[h].second.ratio, c, 2.0f);
+            phase.line(lines[h].second.omega, lines[h].second.dphase, c, 2.0f);
+            legend.push_back({"heading " + fmt(lines[h].first, "%.0f") + " deg", c});
+        }
+        for (size_t h = 0; h < others.size(); ++h) {
+            ratio.crosses(others[h].second.omega, others[h].second.ratio, colours[h % 8], 5.0);
+            phase.crosses(others[h].second.omega, others[h].second.dphase, colours[h % 8], 5.0);
+        }
+        ratio.frame("wave frequency omega [rad/s]",
+                    std::string("|model| / |database|, ") + kModeNames[j],
+                    std::string("total ") + kModeNames[j] + " load against the database");
+        phase.frame("wave frequency omega [rad/s]", "phase error [deg]",
+                    std::string("total ") + kModeNames[j] + " phase, model - database");
+        if (m == 0) ratio.legend(legend);
+    }
+    canvas.text(110, 1475,
+                "lines: corrections " + setting +
+                    (compared.is_null()
+                         ? std::string()
+                         : "; crosses: corrections " + other_setting + " (--compare)") +
+                    ". Database: " + against["database"].get<std::string>() + ", " +
+                    fmt(against["submergence_m"].get<double>()) + " m down, zero speed.",
+                14, kGrey);
+    const std::string file = dir + "/against_database.png";
+    canvas.save_png(file);
+    return file;
 }
 
 } // namespace undertow::mesh2forces

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "undertow/waves/strip_model.hpp"
 #include "undertow/waves/vehicle_body.hpp"
 
@@ -23,5 +25,11 @@ std::string strips_figure(const waves::VehicleBody &v, const std::string &title,
                           const std::string &dir);
 std::string section_figure(const waves::VehicleBody &v, const std::string &dir);
 std::string pressure_figure(const waves::Water &water, double amplitude, const std::string &dir);
+// --against: |model| / |database| and the phase error of the total sway,
+// heave, pitch and yaw against ω, one colour per heading; `compared`
+// (null when not given) is the other --corrections setting, as crosses.
+std::string against_figure(const nlohmann::json &against, const nlohmann::json &compared,
+                           const std::string &setting, const std::string &other_setting,
+                           const std::string &dir);
 
 } // namespace undertow::mesh2forces
