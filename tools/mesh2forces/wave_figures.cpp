@@ -117,44 +117,74 @@ std::string strips_figure(const waves::VehicleBody &v, const std::string &title,
 }
 
 std::string section_figure(const waves::VehicleBody &v, const std::string &dir) {
-    // The section with the most contours (through the fins, on the REMUS).
+    // The section with the most contours (through the fins, on the REMUS;
+    // where parts overlap, on a mesh like the ECA A9's).
     const waves::Section *best = &v.sliced.sections.front();
     for (const auto &s : v.sliced.sections)
         if (s.contours.size() > best->contours.size() ||
             (s.contours.size() == best->contours.size() && s.area > best->area))
             best = &s;
     double r = 1e-9;
-    for (const auto &p : best->panels) r = std::max({r, std::fabs(p.a.x()), std::fabs(p.a.y())});
+    for (const auto &k : best->contours)
+        for (const auto &p : k.points) r = std::max({r, std::fabs(p.x()), std::fabs(p.y())});
     r *= 1.2;
-    Canvas c(1000, 1000);
+    Canvas c(1800, 900);
     c.clear(kWhite);
-    Axes ax(c, 130, 70, 930, 870, -r, r, -r, r);
+    // Left: every part's cut on its own, each loop with its own outward
+    // normals, as a section would be if the parts were summed: an overlap
+    // counts twice and a fin's normals point into the hull. Right: the
+    // union's boundary, which the loads are integrated over.
+    Axes cuts(c, 110, 70, 860, 820, -r, r, -r, r);
+    Axes uni(c, 1000, 70, 1750, 820, -r, r, -r, r);
     std::vector<Point> tri;
     for (const auto &k : best->contours)
         for (size_t i = 0; i < k.points.size(); ++i) {
             const auto &p = k.points[i], &q = k.points[(i + 1) % k.points.size()];
-            tri.push_back({ax.px(k.centroid.x()), ax.py(k.centroid.y())});
-            tri.push_back({ax.px(p.x()), ax.py(p.y())});
-            tri.push_back({ax.px(q.x()), ax.py(q.y())});
+            tri.push_back({uni.px(k.centroid.x()), uni.py(k.centroid.y())});
+            tri.push_back({uni.px(p.x()), uni.py(p.y())});
+            tri.push_back({uni.px(q.x()), uni.py(q.y())});
         }
     c.triangles(tri, Color{0.85f, 0.88f, 0.93f, 1});
+    std::vector<double> cx, cy, cu, cv;
     for (const auto &k : best->contours) {
         std::vector<double> ys, zs;
         for (const auto &p : k.points) ys.push_back(p.x()), zs.push_back(p.y());
         ys.push_back(k.points.front().x()), zs.push_back(k.points.front().y());
-        ax.line(ys, zs, k.appendage ? kOrange : kBlue, 2.0f);
+        cuts.line(ys, zs, k.appendage ? kOrange : kBlue, 2.0f);
+        uni.line(ys, zs, Color{0.75f, 0.75f, 0.75f, 1}, 1.0f);
+        // Counter-clockwise loops: the outward normal is the edge turned clockwise.
+        const size_t step = std::max<size_t>(1, k.points.size() / 48);
+        for (size_t i = 0; i < k.points.size(); i += step) {
+            const auto &p = k.points[i], &q = k.points[(i + 1) % k.points.size()];
+            const Eigen::Vector2d t = q - p;
+            if (t.norm() <= 0) continue;
+            const Eigen::Vector2d m = 0.5 * (p + q),
+                                  n = Eigen::Vector2d(t.y(), -t.x()).normalized();
+            cx.push_back(m.x()), cy.push_back(m.y()), cu.push_back(n.x()), cv.push_back(n.y());
+        }
     }
+    cuts.arrows(cx, cy, cu, cv, 0.06 * r, kRed);
     std::vector<double> xs, ys, us, vs;
     for (const auto &p : best->panels) {
         const Eigen::Vector2d m = p.midpoint();
         xs.push_back(m.x()), ys.push_back(m.y()), us.push_back(p.normal.x()),
             vs.push_back(p.normal.y());
     }
-    ax.arrows(xs, ys, us, vs, 0.08 * r, kRed);
-    ax.frame("body y (left) [m]", "body z (up) [m]",
-             "section at x = " + fmt(best->x, "%.3f") +
-                 " m: " + std::to_string(best->contours.size()) +
-                 " contours (hull blue, fins orange), outward normals (red)");
+    uni.line({}, {}, kBlack);
+    for (const auto &p : best->panels)
+        uni.line({p.a.x(), p.b.x()}, {p.a.y(), p.b.y()}, kBlack, 2.2f);
+    uni.arrows(xs, ys, us, vs, 0.06 * r, kRed);
+    cuts.frame("body y (left) [m]", "body z (up) [m]",
+               "x = " + fmt(best->x, "%.3f") + " m: " + std::to_string(best->contours.size()) +
+                   " cuts, one per part (hull blue, appendages orange), each with its own normals");
+    uni.frame("body y (left) [m]", "body z (up) [m]",
+              "the union's boundary (black), " + std::to_string(best->panels.size()) +
+                  " panels, normals into the water (red)");
+    c.text(110, 880,
+           "Left: the parts cut on their own overlap and point normals into each other; right: "
+           "the section the loads are integrated over (area " +
+               fmt(best->area * 1e4, "%.1f") + " cm2).",
+           14, kGrey);
     const std::string path = dir + "/section.png";
     c.save_png(path);
     return path;
