@@ -400,6 +400,45 @@ TEST(CrossCheck, StripsAgainstTheWholeMeshWarnOnlyWhereTheyDisagree) {
     EXPECT_NEAR(total, remus.mesh_report.volume_m3, 1e-9);
 }
 
+// Issue 14: every mesh shipped or shared settles with the strip count: the
+// complex Froude-Krylov heave and sway within 1 % from 40 to 120 strips
+// (docs/meshes.md; measured: RexROV 1.0 % and 0.6 %, the rest 0.06 % or
+// less). The ECA A9's sway moves by 3.0 % (its open edges leave a spurious
+// sway 10 degrees out of phase with the heave): it cannot get there, and
+// every call of its model warns, through the cross-check.
+TEST(Convergence, EveryMeshSettlesWithinOnePercentFrom40To120StripsOrWarns) {
+    const std::string shared = UNDERTOW_SHARED_MESHES;
+    StripOptions fk_only;
+    fk_only.diffraction = false;
+    fk_only.corrections_3d = false; // the strips alone are what converges
+    const std::vector<std::string> meshes = {
+        kMeshes + "/remus100.stl",       kMeshes + "/remus100_hull.stl",
+        kMeshes + "/cylinder.stl",       kMeshes + "/spheroid_4.stl",
+        kMeshes + "/spheroid_8.stl",     kMeshes + "/spheroid_16.stl",
+        kMeshes + "/sphere.stl",         shared + "/lauv_body.stl",
+        shared + "/rexrov_no_props.stl", shared + "/eca_a9.stl"};
+    const WaveCondition quartering{1.0, std::numbers::pi / 4, 0.0, 5.0};
+    for (const std::string &path : meshes) {
+        std::array<cplx, 2> at40{}, at120{};
+        bool warned = false;
+        for (int n : {40, 120}) {
+            const VehicleBody v = build(path, n, Water{}, fk_only);
+            const TransferTerms t = v.model->transfer(quartering);
+            (n == 40 ? at40 : at120) = {t.froude_krylov[1], t.froude_krylov[2]};
+            warned = !cross_check_warnings(*v.model, ValidityLimits{}).empty();
+        }
+        const double sway = std::abs(at120[0] - at40[0]) / std::abs(at120[0]),
+                     heave = std::abs(at120[1] - at40[1]) / std::abs(at120[1]);
+        EXPECT_LT(heave, 0.01) << path;
+        if (path.find("eca_a9") != std::string::npos) {
+            EXPECT_TRUE(warned);
+            EXPECT_GT(sway, 0.01); // should it converge, the warning's reason changes
+        } else {
+            EXPECT_LT(sway, 0.01) << path;
+        }
+    }
+}
+
 TEST(CrossCheck, OverlappingPartsAreCutAsTheirUnion) {
     // The ECA A9's 14 parts overlap (a sail and a mast stand in the hull,
     // fins meet it). Cut as the union of its parts (Embree's parity taken
