@@ -217,15 +217,17 @@ TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {
     ASSERT_FALSE(r["causes"].empty());
     EXPECT_EQ(r["causes"][0]["effect"], "tide");
     EXPECT_GT(r["heldout_rms_before"].get<double>(), 0.4);
-    // The classical answer beside it, on the same split: a harmonic
-    // analysis of the record alone (35 constituents resolved, nodal
-    // corrections) gives 0.1459 m/s held out (numpy's least squares on the
-    // same constituents without nodal corrections: 0.1451).
+    // The classical answer beside it, on the same split (the first 70 % of
+    // the samples, 422 days, SA resolved): a harmonic analysis of the
+    // record alone (38 constituents, nodal corrections) gives 0.1345 m/s
+    // held out; the 11 constituents plus a mean, 0.1428 (numpy).
     const auto &classical = r["classical_harmonic_analysis"];
     ASSERT_TRUE(classical["fitted"].get<bool>()) << classical.dump();
-    EXPECT_NEAR(classical["heldout_rms"].get<double>(), 0.146, 0.002);
-    // The extended model does at least as well: the random vortex field
-    // only adds error, and the tool says so by scaling it to nothing.
+    EXPECT_NEAR(classical["heldout_rms"].get<double>(), 0.1345, 0.002);
+    // The extended model does at least as well, and meets the issue's
+    // 0.143: the random vortex field only adds error, and the tool says so
+    // by scaling it to nothing.
+    EXPECT_LE(r["heldout_rms_after"].get<double>(), 0.143);
     EXPECT_LE(r["heldout_rms_after"].get<double>(), classical["heldout_rms"].get<double>() + 1e-6);
     bool scaled_away = false;
     for (const auto &c : r["causes"])

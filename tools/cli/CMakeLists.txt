@@ -38,5 +38,5 @@ endif()
 # Issue 18 item 22: a hold-out too small names both parts, not "too few samples".
 if(UNDERTOW_BUILD_TESTS)
   add_test(NAME cli_diagnose_names_both_parts_of_a_bad_split
-    COMMAND sh -c "$<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data ${PROJECT_SOURCE_DIR}/../shared/data/noaa_s08010_adcp.json --holdout 1e-9 --quiet 2>&1 | grep -q '18889 to fit and 1 held out (the last 1e-09 of the span)'")
+    COMMAND sh -c "$<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data ${PROJECT_SOURCE_DIR}/../shared/data/noaa_s08010_adcp.json --holdout 1e-9 --quiet 2>&1 | grep -q '18890 to fit and 0 held out (the last 1e-09 of them)'")
 endif()

@@ -88,8 +88,33 @@ void draw_channels(std::ostream &md, output::OutputFiles &files, const CurrentRe
         };
         panel(60, 440, 0, days, std::max<size_t>(1, m / 3000),
               "measured against simulated, the whole record");
-        panel(560, 940, split, std::min(days, split + 6), 1,
-              "the held-out part (its first six days at most)");
+        // Six days of the held-out part from the start of its longest
+        // stretch without a gap, so that a gap just after the split does
+        // not leave the panel empty.
+        double start = split, best = -1;
+        {
+            std::vector<double> held;
+            for (double t : times)
+                if ((t - rec.t.front()) / 86400 >= split)
+                    held.push_back((t - rec.t.front()) / 86400);
+            if (held.size() > 2) {
+                std::vector<double> steps(held.size() - 1);
+                for (size_t i = 1; i < held.size(); ++i) steps[i - 1] = held[i] - held[i - 1];
+                std::vector<double> sorted = steps;
+                std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+                const double gap = 10 * sorted[sorted.size() / 2];
+                size_t first = 0;
+                for (size_t i = 1; i <= held.size(); ++i)
+                    if (i == held.size() || steps[i - 1] > gap) {
+                        if (held[i - 1] - held[first] > best)
+                            best = held[i - 1] - held[first], start = held[first];
+                        first = i;
+                    }
+            }
+        }
+        panel(560, 940, start, std::min(days, start + 6), 1,
+              start > split ? "six days of the held-out part (its longest stretch without a gap)"
+                            : "the held-out part (its first six days at most)");
         const std::string f = ch == 0 ? "diagnose_u.png" : "diagnose_v.png";
         c.save_png(files.path_for(f));
         md << "\n![" << (ch == 0 ? "u" : "v") << "](" << f << ")\n";

@@ -65,8 +65,10 @@ nlohmann::json baseline_sources(const std::string &plugin, const nlohmann::json 
                     plugin);
 }
 
-// The held-out part is the last fraction of the record in time (not in
-// samples: a record with gaps would otherwise hold out another share).
+// The held-out part is the last `holdout` fraction of the measurements in
+// time order: a record with month-long gaps still holds out that share of
+// its data (a split of the time span would hold out another share), and
+// the measurements of one time (a profile's bins) stay on one side.
 size_t training_count(const CurrentRecord &rec, double holdout) {
     const size_t n = rec.size();
     if (n > 0 && !(rec.t.back() > rec.t.front()))
@@ -74,15 +76,15 @@ size_t training_count(const CurrentRecord &rec, double holdout) {
                                           "part to hold out");
     size_t n_train = 0;
     if (n > 0) {
-        const double split = rec.t.front() + (1 - holdout) * (rec.t.back() - rec.t.front());
-        while (n_train < n && rec.t[n_train] < split) ++n_train;
+        n_train = static_cast<size_t>(std::llround((1 - holdout) * static_cast<double>(n)));
+        while (n_train > 0 && n_train < n && rec.t[n_train] == rec.t[n_train - 1]) ++n_train;
     }
     if (n_train < 20 || n - n_train < 10)
         throw Error(ENV_ERROR, rec.file + ": the " + std::to_string(n) +
-                                   " samples split by time into " + std::to_string(n_train) +
+                                   " samples split in time order into " + std::to_string(n_train) +
                                    " to fit and " + std::to_string(n - n_train) +
                                    " held out (the last " + format_fraction(holdout) +
-                                   " of the span); need at least 20 and 10");
+                                   " of them); need at least 20 and 10");
     return n_train;
 }
 
