@@ -151,11 +151,26 @@ nlohmann::json read_model(const std::string &path) {
 void print_summary(const nlohmann::json &r, const std::string &unit) {
     std::cout << "baseline held-out RMS " << r["heldout_rms_before"].get<double>() << unit << "\n";
     if (r["causes"].empty()) std::cout << "no cause pays on held-out data\n";
-    for (const auto &c : r["causes"])
-        std::cout << "cause: " << c["effect"].get<std::string>() << " " << c["parameters"].dump()
+    for (const auto &c : r["causes"]) {
+        // The 3-D solution a cause carries goes on a line of its own.
+        nlohmann::json shown = c["parameters"], solution;
+        if (shown.is_object() && shown.contains("solution")) {
+            solution = shown["solution"];
+            shown.erase("solution");
+        }
+        std::cout << "cause: " << c["effect"].get<std::string>() << " " << shown.dump()
                   << "  held-out RMS " << c["heldout_rms_before"].get<double>() << " -> "
                   << c["heldout_rms_after"].get<double>() << unit << "\n  ("
                   << c["evidence"].get<std::string>() << ")\n";
+        if (solution.is_object() && solution.contains("strips")) {
+            std::cout << "  3-D solution at " << solution["omega_rad_s"].get<double>() << " rad/s, "
+                      << solution["submergence_m"].get<double>() << " m down (strips -> 3-D):";
+            for (const auto &[key, v] : solution["strips"].items())
+                std::cout << " " << key << " " << v.get<double>() << " -> "
+                          << solution["corrected_3d"][key].get<double>() << ";";
+            std::cout << "\n";
+        }
+    }
     std::cout << "extended model through the ABI: held-out RMS "
               << r["heldout_rms_after"].get<double>() << unit << ", gain x"
               << r["gain"].get<double>() << "\n";
