@@ -280,12 +280,18 @@ TEST(DiagnoseReal, AnAdcpBurstIsReadAsProfilesAndItsMeanProfileReported) {
     // The flow grows towards the surface (northward, 0.22 to 0.35 m/s).
     EXPECT_GT(p["measured_shear_1_s"]["dv_dz"].get<double>(), 0.01);
     // What the vortex field misses first is that profile, named as a
-    // bottom boundary layer's power law, and it pays on the last 30 s.
+    // bottom boundary layer's shape (measured: a log layer of roughness
+    // 4.5 cm, with the power law h^0.225 fitting alike, 0.0743 against
+    // 0.0742 m/s), and it pays on the last 30 s.
     ASSERT_FALSE(r["causes"].empty()) << r["not_named"].dump(1);
     EXPECT_EQ(r["causes"][0]["effect"], "depth_profile");
-    const double alpha = r["causes"][0]["parameters"]["exponent"];
-    EXPECT_GT(alpha, 0.05);
-    EXPECT_LT(alpha, 0.5);
+    const auto &shape = r["causes"][0]["parameters"];
+    const auto &power = shape["shape"] == "power" ? shape : shape["other_shape"];
+    const auto &log = shape["shape"] == "log" ? shape : shape["other_shape"];
+    EXPECT_GT(power["exponent"].get<double>(), 0.05);
+    EXPECT_LT(power["exponent"].get<double>(), 0.5);
+    EXPECT_GT(log["roughness_m"].get<double>(), 1e-4); // a rough sea floor's
+    EXPECT_LT(log["roughness_m"].get<double>(), 0.2);
     EXPECT_LT(r["heldout_rms_after"].get<double>(), 0.5 * r["heldout_rms_before"].get<double>());
     EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/diagnose_profile.png"));
     EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/extended_config.json"));

@@ -313,10 +313,13 @@ std::optional<FittedEffect> fit_sensor(const std::string &name, const CurrentRec
     return e;
 }
 
-// A mean flow that grows with height above the sea floor as a power law,
-// (U, V) (h / h_ref)^α, h_ref the shallowest sample's height: the profile a
-// bottom boundary layer makes (1/7 the classical exponent).
-std::optional<FittedEffect> fit_power_profile(const CurrentRecord &rec,
+// A mean flow that grows with height h above the sea floor as a bottom
+// boundary layer makes it: a power law (h / h_ref)^α (1/7 the classical
+// exponent), or the log layer ln(h / z0) / ln(h_ref / z0) with a roughness
+// length z0; h_ref is the shallowest sample's height. Both shapes have one
+// parameter besides the mean; the one the training part fits better is
+// named, and the other's fit is reported beside it.
+std::optional<FittedEffect> fit_depth_profile(const CurrentRecord &rec,
                                               const std::vector<double> &ru,
                                               const std::vector<double> &rv, size_t n,
                                               std::string &why) {
@@ -334,48 +337,83 @@ std::optional<FittedEffect> fit_power_profile(const CurrentRecord &rec,
         why = "the record does not span 1 m of height above the sea floor";
         return std::nullopt;
     }
-    auto fit_at = [&](double alpha, cplx &a) {
+    struct Shape {
+        const char *type, *key;
+        double value = 0, sse = INFINITY;
+        cplx mean;
+    };
+    auto power = [&](double alpha, double h) { return std::pow(std::max(h, 0.0) / h_ref, alpha); };
+    auto log_layer = [&](double z0, double h) {
+        return std::log(std::max(h, z0) / z0) / std::log(h_ref / z0);
+    };
+    auto fit_at = [&](auto f, double q, cplx &a) {
         cplx num = 0;
         double den = 0;
         for (size_t i = 0; i < n; ++i) {
-            const double f = std::pow((D + rec.z[i]) / h_ref, alpha);
-            num += f * cplx(ru[i], rv[i]), den += f * f;
+            const double w = f(q, D + rec.z[i]);
+            num += w * cplx(ru[i], rv[i]), den += w * w;
         }
         a = num / den;
         double sse = 0;
         for (size_t i = 0; i < n; ++i)
-            sse += std::norm(cplx(ru[i], rv[i]) - a * std::pow((D + rec.z[i]) / h_ref, alpha));
+            sse += std::norm(cplx(ru[i], rv[i]) - a * f(q, D + rec.z[i]));
         return sse;
     };
-    double best = 0, best_sse = INFINITY;
-    cplx a;
-    for (int k = 0; k <= 200; ++k) {
-        const double alpha = 0.005 * k;
-        if (const double s = fit_at(alpha, a); s < best_sse) best_sse = s, best = alpha;
+    Shape p{"power", "exponent", 0, INFINITY, {}}, l{"log", "roughness_m", 0, INFINITY, {}};
+    for (int k = 0; k <= 200; ++k) { // α 0 to 1 by 0.005
+        cplx a;
+        if (const double e = fit_at(power, 0.005 * k, a); e < p.sse)
+            p.sse = e, p.value = 0.005 * k, p.mean = a;
     }
-    fit_at(best, a);
+    // z0 from 10 µm up to a tenth of the lowest sample's height, 20 per decade.
+    for (double z0 = 1e-5; z0 < 0.1 * h_min; z0 *= std::pow(10.0, 0.05)) {
+        cplx a;
+        if (const double e = fit_at(log_layer, z0, a); e < l.sse)
+            l.sse = e, l.value = z0, l.mean = a;
+    }
+    const bool use_log = l.sse < p.sse;
+    const Shape &best = use_log ? l : p, &other = use_log ? p : l;
     FittedEffect e;
     e.effect = "depth_profile";
     e.parameter_count = 3;
     const double ref_depth = D - h_ref;
-    e.parameters = {{"mean_at_reference_m_s", {a.real(), a.imag()}},
-                    {"exponent", best},
+    e.parameters = {{"shape", best.type},
+                    {"mean_at_reference_m_s", {best.mean.real(), best.mean.imag()}},
+                    {best.key, best.value},
                     {"reference_depth_m", ref_depth},
-                    {"water_depth_m", D}};
+                    {"water_depth_m", D},
+                    {"training_rms_m_s", std::sqrt(best.sse / static_cast<double>(n))},
+                    {"other_shape",
+                     {{"shape", other.type},
+                      {other.key, other.value},
+                      {"training_rms_m_s", std::sqrt(other.sse / static_cast<double>(n))}}}};
+    nlohmann::json profile = {{"type", best.type},
+                              {"water_depth_m", D},
+                              {"reference_depth_m", ref_depth},
+                              {best.key, best.value}};
     e.source = {{"type", "tide"},
-                {"mean", {a.real(), a.imag()}},
+                {"mean", {best.mean.real(), best.mean.imag()}},
                 {"constituents", nlohmann::json::array()},
-                {"depth_profile",
-                 {{"type", "power"},
-                  {"water_depth_m", D},
-                  {"reference_depth_m", ref_depth},
-                  {"exponent", best}}}};
+                {"depth_profile", profile}};
     for (size_t i = 0; i < rec.size(); ++i) {
-        const double f = std::pow(std::max(D + rec.z[i], 0.0) / h_ref, best);
-        e.du.push_back(f * a.real()), e.dv.push_back(f * a.imag());
+        const double h = D + rec.z[i];
+        const double f = use_log ? log_layer(best.value, std::max(h, 0.0)) : power(best.value, h);
+        e.du.push_back(f * best.mean.real()), e.dv.push_back(f * best.mean.imag());
     }
-    e.evidence = "the residual's mean grows with height above the sea floor as h^" +
-                 std::to_string(best) + " (1/7 is a turbulent boundary layer's)";
+    e.evidence = use_log
+                     ? "the residual's mean grows with height above the sea floor as a log "
+                       "layer of roughness length " +
+                           std::to_string(best.value) + " m"
+                     : "the residual's mean grows with height above the sea floor as h^" +
+                           std::to_string(best.value) + " (1/7 is a turbulent boundary layer's)";
+    // Two shapes the data cannot tell apart are said to be alike.
+    const double rms_best = std::sqrt(best.sse / static_cast<double>(n)),
+                 rms_other = std::sqrt(other.sse / static_cast<double>(n));
+    if (rms_other < 1.02 * rms_best)
+        e.evidence += "; the " + std::string(other.type) + " shape (" + other.key + " " +
+                      std::to_string(other.value) + ") fits the training part alike (RMS " +
+                      std::to_string(rms_other) + " against " + std::to_string(rms_best) +
+                      " m/s): the data do not tell the two apart";
     return e;
 }
 
@@ -404,7 +442,7 @@ std::optional<FittedEffect> fit_current_effect(const std::string &name, const Cu
     if (name == "mean_flow") return fit_mean(rec, ru, rv, n_train, why);
     if (name == "inertial_oscillation") return fit_inertial(rec, ru, rv, n_train, why);
     if (name == "vertical_shear") return fit_shear(rec, ru, rv, n_train, why);
-    if (name == "depth_profile") return fit_power_profile(rec, ru, rv, n_train, why);
+    if (name == "depth_profile") return fit_depth_profile(rec, ru, rv, n_train, why);
     why = "unknown effect " + name;
     return std::nullopt;
 }
