@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/median_step.hpp"
 #include "common/report_markdown.hpp"
 #include "output/output_files.hpp"
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
@@ -68,12 +69,7 @@ void draw_channels(std::ostream &md, output::OutputFiles &files, const CurrentRe
             }
             // A record's gaps (a mooring turned around, a month without data)
             // stay gaps: no line joins samples more than ten typical steps apart.
-            if (td.size() > 2) {
-                std::vector<double> steps(td.size() - 1);
-                for (size_t i = 1; i < td.size(); ++i) steps[i - 1] = td[i] - td[i - 1];
-                std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-                break_at_gaps(td, {&mm, &b, &x}, 10 * steps[steps.size() / 2]);
-            }
+            if (td.size() > 2) break_at_gaps(td, {&mm, &b, &x}, 10 * median_step(td));
             ax.line(td, mm, kMeasuredColor, 1.4f);
             ax.line(td, b, kBaselineColor, 1.6f);
             ax.line(td, x, kExtendedColor, 1.6f);
@@ -98,14 +94,10 @@ void draw_channels(std::ostream &md, output::OutputFiles &files, const CurrentRe
                 if ((t - rec.t.front()) / 86400 >= split)
                     held.push_back((t - rec.t.front()) / 86400);
             if (held.size() > 2) {
-                std::vector<double> steps(held.size() - 1);
-                for (size_t i = 1; i < held.size(); ++i) steps[i - 1] = held[i] - held[i - 1];
-                std::vector<double> sorted = steps;
-                std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-                const double gap = 10 * sorted[sorted.size() / 2];
+                const double gap = 10 * median_step(held);
                 size_t first = 0;
                 for (size_t i = 1; i <= held.size(); ++i)
-                    if (i == held.size() || steps[i - 1] > gap) {
+                    if (i == held.size() || held[i] - held[i - 1] > gap) {
                         if (held[i - 1] - held[first] > best)
                             best = held[i - 1] - held[first], start = held[first];
                         first = i;

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "common/cause_selection.hpp"
+#include "common/median_step.hpp"
 #include "common/model_instance.hpp"
 #include "common/significance.hpp"
 #include "currents/current_effects.hpp"
@@ -128,11 +129,7 @@ Sequences current_sequences(const CurrentRecord &rec, size_t from, size_t to) {
     for (const auto &[p, rows] : at)
         for (size_t k = 1; k < rows.size(); ++k)
             steps.push_back(rec.t[rows[k]] - rec.t[rows[k - 1]]);
-    double usual = 0;
-    if (!steps.empty()) {
-        std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-        usual = steps[steps.size() / 2];
-    }
+    const double usual = median_of_steps(std::move(steps));
     Sequences out;
     for (const auto &[p, rows] : at) {
         std::vector<size_t> run;
