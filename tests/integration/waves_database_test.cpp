@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "plugin_instance.hpp"
 #include "undertow/loader.h"
 
 namespace {
@@ -17,15 +18,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 const std::string kBem = UNDERTOW_SHARED_BEM;
 
-struct Env {
-    explicit Env(const std::string &config) {
-        status = undertow_env_open("waves", config.c_str(), nullptr, &env);
-        error = undertow_last_error(nullptr);
-    }
-    ~Env() { undertow_env_destroy(env); }
-    undertow_env *env = nullptr;
-    env_status status;
-    std::string error;
+struct Env : PluginInstance {
+    explicit Env(const std::string &config) : PluginInstance("waves", config) {}
 };
 
 std::string capytaine(const std::string &extra = "") {

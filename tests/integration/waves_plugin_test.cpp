@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "plugin_instance.hpp"
 #include "undertow/loader.h"
 
 namespace {
@@ -18,15 +19,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 const std::string kSource = UNDERTOW_SOURCE_DIR;
 
-struct Env {
-    explicit Env(const std::string &config) {
-        status = undertow_env_open("waves", config.c_str(), nullptr, &env);
-        error = undertow_last_error(nullptr);
-    }
-    ~Env() { undertow_env_destroy(env); }
-    undertow_env *env = nullptr;
-    env_status status;
-    std::string error;
+struct Env : PluginInstance {
+    explicit Env(const std::string &config) : PluginInstance("waves", config) {}
 };
 
 env_body_state body_at(double x, double y, double z, double yaw, double speed) {
