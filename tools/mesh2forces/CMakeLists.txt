@@ -17,29 +17,30 @@ if(UNDERTOW_BUILD_TESTS)
            COMMAND sh -c "for a in '--sweep 0.3:5:100000000' '--sweep 0.3:5:4294967298' '--speed 1e300' '--depth 1e-300' '--omega 1e-300' '--amplitude -1' '--strips 2.9'; do timeout 20 $<TARGET_FILE:mesh2forces> builtin:remus100 $a --quiet >/dev/null 2>&1; s=$?; [ $s -eq 2 ] || { echo \"$a gave exit $s\"; exit 1; }; done")
   add_test(NAME mesh2forces_missing_mesh COMMAND mesh2forces /nonexistent/hull.stl)
   set_tests_properties(mesh2forces_missing_mesh PROPERTIES WILL_FAIL TRUE)
-  # The JSON a program reads: one object per mode with every term, and the
-  # figures where they are built (not in the sanitized builds).
-  set(_check_json "import json,sys,os; d=json.load(sys.stdin); m=d['sweep'][3]['modes']; assert [x['mode'] for x in m]==['surge','sway','heave','roll','pitch','yaw']; assert all(k in m[2] for k in ('froude_krylov','diffraction','fins','total')); assert m[2]['fins']['amplitude']>0")
-  if(UNDERTOW_BUILD_FIGURES)
-    add_test(NAME mesh2forces_json_and_figures
-             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet --force --figures ${CMAKE_BINARY_DIR}/test-figures/mesh2forces | /usr/bin/python3 -c \"${_check_json}; assert all(os.path.getsize(f)>10000 for f in d['figures']) and len(d['figures'])==7\"")
-  else()
-    add_test(NAME mesh2forces_json
-             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135 --json --quiet | /usr/bin/python3 -c \"${_check_json}\"")
-  endif()
+  # A run whose JSON (`j`) the Python `check` holds; where figures are built
+  # (not in the sanitized builds) the run also writes them, and
+  # `figure_check` holds them too.
+  function(mesh2forces_json_test name run check figure_check)
+    if(UNDERTOW_BUILD_FIGURES)
+      add_test(NAME ${name}
+               COMMAND sh -c "$<TARGET_FILE:mesh2forces> ${run} --json --quiet --force --figures ${CMAKE_BINARY_DIR}/test-figures/${name} | /usr/bin/python3 -c \"import json,sys,os; j=json.load(sys.stdin); ${check}; ${figure_check}\"")
+    else()
+      add_test(NAME ${name}
+               COMMAND sh -c "$<TARGET_FILE:mesh2forces> ${run} --json --quiet | /usr/bin/python3 -c \"import json,sys,os; j=json.load(sys.stdin); ${check}\"")
+    endif()
+  endfunction()
+  # The JSON a program reads: one object per mode with every term.
+  mesh2forces_json_test(mesh2forces_json
+    "builtin:remus100 --sweep 0.5:4:8 --speed 1.5 --heading 135"
+    "m=j['sweep'][3]['modes']; assert [x['mode'] for x in m]==['surge','sway','heave','roll','pitch','yaw']; assert all(k in m[2] for k in ('froude_krylov','diffraction','fins','total')); assert m[2]['fins']['amplitude']>0"
+    "assert all(os.path.getsize(f)>10000 for f in j['figures']) and len(j['figures'])==7")
   # --against: the REMUS hull's strips against the shared Capytaine file,
-  # every term and mode summarised, the total heave near the BEM's.
-  # With --compare, strips alone beside it; with figures, the ratio and
-  # phase figure.
-  set(_against "${PROJECT_SOURCE_DIR}/../shared/bem/remus_d2_capytaine.nc")
-  set(_check_against "import json,sys,os; j=json.load(sys.stdin); d=j['against']; s={(x['term'],x['mode']):x for x in d['summary']}; assert len(d['points'])==30 and len(d['radiation'])==6; h=s[('total','heave')]; assert abs(h['median_ratio']-1)<0.03, h; assert ('diffraction','surge') in s; c={(x['term'],x['mode']):x for x in j['against_compared']['summary']}; assert c[('total','pitch')]['worst_ratio']<0.1")
-  if(UNDERTOW_BUILD_FIGURES)
-    add_test(NAME mesh2forces_against_database
-             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100_hull --against ${_against} --compare --json --quiet --force --figures ${CMAKE_BINARY_DIR}/test-figures/mesh2forces_against | /usr/bin/python3 -c \"${_check_against}; f=[x for x in j['figures'] if x.endswith('against_database.png')]; assert len(f)==1 and os.path.getsize(f[0])>50000\"")
-  else()
-    add_test(NAME mesh2forces_against_database
-             COMMAND sh -c "$<TARGET_FILE:mesh2forces> builtin:remus100_hull --against ${_against} --compare --json --quiet | /usr/bin/python3 -c \"${_check_against}\"")
-  endif()
+  # every term and mode summarised, the total heave near the BEM's; with
+  # --compare, strips alone beside it; the ratio and phase figure.
+  mesh2forces_json_test(mesh2forces_against_database
+    "builtin:remus100_hull --against ${PROJECT_SOURCE_DIR}/../shared/bem/remus_d2_capytaine.nc --compare"
+    "d=j['against']; s={(x['term'],x['mode']):x for x in d['summary']}; assert len(d['points'])==30 and len(d['radiation'])==6; h=s[('total','heave')]; assert abs(h['median_ratio']-1)<0.03, h; assert ('diffraction','surge') in s; c={(x['term'],x['mode']):x for x in j['against_compared']['summary']}; assert c[('total','pitch')]['worst_ratio']<0.1"
+    "f=[x for x in j['figures'] if x.endswith('against_database.png')]; assert len(f)==1 and os.path.getsize(f[0])>50000")
   add_test(NAME mesh2forces_real_mesh_rexrov
            COMMAND sh -c "$<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR}/../shared/meshes/rexrov_no_props.stl --submergence 10 --json --quiet | grep -q 'not slender'")
 endif()

@@ -15,10 +15,6 @@ constexpr double kDeg = 180 / std::numbers::pi;
 const char *kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 const char *kTerms[3] = {"froude_krylov", "diffraction", "total"};
 
-bool ends_with(const std::string &s, const std::string &e) {
-    return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
-}
-
 double median(std::vector<double> v) {
     if (v.empty()) return NAN;
     std::sort(v.begin(), v.end());
@@ -29,11 +25,10 @@ double median(std::vector<double> v) {
 } // namespace
 
 HydroDatabase load_against(const std::string &path, const Water &water, double submergence) {
-    if (ends_with(path, ".nc")) return read_capytaine(path);
     WamitSettings s;
     s.water = water;
     s.submergence = submergence;
-    return read_wamit(path, s);
+    return read_database_file(path, s);
 }
 
 nlohmann::json against_database(const StripModel &strips, const HydroDatabase &db) {

@@ -75,4 +75,8 @@ void check_database(const HydroDatabase &db) {
     }
 }
 
+HydroDatabase read_database_file(const std::string &path, const WamitSettings &wamit) {
+    return path.ends_with(".nc") ? read_capytaine(path) : read_wamit(path, wamit);
+}
+
 } // namespace undertow::waves

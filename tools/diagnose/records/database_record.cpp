@@ -5,15 +5,9 @@
 
 namespace undertow::diagnose {
 
-namespace {
-bool ends_with(const std::string &s, const std::string &tail) {
-    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-} // namespace
-
 bool looks_like_database(const std::string &path) {
     for (const char *tail : {".nc", ".1", ".3", ".3fk", ".3sc", ".hst"})
-        if (ends_with(path, tail)) return true;
+        if (path.ends_with(tail)) return true;
     return false;
 }
 
@@ -29,17 +23,12 @@ DatabaseRecordSettings database_settings_of(const nlohmann::json &config) {
 }
 
 WaveRecord read_database_record(const std::string &path, const DatabaseRecordSettings &s) {
-    waves::HydroDatabase db;
-    if (ends_with(path, ".nc")) {
-        db = waves::read_capytaine(path);
-    } else {
-        waves::WamitSettings w;
-        w.ulen = s.ulen;
-        w.water.density = s.density;
-        w.water.gravity = s.gravity;
-        w.submergence = s.submergence;
-        db = waves::read_wamit(path, w);
-    }
+    waves::WamitSettings w;
+    w.ulen = s.ulen;
+    w.water.density = s.density;
+    w.water.gravity = s.gravity;
+    w.submergence = s.submergence;
+    const waves::HydroDatabase db = waves::read_database_file(path, w);
     WaveRecord rec;
     rec.file = path;
     const size_t nb = db.heading.size();

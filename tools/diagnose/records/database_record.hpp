@@ -14,8 +14,8 @@
 
 namespace undertow::diagnose {
 
-// A Capytaine NetCDF (.nc) or WAMIT output (.1, .3, .3fk, .3sc, .hst, or
-// their stem) by its name.
+// A Capytaine NetCDF (.nc) or a WAMIT output file (.1, .3, .3fk, .3sc,
+// .hst), by its name's extension (a bare WAMIT stem is not recognised).
 bool looks_like_database(const std::string &path);
 
 struct DatabaseRecordSettings {

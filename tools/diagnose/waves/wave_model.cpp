@@ -161,10 +161,12 @@ WaveLoadPredictor::WaveLoadPredictor(const nlohmann::json &baseline, const WaveR
                                      size_t threads)
     : env_(std::make_unique<Instances>()), rec_(rec), threads_(threads) {
     group(rec, condition_of_, cond_);
-    gravity_ = waves::read_waves_config(
-                   Config::from_json(baseline.is_object() ? baseline : nlohmann::json::object()))
-                   .water.gravity;
     nlohmann::json base = baseline.is_object() ? baseline : nlohmann::json::object();
+    // The baseline as the plugin reads it: its gravity for the dispersion,
+    // and whether it is strips alone.
+    const waves::WavesSetup setup = waves::read_waves_config(Config::from_json(base));
+    gravity_ = setup.water.gravity;
+    const bool strips_alone = !setup.use_database && !setup.options.corrections_3d;
     base.erase("calibration");
     // The tables of the time domain are not used here: a regular sea is
     // the cheapest to build.
@@ -172,8 +174,6 @@ WaveLoadPredictor::WaveLoadPredictor(const nlohmann::json &baseline, const WaveR
     base["terms"]["froude_krylov"] = true;
     base["terms"]["diffraction"] = true;
     base["terms"]["fins"] = true;
-    const waves::WavesSetup setup = waves::read_waves_config(Config::from_json(base));
-    const bool strips_alone = !setup.use_database && !setup.options.corrections_3d;
     for (const WaveMeasurement *m : cond_) {
         if (env_->by_depth.count(m->depth)) continue;
         nlohmann::json a = with_depth(base, m->depth), b = a;

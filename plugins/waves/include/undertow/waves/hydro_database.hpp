@@ -51,6 +51,10 @@ struct WamitSettings {
 // when both are there; `.hst` is read when there.
 HydroDatabase read_wamit(const std::string &path, const WamitSettings &settings);
 
+// By the file's name: a Capytaine NetCDF for .nc, else WAMIT files (their
+// stem or any of them, read with `wamit`).
+HydroDatabase read_database_file(const std::string &path, const WamitSettings &wamit);
+
 // The checks every reader ends with: sizes, order, finite values, and the
 // excitation equal to its parts. Throws undertow::Error naming the source.
 void check_database(const HydroDatabase &db);
