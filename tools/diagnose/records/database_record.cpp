@@ -31,6 +31,7 @@ WaveRecord read_database_record(const std::string &path, const DatabaseRecordSet
     const waves::HydroDatabase db = waves::read_database_file(path, w);
     WaveRecord rec;
     rec.file = path;
+    rec.computed = true;
     const size_t nb = db.heading.size();
     for (size_t i = 0; i < db.omega.size(); ++i)
         for (size_t b = 0; b < nb; ++b)

@@ -41,6 +41,9 @@ struct WaveMeasurement {
 struct WaveRecord {
     std::string file;
     bool time_series = false;
+    // A solver's table (a BEM database), not an instrument's record: no
+    // load cell made it, so no sensor effect is a candidate cause.
+    bool computed = false;
     std::vector<WaveMeasurement> rows;
 };
 

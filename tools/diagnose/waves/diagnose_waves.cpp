@@ -300,8 +300,17 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
     judge.min_gain = o.min_gain;
     for (const auto &s : wave_sequences(rec, weight, [&](size_t r) { return !train[r]; }))
         judge.heldout.insert(judge.heldout.end(), s.begin(), s.end());
-    const CauseSelection sel = select_causes(wave_effect_names(), residual_of(rec, pred),
-                                             before * before, judge, search, say);
+    // On a solver's table a sensor effect can only stand in for something
+    // else: the database's own mesh puts the REMUS hull's surge excitation
+    // at 0.996 of the converged BEM (FORMATS.md), which a surge load cell's
+    // gain would fit exactly.
+    std::vector<std::string> candidates;
+    for (const auto &e : wave_effect_names())
+        if (!rec.computed || wave_effect_kind(e) != "sensor") candidates.push_back(e);
+    if (rec.computed)
+        out["not_tried"] = "sensor effects: the data are a solver's table, not an instrument's";
+    const CauseSelection sel =
+        select_causes(candidates, residual_of(rec, pred), before * before, judge, search, say);
     out["causes"] = sel.causes;
     // The parameters of every cause as they ended after the joint refits.
     for (auto &c : out["causes"])
