@@ -311,11 +311,14 @@ TEST(DiagnoseWavesHonesty, OnTheBemsLoadsOnlyModelTermsAreNamedAndTheRestIsSaid)
     ASSERT_FALSE(r["causes"].empty());
     for (const auto &c : r["causes"])
         EXPECT_EQ(wave_effect_kind(c["effect"]), "model_term") << c.dump(1);
-    // The strips' own 3-D corrections first (held-out 0.078 -> 0.010 when
-    // measured), with what the 3-D solution on the mesh gives: its added
-    // masses against the BEM's at 2 rad/s (measured within 0.6 %; the
-    // strips' A22 is 9 % and A55 29 % high) and the heave-pitch coupling
-    // that strips miss (measured 0.288 kg m against 0.257).
+    // A solver's table: no sensor effect is tried (its surge excitation is
+    // 0.996 of the converged BEM's, FORMATS.md, which a load cell's gain
+    // would fit). The strips' own 3-D corrections first (held-out 0.078 ->
+    // 0.008 when measured), with what the 3-D solution on the mesh gives:
+    // its added masses against the BEM's at 2 rad/s (measured within 0.4 %;
+    // the strips' A22 is 9 % and A55 29 % high) and the heave-pitch
+    // coupling that strips miss (measured 0.276 kg m against 0.257).
+    EXPECT_TRUE(r.contains("not_tried"));
     const auto &first = r["causes"][0];
     EXPECT_EQ(first["effect"], "corrections_3d") << first.dump(1);
     EXPECT_EQ(first["parameters"]["corrections"], "3d");
@@ -339,7 +342,7 @@ TEST(DiagnoseWavesHonesty, OnTheBemsLoadsOnlyModelTermsAreNamedAndTheRestIsSaid)
         EXPECT_NEAR(a3[key].get<double>(), b, 0.01 * b) << key;
     }
     const double bem_a35 = bem_a[2][4];
-    EXPECT_NEAR(a3["A35_kg_m"].get<double>(), bem_a35, 0.15 * bem_a35);
+    EXPECT_NEAR(a3["A35_kg_m"].get<double>(), bem_a35, 0.10 * bem_a35);
     EXPECT_GT(as["A55_kg_m2"].get<double>(), 1.2 * bem_a[4][4].get<double>()); // what they remove
     EXPECT_LT(std::abs(as["A35_kg_m"].get<double>()), 0.05 * bem_a35);
     const auto &u = r["unexplained"];

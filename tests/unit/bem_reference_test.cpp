@@ -3,9 +3,9 @@
 // Loads: surge, sway and heave within 3 % and 2° wherever the BEM's load is
 // not negligible; pitch and yaw with a median within 3 %, and within 10 %
 // and 4° wherever the moment is at least a fifth of its largest for that
-// body. Radiation: A22, A33, A55, A66 within 3 %; B22, B33, B55 within 25 %
-// wherever B > 1e-3 A ω. And Newman's relation with the BEM's own exciting
-// loads gives the BEM's damping.
+// body, and in the REMUS hull's beam seas. Radiation: A22, A33, A55, A66 within 3 %; B22, B33, B55
+// within 25 % wherever B > 1e-3 A ω. And Newman's relation with the BEM's own exciting loads gives
+// the BEM's damping.
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -78,7 +78,12 @@ TEST_P(BemCase, ExcitingLoadsAndRadiationMeetTheGoals) {
             }
             if (std::abs(bem) < 1e-3 * largest[j]) continue;
             ratios[j].push_back(std::abs(ours) / std::abs(bem));
-            if (std::abs(bem) >= 0.2 * largest[j]) {
+            // The issue names the REMUS hull's beam-sea pitch, far below a
+            // fifth of its largest: the heave added mass's aft offset (A35)
+            // makes it.
+            const bool beam_pitch = std::string(GetParam()) == "remus_d2" && j == 4 &&
+                                    p["heading_deg"].get<double>() == 90.0;
+            if (std::abs(bem) >= 0.2 * largest[j] || beam_pitch) {
                 EXPECT_NEAR(std::abs(ours) / std::abs(bem), 1.0, 0.10) << where;
                 EXPECT_LT(phase_deg(ours, bem), 4.0) << where;
             }

@@ -47,7 +47,11 @@ TEST(PotentialFlow3d, SphereAddedMassIsHalfTheDisplacedMass) {
     const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
     const PotentialFlow3d flow(mesh, {}, kRho, 3000);
     const Matrix6d &a = flow.added_mass();
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(a(j, j) / (0.5 * kRho * volume), 1.0, 0.01) << j;
+    // Flat constant-strength panels err to first order in their size, high:
+    // this mesh with every face its own panel (12096) gives 1.0121, and
+    // icospheres 1.0140 at 5120 faces and 1.0074 at 20000 (docs/waves.md).
+    // The 3000 patches, each integrated face by face, give 1.0101.
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(a(j, j) / (0.5 * kRho * volume), 1.0, 0.015) << j;
     // A sphere turning moves no fluid; couplings vanish by symmetry.
     for (int j = 3; j < 6; ++j) EXPECT_LT(std::fabs(a(j, j)), 1e-3 * kRho * volume * r * r) << j;
     EXPECT_LT(std::fabs(a(0, 1)) + std::fabs(a(1, 2)) + std::fabs(a(2, 4)), 1e-3 * kRho * volume);

@@ -31,7 +31,8 @@ constexpr size_t kKept = 8;
 
 // The disk cache's file: a fixed header, then every number as it is in
 // memory. Bump the version whenever the solve's numbers could change.
-constexpr char kMagic[16] = "undertow-flow2\n";
+constexpr char kMagic[16] = "undertow-flow3\n";
+constexpr size_t kPerPanel = 27; // point, area normal, area moment, 18 of potential flux
 constexpr size_t kMaxStoredPanels = 100000;
 
 uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
@@ -79,7 +80,7 @@ std::shared_ptr<const PotentialFlow3d> read_cached(const std::string &path, cons
         h.vertices != k.vertices.size() || h.faces != k.faces.size() ||
         h.panels > kMaxStoredPanels || h.panels != h.report_panels)
         return nullptr;
-    std::vector<double> data(15 * h.panels);
+    std::vector<double> data(kPerPanel * h.panels);
     if (!in.read(reinterpret_cast<char *>(data.data()),
                  static_cast<std::streamsize>(data.size() * sizeof(double))))
         return nullptr;
@@ -88,11 +89,11 @@ std::shared_ptr<const PotentialFlow3d> read_cached(const std::string &path, cons
         if (!std::isfinite(v)) return nullptr;
     std::vector<FlowPanel> panels(h.panels);
     for (size_t i = 0; i < h.panels; ++i) {
-        const double *d = data.data() + 15 * i;
+        const double *d = data.data() + kPerPanel * i;
         panels[i].point = Eigen::Vector3d(d[0], d[1], d[2]);
         panels[i].area_normal = Eigen::Vector3d(d[3], d[4], d[5]);
         panels[i].area_moment = Eigen::Vector3d(d[6], d[7], d[8]);
-        for (int j = 0; j < 6; ++j) panels[i].potential[j] = d[9 + j];
+        for (int e = 0; e < 18; ++e) panels[i].potential_flux.data()[e] = d[9 + e];
     }
     Matrix6d a;
     for (int e = 0; e < 36; ++e) {
@@ -130,12 +131,12 @@ void write_cached(const std::string &path, const Key &k, uint64_t key,
     h.asymmetry = r.asymmetry;
     for (int e = 0; e < 36; ++e) h.added_mass[e] = flow.added_mass().data()[e];
     std::vector<double> data;
-    data.reserve(15 * flow.panels().size());
+    data.reserve(kPerPanel * flow.panels().size());
     for (const FlowPanel &p : flow.panels()) {
         data.insert(data.end(), p.point.data(), p.point.data() + 3);
         data.insert(data.end(), p.area_normal.data(), p.area_normal.data() + 3);
         data.insert(data.end(), p.area_moment.data(), p.area_moment.data() + 3);
-        data.insert(data.end(), p.potential.data(), p.potential.data() + 6);
+        data.insert(data.end(), p.potential_flux.data(), p.potential_flux.data() + 18);
     }
     const std::string temp = path + ".tmp" + std::to_string(getpid());
     {

@@ -21,44 +21,38 @@ namespace {
 constexpr double kFarRadii = 4.0;
 constexpr size_t kFacesPerPanel = 4;
 
-struct Influence {
-    Eigen::MatrixXd normal_velocity; // K: row i, column j, with the jump ½ on the diagonal
-    Eigen::MatrixXd potential;       // S
-};
-
-// Column by column (a source patch's effect on every collocation point), so
-// that the column-major matrices are written in order, and the columns split
-// between two threads: each entry is computed the same way on any count.
-Influence assemble(const TriangleMesh &mesh, const std::vector<Patch> &patches) {
+// The normal velocity at each collocation point per unit source strength of
+// each patch (K: row i, column j, with the jump ½ on the diagonal). Column
+// by column, so that the column-major matrix is written in order, and the
+// columns split between two threads: each entry is computed the same way on
+// any count.
+Eigen::MatrixXd normal_velocity_influence(const TriangleMesh &mesh,
+                                          const std::vector<Patch> &patches) {
     const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
-    Influence m{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n)};
+    Eigen::MatrixXd k(n, n);
     auto columns = [&](Eigen::Index j0, Eigen::Index j1) {
         for (Eigen::Index j = j0; j < j1; ++j) {
             const Patch &pj = patches[static_cast<size_t>(j)];
             const double far = kFarRadii * pj.radius, a = pj.area / (4.0 * std::numbers::pi);
-            double *potential = m.potential.col(j).data(),
-                   *normal = m.normal_velocity.col(j).data();
+            double *normal = k.col(j).data();
             for (Eigen::Index i = 0; i < n; ++i) {
                 const Patch &pi = patches[static_cast<size_t>(i)];
                 const Eigen::Vector3d r = pi.collocation - pj.centroid;
                 const double d2 = r.squaredNorm();
                 if (i != j && d2 > far * far) {
                     const double d = std::sqrt(d2);
-                    potential[i] = -a / d;
                     normal[i] = a * pi.normal.dot(r) / (d2 * d);
                     continue;
                 }
-                SourceInfluence s;
+                Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
                 for (int f : pj.faces) {
                     const auto &t = mesh.faces[static_cast<size_t>(f)];
-                    const SourceInfluence e = source_triangle(
-                        mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]],
-                        pi.collocation, f == pi.collocation_face);
-                    s.potential += e.potential;
-                    s.velocity += e.velocity;
+                    velocity += source_triangle(mesh.vertices[t[0]], mesh.vertices[t[1]],
+                                                mesh.vertices[t[2]], pi.collocation,
+                                                f == pi.collocation_face)
+                                    .velocity;
                 }
-                potential[i] = s.potential;
-                normal[i] = pi.normal.dot(s.velocity) + (i == j ? 0.5 : 0.0);
+                normal[i] = pi.normal.dot(velocity) + (i == j ? 0.5 : 0.0);
             }
         }
     };
@@ -66,7 +60,66 @@ Influence assemble(const TriangleMesh &mesh, const std::vector<Patch> &patches) 
     std::thread other(columns, half, n);
     columns(0, half);
     other.join();
-    return m;
+    return k;
+}
+
+// The potentials of the solved sources at the centroid of every face, summed
+// face by face into each patch's ∫ φ_j n dS and ∫ φ_j (r × n) dS. A patch's
+// potential varies across it, and its normal too (four faces of a 72-around
+// hull span 20° of its circumference): the one value at its collocation face
+// puts the REMUS hull's A35 at 0.288 kg m at 3000 patches and 0.287 at
+// 3924, where this sum gives 0.276 and 0.265 and the solve with every face
+// its own panel 0.267 (docs/waves.md). Targets split between two threads;
+// each sum runs in one order on any count.
+struct PatchFluxes {
+    std::vector<Eigen::Matrix<double, 3, 6>> force, moment;
+};
+
+PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> &patches,
+                             const Eigen::MatrixXd &strength) {
+    const size_t n = patches.size();
+    std::vector<Vector6d> sigma(n);
+    for (size_t j = 0; j < n; ++j)
+        sigma[j] = strength.row(static_cast<Eigen::Index>(j)).transpose();
+    PatchFluxes out{std::vector<Eigen::Matrix<double, 3, 6>>(n),
+                    std::vector<Eigen::Matrix<double, 3, 6>>(n)};
+    auto targets = [&](size_t i0, size_t i1) {
+        for (size_t i = i0; i < i1; ++i) {
+            out.force[i].setZero();
+            out.moment[i].setZero();
+            for (int f : patches[i].faces) {
+                const auto &t = mesh.faces[static_cast<size_t>(f)];
+                const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]],
+                                      &c = mesh.vertices[t[2]];
+                const Eigen::Vector3d x = (a + b + c) / 3.0,
+                                      area_normal = 0.5 * (b - a).cross(c - a);
+                Vector6d phi = Vector6d::Zero();
+                for (size_t j = 0; j < n; ++j) {
+                    const Patch &pj = patches[j];
+                    const double far = kFarRadii * pj.radius;
+                    const double d2 = (x - pj.centroid).squaredNorm();
+                    double s = 0;
+                    if (d2 > far * far) {
+                        s = -pj.area / (4.0 * std::numbers::pi * std::sqrt(d2));
+                    } else {
+                        for (int g : pj.faces) {
+                            const auto &u = mesh.faces[static_cast<size_t>(g)];
+                            s += source_triangle(mesh.vertices[u[0]], mesh.vertices[u[1]],
+                                                 mesh.vertices[u[2]], x, g == f)
+                                     .potential;
+                        }
+                    }
+                    phi += s * sigma[j];
+                }
+                out.force[i] += area_normal * phi.transpose();
+                out.moment[i] += x.cross(area_normal) * phi.transpose();
+            }
+        }
+    };
+    std::thread other(targets, n / 2, n);
+    targets(0, n / 2);
+    other.join();
+    return out;
 }
 
 // GMRES for the six right-hand sides at once, in lockstep, so that each
@@ -198,17 +251,17 @@ PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<boo
     report_.panels = patches.size();
     if (patches.empty()) return;
 
-    const Influence m = assemble(mesh, patches);
+    const Eigen::MatrixXd k = normal_velocity_influence(mesh, patches);
     const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
     Eigen::MatrixXd rhs(n, 6);
     for (Eigen::Index i = 0; i < n; ++i) {
         const Patch &p = patches[static_cast<size_t>(i)];
         rhs.row(i) << p.area_normal.transpose() / p.area, p.area_moment.transpose() / p.area;
     }
-    const GmresResult s = gmres(m.normal_velocity, rhs, 1e-10, 400);
+    const GmresResult s = gmres(k, rhs, 1e-10, 400);
     report_.iterations = s.iterations;
     report_.residual = s.residual;
-    const Eigen::MatrixXd phi = m.potential * s.x;
+    const PatchFluxes flux = potential_fluxes(mesh, patches, s.x);
 
     panels_.resize(patches.size());
     for (size_t i = 0; i < patches.size(); ++i) {
@@ -217,11 +270,10 @@ PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<boo
         out.point = p.centroid;
         out.area_normal = p.area_normal;
         out.area_moment = p.area_moment;
-        out.potential = phi.row(static_cast<Eigen::Index>(i)).transpose();
-        Vector6d normal;
-        normal << p.area_normal, p.area_moment;
+        out.potential_flux = flux.force[i];
         // A_ij = -ρ ∫ φ_j n_i dS: the load in mode i per acceleration of mode j.
-        added_mass_ -= density * normal * out.potential.transpose();
+        added_mass_.topRows<3>() -= density * flux.force[i];
+        added_mass_.bottomRows<3>() -= density * flux.moment[i];
     }
     const double size = added_mass_.norm();
     report_.asymmetry = size > 0 ? (added_mass_ - added_mass_.transpose()).norm() / size : 0;

@@ -13,48 +13,58 @@ constexpr double kInv4Pi = 0.25 / std::numbers::pi;
 // The one-point rule is used once the point is this many triangle diameters
 // away: its error falls like (diameter / distance)², under 2 % of the
 // triangle's own contribution here, and its share of the whole is far less.
+// Nearer, the closed form below, which costs a few logarithms and one
+// arctangent where a quadrature would need hundreds of points.
 constexpr double kFarDiameters = 2.5;
-constexpr int kMaxDepth = 6;
 
-void accumulate(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c,
-                const Eigen::Vector3d &x, int depth, SourceInfluence &out) {
-    const Eigen::Vector3d g = (a + b + c) / 3.0;
-    const double diameter = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const Eigen::Vector3d r = x - g;
-    const double d = r.norm();
-    if (d > kFarDiameters * diameter || depth == kMaxDepth) {
-        const double area = 0.5 * (b - a).cross(c - a).norm();
-        if (!(d > 0)) return;
-        out.potential -= kInv4Pi * area / d;
-        out.velocity += kInv4Pi * area / (d * d * d) * r;
-        return;
-    }
-    const Eigen::Vector3d ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
-    accumulate(a, ab, ca, x, depth + 1, out);
-    accumulate(ab, b, bc, x, depth + 1, out);
-    accumulate(ca, bc, c, x, depth + 1, out);
-    accumulate(ab, bc, ca, x, depth + 1, out);
-}
+// I = ∫ dS / |x - ξ| over the flat triangle and its gradient in x, in closed
+// form (Hess and Smith 1964; Newman 1986): with R_i the corners less x, r_i
+// their lengths, s_i the edge lengths, m_i the edges' outward normals in the
+// plane and L_i = ln((r_i + r_{i+1} + s_i) / (r_i + r_{i+1} - s_i)),
+//   I = Σ (R_i · m_i) L_i + h Ω,   ∇I = Ω n - Σ m_i L_i,
+// h the height of x above the plane along n and Ω the solid angle the
+// triangle subtends, signed so that h Ω ≤ 0 (van Oosterom and Strackee 1983).
+// On the triangle itself (`in_plane`) h = 0 and the normal part is left out:
+// its principal value is zero, the jump ±½ the caller's.
+struct Integral {
+    double value = 0;
+    Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+};
 
-// ∫ dS / |x - ξ| over the triangle, x in its plane and inside it: the
-// triangle is three triangles with apex x, and over one with height h above
-// its base, whose ends lie at t1 < t2 along the base from the foot of the
-// height, the integral in polar coordinates about x is h (asinh(t2/h) - asinh(t1/h)).
-double inverse_distance_in_plane(const Eigen::Vector3d &a, const Eigen::Vector3d &b,
-                                 const Eigen::Vector3d &c, const Eigen::Vector3d &x) {
-    const Eigen::Vector3d v[3] = {a, b, c};
-    double sum = 0;
+Integral inverse_distance(const Eigen::Vector3d &a, const Eigen::Vector3d &b,
+                          const Eigen::Vector3d &c, const Eigen::Vector3d &x, bool in_plane) {
+    Integral out;
+    const Eigen::Vector3d area_normal = (b - a).cross(c - a);
+    const double twice_area = area_normal.norm();
+    if (!(twice_area > 0)) return out;
+    const Eigen::Vector3d n = area_normal / twice_area;
+    const Eigen::Vector3d r[3] = {a - x, b - x, c - x};
+    const double len[3] = {r[0].norm(), r[1].norm(), r[2].norm()};
     for (int e = 0; e < 3; ++e) {
-        const Eigen::Vector3d &p = v[e], &q = v[(e + 1) % 3];
-        const double len = (q - p).norm();
-        if (!(len > 0)) continue;
-        const Eigen::Vector3d along = (q - p) / len;
-        const double t1 = (p - x).dot(along), t2 = (q - x).dot(along);
-        const double h = ((p - x) - t1 * along).norm();
-        if (!(h > 1e-14 * len)) continue;
-        sum += h * (std::asinh(t2 / h) - std::asinh(t1 / h));
+        const int f = (e + 1) % 3;
+        const Eigen::Vector3d edge = r[f] - r[e];
+        const double s = edge.norm();
+        const double sum = len[e] + len[f];
+        // x on this edge's line segment: the edge adds nothing to I, and its
+        // logarithm's weight in the gradient is the caller's principal value.
+        if (!(s > 0) || !(sum - s > 1e-12 * s)) continue;
+        const Eigen::Vector3d m = edge.cross(n) / s;
+        const double log_ratio = std::log((sum + s) / (sum - s));
+        out.value += r[e].dot(m) * log_ratio;
+        out.gradient -= m * log_ratio;
     }
-    return sum;
+    if (in_plane) {
+        out.gradient -= n * out.gradient.dot(n);
+        return out;
+    }
+    const double h = -r[0].dot(n);
+    const double det = r[0].dot(r[1].cross(r[2]));
+    const double den = len[0] * len[1] * len[2] + r[0].dot(r[1]) * len[2] +
+                       r[0].dot(r[2]) * len[1] + r[1].dot(r[2]) * len[0];
+    const double solid = 2 * std::atan2(det, den); // signed: -|Ω| sign(h)
+    out.value += h * solid;
+    out.gradient += solid * n;
+    return out;
 }
 
 } // namespace
@@ -63,11 +73,20 @@ SourceInfluence source_triangle(const Eigen::Vector3d &a, const Eigen::Vector3d 
                                 const Eigen::Vector3d &c, const Eigen::Vector3d &x,
                                 bool on_triangle) {
     SourceInfluence out;
-    if (on_triangle) {
-        out.potential = -kInv4Pi * inverse_distance_in_plane(a, b, c, x);
+    const Eigen::Vector3d g = (a + b + c) / 3.0;
+    const double diameter = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const Eigen::Vector3d r = x - g;
+    const double d = r.norm();
+    if (!on_triangle && d > kFarDiameters * diameter) {
+        const double area = 0.5 * (b - a).cross(c - a).norm();
+        out.potential = -kInv4Pi * area / d;
+        out.velocity = kInv4Pi * area / (d * d * d) * r;
         return out;
     }
-    accumulate(a, b, c, x, 0, out);
+    const Integral i = inverse_distance(a, b, c, x, on_triangle);
+    out.potential = -kInv4Pi * i.value;
+    out.velocity = -kInv4Pi * i.gradient;
+    if (on_triangle) out.velocity.setZero();
     return out;
 }
 

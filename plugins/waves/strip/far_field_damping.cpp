@@ -26,14 +26,15 @@ std::array<std::complex<double>, 6> panel_exciting_load(const std::vector<FlowPa
         const double phase = -k * (p.point.x() * cb + p.point.y() * sb);
         const std::complex<double> e(std::cos(phase), std::sin(phase));
         const std::complex<double> pressure = rho * g * w.C(z) * e;
-        const std::complex<double> vn =
-            amp * e *
-            (w.C(z) * (cb * p.area_normal.x() + sb * p.area_normal.y()) +
-             I * w.S(z) * p.area_normal.z());
+        // The incident velocity at the panel's centroid, against each mode's
+        // ∫ φ_j n dS: Haskind's ∫ φ_j ∂φ_0/∂n dS.
+        const std::complex<double> cx = amp * e * w.C(z) * cb, cy = amp * e * w.C(z) * sb,
+                                   cz = amp * e * I * w.S(z);
         for (int j = 0; j < 6; ++j) {
-            const double n = j < 3 ? p.area_normal[j] : p.area_moment[j - 3];
-            x[j] -= I * omega * rho * p.potential[j] * vn;
-            if (with_froude_krylov) x[j] -= pressure * n;
+            const auto f = p.potential_flux.col(j);
+            x[j] -= I * omega * rho * (cx * f.x() + cy * f.y() + cz * f.z());
+            if (with_froude_krylov)
+                x[j] -= pressure * (j < 3 ? p.area_normal[j] : p.area_moment[j - 3]);
         }
     }
     return x;

@@ -24,7 +24,11 @@ struct FlowPanel {
     Eigen::Vector3d point;       // area centroid, body FLU, m
     Eigen::Vector3d area_normal; // Σ n dS over the panel, outward, m²
     Eigen::Vector3d area_moment; // Σ r × n dS about the body origin, m³
-    Vector6d potential;          // φ_j per unit velocity of mode j, m (rotations: m² per rad/s)
+    // ∫ φ_j n dS over the panel's faces, each face with its own potential
+    // and normal: column j per unit velocity of mode j, m³ (rotations: m⁴
+    // per rad/s). A flow whose velocity u is nearly uniform over the panel
+    // has ∫ φ_j (u · n) dS = u · potential_flux.col(j).
+    Eigen::Matrix<double, 3, 6> potential_flux;
 };
 
 struct FlowSolveReport {
