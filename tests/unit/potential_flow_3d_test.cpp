@@ -105,3 +105,56 @@ TEST(Corrections, ReduceToStripsOnASlenderBodyAndLeaveNoSpeedTermAtRest) {
     EXPECT_NE(corrected.model->radiation(moving).added_mass, r.added_mass);
     EXPECT_GT(std::abs(corrected.model->transfer(moving).fins[2]), 0.0);
 }
+
+// A body small against the wave feels the incident flow's acceleration with
+// its displaced mass plus its added mass (G. I. Taylor's long-wave limit), so
+// its exciting heave load is (ρV + A33) g k e^{-kf} per metre of amplitude in
+// deep water, the same in every heading, and its sway load that times sin β.
+// Newman's far-field relation then gives B33 = (ρV + A33)² ω k³ e^{-2kf} / (2ρ)
+// and B22 = B33 / 2: for the sphere, (3/2 ρV)², the small-sphere limit of the
+// submerged sphere's damping (Havelock's and Wang's series start there). A
+// test of the whole chain (panels, Haskind, Newman) where the BEM has no case:
+// the sphere with its closed-form A33 = ½ ρV, and a flat-ended cylinder
+// (L/D 10.5), which has none, with the 3-D solution's own.
+TEST(FarField, SmallBodiesDampLikeTheirDisplacedPlusAddedMass) {
+    const Water water;
+    const double rho = water.density, g = water.gravity;
+    struct Case {
+        const char *name;
+        TriangleMesh mesh;
+        double volume, submergence;
+        std::vector<double> omegas;
+        bool closed_form_added_mass;
+    };
+    const double r = 0.1;
+    const Case cases[] = {
+        {"sphere r 0.1 m, 1 m down",
+         mesh_of(meshes::sphere(r, 96, 64)),
+         4.0 / 3.0 * std::numbers::pi * r * r * r,
+         1.0,
+         {1.0, 2.0, 3.0},
+         true},
+        {"cylinder 2 m x 0.191 m, flat ends, 3 m down",
+         mesh_of(meshes::cylinder(0.0955, 2.0, 96, 40)),
+         std::numbers::pi * 0.0955 * 0.0955 * 2.0,
+         3.0,
+         {0.5, 0.7},
+         false},
+    };
+    for (const Case &c : cases) {
+        VehicleBody body = build_vehicle(c.mesh, c.name, 40, FinOptions{}, water, {});
+        for (double w : c.omegas) {
+            const Radiation rad = body.model->radiation({w, 0.0, 0.0, c.submergence});
+            const double k = w * w / g, decay = std::exp(-2 * k * c.submergence);
+            const double a33 =
+                c.closed_form_added_mass ? 0.5 * rho * c.volume : rad.added_mass(2, 2);
+            const double mass = rho * c.volume + a33;
+            const double b33 = mass * mass * w * k * k * k * decay / (2 * rho);
+            // Measured: sphere 1.0035-1.0038 in heave and sway at k r
+            // 0.01-0.09; cylinder 0.993-0.994 at k L 0.05-0.1 (the limit's
+            // next terms are of order (k L)²).
+            EXPECT_NEAR(rad.damping(2, 2) / b33, 1.0, 0.03) << c.name << " omega " << w;
+            EXPECT_NEAR(rad.damping(1, 1) / (0.5 * b33), 1.0, 0.03) << c.name << " omega " << w;
+        }
+    }
+}
