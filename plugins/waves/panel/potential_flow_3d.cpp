@@ -122,6 +122,32 @@ PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> 
     return out;
 }
 
+// a v for a dense column-major a and a few columns v, reading a once: rows in
+// blocks small enough for their part of the product to stay in the first-level
+// cache while a's columns stream past, the blocks split between two threads.
+// (A general matrix product first copies a into its own blocked layout,
+// which for one pass over a costs about as much as the pass.) Each entry sums
+// over a's columns in order, so the bits do not depend on the thread count.
+Eigen::MatrixXd stream_product(const Eigen::MatrixXd &a, const Eigen::MatrixXd &v) {
+    const Eigen::Index n = a.rows(), m = v.cols();
+    Eigen::MatrixXd w = Eigen::MatrixXd::Zero(n, m);
+    constexpr Eigen::Index kBlock = 512;
+    auto rows = [&](Eigen::Index b0, Eigen::Index b1) {
+        for (Eigen::Index i0 = b0 * kBlock; i0 < std::min(n, b1 * kBlock); i0 += kBlock) {
+            const Eigen::Index len = std::min(kBlock, n - i0);
+            for (Eigen::Index j = 0; j < a.cols(); ++j) {
+                const auto column = a.col(j).segment(i0, len);
+                for (Eigen::Index c = 0; c < m; ++c) w.col(c).segment(i0, len) += v(j, c) * column;
+            }
+        }
+    };
+    const Eigen::Index blocks = (n + kBlock - 1) / kBlock, half = blocks / 2;
+    std::thread other(rows, half, blocks);
+    rows(0, half);
+    other.join();
+    return w;
+}
+
 // GMRES for the six right-hand sides at once, in lockstep, so that each
 // iteration reads the dense matrix once for all six (a matrix-vector product
 // of 3000 panels is bound by memory, not arithmetic). The exterior Neumann
@@ -157,7 +183,7 @@ GmresResult gmres(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b, double tol
     basis.push_back(std::move(v0));
     for (int k = 0; k < depth; ++k) {
         if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) break;
-        Eigen::MatrixXd w = a * basis[static_cast<size_t>(k)];
+        Eigen::MatrixXd w = stream_product(a, basis[static_cast<size_t>(k)]);
         ++out.iterations;
         for (Eigen::Index c = 0; c < m; ++c) {
             if (done[static_cast<size_t>(c)]) {
