@@ -29,21 +29,31 @@ constexpr size_t kFacesPerPanel = 4;
 Eigen::MatrixXd normal_velocity_influence(const TriangleMesh &mesh,
                                           const std::vector<Patch> &patches) {
     const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
+    // The collocation points and their normals in flat arrays for the n² loop.
+    std::vector<double> px(patches.size()), py(px), pz(px), nx(px), ny(px), nz(px);
+    for (size_t i = 0; i < patches.size(); ++i) {
+        const Patch &p = patches[i];
+        px[i] = p.collocation.x(), py[i] = p.collocation.y(), pz[i] = p.collocation.z();
+        nx[i] = p.normal.x(), ny[i] = p.normal.y(), nz[i] = p.normal.z();
+    }
     Eigen::MatrixXd k(n, n);
     auto columns = [&](Eigen::Index j0, Eigen::Index j1) {
         for (Eigen::Index j = j0; j < j1; ++j) {
             const Patch &pj = patches[static_cast<size_t>(j)];
-            const double far = kFarRadii * pj.radius, a = pj.area / (4.0 * std::numbers::pi);
+            const double far2 = kFarRadii * kFarRadii * pj.radius * pj.radius,
+                         a = pj.area / (4.0 * std::numbers::pi);
+            const double cx = pj.centroid.x(), cy = pj.centroid.y(), cz = pj.centroid.z();
             double *normal = k.col(j).data();
             for (Eigen::Index i = 0; i < n; ++i) {
-                const Patch &pi = patches[static_cast<size_t>(i)];
-                const Eigen::Vector3d r = pi.collocation - pj.centroid;
-                const double d2 = r.squaredNorm();
-                if (i != j && d2 > far * far) {
+                const size_t u = static_cast<size_t>(i);
+                const double rx = px[u] - cx, ry = py[u] - cy, rz = pz[u] - cz;
+                const double d2 = rx * rx + ry * ry + rz * rz;
+                if (i != j && d2 > far2) {
                     const double d = std::sqrt(d2);
-                    normal[i] = a * pi.normal.dot(r) / (d2 * d);
+                    normal[i] = a * (nx[u] * rx + ny[u] * ry + nz[u] * rz) / (d2 * d);
                     continue;
                 }
+                const Patch &pi = patches[u];
                 Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
                 for (int f : pj.faces) {
                     const auto &t = mesh.faces[static_cast<size_t>(f)];
@@ -78,9 +88,16 @@ struct PatchFluxes {
 PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> &patches,
                              const Eigen::MatrixXd &strength) {
     const size_t n = patches.size();
-    std::vector<Vector6d> sigma(n);
-    for (size_t j = 0; j < n; ++j)
-        sigma[j] = strength.row(static_cast<Eigen::Index>(j)).transpose();
+    // The far-field test and term for every source patch in flat arrays: the
+    // inner loop below runs faces × patches times.
+    std::vector<double> cx(n), cy(n), cz(n), far2(n), weight(n), sigma(6 * n);
+    for (size_t j = 0; j < n; ++j) {
+        const Patch &p = patches[j];
+        cx[j] = p.centroid.x(), cy[j] = p.centroid.y(), cz[j] = p.centroid.z();
+        far2[j] = kFarRadii * kFarRadii * p.radius * p.radius;
+        weight[j] = -p.area / (4.0 * std::numbers::pi);
+        for (int c = 0; c < 6; ++c) sigma[6 * j + c] = strength(static_cast<Eigen::Index>(j), c);
+    }
     PatchFluxes out{std::vector<Eigen::Matrix<double, 3, 6>>(n),
                     std::vector<Eigen::Matrix<double, 3, 6>>(n)};
     auto targets = [&](size_t i0, size_t i1) {
@@ -93,26 +110,27 @@ PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> 
                                       &c = mesh.vertices[t[2]];
                 const Eigen::Vector3d x = (a + b + c) / 3.0,
                                       area_normal = 0.5 * (b - a).cross(c - a);
-                Vector6d phi = Vector6d::Zero();
+                double phi[6] = {};
                 for (size_t j = 0; j < n; ++j) {
-                    const Patch &pj = patches[j];
-                    const double far = kFarRadii * pj.radius;
-                    const double d2 = (x - pj.centroid).squaredNorm();
+                    const double dx = x.x() - cx[j], dy = x.y() - cy[j], dz = x.z() - cz[j];
+                    const double d2 = dx * dx + dy * dy + dz * dz;
                     double s = 0;
-                    if (d2 > far * far) {
-                        s = -pj.area / (4.0 * std::numbers::pi * std::sqrt(d2));
+                    if (d2 > far2[j]) {
+                        s = weight[j] / std::sqrt(d2);
                     } else {
-                        for (int g : pj.faces) {
+                        for (int g : patches[j].faces) {
                             const auto &u = mesh.faces[static_cast<size_t>(g)];
                             s += source_triangle(mesh.vertices[u[0]], mesh.vertices[u[1]],
                                                  mesh.vertices[u[2]], x, g == f)
                                      .potential;
                         }
                     }
-                    phi += s * sigma[j];
+                    const double *sj = sigma.data() + 6 * j;
+                    for (int m = 0; m < 6; ++m) phi[m] += s * sj[m];
                 }
-                out.force[i] += area_normal * phi.transpose();
-                out.moment[i] += x.cross(area_normal) * phi.transpose();
+                const Eigen::Map<const Vector6d> p(phi);
+                out.force[i] += area_normal * p.transpose();
+                out.moment[i] += x.cross(area_normal) * p.transpose();
             }
         }
     };
@@ -122,27 +140,39 @@ PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> 
     return out;
 }
 
-// a v for a dense column-major a and a few columns v, reading a once: rows in
-// blocks small enough for their part of the product to stay in the first-level
-// cache while a's columns stream past, the blocks split between two threads.
-// (A general matrix product first copies a into its own blocked layout,
-// which for one pass over a costs about as much as the pass.) Each entry sums
-// over a's columns in order, so the bits do not depend on the thread count.
+// a v for a dense column-major a and the six columns of v, reading a once:
+// four rows at a time against all six columns, 24 sums held in registers while
+// a's columns stream past (a general matrix product would first copy a into
+// its own blocked layout, which for one pass over a costs about as much as the
+// pass). Rows split between two threads; each entry sums over a's columns in
+// order, so the bits do not depend on the thread count.
 Eigen::MatrixXd stream_product(const Eigen::MatrixXd &a, const Eigen::MatrixXd &v) {
-    const Eigen::Index n = a.rows(), m = v.cols();
-    Eigen::MatrixXd w = Eigen::MatrixXd::Zero(n, m);
-    constexpr Eigen::Index kBlock = 512;
-    auto rows = [&](Eigen::Index b0, Eigen::Index b1) {
-        for (Eigen::Index i0 = b0 * kBlock; i0 < std::min(n, b1 * kBlock); i0 += kBlock) {
-            const Eigen::Index len = std::min(kBlock, n - i0);
-            for (Eigen::Index j = 0; j < a.cols(); ++j) {
-                const auto column = a.col(j).segment(i0, len);
-                for (Eigen::Index c = 0; c < m; ++c) w.col(c).segment(i0, len) += v(j, c) * column;
+    if (v.cols() != 6) return a * v;
+    const Eigen::Index n = a.rows(), columns = a.cols();
+    const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> vr = v;
+    Eigen::MatrixXd w(n, 6);
+    auto rows = [&](Eigen::Index i0, Eigen::Index i1) {
+        const double *pa = a.data(), *pv = vr.data();
+        Eigen::Index i = i0;
+        for (; i + 4 <= i1; i += 4) {
+            double s[4][6] = {};
+            for (Eigen::Index j = 0; j < columns; ++j) {
+                const double *col = pa + j * n + i, *vj = pv + 6 * j;
+                for (int r = 0; r < 4; ++r)
+                    for (int c = 0; c < 6; ++c) s[r][c] += col[r] * vj[c];
             }
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 6; ++c) w(i + r, c) = s[r][c];
+        }
+        for (; i < i1; ++i) {
+            double s[6] = {};
+            for (Eigen::Index j = 0; j < columns; ++j)
+                for (int c = 0; c < 6; ++c) s[c] += pa[j * n + i] * pv[6 * j + c];
+            for (int c = 0; c < 6; ++c) w(i, c) = s[c];
         }
     };
-    const Eigen::Index blocks = (n + kBlock - 1) / kBlock, half = blocks / 2;
-    std::thread other(rows, half, blocks);
+    const Eigen::Index half = (n / 2) / 4 * 4;
+    std::thread other(rows, half, n);
     rows(0, half);
     other.join();
     return w;
