@@ -40,11 +40,13 @@ flow_cache build-asan/flow-cache
 # Left out here, run in the plain build: the ABI gate (it reads the plain
 # build's DWARF), and the repeats of the wave diagnosis that walk the same
 # code with other numbers (six of the seven hidden effects, the same-answer
-# rerun): under ASan each takes a minute and finds nothing the first does not.
+# rerun, the seed's story, whose rounds of causes from a Froude-Krylov-only
+# baseline TwoEffectsGiveTwoCausesEachPaying walks too): under ASan each
+# takes one to two minutes and finds nothing the others do not.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E 'abi_gate|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.SameDataSameAnswer'
+  -E 'abi_gate|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)'
 
 stage "fuzz targets (${fuzz_seconds} s each, on the asan build)"
 bash tests/fuzz/run_fuzzers.sh "$fuzz_seconds" build-asan
