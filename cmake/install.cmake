@@ -11,8 +11,10 @@ set_target_properties(undertow_plugin_sdk PROPERTIES EXPORT_NAME plugin_sdk)
 install(TARGETS undertow undertow_headers undertow_plugin_sdk EXPORT undertowTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS undertow_netcdf_lock LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS undertow_uniform undertow_vortex undertow_currents undertow_waves
         LIBRARY DESTINATION ${UNDERTOW_INSTALL_PLUGIN_DIR})
+install(TARGETS undertow-netcdf-probe RUNTIME DESTINATION ${UNDERTOW_INSTALL_PLUGIN_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/undertow DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/sdk/include/undertow/sdk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/undertow)
 install(EXPORT undertowTargets NAMESPACE undertow:: DESTINATION ${UNDERTOW_INSTALL_CMAKE_DIR})

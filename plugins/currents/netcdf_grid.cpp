@@ -11,6 +11,8 @@
 #include "undertow/currents/time_utc.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/netcdf_header_check.hpp"
+#include "undertow/sdk/netcdf_lock.hpp"
+#include "undertow/sdk/netcdf_probe.hpp"
 #include "undertow/sdk/regular_file.hpp"
 
 namespace undertow::currents {
@@ -19,12 +21,6 @@ namespace {
 
 constexpr size_t kMaxAxisLength = 10000000;  // entries of one coordinate axis
 constexpr size_t kMaxSliceValues = 64000000; // values of one component in one time slice
-
-// The NetCDF C library is not thread-safe, across files too.
-std::mutex &nc_mutex() {
-    static std::mutex m;
-    return m;
-}
 
 std::string lower(std::string s) {
     for (char &c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -261,7 +257,8 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         if (!check_classic_netcdf_header(path_, why))
             throw Error(ENV_ERROR, "NetCDF file '" + path_ + "': " + why);
     }
-    std::lock_guard<std::mutex> lock(nc_mutex());
+    probe_netcdf_file(path_);
+    std::lock_guard lock(netcdf_mutex());
     auto fail = [&](const std::string &what) -> Error {
         return Error(ENV_ERROR, "NetCDF file '" + path_ + "': " + what);
     };
@@ -388,7 +385,7 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
 }
 
 NetcdfGridReader::~NetcdfGridReader() {
-    std::lock_guard<std::mutex> lock(nc_mutex());
+    std::lock_guard lock(netcdf_mutex());
     if (ncid_ >= 0) nc_close(ncid_);
 }
 
@@ -402,7 +399,7 @@ void NetcdfGridReader::read_var(const Var &v, size_t it, std::vector<float> &out
     std::vector<float> raw(nz_ * ny_ * nx_);
     int st;
     {
-        std::lock_guard<std::mutex> lock(nc_mutex());
+        std::lock_guard lock(netcdf_mutex());
         st = nc_get_vara_float(ncid_, v.id, start, count, raw.data());
     }
     if (st != NC_NOERR)

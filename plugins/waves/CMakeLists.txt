@@ -15,13 +15,13 @@ add_library(undertow_waves_model STATIC
   strip/section_added_mass.cpp strip/section_free_surface.cpp strip/exponential_integral.cpp
   strip/strip_model.cpp strip/far_field_damping.cpp strip/fin_placement.cpp strip/vehicle_body.cpp strip/validity.cpp
   database/hydro_database.cpp database/capytaine_reader.cpp database/wamit_reader.cpp
-  database/crash_contained.cpp database/monotone_cubic.cpp database/cubic_spline.cpp
+  database/monotone_cubic.cpp database/cubic_spline.cpp
   database/database_model.cpp
   sea/linear_wave.cpp sea/sea_state.cpp sea/calibration.cpp sea/wave_load_table.cpp sea/radiation_kernel.cpp
   waves_config.cpp)
 undertow_model_interface(waves)
 target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk Threads::Threads
-                      PRIVATE assimp::assimp embree undertow_mesh_bodies undertow_netcdf_file
+                      PRIVATE assimp::assimp embree undertow_mesh_bodies undertow_netcdf_file undertow_netcdf_probe
                               PkgConfig::NETCDF)
 
 undertow_add_plugin(waves plugin.cpp)

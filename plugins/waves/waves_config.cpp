@@ -32,7 +32,7 @@ std::string relative_to(const std::string &path, const std::string &dir) {
 
 TriangleMesh hull_mesh(const WavesSetup &s) {
     if (s.mesh.rfind("builtin:", 0) == 0) return builtin_mesh(s.mesh.substr(8));
-    return load_mesh(s.mesh, s.frame);
+    return load_mesh(s.mesh, s.frame, limits::kMeshTrianglesMax);
 }
 } // namespace
 
@@ -178,13 +178,39 @@ WavesSetup read_waves_config(const Config &c) {
 }
 
 VehicleBody build_vehicle(const WavesSetup &s) {
+    // Here as well as in the configuration: mesh2forces adds --appendage parts.
+    if (s.appendages.size() > kAppendagesMax)
+        throw Error(ENV_ERROR, std::to_string(s.appendages.size()) +
+                                   " appendage parts, more than the " +
+                                   std::to_string(kAppendagesMax) + " allowed");
+    // Every file's own count first, so that a model over the limit is
+    // refused before any of its files is parsed.
+    unsigned long long declared = 0;
+    for (const std::string &file : [&] {
+             std::vector<std::string> f{s.mesh};
+             for (const AppendageSpec &a : s.appendages) f.push_back(a.mesh);
+             return f;
+         }())
+        if (file.rfind("builtin:", 0) != 0) declared += declared_triangles(file);
+    if (declared > static_cast<unsigned long long>(limits::kMeshTrianglesMax))
+        throw Error(ENV_ERROR, "mesh '" + s.mesh + "' and its " +
+                                   std::to_string(s.appendages.size()) +
+                                   " appendage part(s) declare " + std::to_string(declared) +
+                                   " triangles together, more than the limit of " +
+                                   std::to_string(limits::kMeshTrianglesMax) + " for one model");
     TriangleMesh body = hull_mesh(s);
     std::string name = s.mesh;
+    // One triangle budget for the hull and all its parts.
     for (const AppendageSpec &a : s.appendages) {
-        append_posed(body,
-                     a.mesh.rfind("builtin:", 0) == 0 ? builtin_mesh(a.mesh.substr(8))
-                                                      : load_mesh(a.mesh, a.frame),
-                     a.pose);
+        const long long left =
+            limits::kMeshTrianglesMax - static_cast<long long>(body.faces.size());
+        TriangleMesh part = a.mesh.rfind("builtin:", 0) == 0 ? builtin_mesh(a.mesh.substr(8))
+                                                             : load_mesh(a.mesh, a.frame, left);
+        if (static_cast<long long>(part.faces.size()) > left)
+            throw Error(ENV_ERROR, "appendage '" + a.mesh + "': the hull and its parts hold over " +
+                                       std::to_string(limits::kMeshTrianglesMax) +
+                                       " triangles, the limit for one model");
+        append_posed(body, part, a.pose);
     }
     if (!s.appendages.empty())
         name += " with " + std::to_string(s.appendages.size()) + " part file(s)";

@@ -4,10 +4,11 @@
 
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/netcdf_header_check.hpp"
+#include "undertow/sdk/netcdf_lock.hpp"
 
 namespace undertow {
 
-NetcdfFile::NetcdfFile(std::string path) : path_(std::move(path)) {
+NetcdfFile::NetcdfFile(std::string path) : lock_(netcdf_mutex()), path_(std::move(path)) {
     std::string why;
     if (!check_classic_netcdf_header(path_, why)) fail("", why);
     const int st = nc_open(path_.c_str(), NC_NOWRITE, &id_);

@@ -46,3 +46,15 @@ target_link_libraries(abi_struct_layout PRIVATE undertow_headers)
 if(UNDERTOW_SANITIZE)
   set_target_properties(abi_struct_layout PROPERTIES LINKER_LANGUAGE CXX)
 endif()
+
+# A threaded C host: threads that open, use and close every plugin at once,
+# and end (tests/abi/threaded_host.c). Named for the TSan stage's filter.
+add_executable(abi_threaded_host threaded_host.c)
+target_link_libraries(abi_threaded_host PRIVATE undertow_headers Threads::Threads ${CMAKE_DL_LIBS})
+add_dependencies(abi_threaded_host undertow_uniform undertow_vortex undertow_currents undertow_waves
+                 undertow-netcdf-probe)
+if(UNDERTOW_SANITIZE)
+  set_target_properties(abi_threaded_host PROPERTIES LINKER_LANGUAGE CXX)
+endif()
+add_test(NAME Concurrency.threaded_c_host_every_plugin
+         COMMAND abi_threaded_host ${UNDERTOW_PLUGIN_DIR} ${PROJECT_SOURCE_DIR}/../shared)

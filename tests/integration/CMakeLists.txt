@@ -33,7 +33,7 @@ add_dependencies(diagnose_test undertow_vortex undertow_currents)
 undertow_add_gtest(diagnose_waves_test diagnose_waves_test.cpp)
 target_link_libraries(diagnose_waves_test PRIVATE undertow_diagnose undertow)
 add_dependencies(diagnose_waves_test undertow_waves)
-add_dependencies(undertow_concurrency_tests concurrency_test diagnose_waves_test)
+add_dependencies(undertow_concurrency_tests concurrency_test diagnose_waves_test abi_threaded_host)
 
 undertow_add_gtest(hardening_test hardening_test.cpp)
 target_link_libraries(hardening_test PRIVATE undertow ${CMAKE_DL_LIBS})

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The 3-D solution's disk cache (UNDERTOW_FLOW_CACHE): a second process reads
 # what the first solved and gives the same bits; a damaged file is ignored,
-# solved again and replaced.
+# solved again and replaced; nothing planted in the folder is followed,
+# blocked on or trusted.
 set -euo pipefail
 m2f=$1
 dir=$(mktemp -d)
@@ -25,4 +26,43 @@ cmp "$dir/first.json" "$dir/damaged.json"
 printf 'not a cache' >"${files[0]}"
 run >"$dir/garbage.json"
 cmp "$dir/first.json" "$dir/garbage.json"
+cp "${files[0]}" "$dir/good.bin"
+
+# The folder is made private.
+[ "$(stat -c %a "$UNDERTOW_FLOW_CACHE")" = 700 ] || { echo "cache folder not made 0700" >&2; exit 1; }
+
+# The right header with wrong numbers: one double in the middle changed.
+printf '\x7f' | dd of="${files[0]}" bs=1 seek=$((size - 1000)) conv=notrunc status=none
+run >"$dir/tampered.json"
+cmp "$dir/first.json" "$dir/tampered.json"
+cmp "$dir/good.bin" "${files[0]}" || { echo "tampered cache file accepted or not replaced" >&2; exit 1; }
+
+# A FIFO at the file's name is not waited on.
+rm "${files[0]}" && mkfifo "${files[0]}"
+timeout 120 bash -c "$(declare -f run); m2f='$m2f' run" >"$dir/fifo.json" ||
+  { echo "a FIFO at the cache file's name blocked the model" >&2; exit 1; }
+cmp "$dir/first.json" "$dir/fifo.json"
+
+# A link planted at every temporary name a process id would give is not
+# followed: the file it points to stays as it was, and no link is left.
+rm -f "${files[0]}"
+printf 'victim' >"$dir/victim"
+name=$(basename "${files[0]}")
+next=$(($(sh -c 'echo $$') + 1))
+for ((p = next; p < next + 3000; ++p)); do ln -s "$dir/victim" "$UNDERTOW_FLOW_CACHE/$name.tmp$p"; done
+run >"$dir/links.json"
+cmp "$dir/first.json" "$dir/links.json"
+[ "$(cat "$dir/victim")" = victim ] || { echo "the cache wrote through a planted link" >&2; exit 1; }
+cmp "$dir/good.bin" "${files[0]}"
+left=$(find "$UNDERTOW_FLOW_CACHE" -name "$name.tmp*" | wc -l)
+[ "$left" -eq 0 ] || { echo "$left abandoned temporaries left" >&2; exit 1; }
+
+# A folder that is another user's is not used, and the model says so.
+if [ "$(id -u)" = 0 ] && id nobody >/dev/null 2>&1; then
+  other=$dir/others && mkdir "$other" && chown nobody "$other"
+  UNDERTOW_FLOW_CACHE=$other "$m2f" builtin:sphere --json >"$dir/other.json" 2>"$dir/other.err"
+  grep -q "3-D flow cache: the folder $other is not this user's" "$dir/other.json" "$dir/other.err" ||
+    { echo "another user's cache folder used silently" >&2; exit 1; }
+  [ -z "$(ls -A "$other")" ] || { echo "wrote into another user's folder" >&2; exit 1; }
+fi
 echo "flow cache: ok"

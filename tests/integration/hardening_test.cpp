@@ -207,6 +207,9 @@ TEST(Hardening, EveryFileDoorRefusesFifosDevicesAndFolders) {
          "CSV file"},
         {"currents", R"({"sources": [{"type": "station", "file": "PATH"}]})", "station file"},
         {"waves", R"({"mesh": "PATH", "strips": 10})", "mesh"},
+        // Issue 25, item 9: a FIFO waited 20 s and was called damaged.
+        {"waves", R"({"model": "database", "database": {"format": "capytaine", "path": "PATH"}})",
+         "BEM database"},
     };
     for (const auto &door : doors)
         for (const std::string &path : {fifo, std::string("/dev/zero"), dir.string()}) {
@@ -256,4 +259,51 @@ TEST(Hardening, OneBudgetHoldsForAllSourcesOfAModel) {
     }
     // Refused before a vortex was drawn: 3e6 vortices would take about 200 MB.
     EXPECT_LT(peak_rss_kib() - before, 100 * 1024);
+}
+
+// Issue 25, item 0: a 40-line OBJ with malformed vertex lines aborted the
+// host inside Embree (a ray with a non-finite origin, from a piece of the
+// union boundary with no length). Made, or refused with a message.
+TEST(Hardening, AMalformedMeshNeverAbortsTheHost) {
+    const std::string mesh =
+        std::string(UNDERTOW_SOURCE_DIR) + "/../shared/repro/slice_embree_abort.obj";
+    const std::string config =
+        R"({"mesh": ")" + mesh + R"(", "strips": 27, "corrections": "none"})";
+    undertow_env *e = nullptr;
+    const env_status st = undertow_env_open("waves", config.c_str(), nullptr, &e);
+    EXPECT_TRUE(st == ENV_OK || st == ENV_WARNING || st == ENV_ERROR);
+    if (st == ENV_ERROR) {
+        EXPECT_NE(std::string(undertow_last_error(nullptr)).find(mesh), std::string::npos);
+    }
+    undertow_env_destroy(e);
+}
+
+// Issue 25, item 7: the triangle limit held per file, so three parts of 10^6
+// triangles each ran for minutes. One budget for the hull and all its parts,
+// from each file's own count before any is parsed.
+TEST(Hardening, OneTriangleBudgetHoldsForTheHullAndAllItsParts) {
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("undertow_parts_" + std::to_string(getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string part = (dir / "claims_a_million.stl").string();
+    {
+        std::ofstream out(part, std::ios::binary);
+        const char header[80] = {};
+        out.write(header, 80);
+        const uint32_t n = 1'000'000;
+        out.write(reinterpret_cast<const char *>(&n), 4);
+    }
+    std::string config = R"({"mesh": "builtin:remus100_hull", "strips": 10, "appendages": [)";
+    for (int i = 0; i < 3; ++i)
+        config +=
+            std::string(i ? ", " : "") + R"({"mesh": ")" + part + R"(", "position_m": [0, 0, 0]})";
+    config += "]}";
+    undertow_env *e = nullptr;
+    EXPECT_EQ(undertow_env_open("waves", config.c_str(), nullptr, &e), ENV_ERROR);
+    const std::string m = undertow_last_error(nullptr);
+    EXPECT_NE(m.find("declare 3000000 triangles together, more than the limit of 2000000"),
+              std::string::npos)
+        << m;
+    undertow_env_destroy(e);
+    std::filesystem::remove_all(dir);
 }

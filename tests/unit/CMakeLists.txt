@@ -51,3 +51,7 @@ target_compile_definitions(bem_reference_test PRIVATE UNDERTOW_SHARED_BEM="${PRO
 undertow_add_gtest(hydro_database_test hydro_database_test.cpp)
 target_link_libraries(hydro_database_test PRIVATE undertow_waves_internals nlohmann_json::nlohmann_json)
 target_compile_definitions(hydro_database_test PRIVATE UNDERTOW_SHARED_BEM="${PROJECT_SOURCE_DIR}/../shared/bem")
+
+undertow_add_gtest(netcdf_probe_test netcdf_probe_test.cpp)
+target_link_libraries(netcdf_probe_test PRIVATE undertow_netcdf_probe undertow_netcdf_lock PkgConfig::NETCDF)
+target_compile_definitions(netcdf_probe_test PRIVATE UNDERTOW_SHARED_BEM="${PROJECT_SOURCE_DIR}/../shared/bem")

@@ -14,10 +14,11 @@
 #include <nlohmann/json.hpp>
 
 #include <csignal>
+#include <functional>
 #include <netcdf.h>
+#include <numbers>
 #include <unistd.h>
 
-#include "database/crash_contained.hpp"
 #include "mesh/builtin_meshes.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/waves/database_model.hpp"
@@ -336,23 +337,41 @@ TEST(HydroDatabase, BadFilesGiveErrorsNamingTheFileAndWhat) {
     fs::remove_all(dir);
 }
 
-TEST(HydroDatabase, ALibraryCrashIsAnErrorNotTheHostsDeath) {
-    // What HDF5 does on some damaged files (fuzz_database found a bad free
-    // in its link iteration): the child dies, the caller gets an error.
-    std::string e = error_of(
-        [] { undertow::waves::run_crash_contained([] { std::raise(SIGSEGV); }, "damaged.nc"); });
-    EXPECT_NE(e.find("damaged.nc: the NetCDF/HDF5 library crashed"), std::string::npos) << e;
-    e = error_of([] { undertow::waves::run_crash_contained([] { _exit(77); }, "other.nc"); });
-    EXPECT_NE(e.find("failed reading it (exit 77)"), std::string::npos) << e;
-    // An ordinary refusal is the parent's own, with its own words.
-    e = error_of([] {
-        undertow::waves::run_crash_contained(
-            [] { throw undertow::Error(ENV_ERROR, "variable omega: missing"); }, "x.nc");
-    });
-    EXPECT_EQ(e, "variable omega: missing");
-    int runs = 0;
-    undertow::waves::run_crash_contained([&] { ++runs; }, "fine.nc");
-    EXPECT_EQ(runs, 1); // the child's run does not count here
+// Issue 25, item 8: a database with an impossible geometry or unit gave
+// loads up to 1e195 with status OK. The strips model's ranges, and the span
+// of the headings (radians written where degrees belong all lie within 3.2).
+TEST(HydroDatabase, AnImpossibleGeometryOrUnitIsRefusedWithTheNumbers) {
+    const HydroDatabase good = read_capytaine(kNc);
+    EXPECT_NO_THROW(check_database(good));
+    const struct {
+        std::function<void(HydroDatabase &)> spoil;
+        const char *words;
+    } cases[] = {
+        {[](HydroDatabase &d) { d.water.depth = 1e-9; }, "water depth 0.000000 m is outside"},
+        {[](HydroDatabase &d) { d.submergence = 1e9; }, "1e-3 to 1e5 m down"},
+        {[](HydroDatabase &d) { d.water.depth = 1.5; }, "at or below the sea floor (1.500000 m)"},
+        {[](HydroDatabase &d) { d.water.density = 1e-3; }, "water density"},
+        {[](HydroDatabase &d) {
+             for (size_t i = 0; i < d.heading.size(); ++i)
+                 d.heading[i] = static_cast<double>(i) * 0.7854 * std::numbers::pi / 180;
+         },
+         "were radians written where the file's unit is degrees?"},
+        {[](HydroDatabase &d) {
+             for (double &w : d.omega) w *= 1e4;
+         },
+         "a table in periods, or in Hz?"},
+    };
+    for (const auto &c : cases) {
+        HydroDatabase d = good;
+        c.spoil(d);
+        try {
+            check_database(d);
+            ADD_FAILURE() << "accepted: " << c.words;
+        } catch (const undertow::Error &e) {
+            EXPECT_NE(std::string(e.what()).find(c.words), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(good.source), std::string::npos) << e.what();
+        }
+    }
 }
 
 TEST(HydroDatabase, ShortWavesDeepDownGiveZeroNotNaN) {
@@ -371,8 +390,6 @@ TEST(HydroDatabase, ShortWavesDeepDownGiveZeroNotNaN) {
     }
 }
 
-// Last: it builds a mesh with Embree, whose worker thread a later fork
-// would inherit (crash_contained.hpp).
 TEST(HydroDatabase, TheModelReproducesTheNodesAndInterpolatesLikeTheMesh) {
     const DatabaseModel m(read_capytaine(kNc));
     const HydroDatabase &db = m.database();

@@ -8,6 +8,7 @@
 
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/limits.hpp"
+#include "undertow/waves/embree_solid.hpp"
 #include "undertow/waves/mesh_check.hpp"
 #include "undertow/waves/mesh_loader.hpp"
 
@@ -292,4 +293,62 @@ TEST(MeshLoad, PolygonsAreCountedBeforeTheyAreFanned) {
     EXPECT_NE(e.find("more than the limit of 2000000"), std::string::npos) << e;
     EXPECT_NE(e.find("huge.obj"), std::string::npos) << e;
     fs::remove_all(dir);
+}
+
+TEST(MeshCheck, AQueryAtAPointNotFiniteIsAnErrorNotAnAbort) {
+    // Debian's Embree asserts ray.valid(): a NaN or single-precision
+    // overflowing origin aborted the host (fuzz_slice, a malformed OBJ).
+    const TriangleMesh box = load_mesh(ours("sphere.stl"));
+    const EmbreeSolid solid(box);
+    EXPECT_TRUE(solid.inside(Eigen::Vector3d(0, 0, 0)));
+    for (const Eigen::Vector3d &p :
+         {Eigen::Vector3d(std::nan(""), 0, 0), Eigen::Vector3d(0, INFINITY, 0),
+          Eigen::Vector3d(0, 0, 1e39)}) {
+        try {
+            (void)solid.inside(p);
+            ADD_FAILURE() << "no error at " << p.transpose();
+        } catch (const undertow::Error &e) {
+            EXPECT_NE(std::string(e.what()).find("not finite in single precision"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+}
+
+TEST(MeshCheck, ANonFiniteVertexIsRefusedWithItsLine) {
+    const fs::path p = fs::temp_directory_path() / "undertow_nonfinite_vertex.obj";
+    std::ofstream(p) << "v 0 0 0\nv 1 0 0\nv 0 1e999 0\nf 1 2 3\n";
+    const std::string e = load_error(p.string());
+    EXPECT_NE(e.find("a vertex is not finite, line 3: \"v 0 1e999 0\""), std::string::npos) << e;
+    fs::remove(p);
+}
+
+TEST(MeshCheck, AFileIsRefusedByItsDeclaredCountBeforeItIsParsed) {
+    // A binary STL whose header claims three million triangles and holds
+    // one: refused on its header, against the model's budget.
+    const fs::path p = fs::temp_directory_path() / "undertow_declared_3e6.stl";
+    {
+        std::ofstream out(p, std::ios::binary);
+        char header[80] = {};
+        out.write(header, 80);
+        const uint32_t n = 3'000'000;
+        out.write(reinterpret_cast<const char *>(&n), 4);
+        const float tri[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+        out.write(reinterpret_cast<const char *>(tri), sizeof tri);
+        out.write("\0\0", 2);
+    }
+    EXPECT_EQ(declared_triangles(p.string()), 3'000'000u);
+    std::string e = load_error(p.string());
+    EXPECT_NE(e.find("the file declares 3000000 triangles, more than the limit"), std::string::npos)
+        << e;
+    // What is left of a model's budget, for a part after its hull.
+    try {
+        load_mesh(ours("sphere.stl"), MeshFrame{}, 5);
+        ADD_FAILURE() << "the sphere within a budget of 5";
+    } catch (const undertow::Error &err) {
+        EXPECT_NE(std::string(err.what()).find("more than the 5 left of the limit"),
+                  std::string::npos)
+            << err.what();
+    }
+    fs::remove(p);
 }

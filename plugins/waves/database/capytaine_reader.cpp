@@ -10,9 +10,10 @@
 #include <map>
 #include <numbers>
 
-#include "database/crash_contained.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/netcdf_file.hpp"
+#include "undertow/sdk/netcdf_probe.hpp"
+#include "undertow/sdk/regular_file.hpp"
 #include "undertow/waves/hydro_database.hpp"
 #include "undertow/waves/linear_wave.hpp"
 
@@ -312,9 +313,9 @@ HydroDatabase read_dataset(const std::string &path) {
 } // namespace
 
 HydroDatabase read_capytaine(const std::string &path) {
-    HydroDatabase db;
-    run_crash_contained([&] { db = read_dataset(path); }, path);
-    return db;
+    require_regular_file(path, "BEM database");
+    probe_netcdf_file(path);
+    return read_dataset(path);
 }
 
 } // namespace undertow::waves

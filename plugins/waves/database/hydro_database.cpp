@@ -45,8 +45,35 @@ void check_database(const HydroDatabase &db) {
     if (db.excitation.size() != nw * nb ||
         (db.split && (db.froude_krylov.size() != nw * nb || db.diffraction.size() != nw * nb)))
         fail(db, "exciting force not given at every frequency and direction");
-    if (!(db.submergence > 0) || !std::isfinite(db.submergence))
-        fail(db, "the body origin must be below the surface");
+    // The strips model's ranges (waves_config.cpp): a depth of a nanometre or
+    // a body 10^9 m down gave loads of 10^195 with status OK.
+    auto outside = [](double v, double lo, double hi) { return !(v >= lo && v <= hi); };
+    if (outside(db.water.density, 1.0, 1e5))
+        fail(db,
+             "water density " + std::to_string(db.water.density) + " kg/m3 is outside 1 to 1e5");
+    if (outside(db.water.gravity, 0.1, 100.0))
+        fail(db, "gravity " + std::to_string(db.water.gravity) + " m/s2 is outside 0.1 to 100");
+    if (!std::isinf(db.water.depth) && outside(db.water.depth, 0.01, 1e5))
+        fail(db, "water depth " + std::to_string(db.water.depth) +
+                     " m is outside 0.01 to 1e5 (or infinite: deep water)");
+    if (outside(db.submergence, 1e-3, 1e5))
+        fail(db, "the body origin must be below the surface, 1e-3 to 1e5 m down (it is " +
+                     std::to_string(db.submergence) + " m)");
+    if (db.submergence >= db.water.depth)
+        fail(db, "the body origin (" + std::to_string(db.submergence) +
+                     " m down) is at or below the sea floor (" + std::to_string(db.water.depth) +
+                     " m)");
+    for (double w : db.omega)
+        if (outside(w, 1e-3, 1000.0))
+            fail(db, "frequency " + std::to_string(w) +
+                         " rad/s is outside 0.001 to 1000 rad/s (a table in periods, or in Hz?)");
+    // Headings in radians written where degrees belong: several directions
+    // that all lie within 2 pi degrees.
+    if (nb > 1 && db.heading.back() - db.heading.front() < 6.3 * std::numbers::pi / 180)
+        fail(db,
+             "the " + std::to_string(nb) + " wave directions span only " +
+                 std::to_string((db.heading.back() - db.heading.front()) * 180 / std::numbers::pi) +
+                 " deg: were radians written where the file's unit is degrees?");
     for (size_t i = 0; i < nw; ++i)
         if (!db.added_mass[i].allFinite() || !db.damping[i].allFinite())
             fail(db,

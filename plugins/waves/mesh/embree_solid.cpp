@@ -113,18 +113,27 @@ bool EmbreeSolid::odd_crossings(const void *scene, const Eigen::Vector3d &p,
     // Single precision BVH: step past each hit by a small fraction of the
     // mesh size so that a hit is not found twice.
     const float step = static_cast<float>(1e-7 * impl_->scale + 1e-9);
+    const float org[3] = {static_cast<float>(p.x()), static_cast<float>(p.y()),
+                          static_cast<float>(p.z())};
+    const float to[3] = {static_cast<float>(dir.x()), static_cast<float>(dir.y()),
+                         static_cast<float>(dir.z())};
+    // Debian's Embree keeps its assertions: a ray whose origin or direction
+    // is not finite in single precision aborts the host inside rtcIntersect1
+    // (a malformed OBJ through the union boundary, found by fuzz_slice).
+    for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(org[k]) || !std::isfinite(to[k]))
+            throw Error(ENV_ERROR, "mesh: an inside-or-outside query at a point that is not "
+                                   "finite in single precision (" +
+                                       std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
+                                       std::to_string(p.z()) + ")");
     float tnear = 0.0f;
     bool odd = false;
     for (int guard = 0; guard < 100000; ++guard) {
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
         RTCRayHit rh{};
-        rh.ray.org_x = static_cast<float>(p.x());
-        rh.ray.org_y = static_cast<float>(p.y());
-        rh.ray.org_z = static_cast<float>(p.z());
-        rh.ray.dir_x = static_cast<float>(dir.x());
-        rh.ray.dir_y = static_cast<float>(dir.y());
-        rh.ray.dir_z = static_cast<float>(dir.z());
+        rh.ray.org_x = org[0], rh.ray.org_y = org[1], rh.ray.org_z = org[2];
+        rh.ray.dir_x = to[0], rh.ray.dir_y = to[1], rh.ray.dir_z = to[2];
         rh.ray.tnear = tnear;
         rh.ray.tfar = std::numeric_limits<float>::infinity();
         rh.ray.mask = 0xFFFFFFFFu;
@@ -133,6 +142,7 @@ bool EmbreeSolid::odd_crossings(const void *scene, const Eigen::Vector3d &p,
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) break;
         odd = !odd;
         tnear = rh.ray.tfar + step;
+        if (!std::isfinite(tnear)) break; // a ray's tnear must be finite too
     }
     return odd;
 }

@@ -8,8 +8,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/limits.hpp"
@@ -77,6 +80,24 @@ bool assimp_may_read_as_ply(const std::string &path) {
     return false;
 }
 
+// For a text mesh, ", line N: TEXT", the first line holding a number that is
+// not finite in double precision (nan, inf, 1e999), or "" when none is.
+std::string non_finite_line(const std::string &path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    for (size_t n = 1; std::getline(in, line); ++n) {
+        std::istringstream words(line);
+        std::string word;
+        while (words >> word) {
+            char *end = nullptr;
+            const double v = std::strtod(word.c_str(), &end);
+            if (end != word.c_str() && *end == '\0' && !std::isfinite(v))
+                return ", line " + std::to_string(n) + ": \"" + line.substr(0, 80) + "\"";
+        }
+    }
+    return "";
+}
+
 // Triangles the fan of every face would make, counted before any is made:
 // a 40 MB one-polygon OBJ took 2.1 GB.
 unsigned long long fan_triangles(const aiScene *scene) {
@@ -132,11 +153,62 @@ void collect(const aiScene *scene, const aiNode *node, const aiMatrix4x4 &parent
 
 } // namespace
 
-TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
+unsigned long long declared_triangles(const std::string &path) {
+    require_regular_file(path, "mesh", kMaxFileBytes);
+    std::ifstream in(path, std::ios::binary);
+    char head[84] = {};
+    in.read(head, sizeof head);
+    const auto got = static_cast<size_t>(in.gcount());
+    const std::string start(head, std::min<size_t>(got, 5));
+    std::string ext = path.substr(
+        path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
+    for (char &ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    in.clear();
+    in.seekg(0);
+    unsigned long long n = 0;
+    std::string line;
+    if (ext == ".stl" && start != "solid" && got == 84) {
+        uint32_t count = 0;
+        std::memcpy(&count, head + 80, sizeof count);
+        return count;
+    }
+    if (ext == ".ply") {
+        for (int k = 0; k < 10000 && std::getline(in, line); ++k) {
+            if (line.rfind("end_header", 0) == 0) break;
+            if (line.rfind("element face ", 0) == 0)
+                return std::strtoull(line.c_str() + 13, nullptr, 10);
+        }
+        return 0;
+    }
+    if (ext == ".obj" || ext == ".stl") {
+        const char *word = ext == ".obj" ? "f" : "facet";
+        while (std::getline(in, line)) {
+            const size_t b = line.find_first_not_of(" \t");
+            if (b != std::string::npos && line.compare(b, std::strlen(word), word) == 0 &&
+                b + std::strlen(word) < line.size() &&
+                std::isspace(static_cast<unsigned char>(line[b + std::strlen(word)])))
+                ++n;
+        }
+    }
+    return n;
+}
+
+TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame, long long triangle_budget) {
     auto fail = [&](const std::string &what) {
         return Error(ENV_ERROR, "mesh '" + path + "': " + what);
     };
     require_regular_file(path, "mesh", kMaxFileBytes);
+    const bool shared_budget = triangle_budget >= 0;
+    const auto budget = static_cast<unsigned long long>(shared_budget ? triangle_budget
+                                                                      : limits::kMeshTrianglesMax);
+    const std::string over_budget =
+        shared_budget
+            ? " triangles, more than the " + std::to_string(budget) + " left of the limit of " +
+                  std::to_string(limits::kMeshTrianglesMax) +
+                  " for the hull and all its parts together"
+            : " triangles, more than the limit of " + std::to_string(limits::kMeshTrianglesMax);
+    if (const unsigned long long declared = declared_triangles(path); declared > budget)
+        throw fail("the file declares " + std::to_string(declared) + over_budget);
     if (!(frame.unit_scale > 0) || !std::isfinite(frame.unit_scale))
         throw fail("unit scale must be finite and > 0");
     const Eigen::Vector3d fwd = axis(frame.forward_axis, path, "forward axis"),
@@ -163,9 +235,7 @@ TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
     if (!scene || !scene->mRootNode)
         throw fail(std::string("assimp: ") + importer.GetErrorString());
     const unsigned long long triangles = fan_triangles(scene);
-    if (triangles > static_cast<unsigned long long>(limits::kMeshTrianglesMax))
-        throw fail(std::to_string(triangles) + " triangles, more than the limit of " +
-                   std::to_string(limits::kMeshTrianglesMax));
+    if (triangles > budget) throw fail(std::to_string(triangles) + over_budget);
     std::vector<Eigen::Vector3d> soup;
     try {
         collect(scene, scene->mRootNode, aiMatrix4x4(), soup);
@@ -174,7 +244,7 @@ TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame) {
     }
     if (soup.size() < 3) throw fail("no triangles");
     for (const auto &p : soup)
-        if (!p.allFinite()) throw fail("a vertex is not finite");
+        if (!p.allFinite()) throw fail("a vertex is not finite" + non_finite_line(path));
 
     return weld_soup(soup, R, frame.unit_scale, frame.origin_m);
 }

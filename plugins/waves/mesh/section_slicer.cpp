@@ -269,6 +269,7 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
     // sides or neither.
     auto solid_side = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
         const double len = (b - a).norm();
+        if (!(len > 0)) return 0; // a piece of no length has no sides
         const Eigen::Vector2d t = (b - a) / len, right(t.y(), -t.x());
         const double eps = std::min(0.05 * len, 1e-4 * size);
         const Eigen::Vector2d m = 0.5 * (a + b);

@@ -1,13 +1,19 @@
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
-#include <fstream>
 #include <mutex>
 #include <string>
-#include <unistd.h>
 
 #include "undertow/waves/potential_flow_3d.hpp"
 
@@ -31,7 +37,7 @@ constexpr size_t kKept = 8;
 
 // The disk cache's file: a fixed header, then every number as it is in
 // memory. Bump the version whenever the solve's numbers could change.
-constexpr char kMagic[16] = "undertow-flow3\n";
+constexpr char kMagic[16] = "undertow-flow4\n";
 constexpr size_t kPerPanel = 27; // point, area normal, area moment, 18 of potential flux
 constexpr size_t kMaxStoredPanels = 100000;
 
@@ -60,31 +66,129 @@ struct Header {
     uint64_t key, vertices, faces, panels;
     uint64_t report_faces, report_faces_inside, report_panels, report_iterations, symmetric;
     double residual, asymmetry, added_mass[36];
+    // FNV-1a of the header (with this field zero) and every number after it:
+    // a file with the right header and wrong numbers is not a solution.
+    uint64_t checksum;
 };
 
-std::string cache_path(uint64_t key) {
-    const char *dir = std::getenv("UNDERTOW_FLOW_CACHE");
-    if (!dir || !*dir) return "";
-    char name[40];
-    std::snprintf(name, sizeof name, "/flow-%016llx.bin", static_cast<unsigned long long>(key));
-    return std::string(dir) + name;
+uint64_t content_checksum(Header h, const std::vector<double> &data) {
+    h.checksum = 0;
+    return fnv1a(fnv1a(14695981039346656037ull, &h, sizeof h), data.data(),
+                 data.size() * sizeof(double));
 }
 
-std::shared_ptr<const PotentialFlow3d> read_cached(const std::string &path, const Key &k,
-                                                   uint64_t key) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return nullptr;
+std::string cache_name(uint64_t key) {
+    char name[40];
+    std::snprintf(name, sizeof name, "flow-%016llx.bin", static_cast<unsigned long long>(key));
+    return name;
+}
+
+// A problem with the cache costs only the next solve; it is said once per
+// process, in the first model's messages that meets it.
+std::string said_once(const std::string &what) {
+    static std::atomic<bool> said{false};
+    return said.exchange(true) ? "" : "3-D flow cache: " + what + " (later solves are not kept)";
+}
+
+// The folder, opened and checked: a directory of this user's, private (0700),
+// made so when it is not. Another user's folder, or one another user could
+// write to, would let them plant a file or a link at a name this process
+// then reads or writes. Returns -1 (and sets note) when it cannot be used.
+int open_cache_folder(const char *dir, std::string &note) {
+    if (mkdir(dir, 0700) != 0 && errno != EEXIST) {
+        note =
+            said_once(std::string("cannot make the folder ") + dir + ": " + std::strerror(errno));
+        return -1;
+    }
+    const int fd = open(dir, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) {
+        note =
+            said_once(std::string("cannot open the folder ") + dir + ": " + std::strerror(errno));
+        return -1;
+    }
+    struct stat st {};
+    if (fstat(fd, &st) != 0 || st.st_uid != geteuid()) {
+        note = said_once(std::string("the folder ") + dir + " is not this user's: not used");
+        close(fd);
+        return -1;
+    }
+    if ((st.st_mode & 077) != 0 && fchmod(fd, 0700) != 0) {
+        note = said_once(std::string("the folder ") + dir + " is open to other users and cannot " +
+                         "be made private: " + std::strerror(errno));
+        close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+// Temporary files are "<name>.tmp<pid>.XXXXXX"; one whose process is gone
+// was left by a killed run.
+void remove_abandoned_temporaries(int folder) {
+    static std::once_flag once;
+    std::call_once(once, [&] {
+        const int fd = dup(folder);
+        DIR *d = fd >= 0 ? fdopendir(fd) : nullptr;
+        if (!d) {
+            if (fd >= 0) close(fd);
+            return;
+        }
+        while (const dirent *e = readdir(d)) {
+            const std::string name = e->d_name;
+            const size_t tmp = name.find(".bin.tmp");
+            if (name.rfind("flow-", 0) != 0 || tmp == std::string::npos) continue;
+            const long pid = std::strtol(name.c_str() + tmp + 8, nullptr, 10);
+            if (pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+                unlinkat(dirfd(d), name.c_str(), 0);
+        }
+        closedir(d);
+    });
+}
+
+bool read_all(int fd, void *buffer, size_t bytes) {
+    auto *p = static_cast<char *>(buffer);
+    while (bytes > 0) {
+        const ssize_t n = read(fd, p, bytes);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n, bytes -= static_cast<size_t>(n);
+    }
+    return true;
+}
+
+bool write_all(int fd, const void *buffer, size_t bytes) {
+    const auto *p = static_cast<const char *>(buffer);
+    while (bytes > 0) {
+        const ssize_t n = write(fd, p, bytes);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        p += n, bytes -= static_cast<size_t>(n);
+    }
+    return true;
+}
+
+std::shared_ptr<const PotentialFlow3d> read_cached(int folder, const std::string &name,
+                                                   const Key &k, uint64_t key) {
+    // Not blocking on a FIFO planted at the name, not following a link, and
+    // only a regular file of this user's of exactly the size its header says.
+    const int fd = openat(folder, name.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return nullptr;
+    struct Closer {
+        int fd;
+        ~Closer() { close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != geteuid()) return nullptr;
     Header h{};
-    if (!in.read(reinterpret_cast<char *>(&h), sizeof h)) return nullptr;
+    if (!read_all(fd, &h, sizeof h)) return nullptr;
     if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.key != key ||
         h.vertices != k.vertices.size() || h.faces != k.faces.size() ||
         h.panels > kMaxStoredPanels || h.panels != h.report_panels)
         return nullptr;
     std::vector<double> data(kPerPanel * h.panels);
-    if (!in.read(reinterpret_cast<char *>(data.data()),
-                 static_cast<std::streamsize>(data.size() * sizeof(double))))
+    if (static_cast<uintmax_t>(st.st_size) != sizeof h + data.size() * sizeof(double) ||
+        !read_all(fd, data.data(), data.size() * sizeof(double)))
         return nullptr;
-    if (in.peek() != std::char_traits<char>::eof()) return nullptr;
+    if (content_checksum(h, data) != h.checksum) return nullptr;
     for (double v : data)
         if (!std::isfinite(v)) return nullptr;
     std::vector<FlowPanel> panels(h.panels);
@@ -111,10 +215,11 @@ std::shared_ptr<const PotentialFlow3d> read_cached(const std::string &path, cons
     return std::make_shared<const PotentialFlow3d>(std::move(panels), a, r);
 }
 
-// Written whole under a temporary name and renamed, so that a reader never
-// sees half a file; a failure leaves no file and costs only the next solve.
-void write_cached(const std::string &path, const Key &k, uint64_t key,
-                  const PotentialFlow3d &flow) {
+// Written whole under a temporary name made exclusively (mkstemp: O_EXCL,
+// 0600) and renamed, so that a reader never sees half a file; a failure
+// leaves no file, costs only the next solve, and is said once.
+std::string write_cached(int folder, const std::string &dir, const std::string &name, const Key &k,
+                         uint64_t key, const PotentialFlow3d &flow) {
     Header h{};
     std::memcpy(h.magic, kMagic, sizeof kMagic);
     h.key = key;
@@ -138,26 +243,33 @@ void write_cached(const std::string &path, const Key &k, uint64_t key,
         data.insert(data.end(), p.area_moment.data(), p.area_moment.data() + 3);
         data.insert(data.end(), p.potential_flux.data(), p.potential_flux.data() + 18);
     }
-    const std::string temp = path + ".tmp" + std::to_string(getpid());
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char *>(&h), sizeof h);
-        out.write(reinterpret_cast<const char *>(data.data()),
-                  static_cast<std::streamsize>(data.size() * sizeof(double)));
-        out.close();
-        if (!out) {
-            std::remove(temp.c_str());
-            return;
-        }
+    h.checksum = content_checksum(h, data);
+    std::string temp = dir + "/" + name + ".tmp" + std::to_string(getpid()) + ".XXXXXX";
+    const int fd = mkostemp(temp.data(), O_CLOEXEC);
+    if (fd < 0) return said_once("cannot create a file in " + dir + ": " + std::strerror(errno));
+    const std::string temp_name = temp.substr(dir.size() + 1);
+    const bool written =
+        write_all(fd, &h, sizeof h) && write_all(fd, data.data(), data.size() * sizeof(double));
+    const int write_errno = errno;
+    if (close(fd) != 0 || !written) {
+        unlinkat(folder, temp_name.c_str(), 0);
+        return said_once("cannot write " + temp + ": " +
+                         std::strerror(written ? errno : write_errno));
     }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) std::remove(temp.c_str());
+    if (renameat(folder, temp_name.c_str(), folder, name.c_str()) != 0) {
+        const int e = errno;
+        unlinkat(folder, temp_name.c_str(), 0);
+        return said_once("cannot rename " + temp + " into place: " + std::strerror(e));
+    }
+    return "";
 }
 
 } // namespace
 
 std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh &mesh,
                                                              const std::vector<bool> &skip_face,
-                                                             double density, size_t max_panels) {
+                                                             double density, size_t max_panels,
+                                                             std::string *note) {
     static std::mutex mutex;
     static std::deque<std::pair<Key, std::shared_ptr<const PotentialFlow3d>>> kept;
     Key key{mesh.vertices, mesh.faces, skip_face, density, max_panels};
@@ -174,13 +286,19 @@ std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh 
     // Solved outside the lock: two threads asking for one new mesh both
     // solve it, and get the same bits.
     const uint64_t hash = key_hash(key);
-    const std::string path = cache_path(hash);
+    const std::string name = cache_name(hash);
+    std::string problem;
+    const char *dir = std::getenv("UNDERTOW_FLOW_CACHE");
+    const int folder = dir && *dir ? open_cache_folder(dir, problem) : -1;
+    if (folder >= 0) remove_abandoned_temporaries(folder);
     std::shared_ptr<const PotentialFlow3d> flow;
-    if (!path.empty()) flow = read_cached(path, key, hash);
+    if (folder >= 0) flow = read_cached(folder, name, key, hash);
     if (!flow) {
         flow = std::make_shared<const PotentialFlow3d>(mesh, skip_face, density, max_panels);
-        if (!path.empty()) write_cached(path, key, hash, *flow);
+        if (folder >= 0) problem = write_cached(folder, dir, name, key, hash, *flow);
     }
+    if (folder >= 0) close(folder);
+    if (note) *note = problem;
     std::lock_guard lock(mutex);
     kept.emplace_front(std::move(key), flow);
     if (kept.size() > kKept) kept.pop_back();

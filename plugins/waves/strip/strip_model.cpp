@@ -88,7 +88,8 @@ StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::ve
     if (!solve_3d) return;
     std::vector<bool> skip(mesh.faces.size());
     for (size_t f = 0; f < mesh.faces.size(); ++f) skip[f] = face_side_[f] == 0;
-    flow_ = shared_potential_flow(mesh, skip, water_.density, options_.flow_panels);
+    flow_ =
+        shared_potential_flow(mesh, skip, water_.density, options_.flow_panels, &flow_cache_note_);
 }
 
 void StripModel::whole_mesh_quadrature(const TriangleMesh &mesh, const EmbreeSolid *solid) {

@@ -5,8 +5,10 @@
 
 namespace undertow::waves {
 
-VehicleBody build_vehicle(TriangleMesh mesh, const std::string &name, int strips,
-                          const FinOptions &fins, const Water &water, const StripOptions &options) {
+namespace {
+
+VehicleBody build(TriangleMesh mesh, const std::string &name, int strips, const FinOptions &fins,
+                  const Water &water, const StripOptions &options) {
     VehicleBody v;
     v.mesh = std::move(mesh);
     v.mesh_report = check_and_repair(v.mesh);
@@ -28,7 +30,23 @@ VehicleBody build_vehicle(TriangleMesh mesh, const std::string &name, int strips
     all.insert(all.end(), fins.extra.begin(), fins.extra.end());
     v.model = std::make_unique<StripModel>(v.sliced, v.mesh, std::move(all), water, options,
                                            v.solid.get());
+    if (!v.model->flow_cache_note().empty()) v.messages.push_back(v.model->flow_cache_note());
     return v;
+}
+
+} // namespace
+
+VehicleBody build_vehicle(TriangleMesh mesh, const std::string &name, int strips,
+                          const FinOptions &fins, const Water &water, const StripOptions &options) {
+    try {
+        return build(std::move(mesh), name, strips, fins, water, options);
+    } catch (const Error &e) {
+        // Errors from the geometry below (the Embree solid, the slicer) do
+        // not know the mesh's name.
+        const std::string what = e.what();
+        if (what.find(name) != std::string::npos) throw;
+        throw Error(e.status(), name + ": " + what);
+    }
 }
 
 VehicleBody build_vehicle(const std::string &path, const MeshFrame &frame, int strips,

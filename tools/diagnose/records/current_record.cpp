@@ -52,6 +52,16 @@ CurrentRecord read_csv(const std::string &path, std::istream &in) {
             if (!(r.v_std.back() >= 0))
                 table.fail(i, "v_std", "a standard deviation is not negative");
         }
+        if (!(r.z.back() >= kRecordZMin && r.z.back() <= kRecordZMax))
+            table.fail(i, "z",
+                       "a depth must lie between the surface (0) and " +
+                           std::to_string(static_cast<int>(kRecordZMin)) + " m (z is up)");
+        for (const char *q : {"u", "v"})
+            if (!(std::fabs(table.number(i, q)) <= kCurrentSpeedMax))
+                table.fail(i, q,
+                           std::string("a current of over ") +
+                               std::to_string(static_cast<int>(kCurrentSpeedMax)) +
+                               " m/s is not a measurement of the ocean");
         // A profile repeats its time at every depth; time never goes back.
         if (r.t.size() > 1 && r.t.back() < r.t[r.t.size() - 2])
             table.fail(i, "t", "times must not decrease");

@@ -16,4 +16,12 @@ inline constexpr size_t kRecordRowsMax = 1'000'000;
 // columns): each is read from the file even when it holds no measurement.
 inline constexpr size_t kRecordCellsMax = 250'000'000;
 
+// What a measurement of the ocean can be; beyond it a value is the file's
+// mistake, and is named as the file's, not as the model's it would make.
+// The fastest tidal races run at about 8 m/s.
+inline constexpr double kCurrentSpeedMax = 20.0;
+// Below the surface (z up, 0 at the surface) and above the deepest trench.
+inline constexpr double kRecordZMin = -11'500.0;
+inline constexpr double kRecordZMax = 0.0;
+
 } // namespace undertow::diagnose

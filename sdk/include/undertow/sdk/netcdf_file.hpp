@@ -2,9 +2,11 @@
 // library's own API (a BEM database, an ADCP's profiles): the classic
 // header is checked before the library trusts it (netcdf_header_check),
 // the file closes itself, and every failure is an undertow::Error naming
-// the file and the variable.
+// the file and the variable. The process's NetCDF lock (netcdf_lock.hpp) is
+// held from before the file opens until it closes.
 #pragma once
 
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,7 @@ class NetcdfFile {
     const std::string &path() const { return path_; }
 
   private:
+    std::unique_lock<std::recursive_mutex> lock_;
     std::string path_;
     int id_ = -1;
 };

@@ -20,7 +20,17 @@ struct MeshFrame {
 // Throws undertow::Error naming the file: unreadable, not a mesh assimp reads,
 // no triangles, a non-finite vertex, or an axis mapping that is not a frame.
 // Vertices closer than 1e-9 of the mesh size are welded, so faces share them.
-TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame = {});
+// `triangle_budget` is what is left of one model's triangles (the hull and
+// all its parts share limits::kMeshTrianglesMax): the file's own count (an
+// STL's or PLY's header, an OBJ's face lines) is checked against it before
+// assimp reads the file, and the triangles made after.
+TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame = {},
+                       long long triangle_budget = -1);
+
+// The fewest triangles the file says it holds, read from its header (binary
+// STL, PLY) or its face lines (OBJ, ASCII STL), without parsing it; 0 for
+// other formats.
+unsigned long long declared_triangles(const std::string &path);
 
 // Triangle corners (three per face) to an indexed mesh, welded as above:
 // rotated by R (rows: body axes in the soup's coordinates), scaled, and

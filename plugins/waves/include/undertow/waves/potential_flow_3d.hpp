@@ -11,6 +11,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -84,9 +85,14 @@ namespace undertow::waves {
 // are also kept there, one file per input, and read back by later processes
 // (an ensemble's workers, a test suite): the same bits again. A file that is
 // not exactly what was written (truncated, another version, another mesh
-// behind a colliding name) is ignored and the body solved.
+// behind a colliding name, numbers that fail its checksum, not a regular file
+// of this user's) is ignored and the body solved. The folder is made private
+// (0700) and must be this user's; files are created exclusively and renamed
+// into place. A cache that cannot be used or written sets *note, once per
+// process.
 std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh &mesh,
                                                              const std::vector<bool> &skip_face,
-                                                             double density, size_t max_panels);
+                                                             double density, size_t max_panels,
+                                                             std::string *note = nullptr);
 
 } // namespace undertow::waves

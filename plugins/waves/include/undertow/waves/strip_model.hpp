@@ -100,6 +100,8 @@ class StripModel final : public WaveModel {
     int heading_harmonics(double k) const override;
     // The 3-D solution, or null when the corrections are off.
     const PotentialFlow3d *flow() const { return flow_.get(); }
+    // What went wrong with the disk cache of the 3-D solution, or "".
+    const std::string &flow_cache_note() const { return flow_cache_note_; }
     double length() const { return x_max_ - x_min_; }
     double max_section_radius() const { return max_radius_; }
     double z_min() const { return z_min_; }
@@ -135,6 +137,7 @@ class StripModel final : public WaveModel {
     std::vector<std::pair<double, double>> mesh_x_extent_;
     std::vector<int> face_side_; // 0: the face's outer side is inside the solid
     std::shared_ptr<const PotentialFlow3d> flow_;
+    std::string flow_cache_note_;
     std::vector<Fin> fins_;
     Water water_;
     StripOptions options_;
