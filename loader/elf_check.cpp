@@ -2,6 +2,7 @@
 
 #include <elf.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -24,9 +25,9 @@ constexpr const char *kMachineName = "this machine";
 
 } // namespace
 
-bool check_elf_file(const std::string &path, std::string &why) {
+bool check_elf_file(int fd, std::string &why) {
     struct stat st {};
-    if (stat(path.c_str(), &st) != 0) {
+    if (fstat(fd, &st) != 0) {
         why = std::string("cannot read file: ") + std::strerror(errno);
         return false;
     }
@@ -34,14 +35,13 @@ bool check_elf_file(const std::string &path, std::string &why) {
         why = "not a regular file";
         return false;
     }
-    FILE *f = std::fopen(path.c_str(), "rb");
-    if (!f) {
-        why = std::string("cannot open file: ") + std::strerror(errno);
+    Elf64_Ehdr h{};
+    const ssize_t read_bytes = pread(fd, &h, sizeof(h), 0);
+    if (read_bytes < 0) {
+        why = std::string("cannot read file: ") + std::strerror(errno);
         return false;
     }
-    Elf64_Ehdr h{};
-    size_t got = std::fread(&h, 1, sizeof(h), f);
-    std::fclose(f);
+    const auto got = static_cast<size_t>(read_bytes);
     if (got < EI_NIDENT || std::memcmp(h.e_ident, ELFMAG, SELFMAG) != 0) {
         why = "not a shared library (no ELF header)";
         return false;

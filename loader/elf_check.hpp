@@ -7,6 +7,8 @@
 
 namespace undertow::loader {
 
-bool check_elf_file(const std::string &path, std::string &why);
+// On an open descriptor, so that what is checked is what is then opened
+// (through /proc/self/fd/N), whatever happens to the name meanwhile.
+bool check_elf_file(int fd, std::string &why);
 
 } // namespace undertow::loader

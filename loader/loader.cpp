@@ -2,14 +2,18 @@
 #include "undertow/loader.h"
 
 #include <dlfcn.h>
+#include <fcntl.h>
 #include <sys/stat.h>
 
 #include <unistd.h>
 
 #include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <new>
 #include <string>
 #include <vector>
@@ -123,9 +127,10 @@ bool valid_name(const std::string &s) {
     return true;
 }
 
-// Resolves a plugin name through UNDERTOW_PLUGIN_PATH, then plugins/ beside
-// this library (the build tree) and undertow/plugins/ (an install tree).
-bool resolve(const std::string &name, std::string &out, std::string &tried) {
+// The folders a plugin name is looked for in: UNDERTOW_PLUGIN_PATH, then
+// plugins/ beside this library (the build tree) and undertow/plugins/ (an
+// install tree). Every file of the name, in that order.
+std::vector<std::string> candidates(const std::string &name, std::string &tried) {
     std::vector<std::string> dirs;
     if (const char *env = std::getenv("UNDERTOW_PLUGIN_PATH")) {
         std::string s = env;
@@ -144,16 +149,56 @@ bool resolve(const std::string &name, std::string &out, std::string &tried) {
     dirs.push_back(own + "/undertow/plugins");
     // A folder (or anything but a file) of the plugin's name is passed over.
     constexpr size_t kNamed = 8; // folders named in the message; the rest counted
+    std::vector<std::string> found;
     for (size_t i = 0; i < dirs.size(); ++i) {
         std::string candidate = dirs[i] + "/libundertow_" + name + ".so";
         if (i < kNamed) tried += (tried.empty() ? "" : ", ") + candidate;
-        if (is_regular_file(candidate)) {
-            out = absolute(candidate);
-            return true;
-        }
+        if (is_regular_file(candidate)) found.push_back(absolute(candidate));
     }
     if (dirs.size() > kNamed) tried += " and " + std::to_string(dirs.size() - kNamed) + " more";
-    return false;
+    return found;
+}
+
+// Opens the file once, checks its ELF header on that descriptor and gives
+// dlopen the same file through /proc/self/fd/N: a file swapped in under the
+// name between the check and the load is never the one loaded. The
+// descriptor of a loaded library stays open for the process's life (plugins
+// are never unloaded, -z nodelete): ld.so knows the library by the name
+// /proc/self/fd/N, and would hand it out again for another file that came to
+// have the same number.
+void *open_checked(const std::string &path, std::string &why) {
+    static std::mutex mutex;
+    static std::map<std::pair<dev_t, ino_t>, int> loaded; // file -> its kept descriptor
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) {
+        why = std::string("cannot read file: ") + std::strerror(errno);
+        return nullptr;
+    }
+    struct stat st {};
+    if (fstat(fd, &st) != 0) {
+        why = std::string("cannot read file: ") + std::strerror(errno);
+        ::close(fd);
+        return nullptr;
+    }
+    std::lock_guard lock(mutex);
+    const auto known = loaded.find({st.st_dev, st.st_ino});
+    const bool seen = known != loaded.end();
+    const int use = seen ? known->second : fd;
+    void *handle = nullptr;
+    if (undertow::loader::check_elf_file(use, why)) {
+        const std::string by_fd = "/proc/self/fd/" + std::to_string(use);
+        handle = dlopen(by_fd.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!handle) {
+            const char *e = dlerror();
+            why = "dlopen failed: " + std::string(e ? e : "unknown error");
+        }
+    }
+    if (handle && !seen) {
+        loaded[{st.st_dev, st.st_ino}] = fd;
+    } else {
+        ::close(fd);
+    }
+    return handle;
 }
 
 template <class T> bool bind(void *handle, const char *symbol, T &out, std::string &missing) {
@@ -173,25 +218,36 @@ env_status open_plugin(const char *name_or_path, undertow_plugin **out) {
     if (!name_or_path) return fail("undertow_plugin_open: name_or_path is NULL");
     std::string request = name_or_path;
     std::string path;
+    void *handle = nullptr;
     if (looks_like_path(request)) {
         path = absolute(request);
+        std::string why;
+        handle = open_checked(path, why);
+        if (!handle) return fail("undertow_plugin_open: " + path + ": " + why);
     } else {
         if (!valid_name(request))
             return fail("undertow_plugin_open: \"" + request +
                         "\" is neither a path nor a plugin name (letters, digits, '_' and '-')");
         std::string tried;
-        if (!resolve(request, path, tried))
+        const std::vector<std::string> found = candidates(request, tried);
+        if (found.empty())
             return fail("undertow_plugin_open: no plugin named \"" + request + "\"; looked for " +
                         tried + " (set UNDERTOW_PLUGIN_PATH to add folders)");
-    }
-    std::string why;
-    if (!undertow::loader::check_elf_file(path, why))
-        return fail("undertow_plugin_open: " + path + ": " + why);
-
-    void *handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!handle) {
-        const char *e = dlerror();
-        return fail("undertow_plugin_open: dlopen failed: " + std::string(e ? e : "unknown error"));
+        // As ld.so does, a candidate that is not a library for this process
+        // is passed over for the next one of the name.
+        std::string passed;
+        for (const std::string &candidate : found) {
+            std::string why;
+            handle = open_checked(candidate, why);
+            if (handle) {
+                path = candidate;
+                break;
+            }
+            passed += (passed.empty() ? "" : "; ") + candidate + ": " + why;
+        }
+        if (!handle)
+            return fail("undertow_plugin_open: no usable plugin named \"" + request +
+                        "\": " + passed);
     }
     auto *p = new undertow_plugin;
     p->handle = handle;

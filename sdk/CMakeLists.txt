@@ -35,8 +35,10 @@ target_link_libraries(undertow-netcdf-probe PRIVATE PkgConfig::NETCDF)
 set_target_properties(undertow-netcdf-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${UNDERTOW_PLUGIN_DIR})
 add_library(undertow_netcdf_probe STATIC src/netcdf_probe.cpp)
 target_link_libraries(undertow_netcdf_probe PUBLIC undertow_plugin_sdk PRIVATE ${CMAKE_DL_LIBS})
+include(GNUInstallDirs)
 target_compile_definitions(undertow_netcdf_probe PRIVATE
-  UNDERTOW_NETCDF_PROBE_BUILD_PATH="${UNDERTOW_PLUGIN_DIR}/undertow-netcdf-probe")
+  UNDERTOW_NETCDF_PROBE_BUILD_PATH="${UNDERTOW_PLUGIN_DIR}/undertow-netcdf-probe"
+  UNDERTOW_NETCDF_PROBE_INSTALL_PATH="${CMAKE_INSTALL_FULL_LIBDIR}/undertow/plugins/undertow-netcdf-probe")
 add_dependencies(undertow_netcdf_probe undertow-netcdf-probe)
 
 # Builds one plugin library libundertow_<name>.so into the plugin folder.
@@ -45,7 +47,7 @@ function(undertow_add_plugin name)
   add_library(${target} MODULE ${ARGN})
   target_link_libraries(${target} PRIVATE undertow_plugin_sdk)
   set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${UNDERTOW_PLUGIN_DIR}
-                        INSTALL_RPATH "$ORIGIN/../..")
+                        INSTALL_RPATH "$ORIGIN/../..;${CMAKE_INSTALL_FULL_LIBDIR}")
   # Never unmapped once loaded (-z nodelete): the NetCDF/HDF5 libraries a
   # plugin pulls in register thread-exit destructors (pthread keys) that a
   # host's worker thread runs when it ends, after the plugin was closed.

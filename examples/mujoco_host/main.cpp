@@ -410,6 +410,12 @@ int main(int argc, char **argv) {
         std::cerr << "undertow-mujoco-host: --mesh is required\n";
         return 2;
     }
+    // A FIFO or a device named as the mesh would block the loader for ever.
+    if (std::error_code ec; !fs::is_regular_file(mesh, ec)) {
+        std::cerr << "undertow-mujoco-host: --mesh " << mesh << ": "
+                  << (fs::exists(mesh, ec) ? "not a regular file" : "no such file") << "\n";
+        return 1;
+    }
     try {
         fs::create_directories(out);
         mesh = fs::absolute(mesh).string();

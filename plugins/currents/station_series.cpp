@@ -39,8 +39,21 @@ StationRecord read_noaa_station_json(const std::string &path) {
         };
         r.id = str("id");
         r.name = str("name");
-        r.lat_deg = std::atof(str("lat").c_str());
-        r.lon_deg = std::atof(str("lon").c_str());
+        // NOAA writes the coordinates as text ("47.7"): read whole, in range,
+        // or refused (atof took "north" for 0).
+        auto degrees = [&](const char *k, double limit) {
+            if (!m.contains(k)) return 0.0;
+            const std::string value = m[k].is_number() ? m[k].dump() : str(k);
+            char *end = nullptr;
+            const double v = std::strtod(value.c_str(), &end);
+            if (value.empty() || *end || !std::isfinite(v) || std::fabs(v) > limit)
+                throw fail(std::string("metadata ") + k + " \"" + value.substr(0, 40) +
+                           "\" is not a number of degrees within +-" +
+                           std::to_string(static_cast<int>(limit)));
+            return v;
+        };
+        r.lat_deg = degrees("lat", 90);
+        r.lon_deg = degrees("lon", 360);
     }
     std::map<double, std::pair<double, double>> samples;
     std::map<double, std::string> key_of; // a time written twice ("K" and "K.0") is an error

@@ -116,3 +116,15 @@ def test_a_worker_killed_mid_run_loses_nothing(tmp_path):
         for p in procs:
             p.kill()
             p.wait()
+
+
+def test_a_call_that_cannot_run_is_refused_once_with_its_reason():
+    # Issue 25, item 13: members=0 gave numpy's error, and a missing plugin
+    # failed every member one by one instead of the call. No client is
+    # needed: the call is refused before any task is made.
+    with pytest.raises(ValueError, match="members must be a whole number of at least 1, got 0"):
+        ue.drift(None, "vortex", CONFIG, STARTS, members=0)
+    with pytest.raises(ValueError, match="configs is empty"):
+        ue.drift(None, "vortex", CONFIG, STARTS, configs=[])
+    with pytest.raises(undertow.UndertowError, match="no plugin named \"not_a_plugin\""):
+        ue.drift(None, "not_a_plugin", CONFIG, STARTS, members=3)

@@ -150,3 +150,11 @@ def test_no_warning_on_a_clean_call():
     with undertow.open("vortex", "{}") as model, warnings.catch_warnings():
         warnings.simplefilter("error")
         model.current(0.0, POINTS)
+
+
+def test_a_time_given_as_an_array_is_refused_in_our_words():
+    # Issue 25, item 13: numpy's "only length-1 arrays can be converted".
+    with undertow.open("uniform", {"velocity": [0.5, 0.0, 0.0]}) as m:
+        with pytest.raises(TypeError, match="t is one time in seconds"):
+            m.current(np.array([0.0, 1.0]), np.zeros((2, 3)))
+        np.testing.assert_array_equal(m.current(np.float64(3.0), np.zeros((1, 3))), [[0.5, 0.0, 0.0]])

@@ -139,8 +139,15 @@ def drift(client, plugin, config, starts, *, members=None, configs=None, perturb
     if configs is None:
         if members is None:
             raise ValueError("drift: give members (a count) or configs (a list)")
+        if isinstance(members, bool) or not isinstance(members, (int, np.integer)) or members < 1:
+            raise ValueError(f"drift: members must be a whole number of at least 1, got {members!r}")
         configs = member_configs(config, members, perturb)
     configs = [c if isinstance(c, str) else json.dumps(c, sort_keys=True) for c in configs]
+    if not configs:
+        raise ValueError("drift: configs is empty: an ensemble needs at least one member")
+    # A plugin that cannot be opened fails every member alike: fail the call
+    # once, here, with the loader's words.
+    Plugin(plugin).close()
     starts = np.asarray(starts, dtype=np.float64).reshape(-1, 3)
     steps = int(steps)
     if members_per_task is None:

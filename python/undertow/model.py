@@ -51,6 +51,18 @@ def _destroy(env, _keep_alive):
     lib.undertow_env_destroy(env)
 
 
+def _time(what, t):
+    """One time, s since the model's epoch: a scalar, not an array."""
+    a = np.asarray(t)
+    if a.ndim != 0 and a.size != 1:
+        raise TypeError(f"{what}: t is one time in seconds (a number), got an array of shape {a.shape}; "
+                        "call once per time")
+    try:
+        return float(a.reshape(()))
+    except (TypeError, ValueError):
+        raise TypeError(f"{what}: t is one time in seconds (a number), got {t!r}") from None
+
+
 def _points(xyz, name="xyz"):
     a = np.ascontiguousarray(xyz, dtype=np.float64)  # no copy when it already is
     if a.ndim == 1 and a.shape[0] == 3:
@@ -178,9 +190,10 @@ class Model:
             warnings.warn(UndertowWarning(f"{what}: {message}"), stacklevel=3)
 
     def _point_call(self, what, function, t, xyz, widths):
+        t = _time(what, t)
         a = _points(xyz)
         outs = [np.empty((a.shape[0], w)) for w in widths]
-        status, message = self._call(what, function, float(t), a.shape[0], _buffer(a), *map(_buffer, outs))
+        status, message = self._call(what, function, t, a.shape[0], _buffer(a), *map(_buffer, outs))
         if status == DISCARD:
             bad = np.flatnonzero(np.isnan(outs[0]).any(axis=1))
             shown = ", ".join(map(str, bad[:10])) + (", ..." if bad.size > 10 else "")
@@ -225,7 +238,7 @@ class Model:
                 raise ValueError(f"wave_wrench: {key} needs {len(default)} numbers, got {value.size}")
             getattr(body, key)[0 : len(default)] = value.tolist()
         wrench = np.empty(6)
-        self._call_warned("wave_wrench", lib.undertow_env_wave_eval, float(t), body, _buffer(wrench))
+        self._call_warned("wave_wrench", lib.undertow_env_wave_eval, _time("wave_wrench", t), body, _buffer(wrench))
         return wrench
 
     @staticmethod

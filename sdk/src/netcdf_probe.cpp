@@ -45,6 +45,11 @@ std::string netcdf_probe_program() {
         return executable(env) ? env : "";
     const std::string beside = own_folder() + "/undertow-netcdf-probe";
     if (executable(beside)) return beside;
+        // A plugin that libundertow opened through /proc/self/fd/N has no
+        // folder of its own by then: the install and build trees' places.
+#ifdef UNDERTOW_NETCDF_PROBE_INSTALL_PATH
+    if (executable(UNDERTOW_NETCDF_PROBE_INSTALL_PATH)) return UNDERTOW_NETCDF_PROBE_INSTALL_PATH;
+#endif
 #ifdef UNDERTOW_NETCDF_PROBE_BUILD_PATH
     if (executable(UNDERTOW_NETCDF_PROBE_BUILD_PATH)) return UNDERTOW_NETCDF_PROBE_BUILD_PATH;
 #endif

@@ -40,9 +40,13 @@ target_link_libraries(hardening_test PRIVATE undertow ${CMAKE_DL_LIBS})
 add_dependencies(hardening_test undertow_uniform undertow_waves undertow_currents)
 
 # Issue 18 item 3: the tools' file doors against a FIFO, /dev/zero and a folder.
+set(_mujoco_host "")
+if(TARGET undertow_mujoco_host)
+  set(_mujoco_host $<TARGET_FILE:undertow_mujoco_host>)
+endif()
 add_test(NAME cli_file_doors_refuse_fifos_devices_and_folders
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_file_doors.sh $<TARGET_FILE:undertow_cli>
-          $<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR})
+          $<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR} ${_mujoco_host})
 set_tests_properties(cli_file_doors_refuse_fifos_devices_and_folders PROPERTIES TIMEOUT 300)
 
 # Issue 18 item 17: no file replaced without --force, failed writes exit 1

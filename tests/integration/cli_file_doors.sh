@@ -3,9 +3,9 @@
 # or the tool exits 1 at once and says what the path is. Each run is under
 # `timeout`, so a reader that blocks on the FIFO fails this test instead of
 # hanging it.
-#   cli_file_doors.sh UNDERTOW MESH2FORCES SOURCE_DIR
+#   cli_file_doors.sh UNDERTOW MESH2FORCES SOURCE_DIR [MUJOCO_HOST]
 set -uo pipefail
-undertow=$1 mesh2forces=$2 src=$3
+undertow=$1 mesh2forces=$2 src=$3 mujoco_host=${4:-}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 mkfifo "$dir/pipe"
@@ -35,6 +35,14 @@ for path in "$dir/pipe" /dev/zero "$dir"; do
   expect "$kind" "$mesh2forces" "$src/meshes/remus100_hull.stl" --config "$path"
 done
 expect pipe "$undertow" diagnose --config "$dir/model_fifo.json" --data "$data" --quiet
+# Issue 25, item 15: the MuJoCo host blocked on a FIFO named as its mesh, and
+# {"plugin": 5} gave the JSON library's raw message.
+if [[ -n $mujoco_host ]]; then
+  expect "not a regular file" "$mujoco_host" --mesh "$dir/pipe" --quiet
+fi
+printf '{"plugin": 5}\n' >"$dir/model_number.json"
+expect '"plugin" must be a plugin'"'"'s name (a string), got 5' \
+  "$undertow" diagnose --config "$dir/model_number.json" --data "$data" --quiet
 if ((failures)); then
   echo "$failures door(s) let a FIFO, a device or a folder in"
   exit 1

@@ -31,6 +31,20 @@ status=$?
 [[ ! -e $dir/full.csv ]] || fail "a partial table was left"
 [[ -z $(ls -A "$dir" | grep '\.tmp-') ]] || fail "a temporary was left: $(ls -A "$dir")"
 
+# Issue 25, item 11: what a killed run left (its process gone) is removed by
+# the next run in that folder, and said; a live process's temporaries stay.
+sleep 30 & live=$!
+touch "$dir/.old.csv.tmp-4194301" "$dir/.live.csv.tmp-$live"
+mkdir -p "$dir/.staging-4194302/figures"
+out=$("$undertow" synthesize-waves --config "$model" --out "$dir/later.csv" "${grid[@]}" 2>&1) ||
+  fail "synthesize-waves after a killed run failed: $out"
+[[ ! -e $dir/.old.csv.tmp-4194301 && ! -e $dir/.staging-4194302 ]] ||
+  fail "a killed run's temporaries were left: $(ls -A "$dir")"
+[[ -e $dir/.live.csv.tmp-$live ]] || fail "a running process's temporary was removed"
+[[ $out == *"removed $dir/.old.csv.tmp-4194301, left by a run that ended"* ]] ||
+  fail "the removal was not said: $out"
+kill $live 2>/dev/null; rm -f "$dir/.live.csv.tmp-$live"
+
 # diagnose --report: refuses a folder that holds a report, --force replaces it.
 mkdir -p "$dir/report"
 echo "# my notes" >"$dir/report/report.md"

@@ -484,3 +484,130 @@ TEST(DiagnoseRecords, ARecordPastTheRowLimitIsRefusedWhileItIsRead) {
     }
     std::filesystem::remove(path);
 }
+
+// Issue 25, items 5, 6 and 10: DOLfYN profiles. A range on a shorter
+// dimension than vel's was read past the end of its block and the diagnosis
+// exited 0 with nulls; 10^6 bins of 60 pings reached 3.5 GB; a pressure of
+// 10^30 dbar, a velocity of 10^30 m/s and a time stepping back across a NaN
+// were accepted. Each is refused naming the file and the variable.
+namespace {
+
+struct Profile {
+    size_t bins = 4, pings = 6, range_length = 0; // range_length 0: range lies on "range"
+    double pressure = 10.0, velocity = 0.1;
+    std::vector<double> times;
+};
+
+std::string write_profile(const std::string &name, const Profile &p) {
+    const std::string path = (std::filesystem::temp_directory_path() / name).string();
+    int id = -1;
+    EXPECT_EQ(nc_create(path.c_str(), NC_CLOBBER | NC_64BIT_OFFSET, &id), NC_NOERR);
+    int dir = 0, range = 0, time = 0, short_range = 0;
+    nc_def_dim(id, "dir", 3, &dir);
+    nc_def_dim(id, "range", p.bins, &range);
+    nc_def_dim(id, "time", p.pings, &time);
+    if (p.range_length) nc_def_dim(id, "range_short", p.range_length, &short_range);
+    const int vel_dims[3] = {dir, range, time};
+    int vel = 0, rv = 0, tv = 0, pv = 0;
+    nc_def_var(id, "vel", NC_FLOAT, 3, vel_dims, &vel);
+    nc_def_var(id, "range", NC_DOUBLE, 1, p.range_length ? &short_range : &range, &rv);
+    nc_def_var(id, "time", NC_DOUBLE, 1, &time, &tv);
+    nc_def_var(id, "pressure", NC_DOUBLE, 1, &time, &pv);
+    const std::string tu = "seconds since 1970-01-01 00:00:00";
+    nc_put_att_text(id, tv, "units", tu.size(), tu.c_str());
+    nc_put_att_text(id, pv, "units", 4, "dbar");
+    nc_put_att_text(id, NC_GLOBAL, "orientation", 2, "up");
+    nc_put_att_text(id, NC_GLOBAL, "coord_sys", 5, "earth");
+    nc_enddef(id);
+    std::vector<float> v(3 * p.bins * p.pings, static_cast<float>(p.velocity));
+    nc_put_var_float(id, vel, v.data());
+    std::vector<double> r(p.range_length ? p.range_length : p.bins);
+    for (size_t k = 0; k < r.size(); ++k)
+        r[k] = 1.0 + 0.5 * static_cast<double>(k) * 8.0 / static_cast<double>(r.size());
+    nc_put_var_double(id, rv, r.data());
+    std::vector<double> t = p.times;
+    if (t.empty())
+        for (size_t i = 0; i < p.pings; ++i) t.push_back(1.7e9 + static_cast<double>(i));
+    nc_put_var_double(id, tv, t.data());
+    std::vector<double> pr(p.pings, p.pressure);
+    nc_put_var_double(id, pv, pr.data());
+    EXPECT_EQ(nc_close(id), NC_NOERR);
+    return path;
+}
+
+std::string record_error(const std::string &path) {
+    try {
+        read_current_record(path);
+    } catch (const undertow::Error &e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+TEST(DiagnoseRecords, AProfileIsReadOnlyWhenEveryVariableIsWhatItClaims) {
+    const std::string good = write_profile("undertow_profile_good.nc", Profile{});
+    EXPECT_EQ(record_error(good), "");
+    EXPECT_EQ(read_current_record(good).t.size(), 4u * 6u);
+    struct Case {
+        Profile p;
+        const char *words;
+    };
+    Profile shorter;
+    shorter.range_length = 2;
+    Profile deep;
+    deep.pressure = 1e30;
+    Profile fast;
+    fast.velocity = 1e30;
+    Profile back;
+    back.times = {1.7e9, 1.7e9 + 1, std::nan(""), 1.7e9 + 0.5, 1.7e9 + 2, 1.7e9 + 3};
+    const Case cases[] = {
+        {shorter, "variable range: has dimensions (range_short), expected (range)"},
+        {deep, "variable pressure: value 1000000000000000019884624838656.000000 dbar"},
+        {fast, "variable vel: a current of over 20 m/s"},
+        {back, "variable time: times must increase (at index 3)"},
+    };
+    int n = 0;
+    for (const Case &c : cases) {
+        const std::string path =
+            write_profile("undertow_profile_" + std::to_string(n++) + ".nc", c.p);
+        const std::string e = record_error(path);
+        EXPECT_NE(e.find(c.words), std::string::npos) << e;
+        EXPECT_NE(e.find(path), std::string::npos) << e;
+        std::filesystem::remove(path);
+    }
+    std::filesystem::remove(good);
+}
+
+TEST(DiagnoseRecords, AProfileStopsAtTheMeasurementLimitWithoutReadingItWhole) {
+    Profile big;
+    big.bins = 20000, big.pings = 60; // 1.2e6 measurements, the limit is 1e6
+    const std::string path = write_profile("undertow_profile_big.nc", big);
+    const std::string e = record_error(path);
+    EXPECT_NE(e.find("holds more than 1000000 measurements"), std::string::npos) << e;
+    std::filesystem::remove(path);
+}
+
+TEST(DiagnoseRecords, AMeasurementNoOceanCanHoldIsTheFilesMistake) {
+    // A velocity of 1e30 became "config key 'sources[1].velocity' ... out of
+    // range", the model's words; a depth above the surface was accepted.
+    const struct {
+        const char *row, *words;
+    } cases[] = {
+        {"0,0,0,-1,1e30,0", "a current of over 20 m/s is not a measurement of the ocean"},
+        {"0,0,0,5,0.1,0", "a depth must lie between the surface (0) and -11500 m"},
+        {"0,0,0,-1e30,0.1,0", "a depth must lie between the surface (0) and -11500 m"},
+    };
+    int n = 0;
+    for (const auto &c : cases) {
+        const std::string path = (std::filesystem::temp_directory_path() /
+                                  ("undertow_bad_row_" + std::to_string(n++) + ".csv"))
+                                     .string();
+        std::ofstream(path) << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n0,0,0,-1,0.1,0\n" << c.row << "\n";
+        const std::string e = record_error(path);
+        EXPECT_NE(e.find(c.words), std::string::npos) << e;
+        EXPECT_NE(e.find(path), std::string::npos) << e;
+        std::filesystem::remove(path);
+    }
+}

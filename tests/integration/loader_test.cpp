@@ -241,3 +241,46 @@ TEST(Loader, TheSearchPassesOverFoldersAndItsMessageStaysShort) {
     EXPECT_NE(e.find("and 99994 more"), std::string::npos) << e.substr(0, 600);
     unsetenv("UNDERTOW_PLUGIN_PATH");
 }
+
+// Issue 25, item 12: the first bad candidate of a name on the path stopped
+// the search, where ld.so passes over a file that is not a library for it.
+TEST(Loader, TheSearchPassesOverACandidateThatIsNotALibrary) {
+    const fs::path bad = scratch("bad_candidate"), good = scratch("good_candidate");
+    fs::create_directories(bad);
+    fs::create_directories(good);
+    std::ofstream(bad / "libundertow_skipped.so") << "not a library\n";
+    fs::copy_file(UNDERTOW_PLUGIN_DIR "/libundertow_uniform.so", good / "libundertow_skipped.so",
+                  fs::copy_options::overwrite_existing);
+    const std::string var = bad.string() + ":" + good.string();
+    setenv("UNDERTOW_PLUGIN_PATH", var.c_str(), 1);
+    undertow_plugin *p = nullptr;
+    EXPECT_EQ(undertow_plugin_open("skipped", &p), ENV_OK) << undertow_last_error(nullptr);
+    if (p) {
+        EXPECT_EQ(std::string(undertow_plugin_path(p)), (good / "libundertow_skipped.so").string());
+    }
+    undertow_plugin_close(p);
+    // With no good candidate, every one is named with its reason.
+    fs::remove(good / "libundertow_skipped.so");
+    const std::string e = open_error("skipped");
+    EXPECT_NE(e.find((bad / "libundertow_skipped.so").string() + ": not a shared library"),
+              std::string::npos)
+        << e;
+    unsetenv("UNDERTOW_PLUGIN_PATH");
+}
+
+// The loader opens what it checked through /proc/self/fd/N; a descriptor
+// number used again for another file must not hand back the first library.
+TEST(Loader, EachFileOpenedIsItsOwnLibrary) {
+    const char *plugins[] = {"uniform", "vortex", "uniform", "currents", "vortex"};
+    const char *ids[] = {"undertow.uniform", "undertow.vortex", "undertow.uniform",
+                         "undertow.currents", "undertow.vortex"};
+    for (int i = 0; i < 5; ++i) {
+        const std::string path =
+            std::string(UNDERTOW_PLUGIN_DIR) + "/libundertow_" + plugins[i] + ".so";
+        undertow_plugin *p = nullptr;
+        ASSERT_EQ(undertow_plugin_open(path.c_str(), &p), ENV_OK) << undertow_last_error(nullptr);
+        EXPECT_STREQ(undertow_plugin_get_info(p)->plugin_id, ids[i]);
+        EXPECT_EQ(std::string(undertow_plugin_path(p)), path);
+        undertow_plugin_close(p);
+    }
+}

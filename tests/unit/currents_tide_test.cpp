@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <random>
 
 #include "undertow/currents/station_series.hpp"
@@ -160,6 +162,27 @@ TEST(Station, NoaaJsonGivesEastAndNorthVelocity) {
     double mean = 0;
     for (size_t i = 0; i < r.unix_s.size(); ++i) mean += std::hypot(r.east_m_s[i], r.north_m_s[i]);
     EXPECT_NEAR(mean / static_cast<double>(r.unix_s.size()), 0.48, 0.02); // shared/data/README.md
+}
+
+TEST(Station, ACoordinateThatIsNotANumberIsRefused) {
+    // Issue 25, item 15: atof read a latitude of "north" as 0.
+    const std::string path = testing::TempDir() + "undertow_station_lat.json";
+    for (const char *lat : {R"("north")", R"("91.5")", R"("37.9x")"}) {
+        std::ofstream(path)
+            << R"({"metadata": {"id": "x", "lat": )" << lat
+            << R"(, "lon": "-122.4"}, "s": {"0": 10, "600000": 12}, "d": {"0": 90, "600000": 91}})";
+        try {
+            read_noaa_station_json(path);
+            ADD_FAILURE() << "accepted lat " << lat;
+        } catch (const undertow::Error &e) {
+            EXPECT_NE(std::string(e.what()).find("metadata lat"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+        }
+    }
+    std::ofstream(path)
+        << R"({"metadata": {"lat": 37.5, "lon": "-122.4"}, "s": {"0": 10, "600000": 12}, "d": {"0": 90, "600000": 91}})";
+    EXPECT_NEAR(read_noaa_station_json(path).lat_deg, 37.5, 1e-12);
+    std::remove(path.c_str());
 }
 
 TEST(Station, InterpolatesAndRefusesLongGaps) {

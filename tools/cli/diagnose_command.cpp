@@ -134,6 +134,19 @@ nlohmann::json read_json(const std::string &path, const char *what) {
 // configuration beside the model file, so one configuration serves both.
 nlohmann::json read_model(const std::string &path) {
     nlohmann::json m = read_json(path, "model file");
+    // The shape first, in the file's words: {"plugin": 5} gave the JSON
+    // library's own "type must be string, but is number".
+    if (!m.is_object())
+        throw undertow::Error(ENV_ERROR, path + ": a model file is a JSON object {\"plugin\": "
+                                                "NAME, \"config\": {...}}");
+    if (!m.contains("plugin") || !m["plugin"].is_string())
+        throw undertow::Error(ENV_ERROR, path + ": \"plugin\" must be a plugin's name (a string)" +
+                                             (m.contains("plugin")
+                                                  ? ", got " + m["plugin"].dump().substr(0, 40)
+                                                  : ", and it is missing"));
+    if (m.contains("config") && !m["config"].is_object())
+        throw undertow::Error(ENV_ERROR, path + ": \"config\" must be a JSON object, got " +
+                                             m["config"].dump().substr(0, 40));
     if (m.is_object() && m.contains("config_file")) {
         if (m.contains("config"))
             throw undertow::Error(ENV_ERROR,

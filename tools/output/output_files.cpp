@@ -1,9 +1,11 @@
 #include "output/output_files.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +20,35 @@ std::string temporary(const std::string &folder, const std::string &name) {
     return folder + "/." + name + ".tmp-" + std::to_string(getpid());
 }
 
+// The process id a temporary of ours carries (".NAME.tmp-PID",
+// ".staging-PID"), or 0 for any other name.
+long owner_pid(const std::string &name) {
+    if (name.empty() || name[0] != '.') return 0;
+    size_t at = name.rfind(".tmp-");
+    size_t skip = 5;
+    if (name.rfind(".staging-", 0) == 0) at = 0, skip = 9;
+    if (at == std::string::npos) return 0;
+    const std::string digits = name.substr(at + skip);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return 0;
+    return std::strtol(digits.c_str(), nullptr, 10);
+}
+
+// What a killed run left behind: temporaries whose process is gone.
+void remove_abandoned(const std::string &folder) {
+    std::error_code ec;
+    for (const auto &entry : std::filesystem::directory_iterator(folder, ec)) {
+        const std::string name = entry.path().filename().string();
+        const long pid = owner_pid(name);
+        if (pid <= 0 || pid == getpid() || kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
+            continue;
+        std::error_code rm;
+        std::filesystem::remove_all(entry.path(), rm);
+        if (!rm)
+            std::fprintf(stderr, "undertow: removed %s, left by a run that ended (process %ld)\n",
+                         entry.path().c_str(), pid);
+    }
+}
+
 } // namespace
 
 OutputFiles::OutputFiles(std::string folder, bool overwrite)
@@ -27,6 +58,7 @@ OutputFiles::OutputFiles(std::string folder, bool overwrite)
     if (ec || !std::filesystem::is_directory(folder_))
         throw Error(ENV_ERROR, folder_ + ": cannot make the output folder" +
                                    (ec ? " (" + ec.message() + ")" : ""));
+    remove_abandoned(folder_);
 }
 
 OutputFiles::~OutputFiles() {

@@ -13,7 +13,9 @@ namespace undertow::output {
 
 class OutputFiles {
   public:
-    // Creates folder if it is absent. Throws undertow::Error naming it.
+    // Creates folder if it is absent, and removes the temporaries a killed
+    // run left there (their process is gone), saying so on stderr. Throws
+    // undertow::Error naming the folder.
     OutputFiles(std::string folder, bool overwrite);
     ~OutputFiles(); // removes the temporaries of a run that did not commit
     OutputFiles(const OutputFiles &) = delete;

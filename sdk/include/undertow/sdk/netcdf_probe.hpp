@@ -18,7 +18,8 @@ namespace undertow {
 // (the caller's own read then says why). Throws undertow::Error (ENV_ERROR)
 // naming `path` when the helper crashed, failed or ran past `seconds`.
 // Without a helper to run (UNDERTOW_NETCDF_PROBE names none, and none is
-// beside the calling library or in the build tree) it returns at once and
+// beside the calling library, in the install tree or in the build tree) it
+// returns at once and
 // the caller reads the file unprotected.
 void probe_netcdf_file(const std::string &path, double seconds = 20.0);
 
