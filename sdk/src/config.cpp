@@ -56,6 +56,67 @@ Config Config::from_json(nlohmann::json value) {
     return Config(state, root, "");
 }
 
+namespace {
+
+// The door's rules as a SAX handler: linear in the text, and nothing built.
+// A syntax error stops it quietly; the parse after it says what and where.
+class DoorRules : public nlohmann::json_sax<nlohmann::json> {
+  public:
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t &) override { return value(); }
+    bool string(string_t &) override { return value(); }
+    bool binary(binary_t &) override { return value(); }
+    bool start_object(std::size_t) override {
+        open();
+        keys_.emplace_back();
+        return true;
+    }
+    bool key(string_t &k) override {
+        if (!keys_.empty() && !keys_.back().insert(k).second)
+            throw Error(ENV_ERROR, "configuration key '" + k + "' appears twice in one object");
+        return true;
+    }
+    bool end_object() override {
+        if (!keys_.empty()) keys_.pop_back();
+        --depth_;
+        return true;
+    }
+    bool start_array(std::size_t) override {
+        open();
+        return true;
+    }
+    bool end_array() override {
+        --depth_;
+        return true;
+    }
+    bool parse_error(std::size_t, const std::string &,
+                     const nlohmann::detail::exception &) override {
+        return false;
+    }
+
+  private:
+    // A value inside as many containers as a container may be opened in.
+    bool value() const {
+        if (depth_ > limits::kConfigNestingMax) too_deep();
+        return true;
+    }
+    void open() {
+        value();
+        ++depth_;
+    }
+    [[noreturn]] static void too_deep() {
+        throw Error(ENV_ERROR, "configuration nests deeper than " +
+                                   std::to_string(limits::kConfigNestingMax) + " levels");
+    }
+    int depth_ = 0;
+    std::vector<std::set<std::string>> keys_;
+};
+
+} // namespace
+
 Config Config::parse(const std::string &text) {
     size_t first = text.find_first_not_of(" \t\r\n");
     if (first != std::string::npos && text[first] == '<') {
@@ -67,25 +128,19 @@ Config Config::parse(const std::string &text) {
     }
     // Two rules at the door, for every plugin: nesting is shallow (a config
     // nested thousands deep overflowed the stack of the source builder), and
-    // a key appears once per object (JSON would let the last one win silently).
-    std::vector<std::set<std::string>> keys_of_open_objects;
-    const auto check = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json &parsed) {
-        using E = nlohmann::json::parse_event_t;
-        if (depth > limits::kConfigNestingMax)
-            throw Error(ENV_ERROR, "configuration nests deeper than " +
-                                       std::to_string(limits::kConfigNestingMax) + " levels");
-        if (event == E::object_start) keys_of_open_objects.emplace_back();
-        if (event == E::object_end && !keys_of_open_objects.empty())
-            keys_of_open_objects.pop_back();
-        if (event == E::key && !keys_of_open_objects.empty() &&
-            !keys_of_open_objects.back().insert(parsed.get<std::string>()).second)
-            throw Error(ENV_ERROR, "configuration key '" + parsed.get<std::string>() +
-                                       "' appears twice in one object");
-        return true;
-    };
+    // a key appears once per object (JSON would let the last one win
+    // silently). Checked by a SAX pass before the document is built: the
+    // library's parser with a callback is quadratic in an array's length
+    // (10^6 sources parsed for minutes before their limit was checked).
+    DoorRules rules;
+    try {
+        nlohmann::json::sax_parse(text, &rules);
+    } catch (const nlohmann::json::exception &e) {
+        throw Error(ENV_ERROR, std::string("configuration is not valid JSON: ") + e.what());
+    }
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(text, check);
+        j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception &e) {
         // parse_error, and out_of_range for numbers beyond double (found by fuzz_sdf).
         throw Error(ENV_ERROR, std::string("configuration is not valid JSON: ") + e.what());

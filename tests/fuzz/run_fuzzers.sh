@@ -16,11 +16,11 @@ if [[ $# -lt 2 ]]; then
     -DCMAKE_CXX_COMPILER=clang++ -DUNDERTOW_FUZZ=ON "-DUNDERTOW_SANITIZE=address;undefined" \
     -DUNDERTOW_BUILD_BENCHMARKS=OFF -DUNDERTOW_BUILD_FIGURES=OFF -DUNDERTOW_BUILD_EXAMPLES=OFF >/dev/null
 fi
-targets=(fuzz_config fuzz_config_tree fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice fuzz_records fuzz_database)
+targets=(fuzz_config fuzz_config_tree fuzz_sdf fuzz_eval fuzz_files fuzz_mesh fuzz_slice fuzz_records fuzz_database fuzz_flow_cache)
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}" undertow_waves
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp
-declare -A corpora=([fuzz_config]="config" [fuzz_config_tree]="config_tree" [fuzz_sdf]="sdf" [fuzz_eval]="eval" [fuzz_files]="netcdf csv station" [fuzz_mesh]="mesh" [fuzz_slice]="slice" [fuzz_records]="records" [fuzz_database]="database")
+declare -A corpora=([fuzz_config]="config" [fuzz_config_tree]="config_tree" [fuzz_sdf]="sdf" [fuzz_eval]="eval" [fuzz_files]="netcdf csv station" [fuzz_mesh]="mesh" [fuzz_slice]="slice" [fuzz_records]="records" [fuzz_database]="database" [fuzz_flow_cache]="flow_cache")
 bin=$PWD/$build/bin
 for target in "${targets[@]}"; do
   work=$build/findings/$target
@@ -31,7 +31,7 @@ for target in "${targets[@]}"; do
   # A finding prints its whole report (the stack of a timeout runs to 30
   # frames); a clean run only its statistics.
   # The timeout is above the 20 s in which a BEM database's reader gives up
-  # on a NetCDF library stuck on a damaged file (waves/database/crash_contained),
+  # on a NetCDF library stuck on a damaged file (sdk/netcdf_probe: its helper process),
   # so that the reader's own limit is what is tested.
   if ! (cd "$work" && "$bin/$target" -seed="${UNDERTOW_FUZZ_SEED:-1}" -max_total_time="$seconds" \
         -timeout=45 -rss_limit_mb=4096 -print_final_stats=1 corpus >log 2>&1); then

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <ctime>
+
 #include "undertow/sdk/config.hpp"
 #include "undertow/sdk/error.hpp"
 
@@ -116,4 +119,25 @@ TEST(Config, AnUnsignedNumberIsReportedAsWritten) {
     std::string e = error_of([&] { c.integer("seed", 1, 0, INT64_MAX); });
     EXPECT_NE(e.find("18446744073709551615 is out of range"), std::string::npos) << e;
     EXPECT_EQ(c.integer("small", 1, 0, INT64_MAX), INT64_MAX);
+}
+
+// Issue 25, item 15: the door's checks ran as the JSON library's parse
+// callback, which is quadratic in an array's length: 10^6 sources parsed
+// for minutes before their limit was looked at. The cost must grow with the
+// text, not its square (CPU time of 4x the sources against 1x; linear gives
+// about 4, the callback parser gave 16).
+TEST(Config, ParsingALongArrayCostsInProportionToItsLength) {
+    auto cpu_seconds_to_parse = [](int n) {
+        std::string text = R"({"sources": [)";
+        for (int i = 0; i < n; ++i)
+            text += i ? R"(, {"type": "uniform"})" : R"({"type": "uniform"})";
+        text += "]}";
+        const std::clock_t start = std::clock();
+        const undertow::Config c = undertow::Config::parse(text);
+        EXPECT_EQ(c.list("sources").size(), static_cast<size_t>(n));
+        return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    };
+    cpu_seconds_to_parse(1000); // warm up the allocator
+    const double one = cpu_seconds_to_parse(50000), four = cpu_seconds_to_parse(200000);
+    EXPECT_LT(four / std::max(one, 1e-4), 8.0) << one << " s, then " << four << " s";
 }

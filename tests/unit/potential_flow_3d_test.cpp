@@ -1,7 +1,12 @@
 // The 3-D source-panel solution against closed forms: the sphere's added
 // mass ½ ρ V in translation and none in rotation, and Lamb's coefficients of
 // prolate spheroids (longitudinal k1, transverse k2, rotational k').
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -157,4 +162,34 @@ TEST(FarField, SmallBodiesDampLikeTheirDisplacedPlusAddedMass) {
             EXPECT_NEAR(rad.damping(1, 1) / (0.5 * b33), 1.0, 0.03) << c.name << " omega " << w;
         }
     }
+}
+
+// Issue 25, item 4: a cache file with the right header and wrong numbers was
+// accepted. The reader takes back exactly what was written, and nothing with
+// one byte changed.
+TEST(FlowCache, TheReaderTakesBackWhatWasWrittenAndNothingAltered) {
+    const TriangleMesh mesh = mesh_of(meshes::sphere(0.5, 24, 16));
+    const std::vector<bool> skip(mesh.faces.size(), false);
+    const std::string dir =
+        testing::TempDir() + "undertow_flow_cache_unit_" + std::to_string(getpid());
+    setenv("UNDERTOW_FLOW_CACHE", dir.c_str(), 1);
+    std::string note;
+    const auto solved = shared_potential_flow(mesh, skip, 1000.0, 300, &note);
+    unsetenv("UNDERTOW_FLOW_CACHE");
+    EXPECT_EQ(note, "");
+    const std::string file = dir + "/" + flow_cache_file_name(mesh, skip, 1000.0, 300);
+    const auto read = read_flow_cache_file(file, mesh, skip, 1000.0, 300);
+    ASSERT_NE(read, nullptr);
+    EXPECT_EQ(read->added_mass(), solved->added_mass());
+    ASSERT_EQ(read->panels().size(), solved->panels().size());
+    EXPECT_EQ(read->panels().back().potential_flux, solved->panels().back().potential_flux);
+    // Another body's inputs, and one changed byte in the numbers.
+    EXPECT_EQ(read_flow_cache_file(file, mesh, skip, 1025.0, 300), nullptr);
+    {
+        std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(-100, std::ios::end);
+        f.put('\x55');
+    }
+    EXPECT_EQ(read_flow_cache_file(file, mesh, skip, 1000.0, 300), nullptr);
+    std::filesystem::remove_all(dir);
 }

@@ -166,12 +166,9 @@ bool write_all(int fd, const void *buffer, size_t bytes) {
     return true;
 }
 
-std::shared_ptr<const PotentialFlow3d> read_cached(int folder, const std::string &name,
-                                                   const Key &k, uint64_t key) {
-    // Not blocking on a FIFO planted at the name, not following a link, and
-    // only a regular file of this user's of exactly the size its header says.
-    const int fd = openat(folder, name.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) return nullptr;
+// The checks on an open file: only a regular file of this user's, of exactly
+// the size its header says, whose checksum holds, for these inputs.
+std::shared_ptr<const PotentialFlow3d> read_cached(int fd, const Key &k, uint64_t key) {
     struct Closer {
         int fd;
         ~Closer() { close(fd); }
@@ -266,6 +263,20 @@ std::string write_cached(int folder, const std::string &dir, const std::string &
 
 } // namespace
 
+std::shared_ptr<const PotentialFlow3d> read_flow_cache_file(const std::string &path,
+                                                            const TriangleMesh &mesh,
+                                                            const std::vector<bool> &skip_face,
+                                                            double density, size_t max_panels) {
+    const Key key{mesh.vertices, mesh.faces, skip_face, density, max_panels};
+    const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    return fd < 0 ? nullptr : read_cached(fd, key, key_hash(key));
+}
+
+std::string flow_cache_file_name(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
+                                 double density, size_t max_panels) {
+    return cache_name(key_hash(Key{mesh.vertices, mesh.faces, skip_face, density, max_panels}));
+}
+
 std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh &mesh,
                                                              const std::vector<bool> &skip_face,
                                                              double density, size_t max_panels,
@@ -292,7 +303,12 @@ std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh 
     const int folder = dir && *dir ? open_cache_folder(dir, problem) : -1;
     if (folder >= 0) remove_abandoned_temporaries(folder);
     std::shared_ptr<const PotentialFlow3d> flow;
-    if (folder >= 0) flow = read_cached(folder, name, key, hash);
+    // Not blocking on a FIFO planted at the name, not following a link.
+    if (folder >= 0)
+        if (const int fd =
+                openat(folder, name.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+            fd >= 0)
+            flow = read_cached(fd, key, hash);
     if (!flow) {
         flow = std::make_shared<const PotentialFlow3d>(mesh, skip_face, density, max_panels);
         if (folder >= 0) problem = write_cached(folder, dir, name, key, hash, *flow);

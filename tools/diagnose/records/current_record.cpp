@@ -88,6 +88,11 @@ CurrentRecord read_netcdf(const std::string &path) {
     const size_t nz = std::max<size_t>(1, ax.depth_m.size()), ny = ax.y_m.size(),
                  nx = ax.x_m.size();
     const size_t nt = std::max<size_t>(1, ax.time_s.size());
+    for (double d : ax.depth_m)
+        if (!(-d >= kRecordZMin && -d <= kRecordZMax))
+            fail(path, "a depth of " + std::to_string(d) + " m on the grid's depth axis: depths " +
+                           "lie between the surface (0) and " +
+                           std::to_string(static_cast<int>(-kRecordZMin)) + " m down");
     if (nt * nz > kRecordCellsMax / (ny * nx))
         fail(path, std::to_string(nt) + " times x " + std::to_string(nz) + " depths x " +
                        std::to_string(ny) + " x " + std::to_string(nx) + " cells, more than the " +

@@ -95,4 +95,14 @@ std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh 
                                                              double density, size_t max_panels,
                                                              std::string *note = nullptr);
 
+// The cache's reader on one file, with every check above; null when the file
+// is not a solution for these inputs. For the fuzzer and the tests.
+std::shared_ptr<const PotentialFlow3d> read_flow_cache_file(const std::string &path,
+                                                            const TriangleMesh &mesh,
+                                                            const std::vector<bool> &skip_face,
+                                                            double density, size_t max_panels);
+// The name ("flow-<hash>.bin") the cache gives the solution for these inputs.
+std::string flow_cache_file_name(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
+                                 double density, size_t max_panels);
+
 } // namespace undertow::waves
