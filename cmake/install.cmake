@@ -8,10 +8,10 @@ set(UNDERTOW_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/undertow)
 
 set_target_properties(undertow_headers PROPERTIES EXPORT_NAME headers)
 set_target_properties(undertow_plugin_sdk PROPERTIES EXPORT_NAME plugin_sdk)
-install(TARGETS undertow undertow_headers undertow_plugin_sdk EXPORT undertowTargets
+set_target_properties(undertow_netcdf_lock PROPERTIES EXPORT_NAME netcdf_lock)
+install(TARGETS undertow undertow_netcdf_lock undertow_headers undertow_plugin_sdk EXPORT undertowTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS undertow_netcdf_lock LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS undertow_uniform undertow_vortex undertow_currents undertow_waves
         LIBRARY DESTINATION ${UNDERTOW_INSTALL_PLUGIN_DIR})
 install(TARGETS undertow-netcdf-probe RUNTIME DESTINATION ${UNDERTOW_INSTALL_PLUGIN_DIR})

@@ -33,7 +33,11 @@ std::string own_folder() {
     Dl_info info{};
     if (!dladdr(reinterpret_cast<void *>(&netcdf_probe_program), &info) || !info.dli_fname)
         return "";
-    std::string file = info.dli_fname;
+    // Through its real path: a library the loader opened as /proc/self/fd/N
+    // (the loader keeps that descriptor open).
+    char *real = realpath(info.dli_fname, nullptr);
+    std::string file = real ? real : info.dli_fname;
+    std::free(real);
     const size_t slash = file.rfind('/');
     return slash == std::string::npos ? "." : file.substr(0, slash);
 }
