@@ -90,6 +90,14 @@ class TabulatedWaves : public undertow::Model {
     // One condition (ω 0: none in particular), waves up to wave number k.
     virtual env_status check_condition(const WaveCondition &c, double k) const = 0;
 
+    // The encounter frequency's warnings for one condition (none for ω 0).
+    std::vector<std::string> encounter(const WaveCondition &c) const {
+        if (!(c.omega > 0)) return {};
+        const Water &w = model_->water();
+        return encounter_warnings(c.omega, wave_number(c.omega, w.depth, w.gravity), c.speed,
+                                  c.heading);
+    }
+
     static env_status warn(const std::vector<std::string> &w) {
         if (w.empty()) return ENV_OK;
         undertow::report(join_warnings(w));
@@ -121,12 +129,12 @@ class StripWaves final : public TabulatedWaves {
 
   private:
     env_status check_eval(double submergence) const override {
-        return check(submergence, table_.max_k());
+        return check(submergence, table_.max_k(), {});
     }
     env_status check_condition(const WaveCondition &c, double k) const override {
-        return check(c.submergence, k);
+        return check(c.submergence, k, encounter(c));
     }
-    env_status check(double submergence, double k) const {
+    env_status check(double submergence, double k, std::vector<std::string> extra) const {
         const auto &m = strips_;
         const auto &l = setup_.limits;
         const double top = submergence - m.z_max();
@@ -134,11 +142,12 @@ class StripWaves final : public TabulatedWaves {
         const bool depth_ok =
             top >= l.clearance_radii * r_ &&
             (!std::isfinite(h) || h - submergence + m.z_min() >= l.clearance_radii * r_);
-        if (standing_.empty() && depth_ok && k * r_ <= l.kr_max &&
+        if (standing_.empty() && extra.empty() && depth_ok && k * r_ <= l.kr_max &&
             !(k == table_.max_k() && kr_warning_))
             return ENV_OK;
         std::vector<std::string> w = standing_;
         for (auto &x : condition_warnings(m, l, submergence, k)) w.push_back(std::move(x));
+        for (auto &x : extra) w.push_back(std::move(x));
         return warn(w);
     }
 
@@ -182,7 +191,9 @@ class DatabaseWaves final : public TabulatedWaves {
     }
     env_status check_condition(const WaveCondition &c, double) const override {
         if (c.omega == 0) return ENV_OK;
-        return warn(db_.condition_warnings(c));
+        std::vector<std::string> w = db_.condition_warnings(c);
+        for (auto &x : encounter(c)) w.push_back(std::move(x));
+        return warn(w);
     }
 
     // A body moving about its nominal depth by under a tenth of it is where

@@ -380,3 +380,25 @@ TEST(WavesPlugin, CalibrationTermsActAlikeInTheFrequencyAndTimeDomains) {
     EXPECT_EQ(blocked.status, ENV_ERROR);
     EXPECT_NE(blocked.error.find("current_along_waves_m_s"), std::string::npos) << blocked.error;
 }
+
+// Issue 29: no warning at an encounter frequency near zero (0.04 rad/s) or
+// below it (-1.79 rad/s printed without comment). Deep water, following
+// seas: omega_e = omega - omega^2 U / g.
+TEST(WavesPlugin, AnEncounterFrequencyNearZeroOrNegativeIsSaid) {
+    Env e(R"({"strips": 12, "corrections": "none"})");
+    ASSERT_LE(e.status, ENV_WARNING) << e.error;
+    double out[48];
+    const double omega = 1.0, k = omega * omega / 9.81;
+    const struct {
+        double omega_e;
+        const char *words;
+    } cases[] = {{0.04, "under a tenth of the wave's"}, {-0.53, "is negative"}};
+    for (const auto &c : cases) {
+        env_wave_condition cond = condition(omega, 0.0, (omega - c.omega_e) / k, 3.0);
+        EXPECT_EQ(undertow_env_wave_transfer(e.env, &cond, out), ENV_WARNING);
+        const std::string m = undertow_last_error(e.env);
+        EXPECT_NE(m.find(c.words), std::string::npos) << m;
+    }
+    env_wave_condition head = condition(omega, kPi, 2.0, 3.0); // omega_e 1.2: nothing to say
+    EXPECT_EQ(undertow_env_wave_transfer(e.env, &head, out), ENV_OK) << undertow_last_error(e.env);
+}

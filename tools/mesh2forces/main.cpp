@@ -371,6 +371,13 @@ int run(const Args &a) {
         warnings.push_back(w);
     for (auto &w : condition_warnings(*v.model, s.limits, a.submergence, kmax))
         warnings.push_back(w);
+    // Once per kind over a sweep: the first frequency where it holds.
+    bool said_negative = false, said_low = false;
+    for (auto &r : results)
+        for (auto &w : encounter_warnings(r.first, r.second.k, a.speed, heading)) {
+            bool &said = w.find("negative") != std::string::npos ? said_negative : said_low;
+            if (!said) warnings.push_back(w), said = true;
+        }
 
     nlohmann::json against, against_compared;
     if (!a.against.empty()) {

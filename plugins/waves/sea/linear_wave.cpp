@@ -1,6 +1,7 @@
 #include "undertow/waves/linear_wave.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -93,6 +94,27 @@ std::array<double, 3> RegularWave::acceleration(double x, double y, double z, do
     const double horizontal = -a * C(z) * std::sin(th);
     return {horizontal * std::cos(direction), horizontal * std::sin(direction),
             -a * S(z) * std::cos(th)};
+}
+
+std::vector<std::string> encounter_warnings(double omega, double k, double speed, double heading) {
+    const double we = encounter_frequency(omega, k, speed, heading);
+    std::vector<std::string> w;
+    auto number = [](double v) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.3g", v);
+        return std::string(b);
+    };
+    if (we < 0)
+        w.push_back("encounter frequency " + number(we) + " rad/s is negative (wave " +
+                    number(omega) + " rad/s): the body overtakes following waves, U cos(beta) " +
+                    "above their phase speed; the loads are those at |omega_e| with the " +
+                    "encounter phase running backwards, and radiation is taken at |omega_e|");
+    if (std::fabs(we) < 0.1 * omega)
+        w.push_back("encounter frequency " + number(we) + " rad/s is under a tenth of the wave's " +
+                    number(omega) + " rad/s: the body nearly rides with the waves; wave " +
+                    "damping tends to zero and added mass to its low-frequency value there, " +
+                    "and a slowly turning load is far from any steady state a run reaches");
+    return w;
 }
 
 } // namespace undertow::waves

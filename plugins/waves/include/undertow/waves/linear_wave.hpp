@@ -6,6 +6,8 @@
 
 #include <array>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace undertow::waves {
 
@@ -33,6 +35,11 @@ double group_velocity(double omega, double k, double depth);
 inline double encounter_frequency(double omega, double k, double speed, double heading) {
     return omega - k * speed * std::cos(heading);
 }
+
+// What a user should hear of an encounter frequency: below a tenth of ω in
+// size (the body nearly rides with the waves) and negative (following waves
+// the body overtakes), each naming what the models do there. Empty otherwise.
+std::vector<std::string> encounter_warnings(double omega, double k, double speed, double heading);
 
 struct RegularWave {
     double amplitude;   // A, m
