@@ -41,6 +41,14 @@ if(UNDERTOW_BUILD_TESTS)
     "builtin:remus100_hull --against ${PROJECT_SOURCE_DIR}/../shared/bem/remus_d2_capytaine.nc --compare"
     "d=j['against']; s={(x['term'],x['mode']):x for x in d['summary']}; assert len(d['points'])==30 and len(d['radiation'])==6; h=s[('total','heave')]; assert abs(h['median_ratio']-1)<0.03, h; assert ('diffraction','surge') in s; c={(x['term'],x['mode']):x for x in j['against_compared']['summary']}; assert c[('total','pitch')]['worst_ratio']<0.1"
     "f=[x for x in j['figures'] if x.endswith('against_database.png')]; assert len(f)==1 and os.path.getsize(f[0])>50000")
+  # Issue 29: a sphere held against the REMUS's database printed a heave
+  # ratio of 0.102 and no warning. Refused with both volumes; --force runs it.
+  set(_remus_db ${PROJECT_SOURCE_DIR}/../shared/bem/remus_d2_capytaine.nc)
+  add_test(NAME mesh2forces_against_refuses_another_body
+           COMMAND bash -c "out=$($<TARGET_FILE:mesh2forces> builtin:sphere --against ${_remus_db} --quiet 2>&1); s=$?; [ $s -eq 1 ] && [[ $out == *\"not the database's body; give --force\"* ]] && [[ $out == *'(ratio '* ]] && $<TARGET_FILE:mesh2forces> builtin:sphere --against ${_remus_db} --quiet --force --json | grep -q 'volume is'")
+  # ... and a database configuration computed the default mesh's strips.
+  add_test(NAME mesh2forces_refuses_a_database_configuration
+           COMMAND bash -c "out=$($<TARGET_FILE:mesh2forces> --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_database.json --quiet 2>&1); [ $? -eq 1 ] && [[ $out == *'a database model'*'undertow eval waves'* ]]")
   add_test(NAME mesh2forces_real_mesh_rexrov
            COMMAND sh -c "$<TARGET_FILE:mesh2forces> ${PROJECT_SOURCE_DIR}/../shared/meshes/rexrov_no_props.stl --submergence 10 --json --quiet | grep -q 'not slender'")
 endif()

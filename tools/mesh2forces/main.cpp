@@ -86,7 +86,8 @@ phase) when the elevation at the body origin is A cos(w_e t)).
                     ULEN 1, the manual's index order), per term and mode
   --figures DIR     write PNG figures into DIR (all or none; files already
                     there are replaced only with --force)
-  --force           replace figures already in DIR
+  --force           replace figures already in DIR; hold a mesh against a
+                    database whose body's volume differs by over 5 %
   --json            one JSON object on stdout
   --quiet           no progress on stderr
   -h, --help        this help
@@ -315,6 +316,18 @@ int run(const Args &a) {
     undertow::Config cfg = undertow::Config::parse(config);
     WavesSetup s = read_waves_config(cfg);
     cfg.check_all_keys_used();
+    // A database model is a table, not a mesh: its strips would be the
+    // default mesh's, silently.
+    if (s.use_database)
+        throw undertow::Error(ENV_ERROR,
+                              a.config +
+                                  ": a database model (\"model\": \"database\"); mesh2forces "
+                                  "computes a mesh's strips. Evaluate the database with `undertow "
+                                  "eval waves --config " +
+                                  a.config +
+                                  "`, or hold a mesh against it with `mesh2forces MESH "
+                                  "--against " +
+                                  s.database.path + "`");
     if (!a.mesh.empty()) s.mesh = a.mesh;
     s.appendages.insert(s.appendages.end(), a.appendages.begin(), a.appendages.end());
     if (a.depth_set) s.water.depth = a.depth;
@@ -384,6 +397,26 @@ int run(const Args &a) {
         if (!a.quiet) std::cerr << "mesh2forces: holding the model against " << a.against << "\n";
         const HydroDatabase db =
             undertow::mesh2forces::load_against(a.against, s.water, a.submergence);
+        // Another body's table gives ratios that look like a verdict on the
+        // strips (a sphere against the REMUS: heave 0.102, said nothing).
+        if (db.displaced_volume) {
+            const double mesh = v.mesh_report.volume_m3, file = *db.displaced_volume;
+            const double ratio = mesh / file;
+            if (std::fabs(ratio - 1) > 0.05 && !a.force)
+                throw undertow::Error(
+                    ENV_ERROR, s.mesh + " encloses " + std::to_string(mesh) + " m^3 and " +
+                                   a.against + "'s body displaces " + std::to_string(file) +
+                                   " m^3 (ratio " + std::to_string(ratio) +
+                                   "): not the database's body; give --force to compare them "
+                                   "anyway");
+            if (std::fabs(ratio - 1) > 0.05)
+                warnings.push_back("--against: the mesh's volume is " + std::to_string(ratio) +
+                                   " x the database body's (--force)");
+        } else {
+            warnings.push_back("--against: " + a.against +
+                               " holds no displaced volume: that it is this mesh's body is "
+                               "not checked");
+        }
         against = undertow::mesh2forces::against_database(*v.model, db);
         if (other) against_compared = undertow::mesh2forces::against_database(*other, db);
     }

@@ -306,6 +306,10 @@ HydroDatabase read_dataset(const std::string &path) {
                 db.hydrostatics(i, j) =
                     c[inf[static_cast<size_t>(i)] * sc[0] + rad[static_cast<size_t>(j)] * sc[1]];
     }
+    if (ds.has("disp_mass")) {
+        const double m = ds.scalar("disp_mass");
+        if (std::isfinite(m) && m > 0) db.displaced_volume = m / db.water.density;
+    }
     check_database(db);
     return db;
 }

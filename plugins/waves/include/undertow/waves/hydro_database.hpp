@@ -30,6 +30,9 @@ struct HydroDatabase {
     bool split = true; // froude_krylov and diffraction were given, not only their sum
     std::optional<Matrix6d> added_mass_infinite; // when the file holds ω = ∞
     Matrix6d hydrostatics = Matrix6d::Zero();    // N/m, N, N m/rad; informative
+    // The body's displaced volume, m³, when the file holds it (Capytaine's
+    // disp_mass / rho): a mesh held against the database is checked with it.
+    std::optional<double> displaced_volume;
 };
 
 // Throws undertow::Error (ENV_ERROR) naming the file and the variable when
