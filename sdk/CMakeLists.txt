@@ -25,11 +25,12 @@ pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
 add_library(undertow_netcdf_lock SHARED src/netcdf_lock.cpp)
 target_include_directories(undertow_netcdf_lock PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 add_library(undertow_netcdf_file STATIC src/netcdf_file.cpp)
-target_link_libraries(undertow_netcdf_file PUBLIC undertow_plugin_sdk undertow_netcdf_lock PkgConfig::NETCDF)
+target_link_libraries(undertow_netcdf_file PUBLIC undertow_plugin_sdk undertow_netcdf_lock undertow_netcdf_probe
+                      PkgConfig::NETCDF)
 
-# The helper that reads a NetCDF file in a process of its own before a
-# plugin's own process does (netcdf_probe.hpp): HDF5 crashes on some damaged
-# NetCDF-4 files. It sits beside the plugins, where they look for it.
+# The helper that reads a NetCDF-4 file in a process of its own and writes its
+# classic copy, so that HDF5 never runs in a host (netcdf_probe.hpp). It sits
+# beside the plugins, where they look for it.
 add_executable(undertow-netcdf-probe src/netcdf_probe_main.cpp)
 target_link_libraries(undertow-netcdf-probe PRIVATE PkgConfig::NETCDF)
 set_target_properties(undertow-netcdf-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${UNDERTOW_PLUGIN_DIR})

@@ -8,7 +8,7 @@ add_library(undertow_currents_model STATIC
   ocean_terms.cpp)
 undertow_model_interface(currents)
 target_link_libraries(undertow_currents_model PUBLIC undertow_vortex_model undertow_plugin_sdk Eigen3::Eigen
-                      PRIVATE PkgConfig::NETCDF undertow_netcdf_lock undertow_netcdf_probe)
+                      undertow_netcdf_probe PRIVATE PkgConfig::NETCDF undertow_netcdf_lock)
 
 undertow_add_plugin(currents plugin.cpp)
 target_link_libraries(undertow_currents PRIVATE undertow_currents_model)

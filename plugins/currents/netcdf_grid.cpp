@@ -257,12 +257,17 @@ NetcdfGridReader::NetcdfGridReader(const NetcdfGridOptions &o) : path_(o.path) {
         if (!check_classic_netcdf_header(path_, why))
             throw Error(ENV_ERROR, "NetCDF file '" + path_ + "': " + why);
     }
-    probe_netcdf_file(path_);
+    contained_ = std::make_unique<ContainedNetcdf>(path_);
+    if (contained_->copied()) {
+        std::string why;
+        if (!check_classic_netcdf_header(contained_->open_path(), why))
+            throw Error(ENV_ERROR, "NetCDF file '" + path_ + "': its copy: " + why);
+    }
     std::lock_guard lock(netcdf_mutex());
     auto fail = [&](const std::string &what) -> Error {
         return Error(ENV_ERROR, "NetCDF file '" + path_ + "': " + what);
     };
-    int st = nc_open(path_.c_str(), NC_NOWRITE, &ncid_);
+    int st = nc_open(contained_->open_path().c_str(), NC_NOWRITE, &ncid_);
     if (st != NC_NOERR) {
         ncid_ = -1;
         throw fail(nc_strerror(st));

@@ -8,10 +8,13 @@
 
 namespace undertow {
 
-NetcdfFile::NetcdfFile(std::string path) : lock_(netcdf_mutex()), path_(std::move(path)) {
+NetcdfFile::NetcdfFile(std::string path, unsigned long long max_copy_bytes,
+                       const std::string &holder)
+    : lock_(netcdf_mutex()), path_(std::move(path)), contained_(path_, max_copy_bytes, holder) {
     std::string why;
-    if (!check_classic_netcdf_header(path_, why)) fail("", why);
-    const int st = nc_open(path_.c_str(), NC_NOWRITE, &id_);
+    if (!check_classic_netcdf_header(contained_.open_path(), why))
+        fail("", contained_.copied() ? "its classic copy: " + why : why);
+    const int st = nc_open(contained_.open_path().c_str(), NC_NOWRITE, &id_);
     if (st != NC_NOERR) {
         id_ = -1;
         fail("", std::string("not a NetCDF file (") + nc_strerror(st) + ")");

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -22,7 +23,8 @@ namespace undertow {
 
 namespace {
 
-constexpr int kRead = 0, kRefused = 3; // the helper's exit codes (netcdf_probe_main.cpp)
+// The helper's exit codes (netcdf_probe_main.cpp) and its limit.
+constexpr int kRead = 0, kRefused = 3, kTooLarge = 4;
 
 bool executable(const std::string &path) {
     return !path.empty() && access(path.c_str(), X_OK) == 0;
@@ -42,35 +44,21 @@ std::string own_folder() {
     return slash == std::string::npos ? "." : file.substr(0, slash);
 }
 
-} // namespace
-
-std::string netcdf_probe_program() {
-    if (const char *env = std::getenv("UNDERTOW_NETCDF_PROBE"); env && *env)
-        return executable(env) ? env : "";
-    const std::string beside = own_folder() + "/undertow-netcdf-probe";
-    if (executable(beside)) return beside;
-        // A plugin that libundertow opened through /proc/self/fd/N has no
-        // folder of its own by then: the install and build trees' places.
-#ifdef UNDERTOW_NETCDF_PROBE_INSTALL_PATH
-    if (executable(UNDERTOW_NETCDF_PROBE_INSTALL_PATH)) return UNDERTOW_NETCDF_PROBE_INSTALL_PATH;
-#endif
-#ifdef UNDERTOW_NETCDF_PROBE_BUILD_PATH
-    if (executable(UNDERTOW_NETCDF_PROBE_BUILD_PATH)) return UNDERTOW_NETCDF_PROBE_BUILD_PATH;
-#endif
-    return "";
-}
-
-void probe_netcdf_file(const std::string &path, double seconds) {
-    const std::string program = netcdf_probe_program();
-    if (program.empty()) return;
+// Runs the helper on `path`, writing `copy`; its exit code. Throws when it
+// dies of a signal or runs past `seconds`.
+int run_helper(const std::string &program, const std::string &path, const std::string &copy,
+               unsigned long long max_bytes, double seconds) {
     const std::string parent = std::to_string(getpid());
-    std::vector<char *> argv = {const_cast<char *>(program.c_str()),
-                                const_cast<char *>(path.c_str()),
-                                const_cast<char *>(parent.c_str()), nullptr};
+    const std::string limit = std::to_string(max_bytes);
+    std::vector<char *> argv = {
+        const_cast<char *>(program.c_str()), const_cast<char *>(path.c_str()),
+        const_cast<char *>(copy.c_str()),    const_cast<char *>(limit.c_str()),
+        const_cast<char *>(parent.c_str()),  nullptr};
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
     // The helper's fatal signals at their defaults, whatever the host set.
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
@@ -94,7 +82,9 @@ void probe_netcdf_file(const std::string &path, double seconds) {
     while (true) {
         const pid_t r = waitpid(pid, &status, WNOHANG);
         if (r == pid) break;
-        if (r < 0) return; // reaped elsewhere (a host's SIGCHLD handler): no verdict
+        if (r < 0)
+            throw Error(ENV_ERROR, path + ": the NetCDF reading helper was reaped by another "
+                                          "handler (a host's SIGCHLD handler?): no verdict");
         if (std::chrono::steady_clock::now() > end) {
             kill(pid, SIGKILL);
             waitpid(pid, &status, 0);
@@ -109,11 +99,88 @@ void probe_netcdf_file(const std::string &path, double seconds) {
                                    strsignal(WTERMSIG(status)) +
                                    ", in a helper process): the file is damaged; nothing was "
                                    "loaded");
-    if (WIFEXITED(status) && WEXITSTATUS(status) != kRead && WEXITSTATUS(status) != kRefused)
-        throw Error(ENV_ERROR, path + ": the NetCDF/HDF5 library failed reading it (exit " +
-                                   std::to_string(WEXITSTATUS(status)) +
-                                   ", in a helper process): the file is damaged; nothing was "
-                                   "loaded");
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+} // namespace
+
+std::string netcdf_probe_program() {
+    if (const char *env = std::getenv("UNDERTOW_NETCDF_PROBE"); env && *env)
+        return executable(env) ? env : "";
+    const std::string beside = own_folder() + "/undertow-netcdf-probe";
+    if (executable(beside)) return beside;
+        // A plugin that libundertow opened through /proc/self/fd/N has no
+        // folder of its own by then: the install and build trees' places.
+#ifdef UNDERTOW_NETCDF_PROBE_INSTALL_PATH
+    if (executable(UNDERTOW_NETCDF_PROBE_INSTALL_PATH)) return UNDERTOW_NETCDF_PROBE_INSTALL_PATH;
+#endif
+#ifdef UNDERTOW_NETCDF_PROBE_BUILD_PATH
+    if (executable(UNDERTOW_NETCDF_PROBE_BUILD_PATH)) return UNDERTOW_NETCDF_PROBE_BUILD_PATH;
+#endif
+    return "";
+}
+
+bool is_hdf5_file(const std::string &path) {
+    const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return false;
+    unsigned char head[8] = {};
+    const ssize_t n = pread(fd, head, sizeof head, 0);
+    close(fd);
+    static const unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+    return n == 8 && std::memcmp(head, kSignature, 8) == 0;
+}
+
+ContainedNetcdf::ContainedNetcdf(const std::string &path, unsigned long long max_bytes,
+                                 const std::string &holder, double seconds)
+    : open_path_(path) {
+    if (!is_hdf5_file(path)) return; // classic, or not NetCDF: opened as it is
+    const std::string program = netcdf_probe_program();
+    if (program.empty())
+        throw Error(ENV_ERROR, path + ": a NetCDF-4 file, and the helper that reads one outside "
+                                      "this process (undertow-netcdf-probe) is not installed "
+                                      "beside the plugins: not read");
+    const char *tmp = std::getenv("TMPDIR");
+    std::string folder = std::string(tmp && *tmp ? tmp : "/tmp") + "/undertow-netcdf-XXXXXX";
+    if (!mkdtemp(folder.data()))
+        throw Error(ENV_ERROR, path + ": cannot make a private folder for its copy (" +
+                                   std::strerror(errno) + ")");
+    folder_ = folder;
+    const std::string copy = folder_ + "/copy.nc";
+    try {
+        const int code = run_helper(program, path, copy, max_bytes, seconds);
+        // Not opened here either: HDF5 would read it in this process.
+        if (code == kRefused)
+            throw Error(ENV_ERROR, path + ": not a NetCDF file (it starts as an HDF5 file, and "
+                                          "the NetCDF library refused to open it, in a helper "
+                                          "process)");
+        if (code == kTooLarge)
+            throw Error(ENV_ERROR,
+                        path + ": a NetCDF-4 file whose values take more than " +
+                            std::to_string(max_bytes) + " bytes: " +
+                            (holder.empty() ? std::string("too large to read safely (nccopy -k "
+                                                          "cdf5 makes a classic copy, which is "
+                                                          "read as it is)")
+                                            : "too large for " + holder) +
+                            "; nothing was loaded");
+        if (code != kRead)
+            throw Error(ENV_ERROR, path + ": the NetCDF/HDF5 library failed reading it (exit " +
+                                       std::to_string(code) +
+                                       ", in a helper process): the file is damaged; nothing "
+                                       "was loaded");
+    } catch (...) {
+        remove_copy();
+        throw;
+    }
+    open_path_ = copy;
+}
+
+ContainedNetcdf::~ContainedNetcdf() { remove_copy(); }
+
+void ContainedNetcdf::remove_copy() {
+    if (folder_.empty()) return;
+    unlink((folder_ + "/copy.nc").c_str());
+    rmdir(folder_.c_str());
+    folder_.clear();
 }
 
 } // namespace undertow

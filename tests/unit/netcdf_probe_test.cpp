@@ -1,7 +1,9 @@
-// The helper process that reads a NetCDF file before a plugin does
-// (netcdf_probe.hpp): its verdicts, with real processes standing in for a
-// library that crashes, fails or hangs, and with a host thread inside HDF5
-// the whole time, which a fork()ed reader waited on for ever.
+// NetCDF-4 files read outside the process (netcdf_probe.hpp): the helper's
+// classic copy holds what the file holds, HDF5 never runs here, and the
+// helper's crash, failure or hang is an error naming the file, with real
+// processes standing in for a library that crashes, fails or hangs, and
+// with a host thread inside HDF5 the whole time, which a fork()ed reader
+// waited on for ever.
 #include <gtest/gtest.h>
 #include <netcdf.h>
 #include <sys/stat.h>
@@ -14,9 +16,9 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "undertow/sdk/error.hpp"
-#include "undertow/sdk/netcdf_lock.hpp"
 #include "undertow/sdk/netcdf_probe.hpp"
 
 namespace fs = std::filesystem;
@@ -27,7 +29,8 @@ const std::string kDatabase = std::string(UNDERTOW_SHARED_BEM) + "/remus_d2_capy
 
 std::string error_of(const std::string &path, double seconds = 20.0) {
     try {
-        undertow::probe_netcdf_file(path, seconds);
+        undertow::ContainedNetcdf c(path, undertow::ContainedNetcdf::kCopyBytesDefault, "",
+                                    seconds);
     } catch (const undertow::Error &e) {
         return e.what();
     }
@@ -55,40 +58,86 @@ class FakeHelper {
     static inline int counter_ = 0;
 };
 
+std::vector<double> added_mass_of(const std::string &path) {
+    int id = -1, v = -1;
+    EXPECT_EQ(nc_open(path.c_str(), NC_NOWRITE, &id), NC_NOERR) << path;
+    EXPECT_EQ(nc_inq_varid(id, "added_mass", &v), NC_NOERR);
+    int nd = 0;
+    nc_inq_varndims(id, v, &nd);
+    std::vector<int> dims(static_cast<size_t>(nd));
+    nc_inq_vardimid(id, v, dims.data());
+    size_t n = 1;
+    for (int d : dims) {
+        size_t len = 0;
+        nc_inq_dimlen(id, d, &len);
+        n *= len;
+    }
+    std::vector<double> a(n);
+    nc_get_var_double(id, v, a.data());
+    nc_close(id);
+    return a;
+}
+
 } // namespace
 
-TEST(NetcdfProbe, TheRealHelperReadsARealDatabase) {
-    ASSERT_FALSE(undertow::netcdf_probe_program().empty())
-        << "the helper is built beside the plugins";
-    EXPECT_EQ(error_of(kDatabase), "");
-    // A file the library refuses is the caller's to name: no verdict here.
+TEST(NetcdfProbe, TheClassicCopyHoldsWhatTheFileHolds) {
+    ASSERT_FALSE(undertow::netcdf_probe_program().empty()) << "built beside the plugins";
+    ASSERT_TRUE(undertow::is_hdf5_file(kDatabase));
+    std::string folder;
+    {
+        const undertow::ContainedNetcdf c(kDatabase);
+        ASSERT_TRUE(c.copied());
+        folder = fs::path(c.open_path()).parent_path().string();
+        EXPECT_EQ((fs::status(folder).permissions() & fs::perms::all), fs::perms::owner_all);
+        char head[4] = {};
+        std::ifstream(c.open_path(), std::ios::binary).read(head, 4);
+        EXPECT_EQ(std::string(head, 3), "CDF");
+        EXPECT_EQ(head[3], 5);
+        EXPECT_EQ(added_mass_of(c.open_path()), added_mass_of(kDatabase));
+        // The dofs' names, strings in the file, are characters in the copy.
+        int id = -1, v = -1;
+        ASSERT_EQ(nc_open(c.open_path().c_str(), NC_NOWRITE, &id), NC_NOERR);
+        ASSERT_EQ(nc_inq_varid(id, "influenced_dof", &v), NC_NOERR);
+        nc_type type = 0;
+        nc_inq_vartype(id, v, &type);
+        EXPECT_EQ(type, NC_CHAR);
+        nc_close(id);
+    }
+    EXPECT_FALSE(fs::exists(folder)) << "the copy outlived its reader";
+    // A file that is not HDF5 is opened as it is, for its own checks.
     const std::string text = (fs::temp_directory_path() / "undertow-probe-not-netcdf.nc").string();
     std::ofstream(text) << "not a NetCDF file\n";
-    EXPECT_EQ(error_of(text), "");
+    {
+        const undertow::ContainedNetcdf c(text);
+        EXPECT_FALSE(c.copied());
+        EXPECT_EQ(c.open_path(), text);
+    }
     fs::remove(text);
 }
 
 TEST(NetcdfProbe, ACrashFailureOrHangIsAnErrorNamingTheFile) {
+    const std::string db = kDatabase;
     {
         FakeHelper crash("kill -SEGV $$");
-        const std::string e = error_of("damaged.nc");
-        EXPECT_NE(e.find("damaged.nc: the NetCDF/HDF5 library crashed"), std::string::npos) << e;
+        const std::string e = error_of(db);
+        EXPECT_NE(e.find(db + ": the NetCDF/HDF5 library crashed"), std::string::npos) << e;
     }
     {
         FakeHelper fail("exit 77");
-        const std::string e = error_of("other.nc");
+        const std::string e = error_of(db);
         EXPECT_NE(e.find("failed reading it (exit 77"), std::string::npos) << e;
+    }
+    {
+        FakeHelper refused("exit 3");
+        const std::string e = error_of(db);
+        EXPECT_NE(e.find("not a NetCDF file"), std::string::npos) << e;
     }
     {
         FakeHelper hang("exec sleep 30");
         const auto start = std::chrono::steady_clock::now();
-        const std::string e = error_of("stuck.nc", 0.5);
-        EXPECT_NE(e.find("stuck.nc: the NetCDF library took over 0 s"), std::string::npos) << e;
+        const std::string e = error_of(db, 0.5);
+        EXPECT_NE(e.find(db + ": the NetCDF library took over 0 s"), std::string::npos) << e;
         EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
-    }
-    {
-        FakeHelper fine("exit 0");
-        EXPECT_EQ(error_of("fine.nc"), "");
     }
 }
 

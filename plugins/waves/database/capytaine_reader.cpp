@@ -12,7 +12,6 @@
 
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/netcdf_file.hpp"
-#include "undertow/sdk/netcdf_probe.hpp"
 #include "undertow/sdk/regular_file.hpp"
 #include "undertow/waves/hydro_database.hpp"
 #include "undertow/waves/linear_wave.hpp"
@@ -23,9 +22,26 @@ namespace {
 
 constexpr const char *kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
+// Values a variable may hold for a file of `bytes` (two values a byte allow
+// sixteenfold compression of doubles, beyond what zlib does to hydrodynamic
+// coefficients), within what a database can hold (a thousand frequencies,
+// 360 headings, 6 modes and two parts is 4.3 million).
+size_t most_values(size_t bytes) {
+    return std::min(size_t{1} << 24, std::max(size_t{1} << 16, 2 * bytes));
+}
+
+unsigned long long copy_bytes_for(const std::string &path) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path, ec);
+    return 16ull * sizeof(double) * most_values(ec ? 0 : static_cast<size_t>(bytes));
+}
+
 class Dataset : public NetcdfFile {
   public:
-    explicit Dataset(std::string path) : NetcdfFile(std::move(path)) {
+    // A NetCDF-4 file's classic copy holds at most what the checks below let
+    // a variable hold, for each of the dozen variables a database has.
+    explicit Dataset(std::string path)
+        : NetcdfFile(path, copy_bytes_for(path), "a hydrodynamic database") {
         std::error_code ec;
         file_bytes_ = static_cast<size_t>(std::filesystem::file_size(this->path(), ec));
         if (ec) file_bytes_ = 0;
@@ -46,13 +62,8 @@ class Dataset : public NetcdfFile {
                            std::to_string(want.size()) + join(want));
         // A damaged file can claim any length (HDF5 then serves fill values
         // lazily): the product is checked factor by factor, before anything
-        // is allocated or read, against what a database can hold (a thousand
-        // frequencies, 360 headings, 6 modes and two parts is 4.3 million)
-        // and against what the file's bytes can: two values a byte allows
-        // sixteenfold compression of doubles, beyond what zlib does to
-        // hydrodynamic coefficients.
-        const size_t kMostValues =
-            std::min(size_t{1} << 24, std::max(size_t{1} << 16, 2 * file_bytes_));
+        // is allocated or read (most_values).
+        const size_t kMostValues = most_values(file_bytes_);
         size_t total = 1;
         std::vector<size_t> len(have.size()), st(have.size());
         for (size_t i = 0; i < have.size(); ++i) len[i] = dim_length(have[i]);
@@ -83,8 +94,22 @@ class Dataset : public NetcdfFile {
         const int v = var(name);
         nc_type type = 0;
         nc_inq_vartype(id(), v, &type);
-        if (type != NC_STRING) fail(name, "not a string variable (NC_STRING)");
         const auto d = dims(name);
+        // NetCDF-4's strings arrive here as characters with a trailing
+        // length dimension (the classic copy, netcdf_probe.hpp).
+        if (type == NC_CHAR && d.size() == 2) {
+            const size_t n = dim_length(d[0]), width = dim_length(d[1]);
+            if (n > 64) fail(name, "too many labels");
+            if (width > 4096) fail(name, "labels longer than 4096 characters");
+            std::vector<char> text(n * width + 1, '\0');
+            if (n * width > 0 && nc_get_var_text(id(), v, text.data()) != NC_NOERR)
+                fail(name, "unreadable");
+            std::vector<std::string> out;
+            for (size_t i = 0; i < n; ++i)
+                out.emplace_back(std::string(&text[i * width], width).c_str());
+            return out;
+        }
+        if (type != NC_STRING) fail(name, "not a string variable");
         if (d.size() != 1) fail(name, "expected one dimension");
         const size_t n = dim_length(d[0]);
         if (n > 64) fail(name, "too many labels");
@@ -318,7 +343,6 @@ HydroDatabase read_dataset(const std::string &path) {
 
 HydroDatabase read_capytaine(const std::string &path) {
     require_regular_file(path, "BEM database");
-    probe_netcdf_file(path);
     return read_dataset(path);
 }
 

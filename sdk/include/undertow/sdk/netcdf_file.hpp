@@ -3,18 +3,24 @@
 // header is checked before the library trusts it (netcdf_header_check),
 // the file closes itself, and every failure is an undertow::Error naming
 // the file and the variable. The process's NetCDF lock (netcdf_lock.hpp) is
-// held from before the file opens until it closes.
+// held from before the file opens until it closes. A NetCDF-4 file is read
+// through its classic copy (netcdf_probe.hpp): HDF5 never runs here.
 #pragma once
 
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "undertow/sdk/netcdf_probe.hpp"
+
 namespace undertow {
 
 class NetcdfFile {
   public:
-    explicit NetcdfFile(std::string path);
+    // A NetCDF-4 file's copy is bounded by max_copy_bytes (netcdf_probe.hpp).
+    explicit NetcdfFile(std::string path,
+                        unsigned long long max_copy_bytes = ContainedNetcdf::kCopyBytesDefault,
+                        const std::string &holder = "");
     ~NetcdfFile();
     NetcdfFile(const NetcdfFile &) = delete;
     NetcdfFile &operator=(const NetcdfFile &) = delete;
@@ -34,6 +40,7 @@ class NetcdfFile {
   private:
     std::unique_lock<std::recursive_mutex> lock_;
     std::string path_;
+    ContainedNetcdf contained_;
     int id_ = -1;
 };
 

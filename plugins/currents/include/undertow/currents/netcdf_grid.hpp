@@ -7,6 +7,7 @@
 
 #include "undertow/currents/geodesy.hpp"
 #include "undertow/currents/gridded_current.hpp"
+#include "undertow/sdk/netcdf_probe.hpp"
 
 namespace undertow::currents {
 
@@ -48,6 +49,9 @@ class NetcdfGridReader final : public GridReader {
     void read_var(const Var &v, size_t it, std::vector<float> &out) const;
 
     std::string path_;
+    // What is opened: the file, or its classic copy when it is NetCDF-4
+    // (undertow/sdk/netcdf_probe.hpp).
+    std::unique_ptr<ContainedNetcdf> contained_;
     int ncid_ = -1;
     Var u_, v_, w_;
     int ndims_ = 0;
