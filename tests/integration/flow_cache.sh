@@ -8,8 +8,17 @@ m2f=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 run() { "$m2f" builtin:sphere --sweep 0.5:4:5 --radiation --json --quiet | grep -v '"mesh"'; }
-unset UNDERTOW_FLOW_CACHE
+export UNDERTOW_FLOW_CACHE=off
 run >"$dir/none.json"
+# On by default, in the user's cache folder.
+UNDERTOW_FLOW_CACHE= XDG_CACHE_HOME=$dir/xdg run >"$dir/default.json"
+cmp "$dir/none.json" "$dir/default.json"
+[ -n "$(ls "$dir/xdg/undertow"/flow-*.bin 2>/dev/null)" ] || { echo "no cache by default" >&2; exit 1; }
+[ "$(stat -c %a "$dir/xdg/undertow")" = 700 ] || { echo "default cache folder not 0700" >&2; exit 1; }
+# Bounded: with a bound below one file, a second body's solution replaces the first's.
+UNDERTOW_FLOW_CACHE= XDG_CACHE_HOME=$dir/xdg UNDERTOW_FLOW_CACHE_MAX_MB=0.001 \
+  "$m2f" builtin:spheroid_4 --json --quiet >/dev/null
+[ "$(ls "$dir/xdg/undertow"/flow-*.bin | wc -l)" -eq 1 ] || { echo "the cache outgrew its bound" >&2; exit 1; }
 export UNDERTOW_FLOW_CACHE=$dir/cache
 mkdir -p "$UNDERTOW_FLOW_CACHE"
 run >"$dir/first.json"

@@ -172,10 +172,15 @@ TEST(FlowCache, TheReaderTakesBackWhatWasWrittenAndNothingAltered) {
     const std::vector<bool> skip(mesh.faces.size(), false);
     const std::string dir =
         testing::TempDir() + "undertow_flow_cache_unit_" + std::to_string(getpid());
+    const char *before = std::getenv("UNDERTOW_FLOW_CACHE");
+    const std::string kept = before ? before : "";
     setenv("UNDERTOW_FLOW_CACHE", dir.c_str(), 1);
     std::string note;
     const auto solved = shared_potential_flow(mesh, skip, 1000.0, 300, &note);
-    unsetenv("UNDERTOW_FLOW_CACHE");
+    if (before)
+        setenv("UNDERTOW_FLOW_CACHE", kept.c_str(), 1);
+    else
+        unsetenv("UNDERTOW_FLOW_CACHE");
     EXPECT_EQ(note, "");
     const std::string file = dir + "/" + flow_cache_file_name(mesh, skip, 1000.0, 300);
     const auto read = read_flow_cache_file(file, mesh, skip, 1000.0, 300);

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -95,6 +96,11 @@ std::string said_once(const std::string &what) {
 // write to, would let them plant a file or a link at a name this process
 // then reads or writes. Returns -1 (and sets note) when it cannot be used.
 int open_cache_folder(const char *dir, std::string &note) {
+    // The folders that are missing on the way, each made private.
+    const std::string path = dir;
+    for (size_t slash = path.find('/', 1); slash != std::string::npos;
+         slash = path.find('/', slash + 1))
+        mkdir(path.substr(0, slash).c_str(), 0700);
     if (mkdir(dir, 0700) != 0 && errno != EEXIST) {
         note =
             said_once(std::string("cannot make the folder ") + dir + ": " + std::strerror(errno));
@@ -121,6 +127,66 @@ int open_cache_folder(const char *dir, std::string &note) {
     return fd;
 }
 
+// The folder: UNDERTOW_FLOW_CACHE names it ("off": no disk cache), else the
+// user's cache folder, $XDG_CACHE_HOME/undertow or ~/.cache/undertow.
+std::string cache_folder() {
+    if (const char *dir = std::getenv("UNDERTOW_FLOW_CACHE"); dir && *dir)
+        return std::strcmp(dir, "off") == 0 ? "" : dir;
+    if (const char *xdg = std::getenv("XDG_CACHE_HOME"); xdg && xdg[0] == '/')
+        return std::string(xdg) + "/undertow";
+    if (const char *home = std::getenv("HOME"); home && home[0] == '/') {
+        return std::string(home) + "/.cache/undertow";
+    }
+    return "";
+}
+
+// The cache's size bound, bytes: UNDERTOW_FLOW_CACHE_MAX_MB (default 2048).
+uintmax_t cache_bytes_max() {
+    const char *mb = std::getenv("UNDERTOW_FLOW_CACHE_MAX_MB");
+    char *end = nullptr;
+    const double v = mb && *mb ? std::strtod(mb, &end) : 2048.0;
+    return v > 0 && std::isfinite(v) && (!mb || !*mb || !*end)
+               ? static_cast<uintmax_t>(v * 1024 * 1024)
+               : uintmax_t{2048} << 20;
+}
+
+// Over the bound, the least recently written solutions go first.
+void prune(int folder) {
+    const int fd = dup(folder);
+    DIR *d = fd >= 0 ? fdopendir(fd) : nullptr;
+    if (!d) {
+        if (fd >= 0) close(fd);
+        return;
+    }
+    rewinddir(d); // a dup shares its offset with every other reader of the folder
+    struct Entry {
+        std::string name;
+        timespec written;
+        uintmax_t bytes;
+    };
+    std::vector<Entry> entries;
+    uintmax_t total = 0;
+    while (const dirent *e = readdir(d)) {
+        const std::string name = e->d_name;
+        if (name.rfind("flow-", 0) != 0 || name.size() < 9 ||
+            name.compare(name.size() - 4, 4, ".bin") != 0)
+            continue;
+        struct stat st {};
+        if (fstatat(dirfd(d), name.c_str(), &st, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISREG(st.st_mode))
+            continue;
+        entries.push_back({name, st.st_mtim, static_cast<uintmax_t>(st.st_size)});
+        total += static_cast<uintmax_t>(st.st_size);
+    }
+    std::sort(entries.begin(), entries.end(), [](const Entry &a, const Entry &b) {
+        return a.written.tv_sec != b.written.tv_sec ? a.written.tv_sec < b.written.tv_sec
+                                                    : a.written.tv_nsec < b.written.tv_nsec;
+    });
+    const uintmax_t most = cache_bytes_max();
+    for (size_t i = 0; total > most && i + 1 < entries.size(); ++i)
+        if (unlinkat(dirfd(d), entries[i].name.c_str(), 0) == 0) total -= entries[i].bytes;
+    closedir(d);
+}
+
 // Temporary files are "<name>.tmp<pid>.XXXXXX"; one whose process is gone
 // was left by a killed run.
 void remove_abandoned_temporaries(int folder) {
@@ -132,6 +198,7 @@ void remove_abandoned_temporaries(int folder) {
             if (fd >= 0) close(fd);
             return;
         }
+        rewinddir(d);
         while (const dirent *e = readdir(d)) {
             const std::string name = e->d_name;
             const size_t tmp = name.find(".bin.tmp");
@@ -299,8 +366,8 @@ std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh 
     const uint64_t hash = key_hash(key);
     const std::string name = cache_name(hash);
     std::string problem;
-    const char *dir = std::getenv("UNDERTOW_FLOW_CACHE");
-    const int folder = dir && *dir ? open_cache_folder(dir, problem) : -1;
+    const std::string dir = cache_folder();
+    const int folder = dir.empty() ? -1 : open_cache_folder(dir.c_str(), problem);
     if (folder >= 0) remove_abandoned_temporaries(folder);
     std::shared_ptr<const PotentialFlow3d> flow;
     // Not blocking on a FIFO planted at the name, not following a link.
@@ -312,6 +379,7 @@ std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh 
     if (!flow) {
         flow = std::make_shared<const PotentialFlow3d>(mesh, skip_face, density, max_panels);
         if (folder >= 0) problem = write_cached(folder, dir, name, key, hash, *flow);
+        if (folder >= 0 && problem.empty()) prune(folder);
     }
     if (folder >= 0) close(folder);
     if (note) *note = problem;

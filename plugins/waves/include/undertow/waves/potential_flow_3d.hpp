@@ -81,15 +81,17 @@ namespace undertow::waves {
 // per process: models built again for the same mesh (a sweep, undertow
 // diagnose's instances, a host's reconfiguration) share it. The latest eight
 // are kept. Thread-safe; the same inputs give the same bits whoever solved them.
-// With the environment variable UNDERTOW_FLOW_CACHE naming a folder, solutions
-// are also kept there, one file per input, and read back by later processes
-// (an ensemble's workers, a test suite): the same bits again. A file that is
-// not exactly what was written (truncated, another version, another mesh
-// behind a colliding name, numbers that fail its checksum, not a regular file
-// of this user's) is ignored and the body solved. The folder is made private
-// (0700) and must be this user's; files are created exclusively and renamed
-// into place. A cache that cannot be used or written sets *note, once per
-// process.
+// Solutions are also kept on disk, one file per input, and read back by later
+// processes (an ensemble's workers, a test suite, the next run): the same bits
+// again. The folder is UNDERTOW_FLOW_CACHE ("off": none), else
+// $XDG_CACHE_HOME/undertow, else ~/.cache/undertow; it is made private (0700)
+// and must be this user's, and holds at most UNDERTOW_FLOW_CACHE_MAX_MB
+// (default 2048) of solutions, the least recently written going first. A file
+// that is not exactly what was written (truncated, another version, another
+// mesh behind a colliding name, numbers that fail its checksum, not a regular
+// file of this user's) is ignored and the body solved. Files are created
+// exclusively and renamed into place. A cache that cannot be used or written
+// sets *note, once per process.
 std::shared_ptr<const PotentialFlow3d> shared_potential_flow(const TriangleMesh &mesh,
                                                              const std::vector<bool> &skip_face,
                                                              double density, size_t max_panels,
