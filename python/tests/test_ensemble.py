@@ -128,3 +128,19 @@ def test_a_call_that_cannot_run_is_refused_once_with_its_reason():
         ue.drift(None, "vortex", CONFIG, STARTS, configs=[])
     with pytest.raises(undertow.UndertowError, match="no plugin named \"not_a_plugin\""):
         ue.drift(None, "not_a_plugin", CONFIG, STARTS, members=3)
+
+
+def test_no_client_runs_here_with_the_same_bits_and_says_how_far_it_is(capsys, tmp_path):
+    # Issue 29: drift(None, ...) failed on None.map; no progress while a long
+    # run worked; no helper to draw the result.
+    configs = ue.member_configs(CONFIG, 5)
+    expected, _ = serial(configs, 20)
+    ds = ue.drift(None, "vortex", CONFIG, STARTS, members=5, dt=60.0, steps=20, members_per_task=1)
+    np.testing.assert_array_equal(ds.position.values, expected)
+    lines = [x for x in capsys.readouterr().err.splitlines() if x.startswith("undertow.ensemble.drift")]
+    assert lines[-1] == "undertow.ensemble.drift: 5/5 tasks done", lines
+    ue.drift(None, "vortex", CONFIG, STARTS, members=2, steps=5, progress=False)
+    assert "tasks done" not in capsys.readouterr().err
+    fig = ue.plot(ds, goal=(500.0, 0.0, -5.0), radius=100.0, path=tmp_path / "drift.png")
+    assert (tmp_path / "drift.png").stat().st_size > 10000
+    assert fig.axes[1].get_xlabel() == "time (min since t0)"

@@ -158,3 +158,14 @@ def test_a_time_given_as_an_array_is_refused_in_our_words():
         with pytest.raises(TypeError, match="t is one time in seconds"):
             m.current(np.array([0.0, 1.0]), np.zeros((2, 3)))
         np.testing.assert_array_equal(m.current(np.float64(3.0), np.zeros((1, 3))), [[0.5, 0.0, 0.0]])
+
+
+def test_a_heading_in_degrees_is_questioned():
+    # Issue 29: degrees given to wave_transfer were accepted silently and the
+    # plot looked plausible.
+    with undertow.open("waves", {"strips": 12, "corrections": "none"}) as m:
+        with pytest.warns(undertow.UndertowWarning, match="did you pass degrees"):
+            m.wave_transfer(1.0, 90.0)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            m.wave_transfer(1.0, np.pi / 2)

@@ -86,7 +86,8 @@ def field(model, t, x, y, z, *, origin=(0.0, 0.0), epoch="1970-01-01T00:00:00Z")
 
 
 def transfer_table(model, omegas, headings, *, speeds=(0.0,), submergences=(5.0,), radiation=False):
-    """env_wave_transfer over every (omega, heading, speed, submergence) as a
+    """env_wave_transfer over every (omega rad/s, heading rad, speed m/s,
+    submergence m) as a
     Dataset: `transfer` (complex, per metre of wave amplitude) by term and
     mode; with radiation=True also `added_mass` and `damping` (6 x 6) at each
     condition's encounter frequency. Complex values do not go into classic

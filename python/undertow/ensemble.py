@@ -16,6 +16,7 @@ import collections
 import copy
 import json
 import math
+import sys
 import threading
 import time
 
@@ -126,16 +127,51 @@ def _members_per_task(plugin, configs, starts, t0, dt, steps, vehicle, task_seco
     return max(1, min(len(configs), math.ceil(task_seconds / max(per_member, 1e-6))))
 
 
+def _run_tasks(client, function, chunks, progress, what, **kwargs):
+    """function(chunk, **kwargs) for every chunk, in order: on the Dask client,
+    or here when client is None (the same bits: each task is the same call).
+    progress: a line on stderr per tenth done (in a notebook, distributed's
+    progress bar)."""
+    total = len(chunks)
+    tenth = max(1, math.ceil(total / 10))
+
+    def said(done):
+        if progress and (done % tenth == 0 or done == total):
+            print(f"undertow.ensemble.{what}: {done}/{total} tasks done", file=sys.stderr, flush=True)
+
+    if client is None:
+        results = []
+        for i, chunk in enumerate(chunks):
+            results.append(function(*chunk, **kwargs))
+            said(i + 1)
+        return results
+    futures = client.map(function, *zip(*chunks), **kwargs, pure=True)
+    if progress:
+        if "ipykernel" in sys.modules:
+            from distributed import progress as bar
+
+            bar(futures)
+        else:
+            from distributed import as_completed
+
+            for done, _ in enumerate(as_completed(futures), start=1):
+                said(done)
+    return client.gather(futures)
+
+
 def drift(client, plugin, config, starts, *, members=None, configs=None, perturb=("seed",), t0=0.0,
-          dt=60.0, steps=100, vehicle=None, members_per_task=None, task_seconds=0.5):
+          dt=60.0, steps=100, vehicle=None, members_per_task=None, task_seconds=0.5, progress=True):
     """Tracks of drifters (vehicle=None) or of a kinematic vehicle
     (vehicle={"speed": m/s, "goal": (x, y, z)}) through every member.
 
     Members: `members` copies of `config` differing by the keys in `perturb`
     (member_configs), or an explicit list `configs` (e.g. perturbed data
-    sources). starts: (drifters, 3) world ENU m. Returns a Dataset with
-    `position` (member, time, drifter, axis), `member_ok` and `member_error`:
-    a member that fails is kept, marked and NaN, never dropped."""
+    sources). starts: (drifters, 3) world ENU m. client: a dask.distributed
+    Client, or None to run here in this process (the same bits). progress:
+    a line per tenth of the tasks on stderr (a bar in a notebook); False for
+    none. Returns a Dataset with `position` (member, time, drifter, axis),
+    `member_ok` and `member_error`: a member that fails is kept, marked and
+    NaN, never dropped."""
     if configs is None:
         if members is None:
             raise ValueError("drift: give members (a count) or configs (a list)")
@@ -153,9 +189,8 @@ def drift(client, plugin, config, starts, *, members=None, configs=None, perturb
     if members_per_task is None:
         members_per_task = _members_per_task(plugin, configs, starts, t0, dt, steps, vehicle, task_seconds)
     chunks = [configs[i : i + members_per_task] for i in range(0, len(configs), members_per_task)]
-    futures = client.map(run_members, [plugin] * len(chunks), chunks, starts=starts.tolist(), t0=t0, dt=dt,
-                         steps=steps, vehicle=vehicle, pure=True)
-    results = client.gather(futures)
+    results = _run_tasks(client, run_members, [(plugin, c) for c in chunks], progress, "drift",
+                         starts=starts.tolist(), t0=t0, dt=dt, steps=steps, vehicle=vehicle)
     tracks = np.concatenate([r[0] for r in results], axis=0)
     errors = [e for r in results for e in r[1]]
     times = t0 + dt * np.arange(steps + 1)
@@ -200,16 +235,54 @@ def run_transfer_chunk(plugin, config, omegas, headings, speeds, submergences, r
 
 
 def wave_database(client, plugin, config, omegas, headings, *, speeds=(0.0,), submergences=(5.0,),
-                  radiation=False, omegas_per_task=4):
-    """transfer_table over a grid of conditions, split by omega over the
-    workers and joined into one Dataset (see datasets.transfer_table)."""
+                  radiation=False, omegas_per_task=4, progress=True):
+    """transfer_table over a grid of conditions (omegas rad/s, headings rad),
+    split by omega over the workers (client None: here) and joined into one
+    Dataset (see datasets.transfer_table)."""
     config = config if isinstance(config, str) else json.dumps(config, sort_keys=True)
     omegas = np.atleast_1d(np.asarray(omegas, dtype=np.float64))
     chunks = [omegas[i : i + omegas_per_task].tolist() for i in range(0, omegas.size, omegas_per_task)]
-    futures = client.map(run_transfer_chunk, [plugin] * len(chunks), [config] * len(chunks), chunks,
-                         headings=np.atleast_1d(headings).tolist(), speeds=np.atleast_1d(speeds).tolist(),
-                         submergences=np.atleast_1d(submergences).tolist(), radiation=radiation, pure=True)
-    return xr.concat(client.gather(futures), dim="omega")
+    results = _run_tasks(client, run_transfer_chunk, [(plugin, config, c) for c in chunks], progress,
+                         "wave_database", headings=np.atleast_1d(headings).tolist(),
+                         speeds=np.atleast_1d(speeds).tolist(), submergences=np.atleast_1d(submergences).tolist(),
+                         radiation=radiation)
+    return xr.concat(results, dim="omega")
 
 
-__all__ = ["drift", "statistics", "member_configs", "run_members", "wave_database", "worker_model", "TERMS", "MODES"]
+def plot(result, goal=None, radius=None, path=None, title=None):
+    """The tracks of every member (east against north) and their spread
+    against time, for a drift result; with goal (and radius), the goal and
+    the fraction of members that reach it. Returns the matplotlib Figure; with
+    path, also writes it (PNG). Drifter 0 of each member is drawn."""
+    import matplotlib
+
+    if path is not None and matplotlib.get_backend().lower() not in ("agg", "module://matplotlib_inline.backend_inline"):
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    stats = statistics(result, goal=goal, radius=radius)
+    position = result.position.values
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 5))
+    ok = result.member_ok.values
+    for m in np.flatnonzero(ok):
+        ax.plot(position[m, :, 0, 0], position[m, :, 0, 1], color="tab:blue", lw=0.6, alpha=0.6)
+    ax.plot([], [], color="tab:blue", label=f"{int(ok.sum())} members")
+    if goal is not None:
+        ax.plot(goal[0], goal[1], "k*", ms=12, label="goal")
+    ax.set(xlabel="east (m)", ylabel="north (m)", aspect="equal",
+           title=title or f"{position.shape[0]} members, plugin {result.attrs.get('plugin', '?')}")
+    ax.legend(loc="best", fontsize=8)
+    minutes = result.time.values / 60
+    bx.plot(minutes, stats.spread.values[:, 0], color="tab:blue")
+    heading = "spread of drifter 0"
+    if goal is not None and radius is not None:
+        heading = f"P(within {radius:g} m of the goal) = {float(stats.arrival_probability[0]):.2f}"
+    bx.set(xlabel="time (min since t0)", ylabel="spread: RMS distance from the ensemble mean (m)", title=heading)
+    fig.tight_layout()
+    if path is not None:
+        fig.savefig(path, dpi=110)
+    return fig
+
+
+__all__ = ["drift", "statistics", "plot", "member_configs", "run_members", "wave_database", "worker_model", "TERMS",
+           "MODES"]

@@ -6,6 +6,7 @@ GIL (cffi does), so one model serves several Python threads, as in C.
 """
 
 import json
+import math
 import logging
 import threading
 import warnings
@@ -243,6 +244,14 @@ class Model:
 
     @staticmethod
     def _condition(omega, heading, speed, submergence):
+        if abs(float(heading)) > 2 * math.pi:
+            # Headings are radians in the ABI and here; degrees given here
+            # are accepted by the plugin and give a plausible, wrong answer.
+            warnings.warn(
+                UndertowWarning(f"heading {float(heading):g} rad is more than a turn: did you pass degrees? "
+                                f"(headings are radians; {float(heading):g} deg is {math.radians(float(heading)):.4g} rad)"),
+                stacklevel=4,
+            )
         c = ffi.new("env_wave_condition *")
         c.struct_size = ffi.sizeof("env_wave_condition")
         c.omega, c.heading, c.speed, c.submergence = float(omega), float(heading), float(speed), float(submergence)
