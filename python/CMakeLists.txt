@@ -31,6 +31,10 @@ if(UNDERTOW_BUILD_TESTS AND NOT UNDERTOW_SANITIZE AND NOT UNDERTOW_FUZZ)
               ${UNDERTOW_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
       WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     set_tests_properties(python_pytest PROPERTIES TIMEOUT 900)
+    # Issue 29: an installable package, tested as a user installs it.
+    add_test(NAME python_pip_install_in_a_fresh_venv
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+    set_tests_properties(python_pip_install_in_a_fresh_venv PROPERTIES RESOURCE_LOCK python_source_tree)
   endif()
 endif()
 

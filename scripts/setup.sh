@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Undertow needs; safe to run again; as root
 # (or through sudo).
-#   setup.sh main   what the libraries, plugins and tools need (the demo)
+#   setup.sh main   what the libraries, plugins, tools and the Python package
+#                   need (the demo, and the README's Python line)
 #   setup.sh        everything: also the tests, sanitizers, fuzzers,
 #                   benchmarks, the ABI gate, the Rust and MuJoCo examples,
 #                   the Python package (Debian's python3-* only) and its tests
@@ -10,13 +11,14 @@ main=(
   build-essential cmake pkg-config
   libeigen3-dev nlohmann-json3-dev libtinyxml2-dev libnetcdf-dev libassimp-dev libembree-dev
   libosmesa6-dev libfreetype-dev libpng-dev fonts-dejavu-core
+  python3 python3-cffi python3-numpy python3-xarray
 )
 tests=(
   clang libclang-rt-14-dev clang-format netcdf-bin
   libgtest-dev libgmock-dev libbenchmark-dev abigail-tools
   cargo rustc librust-libloading-dev libmujoco-dev
-  python3 python3-cffi python3-numpy python3-xarray python3-netcdf4 python3-distributed
-  python3-pytest python3-matplotlib
+  python3-netcdf4 python3-distributed python3-pytest python3-matplotlib
+  python3-venv python3-pip python3-setuptools python3-wheel
 )
 packages=("${main[@]}")
 if [[ ${1:-all} != main ]]; then packages+=("${tests[@]}"); fi

@@ -15,7 +15,7 @@ add_subdirectory(figures)
 # nothing of the tests, benchmarks or examples.
 add_custom_target(undertow_main_job)
 add_dependencies(undertow_main_job undertow undertow_uniform undertow_vortex undertow_currents
-                 undertow_waves undertow_cli mesh2forces)
+                 undertow_waves undertow_cli mesh2forces undertow_python undertow-netcdf-probe)
 if(TARGET undertow_figures)
   add_dependencies(undertow_main_job undertow_figures)
 endif()

@@ -16,25 +16,41 @@ except ImportError:  # pragma: no cover - a source checkout without a build
     _location = None
 
 
-def _find(env_var, built, fallback):
-    for candidate in (os.environ.get(env_var), built, fallback):
+def _find(env_var, *candidates):
+    for candidate in (os.environ.get(env_var),) + candidates:
         if candidate and os.path.exists(candidate):
             return candidate
     raise ImportError(
-        f"undertow: cannot find {os.path.basename(fallback)}; build the project "
-        f"(cmake --build build) or set {env_var}"
+        f"undertow: cannot find {os.path.basename(candidates[-1])}; build the project "
+        f"(cmake --build build), install it (cmake --install build), or set {env_var}"
     )
 
 
-_SOURCE_ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+def _installed_library():
+    """libundertow.so where the system's loader finds it (cmake --install)."""
+    import ctypes.util
+
+    name = ctypes.util.find_library("undertow")
+    if not name:
+        return None
+    for folder in ("/usr/local/lib", "/usr/lib", "/usr/lib/x86_64-linux-gnu"):
+        if os.path.exists(os.path.join(folder, name)):
+            return os.path.join(folder, name)
+    return None
+
+
+_HERE = os.path.dirname(__file__)
+_SOURCE_ROOT = os.path.normpath(os.path.join(_HERE, "..", ".."))
 INCLUDE_DIR = _find(
     "UNDERTOW_INCLUDE_DIR",
     getattr(_location, "INCLUDE_DIR", None),
+    os.path.join(_HERE, "include"),  # copied in by pip install
     os.path.join(_SOURCE_ROOT, "include"),
 )
 LIBRARY = _find(
     "UNDERTOW_LIBRARY",
     getattr(_location, "LIBRARY", None),
+    _installed_library(),
     os.path.join(_SOURCE_ROOT, "build", "lib", "libundertow.so"),
 )
 
