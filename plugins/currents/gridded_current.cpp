@@ -26,6 +26,12 @@ Bracket locate(const std::vector<double> &a, double x, bool clamp, double inv_st
     Bracket b;
     const size_t n = a.size();
     if (n <= 1) return b;
+    // A node converted from degrees to metres and back lands within rounding
+    // of where it was (a grid written by the Python package's field() lost
+    // its edge nodes): within 1e-9 of the axis span is on the edge.
+    const double slack = 1e-9 * (a.back() - a.front());
+    if (x < a.front() && x >= a.front() - slack) x = a.front();
+    if (x > a.back() && x <= a.back() + slack) x = a.back();
     if (x < a.front() || x > a.back()) {
         if (!clamp) {
             b.inside = false;

@@ -44,8 +44,31 @@ def test_a_field_written_as_cf_netcdf_is_read_back_by_the_currents_plugin(tmp_pa
         mid = grid.current(900.0, nodes).reshape(zz.shape + (3,))[..., :2]
         np.testing.assert_allclose(mid, 0.5 * (stored[0] + stored[1]), rtol=0, atol=1e-10)
     back = xr.open_dataset(path)
+    assert "/" not in back.attrs["source"], back.attrs["source"]  # no machine path in a file
     assert str(back.time.values[1]).startswith("2026-03-01T00:30")
     assert json.loads(back.attrs["undertow_config"]) == {"seed": 5}
+
+
+def test_every_node_of_a_written_field_is_read_back_edges_included(tmp_path):
+    # Issue 29: metres -> degrees -> metres lands an edge node within rounding
+    # outside the grid, and the currents plugin gave NaN there (37 of 40 such
+    # random grids lost a node).
+    for trial in range(20):
+        rng = np.random.default_rng(trial)
+        x, y = np.sort(rng.uniform(-5000, 5000, 5)), np.sort(rng.uniform(-5000, 5000, 4))
+        z, t = np.array([-3.0, -20.0]), np.array([0.0, 600.0])
+        origin = (float(rng.uniform(-60, 60)), float(rng.uniform(-170, 170)))
+        with undertow.open("vortex", {"seed": 5}) as vortex:
+            ds = vortex.field(t, x, y, z, origin=origin, epoch="2026-03-01T00:00:00Z")
+        path = tmp_path / f"field_{trial}.nc"
+        ds.to_netcdf(path)
+        config = {"epoch": "2026-03-01T00:00:00Z", "origin": {"lat_deg": origin[0], "lon_deg": origin[1]},
+                  "sources": [{"type": "grid", "file": str(path)}]}
+        zz, yy, xx = np.meshgrid(z, y, x, indexing="ij")
+        nodes = np.stack([xx.ravel(), yy.ravel(), zz.ravel()], axis=1)
+        with undertow.open("currents", config) as grid:
+            got = grid.current(0.0, nodes)
+        assert not np.isnan(got).any(), f"trial {trial}: {np.isnan(got[:, 0]).sum()} nodes lost"
 
 
 def test_field_refuses_bad_axes():

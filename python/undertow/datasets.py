@@ -75,7 +75,8 @@ def field(model, t, x, y, z, *, origin=(0.0, 0.0), epoch="1970-01-01T00:00:00Z")
         attrs={
             "Conventions": "CF-1.8",
             "title": f"current from {model.plugin_id} {model.plugin_version}",
-            "source": model.plugin_path,
+            # The plugin's name, not the machine's path of its library.
+            "source": f"{model.plugin_id} {model.plugin_version} (undertow)",
             "undertow_config": model.config,
             "origin_lat_deg": float(origin[0]),
             "origin_lon_deg": float(origin[1]),
