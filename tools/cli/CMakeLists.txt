@@ -1,6 +1,7 @@
-add_executable(undertow_cli main.cpp diagnose_command.cpp)
+add_executable(undertow_cli main.cpp diagnose_command.cpp calibrate_command.cpp)
 set_target_properties(undertow_cli PROPERTIES OUTPUT_NAME undertow)
-target_link_libraries(undertow_cli PRIVATE undertow undertow_diagnose nlohmann_json::nlohmann_json)
+target_link_libraries(undertow_cli PRIVATE undertow undertow_diagnose undertow_analysis undertow_currents_model
+                      undertow_output nlohmann_json::nlohmann_json)
 add_dependencies(undertow_cli undertow_uniform undertow_vortex undertow_currents undertow_waves)
 if(UNDERTOW_BUILD_TESTS)
   add_test(NAME cli_diagnose_needs_arguments COMMAND undertow_cli diagnose --config x.json)
@@ -39,4 +40,11 @@ endif()
 if(UNDERTOW_BUILD_TESTS)
   add_test(NAME cli_diagnose_names_both_parts_of_a_bad_split
     COMMAND sh -c "$<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data ${PROJECT_SOURCE_DIR}/../shared/data/noaa_s08010_adcp.json --holdout 1e-9 --quiet 2>&1 | grep -q '18890 to fit and 0 held out (the last 1e-09 of them)'")
+endif()
+if(UNDERTOW_BUILD_TESTS)
+  # Issue 29: the vortex statistics fitted to the RTOFS grid, as a configuration
+  # the vortex plugin loads; the fitted mean speed is the grid's, the
+  # correlation length within the fit's grid of core scales (10^(1/12) apart).
+  add_test(NAME cli_calibrate_fits_the_vortex_field_to_a_grid
+    COMMAND sh -c "$<TARGET_FILE:undertow_cli> calibrate --data ${PROJECT_SOURCE_DIR}/../shared/data/rtofs_global_wa_coast.nc --out cli_vortex.json --force --json > cli_calibrate.json && /usr/bin/python3 -c \"import json; r=json.load(open('cli_calibrate.json')); t, a = r['target'], r['vortex_after']; assert abs(a['mean_speed_m_s']/t['mean_speed_m_s']-1) < 0.02, r; assert abs(a['correlation_length_m']/t['correlation_length_m']-1) < 0.25, r\" && $<TARGET_FILE:undertow_cli> eval vortex --config cli_vortex.json --at 0,0,-1")
 endif()

@@ -44,6 +44,10 @@ Commands:
                                 through the ABI, plus noise (default 0.02
                                 of each mode's RMS load); replaces FILE
                                 only with --force
+  calibrate --data GRID.nc --out VORTEX.json [--time-index I] [--force]
+       [--json]                 the vortex field's statistics fitted to a
+                                current grid, written as a configuration
+                                of the vortex plugin (docs/vortex.md)
   eval [PLUGIN] [--config FILE | --config-json TEXT] [--t SECONDS]
        --at X,Y,Z [--at ...] [--json]
                                 current velocity (world ENU, m/s) at points
@@ -191,6 +195,7 @@ int cmd_demo(bool json) {
 
 int cmd_diagnose(const std::vector<std::string> &args);         // diagnose_command.cpp
 int cmd_synthesize_waves(const std::vector<std::string> &args); // diagnose_command.cpp
+int cmd_calibrate(const std::vector<std::string> &args);        // calibrate_command.cpp
 
 int run(int argc, char **argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
@@ -212,6 +217,7 @@ int run(int argc, char **argv) {
     const std::string cmd = args[0];
     if (cmd == "diagnose") return cmd_diagnose(args);
     if (cmd == "synthesize-waves") return cmd_synthesize_waves(args);
+    if (cmd == "calibrate") return cmd_calibrate(args);
     bool json = false;
     std::string config = "{}", plugin;
     double t = 0.0;
