@@ -90,13 +90,14 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
             if (!number(a.holdout, 0, 1, false, "a fraction in (0, 1)")) return 2;
         } else if (o == "--noise" && cmd == "synthesize-waves") {
             if (!number(a.noise, 0, 10, true, "a fraction in [0, 10)")) return 2;
-        } else if (cmd == "synthesize-waves" && (o == "--omegas" || o == "--headings" ||
-                                                 o == "--speeds" || o == "--submergences")) {
+        } else if (cmd == "synthesize-waves" &&
+                   (o == "--omegas" || o == "--headings" || o == "--headings-deg" ||
+                    o == "--speeds" || o == "--submergences")) {
             if (!value(v)) return 2;
-            auto &list = o == "--omegas"     ? a.omegas
-                         : o == "--headings" ? a.headings
-                         : o == "--speeds"   ? a.speeds
-                                             : a.submergences;
+            auto &list = o == "--omegas"                              ? a.omegas
+                         : o == "--headings" || o == "--headings-deg" ? a.headings
+                         : o == "--speeds"                            ? a.speeds
+                                                                      : a.submergences;
             if (!parse_list(v, list)) {
                 std::cerr << "undertow synthesize-waves: " << o
                           << " wants numbers separated by commas, got " << v << "\n";

@@ -38,9 +38,10 @@ Commands:
                                 unless --quiet; a report replaces files
                                 in DIR only with --force
   synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]
-       [--omegas W,..] [--headings DEG,..] [--speeds U,..]
+       [--omegas W,..] [--headings-deg DEG,..] [--speeds U,..]
        [--submergences S,..] [--depth H] [--force]
                                 a wave-load table made by a waves model
+                                (headings in degrees; --headings alike)
                                 through the ABI, plus noise (default 0.02
                                 of each mode's RMS load); replaces FILE
                                 only with --force

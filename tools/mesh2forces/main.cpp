@@ -61,8 +61,10 @@ phase) when the elevation at the body origin is A cos(w_e t)).
   --omega W         absolute wave frequency, rad/s (default 1)
   --period T        wave period, s (instead of --omega)
   --amplitude A     wave amplitude, m (default 1: loads per metre)
-  --heading DEG     beta: 0 following, 90 beam (waves travelling to the
-                    body's left), 180 head seas (default 90)
+  --heading-deg DEG beta in degrees (--heading DEG alike): 0 following, 90
+                    beam (waves travelling to the body's left), 180 head
+                    seas (default 90); degrees here and in the CSV tables,
+                    radians at the ABI and in Python
   --depth H         water depth, m (default: deep water)
   --submergence S   depth of the body origin below the mean surface, m, > 0
                     (default 2)
@@ -183,8 +185,8 @@ Args parse(int argc, char **argv) {
             have_period = true;
         } else if (s == "--amplitude")
             a.amplitude = number("--amplitude", value());
-        else if (s == "--heading")
-            a.heading_deg = number("--heading", value());
+        else if (s == "--heading" || s == "--heading-deg")
+            a.heading_deg = number(s.c_str(), value());
         else if (s == "--depth")
             a.depth = number("--depth", value()), a.depth_set = true;
         else if (s == "--submergence")
