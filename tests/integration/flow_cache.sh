@@ -53,18 +53,26 @@ timeout 120 bash -c "$(declare -f run); m2f='$m2f' run" >"$dir/fifo.json" ||
 cmp "$dir/first.json" "$dir/fifo.json"
 
 # A link planted at every temporary name a process id would give is not
-# followed: the file it points to stays as it was, and no link is left.
+# followed: the file it points to stays as it was. A temporary whose process
+# is gone (one started and reaped here) is removed by the next process; those
+# of live processes (other tests', in a parallel run) are left alone.
 rm -f "${files[0]}"
 printf 'victim' >"$dir/victim"
 name=$(basename "${files[0]}")
+sh -c 'exit 0' & gone=$!
+wait "$gone"
+touch "$UNDERTOW_FLOW_CACHE/$name.tmp$gone.abcdef"
 next=$(($(sh -c 'echo $$') + 1))
-for ((p = next; p < next + 3000; ++p)); do ln -s "$dir/victim" "$UNDERTOW_FLOW_CACHE/$name.tmp$p"; done
+for ((p = next; p < next + 3000; ++p)); do
+  [ "$p" = "$gone" ] || ln -s "$dir/victim" "$UNDERTOW_FLOW_CACHE/$name.tmp$p"
+done
 run >"$dir/links.json"
 cmp "$dir/first.json" "$dir/links.json"
 [ "$(cat "$dir/victim")" = victim ] || { echo "the cache wrote through a planted link" >&2; exit 1; }
 cmp "$dir/good.bin" "${files[0]}"
-left=$(find "$UNDERTOW_FLOW_CACHE" -name "$name.tmp*" | wc -l)
-[ "$left" -eq 0 ] || { echo "$left abandoned temporaries left" >&2; exit 1; }
+[ ! -e "$UNDERTOW_FLOW_CACHE/$name.tmp$gone.abcdef" ] ||
+  { echo "an abandoned temporary (process $gone, gone) was left" >&2; exit 1; }
+find "$UNDERTOW_FLOW_CACHE" -name "$name.tmp*" -delete
 
 # A folder that is another user's is not used, and the model says so.
 if [ "$(id -u)" = 0 ] && id nobody >/dev/null 2>&1; then
