@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,16 @@ std::vector<uint8_t> parity_groups(const TriangleMesh &mesh) {
 } // namespace
 
 namespace {
+
+// Devices and scenes are made and released one at a time in the process:
+// Embree's device set-up shares state between devices (ThreadSanitizer saw
+// two threads' rtcNewDevice race inside libembree3 in the threaded host
+// test). A vehicle's BVH builds in milliseconds; queries stay concurrent.
+std::mutex &embree_setup_mutex() {
+    static std::mutex m;
+    return m;
+}
+
 void embree_error(void *user, RTCError, const char *message) {
     auto *text = static_cast<std::string *>(user);
     if (text->empty()) *text = message ? message : "unknown Embree error";
@@ -62,6 +73,7 @@ void embree_error(void *user, RTCError, const char *message) {
 } // namespace
 
 EmbreeSolid::EmbreeSolid(const TriangleMesh &mesh) : impl_(std::make_unique<Impl>()) {
+    const std::lock_guard lock(embree_setup_mutex());
     // One worker thread: the BVH of a vehicle mesh builds in milliseconds, and
     // a plugin must not start a thread pool inside its host.
     impl_->device = rtcNewDevice("threads=1");
@@ -104,6 +116,7 @@ EmbreeSolid::EmbreeSolid(const TriangleMesh &mesh) : impl_(std::make_unique<Impl
 }
 
 EmbreeSolid::~EmbreeSolid() {
+    const std::lock_guard lock(embree_setup_mutex());
     for (RTCScene scene : impl_->scenes) rtcReleaseScene(scene);
     if (impl_->device) rtcReleaseDevice(impl_->device);
 }
