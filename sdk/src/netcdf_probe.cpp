@@ -109,8 +109,8 @@ std::string netcdf_probe_program() {
         return executable(env) ? env : "";
     const std::string beside = own_folder() + "/undertow-netcdf-probe";
     if (executable(beside)) return beside;
-        // A plugin that libundertow opened through /proc/self/fd/N has no
-        // folder of its own by then: the install and build trees' places.
+        // A tool linked statically (mesh2forces, diagnose) has no plugin folder
+        // beside it: the install and build trees' places.
 #ifdef UNDERTOW_NETCDF_PROBE_INSTALL_PATH
     if (executable(UNDERTOW_NETCDF_PROBE_INSTALL_PATH)) return UNDERTOW_NETCDF_PROBE_INSTALL_PATH;
 #endif
@@ -123,11 +123,17 @@ std::string netcdf_probe_program() {
 bool is_hdf5_file(const std::string &path) {
     const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0) return false;
-    unsigned char head[8] = {};
-    const ssize_t n = pread(fd, head, sizeof head, 0);
-    close(fd);
+    // HDF5's superblock is at 0, or after a user block of 512, 1024, 2048 ...
+    // bytes; HDF5 looks at each of these places.
     static const unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-    return n == 8 && std::memcmp(head, kSignature, 8) == 0;
+    bool found = false;
+    for (off_t at = 0; !found && at <= (off_t{1} << 30); at = at ? 2 * at : 512) {
+        unsigned char head[8] = {};
+        if (pread(fd, head, sizeof head, at) != 8) break;
+        found = std::memcmp(head, kSignature, 8) == 0;
+    }
+    close(fd);
+    return found;
 }
 
 ContainedNetcdf::ContainedNetcdf(const std::string &path, unsigned long long max_bytes,

@@ -115,6 +115,20 @@ TEST(NetcdfProbe, TheClassicCopyHoldsWhatTheFileHolds) {
     fs::remove(text);
 }
 
+TEST(NetcdfProbe, AnHdf5FileWithAUserBlockIsOneToo) {
+    // HDF5 finds its superblock after a user block of 512 bytes times a power
+    // of two: such a file must not reach HDF5 in this process either.
+    const std::string blocked = (fs::temp_directory_path() / "undertow-userblock.nc").string();
+    {
+        std::ofstream out(blocked, std::ios::binary);
+        out << std::string(1024, '\0') << std::ifstream(kDatabase, std::ios::binary).rdbuf();
+    }
+    EXPECT_TRUE(undertow::is_hdf5_file(blocked));
+    std::ofstream(blocked, std::ios::binary) << std::string(700, '\0') << "\x89HDF\r\n\x1a\n";
+    EXPECT_FALSE(undertow::is_hdf5_file(blocked)); // 700 is no place HDF5 looks
+    fs::remove(blocked);
+}
+
 TEST(NetcdfProbe, ACrashFailureOrHangIsAnErrorNamingTheFile) {
     const std::string db = kDatabase;
     {

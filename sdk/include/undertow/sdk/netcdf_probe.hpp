@@ -46,7 +46,8 @@ class ContainedNetcdf {
     std::string folder_, open_path_;
 };
 
-// True when the file starts with the HDF5 signature (a NetCDF-4 file).
+// True when the file holds the HDF5 signature where HDF5 looks for it (at 0,
+// or after a user block of 512 bytes times a power of two): a NetCDF-4 file.
 bool is_hdf5_file(const std::string &path);
 
 // The helper's path, or "" when there is none (UNDERTOW_NETCDF_PROBE names
