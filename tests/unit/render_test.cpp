@@ -73,3 +73,52 @@ TEST(Render, FigureWithHeatmapLineAndLabelsIsWrittenAsPng) {
     EXPECT_GT(dark, 20);
     std::filesystem::remove(path);
 }
+
+TEST(Render, APhaseCrossingTheWrapIsUnwrappedIntoOneCurve) {
+    const std::vector<double> wrapped{170, 178, -176, -168, -179, 175, 160};
+    const std::vector<double> u = unwrap_degrees(wrapped);
+    const std::vector<double> expected{170, 178, 184, 192, 181, 175, 160};
+    ASSERT_EQ(u.size(), expected.size());
+    for (size_t i = 0; i < u.size(); ++i) EXPECT_DOUBLE_EQ(u[i], expected[i]) << i;
+}
+
+TEST(Render, DatesAreLabelledInUtc) {
+    EXPECT_EQ(utc_date_label(1483228800.0, false), "2017-01-01");
+    EXPECT_EQ(utc_date_label(1483228800.0 + 18 * 3600, true), "01-01 18:00");
+}
+
+// Where every corner of the plot holds data, the legend goes above the plot
+// and leaves the data uncovered; with a free corner it stays inside.
+TEST(Render, ALegendNeverCoversTheData) {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "undertow_legend_test.png").string();
+    auto draw = [&](bool fill_every_corner) {
+        Canvas c(500, 360);
+        c.clear(kWhite);
+        Axes ax(c, 60, 80, 460, 300, 0, 1, 0, 1);
+        std::vector<double> xs, ys;
+        for (int i = 0; i <= 400; ++i) {
+            const double x = i / 400.0;
+            xs.push_back(x), ys.push_back(fill_every_corner ? (i % 2 ? 0.98 : 0.02) : 0.5);
+        }
+        ax.line(xs, ys, kBlue, 2.0f);
+        ax.frame("x", "y", "title");
+        ax.legend({{"a long legend label", kRed}, {"crosses", kRed, Mark::Cross}});
+        c.save_png(path);
+        const Image img = read_png(path);
+        int red_inside = 0, red_above = 0;
+        for (int y = 0; y < img.h; ++y)
+            for (int x = 0; x < img.w; ++x) {
+                const unsigned char *p = img.at(x, y);
+                if (p[0] > 180 && p[1] < 80 && p[2] < 80) (y < 80 ? red_above : red_inside) += 1;
+            }
+        return std::pair{red_inside, red_above};
+    };
+    const auto [in_free, above_free] = draw(false);
+    EXPECT_GT(in_free, 20);
+    EXPECT_EQ(above_free, 0);
+    const auto [in_full, above_full] = draw(true);
+    EXPECT_EQ(in_full, 0);
+    EXPECT_GT(above_full, 20);
+    std::filesystem::remove(path);
+}

@@ -1,5 +1,6 @@
 #include "bem_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <fstream>
@@ -48,7 +49,7 @@ nlohmann::json bem_figures(const std::string &bem_dir, const std::string &out_di
         if (progress) std::cerr << "undertow-figures: " << name << ": 3-D and strips-only models\n";
         const waves::VehicleBody v3 = body_for(c, bem_dir, true), v2 = body_for(c, bem_dir, false);
         const double sub = c["submergence_m"].get<double>();
-        Canvas canvas(1600, 1500);
+        Canvas canvas(1600, 1540);
         canvas.clear(kWhite);
         const int modes[4] = {2, 1, 4, 5};
         double worst = 0;
@@ -58,9 +59,15 @@ nlohmann::json bem_figures(const std::string &bem_dir, const std::string &out_di
             for (const auto &p : c["points"])
                 largest =
                     std::max(largest, std::abs(z(p["froude_krylov"][j]) + z(p["diffraction"][j])));
-            const double top = 60 + 360 * m;
+            const double top = 100 + 360 * m; // room above for the legend's rows
             Axes ratio(canvas, 110, top, 760, top + 270, 0, 6.5, 0.8, 1.2);
             Axes phase(canvas, 900, top, 1550, top + 270, 0, 6.5, -12, 12);
+            std::vector<double> nodes;
+            for (const auto &p : c["points"]) nodes.push_back(p["omega"].get<double>());
+            std::sort(nodes.begin(), nodes.end());
+            nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+            ratio.x_ticks_at(nodes);
+            phase.x_ticks_at(nodes);
             for (size_t h = 0; h < headings.size(); ++h) {
                 std::vector<double> w, r3, p3, r2, p2;
                 for (const auto &p : c["points"]) {
@@ -93,15 +100,17 @@ nlohmann::json bem_figures(const std::string &bem_dir, const std::string &out_di
                         std::string("phase error [deg], ") + kModes[j],
                         std::string(name) + ": total " + kModes[j] + " phase, Undertow - BEM");
             if (m == 0) {
-                std::vector<std::pair<std::string, Color>> legend;
+                std::vector<LegendEntry> legend;
                 for (size_t h = 0; h < headings.size(); ++h)
                     legend.push_back(
                         {"heading " + std::to_string(static_cast<int>(headings[h])) + " deg",
                          colours[h]});
+                legend.push_back({"with the 3-D corrections", kBlack, Mark::Line});
+                legend.push_back({"strips alone", kBlack, Mark::Cross});
                 ratio.legend(legend);
             }
         }
-        canvas.text(110, 1475,
+        canvas.text(110, 1515,
                     "lines: strip theory with the 3-D corrections (default); crosses: strip theory "
                     "alone (corrections none). Values off the plot are clipped.",
                     14, kGrey);

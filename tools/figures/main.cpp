@@ -24,7 +24,7 @@ Draws the vortex field's figures as PNG files (OSMesa, offscreen):
   vortex_field_surface.png        speed, arrows and vortex centres at z = 0
   vortex_layers_depth.png         the "study" layers from 0 to 1000 m with centres
   vortex_speed_step_vs_smooth.png speed at a point over 20 minutes, both time modes
-  vortex_drifter.png              drifter orbits, RK4 against the seed's Euler
+  vortex_drifter.png              drifter orbits, RK4 against the source report's Euler
 Draws the data-driven currents' figures (files from --data-dir):
   currents_rtofs_vs_vortex.png    RTOFS surface field beside the calibrated vortex field
   currents_tide_vs_station.png    harmonic tide fitted to NOAA s08010 against later data

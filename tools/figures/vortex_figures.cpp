@@ -178,7 +178,7 @@ nlohmann::json speed_modes(VortexFieldParams p, const std::string &path) {
     ax.frame("time t [s]", "current speed |V| [m/s]",
              "Speed at (100 m, 50 m, -5 m) over 20 minutes, change period " +
                  std::to_string(static_cast<int>(p.time.change_period_s)) + " s");
-    ax.legend({{"step (the seed's nudges)", kOrange}, {"smooth (default)", kBlue}});
+    ax.legend({{"step (the source report's nudges)", kOrange}, {"smooth (default)", kBlue}});
     char note[160];
     std::snprintf(note, sizeof note, "Largest jump in step mode: %.4f m/s. Smooth mode: no jumps.",
                   biggest_jump);
@@ -232,8 +232,9 @@ nlohmann::json drifter(VortexFieldParams p, const std::string &path) {
     ax.line(ax_, ay_, kWhite, 2.6f);
     ax.crosses({best->x}, {best->y}, kRed, 6);
     ax.frame("x (east) [m]", "y (north) [m]",
-             "Massless drifter, frozen field, dt = 5 s, three orbits");
-    ax.legend({{"RK4", kWhite}, {"forward Euler (the seed's)", kOrange}});
+             "Massless drifter, frozen field of seed " + std::to_string(p.seed) +
+                 ", dt = 5 s, three orbits");
+    ax.legend({{"RK4", kWhite}, {"forward Euler (the source report's)", kOrange}});
     colorbar(c, 850, 60, 875, 760, 0.0, vmax, "current speed |V| [m/s]");
     // Drift per orbit: successive crossings of the starting ray y = y0, x > x_centre.
     auto drift = [&](const std::vector<double> &xs, const std::vector<double> &ys) {

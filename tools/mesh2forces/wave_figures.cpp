@@ -60,11 +60,33 @@ std::vector<std::string> transfer_figures(const std::vector<SweepPoint> &sweep, 
                     {names[1], colors[1]},
                     {names[2], colors[2]},
                     {names[3], colors[3]}});
-        // A little past ±180° so that a phase at the wrap is not hidden on the frame.
-        Axes bottom(c, 120, 520, 940, 820, w.front(), w.back(), -200, 200);
-        bottom.y_tick_step(90);
+        // Each term's phase unwrapped along the sweep, so that one crossing
+        // ±180° reads as the smooth curve it is, not as a jump across the plot.
+        // Each term then takes the turn that puts it nearest the total, so
+        // that two terms in phase are drawn together, not 360° apart.
+        auto middle = [](const std::vector<double> &p) {
+            std::vector<double> f;
+            for (double x : p)
+                if (std::isfinite(x)) f.push_back(x);
+            if (f.empty()) return 0.0;
+            std::nth_element(f.begin(), f.begin() + f.size() / 2, f.end());
+            return f[f.size() / 2];
+        };
+        for (auto &p : ph) p = unwrap_degrees(p);
+        const double total_middle = middle(ph[3]);
+        double plo = 0, phi = 0;
+        for (auto &p : ph) {
+            const double turn = 360 * std::round((middle(p) - total_middle) / 360);
+            for (double &x : p) x -= turn;
+            for (double x : p)
+                if (std::isfinite(x)) plo = std::min(plo, x), phi = std::max(phi, x);
+        }
+        plo = 90 * std::floor(plo / 90 - 0.1), phi = 90 * std::ceil(phi / 90 + 0.1);
+        Axes bottom(c, 120, 520, 940, 820, w.front(), w.back(), plo, phi);
+        bottom.y_tick_step(phi - plo > 720 ? 180 : 90);
         for (int k = 0; k < 4; ++k) bottom.crosses(w, ph[k], colors[k], k == 3 ? 5.0 : 3.5);
-        bottom.frame("wave frequency omega [rad/s]", "phase lead over the crest [deg]", "");
+        bottom.frame("wave frequency omega [rad/s]", "phase lead over the crest [deg], unwrapped",
+                     "");
         const std::string path = dir + "/transfer_" + kModeNames[mode] + ".png";
         c.save_png(path);
         out.push_back(path);
@@ -196,7 +218,7 @@ std::string pressure_figure(const waves::Water &water, double amplitude, const s
     const double zmax = 30;
     Axes ax(c, 130, 70, 760, 730, 0, water.density * water.gravity * amplitude * 1.05, -zmax, 0);
     const Color colors[4] = {kBlue, kOrange, kGreen, kRed};
-    std::vector<std::pair<std::string, Color>> legend;
+    std::vector<LegendEntry> legend;
     int i = 0;
     for (double omega : {0.5, 1.0, 1.5, 2.5}) {
         const auto w = waves::RegularWave::make(amplitude, omega, 0.0, water.depth);
@@ -269,7 +291,7 @@ std::string against_figure(const nlohmann::json &against, const nlohmann::json &
     const int modes[4] = {1, 2, 4, 5};
     double wmax = 0;
     for (const auto &p : against["points"]) wmax = std::max(wmax, p["omega_rad_s"].get<double>());
-    Canvas canvas(1600, 1500);
+    Canvas canvas(1600, 1540);
     canvas.clear(kWhite);
     for (int m = 0; m < 4; ++m) {
         const int j = modes[m];
@@ -285,10 +307,10 @@ std::string against_figure(const nlohmann::json &against, const nlohmann::json &
             }
         r0 = std::max(0.0, r0 - 0.05), r1 = std::min(3.0, r1 + 0.05),
         p1 = std::min(180.0, p1 * 1.15);
-        const double top = 60 + 360 * m;
+        const double top = 100 + 360 * m; // room above for the legend's rows
         Axes ratio(canvas, 110, top, 760, top + 270, 0, wmax * 1.05, r0, r1);
         Axes phase(canvas, 900, top, 1550, top + 270, 0, wmax * 1.05, -p1, p1);
-        std::vector<std::pair<std::string, Color>> legend;
+        std::vector<LegendEntry> legend;
         for (size_t h = 0; h < lines.size(); ++h) {
             const Color c = colours[h % 8];
             ratio.line(lines[h].second.omega, lines[h].second.ratio, c, 2.0f);
@@ -304,9 +326,14 @@ std::string against_figure(const nlohmann::json &against, const nlohmann::json &
                     std::string("total ") + kModeNames[j] + " load against the database");
         phase.frame("wave frequency omega [rad/s]", "phase error [deg]",
                     std::string("total ") + kModeNames[j] + " phase, model - database");
-        if (m == 0) ratio.legend(legend);
+        if (m == 0) {
+            legend.push_back({"corrections " + setting, kBlack, Mark::Line});
+            if (!compared.is_null())
+                legend.push_back({"corrections " + other_setting, kBlack, Mark::Cross});
+            ratio.legend(legend);
+        }
     }
-    canvas.text(110, 1475,
+    canvas.text(110, 1515,
                 "lines: corrections " + setting +
                     (compared.is_null()
                          ? std::string()

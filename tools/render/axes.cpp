@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 
 #include "render/figure.hpp"
@@ -72,6 +73,102 @@ std::string tick_label(double v, double step) {
     return buf;
 }
 
+std::vector<double> unwrap_degrees(const std::vector<double> &deg) {
+    std::vector<double> out(deg);
+    double shift = 0;
+    for (size_t i = 1; i < out.size(); ++i) {
+        if (!std::isfinite(deg[i]) || !std::isfinite(deg[i - 1])) {
+            out[i] = deg[i] + shift;
+            continue;
+        }
+        const double jump = deg[i] - deg[i - 1];
+        shift -= 360.0 * std::round(jump / 360.0);
+        out[i] = deg[i] + shift;
+    }
+    return out;
+}
+
+std::string utc_date_label(double unix_s, bool with_time) {
+    const std::time_t t = static_cast<std::time_t>(std::floor(unix_s + 0.5));
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, with_time ? "%m-%d %H:%M" : "%Y-%m-%d", &tm);
+    return buf;
+}
+
+namespace {
+
+struct Tick {
+    double at;
+    std::string label;
+};
+
+// Tick positions and labels along x: the data's nodes, dates, or round numbers.
+std::vector<Tick> x_axis_ticks(const std::vector<double> &nodes, double date_epoch,
+                               double date_unit, double x0, double x1, double pixels,
+                               const Canvas &c, double fs) {
+    std::vector<Tick> out;
+    if (!nodes.empty()) {
+        std::vector<double> in;
+        for (double v : nodes)
+            if (v >= x0 - 1e-9 * (x1 - x0) && v <= x1 + 1e-9 * (x1 - x0)) in.push_back(v);
+        double step = 0;
+        for (size_t i = 1; i < in.size(); ++i)
+            if (in[i] - in[i - 1] > 0)
+                step = step > 0 ? std::min(step, in[i] - in[i - 1]) : in[i] - in[i - 1];
+        double widest = 0;
+        for (double v : in) widest = std::max(widest, c.text_width(tick_label(v, step), fs));
+        const size_t fit = std::max<size_t>(2, static_cast<size_t>(pixels / (widest + 24)));
+        const size_t every = (in.size() + fit - 1) / fit;
+        for (size_t i = 0; i < in.size(); i += std::max<size_t>(1, every))
+            out.push_back({in[i], tick_label(in[i], step * static_cast<double>(every))});
+        return out;
+    }
+    if (date_unit > 0) {
+        const double s0 = date_epoch + x0 * date_unit, s1 = date_epoch + x1 * date_unit;
+        const double h = 3600, d = 86400;
+        const double widest = c.text_width("2000-00-00", fs);
+        const double fit = std::max(2.0, pixels / (widest + 30));
+        double step = 365 * d;
+        for (double cand : {h, 2 * h, 3 * h, 6 * h, 12 * h, d, 2 * d, 5 * d, 7 * d, 14 * d, 30 * d,
+                            60 * d, 90 * d, 180 * d, 365 * d})
+            if ((s1 - s0) / cand <= fit) {
+                step = cand;
+                break;
+            }
+        if (step < 30 * d) {
+            for (double t = std::ceil(s0 / step - 1e-9) * step; t <= s1 + 1e-9 * step; t += step)
+                out.push_back({(t - date_epoch) / date_unit, utc_date_label(t, step < d)});
+            return out;
+        }
+        // Long spans tick on the first of a month, every 1, 2, 3, 6 or 12 months.
+        const int months = step <= 30 * d    ? 1
+                           : step <= 60 * d  ? 2
+                           : step <= 90 * d  ? 3
+                           : step <= 180 * d ? 6
+                                             : 12;
+        const std::time_t first = static_cast<std::time_t>(std::floor(s0));
+        std::tm tm{};
+        gmtime_r(&first, &tm);
+        tm.tm_mday = 1, tm.tm_hour = tm.tm_min = tm.tm_sec = 0;
+        tm.tm_mon -= tm.tm_mon % months;
+        for (int guard = 0; guard < 2000; ++guard, tm.tm_mon += months) {
+            std::tm probe = tm;
+            const double t = static_cast<double>(timegm(&probe));
+            if (t > s1) break;
+            if (t >= s0) out.push_back({(t - date_epoch) / date_unit, utc_date_label(t, false)});
+        }
+        return out;
+    }
+    const std::vector<double> t = nice_ticks(x0, x1);
+    const double step = t.size() > 1 ? t[1] - t[0] : 1.0;
+    for (double v : t) out.push_back({v, tick_label(v, step)});
+    return out;
+}
+
+} // namespace
+
 Axes::Axes(Canvas &canvas, double px0, double py0, double px1, double py1, double x0, double x1,
            double y0, double y1)
     : c_(canvas), px0_(px0), py0_(py0), px1_(px1), py1_(py1), x0_(x0), x1_(x1), y0_(y0), y1_(y1) {}
@@ -80,14 +177,15 @@ void Axes::frame(const std::string &xlabel, const std::string &ylabel, const std
     const double fs = 14.0;
     c_.polyline({{px0_, py0_}, {px1_, py0_}, {px1_, py1_}, {px0_, py1_}, {px0_, py0_}}, kBlack,
                 1.2f);
-    std::vector<double> xt = nice_ticks(x0_, x1_),
-                        yt = y_step_ > 0 ? ticks_every(y0_, y1_, y_step_) : nice_ticks(y0_, y1_);
+    const std::vector<Tick> xt =
+        x_axis_ticks(x_nodes_, date_epoch_, date_unit_, x0_, x1_, px1_ - px0_, c_, fs);
+    std::vector<double> yt = y_step_ > 0 ? ticks_every(y0_, y1_, y_step_) : nice_ticks(y0_, y1_);
     std::vector<Point> ticks;
-    const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ys = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
-    for (double v : xt) {
-        ticks.push_back({px(v), py1_});
-        ticks.push_back({px(v), py1_ + 6});
-        c_.text(px(v), py1_ + 8 + fs, tick_label(v, xs), fs, kBlack, Anchor::Center);
+    const double ys = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+    for (const Tick &t : xt) {
+        ticks.push_back({px(t.at), py1_});
+        ticks.push_back({px(t.at), py1_ + 6});
+        c_.text(px(t.at), py1_ + 8 + fs, t.label, fs, kBlack, Anchor::Center);
     }
     double widest = 0;
     for (double v : yt) {
@@ -101,7 +199,8 @@ void Axes::frame(const std::string &xlabel, const std::string &ylabel, const std
     c_.text((px0_ + px1_) / 2, py1_ + 2.9 * fs, xlabel, fs + 1, kBlack, Anchor::Center);
     c_.text(px0_ - widest - 16 - fs * 0.8, (py0_ + py1_) / 2, ylabel, fs + 1, kBlack,
             Anchor::Center, true);
-    c_.text((px0_ + px1_) / 2, py0_ - 10, title, fs + 3, kBlack, Anchor::Center);
+    title_ =
+        c_.text((px0_ + px1_) / 2, py0_ - 10 - title_lift_, title, fs + 3, kBlack, Anchor::Center);
 }
 
 void Axes::heatmap(int nx, int ny, const std::vector<double> &values, double vmin, double vmax) {
@@ -179,28 +278,66 @@ void Axes::reference_arrow(double value, double data_per_unit, const std::string
     c_.text(X0 + L + 8, Y + 5, label, 13, kBlack);
 }
 
-void Axes::legend(const std::vector<std::pair<std::string, Color>> &entries) {
+void Axes::legend_glyph(double x, double y, const LegendEntry &e) {
+    // x, y: the left end of the glyph's 26 px, on its centre line.
+    if (e.mark == Mark::Line) {
+        c_.segments({{x, y}, {x + 26, y}}, e.color, 3.0f);
+        return;
+    }
+    const double s = 5, m = x + 13;
+    if (e.mark == Mark::CrossWithBar) c_.segments({{x + 1, y}, {x + 25, y}}, e.color, 1.0f);
+    c_.segments({{m - s, y - s}, {m + s, y + s}, {m - s, y + s}, {m + s, y - s}}, e.color, 2.0f);
+}
+
+void Axes::legend(const std::vector<LegendEntry> &entries) {
     const double fs = 13, row = 20;
     double w = 0;
-    for (const auto &e : entries) w = std::max(w, c_.text_width(e.first, fs));
+    for (const auto &e : entries) w = std::max(w, c_.text_width(e.label, fs));
     const double bw = w + 44, bh = row * static_cast<double>(entries.size()) + 8;
-    // The four corners, top right first; the one over the fewest points wins.
-    double x0 = px1_ - bw - 8, y0 = py0_ + 8;
-    size_t fewest = SIZE_MAX;
+    auto covered = [&](double cx, double cy) {
+        size_t n = 0;
+        for (const Point &p : drawn_)
+            n += p.x >= cx - 4 && p.x <= cx + bw + 4 && p.y >= cy - 4 && p.y <= cy + bh + 4;
+        return n;
+    };
+    const double mid = (px0_ + px1_ - bw) / 2;
     for (const auto &[cx, cy] :
          {std::pair{px1_ - bw - 8, py0_ + 8}, std::pair{px0_ + 8, py0_ + 8},
-          std::pair{px1_ - bw - 8, py1_ - bh - 8}, std::pair{px0_ + 8, py1_ - bh - 8}}) {
-        size_t covered = 0;
-        for (const Point &p : drawn_)
-            covered += p.x >= cx - 4 && p.x <= cx + bw + 4 && p.y >= cy - 4 && p.y <= cy + bh + 4;
-        if (covered < fewest) fewest = covered, x0 = cx, y0 = cy;
+          std::pair{px1_ - bw - 8, py1_ - bh - 8}, std::pair{px0_ + 8, py1_ - bh - 8},
+          std::pair{mid, py0_ + 8}, std::pair{mid, py1_ - bh - 8}}) {
+        if (bw > px1_ - px0_ - 16 || bh > py1_ - py0_ - 16 || covered(cx, cy) > 0) continue;
+        c_.fill_rect(cx, cy, cx + bw, cy + bh, {1, 1, 1, 0.85f});
+        for (size_t i = 0; i < entries.size(); ++i) {
+            const double y = cy + 14 + row * static_cast<double>(i);
+            legend_glyph(cx + 6, y - 4, entries[i]);
+            c_.text(cx + 38, y + 1, entries[i].label, fs, kBlack);
+        }
+        return;
     }
-    c_.fill_rect(x0, y0, x0 + bw, y0 + bh, {1, 1, 1, 0.85f});
+    // Every place inside covers data: rows above the plot, laid out from the
+    // right edge leftwards so that the first entry reads first.
+    std::vector<std::vector<size_t>> rows(1);
+    double used = 0;
     for (size_t i = 0; i < entries.size(); ++i) {
-        const double y = y0 + 14 + row * static_cast<double>(i);
-        c_.segments({{x0 + 6, y - 4}, {x0 + 32, y - 4}}, entries[i].second, 3.0f);
-        c_.text(x0 + 38, y + 1, entries[i].first, fs, kBlack);
+        const double ew = 32 + c_.text_width(entries[i].label, fs) + 18;
+        if (used + ew > px1_ - px0_ && !rows.back().empty()) rows.emplace_back(), used = 0;
+        rows.back().push_back(i);
+        used += ew;
     }
+    const double lift = row * static_cast<double>(rows.size());
+    for (size_t r = 0; r < rows.size(); ++r) {
+        double rw = 0;
+        for (size_t i : rows[r]) rw += 32 + c_.text_width(entries[i].label, fs) + 18;
+        double x = px1_ - rw + 18;
+        const double y = py0_ - 8 - row * static_cast<double>(rows.size() - 1 - r);
+        for (size_t i : rows[r]) {
+            legend_glyph(x, y - 5, entries[i]);
+            c_.text(x + 32, y, entries[i].label, fs, kBlack);
+            x += 32 + c_.text_width(entries[i].label, fs) + 18;
+        }
+    }
+    if (title_ != SIZE_MAX) c_.move_text(title_, 0, -lift);
+    title_lift_ += lift;
 }
 
 void colorbar(Canvas &c, double px0, double py0, double px1, double py1, double vmin, double vmax,

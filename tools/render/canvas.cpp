@@ -227,9 +227,16 @@ void Canvas::unclip() {
     glDisable(GL_SCISSOR_TEST);
 }
 
-void Canvas::text(double x, double y, const std::string &s, double size_px, Color c, Anchor anchor,
-                  bool vertical) {
+size_t Canvas::text(double x, double y, const std::string &s, double size_px, Color c,
+                    Anchor anchor, bool vertical) {
     impl_->texts.push_back({x, y, s, size_px, c, anchor, vertical});
+    return impl_->texts.size() - 1;
+}
+
+void Canvas::move_text(size_t handle, double dx, double dy) {
+    if (handle >= impl_->texts.size()) return;
+    impl_->texts[handle].x += dx;
+    impl_->texts[handle].y += dy;
 }
 
 double Canvas::text_width(const std::string &s, double size_px) const {

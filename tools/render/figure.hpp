@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,15 @@ enum class Anchor { Left, Center, Right };
 
 struct Point {
     double x, y;
+};
+
+// What a legend entry shows, so that it looks like what the plot drew.
+enum class Mark { Line, Cross, CrossWithBar };
+
+struct LegendEntry {
+    std::string label;
+    Color color;
+    Mark mark = Mark::Line;
 };
 
 // Pixel canvas, origin at the top left, y down.
@@ -48,9 +58,12 @@ class Canvas {
     void clip(double x0, double y0, double x1, double y1); // until unclip()
     void unclip();
 
-    // Text is set after all GL drawing, at save time, so it is never covered.
-    void text(double x, double y, const std::string &s, double size_px, Color c,
-              Anchor anchor = Anchor::Left, bool vertical = false);
+    // Text is set after all GL drawing, at save time, so it is never covered;
+    // until then the returned handle can still move it (a title making room
+    // for a legend drawn later).
+    size_t text(double x, double y, const std::string &s, double size_px, Color c,
+                Anchor anchor = Anchor::Left, bool vertical = false);
+    void move_text(size_t handle, double dx, double dy);
     double text_width(const std::string &s, double size_px) const;
 
     void save_png(const std::string &path); // throws std::runtime_error
@@ -74,6 +87,14 @@ class Axes {
     void frame(const std::string &xlabel, const std::string &ylabel, const std::string &title);
     // Ticks every `step` on the y axis instead of the automatic ones (phases: 90).
     void y_tick_step(double step) { y_step_ = step; }
+    // x ticks at the data's own nodes (frequencies of a sweep, bins), thinned
+    // to every k-th when there are too many to label.
+    void x_ticks_at(std::vector<double> nodes) { x_nodes_ = std::move(nodes); }
+    // x is time in `unit_s` seconds since `epoch_unix_s`: ticks at whole UTC
+    // days (or hours on a short span), labelled as dates.
+    void x_dates(double epoch_unix_s, double unit_s) {
+        date_epoch_ = epoch_unix_s, date_unit_ = unit_s;
+    }
     // values[j * nx + i] at cell (i, j), j = 0 at y0 (bottom).
     void heatmap(int nx, int ny, const std::vector<double> &values, double vmin, double vmax);
     // A NaN in either coordinate breaks the line, so a gap stays a gap.
@@ -87,15 +108,22 @@ class Axes {
     // An arrow of `value` (in the data units the arrows were drawn in, with
     // the same data_per_unit) and its label, in the bottom-left corner.
     void reference_arrow(double value, double data_per_unit, const std::string &label, Color c);
-    // In the corner of the plot that covers the fewest of the points drawn so far.
-    void legend(const std::vector<std::pair<std::string, Color>> &entries);
+    // In a corner of the plot (or the middle of its top or bottom edge) that
+    // covers none of the points drawn so far; where every such place covers
+    // data, in rows above the plot, the title lifted over them.
+    void legend(const std::vector<LegendEntry> &entries);
 
   private:
     void note(double X, double Y); // a drawn point, in pixels, for the legend's placement
+    void legend_glyph(double x, double y, const LegendEntry &e);
     Canvas &c_;
     double px0_, py0_, px1_, py1_, x0_, x1_, y0_, y1_;
     double y_step_ = 0;
+    std::vector<double> x_nodes_;
+    double date_epoch_ = 0, date_unit_ = 0;
     std::vector<Point> drawn_;
+    size_t title_ = SIZE_MAX;
+    double title_lift_ = 0; // how far a legend above the plot pushed the title up
 };
 
 // A vertical colour bar with ticks and a label.
@@ -111,5 +139,10 @@ std::vector<double> ticks_every(double lo, double hi, double step);
 // so that Axes::line does not join across a gap in a record.
 void break_at_gaps(std::vector<double> &xs, std::vector<std::vector<double> *> ys, double max_step);
 std::string tick_label(double v, double step);
+// Degrees made continuous along a sweep (no jump of more than 180 between
+// neighbours), so that a phase crossing ±180 reads as the smooth curve it is.
+std::vector<double> unwrap_degrees(const std::vector<double> &deg);
+// "2021-03-04" (or "03-04 18:00" when with_time) for a Unix time, UTC.
+std::string utc_date_label(double unix_s, bool with_time);
 
 } // namespace undertow::render

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "render/figure.hpp"
@@ -16,11 +15,14 @@ inline constexpr render::Color kBaselineColor = render::kOrange;
 inline constexpr render::Color kExtendedColor = render::kBlue;
 inline constexpr render::Color kHeldOutColor = render::kRed;
 
-// The legend of a measured-against-simulated panel.
-inline std::vector<std::pair<std::string, render::Color>> measured_and_models_legend() {
-    return {{"measured", kMeasuredColor},
-            {"baseline model", kBaselineColor},
-            {"extended model", kExtendedColor}};
+// The legend of a measured-against-simulated panel, drawn with the marks the
+// panel uses.
+inline std::vector<render::LegendEntry>
+measured_and_models_legend(render::Mark measured = render::Mark::Line,
+                           render::Mark models = render::Mark::Line) {
+    return {{"measured", kMeasuredColor, measured},
+            {"baseline model", kBaselineColor, models},
+            {"extended model", kExtendedColor, models}};
 }
 
 } // namespace undertow::diagnose

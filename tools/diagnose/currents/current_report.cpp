@@ -51,19 +51,35 @@ void draw_channels(std::ostream &md, output::OutputFiles &files, const CurrentRe
             }
         }
         const bool averaged = times.size() < n;
+        // A profiler repeats one position at several heights; a grid spreads over cells.
+        const bool one_position =
+            std::all_of(rec.x.begin(), rec.x.end(), [&](double v) { return v == rec.x[0]; }) &&
+            std::all_of(rec.y.begin(), rec.y.end(), [&](double v) { return v == rec.y[0]; });
         const size_t m = times.size();
         double lo = 1e9, hi = -1e9;
         for (size_t i = 0; i < m; ++i)
             lo = std::min({lo, meas[i], extd[i]}), hi = std::max({hi, meas[i], extd[i]});
         lo -= 0.05, hi += 0.05;
-        const double split = (rec.t[n_train] - rec.t.front()) / 86400;
-        const double days = (rec.t.back() - rec.t.front()) / 86400;
+        // Time in the unit a reader of this record thinks in: seconds for a
+        // burst, hours for a day or two, dates for a station with an epoch.
+        const double span_s = rec.t.back() - rec.t.front();
+        const bool dated = rec.has_epoch && span_s >= 2 * 86400;
+        const double unit = span_s < 7200 ? 1 : span_s < 3 * 86400 ? 3600 : 86400;
+        const std::string xlabel = dated ? "date (UTC)"
+                                         : std::string("time since the first sample [") +
+                                               (unit == 1      ? "s"
+                                                : unit == 3600 ? "h"
+                                                               : "days") +
+                                               "]";
+        const double split = (rec.t[n_train] - rec.t.front()) / unit;
+        const double whole = span_s / unit;
         auto panel = [&](double py0, double py1, double d0, double d1, size_t stride,
                          const std::string &title) {
             Axes ax(c, 110, py0, 1160, py1, d0, d1, lo, hi);
+            if (dated) ax.x_dates(rec.epoch_unix_s + rec.t.front(), unit);
             std::vector<double> td, mm, b, x;
             for (size_t i = 0; i < times.size(); i += stride) {
-                const double d = (times[i] - rec.t.front()) / 86400;
+                const double d = (times[i] - rec.t.front()) / unit;
                 if (d < d0 || d > d1) continue;
                 td.push_back(d), mm.push_back(meas[i]), b.push_back(base[i]), x.push_back(extd[i]);
             }
@@ -73,26 +89,30 @@ void draw_channels(std::ostream &md, output::OutputFiles &files, const CurrentRe
             ax.line(td, mm, kMeasuredColor, 1.4f);
             ax.line(td, b, kBaselineColor, 1.6f);
             ax.line(td, x, kExtendedColor, 1.6f);
-            if (split >= d0 && split <= d1) ax.line({split, split}, {lo, hi}, kHeldOutColor, 2.0f);
             auto legend = measured_and_models_legend();
-            legend.push_back({"held-out from here", kHeldOutColor});
-            ax.legend(legend);
-            ax.frame("time since the first sample [days]",
+            if (split >= d0 && split <= d1) {
+                ax.line({split, split}, {lo, hi}, kHeldOutColor, 2.0f);
+                legend.push_back({"held-out from here", kHeldOutColor});
+            }
+            ax.frame(xlabel,
                      std::string(ch == 0 ? "u (east)" : "v (north)") +
-                         (averaged ? ", mean over the grid's cells [m/s]" : " [m/s]"),
+                         (!averaged      ? " [m/s]"
+                          : one_position ? ", mean over the profile's bins [m/s]"
+                                         : ", mean over the grid's cells [m/s]"),
                      title);
+            ax.legend(legend);
         };
-        panel(60, 440, 0, days, std::max<size_t>(1, m / 3000),
+        panel(60, 440, 0, whole, std::max<size_t>(1, m / 3000),
               "measured against simulated, the whole record");
-        // Six days of the held-out part from the start of its longest
-        // stretch without a gap, so that a gap just after the split does
-        // not leave the panel empty.
+        // Six days (a short record: all) of the held-out part from the start
+        // of its longest stretch without a gap, so that a gap just after the
+        // split does not leave the panel empty.
+        const double window = std::min(6 * 86400.0, span_s) / unit;
         double start = split, best = -1;
         {
             std::vector<double> held;
             for (double t : times)
-                if ((t - rec.t.front()) / 86400 >= split)
-                    held.push_back((t - rec.t.front()) / 86400);
+                if ((t - rec.t.front()) / unit >= split) held.push_back((t - rec.t.front()) / unit);
             if (held.size() > 2) {
                 const double gap = 10 * median_step(held);
                 size_t first = 0;
@@ -104,9 +124,11 @@ void draw_channels(std::ostream &md, output::OutputFiles &files, const CurrentRe
                     }
             }
         }
-        panel(560, 940, start, std::min(days, start + 6), 1,
-              start > split ? "six days of the held-out part (its longest stretch without a gap)"
-                            : "the held-out part (its first six days at most)");
+        const bool six_days = window * unit >= 6 * 86400.0;
+        panel(560, 940, start, std::min(whole, start + window), 1,
+              !six_days       ? "the held-out part"
+              : start > split ? "six days of the held-out part (its longest stretch without a gap)"
+                              : "the held-out part (its first six days at most)");
         const std::string f = ch == 0 ? "diagnose_u.png" : "diagnose_v.png";
         c.save_png(files.path_for(f));
         md << "\n![" << (ch == 0 ? "u" : "v") << "](" << f << ")\n";
@@ -146,11 +168,11 @@ void draw_profile(std::ostream &md, output::OutputFiles &files, const nlohmann::
         ax.crosses(m, z, kMeasuredColor, 6.0);
         ax.line(b, z, kBaselineColor, 1.8f);
         ax.line(x, z, kExtendedColor, 1.8f);
-        auto legend = measured_and_models_legend();
-        legend[0].first = "measured mean, +/- 1 std over time";
-        ax.legend(legend);
+        auto legend = measured_and_models_legend(Mark::CrossWithBar);
+        legend[0].label = "measured mean, +/- 1 std over time";
         ax.frame(k == 0 ? "u (east) [m/s]" : "v (north) [m/s]", "z (up from the surface) [m]",
                  k == 0 ? "mean profile, east" : "mean profile, north");
+        ax.legend(legend);
     }
     c.save_png(files.path_for("diagnose_profile.png"));
     md << "\n![mean profile](diagnose_profile.png)\n";

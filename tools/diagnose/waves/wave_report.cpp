@@ -47,12 +47,14 @@ void draw_wave_figures(std::ostream &md, output::OutputFiles &files, const WaveR
                     hi);
             // Phases of a wide spread read best on quarter turns.
             if (panel == 1 && hi - lo > 180) ax.y_tick_step(90);
-            std::vector<std::pair<std::string, Color>> legend;
+            std::vector<LegendEntry> legend;
+            std::vector<double> nodes;
             for (const auto &[mode, list] : fb.items()) {
                 int j = 0;
                 while (kWaveModes[j] != mode) ++j;
                 std::vector<double> xs, yb, ya;
                 for (const auto &e : list) xs.push_back(e["omega_rad_s"]), yb.push_back(e[key]);
+                nodes.insert(nodes.end(), xs.begin(), xs.end());
                 for (const auto &e : fa[mode]) ya.push_back(e[key]);
                 ax.crosses(xs, yb, mode_colors[j], 5);
                 if (ya.size() == xs.size()) ax.line(xs, ya, mode_colors[j], 2.0f);
@@ -60,7 +62,11 @@ void draw_wave_figures(std::ostream &md, output::OutputFiles &files, const WaveR
             }
             const double ideal = panel == 0 ? 1.0 : 0.0;
             ax.line({wmin - pad, wmax + pad}, {ideal, ideal}, kBlack, 1.0f);
-            legend.push_back({"crosses: baseline, lines: extended", kBlack});
+            legend.push_back({"baseline", kBlack, Mark::Cross});
+            legend.push_back({"extended", kBlack, Mark::Line});
+            std::sort(nodes.begin(), nodes.end());
+            nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+            ax.x_ticks_at(nodes);
             ax.legend(legend);
             ax.frame("wave frequency omega [rad/s]",
                      panel == 0 ? "simulated / measured amplitude"
@@ -111,15 +117,20 @@ void draw_wave_figures(std::ostream &md, output::OutputFiles &files, const WaveR
         top.crosses(xs, meas, kMeasuredColor, 8);
         top.crosses(xs, sb, kBaselineColor, 4);
         top.crosses(xs, sa, kExtendedColor, 4);
-        top.legend(measured_and_models_legend());
+        std::vector<double> nodes(xs);
+        std::sort(nodes.begin(), nodes.end());
+        nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+        top.x_ticks_at(nodes);
+        top.legend(measured_and_models_legend(Mark::Cross, Mark::Cross));
         top.frame("wave frequency omega [rad/s]",
                   std::string(kWaveModes[mode]) + " load per wave amplitude [" + unit + "]",
                   "measured against simulated, every condition");
         Axes bottom(c, 120, 540, 1260, 920, wmin - pad, wmax + pad, 0, 1.1 * std::max(rhi, 1e-12));
         bottom.crosses(xs, rb, kBaselineColor, 5);
         bottom.crosses(xs, ra, kExtendedColor, 5);
-        bottom.legend({{"residual of the baseline", kBaselineColor},
-                       {"residual of the extended model", kExtendedColor}});
+        bottom.x_ticks_at(nodes);
+        bottom.legend({{"residual of the baseline", kBaselineColor, Mark::Cross},
+                       {"residual of the extended model", kExtendedColor, Mark::Cross}});
         bottom.frame("wave frequency omega [rad/s]", "|measured - simulated| [" + unit + "]",
                      "the residual, before and after");
         const std::string f = std::string("diagnose_waves_") + kWaveModes[mode] + ".png";
