@@ -34,22 +34,29 @@ double ForecastNoiseField::relative_sigma(double t) const {
 
 void ForecastNoiseField::sample(double x, double y, double z, double t, double xi[2],
                                 double dxi[4]) const {
+    // Without derivatives only the cosine is needed: a loop with sin in it
+    // becomes sincos, twice the cost, for the same cosine bits.
+    if (!dxi) {
+        for (int comp = 0; comp < 2; ++comp) {
+            double v = 0.0;
+            for (const Mode &m : modes_[comp])
+                v += std::cos(m.kx * x + m.ky * y + m.kz * z + m.w * t + m.phase);
+            xi[comp] = amplitude_ * v;
+        }
+        return;
+    }
     for (int comp = 0; comp < 2; ++comp) {
         double v = 0.0, dx = 0.0, dy = 0.0;
         for (const Mode &m : modes_[comp]) {
             const double arg = m.kx * x + m.ky * y + m.kz * z + m.w * t + m.phase;
             v += std::cos(arg);
-            if (dxi) {
-                const double s = std::sin(arg);
-                dx -= m.kx * s;
-                dy -= m.ky * s;
-            }
+            const double s = std::sin(arg);
+            dx -= m.kx * s;
+            dy -= m.ky * s;
         }
         xi[comp] = amplitude_ * v;
-        if (dxi) {
-            dxi[2 * comp] = amplitude_ * dx;
-            dxi[2 * comp + 1] = amplitude_ * dy;
-        }
+        dxi[2 * comp] = amplitude_ * dx;
+        dxi[2 * comp + 1] = amplitude_ * dy;
     }
 }
 

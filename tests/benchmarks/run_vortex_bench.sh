@@ -19,5 +19,11 @@ batch_ns = 1e9 / one
 print(f"batch of 1e5, 1 thread : {one/1e6:7.2f} M points/s  ({batch_ns:.0f} ns/point)")
 print(f"batch of 1e5, 2 threads: {two/1e6:7.2f} M points/s  (x{two/one:.2f} of one thread)")
 print(f"scalar std::exp loop   : {base/1e6:7.2f} M points/s  (vectorised is x{one/base:.1f})")
+noise_ns = 1e9 / rate("BM_VortexBatchForecastNoise/32/real_time")
+noise8_ns = 1e9 / rate("BM_VortexBatchForecastNoise/8/real_time")
+new_ns = 1e9 / rate("BM_VortexBatchNewTime/real_time")
+cos_ns = 1e9 / rate("BM_GlibcCos")
+print(f"new time per call      : {new_ns:7.0f} ns/point without noise, {noise_ns:.0f} with (x{noise_ns/new_ns:.1f}); glibc cos {cos_ns:.1f} ns, 64 per point = {64*cos_ns:.0f} ns")
+print(f"noise with 8 modes     : {noise8_ns:7.0f} ns/point (x{noise8_ns/new_ns:.1f})")
 print(f"one-point call         : {single_ns:7.0f} ns  ({single_ns/batch_ns:.2f} x the per-point batch cost)")
 PY

@@ -25,7 +25,7 @@ struct Plugin {
     env_destroy_TYPE destroy = nullptr;
     env_current_eval_TYPE eval = nullptr;
     env_model *model = nullptr;
-    Plugin() {
+    explicit Plugin(const char *config = "{}") {
         handle = dlopen(UNDERTOW_PLUGIN_DIR "/libundertow_vortex.so", RTLD_NOW | RTLD_LOCAL);
         if (!handle) {
             std::fprintf(stderr, "%s\n", dlerror());
@@ -34,7 +34,7 @@ struct Plugin {
         create = reinterpret_cast<env_create_TYPE>(dlsym(handle, "env_create"));
         destroy = reinterpret_cast<env_destroy_TYPE>(dlsym(handle, "env_destroy"));
         eval = reinterpret_cast<env_current_eval_TYPE>(dlsym(handle, "env_current_eval"));
-        if (create("{}", nullptr, &model) != ENV_OK) std::abort();
+        if (create(config, nullptr, &model) != ENV_OK) std::abort();
     }
     ~Plugin() { destroy(model); }
 };
@@ -70,6 +70,56 @@ void BM_VortexBatch(benchmark::State &state) {
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * kBatch));
 }
 BENCHMARK(BM_VortexBatch)->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The same batch with forecast noise on (its default 32 modes per component),
+// each call at a new time, as a host stepping a simulation calls it.
+void BM_VortexBatchForecastNoise(benchmark::State &state) {
+    static Plugin full(R"({"noise": {"enabled": true}})");
+    static Plugin eight(R"({"noise": {"enabled": true, "modes": 8}})");
+    Plugin &p = state.range(0) == 8 ? eight : full;
+    const std::vector<double> &xyz = points();
+    std::vector<double> uvw(xyz.size());
+    double t = 30.0;
+    for (auto _ : state) {
+        p.eval(p.model, t, kBatch, xyz.data(), uvw.data());
+        benchmark::DoNotOptimize(uvw.data());
+        t += 0.1;
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * kBatch));
+}
+BENCHMARK(BM_VortexBatchForecastNoise)
+    ->Arg(32)
+    ->Arg(8)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The same without noise, also at a new time per call: the baseline of the above.
+void BM_VortexBatchNewTime(benchmark::State &state) {
+    Plugin &p = plugin();
+    const std::vector<double> &xyz = points();
+    std::vector<double> uvw(xyz.size());
+    double t = 30.0;
+    for (auto _ : state) {
+        p.eval(p.model, t, kBatch, xyz.data(), uvw.data());
+        benchmark::DoNotOptimize(uvw.data());
+        t += 0.1;
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * kBatch));
+}
+BENCHMARK(BM_VortexBatchNewTime)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// What the noise costs at its root: one glibc cos per mode and component.
+void BM_GlibcCos(benchmark::State &state) {
+    std::vector<double> args(4096);
+    for (size_t i = 0; i < args.size(); ++i) args[i] = 0.37 * static_cast<double>(i) - 700.0;
+    double sink = 0;
+    for (auto _ : state) {
+        for (double a : args) sink += std::cos(a);
+        benchmark::DoNotOptimize(sink);
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * args.size()));
+}
+BENCHMARK(BM_GlibcCos)->Unit(benchmark::kMicrosecond);
 
 void BM_VortexSinglePoint(benchmark::State &state) {
     Plugin &p = plugin();

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -217,6 +218,72 @@ TEST(VortexField, ForecastNoiseGrowsAsTheSeedSaysIsCappedAndCoherent) {
     for (size_t i = 0; i < pts.size() / 3; ++i)
         sum2 += std::pow((n[3 * i] - p[3 * i]) / std::hypot(p[3 * i], p[3 * i + 1]), 2);
     EXPECT_NEAR(std::sqrt(sum2 / static_cast<double>(pts.size() / 3)), 0.5, 0.1);
+}
+
+// The forecast noise's values, stored as bits: a change of how the noise is
+// evaluated (for speed) must leave every bit of the field and its gradient.
+// Made on Debian 12's glibc; another libm's cos may differ in the last bit.
+TEST(VortexField, ForecastNoiseKeepsItsStoredBits) {
+    struct Stored {
+        double t;
+        std::vector<double> uv, grad;
+    };
+    const std::vector<Stored> stored = {
+        {0x1.ep+4,
+         {-0x1.5dbb4c3720089p-4, 0x1.4ec2eab67dcf5p-4, 0x1.7f4003f85b69ap-6, -0x1.108431969cb08p-4,
+          -0x1.18165e110060ep-6, 0x1.2be45e44e6cdp-5, 0x1.c312aa983966p-5, -0x1.3d95e2a94724dp-3,
+          -0x1.33d36d47a8282p-6, 0x1.57a2a959ad8b7p-3, -0x1.532517d014fa8p-4, 0x1.6d4a16d707a48p-5},
+         {-0x1.96d6eed923dbbp-14, -0x1.efbe12106ffadp-11, -0x1.efaf4f58f7b7p-11,
+          0x1.96de3d4b08e27p-14,  -0x1.65621ac038e7p-14,  0x1.4fa3731e05e27p-15,
+          0x1.4ff4fccdbfc38p-15,  0x1.659f7dcc79c5bp-14,  -0x1.62bc6fcc34e78p-14,
+          0x1.003c5dc7c3932p-16,  0x1.ff454c9f674dep-17,  0x1.62b85b460fb22p-14,
+          -0x1.9e7f598ad1695p-12, 0x1.1d7b8508bdf65p-10,  0x1.1d21bec246d3ap-10,
+          0x1.9e8db1f11d713p-12,  -0x1.51893a5f6323p-13,  -0x1.09866471d8223p-8,
+          0x1.7551e49fa62b7p-9,   0x1.5145435f89c46p-13,  0x1.47fb9e8470f6ep-13,
+          -0x1.e118dc5388374p-11, -0x1.e0fc8482b4622p-11, -0x1.47db9afe219f4p-13}},
+        {0x1.c2p+12,
+         {-0x1.71cee6a653b8cp-4, 0x1.28bd20c4cd1a2p-4, 0x1.d898db62a465cp-6, -0x1.1d4941d6e914bp-4,
+          -0x1.fd09bfb934331p-7, 0x1.0e26619bbd9cep-5, 0x1.7ad8f06545178p-5, -0x1.3244255a9ea85p-3,
+          -0x1.20a9077d82662p-8, 0x1.37d012d286163p-3, -0x1.54514f44e5d61p-4, 0x1.2060a795a28f9p-5},
+         {-0x1.e2b2515cd0134p-15, -0x1.096258b680043p-10, -0x1.ec1ab8c643ebp-11,
+          0x1.998b2b024453cp-17,  -0x1.461cf9cbe1dfp-14,  0x1.573bbdec6894fp-16,
+          0x1.ec9556a66dfccp-16,  0x1.4f9f08f93d02fp-14,  -0x1.45cfeed67649ap-14,
+          0x1.21383de4b0d1ep-16,  0x1.b431f2904c594p-17,  0x1.540290ffc7935p-14,
+          -0x1.50308e148617cp-12, 0x1.ff133b3cf8836p-11,  0x1.050db7801b1e1p-10,
+          0x1.73e6ba61f668bp-12,  0x1.0989a8fecf938p-13,  -0x1.1a2fc24214f0cp-8,
+          0x1.b86c958b41b48p-9,   0x1.0c26dfce9e456p-13,  0x1.a47ff5e7ef733p-13,
+          -0x1.f8c6a7e825cep-11,  -0x1.d8e7367c8aea6p-11, -0x1.df1c760e3f5edp-13}},
+        {0x1.fa404p+17,
+         {-0x1.b9413bb24224ap-4, 0x1.590eb735a4258p-3, 0x1.09827efc224bap-5, -0x1.c0fd78de1c548p-4,
+          -0x1.f4d54d8d5604p-8, 0x1.7d14936ffe462p-7, 0x1.b5a4af4d680fp-4, -0x1.868e1255c861p-3,
+          -0x1.15e4930ada944p-3, 0x1.50a3c03c364ebp-3, -0x1.fae35330930c6p-4, 0x1.f9f40e5d390c2p-4},
+         {-0x1.e9fdf447ae81fp-12, -0x1.1b9face2e47ep-10,  -0x1.896fc66a63584p-10,
+          0x1.91e5ee2fced88p-11,  0x1.35125ec3cc366p-14,  -0x1.5a65a552b7a24p-14,
+          0x1.a1f1c1633f86bp-13,  0x1.21754a7f06164p-12,  0x1.cd4fb56df8894p-16,
+          -0x1.b4724bb000ad9p-14, 0x1.d4ca9ed17c58ap-14,  -0x1.d42a37c0ac9bp-17,
+          -0x1.c26d98301f4fcp-11, 0x1.b4907aacacd8fp-11,  0x1.38999d5432201p-10,
+          0x1.9e0e69978c50ep-12,  -0x1.e54163d3a3aaap-10, -0x1.dbf20b9d84e2dp-9,
+          0x1.6d3d6ea629c61p-9,   0x1.955c0c69423fbp-11,  0x1.bb033eddc8a11p-13,
+          -0x1.6d377948b607ep-10, -0x1.94222ab499cbep-10, 0x1.c61f49f22c812p-12}},
+    };
+    VortexField f(config(R"({"seed": 11, "noise": {"enabled": true, "growth_per_step": 0.05}})"));
+    const std::vector<double> xyz = {0,   0,   0,   -812.5,  433.25, -3.5, 250, -997, -17,
+                                     999, 999, -60, -120.75, -640.5, -88,  37,  5,    -41.25};
+    for (const Stored &s : stored) {
+        std::vector<double> uvw(18), g(24);
+        f.velocity(s.t, xyz, uvw);
+        f.gradient(s.t, xyz, g);
+        for (size_t i = 0; i < 6; ++i) {
+            EXPECT_EQ(std::bit_cast<uint64_t>(uvw[3 * i]), std::bit_cast<uint64_t>(s.uv[2 * i]))
+                << "u, point " << i << ", t " << s.t;
+            EXPECT_EQ(std::bit_cast<uint64_t>(uvw[3 * i + 1]),
+                      std::bit_cast<uint64_t>(s.uv[2 * i + 1]))
+                << "v, point " << i << ", t " << s.t;
+        }
+        for (size_t i = 0; i < 24; ++i)
+            EXPECT_EQ(std::bit_cast<uint64_t>(g[i]), std::bit_cast<uint64_t>(s.grad[i]))
+                << "gradient entry " << i << ", t " << s.t;
+    }
 }
 
 TEST(VortexField, ModelsStayUnderOneMebibyte) {
