@@ -5,11 +5,13 @@ if(UNDERTOW_BUILD_FIGURES)
 endif()
 add_subdirectory(host)
 add_subdirectory(output)
+add_subdirectory(model_file)
 add_subdirectory(analysis)
 add_subdirectory(diagnose)
 add_subdirectory(cli)
 add_subdirectory(mesh2forces)
 add_subdirectory(figures)
+add_subdirectory(ros)
 
 # The main job (scripts/demo.sh): the loader, the plugins and the tools, and
 # nothing of the tests, benchmarks or examples.
@@ -18,4 +20,7 @@ add_dependencies(undertow_main_job undertow undertow_uniform undertow_vortex und
                  undertow_waves undertow_cli mesh2forces undertow_python undertow-netcdf-probe)
 if(TARGET undertow_figures)
   add_dependencies(undertow_main_job undertow_figures)
+endif()
+if(TARGET undertow_ros)
+  add_dependencies(undertow_main_job undertow_ros)
 endif()

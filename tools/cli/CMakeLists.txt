@@ -1,7 +1,7 @@
 add_executable(undertow_cli main.cpp diagnose_command.cpp calibrate_command.cpp)
 set_target_properties(undertow_cli PROPERTIES OUTPUT_NAME undertow)
 target_link_libraries(undertow_cli PRIVATE undertow undertow_diagnose undertow_analysis undertow_currents_model
-                      undertow_output nlohmann_json::nlohmann_json)
+                      undertow_output undertow_model_file nlohmann_json::nlohmann_json)
 add_dependencies(undertow_cli undertow_uniform undertow_vortex undertow_currents undertow_waves)
 if(UNDERTOW_BUILD_TESTS)
   add_test(NAME cli_diagnose_needs_arguments COMMAND undertow_cli diagnose --config x.json)

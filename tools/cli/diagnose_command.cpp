@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "currents/diagnose_currents.hpp"
+#include "model_file/model_file.hpp"
 #include "output/output_files.hpp"
 #include "records/current_record.hpp"
 #include "records/database_record.hpp"
@@ -122,46 +123,6 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
     return 0;
 }
 
-nlohmann::json read_json(const std::string &path, const char *what) {
-    const std::string text = undertow::read_regular_file(path, what);
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const std::exception &e) {
-        throw undertow::Error(ENV_ERROR, path + ": " + e.what());
-    }
-}
-
-// {"plugin": NAME, "config": {...}}, or "config_file": a plugin
-// configuration beside the model file, so one configuration serves both.
-nlohmann::json read_model(const std::string &path) {
-    nlohmann::json m = read_json(path, "model file");
-    // The shape first, in the file's words: {"plugin": 5} gave the JSON
-    // library's own "type must be string, but is number".
-    if (!m.is_object())
-        throw undertow::Error(ENV_ERROR, path + ": a model file is a JSON object {\"plugin\": "
-                                                "NAME, \"config\": {...}}");
-    if (!m.contains("plugin") || !m["plugin"].is_string())
-        throw undertow::Error(ENV_ERROR, path + ": \"plugin\" must be a plugin's name (a string)" +
-                                             (m.contains("plugin")
-                                                  ? ", got " + m["plugin"].dump().substr(0, 40)
-                                                  : ", and it is missing"));
-    if (m.contains("config") && !m["config"].is_object())
-        throw undertow::Error(ENV_ERROR, path + ": \"config\" must be a JSON object, got " +
-                                             m["config"].dump().substr(0, 40));
-    if (m.is_object() && m.contains("config_file")) {
-        if (m.contains("config"))
-            throw undertow::Error(ENV_ERROR,
-                                  path + ": give \"config\" or \"config_file\", not both");
-        if (!m["config_file"].is_string())
-            throw undertow::Error(ENV_ERROR, path + ": \"config_file\" must be a path");
-        std::filesystem::path f = m["config_file"].get<std::string>();
-        if (f.is_relative()) f = std::filesystem::path(path).parent_path() / f;
-        m["config"] = read_json(f.string(), "configuration");
-        m.erase("config_file");
-    }
-    return m;
-}
-
 void print_summary(const nlohmann::json &r, const std::string &unit) {
     std::cout << "baseline held-out RMS " << r["heldout_rms_before"].get<double>() << unit << "\n";
     if (r["causes"].empty()) std::cout << "no cause pays on held-out data\n";
@@ -201,7 +162,7 @@ int cmd_diagnose(const std::vector<std::string> &args) {
         return 2;
     }
     try {
-        const nlohmann::json model = read_model(a.model_path);
+        const nlohmann::json model = undertow::tools::read_model_file(a.model_path);
         undertow::diagnose::DiagnoseOptions o;
         o.holdout = a.holdout;
         o.report_dir = a.report;
@@ -248,7 +209,7 @@ int cmd_synthesize_waves(const std::vector<std::string> &args) {
         return 2;
     }
     try {
-        const nlohmann::json model = read_model(a.model_path);
+        const nlohmann::json model = undertow::tools::read_model_file(a.model_path);
         if (!model.is_object() || model.value("plugin", "") != "waves")
             throw undertow::Error(ENV_ERROR, a.model_path + ": needs {\"plugin\": \"waves\", ...}");
         auto grid = undertow::diagnose::default_wave_grid();
