@@ -4,10 +4,12 @@
 undertow_add_gtest(ros_world_frame_test world_frame_test.cpp)
 set_target_properties(ros_world_frame_test PROPERTIES CXX_STANDARD 17)
 target_link_libraries(ros_world_frame_test PRIVATE undertow_ros_frames)
-foreach(case currents waves)
+foreach(case currents waves sim_time)
   set(extra "")
   if(case STREQUAL waves)
     set(extra waves_model:=${PROJECT_SOURCE_DIR}/examples/configs/waves_remus_regular_model.json)
+  elseif(case STREQUAL sim_time)
+    set(extra sim_time:=true)
   endif()
   add_test(NAME ros_node_publishes_the_abi_values_${case}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_rostest.sh ${PROJECT_BINARY_DIR}

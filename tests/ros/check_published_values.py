@@ -7,12 +7,14 @@ import math
 import os
 import sys
 import threading
+import time
 import unittest
 
 import rospy
 import rostest
 from geometry_msgs.msg import TwistStamped, WrenchStamped
 from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
 
 sys.path.insert(0, os.environ["UNDERTOW_PYTHON"])
 import undertow  # noqa: E402
@@ -36,7 +38,14 @@ def model_t(stamp, config):
 
 
 class PublishedValues(unittest.TestCase):
+    SIM_START = 600
+
     def setUp(self):
+        self.sim_time = rospy.get_param("/use_sim_time", False)
+        if self.sim_time:
+            # The simulator's clock: from 600 s, at the wall's pace, 100 ticks a second.
+            self.clock = rospy.Publisher("/clock", Clock, queue_size=10)
+            threading.Thread(target=self.tick, daemon=True).start()
         rospy.init_node("check_published_values", anonymous=True)
         self.vehicles = rospy.get_param("~vehicles")
         self.currents, self.currents_config = load(rospy.get_param("~model"))
@@ -56,6 +65,17 @@ class PublishedValues(unittest.TestCase):
                                           lambda m: self.origin.append(m)))
         self.pubs = {n: rospy.Publisher(f"/{n}/pose_gt", Odometry, queue_size=100)
                      for n in self.vehicles}
+
+    def tick(self):
+        start = time.monotonic()
+        while not rospy.is_shutdown():
+            c = Clock()
+            c.clock = rospy.Time.from_sec(self.SIM_START + round(time.monotonic() - start, 2))
+            try:
+                self.clock.publish(c)
+            except rospy.ROSException:
+                pass
+            time.sleep(0.01)
 
     def keep(self, msg, key):
         with self.lock:
@@ -125,7 +145,11 @@ class PublishedValues(unittest.TestCase):
         while not self.origin:
             self.assertLess(rospy.get_time(), end, "nothing on /hydrodynamics/current_velocity")
             rospy.sleep(0.05)
-        m = self.origin[0]
+        m = self.origin[-1]
+        if self.sim_time:
+            # Stamped with the simulator's clock, not the wall's.
+            self.assertGreaterEqual(m.header.stamp.secs, self.SIM_START)
+            self.assertLess(m.header.stamp.secs, self.SIM_START + 100)
         want = self.currents.current(model_t(m.header.stamp, self.currents_config), [[0.0, 0.0, 0.0]])[0]
         for a, b in zip((m.twist.linear.x, m.twist.linear.y, m.twist.linear.z), want):
             self.assertEqual(float(a).hex(), float(b).hex())
