@@ -12,6 +12,7 @@ add_subdirectory(cli)
 add_subdirectory(mesh2forces)
 add_subdirectory(figures)
 add_subdirectory(ros)
+add_subdirectory(gz)
 
 # The main job (scripts/demo.sh): the loader, the plugins and the tools, and
 # nothing of the tests, benchmarks or examples.
@@ -21,6 +22,8 @@ add_dependencies(undertow_main_job undertow undertow_uniform undertow_vortex und
 if(TARGET undertow_figures)
   add_dependencies(undertow_main_job undertow_figures)
 endif()
-if(TARGET undertow_ros)
-  add_dependencies(undertow_main_job undertow_ros)
-endif()
+foreach(t undertow_ros undertow_gz)
+  if(TARGET ${t})
+    add_dependencies(undertow_main_job ${t})
+  endif()
+endforeach()
