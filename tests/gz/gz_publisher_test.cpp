@@ -83,10 +83,10 @@ TEST(GzPublisher, PublishesTheAbiCurrentAtItsPointAndAtEachVehicle) {
     auto pose_pub = node.Advertise<ignition::msgs::Pose>("/model/rexrov/pose");
     ASSERT_TRUE(pose_pub);
 
-    const std::string exe = UNDERTOW_GZ_EXE, model = UNDERTOW_SOURCE_DIR
-        "/examples/configs/vortex_default.json";
-    std::vector<std::string> args = {exe,       "--model", model,    "--at", "5,-3,-2",
-                                     "--rate",  "20",      "--vehicle", "rexrov"};
+    const std::string exe = UNDERTOW_GZ_EXE,
+                      model = UNDERTOW_SOURCE_DIR "/examples/configs/vortex_default.json";
+    std::vector<std::string> args = {exe,      "--model", model,       "--at",  "5,-3,-2",
+                                     "--rate", "20",      "--vehicle", "rexrov"};
     std::vector<char *> argv;
     for (auto &a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

@@ -24,7 +24,8 @@
 
 namespace {
 
-const char *kUsage = R"(usage: undertow-gz --model MODEL.json [--at X,Y,Z] [--rate HZ] [--vehicle NAME]...
+const char *kUsage =
+    R"(usage: undertow-gz --model MODEL.json [--at X,Y,Z] [--rate HZ] [--vehicle NAME]...
                    [--pose-topic PATTERN] [--clock-topic TOPIC]
 
 Publishes on Gazebo transport (ignition-transport 11):

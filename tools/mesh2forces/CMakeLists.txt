@@ -1,5 +1,5 @@
 # mesh2forces: a mesh in, wave loads and figures out (docs/waves.md).
-add_executable(mesh2forces main.cpp against_database.cpp)
+add_executable(mesh2forces main.cpp against_database.cpp sdf_export.cpp)
 target_link_libraries(mesh2forces PRIVATE undertow_waves_model undertow_output nlohmann_json::nlohmann_json)
 if(UNDERTOW_BUILD_FIGURES)
   target_sources(mesh2forces PRIVATE wave_figures.cpp)

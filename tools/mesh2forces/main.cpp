@@ -19,6 +19,7 @@
 
 #include "against_database.hpp"
 #include "output/output_files.hpp"
+#include "sdf_export.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/limits.hpp"
 #include "undertow/sdk/regular_file.hpp"
@@ -41,6 +42,8 @@ const char *kUsage =
                    [--strips N] [--sweep W0:W1:N] [--coefficients MODEL]
                    [--corrections 3d|none] [--compare] [--radiation]
                    [--against DATABASE]
+                   [--export gz-hydrodynamics|uuv-fossen --export-file FILE
+                    [--export-omega W|inf] [--export-name NAME]]
                    [--figures DIR] [--json] [--quiet]
 
 Wave loads on a submerged vehicle by strip theory on sections cut from its
@@ -86,6 +89,18 @@ phase) when the elevation at the body origin is A cos(w_e t)).
                     frequencies, headings and depth, zero speed: a Capytaine
                     NetCDF (.nc) or WAMIT files (their stem or any of them;
                     ULEN 1, the manual's index order), per term and mode
+  --export F        write the vehicle's added mass and wave damping from the
+                    3-D solution as a simulator's <plugin> block in a small
+                    SDF model: gz-hydrodynamics (Gazebo Sim's Hydrodynamics
+                    system, Fossen's derivatives xDotU = -A11 ... xU = -B11)
+                    or uuv-fossen (UUV Simulator's HMFossen: added_mass = A,
+                    linear_damping = -diag(B)); diagonal terms where the
+                    format has no others; viscous damping left at 0
+  --export-file F   the SDF file to write (replaced only with --force)
+  --export-omega W  take A(W), B(W) at W rad/s and --submergence; inf (the
+                    default): A(inf), no wave damping
+  --export-name N   the model name in the file and UUV's link (default
+                    vehicle; link base_link)
   --figures DIR     write PNG figures into DIR (all or none; files already
                     there are replaced only with --force)
   --force           replace figures already in DIR; hold a mesh against a
@@ -98,6 +113,8 @@ Exit status: 0 success (warnings included), 1 failure, 2 bad usage.
 
 struct Args {
     std::string mesh, config, figures, coefficients, corrections, against;
+    std::string export_format, export_file, export_name = "vehicle";
+    double export_omega = INFINITY;
     std::vector<AppendageSpec> appendages;
     bool compare = false, radiation = false;
     double omega = 1.0, amplitude = 1.0, heading_deg = 90, submergence = 2.0, speed = 0.0;
@@ -220,7 +237,16 @@ Args parse(int argc, char **argv) {
             a.appendages.push_back(appendage(value()));
         else if (s == "--against")
             a.against = value();
-        else if (s == "--compare")
+        else if (s == "--export")
+            a.export_format = value();
+        else if (s == "--export-file")
+            a.export_file = value();
+        else if (s == "--export-name")
+            a.export_name = value();
+        else if (s == "--export-omega") {
+            const std::string w = value();
+            a.export_omega = w == "inf" ? INFINITY : number("--export-omega", w.c_str());
+        } else if (s == "--compare")
             a.compare = true;
         else if (s == "--radiation")
             a.radiation = true;
@@ -255,6 +281,18 @@ Args parse(int argc, char **argv) {
         usage_error("--depth must be in [0.01, 1e5] m");
     if (a.strips < 2 || a.strips > 500) usage_error("--strips must be in [2, 500]");
     if (a.mesh.empty() && a.config.empty()) usage_error("no MESH given");
+    if (!a.export_format.empty() && a.export_format != "gz-hydrodynamics" &&
+        a.export_format != "uuv-fossen")
+        usage_error("--export takes gz-hydrodynamics or uuv-fossen, not " + a.export_format);
+    if (a.export_format.empty() != a.export_file.empty())
+        usage_error("--export and --export-file go together");
+    if (std::isfinite(a.export_omega)) {
+        const std::string problem = undertow::limits::wave_condition_problem(
+            a.export_omega, a.heading_deg * kPi / 180, 0.0, a.submergence);
+        if (!problem.empty()) usage_error("--export-omega: " + problem);
+    }
+    if (a.export_name.empty() || a.export_name.find_first_of("<>&\"'") != std::string::npos)
+        usage_error("--export-name: a model name without < > & \" '");
     return a;
 }
 
@@ -423,6 +461,35 @@ int run(const Args &a) {
         if (other) against_compared = undertow::mesh2forces::against_database(*other, db);
     }
 
+    std::string exported;
+    if (!a.export_format.empty()) {
+        undertow::mesh2forces::HydrodynamicCoefficients c;
+        c.model_name = a.export_name;
+        c.omega_rad_s = a.export_omega;
+        c.submergence_m = a.submergence;
+        c.density_kg_m3 = s.water.density;
+        c.volume_m3 = v.mesh_report.volume_m3;
+        c.centre_of_buoyancy = v.mesh_report.centre_of_buoyancy;
+        c.source = "mesh2forces on " + s.mesh + " (corrections " + this_setting + ")";
+        if (std::isfinite(a.export_omega)) {
+            const Radiation r = v.model->radiation({a.export_omega, heading, 0.0, a.submergence});
+            c.added_mass = r.added_mass;
+            c.damping = r.damping;
+        } else {
+            c.added_mass = v.model->added_mass_infinite();
+            c.damping.setZero();
+        }
+        const std::filesystem::path target(a.export_file);
+        undertow::output::OutputFiles files(
+            target.has_parent_path() ? target.parent_path().string() : ".", a.force);
+        const std::string tmp = files.path_for(target.filename().string());
+        std::ofstream out(tmp);
+        out << undertow::mesh2forces::hydrodynamics_sdf(a.export_format, c);
+        undertow::output::close_checked(out, tmp);
+        files.commit();
+        exported = files.final_path(target.filename().string());
+    }
+
     std::vector<std::string> figures;
 #ifdef UNDERTOW_WITH_FIGURES
     if (!a.figures.empty()) {
@@ -514,6 +581,7 @@ int run(const Args &a) {
         }
         if (!against.is_null()) j["against"] = against;
         if (!against_compared.is_null()) j["against_compared"] = against_compared;
+        if (!exported.empty()) j["exported"] = {{"format", a.export_format}, {"file", exported}};
         j["figures"] = figures;
         std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     } else {
@@ -547,6 +615,8 @@ int run(const Args &a) {
         }
         for (auto &w : warnings) std::printf("warning: %s\n", w.c_str());
         for (auto &f : figures) std::printf("figure: %s\n", f.c_str());
+        if (!exported.empty())
+            std::printf("exported (%s): %s\n", a.export_format.c_str(), exported.c_str());
     }
     return 0;
 }
