@@ -24,3 +24,11 @@ if(TARGET undertow_mujoco_host)
   target_compile_definitions(fleet_bench PRIVATE UNDERTOW_REMUS_STL="${PROJECT_SOURCE_DIR}/meshes/remus100.stl")
   add_dependencies(fleet_bench undertow_vortex)
 endif()
+
+# The ROS node's load for a fleet (run_ros_fleet_bench.sh): a publisher of
+# odometry and a counter of the answers.
+if(TARGET undertow_ros)
+  add_executable(ros_fleet_load ros_fleet_load.cpp)
+  set_target_properties(ros_fleet_load PROPERTIES CXX_STANDARD 17)
+  target_link_libraries(ros_fleet_load PRIVATE undertow_ros_frames)
+endif()
