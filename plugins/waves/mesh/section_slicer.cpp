@@ -329,12 +329,61 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
         }
     }
     std::vector<Eigen::AlignedBox2d> box(pieces.size());
-    for (size_t i = 0; i < pieces.size(); ++i) box[i].extend(pieces[i].a).extend(pieces[i].b);
+    Eigen::AlignedBox2d all;
+    for (size_t i = 0; i < pieces.size(); ++i) {
+        box[i].extend(pieces[i].a).extend(pieces[i].b);
+        all.extend(box[i]);
+    }
+    // The pieces whose boxes may meet a piece's, from a uniform grid over the
+    // section: every pair tested was a third of a slice. The cuts are sorted
+    // below, so the order candidates come in changes no bit.
+    const int grid =
+        std::clamp(static_cast<int>(std::sqrt(static_cast<double>(pieces.size()))), 1, 256);
+    const Eigen::Vector2d span =
+        (all.max() - all.min()).cwiseMax(Eigen::Vector2d::Constant(1e-300));
+    auto cell_range = [&](const Eigen::AlignedBox2d &bx, int k) {
+        auto at = [&](double v) {
+            return std::clamp(static_cast<int>((v - all.min()[k]) / span[k] * grid), 0, grid - 1);
+        };
+        return std::pair{at(bx.min()[k]), at(bx.max()[k])};
+    };
+    std::vector<std::vector<int>> cells(static_cast<size_t>(grid * grid));
+    if (!pieces.empty())
+        for (size_t i = 0; i < pieces.size(); ++i) {
+            const auto [x0, x1] = cell_range(box[i], 0);
+            const auto [y0, y1] = cell_range(box[i], 1);
+            for (int cy = y0; cy <= y1; ++cy)
+                for (int cx = x0; cx <= x1; ++cx)
+                    cells[static_cast<size_t>(cy * grid + cx)].push_back(static_cast<int>(i));
+        }
+    // The panels so far by the cell of their midpoint, cells 4 `same` wide.
+    const double same = 1e-6 * size;
+    auto midpoint_cell = [&](const Panel &q) {
+        const Eigen::Vector2d m = 0.5 * (q.a + q.b) / (4 * same);
+        return std::pair<int64_t, int64_t>{static_cast<int64_t>(std::floor(m.x())),
+                                           static_cast<int64_t>(std::floor(m.y()))};
+    };
+    std::map<std::pair<int64_t, int64_t>, std::vector<size_t>> by_midpoint;
+    for (size_t k = 0; k < panels.size(); ++k) by_midpoint[midpoint_cell(panels[k])].push_back(k);
+    std::vector<size_t> visited(pieces.size(), SIZE_MAX);
+    std::vector<size_t> near;
     std::vector<double> cuts;
     for (size_t i = 0; i < pieces.size(); ++i) {
         const Eigen::Vector2d a = pieces[i].a, d = pieces[i].b - pieces[i].a;
         cuts.assign({0.0, 1.0});
-        for (size_t j = 0; j < pieces.size(); ++j) {
+        near.clear();
+        {
+            const auto [x0, x1] = cell_range(box[i], 0);
+            const auto [y0, y1] = cell_range(box[i], 1);
+            for (int cy = y0; cy <= y1; ++cy)
+                for (int cx = x0; cx <= x1; ++cx)
+                    for (int j : cells[static_cast<size_t>(cy * grid + cx)])
+                        if (visited[static_cast<size_t>(j)] != i) {
+                            visited[static_cast<size_t>(j)] = i;
+                            near.push_back(static_cast<size_t>(j));
+                        }
+        }
+        for (const size_t j : near) {
             if (j == i || !box[i].intersects(box[j])) continue;
             const Eigen::Vector2d c = pieces[j].a, e = pieces[j].b - pieces[j].a;
             const double den = cross2(d, e);
@@ -368,18 +417,31 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
             const bool in_left =
                 solid.inside(Eigen::Vector3d(x, m.x() - eps * right.x(), m.y() - eps * right.y()));
             if (in_right == in_left) continue;
-            // One copy of a piece that two parts share.
-            const double same = 1e-6 * size;
-            if (std::any_of(panels.begin(), panels.end(), [&](const Panel &q) {
-                    return ((q.a - p.a).norm() < same && (q.b - p.b).norm() < same) ||
-                           ((q.a - p.b).norm() < same && (q.b - p.a).norm() < same);
-                }))
-                continue;
+            // One copy of a piece that two parts share: a copy's midpoint is
+            // within `same` of the original's, so in the same or a
+            // neighbouring cell of the index.
+            bool copy = false;
+            const auto [mx, my] = midpoint_cell(p);
+            for (int64_t cy = my - 1; cy <= my + 1 && !copy; ++cy)
+                for (int64_t cx = mx - 1; cx <= mx + 1 && !copy; ++cx) {
+                    const auto it = by_midpoint.find({cx, cy});
+                    if (it == by_midpoint.end()) continue;
+                    for (const size_t other : it->second) {
+                        const Panel &q = panels[other];
+                        if (((q.a - p.a).norm() < same && (q.b - p.b).norm() < same) ||
+                            ((q.a - p.b).norm() < same && (q.b - p.a).norm() < same)) {
+                            copy = true;
+                            break;
+                        }
+                    }
+                }
+            if (copy) continue;
             if (in_right) std::swap(p.a, p.b); // the solid on the left of a to b
             const Eigen::Vector2d e = (p.b - p.a) / p.length;
             p.normal = Eigen::Vector2d(e.y(), -e.x());
             p.contour = pieces[i].loop;
             panels.push_back(p);
+            by_midpoint[{mx, my}].push_back(panels.size() - 1);
         }
     }
     return panels;
@@ -389,7 +451,7 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
 
 Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_face,
                     const std::vector<int> &faces, int hull_part, const EmbreeSolid &solid,
-                    double x, double width, SliceReport &report) {
+                    double x, double width, double mesh_size, SliceReport &report) {
     Section s;
     s.x = x;
     s.width = width;
@@ -402,8 +464,7 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
     s.contours = solid_contours(loops, cut.nodes, hull_part, solid, x, report);
     report.contours += s.contours.size();
     for (const auto &k : s.contours) report.appendage_contours += k.appendage;
-    s.panels =
-        union_boundary(loops, cut.nodes, solid, x, (mesh.max_corner() - mesh.min_corner()).norm());
+    s.panels = union_boundary(loops, cut.nodes, solid, x, mesh_size);
     // Area and centroid of the union from its boundary (divergence theorem).
     double a2 = 0;
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
@@ -440,8 +501,10 @@ SlicedBody slice_body(const TriangleMesh &mesh, const EmbreeSolid &solid, int st
                              [](double a, double b) { return std::fabs(a) < std::fabs(b); }) -
             vol.begin());
     }
-    body.x_min = mesh.min_corner().x();
-    body.x_max = mesh.max_corner().x();
+    const Eigen::Vector3d lo = mesh.min_corner(), hi_corner = mesh.max_corner();
+    const double mesh_size = (hi_corner - lo).norm();
+    body.x_min = lo.x();
+    body.x_max = hi_corner.x();
     const double dx = (body.x_max - body.x_min) / strips;
 
     // Planes are parallel and visited in order, so a sweep over faces sorted
@@ -464,7 +527,7 @@ SlicedBody slice_body(const TriangleMesh &mesh, const EmbreeSolid &solid, int st
             active.push_back(by_lo[next++].second);
         std::erase_if(active, [&](int f) { return hi[f] < x; });
         body.sections.push_back(
-            cut_section(mesh, part, active, body.hull_part, solid, x, dx, body.report));
+            cut_section(mesh, part, active, body.hull_part, solid, x, dx, mesh_size, body.report));
     }
     auto &r = body.report;
     if (r.open_cuts_closed)

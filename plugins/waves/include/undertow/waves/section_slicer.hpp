@@ -34,9 +34,11 @@ struct SlicedBody {
 // Throws undertow::Error if strips < 1 or the mesh is empty.
 SlicedBody slice_body(const TriangleMesh &mesh, const EmbreeSolid &solid, int strips);
 
-// Cuts one plane; exposed for tests and for the figures.
+// Cuts one plane. mesh_size is the diagonal of the mesh's box (the scale of
+// the solid-side probes), computed once by the caller: per plane it cost a
+// third of a slice.
 Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_face,
                     const std::vector<int> &faces, int hull_part, const EmbreeSolid &solid,
-                    double x, double width, SliceReport &report);
+                    double x, double width, double mesh_size, SliceReport &report);
 
 } // namespace undertow::waves
