@@ -1,7 +1,7 @@
 # libundertow.so: the loader a host links to find, check and open plugins.
 # It sits beside the plugin SDK, not inside it: no plugin links it.
-add_library(undertow SHARED loader.cpp elf_check.cpp)
-target_link_libraries(undertow PUBLIC undertow_headers PRIVATE ${CMAKE_DL_LIBS})
+add_library(undertow SHARED loader.cpp elf_check.cpp radiation_fit.cpp radiation_api.cpp)
+target_link_libraries(undertow PUBLIC undertow_headers PRIVATE ${CMAKE_DL_LIBS} Eigen3::Eigen)
 # The process's NetCDF lock, loaded with the loader: a plugin opened through
 # /proc/self/fd/N has no $ORIGIN to find it by, and ld.so satisfies the
 # plugin's need for it by the soname already loaded.

@@ -21,7 +21,7 @@ class BuildWithLocation(build_py):
         target = os.path.join(self.build_lib, "undertow")
         include = os.path.join(target, "include", "undertow")
         os.makedirs(include, exist_ok=True)
-        for header in ("env.h", "loader.h", "frames.h"):
+        for header in ("env.h", "loader.h", "frames.h", "radiation.h"):
             shutil.copy(os.path.join(ROOT, "include", "undertow", header), include)
         build = os.environ.get("UNDERTOW_BUILD_DIR") or os.path.join(ROOT, "build")
         library = os.path.join(os.path.abspath(build), "lib", "libundertow.so")

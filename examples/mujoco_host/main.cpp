@@ -261,14 +261,18 @@ nlohmann::json waves(const std::string &mesh, const std::string &out, bool &ok, 
     const std::string wave_cfg =
         R"({"sea": {"amplitude_m": 0.3, "omega_rad_s": 2.2, "direction_deg": 180},
         "nominal": {"submergence_m": 3.0}, "strips": 30})";
-    Run runs[2];
-    double zmin[2] = {1e9, 1e9}, zmax[2] = {-1e9, -1e9}, pmin[2] = {1e9, 1e9},
-           pmax[2] = {-1e9, -1e9};
-    double held_depth[2] = {0, 0}; // mean depth of the origin over the last two periods, m
-    for (int r = 0; r < 2; ++r) {
+    // Runs: without radiation; with it, the memory as libundertow's
+    // state-space model; with it, the memory as the kernel's convolution (the
+    // reference the state-space model replaces).
+    Run runs[3];
+    double zmin[3] = {1e9, 1e9, 1e9}, zmax[3] = {-1e9, -1e9, -1e9}, pmin[3] = {1e9, 1e9, 1e9},
+           pmax[3] = {-1e9, -1e9, -1e9};
+    double held_depth[3] = {0, 0, 0}; // mean depth of the origin over the last two periods, m
+    for (int r = 0; r < 3; ++r) {
         HostOptions o;
         o.waves_config = wave_cfg;
-        o.radiation = r == 1;
+        o.radiation = r >= 1;
+        o.radiation_convolution = r == 2;
         o.starts = {{0, 0, -3}};
         o.mesh_path = mesh;
         o.mjcf_out = out + "/remus100.xml";
@@ -321,15 +325,23 @@ nlohmann::json waves(const std::string &mesh, const std::string &out, bool &ok, 
         }
         held_depth[r] = -mean_z / static_cast<double>(std::max<size_t>(mean_count, 1));
         if (!quiet)
-            std::cerr << "undertow-mujoco-host: waves (" << (r ? "with" : "without")
-                      << " radiation) done\n";
+            std::cerr << "undertow-mujoco-host: waves ("
+                      << (r == 0   ? "without radiation"
+                          : r == 1 ? "with radiation, state-space memory"
+                                   : "with radiation, convolution memory")
+                      << ") done\n";
     }
-    const double heave_amp[2] = {(zmax[0] - zmin[0]) / 2, (zmax[1] - zmin[1]) / 2};
-    const double pitch_amp[2] = {(pmax[0] - pmin[0]) / 2, (pmax[1] - pmin[1]) / 2};
+    double heave_amp[3], pitch_amp[3];
+    for (int r = 0; r < 3; ++r)
+        heave_amp[r] = (zmax[r] - zmin[r]) / 2, pitch_amp[r] = (pmax[r] - pmin[r]) / 2;
+    // The state-space memory moves the body as the convolution does.
+    const bool memories_agree = std::fabs(heave_amp[1] / heave_amp[2] - 1) < 0.01 &&
+                                std::fabs(pitch_amp[1] / pitch_amp[2] - 1) < 0.01;
     // Added mass makes the same wave load move the body less; and held means
     // held: the mean depth within 3 cm of 3 m in both runs.
     const bool check = heave_amp[1] < heave_amp[0] && heave_amp[1] > 0 &&
-                       std::fabs(held_depth[0] - 3) < 0.03 && std::fabs(held_depth[1] - 3) < 0.03;
+                       std::fabs(held_depth[0] - 3) < 0.03 && std::fabs(held_depth[1] - 3) < 0.03 &&
+                       memories_agree;
     ok = ok && check;
     Canvas c(1100, 900);
     c.clear(kWhite);
@@ -343,8 +355,8 @@ nlohmann::json waves(const std::string &mesh, const std::string &out, bool &ok, 
     Axes a(c, 110, 60, 1060, 400, 0, 60, -hz, hz);
     a.line(runs[0].t, runs[0].z, kOrange, 1.8f);
     a.line(runs[1].t, runs[1].z, kBlue, 1.8f);
-    a.legend(
-        {{"captive wave load only", kOrange}, {"with radiation (A(inf) + Cummins memory)", kBlue}});
+    a.legend({{"captive wave load only", kOrange},
+              {"with radiation (A(inf) + Cummins memory, state-space)", kBlue}});
     a.frame("time [s]", "heave about -3 m [m]",
             "REMUS held at 3 m by a soft mooring with integral action, regular head wave A 0.3 m, "
             "omega 2.2 rad/s");
@@ -355,9 +367,13 @@ nlohmann::json waves(const std::string &mesh, const std::string &out, bool &ok, 
     c.save_png(out + "/mujoco_waves.png");
     return {
         {"heave_amplitude_m",
-         {{"without_radiation", heave_amp[0]}, {"with_radiation", heave_amp[1]}}},
+         {{"without_radiation", heave_amp[0]},
+          {"with_radiation", heave_amp[1]},
+          {"with_radiation_convolution", heave_amp[2]}}},
         {"pitch_amplitude_rad",
-         {{"without_radiation", pitch_amp[0]}, {"with_radiation", pitch_amp[1]}}},
+         {{"without_radiation", pitch_amp[0]},
+          {"with_radiation", pitch_amp[1]},
+          {"with_radiation_convolution", pitch_amp[2]}}},
         {"mean_depth_m", {{"without_radiation", held_depth[0]}, {"with_radiation", held_depth[1]}}},
         {"check", check},
         {"figure", out + "/mujoco_waves.png"}};

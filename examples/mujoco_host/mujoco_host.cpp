@@ -32,7 +32,18 @@ MujocoHost::MujocoHost(const HostOptions &o) {
             throw std::runtime_error(std::string("radiation: ") + undertow_last_error(waves_));
         f_.translational = ainf[6 * 2 + 2];
         f_.rotational = Eigen::Vector3d(ainf[6 * 3 + 3], ainf[6 * 4 + 4], ainf[6 * 5 + 5]);
-        for (size_t i = 0; i < o.starts.size(); ++i) memory_.emplace_back(kernel, 0.01);
+        if (o.radiation_convolution) {
+            for (size_t i = 0; i < o.starts.size(); ++i) memory_.emplace_back(kernel, 0.01);
+        } else {
+            if (undertow_radiation_fit(waves_, o.submergence_for_radiation, 0.01, 0.02,
+                                       &radiation_) >= ENV_ERROR)
+                throw std::runtime_error(std::string("radiation: ") +
+                                         undertow_radiation_last_error(nullptr));
+            undertow_radiation_report r{};
+            r.struct_size = sizeof r;
+            undertow_radiation_get_report(radiation_, &r);
+            radiation_state_.assign(r.state_size * o.starts.size(), 0.0);
+        }
     }
     std::vector<std::string> names;
     for (size_t i = 0; i < o.starts.size(); ++i) names.push_back("remus" + std::to_string(i));
@@ -58,6 +69,7 @@ MujocoHost::MujocoHost(const HostOptions &o) {
 MujocoHost::~MujocoHost() {
     if (d_) mj_deleteData(d_);
     if (m_) mj_deleteModel(m_);
+    undertow_radiation_destroy(radiation_);
     undertow_env_destroy(currents_);
     undertow_env_destroy(waves_);
 }
@@ -136,10 +148,18 @@ void MujocoHost::step(const ExtraLoad &extra) {
             const Eigen::Vector3d m = Rz * Eigen::Vector3d(ww[3], ww[4], ww[5]);
             for (int c = 0; c < 3; ++c) w[c] += f[c], w[3 + c] += m[c];
         }
-        if (!memory_.empty()) {
-            const auto mem =
-                memory_[i].push({k[i].velocity.x(), k[i].velocity.y(), k[i].velocity.z(),
-                                 k[i].angular.x(), k[i].angular.y(), k[i].angular.z()});
+        if (!memory_.empty() || radiation_) {
+            const std::array<double, 6> nu{k[i].velocity.x(), k[i].velocity.y(), k[i].velocity.z(),
+                                           k[i].angular.x(),  k[i].angular.y(),  k[i].angular.z()};
+            std::array<double, 6> mem{};
+            if (radiation_) {
+                const size_t per = radiation_state_.size() / bodies_.size();
+                if (undertow_radiation_step(radiation_, 1, nu.data(), &radiation_state_[per * i],
+                                            mem.data()) >= ENV_ERROR)
+                    mem = {};
+            } else {
+                mem = memory_[i].push(nu);
+            }
             const Eigen::Vector3d f = R * Eigen::Vector3d(mem[0], mem[1], mem[2]);
             const Eigen::Vector3d m = R * Eigen::Vector3d(mem[3], mem[4], mem[5]);
             for (int c = 0; c < 3; ++c) w[c] += f[c], w[3 + c] += m[c];

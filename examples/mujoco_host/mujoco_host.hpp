@@ -12,6 +12,7 @@
 
 #include "radiation_memory.hpp"
 #include "undertow/loader.h"
+#include "undertow/radiation.h"
 #include "vehicle.hpp"
 
 namespace undertow::mujoco_host {
@@ -21,6 +22,9 @@ struct HostOptions {
     std::string waves_config;                     // empty: no waves
     bool radiation = false; // fold A(∞) into inertia and add the Cummins memory
     double submergence_for_radiation = 3.0;
+    // The memory as libundertow's state-space model (undertow/radiation.h), or,
+    // as the reference, the convolution over the sampled kernel.
+    bool radiation_convolution = false;
     std::vector<Eigen::Vector3d> starts; // one vehicle each
     std::string mesh_path, mjcf_out;     // MJCF is written here before loading
 };
@@ -56,8 +60,10 @@ class MujocoHost {
     std::vector<int> bodies_;
     std::vector<Eigen::Vector3d> current_;
     std::vector<double> last_surge_, surge_acc_;
-    std::vector<RadiationMemory> memory_;
-    std::vector<double> xyz_, uvw_; // batch buffers, reused
+    std::vector<RadiationMemory> memory_; // the convolution, when asked for
+    undertow_radiation *radiation_ = nullptr;
+    std::vector<double> radiation_state_; // state_size per vehicle
+    std::vector<double> xyz_, uvw_;       // batch buffers, reused
 };
 
 } // namespace undertow::mujoco_host

@@ -9,11 +9,13 @@ undertow.ensemble."""
 
 from .errors import DiscardWarning, FatalError, UndertowError, UndertowWarning
 from .model import CAPABILITIES, MODES, TERMS, Model, Plugin, open
+from .radiation import RadiationStateSpace
 
 __all__ = [
     "open",
     "Model",
     "Plugin",
+    "RadiationStateSpace",
     "UndertowError",
     "FatalError",
     "UndertowWarning",

@@ -86,11 +86,12 @@ def _read(name):
         return f.read()
 
 
-_env_h, _loader_h = _read("env.h"), _read("loader.h")
+_env_h, _loader_h, _radiation_h = _read("env.h"), _read("loader.h"), _read("radiation.h")
 
 ffi = cffi.FFI()
 ffi.cdef(_strip_to_declarations(_env_h))
 ffi.cdef(_strip_to_declarations(_loader_h))
+ffi.cdef(_strip_to_declarations(_radiation_h))
 lib = ffi.dlopen(LIBRARY)
 
 _joined = re.sub(r"\\\n", " ", re.sub(r"/\*.*?\*/", " ", _env_h, flags=re.S))

@@ -21,8 +21,9 @@ if(TARGET undertow_mujoco_host)
   add_executable(fleet_bench fleet_bench.cpp ${_host}/mujoco_host.cpp ${_host}/vehicle.cpp ${_host}/radiation_memory.cpp)
   target_include_directories(fleet_bench PRIVATE ${_host} ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(fleet_bench PRIVATE ${MUJOCO_LIBRARY} undertow Eigen3::Eigen benchmark::benchmark Threads::Threads)
-  target_compile_definitions(fleet_bench PRIVATE UNDERTOW_REMUS_STL="${PROJECT_SOURCE_DIR}/meshes/remus100.stl")
-  add_dependencies(fleet_bench undertow_vortex)
+  target_compile_definitions(fleet_bench PRIVATE UNDERTOW_REMUS_STL="${PROJECT_SOURCE_DIR}/meshes/remus100.stl"
+                             UNDERTOW_PLUGIN_DIR="${UNDERTOW_PLUGIN_DIR}")
+  add_dependencies(fleet_bench undertow_vortex undertow_waves)
 endif()
 
 # The ROS node's load for a fleet (run_ros_fleet_bench.sh): a publisher of

@@ -3,10 +3,15 @@
 // currents asked one vehicle at a time, all in one run.
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "mujoco_host.hpp"
+#include "radiation_memory.hpp"
 #include "undertow/loader.h"
+#include "undertow/radiation.h"
 
 using namespace undertow::mujoco_host;
 
@@ -59,5 +64,67 @@ BENCHMARK(BM_Currents100OneBatchedCall)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Currents100OneCallPerVehicle)->Unit(benchmark::kMicrosecond);
 
 } // namespace
+
+// The radiation memory of 100 vehicles for one 0.01 s step: the convolution
+// over the REMUS 100's 2000-sample kernel (the reference), against
+// libundertow's state-space model of the same kernel, all in one call.
+struct Memory {
+    undertow_env *env = nullptr;
+    std::vector<double> kernel = std::vector<double>(36 * 2000);
+    undertow_radiation *model = nullptr;
+    size_t state_size = 0;
+    Memory() {
+        setenv("UNDERTOW_PLUGIN_PATH", UNDERTOW_PLUGIN_DIR, 1);
+        double ainf[36];
+        if (undertow_env_open("waves", "{}", nullptr, &env) >= ENV_ERROR ||
+            undertow_env_wave_impulse_response(env, 2.0, 0.01, 2000, ainf, kernel.data()) >=
+                ENV_ERROR ||
+            undertow_radiation_fit(env, 2.0, 0.01, 0.02, &model) >= ENV_ERROR)
+            std::abort();
+        undertow_radiation_report r{};
+        r.struct_size = sizeof r;
+        undertow_radiation_get_report(model, &r);
+        state_size = r.state_size;
+    }
+};
+Memory &memory() {
+    static Memory m;
+    return m;
+}
+std::array<double, 6> nu_at(size_t vehicle, int step) {
+    std::array<double, 6> nu{};
+    for (int i = 0; i < 6; ++i)
+        nu[static_cast<size_t>(i)] = 0.1 * std::sin(0.01 * step + static_cast<double>(vehicle) + i);
+    return nu;
+}
+
+void BM_RadiationConvolution100(benchmark::State &st) {
+    Memory &m = memory();
+    std::vector<undertow::mujoco_host::RadiationMemory> mem(100, {m.kernel, 0.01});
+    int step = 0;
+    for (auto _ : st) {
+        for (size_t v = 0; v < mem.size(); ++v)
+            benchmark::DoNotOptimize(mem[v].push(nu_at(v, step)));
+        ++step;
+    }
+}
+BENCHMARK(BM_RadiationConvolution100)->Unit(benchmark::kMicrosecond);
+
+void BM_RadiationStateSpace100(benchmark::State &st) {
+    Memory &m = memory();
+    std::vector<double> state(100 * m.state_size, 0.0), nu(600), force(600);
+    int step = 0;
+    for (auto _ : st) {
+        for (size_t v = 0; v < 100; ++v) {
+            const auto n = nu_at(v, step);
+            std::copy(n.begin(), n.end(), nu.begin() + static_cast<long>(6 * v));
+        }
+        undertow_radiation_step(m.model, 100, nu.data(), state.data(), force.data());
+        benchmark::DoNotOptimize(force.data());
+        ++step;
+    }
+    st.counters["state_doubles_per_vehicle"] = static_cast<double>(m.state_size);
+}
+BENCHMARK(BM_RadiationStateSpace100)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -29,8 +29,8 @@ int main(int argc, char **argv) {
         pubs.push_back(nh.advertise<nav_msgs::Odometry>(name + "/pose_gt", 10));
         subs.push_back(nh.subscribe<geometry_msgs::TwistStamped>(
             name + "/undertow/current_velocity", 10,
-            [&](const geometry_msgs::TwistStamped::ConstPtr &) { ++answered; },
-            ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+            [&](const geometry_msgs::TwistStamped::ConstPtr &) { ++answered; }, ros::VoidConstPtr(),
+            ros::TransportHints().tcpNoDelay()));
     }
     ros::AsyncSpinner spinner(1);
     spinner.start();

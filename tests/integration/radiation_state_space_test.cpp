@@ -1,0 +1,194 @@
+// The radiation memory as a state-space model (include/undertow/radiation.h)
+// held against the Cummins convolution it replaces, the energy it may never
+// give, and the arguments it must refuse.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "undertow/radiation.h"
+
+namespace {
+
+struct Waves {
+    undertow_env *env = nullptr;
+    Waves() {
+        setenv("UNDERTOW_PLUGIN_PATH", UNDERTOW_PLUGIN_DIR, 1);
+        EXPECT_LT(undertow_env_open("waves", "{}", nullptr, &env), ENV_ERROR);
+    }
+    ~Waves() { undertow_env_destroy(env); }
+};
+
+struct Fitted {
+    undertow_radiation *model = nullptr;
+    undertow_radiation_report report{};
+    Fitted(undertow_env *env, double dt) {
+        report.struct_size = sizeof(undertow_radiation_report);
+        EXPECT_EQ(undertow_radiation_fit(env, 2.0, dt, 0.02, &model), ENV_OK)
+            << undertow_radiation_last_error(nullptr);
+        if (model) {
+            EXPECT_EQ(undertow_radiation_get_report(model, &report), ENV_OK);
+        }
+    }
+    ~Fitted() { undertow_radiation_destroy(model); }
+};
+
+// A velocity history with the spread of a vehicle in waves: a few incommensurate
+// sines per mode, body FLU.
+std::vector<double> velocities(size_t steps, double dt) {
+    std::vector<double> v(6 * steps);
+    for (size_t n = 0; n < steps; ++n) {
+        const double t = dt * static_cast<double>(n);
+        for (int i = 0; i < 6; ++i) {
+            const double s = i < 3 ? 0.3 : 0.1;
+            v[6 * n + static_cast<size_t>(i)] =
+                s *
+                (std::sin((1.1 + 0.37 * i) * t) + 0.6 * std::sin((2.9 + 0.21 * i) * t + i) +
+                 0.3 * std::sin((4.3 + 0.13 * i) * t + 2 * i)) *
+                (1 - std::exp(-t)); // from rest
+        }
+    }
+    return v;
+}
+
+} // namespace
+
+TEST(RadiationStateSpace, ReplacesTheConvolutionWithinItsFitError) {
+    Waves w;
+    const double dt = 0.01;
+    Fitted f(w.env, dt);
+    ASSERT_TRUE(f.model);
+    EXPECT_LE(f.report.fit_error, 0.02);
+    EXPECT_GT(f.report.terms, 0u);
+    // The reference: the plugin's kernel convolved, trapezoidal, as a host does.
+    const size_t nk = 2000, steps = 6000;
+    std::vector<double> ainf(36), kernel(36 * nk);
+    ASSERT_EQ(undertow_env_wave_impulse_response(w.env, 2.0, dt, nk, ainf.data(), kernel.data()),
+              ENV_OK);
+    const std::vector<double> v = velocities(steps, dt);
+    std::vector<double> state(f.report.state_size, 0.0), force(6);
+    double err2[6] = {}, ref2[6] = {};
+    for (size_t n = 0; n < steps; ++n) {
+        ASSERT_EQ(undertow_radiation_step(f.model, 1, &v[6 * n], state.data(), force.data()),
+                  ENV_OK);
+        double ref[6] = {};
+        for (size_t j = 0; j < nk && j <= n; ++j) {
+            const double wgt = (j == 0 || j + 1 == nk) ? 0.5 * dt : dt;
+            for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c)
+                    ref[r] -= wgt * kernel[36 * j + static_cast<size_t>(6 * r + c)] *
+                              v[6 * (n - j) + static_cast<size_t>(c)];
+        }
+        for (int r = 0; r < 6; ++r) {
+            err2[r] +=
+                (force[static_cast<size_t>(r)] - ref[r]) * (force[static_cast<size_t>(r)] - ref[r]);
+            ref2[r] += ref[r] * ref[r];
+        }
+    }
+    // Heave, sway, surge, pitch, yaw carry the memory (roll's is 1e-9 of heave's).
+    for (int r : {0, 1, 2, 4, 5}) {
+        std::printf("mode %d: relative RMS against the convolution %.4f\n", r,
+                    std::sqrt(err2[r] / ref2[r]));
+        EXPECT_LT(std::sqrt(err2[r] / ref2[r]), 0.03) << "mode " << r;
+    }
+    std::printf("%u filters, %zu doubles of state, fit error %.4f\n", f.report.terms,
+                f.report.state_size, f.report.fit_error);
+}
+
+TEST(RadiationStateSpace, NeverGivesTheBodyEnergy) {
+    // Passive: the work of the memory load on the body, from rest, is never
+    // positive, whatever the motion (the fit's filters are positive real and
+    // its matrices positive semidefinite).
+    Waves w;
+    const double dt = 0.02;
+    Fitted f(w.env, dt);
+    ASSERT_TRUE(f.model);
+    for (unsigned seed : {1u, 2u, 3u}) {
+        std::srand(seed);
+        std::vector<double> state(f.report.state_size, 0.0), force(6), prev(6, 0.0), v(6);
+        double work = 0, scale = 0;
+        for (int n = 0; n < 5000; ++n) {
+            for (int i = 0; i < 6; ++i)
+                v[static_cast<size_t>(i)] =
+                    0.9 * prev[static_cast<size_t>(i)] +
+                    0.1 * (2.0 * std::rand() / RAND_MAX - 1.0) * (i < 3 ? 1.0 : 0.3);
+            ASSERT_EQ(undertow_radiation_step(f.model, 1, v.data(), state.data(), force.data()),
+                      ENV_OK);
+            for (int i = 0; i < 6; ++i) {
+                work += force[static_cast<size_t>(i)] * v[static_cast<size_t>(i)] * dt;
+                scale += std::fabs(force[static_cast<size_t>(i)] * v[static_cast<size_t>(i)]) * dt;
+            }
+            prev = v;
+            ASSERT_LE(work, 1e-9 * scale) << "seed " << seed << ", step " << n;
+        }
+    }
+}
+
+TEST(RadiationStateSpace, ManyVehiclesInOneCallAreEachAloneToTheBit) {
+    Waves w;
+    Fitted f(w.env, 0.01);
+    ASSERT_TRUE(f.model);
+    const size_t n = 5, S = f.report.state_size;
+    std::vector<double> states(n * S, 0.0), alone(n * S, 0.0), force(6 * n), one(6);
+    const std::vector<double> v = velocities(400, 0.01);
+    for (size_t step = 0; step < 400; step += 5) {
+        std::vector<double> batch(6 * n);
+        for (size_t k = 0; k < n; ++k)
+            for (int i = 0; i < 6; ++i)
+                batch[6 * k + static_cast<size_t>(i)] =
+                    v[6 * ((step + 17 * k) % 400) + static_cast<size_t>(i)];
+        ASSERT_EQ(undertow_radiation_step(f.model, n, batch.data(), states.data(), force.data()),
+                  ENV_OK);
+        for (size_t k = 0; k < n; ++k) {
+            ASSERT_EQ(undertow_radiation_step(f.model, 1, &batch[6 * k], &alone[S * k], one.data()),
+                      ENV_OK);
+            for (int i = 0; i < 6; ++i)
+                EXPECT_EQ(std::bit_cast<uint64_t>(one[static_cast<size_t>(i)]),
+                          std::bit_cast<uint64_t>(force[6 * k + static_cast<size_t>(i)]));
+        }
+    }
+    // The same inputs fit the same model.
+    Fitted g(w.env, 0.01);
+    double a[36], b[36];
+    ASSERT_EQ(undertow_radiation_kernel(f.model, 1.3, a), ENV_OK);
+    ASSERT_EQ(undertow_radiation_kernel(g.model, 1.3, b), ENV_OK);
+    for (int i = 0; i < 36; ++i)
+        EXPECT_EQ(std::bit_cast<uint64_t>(a[i]), std::bit_cast<uint64_t>(b[i]));
+}
+
+TEST(RadiationStateSpace, BadArgumentsAreRefusedWithAReason) {
+    Waves w;
+    undertow_radiation *m = reinterpret_cast<undertow_radiation *>(0x1);
+    EXPECT_EQ(undertow_radiation_fit(nullptr, 2, 0.01, 0.02, &m), ENV_ERROR);
+    EXPECT_EQ(m, nullptr);
+    EXPECT_NE(std::string(undertow_radiation_last_error(nullptr)).find("env is NULL"),
+              std::string::npos);
+    EXPECT_EQ(undertow_radiation_fit(w.env, 2, 0, 0.02, &m), ENV_ERROR);
+    EXPECT_NE(std::string(undertow_radiation_last_error(nullptr)).find("dt"), std::string::npos);
+    EXPECT_EQ(undertow_radiation_fit(w.env, 2, 0.01, 0.9, &m), ENV_ERROR);
+    EXPECT_EQ(undertow_radiation_fit(w.env, -1, 0.01, 0.02, &m), ENV_ERROR);
+    EXPECT_NE(std::string(undertow_radiation_last_error(nullptr)).find("kernel"),
+              std::string::npos);
+    undertow_env *vortex = nullptr;
+    ASSERT_LT(undertow_env_open("vortex", "{}", nullptr, &vortex), ENV_ERROR);
+    EXPECT_EQ(undertow_radiation_fit(vortex, 2, 0.01, 0.02, &m), ENV_ERROR);
+    undertow_env_destroy(vortex);
+
+    Fitted f(w.env, 0.01);
+    ASSERT_TRUE(f.model);
+    std::vector<double> state(f.report.state_size, 0.25), before = state, force(6);
+    double v[6] = {0.1, 0, NAN, 0, 0, 0};
+    EXPECT_EQ(undertow_radiation_step(f.model, 1, v, state.data(), force.data()), ENV_ERROR);
+    EXPECT_EQ(state, before);
+    EXPECT_TRUE(std::isnan(force[0]));
+    EXPECT_NE(std::string(undertow_radiation_last_error(f.model)).find("non-finite"),
+              std::string::npos);
+    EXPECT_EQ(undertow_radiation_step(f.model, 1, nullptr, state.data(), force.data()), ENV_ERROR);
+    undertow_radiation_report small{};
+    small.struct_size = 4;
+    EXPECT_EQ(undertow_radiation_get_report(f.model, &small), ENV_ERROR);
+    EXPECT_EQ(undertow_radiation_kernel(f.model, -1, force.data()), ENV_ERROR);
+}
