@@ -36,6 +36,17 @@ struct Fitted {
     ~Fitted() { undertow_radiation_destroy(model); }
 };
 
+// One fit at dt 0.01 s for the tests that only step it (a fit is ~2 s, and
+// ten times that under the sanitizers).
+Waves &waves() {
+    static Waves w;
+    return w;
+}
+Fitted &fitted() {
+    static Fitted f(waves().env, 0.01);
+    return f;
+}
+
 // A velocity history with the spread of a vehicle in waves: a few incommensurate
 // sines per mode, body FLU.
 std::vector<double> velocities(size_t steps, double dt) {
@@ -57,9 +68,9 @@ std::vector<double> velocities(size_t steps, double dt) {
 } // namespace
 
 TEST(RadiationStateSpace, ReplacesTheConvolutionWithinItsFitError) {
-    Waves w;
+    Waves &w = waves();
     const double dt = 0.01;
-    Fitted f(w.env, dt);
+    Fitted &f = fitted();
     ASSERT_TRUE(f.model);
     EXPECT_LE(f.report.fit_error, 0.02);
     EXPECT_GT(f.report.terms, 0u);
@@ -102,7 +113,7 @@ TEST(RadiationStateSpace, NeverGivesTheBodyEnergy) {
     // Passive: the work of the memory load on the body, from rest, is never
     // positive, whatever the motion (the fit's filters are positive real and
     // its matrices positive semidefinite).
-    Waves w;
+    Waves &w = waves();
     const double dt = 0.02;
     Fitted f(w.env, dt);
     ASSERT_TRUE(f.model);
@@ -128,8 +139,8 @@ TEST(RadiationStateSpace, NeverGivesTheBodyEnergy) {
 }
 
 TEST(RadiationStateSpace, ManyVehiclesInOneCallAreEachAloneToTheBit) {
-    Waves w;
-    Fitted f(w.env, 0.01);
+    Waves &w = waves();
+    Fitted &f = fitted();
     ASSERT_TRUE(f.model);
     const size_t n = 5, S = f.report.state_size;
     std::vector<double> states(n * S, 0.0), alone(n * S, 0.0), force(6 * n), one(6);
@@ -160,7 +171,7 @@ TEST(RadiationStateSpace, ManyVehiclesInOneCallAreEachAloneToTheBit) {
 }
 
 TEST(RadiationStateSpace, BadArgumentsAreRefusedWithAReason) {
-    Waves w;
+    Waves &w = waves();
     undertow_radiation *m = reinterpret_cast<undertow_radiation *>(0x1);
     EXPECT_EQ(undertow_radiation_fit(nullptr, 2, 0.01, 0.02, &m), ENV_ERROR);
     EXPECT_EQ(m, nullptr);
@@ -177,7 +188,7 @@ TEST(RadiationStateSpace, BadArgumentsAreRefusedWithAReason) {
     EXPECT_EQ(undertow_radiation_fit(vortex, 2, 0.01, 0.02, &m), ENV_ERROR);
     undertow_env_destroy(vortex);
 
-    Fitted f(w.env, 0.01);
+    Fitted &f = fitted();
     ASSERT_TRUE(f.model);
     std::vector<double> state(f.report.state_size, 0.25), before = state, force(6);
     double v[6] = {0.1, 0, NAN, 0, 0, 0};
