@@ -205,20 +205,19 @@ Fit fit_kernel(const std::vector<Matrix6d> &samples, double h, double tolerance)
     pb.weight.assign(N, h);
     pb.weight.front() = pb.weight.back() = 0.5 * h;
     const double T = h * static_cast<double>(N - 1);
-    // The band: where the trace's spectrum holds 99.9 % of its energy.
+    // The band: where the trace's cosine transform (B(w), compact, where the
+    // sine transform of the added mass's change is not) holds 99.99 % of its
+    // energy, and half as much again.
     const double nyquist = std::numbers::pi / h;
     const int M = 400;
     std::vector<double> energy(M);
     double total = 0;
     for (int j = 0; j < M; ++j) {
         const double w = nyquist * (j + 0.5) / M;
-        double re = 0, im = 0;
-        for (size_t n = 0; n < live; ++n) {
-            const double tr = pb.K[n].trace() * pb.weight[n];
-            re += tr * std::cos(w * h * static_cast<double>(n));
-            im += tr * std::sin(w * h * static_cast<double>(n));
-        }
-        energy[static_cast<size_t>(j)] = re * re; // the cosine transform: B(w), compact
+        double re = 0;
+        for (size_t n = 0; n < live; ++n)
+            re += pb.K[n].trace() * pb.weight[n] * std::cos(w * h * static_cast<double>(n));
+        energy[static_cast<size_t>(j)] = re * re;
         total += energy[static_cast<size_t>(j)];
     }
     double wmax = nyquist, acc = 0;
