@@ -71,12 +71,8 @@ void BM_VortexBatch(benchmark::State &state) {
 }
 BENCHMARK(BM_VortexBatch)->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
-// The same batch with forecast noise on (its default 32 modes per component),
-// each call at a new time, as a host stepping a simulation calls it.
-void BM_VortexBatchForecastNoise(benchmark::State &state) {
-    static Plugin full(R"({"noise": {"enabled": true}})");
-    static Plugin eight(R"({"noise": {"enabled": true, "modes": 8}})");
-    Plugin &p = state.range(0) == 8 ? eight : full;
+// A batch at a new time per call, as a host stepping a simulation calls it.
+void batches_at_new_times(benchmark::State &state, Plugin &p) {
     const std::vector<double> &xyz = points();
     std::vector<double> uvw(xyz.size());
     double t = 30.0;
@@ -86,6 +82,13 @@ void BM_VortexBatchForecastNoise(benchmark::State &state) {
         t += 0.1;
     }
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * kBatch));
+}
+
+// With forecast noise on: its default 32 modes per component, or 8.
+void BM_VortexBatchForecastNoise(benchmark::State &state) {
+    static Plugin full(R"({"noise": {"enabled": true}})");
+    static Plugin eight(R"({"noise": {"enabled": true, "modes": 8}})");
+    batches_at_new_times(state, state.range(0) == 8 ? eight : full);
 }
 BENCHMARK(BM_VortexBatchForecastNoise)
     ->Arg(32)
@@ -93,19 +96,8 @@ BENCHMARK(BM_VortexBatchForecastNoise)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// The same without noise, also at a new time per call: the baseline of the above.
-void BM_VortexBatchNewTime(benchmark::State &state) {
-    Plugin &p = plugin();
-    const std::vector<double> &xyz = points();
-    std::vector<double> uvw(xyz.size());
-    double t = 30.0;
-    for (auto _ : state) {
-        p.eval(p.model, t, kBatch, xyz.data(), uvw.data());
-        benchmark::DoNotOptimize(uvw.data());
-        t += 0.1;
-    }
-    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * kBatch));
-}
+// Without noise: the baseline of the above.
+void BM_VortexBatchNewTime(benchmark::State &state) { batches_at_new_times(state, plugin()); }
 BENCHMARK(BM_VortexBatchNewTime)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // What the noise costs at its root: one glibc cos per mode and component.
