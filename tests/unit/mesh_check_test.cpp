@@ -352,3 +352,28 @@ TEST(MeshCheck, AFileIsRefusedByItsDeclaredCountBeforeItIsParsed) {
     }
     fs::remove(p);
 }
+
+// fuzz_slice: an ASCII PLY face listing 3·10²⁴ vertices made assimp ask for
+// 30 GB. Each list count is read before assimp sees the file; a well-formed
+// file still loads.
+TEST(MeshCheck, APlyFaceListingMoreVerticesThanItsTypeHoldsIsRefused) {
+    const fs::path p = fs::temp_directory_path() / "undertow_ply_list_count.ply";
+    auto write = [&](const std::string &third_face) {
+        std::ofstream out(p, std::ios::binary);
+        out << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+               "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+               "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n"
+            << third_face << "\n3 1 2 3\n";
+    };
+    write("3 0 3 2");
+    EXPECT_NO_THROW(load_mesh(p.string()));
+    write("3333333333333333333333333 0 3 2");
+    std::string e = load_error(p.string());
+    EXPECT_NE(e.find("PLY face 2 (line 7 after the header) lists 3333333333333333333333"),
+              std::string::npos)
+        << e;
+    write("256 0 3 2");
+    e = load_error(p.string());
+    EXPECT_NE(e.find("more than 255"), std::string::npos) << e;
+    fs::remove(p);
+}

@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <numeric>
 #include <sstream>
+#include <vector>
 
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/limits.hpp"
@@ -53,6 +55,72 @@ bool ply_header_ok(const std::string &path, std::string &why) {
                    false;
     }
     return why = "PLY header has no end_header line", false;
+}
+
+// assimp's ASCII PLY reader allocates a face's index list by the count the
+// line gives (found by fuzz_slice: a count of 3·10²⁴ asked for 30 GB), so in
+// an ASCII file each list count is read first and must fit its declared type
+// and at most 65535 vertices a face. Binary files are left to assimp.
+bool ply_lists_ok(const std::string &path, std::string &why) {
+    std::ifstream in(path, std::ios::binary);
+    struct Element {
+        std::string name;
+        unsigned long long count = 0;
+        bool list_first = false; // its first property is a list
+        unsigned long long list_max = 0;
+    };
+    std::vector<Element> elements;
+    bool ascii = false;
+    std::string line;
+    for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        std::istringstream words(line);
+        std::string word;
+        words >> word;
+        if (word == "end_header") break;
+        if (word == "format") {
+            std::string f;
+            words >> f;
+            ascii = f == "ascii";
+        } else if (word == "element") {
+            Element e;
+            words >> e.name >> e.count;
+            elements.push_back(e);
+        } else if (word == "property" && !elements.empty()) {
+            std::string kind, count_type;
+            words >> kind >> count_type;
+            Element &e = elements.back();
+            const bool first = e.list_max == 0 && !e.list_first;
+            if (kind == "list" && first) {
+                e.list_first = true;
+                e.list_max = count_type == "uchar" || count_type == "uint8" ||
+                                     count_type == "char" || count_type == "int8"
+                                 ? 255
+                                 : 65535;
+            } else if (first) {
+                e.list_max = 1; // a plain first property: nothing to check
+            }
+        }
+    }
+    if (!ascii) return true;
+    unsigned long long line_no = 0;
+    for (const Element &e : elements)
+        for (unsigned long long k = 0; k < e.count && std::getline(in, line); ++k) {
+            ++line_no;
+            if (!e.list_first) continue;
+            const size_t b = line.find_first_not_of(" \t");
+            if (b == std::string::npos) continue;
+            errno = 0;
+            char *end = nullptr;
+            const unsigned long long c = std::strtoull(line.c_str() + b, &end, 10);
+            if (errno == ERANGE || c > e.list_max)
+                return why = "PLY " + e.name + " " + std::to_string(k) + " (line " +
+                             std::to_string(line_no) + " after the header) lists " +
+                             line.substr(b, 24) + " vertices, more than " +
+                             std::to_string(e.list_max),
+                       false;
+        }
+    return true;
 }
 
 // assimp gives a file to its PLY reader by name (".ply", any case) and by
@@ -221,7 +289,7 @@ TriangleMesh load_mesh(const std::string &path, const MeshFrame &frame, long lon
 
     if (assimp_may_read_as_ply(path)) {
         std::string why;
-        if (!ply_header_ok(path, why))
+        if (!ply_header_ok(path, why) || !ply_lists_ok(path, why))
             throw fail(why + " (assimp reads it as PLY, by its name or by \"ply\" in its first "
                              "200 bytes)");
     }
