@@ -13,7 +13,7 @@ endif()
 add_executable(undertow_gz main.cpp)
 # C++17, the standard ignition-transport 11's headers were written for.
 set_target_properties(undertow_gz PROPERTIES OUTPUT_NAME undertow-gz CXX_STANDARD 17)
-target_link_libraries(undertow_gz PRIVATE undertow undertow_model_file undertow_currents_model
+target_link_libraries(undertow_gz PRIVATE undertow undertow_model_file
                       PkgConfig::IGN_TRANSPORT)
 add_dependencies(undertow_gz undertow_uniform undertow_vortex undertow_currents)
 install(TARGETS undertow_gz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

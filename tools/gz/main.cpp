@@ -19,7 +19,7 @@
 #include <ignition/transport/Node.hh>
 
 #include "model_file/model_file.hpp"
-#include "undertow/currents/time_utc.hpp"
+#include "model_file/model_time.hpp"
 #include "undertow/loader.h"
 
 namespace {
@@ -62,7 +62,7 @@ class Publisher {
     // The current at xyz at the stamp, in the message; false (and said once
     // per reason) when the model has no value there.
     bool fill(const Stamp &s, const double xyz[3], ignition::msgs::Vector3d &out) {
-        const double t = (static_cast<double>(s.sec) - epoch_) + static_cast<double>(s.nsec) * 1e-9;
+        const double t = undertow::tools::model_time(s.sec, s.nsec, epoch_);
         double uvw[3];
         std::lock_guard<std::mutex> lock(mutex_);
         if (undertow_env_current_eval(env_, t, 1, xyz, uvw) >= ENV_DISCARD) {
@@ -146,11 +146,7 @@ int main(int argc, char **argv) {
     try {
         const nlohmann::json m = undertow::tools::read_model_file(model_path);
         const nlohmann::json cfg = m.value("config", nlohmann::json::object());
-        if (cfg.contains("epoch") && cfg["epoch"].is_string()) {
-            const auto e = undertow::currents::parse_iso8601_utc(cfg["epoch"].get<std::string>());
-            if (!e) throw std::runtime_error(model_path + ": epoch is not ISO 8601 UTC");
-            epoch = *e;
-        }
+        epoch = undertow::tools::model_epoch(cfg, model_path);
         if (undertow_env_open(m["plugin"].get<std::string>().c_str(), cfg.dump().c_str(), nullptr,
                               &env) >= ENV_ERROR) {
             std::cerr << "undertow-gz: " << model_path << ": " << undertow_last_error(env) << "\n";

@@ -22,8 +22,7 @@ target_include_directories(undertow_ros_frames PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(undertow_ros_frames PUBLIC undertow PkgConfig::ROS1)
 add_executable(undertow_ros main.cpp vehicle_bridge.cpp)
 set_target_properties(undertow_ros PROPERTIES OUTPUT_NAME undertow-ros CXX_STANDARD 17)
-target_link_libraries(undertow_ros PRIVATE undertow_ros_frames undertow_model_file
-                      undertow_currents_model)
+target_link_libraries(undertow_ros PRIVATE undertow_ros_frames undertow_model_file)
 add_dependencies(undertow_ros undertow_uniform undertow_vortex undertow_currents undertow_waves)
 
 set(UNDERTOW_ROS_PACKAGE ${CMAKE_BINARY_DIR}/ros/undertow_ros CACHE INTERNAL "")

@@ -16,7 +16,6 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "model_file/model_file.hpp"
-#include "undertow/currents/time_utc.hpp"
 #include "undertow/loader.h"
 #include "vehicle_bridge.hpp"
 #include "world_frame.hpp"
@@ -121,13 +120,11 @@ bool load(const std::string &plugin, const nlohmann::json &config, const std::st
     }
     out.capabilities = undertow_plugin_get_info(undertow_env_plugin(out.env))->capabilities;
     out.name = name;
-    if (config.is_object() && config.contains("epoch") && config["epoch"].is_string()) {
-        const auto e = undertow::currents::parse_iso8601_utc(config["epoch"].get<std::string>());
-        if (!e) {
-            std::cerr << "undertow-ros: " << name << ": epoch is not ISO 8601 UTC\n";
-            return false;
-        }
-        out.clock.epoch_unix_s = *e;
+    try {
+        out.clock.epoch_unix_s = undertow::tools::model_epoch(config, name);
+    } catch (const std::exception &e) {
+        std::cerr << "undertow-ros: " << e.what() << "\n";
+        return false;
     }
     return true;
 }
