@@ -71,7 +71,7 @@ class TabulatedWaves : public undertow::Model {
 
     env_status wave_impulse_response(double s, double dt, size_t n, double a[36],
                                      double *k) const override {
-        const Matrix6d ainf = model_->added_mass_infinite();
+        const Matrix6d ainf = model_->added_mass_infinite(s);
         const auto kernel = model_->impulse_response(s, dt, n);
         for (int i = 0; i < 6; ++i)
             for (int j = 0; j < 6; ++j) {

@@ -95,6 +95,19 @@ WavesSetup read_waves_config(const Config &c) {
     s.options.corrections_3d = c.choice("corrections", "3d", {"3d", "none"}) == "3d";
     // The 3-D solve is dense: 4000 panels take about 1.3 s and 250 MB.
     s.options.flow_panels = static_cast<size_t>(c.integer("flow_panels", 3000, 100, 4000));
+    // The free-surface solve is dense and complex at each of 23 wave numbers:
+    // 1200 patches take a few seconds at a model's first use of a depth.
+    const std::string free_surface = c.choice("free_surface_3d", "auto", {"auto", "on", "off"});
+    s.options.free_surface_3d = free_surface == "on"    ? StripOptions::FreeSurface3d::on
+                                : free_surface == "off" ? StripOptions::FreeSurface3d::off
+                                                        : StripOptions::FreeSurface3d::automatic;
+    if (free_surface == "on" && std::isfinite(s.water.depth))
+        throw Error(ENV_ERROR, c.path_of("free_surface_3d") +
+                                   ": \"on\" needs deep water (the finite-depth free-surface "
+                                   "Green function is not implemented); remove water.depth_m or "
+                                   "use \"auto\"");
+    s.options.free_surface_panels =
+        static_cast<size_t>(c.integer("free_surface_panels", 1200, 100, 4000));
 
     const Config fins = c.child("fins");
     s.fins.from_mesh = fins.boolean("from_mesh", true);

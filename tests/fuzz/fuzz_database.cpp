@@ -30,7 +30,7 @@ void probe(const DatabaseModel &m) {
             m.condition_warnings({w, b, 0.5, 2.0});
         }
     m.impulse_response(2.0, 0.1, 16);
-    m.added_mass_infinite();
+    m.added_mass_infinite(1.0);
 }
 
 } // namespace

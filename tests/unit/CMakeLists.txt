@@ -44,6 +44,9 @@ target_compile_definitions(strip_theory_test PRIVATE UNDERTOW_MESHES="${PROJECT_
 undertow_add_gtest(potential_flow_3d_test potential_flow_3d_test.cpp)
 target_link_libraries(potential_flow_3d_test PRIVATE undertow_waves_model undertow_mesh_bodies)
 
+undertow_add_gtest(free_surface_flow_test free_surface_flow_test.cpp)
+target_link_libraries(free_surface_flow_test PRIVATE undertow_waves_internals undertow_mesh_bodies)
+
 undertow_add_gtest(bem_reference_test bem_reference_test.cpp)
 target_link_libraries(bem_reference_test PRIVATE undertow_waves_internals nlohmann_json::nlohmann_json)
 target_compile_definitions(bem_reference_test PRIVATE UNDERTOW_SHARED_BEM="${PROJECT_SOURCE_DIR}/../shared/bem")

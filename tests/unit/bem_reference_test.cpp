@@ -27,9 +27,9 @@ namespace {
 const std::string kBem = UNDERTOW_SHARED_BEM;
 constexpr double kDeg = std::numbers::pi / 180;
 
-nlohmann::json reference() {
-    std::ifstream in(kBem + "/reference.json");
-    EXPECT_TRUE(in.good()) << kBem << "/reference.json (../shared beside the repository)";
+nlohmann::json reference(const std::string &file = "reference.json") {
+    std::ifstream in(kBem + "/" + file);
+    EXPECT_TRUE(in.good()) << kBem << "/" << file << " (../shared beside the repository)";
     return nlohmann::json::parse(in);
 }
 
@@ -38,6 +38,8 @@ cplx z(const nlohmann::json &v) { return {v[0].get<double>(), v[1].get<double>()
 VehicleBody body_of(const nlohmann::json &c, const StripOptions &options = {}) {
     const std::string mesh = c["undertow_mesh"].get<std::string>();
     Water water{c["rho"].get<double>(), c["g"].get<double>()};
+    if (c.contains("water_depth_m") && c["water_depth_m"].is_number())
+        water.depth = c["water_depth_m"].get<double>();
     if (mesh.rfind("builtin:", 0) == 0)
         return build_vehicle(builtin_mesh(mesh.substr(8)), mesh, 40, FinOptions{}, water, options);
     return build_vehicle(kBem + "/" + mesh, MeshFrame{}, 40, FinOptions{}, water, options);
@@ -162,3 +164,92 @@ TEST_P(BemCase, StripsAloneMissTheRadiationGoals) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Bem, BemCase, ::testing::Values("spheroid_d1", "spheroid_d3", "remus_d2"));
+
+// Issue 26's goals on the cases near the surface, near the floor and not
+// slender (reference_near_surface.json): surge, sway and heave totals within
+// 5 % and 5° wherever not negligible, and within 2 % and 2° wherever at least
+// a tenth of their largest; roll, pitch and yaw with a median within 2 %, and
+// within 5 % and 3° wherever at least a fifth of their largest; the diagonal
+// added mass within 3 % and the damping within 10 % wherever B > 10⁻³ A ω.
+// A moment or a rotational added mass the body's size makes negligible (a
+// sphere's, from its facets) is not compared.
+class NearSurfaceBemCase : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(NearSurfaceBemCase, MeetsTheFreeSurfaceGoals) {
+    const nlohmann::json ref = reference("reference_near_surface.json");
+    const nlohmann::json &c = ref["cases"][GetParam()];
+    VehicleBody v = body_of(c);
+    const double sub = c["submergence_m"].get<double>();
+    const double size = std::cbrt(c["volume_m3"].get<double>());
+    std::array<double, 6> largest{};
+    for (const auto &p : c["points"])
+        for (int j = 0; j < 6; ++j) largest[j] = std::max(largest[j], std::abs(z(p["total"][j])));
+    const double force = std::max({largest[0], largest[1], largest[2]});
+    std::array<std::vector<double>, 6> ratios;
+    for (const auto &p : c["points"]) {
+        const double w = p["omega"].get<double>(), beta = p["heading_deg"].get<double>() * kDeg;
+        const TransferTerms t = v.model->transfer({w, beta, 0.0, sub});
+        for (int j = 0; j < 6; ++j) {
+            const cplx bem = z(p["total"][j]), ours = t.total[j];
+            const std::string where = std::string(GetParam()) + " mode " + std::to_string(j) +
+                                      " omega " + std::to_string(w) + " heading " +
+                                      std::to_string(p["heading_deg"].get<double>());
+            const double negligible = j < 3 ? 1e-3 * largest[j] : 1e-3 * force * size;
+            if (std::abs(bem) < std::max(negligible, 1e-3 * largest[j])) continue;
+            const double ratio = std::abs(ours) / std::abs(bem);
+            if (j < 3) {
+                const bool large = std::abs(bem) >= 0.1 * largest[j];
+                EXPECT_NEAR(ratio, 1.0, large ? 0.02 : 0.05) << where;
+                EXPECT_LT(phase_deg(ours, bem), large ? 2.0 : 5.0) << where;
+                continue;
+            }
+            ratios[j].push_back(ratio);
+            if (std::abs(bem) >= 0.2 * largest[j]) {
+                EXPECT_NEAR(ratio, 1.0, 0.05) << where;
+                EXPECT_LT(phase_deg(ours, bem), 3.0) << where;
+            }
+        }
+    }
+    for (int j : {3, 4, 5}) {
+        if (ratios[j].empty()) continue;
+        std::nth_element(ratios[j].begin(), ratios[j].begin() + ratios[j].size() / 2,
+                         ratios[j].end());
+        EXPECT_NEAR(ratios[j][ratios[j].size() / 2], 1.0, 0.02) << GetParam() << " mode " << j;
+    }
+    double a_translation = 0;
+    for (const auto &r : c["radiation"])
+        for (int j = 0; j < 3; ++j)
+            a_translation = std::max(a_translation, r["added_mass"][j][j].get<double>());
+    for (const auto &r : c["radiation"]) {
+        const double w = r["omega"].get<double>();
+        const Radiation ours = v.model->radiation({w, 0.0, 0.0, sub});
+        for (int j = 0; j < 6; ++j) {
+            const double a = r["added_mass"][j][j].get<double>();
+            if (j >= 3 && a < 1e-4 * a_translation * size * size) continue;
+            EXPECT_NEAR(ours.added_mass(j, j) / a, 1.0, 0.03)
+                << GetParam() << " A" << j + 1 << j + 1 << " omega " << w;
+            const double b = r["damping"][j][j].get<double>();
+            if (!(b > 1e-3 * a * w)) continue;
+            EXPECT_NEAR(ours.damping(j, j) / b, 1.0, 0.10)
+                << GetParam() << " B" << j + 1 << j + 1 << " omega " << w;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Bem, NearSurfaceBemCase,
+                         ::testing::Values("sphere_d0.8", "remus_d1_h2.5", "rov_box_d3"));
+
+// The goals can be missed: without the free surface in its potentials, the
+// sphere 0.3 m under keeps one added mass at every frequency (270 kg where
+// the BEM's goes from 295 to 197 kg).
+TEST(NearSurfaceBem, SphereWithoutTheFreeSurfaceMissesTheGoals) {
+    const nlohmann::json ref = reference("reference_near_surface.json");
+    const nlohmann::json &c = ref["cases"]["sphere_d0.8"];
+    StripOptions options;
+    options.free_surface_3d = StripOptions::FreeSurface3d::off;
+    VehicleBody v = body_of(c, options);
+    const auto &r = c["radiation"].back();
+    const Radiation ours =
+        v.model->radiation({r["omega"].get<double>(), 0.0, 0.0, c["submergence_m"].get<double>()});
+    EXPECT_GT(ours.added_mass(2, 2) / r["added_mass"][2][2].get<double>(), 1.3);
+}

@@ -237,7 +237,7 @@ TEST(HydroDatabase, CumminsKernelGivesBackTheDamping) {
             EXPECT_NEAR(b, expect, 0.02 * largest) << "mode " << i << " at " << w << " rad/s";
         }
     }
-    EXPECT_EQ(m.added_mass_infinite(), m.database().added_mass.back());
+    EXPECT_EQ(m.added_mass_infinite(1.0), m.database().added_mass.back());
 }
 
 TEST(HydroDatabase, BadFilesGiveErrorsNamingTheFileAndWhat) {

@@ -100,7 +100,7 @@ TEST(Corrections, ReduceToStripsOnASlenderBodyAndLeaveNoSpeedTermAtRest) {
         EXPECT_EQ(c.fins[j], std::complex<double>(0.0));
     }
     const Radiation r = corrected.model->radiation(rest);
-    EXPECT_EQ(r.added_mass, corrected.model->added_mass_infinite());
+    EXPECT_EQ(r.added_mass, corrected.model->added_mass_infinite(rest.submergence));
     // 0.978 measured: the 3-D added mass of this long body at 3000 panels is
     // low by about 2 % against Lamb's 0.9946 (panels about a third of the
     // radius wide), within the 3 % goal of issue 13.

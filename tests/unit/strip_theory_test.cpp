@@ -282,7 +282,7 @@ TEST(Diffraction, StripSumsApproachLambAsSpheroidsGetSlender) {
         strips.corrections_3d = false;
         VehicleBody v =
             build(kMeshes + "/spheroid_" + std::to_string(ratio) + ".stl", 80, Water{}, strips);
-        const double a22 = v.model->added_mass_infinite()(1, 1);
+        const double a22 = v.model->added_mass_infinite(2.0)(1, 1);
         const double strip = a22 / (1025.0 * v.mesh_report.volume_m3);
         EXPECT_NEAR(strip, 1.0, 0.02) << ratio;
         const double gap = std::fabs(strip - lamb_k2(ratio));

@@ -40,7 +40,8 @@ const char *kUsage =
                    [--appendage PART@X,Y,Z[,ROLL,PITCH,YAW]]...
                    [--heading DEG] [--depth H] [--submergence S] [--speed U]
                    [--strips N] [--sweep W0:W1:N] [--coefficients MODEL]
-                   [--corrections 3d|none] [--compare] [--radiation]
+                   [--corrections 3d|none] [--free-surface auto|on|off]
+                   [--compare] [--radiation]
                    [--against DATABASE]
                    [--export gz-hydrodynamics|uuv-fossen --export-file FILE
                     [--export-omega W|inf] [--export-name NAME]]
@@ -82,6 +83,9 @@ phase) when the elevation at the body origin is A cos(w_e t)).
                     damping from a 3-D source-panel solution on the mesh;
                     Froude-Krylov moments from the whole mesh) or none
                     (strip theory alone)
+  --free-surface F  the free surface in the 3-D solution, deep water: auto
+                    (default: where the body's top is less than two of its
+                    cross-section sizes down), on, or off (unbounded fluid)
   --compare         also print the loads with the other --corrections setting
   --radiation       also print the added mass A(w) and damping B(w) (6 x 6, at
                     each frequency, zero speed unless --speed) and A(inf)
@@ -112,7 +116,7 @@ Exit status: 0 success (warnings included), 1 failure, 2 bad usage.
 )";
 
 struct Args {
-    std::string mesh, config, figures, coefficients, corrections, against;
+    std::string mesh, config, figures, coefficients, corrections, free_surface, against;
     std::string export_format, export_file, export_name = "vehicle";
     double export_omega = INFINITY;
     std::vector<AppendageSpec> appendages;
@@ -229,6 +233,10 @@ Args parse(int argc, char **argv) {
             if (a.coefficients != "infinite_fluid" && a.coefficients != "deep_free_surface")
                 usage_error("--coefficients is infinite_fluid or deep_free_surface, not " +
                             a.coefficients);
+        } else if (s == "--free-surface") {
+            a.free_surface = value();
+            if (a.free_surface != "auto" && a.free_surface != "on" && a.free_surface != "off")
+                usage_error("--free-surface is auto, on or off, not " + a.free_surface);
         } else if (s == "--corrections") {
             a.corrections = value();
             if (a.corrections != "3d" && a.corrections != "none")
@@ -375,6 +383,15 @@ int run(const Args &a) {
     if (!a.coefficients.empty())
         s.options.deep_free_surface = a.coefficients == "deep_free_surface";
     if (!a.corrections.empty()) s.options.corrections_3d = a.corrections == "3d";
+    if (!a.free_surface.empty()) {
+        if (a.free_surface == "on" && std::isfinite(s.water.depth))
+            usage_error("--free-surface on needs deep water (the finite-depth free-surface Green "
+                        "function is not implemented)");
+        s.options.free_surface_3d = a.free_surface == "on" ? StripOptions::FreeSurface3d::on
+                                    : a.free_surface == "off"
+                                        ? StripOptions::FreeSurface3d::off
+                                        : StripOptions::FreeSurface3d::automatic;
+    }
     const bool talk = !a.quiet && !a.json;
     if (!a.quiet)
         std::cerr << "mesh2forces: loading and slicing " << s.mesh << " into " << s.strips
@@ -385,6 +402,13 @@ int run(const Args &a) {
     if (talk && v.model->flow())
         std::cerr << "mesh2forces: 3-D solution on " << v.model->flow()->report().panels
                   << " panels (" << v.model->flow()->report().iterations << " iterations)\n";
+    // The free-surface solution at this depth, solved now so that its time
+    // is reported apart from the loads'.
+    const auto free_surface = v.model->free_surface(a.submergence);
+    if (talk && free_surface)
+        std::cerr << "mesh2forces: free-surface solution on " << free_surface->report().panels
+                  << " patches at " << free_surface->report().wave_numbers << " wave numbers ("
+                  << free_surface->report().seconds << " s)\n";
     // The other setting, for --compare: the same mesh and sections.
     std::unique_ptr<StripModel> other;
     if (a.compare) {
@@ -476,7 +500,7 @@ int run(const Args &a) {
             c.added_mass = r.added_mass;
             c.damping = r.damping;
         } else {
-            c.added_mass = v.model->added_mass_infinite();
+            c.added_mass = v.model->added_mass_infinite(a.submergence);
             c.damping.setZero();
         }
         const std::filesystem::path target(a.export_file);
@@ -558,6 +582,17 @@ int run(const Args &a) {
                             {"iterations", f->report().iterations},
                             {"relative_residual", f->report().residual},
                             {"port_starboard_symmetric", f->report().port_starboard}};
+        if (free_surface) {
+            const FreeSurfaceReport &r = free_surface->report();
+            j["free_surface_3d"] = {{"panels", r.panels},
+                                    {"wave_numbers", r.wave_numbers},
+                                    {"top_depth_m", r.top_depth},
+                                    {"iterations", r.iterations},
+                                    {"relative_residual", r.residual},
+                                    {"seconds", r.seconds}};
+        } else {
+            j["free_surface_3d"] = nullptr;
+        }
         if (other) {
             nlohmann::json cmp = nlohmann::json::array();
             for (auto &r : compared)
@@ -573,11 +608,11 @@ int run(const Args &a) {
                                {"added_mass", matrix_json(r.added_mass)},
                                {"damping", matrix_json(r.damping)}});
             }
-            j["radiation"] = {{"units",
-                               "added mass kg, kg m, kg m^2; damping kg/s, kg m/s, kg m^2/s; "
-                               "[i][j]: load in mode i per motion of mode j"},
-                              {"points", rad},
-                              {"added_mass_infinite", matrix_json(v.model->added_mass_infinite())}};
+            j["radiation"] = {
+                {"units", "added mass kg, kg m, kg m^2; damping kg/s, kg m/s, kg m^2/s; "
+                          "[i][j]: load in mode i per motion of mode j"},
+                {"points", rad},
+                {"added_mass_infinite", matrix_json(v.model->added_mass_infinite(a.submergence))}};
         }
         if (!against.is_null()) j["against"] = against;
         if (!against_compared.is_null()) j["against_compared"] = against_compared;
@@ -606,7 +641,8 @@ int run(const Args &a) {
                 print_matrix("damping B", "kg/s, kg m/s, kg m^2/s", r.damping);
             }
             std::printf("\n");
-            print_matrix("added mass A(inf)", "kg, kg m, kg m^2", v.model->added_mass_infinite());
+            print_matrix("added mass A(inf)", "kg, kg m, kg m^2",
+                         v.model->added_mass_infinite(a.submergence));
         }
         if (!against.is_null()) undertow::mesh2forces::print_against(against);
         if (!against_compared.is_null()) {

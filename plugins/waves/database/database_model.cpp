@@ -231,7 +231,7 @@ Radiation DatabaseModel::radiation(const WaveCondition &c) const {
     return r;
 }
 
-Matrix6d DatabaseModel::added_mass_infinite() const { return added_mass_inf_; }
+Matrix6d DatabaseModel::added_mass_infinite(double) const { return added_mass_inf_; }
 
 std::vector<Matrix6d> DatabaseModel::impulse_response(double, double dt, size_t n) const {
     const size_t m = 2000;

@@ -8,70 +8,16 @@
 
 #include <Eigen/Dense>
 
+#include "panel/gmres.hpp"
 #include "panel/panel_patches.hpp"
+#include "panel/patch_influence.hpp"
 #include "panel/source_triangle.hpp"
 
 namespace undertow::waves {
 
 namespace {
 
-// A patch farther than this many of its radii from a point acts as one
-// source at its centroid: about its area centroid the patch has no dipole
-// moment, so the error falls like (radius / distance)².
-constexpr double kFarRadii = 4.0;
 constexpr size_t kFacesPerPanel = 4;
-
-// The normal velocity at each collocation point per unit source strength of
-// each patch (K: row i, column j, with the jump ½ on the diagonal). Column
-// by column, so that the column-major matrix is written in order, and the
-// columns split between two threads: each entry is computed the same way on
-// any count.
-Eigen::MatrixXd normal_velocity_influence(const TriangleMesh &mesh,
-                                          const std::vector<Patch> &patches) {
-    const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
-    // The collocation points and their normals in flat arrays for the n² loop.
-    std::vector<double> px(patches.size()), py(px), pz(px), nx(px), ny(px), nz(px);
-    for (size_t i = 0; i < patches.size(); ++i) {
-        const Patch &p = patches[i];
-        px[i] = p.collocation.x(), py[i] = p.collocation.y(), pz[i] = p.collocation.z();
-        nx[i] = p.normal.x(), ny[i] = p.normal.y(), nz[i] = p.normal.z();
-    }
-    Eigen::MatrixXd k(n, n);
-    auto columns = [&](Eigen::Index j0, Eigen::Index j1) {
-        for (Eigen::Index j = j0; j < j1; ++j) {
-            const Patch &pj = patches[static_cast<size_t>(j)];
-            const double far2 = kFarRadii * kFarRadii * pj.radius * pj.radius,
-                         a = pj.area / (4.0 * std::numbers::pi);
-            const double cx = pj.centroid.x(), cy = pj.centroid.y(), cz = pj.centroid.z();
-            double *normal = k.col(j).data();
-            for (Eigen::Index i = 0; i < n; ++i) {
-                const size_t u = static_cast<size_t>(i);
-                const double rx = px[u] - cx, ry = py[u] - cy, rz = pz[u] - cz;
-                const double d2 = rx * rx + ry * ry + rz * rz;
-                if (i != j && d2 > far2) {
-                    const double d = std::sqrt(d2);
-                    normal[i] = a * (nx[u] * rx + ny[u] * ry + nz[u] * rz) / (d2 * d);
-                    continue;
-                }
-                const Patch &pi = patches[u];
-                Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-                for (int f : pj.faces) {
-                    const auto &t = mesh.faces[static_cast<size_t>(f)];
-                    velocity += source_triangle(mesh.vertices[t[0]], mesh.vertices[t[1]],
-                                                mesh.vertices[t[2]], pi.collocation,
-                                                f == pi.collocation_face)
-                                    .velocity;
-                }
-                normal[i] = pi.normal.dot(velocity) + (i == j ? 0.5 : 0.0);
-            }
-        }
-    };
-    const Eigen::Index half = n / 2;
-    std::thread other(columns, half, n);
-    columns(0, half);
-    other.join();
-    return k;
-}
 
 // The potentials of the solved sources at the centroid of every face, summed
 // face by face into each patch's ∫ φ_j n dS and ∫ φ_j (r × n) dS. A patch's
@@ -94,7 +40,7 @@ PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> 
     for (size_t j = 0; j < n; ++j) {
         const Patch &p = patches[j];
         cx[j] = p.centroid.x(), cy[j] = p.centroid.y(), cz[j] = p.centroid.z();
-        far2[j] = kFarRadii * kFarRadii * p.radius * p.radius;
+        far2[j] = kPatchFarRadii * kPatchFarRadii * p.radius * p.radius;
         weight[j] = -p.area / (4.0 * std::numbers::pi);
         for (int c = 0; c < 6; ++c) sigma[6 * j + c] = strength(static_cast<Eigen::Index>(j), c);
     }
@@ -178,85 +124,6 @@ Eigen::MatrixXd stream_product(const Eigen::MatrixXd &a, const Eigen::MatrixXd &
     return w;
 }
 
-// GMRES for the six right-hand sides at once, in lockstep, so that each
-// iteration reads the dense matrix once for all six (a matrix-vector product
-// of 3000 panels is bound by memory, not arithmetic). The exterior Neumann
-// problem is a second-kind equation whose eigenvalues cluster about ½: a few
-// tens of iterations reach 1e-10, where a dense factorisation of 3000 panels
-// would take seconds.
-struct GmresResult {
-    Eigen::MatrixXd x;
-    int iterations = 0;
-    double residual = 0; // the largest of the columns', relative
-};
-
-GmresResult gmres(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b, double tolerance,
-                  int max_iterations) {
-    const Eigen::Index n = b.rows(), m = b.cols();
-    GmresResult out{Eigen::MatrixXd::Zero(n, m), 0, 0};
-    const int depth = static_cast<int>(std::min<Eigen::Index>(max_iterations, n));
-    std::vector<Eigen::MatrixXd> basis; // basis[k]: column c is the k-th vector of system c
-    basis.reserve(static_cast<size_t>(depth) + 1);
-    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(depth) + 1, depth * m);
-    Eigen::MatrixXd cs = Eigen::MatrixXd::Zero(depth, m), sn = Eigen::MatrixXd::Zero(depth, m);
-    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(depth) + 1, m);
-    Eigen::VectorXd b_norm = b.colwise().norm().transpose();
-    std::vector<int> steps(static_cast<size_t>(m), 0); // Krylov dimension reached per system
-    std::vector<bool> done(static_cast<size_t>(m), false);
-    Eigen::MatrixXd v0(n, m);
-    for (Eigen::Index c = 0; c < m; ++c) {
-        done[static_cast<size_t>(c)] = !(b_norm(c) > 0);
-        v0.col(c) = done[static_cast<size_t>(c)] ? Eigen::VectorXd::Zero(n)
-                                                 : Eigen::VectorXd(b.col(c) / b_norm(c));
-        g(0, c) = b_norm(c);
-    }
-    basis.push_back(std::move(v0));
-    for (int k = 0; k < depth; ++k) {
-        if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) break;
-        Eigen::MatrixXd w = stream_product(a, basis[static_cast<size_t>(k)]);
-        ++out.iterations;
-        for (Eigen::Index c = 0; c < m; ++c) {
-            if (done[static_cast<size_t>(c)]) {
-                w.col(c).setZero();
-                continue;
-            }
-            auto hc = h.col(k * m + c);
-            for (int i = 0; i <= k; ++i) {
-                hc(i) = w.col(c).dot(basis[static_cast<size_t>(i)].col(c));
-                w.col(c) -= hc(i) * basis[static_cast<size_t>(i)].col(c);
-            }
-            hc(k + 1) = w.col(c).norm();
-            if (hc(k + 1) > 0) w.col(c) /= hc(k + 1);
-            for (int i = 0; i < k; ++i) {
-                const double t = cs(i, c) * hc(i) + sn(i, c) * hc(i + 1);
-                hc(i + 1) = -sn(i, c) * hc(i) + cs(i, c) * hc(i + 1);
-                hc(i) = t;
-            }
-            const double rho = std::hypot(hc(k), hc(k + 1));
-            cs(k, c) = hc(k) / rho;
-            sn(k, c) = hc(k + 1) / rho;
-            hc(k) = rho;
-            hc(k + 1) = 0;
-            g(k + 1, c) = -sn(k, c) * g(k, c);
-            g(k, c) = cs(k, c) * g(k, c);
-            steps[static_cast<size_t>(c)] = k + 1;
-            if (std::fabs(g(k + 1, c)) < tolerance * b_norm(c)) done[static_cast<size_t>(c)] = true;
-        }
-        basis.push_back(std::move(w));
-    }
-    for (Eigen::Index c = 0; c < m; ++c) {
-        const int kc = steps[static_cast<size_t>(c)];
-        if (kc == 0) continue;
-        Eigen::MatrixXd r(kc, kc);
-        for (int j = 0; j < kc; ++j) r.col(j) = h.col(j * m + c).head(kc);
-        const Eigen::VectorXd y = r.triangularView<Eigen::Upper>().solve(g.col(c).head(kc));
-        for (int j = 0; j < kc; ++j) out.x.col(c) += y(j) * basis[static_cast<size_t>(j)].col(c);
-        if (b_norm(c) > 0)
-            out.residual = std::max(out.residual, (b.col(c) - a * out.x.col(c)).norm() / b_norm(c));
-    }
-    return out;
-}
-
 // Every vertex has its mirror image in y = 0, to a millionth of the mesh's
 // size (a neighbour cell is searched too, so rounding cannot split a pair).
 bool mirror_symmetric_vertices(const TriangleMesh &mesh) {
@@ -307,14 +174,16 @@ PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<boo
     report_.panels = patches.size();
     if (patches.empty()) return;
 
-    const Eigen::MatrixXd k = normal_velocity_influence(mesh, patches);
+    const Eigen::MatrixXd k =
+        rankine_patch_influence(mesh, patches, std::nullopt, false).normal_velocity;
     const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
     Eigen::MatrixXd rhs(n, 6);
     for (Eigen::Index i = 0; i < n; ++i) {
         const Patch &p = patches[static_cast<size_t>(i)];
         rhs.row(i) << p.area_normal.transpose() / p.area, p.area_moment.transpose() / p.area;
     }
-    const GmresResult s = gmres(k, rhs, 1e-10, 400);
+    const GmresResult<double> s =
+        gmres(k, rhs, 1e-10, 400, [&](const Eigen::MatrixXd &v) { return stream_product(k, v); });
     report_.iterations = s.iterations;
     report_.residual = s.residual;
     const PatchFluxes flux = potential_fluxes(mesh, patches, s.x);

@@ -8,38 +8,6 @@
 
 namespace undertow::waves {
 
-namespace {
-constexpr std::complex<double> I(0.0, 1.0);
-} // namespace
-
-std::array<std::complex<double>, 6> panel_exciting_load(const std::vector<FlowPanel> &panels,
-                                                        const Water &water, double omega,
-                                                        double heading, double submergence,
-                                                        bool with_froude_krylov) {
-    const double k = wave_number(omega, water.depth, water.gravity);
-    const RegularWave w{1.0, omega, 0.0, water.depth, 0.0, water.gravity, k};
-    const double rho = water.density, g = water.gravity, amp = g * k / omega;
-    const double cb = std::cos(heading), sb = std::sin(heading);
-    std::array<std::complex<double>, 6> x{};
-    for (const FlowPanel &p : panels) {
-        const double z = std::clamp(p.point.z() - submergence, -water.depth, 0.0);
-        const double phase = -k * (p.point.x() * cb + p.point.y() * sb);
-        const std::complex<double> e(std::cos(phase), std::sin(phase));
-        const std::complex<double> pressure = rho * g * w.C(z) * e;
-        // The incident velocity at the panel's centroid, against each mode's
-        // ∫ φ_j n dS: Haskind's ∫ φ_j ∂φ_0/∂n dS.
-        const std::complex<double> cx = amp * e * w.C(z) * cb, cy = amp * e * w.C(z) * sb,
-                                   cz = amp * e * I * w.S(z);
-        for (int j = 0; j < 6; ++j) {
-            const auto f = p.potential_flux.col(j);
-            x[j] -= I * omega * rho * (cx * f.x() + cy * f.y() + cz * f.z());
-            if (with_froude_krylov)
-                x[j] -= pressure * (j < 3 ? p.area_normal[j] : p.area_moment[j - 3]);
-        }
-    }
-    return x;
-}
-
 Matrix6d newman_damping(const std::vector<std::array<std::complex<double>, 6>> &x,
                         const Water &water, double omega) {
     Matrix6d b = Matrix6d::Zero();
@@ -54,7 +22,8 @@ Matrix6d newman_damping(const std::vector<std::array<std::complex<double>, 6>> &
 }
 
 Matrix6d far_field_damping(const std::vector<FlowPanel> &panels, const Water &water, double omega,
-                           double submergence, bool symmetric) {
+                           double submergence, bool symmetric,
+                           const std::vector<FreeSurfacePanel> *free_surface) {
     if (panels.empty() || !(omega > 1e-9)) return Matrix6d::Zero();
     // X(β) holds harmonics up to k R in β, R the body's horizontal reach,
     // and |X|² up to 2 k R: the trapezoidal rule with more headings than
@@ -65,9 +34,15 @@ Matrix6d far_field_damping(const std::vector<FlowPanel> &panels, const Water &wa
     const int n = 2 * (12 + static_cast<int>(std::ceil(2 * k * reach)));
     std::vector<std::array<std::complex<double>, 6>> x;
     x.reserve(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i)
-        x.push_back(
-            panel_exciting_load(panels, water, omega, 2 * std::numbers::pi * i / n, submergence));
+    for (int i = 0; i < n; ++i) {
+        const double beta = 2 * std::numbers::pi * i / n;
+        x.push_back(panel_exciting_load(panels, water, omega, beta, submergence));
+        if (free_surface) {
+            const auto change =
+                panel_exciting_load(*free_surface, water, omega, beta, submergence, false);
+            for (int j = 0; j < 6; ++j) x.back()[j] += change[j];
+        }
+    }
     const Matrix6d b = newman_damping(x, water, omega);
     return symmetric ? PotentialFlow3d::mirror_symmetric(b) : b;
 }

@@ -90,6 +90,32 @@ StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::ve
     for (size_t f = 0; f < mesh.faces.size(); ++f) skip[f] = face_side_[f] == 0;
     flow_ =
         shared_potential_flow(mesh, skip, water_.density, options_.flow_panels, &flow_cache_note_);
+    if (options_.free_surface_3d != StripOptions::FreeSurface3d::off &&
+        !std::isfinite(water_.depth)) {
+        mesh_ = mesh;
+        skip_ = std::move(skip);
+        const Eigen::Vector3d extent = mesh.max_corner() - mesh.min_corner();
+        cross_size_ = std::max(extent.y(), extent.z());
+    }
+}
+
+bool StripModel::free_surface_applies(double submergence) const {
+    if (!flow_ || mesh_.faces.empty()) return false;
+    const double top = submergence - z_max_;
+    if (!(top > 0)) return false; // the body breaches: strip theory's warnings say so
+    return options_.free_surface_3d == StripOptions::FreeSurface3d::on || top < 2 * cross_size_;
+}
+
+std::shared_ptr<const FreeSurfaceFlow> StripModel::free_surface(double submergence) const {
+    if (!free_surface_applies(submergence)) return nullptr;
+    std::lock_guard lock(free_surface_mutex_);
+    for (const auto &f : free_surfaces_)
+        if (f->submergence() == submergence) return f;
+    auto f = std::make_shared<const FreeSurfaceFlow>(mesh_, skip_, water_, submergence,
+                                                     options_.free_surface_panels, *flow_);
+    if (free_surfaces_.size() >= 4) free_surfaces_.erase(free_surfaces_.begin());
+    free_surfaces_.push_back(f);
+    return f;
 }
 
 void StripModel::whole_mesh_quadrature(const TriangleMesh &mesh, const EmbreeSolid *solid) {
@@ -138,8 +164,11 @@ Matrix6d StripModel::damping_3d(double omega_e, double submergence) const {
         std::lock_guard lock(cache_mutex_);
         if (auto it = damping_3d_cache_.find(key); it != damping_3d_cache_.end()) return it->second;
     }
+    const auto fs = free_surface(submergence);
+    const std::vector<FreeSurfacePanel> change =
+        fs ? fs->panels_at(omega_e) : std::vector<FreeSurfacePanel>{};
     const Matrix6d b = far_field_damping(flow_->panels(), water_, omega_e, submergence,
-                                         flow_->report().port_starboard);
+                                         flow_->report().port_starboard, fs ? &change : nullptr);
     std::lock_guard lock(cache_mutex_);
     if (damping_3d_cache_.size() > 4096) damping_3d_cache_.clear();
     damping_3d_cache_.emplace(key, b);
@@ -247,8 +276,13 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
     // With the 3-D solution, the zero-speed diffraction by Haskind's relation.
     const bool haskind = flow_ && options_.diffraction;
     std::array<cplx, 6> haskind_d{};
-    if (haskind)
+    if (haskind) {
         haskind_d = symmetric_exciting_load(*flow_, water_, omega, heading, submergence, false);
+        if (const auto fs = free_surface(submergence)) {
+            const auto change = fs->diffraction_change(omega, heading);
+            for (int j = 0; j < 6; ++j) haskind_d[j] += change[j];
+        }
+    }
 
     const size_t n = sections_.size();
     Coefficients co;
@@ -396,7 +430,10 @@ Radiation StripModel::radiation(const WaveCondition &c, bool allow_free_surface)
     const double we = std::fabs(encounter_frequency(c.omega, k, c.speed, c.heading));
     const Coefficients co = coefficients_at(we, c.submergence, allow_free_surface);
     const std::vector<Eigen::Matrix2d> &b = co.b, &am = co.a;
-    if (flow_) {
+    if (const auto fs = free_surface(c.submergence)) {
+        r.added_mass = fs->added_mass(we);
+        r.damping = damping_3d(we, c.submergence);
+    } else if (flow_) {
         r.added_mass = flow_->added_mass();
         r.damping = damping_3d(we, c.submergence);
         // The free surface's effect on the added mass, from the sections:
@@ -451,10 +488,11 @@ Radiation StripModel::radiation(const WaveCondition &c, bool allow_free_surface)
     return r;
 }
 
-Matrix6d StripModel::added_mass_infinite() const {
+Matrix6d StripModel::added_mass_infinite(double submergence) const {
     // Infinite-fluid added mass does not depend on frequency, and the wave
     // damping vanishes as ω grows, so A(∞) is the zero-speed 3-D added mass
-    // or strip sum.
+    // or strip sum; with the free surface, its own k → ∞ limit.
+    if (const auto fs = free_surface(submergence)) return fs->added_mass_infinite();
     if (flow_) return flow_->added_mass();
     Matrix6d a = Matrix6d::Zero();
     for (size_t i = 0; i < sections_.size(); ++i) {

@@ -125,12 +125,16 @@ std::vector<std::string> condition_warnings(const StripModel &m, const ValidityL
     if (top <= 0)
         w.push_back("out of the water: the body's top is " + fmt(-top) +
                     " m above the mean surface; loads are computed as if at the surface");
-    else if (top < l.clearance_radii * r)
+    else if (top < l.clearance_radii * r && !m.free_surface_applies(submergence))
         w.push_back("near the surface: the body's top is " + fmt(top) + " m below it, under " +
                     fmt(l.clearance_radii) +
-                    (m.flow() ? " section radii; the 3-D potentials in use have no free surface"
-                              : " section radii; the infinite-fluid section coefficients in use "
-                                "miss the free surface"));
+                    (!m.flow() ? " section radii; the infinite-fluid section coefficients in use "
+                                 "miss the free surface"
+                     : std::isfinite(m.water().depth)
+                         ? " section radii; the 3-D potentials in use have no free surface (the "
+                           "free-surface solution is deep water only)"
+                         : " section radii; the 3-D potentials in use have no free surface "
+                           "(free_surface_3d is off)"));
     const double h = m.water().depth;
     if (std::isfinite(h)) {
         const double bottom =

@@ -39,7 +39,7 @@ class DatabaseModel final : public WaveModel {
     SpeedSplit speed_split(double omega, double heading, double submergence,
                            double nominal_speed) const override;
     Radiation radiation(const WaveCondition &c) const override;
-    Matrix6d added_mass_infinite() const override;
+    Matrix6d added_mass_infinite(double submergence) const override;
     std::vector<Matrix6d> impulse_response(double submergence, double dt, size_t n) const override;
     const Water &water() const override { return db_.water; }
     int heading_harmonics(double k) const override;

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "undertow/waves/free_surface_flow.hpp"
 #include "undertow/waves/linear_wave.hpp"
 #include "undertow/waves/potential_flow_3d.hpp"
 #include "undertow/waves/section_slicer.hpp"
@@ -55,6 +56,15 @@ struct StripOptions {
     // mesh. Off, the model is strip theory alone.
     bool corrections_3d = true;
     size_t flow_panels = 3000; // most panels of the 3-D solve
+    // The free surface in the 3-D solution (deep water; free_surface_flow.hpp):
+    // `automatic` where the body's top is less than two of its cross-section
+    // sizes under the surface (deeper, the unbounded solution is within 1 % of
+    // a BEM's), `on` at every depth, `off` never. With it, the added mass, the
+    // damping, the Cummins kernel and the zero-speed diffraction come from the
+    // free-surface solution at the condition's submergence.
+    enum class FreeSurface3d { automatic, on, off };
+    FreeSurface3d free_surface_3d = FreeSurface3d::automatic;
+    size_t free_surface_panels = 1200; // most patches of the free-surface solve
 };
 
 class EmbreeSolid;
@@ -79,7 +89,7 @@ class StripModel final : public WaveModel {
     // infinite-fluid coefficients.
     Radiation radiation(const WaveCondition &c) const override { return radiation(c, true); }
     Radiation radiation(const WaveCondition &c, bool allow_free_surface) const;
-    Matrix6d added_mass_infinite() const override;
+    Matrix6d added_mass_infinite(double submergence) const override;
     std::vector<Matrix6d> impulse_response(double submergence, double dt, size_t n) const override;
 
     // Sectional coefficients (per metre) for tests and figures.
@@ -100,6 +110,12 @@ class StripModel final : public WaveModel {
     int heading_harmonics(double k) const override;
     // The 3-D solution, or null when the corrections are off.
     const PotentialFlow3d *flow() const { return flow_.get(); }
+    // The free-surface solution with the body origin `submergence` m down,
+    // solved at the first call for that depth (seconds) and kept (the latest
+    // four); null where the options, the water or the depth leave it out.
+    std::shared_ptr<const FreeSurfaceFlow> free_surface(double submergence) const;
+    // Whether free_surface() gives a solution at this depth, without solving.
+    bool free_surface_applies(double submergence) const;
     // What went wrong with the disk cache of the 3-D solution, or "".
     const std::string &flow_cache_note() const { return flow_cache_note_; }
     double length() const { return x_max_ - x_min_; }
@@ -138,6 +154,12 @@ class StripModel final : public WaveModel {
     std::vector<int> face_side_; // 0: the face's outer side is inside the solid
     std::shared_ptr<const PotentialFlow3d> flow_;
     std::string flow_cache_note_;
+    // What the free-surface solve needs: the mesh and the faces it leaves out.
+    TriangleMesh mesh_;
+    std::vector<bool> skip_;
+    double cross_size_ = 0; // the larger of the mesh's y and z extents, m
+    mutable std::mutex free_surface_mutex_;
+    mutable std::vector<std::shared_ptr<const FreeSurfaceFlow>> free_surfaces_;
     std::vector<Fin> fins_;
     Water water_;
     StripOptions options_;

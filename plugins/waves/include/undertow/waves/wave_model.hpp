@@ -74,9 +74,10 @@ class WaveModel {
 
     // Added mass and damping at the encounter frequency of c.
     virtual Radiation radiation(const WaveCondition &c) const = 0;
-    // Cummins: the infinite-frequency added mass, and the radiation impulse
-    // response K(t) = (2/π) ∫ B(ω) cos ωt dω at t = i·dt, zero speed.
-    virtual Matrix6d added_mass_infinite() const = 0;
+    // Cummins: the infinite-frequency added mass with the body origin
+    // `submergence` m down, and the radiation impulse response K(t) = (2/π)
+    // ∫ B(ω) cos ωt dω at t = i·dt, zero speed.
+    virtual Matrix6d added_mass_infinite(double submergence) const = 0;
     virtual std::vector<Matrix6d> impulse_response(double submergence, double dt,
                                                    size_t n) const = 0;
 

@@ -1,0 +1,269 @@
+#include "undertow/waves/free_surface_flow.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+#include <Eigen/Dense>
+
+#include "panel/gmres.hpp"
+#include "panel/panel_patches.hpp"
+#include "panel/patch_influence.hpp"
+#include "panel/wave_green_function.hpp"
+#include "strip/far_field_damping.hpp"
+
+namespace undertow::waves {
+
+namespace {
+
+using cplx = std::complex<double>;
+using MatrixXc = Eigen::MatrixXcd;
+constexpr cplx I(0.0, 1.0);
+// Intervals in q between the limits: A(ω), B(ω) and X(ω) of the bodies in
+// tests/unit/free_surface_flow_test.cpp interpolate to 0.5 % with them.
+constexpr int kIntervals = 24;
+constexpr size_t kFacesPerPanel = 4;
+
+} // namespace
+
+struct FreeSurfaceFlow::Impl {
+    std::vector<Patch> patches;
+    // Collocation points, normals and the patches' source points (area
+    // centroids) and areas, in flat arrays for the n² loop of the wave part.
+    std::vector<double> px, py, pz, nx, ny, nz, cx, cy, cz, area;
+    Eigen::MatrixXd rankine_k, image_k, rankine_s, image_s;
+    Eigen::MatrixXd rhs;
+    Matrix6d unbounded_added_mass = Matrix6d::Zero();        // these patches', unbounded fluid
+    std::vector<Eigen::Matrix<double, 3, 6>> unbounded_flux; // per patch
+    Matrix6d fine_added_mass = Matrix6d::Zero();             // the infinite-fluid solution's
+    bool port_starboard = false;
+    double top_depth = 0, middle_depth = 0; // of the body's top and of its middle, m
+};
+
+FreeSurfaceFlow::~FreeSurfaceFlow() = default;
+
+FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
+                                 const Water &water, double submergence, size_t max_panels,
+                                 const PotentialFlow3d &infinite_fluid)
+    : water_(water), submergence_(submergence), impl_(std::make_unique<Impl>()) {
+    const auto start = std::chrono::steady_clock::now();
+    Impl &m = *impl_;
+    std::vector<int> faces;
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+        if (f >= skip_face.size() || !skip_face[f]) faces.push_back(static_cast<int>(f));
+    const size_t wanted =
+        std::max(faces.size() / kFacesPerPanel, std::min<size_t>(faces.size(), 500));
+    m.patches = group_patches(mesh, faces, std::min(wanted, max_panels));
+    const size_t n = m.patches.size();
+    report_.panels = n;
+    m.top_depth = std::max(submergence - mesh.max_corner().z(), 1e-3);
+    m.middle_depth =
+        std::max(submergence - 0.5 * (mesh.max_corner().z() + mesh.min_corner().z()), m.top_depth);
+    report_.top_depth = m.top_depth;
+    m.fine_added_mass = infinite_fluid.added_mass();
+    m.port_starboard = infinite_fluid.report().port_starboard;
+    if (n == 0) return;
+    for (const Patch &p : m.patches) {
+        m.px.push_back(p.collocation.x()), m.py.push_back(p.collocation.y());
+        m.pz.push_back(p.collocation.z());
+        m.nx.push_back(p.normal.x()), m.ny.push_back(p.normal.y()), m.nz.push_back(p.normal.z());
+        m.cx.push_back(p.centroid.x()), m.cy.push_back(p.centroid.y());
+        m.cz.push_back(p.centroid.z()), m.area.push_back(p.area);
+    }
+    PatchInfluence own = rankine_patch_influence(mesh, m.patches, std::nullopt, true);
+    PatchInfluence image = rankine_patch_influence(mesh, m.patches, submergence, true);
+    m.rankine_k = std::move(own.normal_velocity), m.rankine_s = std::move(own.potential);
+    m.image_k = std::move(image.normal_velocity), m.image_s = std::move(image.potential);
+    m.rhs.resize(static_cast<Eigen::Index>(n), 6);
+    for (size_t i = 0; i < n; ++i) {
+        const Patch &p = m.patches[i];
+        m.rhs.row(static_cast<Eigen::Index>(i)) << p.area_normal.transpose() / p.area,
+            p.area_moment.transpose() / p.area;
+    }
+    // The same patches in the unbounded fluid: what the free surface changes.
+    const GmresResult<double> s =
+        gmres(m.rankine_k, m.rhs, 1e-10, 400,
+              [&](const Eigen::MatrixXd &v) { return Eigen::MatrixXd(m.rankine_k * v); });
+    const Eigen::MatrixXd phi = m.rankine_s * s.x;
+    m.unbounded_flux.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const Patch &p = m.patches[i];
+        const Eigen::Matrix<double, 1, 6> row = phi.row(static_cast<Eigen::Index>(i));
+        m.unbounded_flux[i] = p.area_normal * row;
+        m.unbounded_added_mass.topRows<3>() -= water.density * p.area_normal * row;
+        m.unbounded_added_mass.bottomRows<3>() -= water.density * p.area_moment * row;
+    }
+    report_.iterations = s.iterations;
+    report_.residual = s.residual;
+    for (int q = 0; q <= kIntervals; ++q) {
+        const double t = static_cast<double>(q) / kIntervals;
+        const double k = q == kIntervals ? INFINITY : t / (m.top_depth * (1 - t));
+        nodes_.push_back(solve_wave_number(k, std::sqrt(water.gravity * k)));
+        ++report_.wave_numbers;
+    }
+    report_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double omega) const {
+    const Impl &m = *impl_;
+    const Eigen::Index n = static_cast<Eigen::Index>(m.patches.size());
+    // k → ∞: φ = 0 on the surface, the image of the opposite sign; k → 0 and
+    // every finite k: the image of the same sign, and the wave part.
+    const double image_sign = std::isinf(k) ? -1.0 : 1.0;
+    MatrixXc kc = (m.rankine_k + image_sign * m.image_k).cast<cplx>();
+    MatrixXc sc = (m.rankine_s + image_sign * m.image_s).cast<cplx>();
+    if (k > 0 && std::isfinite(k)) {
+        const double two_s = 2 * submergence_;
+        auto columns = [&](Eigen::Index j0, Eigen::Index j1) {
+            for (Eigen::Index j = j0; j < j1; ++j) {
+                const size_t v = static_cast<size_t>(j);
+                // -(1/4π) 2k × area: the wave part of the patch as one source.
+                const double f = -k * m.area[v] / (2 * std::numbers::pi);
+                cplx *kcol = kc.col(j).data(), *scol = sc.col(j).data();
+                for (Eigen::Index i = 0; i < n; ++i) {
+                    const size_t u = static_cast<size_t>(i);
+                    const double dx = m.px[u] - m.cx[v], dy = m.py[u] - m.cy[v];
+                    const double r = std::hypot(dx, dy);
+                    const double p = k * (two_s - m.pz[u] - m.cz[v]);
+                    const WaveTerm w = deep_water_wave_term(k * r, p);
+                    const double pi = std::numbers::pi;
+                    scol[i] += f * cplx(w.l, -pi * w.j0);
+                    // ∇ in the point: ∂/∂R = k ∂_X, ∂/∂z = -k ∂_p.
+                    const cplx radial = k * cplx(w.l_x, -pi * w.j0_x);
+                    const cplx vertical = -k * cplx(w.l_p, -pi * w.j0_p);
+                    const double along = r > 0 ? (m.nx[u] * dx + m.ny[u] * dy) / r : 0.0;
+                    kcol[i] += f * (radial * along + vertical * m.nz[u]);
+                }
+            }
+        };
+        const Eigen::Index half = n / 2;
+        std::thread other(columns, half, n);
+        columns(0, half);
+        other.join();
+    }
+    const MatrixXc rhs = m.rhs.cast<cplx>();
+    const GmresResult<cplx> s =
+        gmres(kc, rhs, 1e-10, 400, [&](const MatrixXc &v) { return MatrixXc(kc * v); });
+    const MatrixXc phi = sc * s.x;
+    Solution out;
+    Eigen::Matrix<cplx, 6, 6> load = Eigen::Matrix<cplx, 6, 6>::Zero(); // Σ [n; r × n] φ_jᵀ
+    out.panels.resize(m.patches.size());
+    for (size_t i = 0; i < m.patches.size(); ++i) {
+        const Patch &p = m.patches[i];
+        const Eigen::Matrix<cplx, 1, 6> row = phi.row(static_cast<Eigen::Index>(i));
+        load.topRows<3>() += p.area_normal.cast<cplx>() * row;
+        load.bottomRows<3>() += p.area_moment.cast<cplx>() * row;
+        FreeSurfacePanel &o = out.panels[i];
+        o.point = p.centroid, o.area_normal = p.area_normal, o.area_moment = p.area_moment;
+        o.potential_flux = p.area_normal.cast<cplx>() * row - m.unbounded_flux[i].cast<cplx>();
+    }
+    // A_ij = -ρ Re ∫ φ_j n_i dS and, with the time factor e^{iωt}, B_ij =
+    // ρ ω Im ∫ φ_j n_i dS.
+    const double rho = water_.density;
+    Matrix6d a = -rho * load.real() - m.unbounded_added_mass + m.fine_added_mass;
+    Matrix6d b = std::isfinite(k) && k > 0 ? Matrix6d(rho * omega * load.imag()) : Matrix6d::Zero();
+    a = 0.5 * (a + a.transpose()).eval();
+    b = 0.5 * (b + b.transpose()).eval();
+    if (m.port_starboard) {
+        a = PotentialFlow3d::mirror_symmetric(a);
+        b = PotentialFlow3d::mirror_symmetric(b);
+    }
+    out.added_mass = a, out.damping = b;
+    auto &r = const_cast<FreeSurfaceReport &>(report_);
+    r.iterations += s.iterations;
+    r.residual = std::max(r.residual, s.residual);
+    return out;
+}
+
+FreeSurfaceFlow::Solution FreeSurfaceFlow::solve(double omega) const {
+    const double k = omega * omega / water_.gravity;
+    return solve_wave_number(k, omega);
+}
+
+std::array<std::pair<int, double>, 4> FreeSurfaceFlow::stencil(double omega) const {
+    const double t = q_of(omega) * kIntervals;
+    const int c = std::clamp(static_cast<int>(t), 1, kIntervals - 2);
+    const double s = t - c;
+    // Cubic Lagrange through nodes c-1 .. c+2.
+    const double w[4] = {-s * (s - 1) * (s - 2) / 6, (s + 1) * (s - 1) * (s - 2) / 2,
+                         -(s + 1) * s * (s - 2) / 2, (s + 1) * s * (s - 1) / 6};
+    return {{{c - 1, w[0]}, {c, w[1]}, {c + 1, w[2]}, {c + 2, w[3]}}};
+}
+
+Matrix6d FreeSurfaceFlow::added_mass(double omega) const {
+    if (nodes_.empty()) return impl_->fine_added_mass;
+    Matrix6d a = Matrix6d::Zero();
+    for (auto [i, w] : stencil(omega)) a += w * nodes_[static_cast<size_t>(i)].added_mass;
+    return a;
+}
+
+double FreeSurfaceFlow::q_of(double omega) const {
+    const double kl = omega * omega / water_.gravity * impl_->top_depth;
+    return std::isfinite(kl) ? kl / (1 + kl) : 1.0;
+}
+
+Matrix6d FreeSurfaceFlow::damping(double omega) const {
+    if (nodes_.empty() || !(omega > 0)) return Matrix6d::Zero();
+    // A submerged body radiates as a dipole at low frequency, B ~ ω k³ (q^3.5
+    // with ω = √(gk), kℓ = q/(1 - q)), and its waves fade as e^{-2kd} with d
+    // the depth of its middle: B over both is a slowly varying function that
+    // cubic interpolation follows, where B itself, from zero at q = 0 and
+    // falling steeply at large q, it does not (10 % off at ω 1 and 1.3 % at
+    // ω 7.7 for the sphere 0.3 m under). The two limits have no damping to
+    // scale: their values are extrapolated.
+    const int last = kIntervals;
+    auto scaled = [&](int i) {
+        if (i == 0)
+            return Matrix6d(3 * scaled_damping(1) - 3 * scaled_damping(2) + scaled_damping(3));
+        if (i == last)
+            return Matrix6d(3 * scaled_damping(last - 1) - 3 * scaled_damping(last - 2) +
+                            scaled_damping(last - 3));
+        return scaled_damping(i);
+    };
+    Matrix6d b = Matrix6d::Zero();
+    for (auto [i, w] : stencil(omega)) b += w * scaled(i);
+    return b * damping_scale(q_of(omega));
+}
+
+double FreeSurfaceFlow::damping_scale(double q) const {
+    if (!(q < 1)) return 0.0;
+    const double k = q / (impl_->top_depth * (1 - q));
+    return std::pow(q, 3.5) * std::exp(-2 * k * impl_->middle_depth);
+}
+
+Matrix6d FreeSurfaceFlow::scaled_damping(int node) const {
+    return nodes_[static_cast<size_t>(node)].damping /
+           damping_scale(static_cast<double>(node) / kIntervals);
+}
+
+Matrix6d FreeSurfaceFlow::added_mass_infinite() const {
+    return nodes_.empty() ? impl_->fine_added_mass : nodes_.back().added_mass;
+}
+
+std::vector<FreeSurfacePanel> FreeSurfaceFlow::panels_at(double omega) const {
+    if (nodes_.empty()) return {};
+    const auto st = stencil(omega);
+    std::vector<FreeSurfacePanel> panels = nodes_[static_cast<size_t>(st[0].first)].panels;
+    for (auto &p : panels) p.potential_flux *= st[0].second;
+    for (int a = 1; a < 4; ++a) {
+        const auto &node = nodes_[static_cast<size_t>(st[static_cast<size_t>(a)].first)].panels;
+        for (size_t i = 0; i < panels.size(); ++i)
+            panels[i].potential_flux += st[static_cast<size_t>(a)].second * node[i].potential_flux;
+    }
+    return panels;
+}
+
+std::array<cplx, 6> FreeSurfaceFlow::diffraction_change(double omega, double heading) const {
+    if (nodes_.empty() || !(omega > 0)) return {};
+    const std::vector<FreeSurfacePanel> panels = panels_at(omega);
+    auto x = panel_exciting_load(panels, water_, omega, heading, submergence_, false);
+    if (!impl_->port_starboard) return x;
+    const auto mirror = panel_exciting_load(panels, water_, omega, -heading, submergence_, false);
+    for (int j = 0; j < 6; ++j)
+        x[j] = 0.5 * (x[j] + double(PotentialFlow3d::kMirrorSign[j]) * mirror[j]);
+    return x;
+}
+
+} // namespace undertow::waves

@@ -1,0 +1,99 @@
+// GMRES for several right-hand sides at once, in lockstep, so that each
+// iteration reads the dense matrix once for all of them (a matrix-vector
+// product of a few thousand panels is bound by memory, not arithmetic). The
+// exterior Neumann problem is a second-kind equation whose eigenvalues
+// cluster about ½: a few tens of iterations reach 1e-10, where a dense
+// factorisation of 3000 panels would take seconds. Real (the infinite fluid)
+// or complex (the free surface), with complex Givens rotations; for a real
+// matrix the arithmetic is the real algorithm's, operation for operation.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace undertow::waves {
+
+template <class Scalar> struct GmresResult {
+    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> x;
+    int iterations = 0;
+    double residual = 0; // the largest of the columns', relative
+};
+
+// `product(v)` is a v for the n × m block v.
+template <class Scalar, class Product>
+GmresResult<Scalar> gmres(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &a,
+                          const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &b,
+                          double tolerance, int max_iterations, Product &&product) {
+    using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+    using Eigen::numext::conj;
+    const Eigen::Index n = b.rows(), m = b.cols();
+    GmresResult<Scalar> out{Matrix::Zero(n, m), 0, 0};
+    const int depth = static_cast<int>(std::min<Eigen::Index>(max_iterations, n));
+    std::vector<Matrix> basis; // basis[k]: column c is the k-th vector of system c
+    basis.reserve(static_cast<size_t>(depth) + 1);
+    Matrix h = Matrix::Zero(static_cast<Eigen::Index>(depth) + 1, depth * m);
+    Matrix cs = Matrix::Zero(depth, m), sn = Matrix::Zero(depth, m);
+    Matrix g = Matrix::Zero(static_cast<Eigen::Index>(depth) + 1, m);
+    Eigen::VectorXd b_norm = b.colwise().norm().transpose();
+    std::vector<int> steps(static_cast<size_t>(m), 0); // Krylov dimension reached per system
+    std::vector<bool> done(static_cast<size_t>(m), false);
+    Matrix v0(n, m);
+    for (Eigen::Index c = 0; c < m; ++c) {
+        done[static_cast<size_t>(c)] = !(b_norm(c) > 0);
+        v0.col(c) = done[static_cast<size_t>(c)]
+                        ? Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Zero(n)
+                        : Eigen::Matrix<Scalar, Eigen::Dynamic, 1>(b.col(c) / b_norm(c));
+        g(0, c) = b_norm(c);
+    }
+    basis.push_back(std::move(v0));
+    for (int k = 0; k < depth; ++k) {
+        if (std::all_of(done.begin(), done.end(), [](bool d) { return d; })) break;
+        Matrix w = product(basis[static_cast<size_t>(k)]);
+        ++out.iterations;
+        for (Eigen::Index c = 0; c < m; ++c) {
+            if (done[static_cast<size_t>(c)]) {
+                w.col(c).setZero();
+                continue;
+            }
+            auto hc = h.col(k * m + c);
+            for (int i = 0; i <= k; ++i) {
+                hc(i) = basis[static_cast<size_t>(i)].col(c).dot(w.col(c));
+                w.col(c) -= hc(i) * basis[static_cast<size_t>(i)].col(c);
+            }
+            hc(k + 1) = w.col(c).norm();
+            if (std::abs(hc(k + 1)) > 0) w.col(c) /= hc(k + 1);
+            for (int i = 0; i < k; ++i) {
+                const Scalar t = conj(cs(i, c)) * hc(i) + conj(sn(i, c)) * hc(i + 1);
+                hc(i + 1) = -sn(i, c) * hc(i) + cs(i, c) * hc(i + 1);
+                hc(i) = t;
+            }
+            const double rho = std::hypot(std::abs(hc(k)), std::abs(hc(k + 1)));
+            cs(k, c) = hc(k) / rho;
+            sn(k, c) = hc(k + 1) / rho;
+            hc(k) = rho;
+            hc(k + 1) = 0;
+            g(k + 1, c) = -sn(k, c) * g(k, c);
+            g(k, c) = conj(cs(k, c)) * g(k, c);
+            steps[static_cast<size_t>(c)] = k + 1;
+            if (std::abs(g(k + 1, c)) < tolerance * b_norm(c)) done[static_cast<size_t>(c)] = true;
+        }
+        basis.push_back(std::move(w));
+    }
+    for (Eigen::Index c = 0; c < m; ++c) {
+        const int kc = steps[static_cast<size_t>(c)];
+        if (kc == 0) continue;
+        Matrix r(kc, kc);
+        for (int j = 0; j < kc; ++j) r.col(j) = h.col(j * m + c).head(kc);
+        const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> y =
+            r.template triangularView<Eigen::Upper>().solve(g.col(c).head(kc));
+        for (int j = 0; j < kc; ++j) out.x.col(c) += y(j) * basis[static_cast<size_t>(j)].col(c);
+        if (b_norm(c) > 0)
+            out.residual = std::max(out.residual, (b.col(c) - a * out.x.col(c)).norm() / b_norm(c));
+    }
+    return out;
+}
+
+} // namespace undertow::waves

@@ -1,0 +1,150 @@
+// The free-surface solution against what no one here wrote: the wave term of
+// the Green function against its defining integral and, on the axis, the
+// exponential integral; a sphere's rigid-wall and zero-pressure limits
+// against the image series (Lamb 1932, §98); its damping against the energy
+// its exciting load carries away (Newman 1962); and the interpolation
+// between the solved wave numbers against direct solves.
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "bodies.hpp"
+#include "panel/wave_green_function.hpp"
+#include "strip/far_field_damping.hpp"
+#include "undertow/waves/free_surface_flow.hpp"
+#include "undertow/waves/mesh_loader.hpp"
+#include "undertow/waves/vehicle_body.hpp"
+
+using namespace undertow::waves;
+namespace meshes = undertow::meshes;
+using cplx = std::complex<double>;
+
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.81, kPi = std::numbers::pi;
+
+TriangleMesh sphere_mesh(double r) {
+    std::vector<Eigen::Vector3d> corners;
+    for (const auto &t : meshes::sphere(r, 48, 32).tris)
+        for (const auto &p : t) corners.emplace_back(p[0], p[1], p[2]);
+    return weld_soup(corners);
+}
+
+} // namespace
+
+TEST(WaveGreenFunction, TheTableIsTheDefiningIntegral) {
+    // Off the table's nodes, inside it and beyond (X > 50 or p > 24: the
+    // asymptotic series), near the surface and deep.
+    for (double x : {0.0, 0.013, 0.37, 1.93, 4.44, 9.71, 23.1, 47.3, 61.7})
+        for (double p : {0.011, 0.093, 0.52, 2.31, 7.13, 19.4, 31.0}) {
+            const double ours = deep_water_wave_term(x, p).l;
+            const double exact = deep_water_wave_term_by_quadrature(x, p);
+            EXPECT_NEAR(ours, exact, 3e-5 + 1e-6 * std::fabs(exact)) << "X " << x << " p " << p;
+        }
+}
+
+TEST(WaveGreenFunction, OnTheAxisItIsTheExponentialIntegral) {
+    // PV ∫ e^{-up}/(u - 1) du = -e^{-p} Ei(p), and L's p-derivative from it.
+    for (double p : {0.004, 0.03, 0.2, 0.9, 3.3, 11.0, 23.0, 26.0, 40.0}) {
+        const WaveTerm w = deep_water_wave_term(0.0, p);
+        const double l = -std::exp(-p) * std::expint(p);
+        EXPECT_NEAR(w.l, l, 3e-6 * (1 + std::fabs(l))) << p;
+        EXPECT_NEAR(w.l_p, -l - 1 / p, 3e-6 * (1 + std::fabs(l) + 1 / p)) << p;
+        EXPECT_NEAR(w.l_x, 0.0, 2e-4) << p;
+        EXPECT_NEAR(w.j0, std::exp(-p), 1e-12) << p;
+    }
+}
+
+TEST(WaveGreenFunction, ItsXDerivativeIsTheIntegralsDifferenceQuotient) {
+    const double h = 1e-4;
+    for (double x : {0.21, 1.37, 5.9, 30.3, 55.0})
+        for (double p : {0.07, 0.8, 4.1, 27.0}) {
+            const double fd = (deep_water_wave_term_by_quadrature(x + h, p) -
+                               deep_water_wave_term_by_quadrature(x - h, p)) /
+                              (2 * h);
+            const WaveTerm w = deep_water_wave_term(x, p);
+            EXPECT_NEAR(w.l_x, fd, 2e-5 + 1e-5 * std::fabs(fd)) << "X " << x << " p " << p;
+            EXPECT_NEAR(w.j0_x, -std::exp(-p) * std::cyl_bessel_j(1.0, x), 1e-9);
+        }
+}
+
+// A sphere of radius a with its centre f down: with the surface a rigid wall
+// (k → 0) the image doubles the flow's blocking, with the surface at constant
+// pressure (k → ∞) it relieves it. To first order in (a/f)³ the added mass
+// is ½ ρ V (1 ± (3/8)(a/f)³) in heave and ½ ρ V (1 ± (3/16)(a/f)³) along the
+// surface (Lamb §98, the image dipole's velocity at the centre times three);
+// the next term is of order (a/f)⁶, 2·10⁻⁴ here.
+TEST(FreeSurfaceFlow, SphereLimitsAreTheImageSeries) {
+    const double a = 0.5, f = 1.5;
+    const TriangleMesh mesh = sphere_mesh(a);
+    const PotentialFlow3d unbounded(mesh, {}, kRho, 1500);
+    const FreeSurfaceFlow flow(mesh, {}, Water{kRho, kG}, f, 500, unbounded);
+    const double c = std::pow(a / f, 3);
+    const Matrix6d wall = flow.added_mass(0.0), lid = flow.added_mass_infinite();
+    const Matrix6d &a0 = unbounded.added_mass();
+    EXPECT_NEAR(wall(2, 2) / a0(2, 2), 1 + 3.0 / 8 * c, 6e-4);
+    EXPECT_NEAR(lid(2, 2) / a0(2, 2), 1 - 3.0 / 8 * c, 6e-4);
+    for (int j : {0, 1}) {
+        EXPECT_NEAR(wall(j, j) / a0(j, j), 1 + 3.0 / 16 * c, 6e-4) << j;
+        EXPECT_NEAR(lid(j, j) / a0(j, j), 1 - 3.0 / 16 * c, 6e-4) << j;
+    }
+    EXPECT_EQ(flow.damping(0.0), Matrix6d::Zero());
+}
+
+// The damping is the imaginary part of the radiation potentials on the hull;
+// the energy the exciting load of every heading carries (Newman's relation,
+// from Froude-Krylov and Haskind's diffraction with the same potentials) is
+// computed another way. They agree when the potentials radiate correctly.
+// Below ω 2 the potentials' imaginary part is a difference of terms far
+// larger than itself (B ~ ω k³ while the Green function's imaginary part is
+// of order k) and is off by 3 % at ω 1: the model takes Newman's.
+TEST(FreeSurfaceFlow, DampingIsTheEnergyItsExcitingLoadCarries) {
+    StripOptions options;
+    options.free_surface_3d = StripOptions::FreeSurface3d::on;
+    options.flow_panels = 1500;
+    options.free_surface_panels = 500;
+    VehicleBody v = build_vehicle(sphere_mesh(0.5), "sphere", 20, FinOptions{}, Water{}, options);
+    const double sub = 0.8;
+    const auto fs = v.model->free_surface(sub);
+    ASSERT_TRUE(fs);
+    for (double w : {2.0, 3.0, 4.5, 6.0}) {
+        std::vector<std::array<cplx, 6>> x;
+        for (int i = 0; i < 16; ++i) {
+            const TransferTerms t = v.model->transfer({w, 2 * kPi * i / 16, 0.0, sub});
+            std::array<cplx, 6> xb{};
+            for (int j = 0; j < 6; ++j) xb[j] = t.froude_krylov_3d[j] + t.diffraction[j];
+            x.push_back(xb);
+        }
+        const Matrix6d newman = newman_damping(x, Water{}, w);
+        const Matrix6d b = fs->damping(w);
+        for (int j : {0, 1, 2})
+            EXPECT_NEAR(b(j, j) / newman(j, j), 1.0, 0.02) << "mode " << j << " omega " << w;
+    }
+}
+
+TEST(FreeSurfaceFlow, InterpolatesBetweenItsWaveNumbersToHalfAPercent) {
+    const TriangleMesh mesh = sphere_mesh(0.5);
+    const PotentialFlow3d unbounded(mesh, {}, kRho, 1000);
+    const FreeSurfaceFlow flow(mesh, {}, Water{kRho, kG}, 0.8, 400, unbounded);
+    double b_max = 0;
+    for (double w = 0.5; w <= 8; w += 0.25) b_max = std::max(b_max, flow.damping(w)(2, 2));
+    for (double w : {0.37, 0.81, 1.55, 2.2, 3.1, 3.9, 5.3, 7.7}) {
+        const FreeSurfaceFlow::Solution s = flow.solve(w);
+        for (int j : {0, 2}) {
+            EXPECT_NEAR(flow.added_mass(w)(j, j) / s.added_mass(j, j), 1.0, 0.005) << w;
+            EXPECT_NEAR(flow.damping(w)(j, j), s.damping(j, j), 0.005 * b_max) << w;
+            // Relative, wherever the damping is not negligible.
+            if (s.damping(j, j) > 1e-3 * s.added_mass(j, j) * w) {
+                EXPECT_NEAR(flow.damping(w)(j, j) / s.damping(j, j), 1.0, 0.005) << w;
+            }
+        }
+        // The diffraction change against the heave Froude-Krylov load's size.
+        const auto direct = panel_exciting_load(s.panels, Water{}, w, 0.0, 0.8, false);
+        const auto interpolated = flow.diffraction_change(w, 0.0);
+        const auto with_fk = panel_exciting_load(s.panels, Water{}, w, 0.0, 0.8, true);
+        const double fk = std::abs(with_fk[2] - direct[2]);
+        EXPECT_LT(std::abs(interpolated[2] - direct[2]), 0.005 * fk) << w;
+    }
+}
