@@ -129,12 +129,14 @@ class StripWaves final : public TabulatedWaves {
 
   private:
     env_status check_eval(double submergence) const override {
-        return check(submergence, table_.max_k(), {});
+        return check(submergence, table_.max_k(), {}, setup_.submergence);
     }
     env_status check_condition(const WaveCondition &c, double k) const override {
         return check(c.submergence, k, encounter(c));
     }
-    env_status check(double submergence, double k, std::vector<std::string> extra) const {
+    // `tabulated_at`: the depth of the loads when they are the table's.
+    env_status check(double submergence, double k, std::vector<std::string> extra,
+                     double tabulated_at = NAN) const {
         const auto &m = strips_;
         const auto &l = setup_.limits;
         const double top = submergence - m.z_max();
@@ -146,7 +148,8 @@ class StripWaves final : public TabulatedWaves {
             !(k == table_.max_k() && kr_warning_))
             return ENV_OK;
         std::vector<std::string> w = standing_;
-        for (auto &x : condition_warnings(m, l, submergence, k)) w.push_back(std::move(x));
+        for (auto &x : condition_warnings(m, l, submergence, k, tabulated_at))
+            w.push_back(std::move(x));
         for (auto &x : extra) w.push_back(std::move(x));
         return warn(w);
     }

@@ -354,9 +354,11 @@ TEST(FreeSurface, RadiationDampingAgreesWithHaskindOnTheExcitingForce) {
     }
 }
 
+// The sections' free surface, where the 3-D one is off.
 TEST(FreeSurface, StripModelUsesTheFrequencyDependentCoefficients) {
     StripOptions fs;
     fs.deep_free_surface = true;
+    fs.free_surface_3d = StripOptions::FreeSurface3d::off;
     VehicleBody v = build(kMeshes + "/cylinder.stl", 10, Water{}, fs);
     const Radiation r = v.model->radiation({2.0, kPi / 2, 0.0, 0.3});
     const Radiation inf = v.model->radiation({2.0, kPi / 2, 0.0, 0.3}, false);

@@ -25,8 +25,9 @@ const char *kModes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 cplx z(const nlohmann::json &v) { return {v[0].get<double>(), v[1].get<double>()}; }
 
-waves::VehicleBody body_for(const nlohmann::json &c, const std::string &bem_dir, bool corrected) {
-    Config cfg = Config::parse("{}");
+waves::VehicleBody body_for(const nlohmann::json &c, const std::string &bem_dir, bool corrected,
+                            const char *free_surface = "auto") {
+    Config cfg = Config::parse(std::string(R"({"free_surface_3d": ")") + free_surface + "\"}");
     waves::WavesSetup s = waves::read_waves_config(cfg);
     const std::string mesh = c["undertow_mesh"].get<std::string>();
     s.mesh = mesh.rfind("builtin:", 0) == 0 ? mesh : bem_dir + "/" + mesh;
@@ -34,6 +35,79 @@ waves::VehicleBody body_for(const nlohmann::json &c, const std::string &bem_dir,
     s.water.gravity = c["g"].get<double>();
     s.options.corrections_3d = corrected;
     return waves::build_vehicle(s);
+}
+
+// The sphere 0.3 m under (reference_near_surface.json): its added mass and
+// damping in heave and surge against ω, the free-surface solution and the
+// unbounded one against the BEM.
+nlohmann::json near_surface_figure(const std::string &bem_dir, const std::string &out_dir,
+                                   bool progress) {
+    const nlohmann::json ref = nlohmann::json::parse(
+        read_regular_file(bem_dir + "/reference_near_surface.json", "BEM reference"));
+    const char *name = "sphere_d0.8";
+    const nlohmann::json &c = ref["cases"][name];
+    if (progress)
+        std::cerr << "undertow-figures: " << name << ": with and without the free surface\n";
+    const waves::VehicleBody fs = body_for(c, bem_dir, true, "on"),
+                             unbounded = body_for(c, bem_dir, true, "off");
+    const double sub = c["submergence_m"].get<double>();
+    std::vector<double> w, a33, a11, b33, b11, a33u, a11u, b33u, b11u;
+    for (double om = 0.3; om <= 7.0 + 1e-9; om += 0.05) {
+        const waves::WaveCondition cond{om, 0.0, 0.0, sub};
+        const waves::Radiation r = fs.model->radiation(cond), u = unbounded.model->radiation(cond);
+        w.push_back(om);
+        a33.push_back(r.added_mass(2, 2)), a11.push_back(r.added_mass(0, 0));
+        b33.push_back(r.damping(2, 2)), b11.push_back(r.damping(0, 0));
+        a33u.push_back(u.added_mass(2, 2)), a11u.push_back(u.added_mass(0, 0));
+        b33u.push_back(u.damping(2, 2)), b11u.push_back(u.damping(0, 0));
+    }
+    std::vector<double> wb, a33b, a11b, b33b, b11b;
+    double worst_a = 0;
+    for (const auto &r : c["radiation"]) {
+        const double om = r["omega"].get<double>();
+        wb.push_back(om);
+        a33b.push_back(r["added_mass"][2][2].get<double>());
+        a11b.push_back(r["added_mass"][0][0].get<double>());
+        b33b.push_back(r["damping"][2][2].get<double>());
+        b11b.push_back(r["damping"][0][0].get<double>());
+        const waves::Radiation ours = fs.model->radiation({om, 0.0, 0.0, sub});
+        worst_a = std::max({worst_a, std::fabs(ours.added_mass(2, 2) / a33b.back() - 1),
+                            std::fabs(ours.added_mass(0, 0) / a11b.back() - 1)});
+    }
+    Canvas canvas(1600, 760);
+    canvas.clear(kWhite);
+    Axes added(canvas, 110, 110, 760, 650, 0, 7, 150, 350);
+    Axes damping(canvas, 900, 110, 1550, 650, 0, 7, 0, 500);
+    added.x_ticks_at(wb);
+    damping.x_ticks_at(wb);
+    const Color heave = kBlue, surge = kOrange;
+    added.line(w, a33, heave, 2.5f);
+    added.line(w, a11, surge, 2.5f);
+    added.line(w, a33u, kGrey, 1.5f);
+    added.line(w, a11u, kGrey, 1.5f);
+    added.crosses(wb, a33b, heave, 7.0);
+    added.crosses(wb, a11b, surge, 7.0);
+    damping.line(w, b33, heave, 2.5f);
+    damping.line(w, b11, surge, 2.5f);
+    damping.line(w, b33u, kGrey, 1.5f);
+    damping.line(w, b11u, kGrey, 1.5f);
+    damping.crosses(wb, b33b, heave, 7.0);
+    damping.crosses(wb, b11b, surge, 7.0);
+    added.frame("wave frequency omega [rad/s]", "added mass [kg]",
+                "sphere r 0.5 m, top 0.3 m under: added mass");
+    damping.frame("wave frequency omega [rad/s]", "wave damping [kg/s]",
+                  "the same sphere: wave damping");
+    added.legend({{"heave A33, B33", heave, Mark::Line},
+                  {"surge A11, B11", surge, Mark::Line},
+                  {"BEM (Capytaine)", kBlack, Mark::Cross},
+                  {"no free surface (unbounded potentials)", kGrey, Mark::Line}});
+    canvas.text(110, 735,
+                "lines: Undertow's 3-D solution with the free surface (free_surface_3d on); grey: "
+                "the same without it; crosses: the BEM at its six frequencies.",
+                14, kGrey);
+    const std::string file = out_dir + "/waves_free_surface_sphere.png";
+    canvas.save_png(file);
+    return {{"file", file}, {"case", name}, {"worst_added_mass_error_at_bem_points", worst_a}};
 }
 
 } // namespace
@@ -118,6 +192,7 @@ nlohmann::json bem_figures(const std::string &bem_dir, const std::string &out_di
         canvas.save_png(file);
         out.push_back({{"file", file}, {"case", name}, {"worst_ratio_error_large_loads", worst}});
     }
+    out.push_back(near_surface_figure(bem_dir, out_dir, progress));
     return out;
 }
 

@@ -32,6 +32,9 @@ Draws the wave loads against the 3-D BEM (reference.json in --bem-dir):
   waves_against_bem_remus_d2.png  ratio and phase error of heave, sway, pitch
   waves_against_bem_spheroid_d1.png  and yaw against omega per heading, with
                                   the 3-D corrections and with strips alone
+  waves_free_surface_sphere.png   the sphere 0.3 m under: A and B in heave and
+                                  surge against omega, with the free surface,
+                                  without it, and the BEM
 
 Options:
   --config FILE   vortex plugin configuration (JSON or SDF); default: built-in

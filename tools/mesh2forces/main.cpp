@@ -588,8 +588,7 @@ int run(const Args &a) {
                                     {"wave_numbers", r.wave_numbers},
                                     {"top_depth_m", r.top_depth},
                                     {"iterations", r.iterations},
-                                    {"relative_residual", r.residual},
-                                    {"seconds", r.seconds}};
+                                    {"relative_residual", r.residual}};
         } else {
             j["free_surface_3d"] = nullptr;
         }

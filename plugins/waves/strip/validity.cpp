@@ -118,23 +118,35 @@ std::vector<std::string> coefficient_warnings(const StripModel &m, bool deep_fre
 }
 
 std::vector<std::string> condition_warnings(const StripModel &m, const ValidityLimits &l,
-                                            double submergence, double k_max) {
+                                            double submergence, double k_max, double tabulated_at) {
     std::vector<std::string> w;
     const double r = m.max_section_radius();
     const double top = submergence - m.z_max(); // depth of the body's highest point
     if (top <= 0)
         w.push_back("out of the water: the body's top is " + fmt(-top) +
                     " m above the mean surface; loads are computed as if at the surface");
-    else if (top < l.clearance_radii * r && !m.free_surface_applies(submergence))
-        w.push_back("near the surface: the body's top is " + fmt(top) + " m below it, under " +
-                    fmt(l.clearance_radii) +
-                    (!m.flow() ? " section radii; the infinite-fluid section coefficients in use "
-                                 "miss the free surface"
-                     : std::isfinite(m.water().depth)
-                         ? " section radii; the 3-D potentials in use have no free surface (the "
-                           "free-surface solution is deep water only)"
-                         : " section radii; the 3-D potentials in use have no free surface "
-                           "(free_surface_3d is off)"));
+    else if (top < l.clearance_radii * r) {
+        // The free surface is in the loads when the 3-D free-surface solution
+        // applies at the depth they were computed for, and that is this one
+        // (within a tenth).
+        const double at = std::isnan(tabulated_at) ? submergence : tabulated_at;
+        const bool applies = m.free_surface_applies(at);
+        const bool here = std::fabs(at - submergence) <= 0.1 * submergence;
+        if (!(applies && here))
+            w.push_back(
+                "near the surface: the body's top is " + fmt(top) + " m below it, under " +
+                fmt(l.clearance_radii) +
+                (!m.flow() ? " section radii; the infinite-fluid section coefficients in use "
+                             "miss the free surface"
+                 : applies ? " section radii; the time-domain table is for the nominal "
+                             "submergence of " +
+                                 fmt(at) + " m, and its free surface for that depth"
+                 : std::isfinite(m.water().depth)
+                     ? " section radii; the 3-D potentials in use have no free surface (the "
+                       "free-surface solution is deep water only)"
+                     : " section radii; the 3-D potentials in use have no free surface "
+                       "(free_surface_3d is off)"));
+    }
     const double h = m.water().depth;
     if (std::isfinite(h)) {
         const double bottom =

@@ -3,6 +3,8 @@
 // small against the wavelength.
 #pragma once
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -32,8 +34,11 @@ std::vector<std::string> coefficient_warnings(const StripModel &m, bool deep_fre
 
 // Warnings for the body origin at depth `submergence` (m, positive down) in
 // waves up to wave number k_max (1/m). Empty when all is well.
+// `tabulated_at`: the depth the loads were computed for when it is not
+// `submergence` (the time-domain table's nominal depth); NaN when they are.
 std::vector<std::string> condition_warnings(const StripModel &m, const ValidityLimits &l,
-                                            double submergence, double k_max);
+                                            double submergence, double k_max,
+                                            double tabulated_at = NAN);
 
 std::string join_warnings(const std::vector<std::string> &w);
 
