@@ -22,6 +22,11 @@ strips = ms('BM_ModelBuildRemus40StripsOnly')
 for n in (2000, 3000, 4000):
     b = runs[f"BM_FlowSolve3dRemus/{n}"]
     print(f"3-D solve, REMUS 100, {b.get('panels', n):.0f} panels  : {ms(f'BM_FlowSolve3dRemus/{n}'):8.2f} ms  (goal < 2000 ms; x{ms(f'BM_FlowSolve3dRemus/{n}')/strips:.2f} a strips-only model build, {strips:.0f} ms)")
+unb = ms("BM_FlowSolve3dSphere/iterations:1")
+for n in (600, 1200):
+    name = f"BM_FreeSurfaceSolveSphere/{n}/iterations:1"
+    b = runs[name]
+    print(f"free-surface solution, sphere 0.3 m under, {b.get('patches', n):.0f} patches, {b.get('wave_numbers', 25):.0f} wave numbers: {ms(name):8.0f} ms  (goal < 20000 ms; x{ms(name)/unb:.1f} its unbounded 3000-panel solve, {unb:.0f} ms; {ms(name)/b.get('wave_numbers', 25):.0f} ms per wave number)")
 reg = ms("BM_WaveEvalRegular") * 1e3; irr = ms("BM_WaveEvalIrregular256") * 1e3; base = ms("BM_CosineSum256Baseline") * 1e3
 print(f"env_wave_eval, regular wave         : {reg:8.3f} us  (goal < 1 us)")
 print(f"env_wave_eval, 256 components       : {irr:8.3f} us  (goal < 20 us; x{irr/base:.1f} a bare 256-cosine sum, {base:.3f} us)")

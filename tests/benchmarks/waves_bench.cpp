@@ -3,7 +3,8 @@
 // assimp load of the same file and the Embree build), 50 frequencies x 8
 // headings of transfer functions with cached section coefficients (against
 // a model build), the 3-D solve of the corrections at 2000-4000 panels
-// (against a strips-only model build), and env_wave_eval through the ABI for a
+// (against a strips-only model build), the free-surface solution of a sphere
+// near the surface (against its unbounded solve), and env_wave_eval through the ABI for a
 // regular wave and a 256-component sea (against a bare sum of cosines).
 #include <benchmark/benchmark.h>
 
@@ -14,6 +15,7 @@
 #include "bodies.hpp"
 #include "mesh_writer.hpp"
 #include "undertow/loader.h"
+#include "undertow/waves/free_surface_flow.hpp"
 #include "undertow/waves/mesh_check.hpp"
 #include "undertow/waves/mesh_loader.hpp"
 #include "undertow/waves/potential_flow_3d.hpp"
@@ -101,6 +103,46 @@ void BM_FlowSolve3dRemus(benchmark::State &st) {
     st.counters["panels"] = static_cast<double>(panels);
 }
 BENCHMARK(BM_FlowSolve3dRemus)->Arg(2000)->Arg(3000)->Arg(4000)->Unit(benchmark::kMillisecond);
+
+// The free-surface solution a near-surface model solves at its first use of a
+// depth (25 wave numbers), on a sphere of radius 0.5 m (12 096 faces) with its
+// top 0.3 m under, at this many patches; the baseline is the same mesh's
+// unbounded solve at 3000 panels, which the free-surface solution builds on.
+const TriangleMesh &sphere_mesh() {
+    static const TriangleMesh mesh = [] {
+        std::vector<Eigen::Vector3d> corners;
+        for (const auto &t : undertow::meshes::sphere(0.5, 96, 64).tris)
+            for (const auto &p : t) corners.emplace_back(p[0], p[1], p[2]);
+        return weld_soup(corners);
+    }();
+    return mesh;
+}
+
+void BM_FreeSurfaceSolveSphere(benchmark::State &st) {
+    static const PotentialFlow3d unbounded(sphere_mesh(), {}, 1025.0, 3000);
+    FreeSurfaceReport r;
+    for (auto _ : st) {
+        const FreeSurfaceFlow flow(sphere_mesh(), {}, Water{}, 0.8,
+                                   static_cast<size_t>(st.range(0)), unbounded);
+        r = flow.report();
+        benchmark::DoNotOptimize(flow.added_mass(2.0));
+    }
+    st.counters["patches"] = static_cast<double>(r.panels);
+    st.counters["wave_numbers"] = r.wave_numbers;
+}
+BENCHMARK(BM_FreeSurfaceSolveSphere)
+    ->Arg(600)
+    ->Arg(1200)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+void BM_FlowSolve3dSphere(benchmark::State &st) {
+    for (auto _ : st) {
+        const PotentialFlow3d flow(sphere_mesh(), {}, 1025.0, 3000);
+        benchmark::DoNotOptimize(flow.added_mass());
+    }
+}
+BENCHMARK(BM_FlowSolve3dSphere)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_Transfer50x8Cached(benchmark::State &st) {
     static VehicleBody v = remus();

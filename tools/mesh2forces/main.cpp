@@ -130,6 +130,25 @@ struct Args {
     int nw = 0;
 };
 
+// The added mass on the solve's panels and on half as many: the change
+// and the Richardson estimate, per diagonal term.
+nlohmann::json convergence_json(const PotentialFlow3d &f) {
+    const FlowConvergence c = f.convergence();
+    if (!c.solved) return nullptr;
+    nlohmann::json diag = nlohmann::json::array(), coarse = nlohmann::json::array(),
+                   rich = nlohmann::json::array();
+    for (int j = 0; j < 6; ++j) {
+        diag.push_back(f.added_mass()(j, j));
+        coarse.push_back(f.report().coarse_added_mass(j, j));
+        rich.push_back(c.richardson(j, j));
+    }
+    return {{"coarse_panels", f.report().coarse_panels},
+            {"added_mass_diagonal", diag},
+            {"coarse_added_mass_diagonal", coarse},
+            {"richardson_added_mass_diagonal", rich},
+            {"largest_relative_change", c.largest_change}};
+}
+
 [[noreturn]] void usage_error(const std::string &msg) {
     std::cerr << "mesh2forces: " << msg << "\n(see mesh2forces --help)\n";
     std::exit(2);
@@ -399,9 +418,20 @@ int run(const Args &a) {
     VehicleBody v = build_vehicle(s);
     if (talk)
         for (const auto &m : v.messages) std::cerr << "mesh2forces: " << m << "\n";
-    if (talk && v.model->flow())
-        std::cerr << "mesh2forces: 3-D solution on " << v.model->flow()->report().panels
-                  << " panels (" << v.model->flow()->report().iterations << " iterations)\n";
+    if (talk && v.model->flow()) {
+        const FlowSolveReport &r = v.model->flow()->report();
+        const FlowConvergence c = v.model->flow()->convergence();
+        std::cerr << "mesh2forces: 3-D solution on " << r.panels << " panels of " << r.faces_solved
+                  << " faces";
+        if (r.refinement_levels > 0)
+            std::cerr << " (the mesh's " << r.faces << " split " << r.refinement_levels
+                      << " times)";
+        std::cerr << ", " << r.iterations << " iterations";
+        if (c.solved)
+            std::cerr << "; added mass within " << 100 * c.largest_change << " % of its value on "
+                      << r.coarse_panels << " panels";
+        std::cerr << "\n";
+    }
     // The free-surface solution at this depth, solved now so that its time
     // is reported apart from the loads'.
     const auto free_surface = v.model->free_surface(a.submergence);
@@ -581,7 +611,10 @@ int run(const Args &a) {
                             {"faces_inside_the_solid", f->report().faces_inside},
                             {"iterations", f->report().iterations},
                             {"relative_residual", f->report().residual},
-                            {"port_starboard_symmetric", f->report().port_starboard}};
+                            {"port_starboard_symmetric", f->report().port_starboard},
+                            {"faces_solved", f->report().faces_solved},
+                            {"refinement_levels", f->report().refinement_levels},
+                            {"convergence", convergence_json(*f)}};
         if (free_surface) {
             const FreeSurfaceReport &r = free_surface->report();
             j["free_surface_3d"] = {{"panels", r.panels},

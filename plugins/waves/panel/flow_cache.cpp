@@ -38,7 +38,7 @@ constexpr size_t kKept = 8;
 
 // The disk cache's file: a fixed header, then every number as it is in
 // memory. Bump the version whenever the solve's numbers could change.
-constexpr char kMagic[16] = "undertow-flow4\n";
+constexpr char kMagic[16] = "undertow-flow6\n";
 constexpr size_t kPerPanel = 27; // point, area normal, area moment, 18 of potential flux
 constexpr size_t kMaxStoredPanels = 100000;
 
@@ -66,7 +66,8 @@ struct Header {
     char magic[16];
     uint64_t key, vertices, faces, panels;
     uint64_t report_faces, report_faces_inside, report_panels, report_iterations, symmetric;
-    double residual, asymmetry, added_mass[36];
+    uint64_t report_faces_solved, report_levels, report_coarse_panels;
+    double residual, asymmetry, length, added_mass[36], coarse_added_mass[36];
     // FNV-1a of the header (with this field zero) and every number after it:
     // a file with the right header and wrong numbers is not a solution.
     uint64_t checksum;
@@ -263,11 +264,15 @@ std::shared_ptr<const PotentialFlow3d> read_cached(int fd, const Key &k, uint64_
         panels[i].area_moment = Eigen::Vector3d(d[6], d[7], d[8]);
         for (int e = 0; e < 18; ++e) panels[i].potential_flux.data()[e] = d[9 + e];
     }
-    Matrix6d a;
+    Matrix6d a, coarse;
     for (int e = 0; e < 36; ++e) {
-        if (!std::isfinite(h.added_mass[e])) return nullptr;
+        if (!std::isfinite(h.added_mass[e]) || !std::isfinite(h.coarse_added_mass[e]))
+            return nullptr;
         a.data()[e] = h.added_mass[e];
+        coarse.data()[e] = h.coarse_added_mass[e];
     }
+    if (h.report_levels > 6 || h.report_coarse_panels > h.report_panels || !std::isfinite(h.length))
+        return nullptr;
     FlowSolveReport r;
     r.faces = h.report_faces;
     r.faces_inside = h.report_faces_inside;
@@ -276,6 +281,11 @@ std::shared_ptr<const PotentialFlow3d> read_cached(int fd, const Key &k, uint64_
     r.residual = h.residual;
     r.asymmetry = h.asymmetry;
     r.port_starboard = h.symmetric != 0;
+    r.faces_solved = h.report_faces_solved;
+    r.refinement_levels = static_cast<int>(h.report_levels);
+    r.coarse_panels = h.report_coarse_panels;
+    r.length = h.length;
+    r.coarse_added_mass = coarse;
     return std::make_shared<const PotentialFlow3d>(std::move(panels), a, r);
 }
 
@@ -296,9 +306,16 @@ std::string write_cached(int folder, const std::string &dir, const std::string &
     h.report_panels = r.panels;
     h.report_iterations = static_cast<uint64_t>(r.iterations);
     h.symmetric = r.port_starboard ? 1 : 0;
+    h.report_faces_solved = r.faces_solved;
+    h.report_levels = static_cast<uint64_t>(r.refinement_levels);
+    h.report_coarse_panels = r.coarse_panels;
     h.residual = r.residual;
     h.asymmetry = r.asymmetry;
-    for (int e = 0; e < 36; ++e) h.added_mass[e] = flow.added_mass().data()[e];
+    h.length = r.length;
+    for (int e = 0; e < 36; ++e) {
+        h.added_mass[e] = flow.added_mass().data()[e];
+        h.coarse_added_mass[e] = r.coarse_added_mass.data()[e];
+    }
     std::vector<double> data;
     data.reserve(kPerPanel * flow.panels().size());
     for (const FlowPanel &p : flow.panels()) {

@@ -9,6 +9,7 @@
 
 #include "panel/gmres.hpp"
 #include "panel/panel_patches.hpp"
+#include "panel/panel_refinement.hpp"
 #include "panel/patch_influence.hpp"
 #include "panel/wave_green_function.hpp"
 #include "strip/far_field_damping.hpp"
@@ -43,15 +44,18 @@ struct FreeSurfaceFlow::Impl {
 
 FreeSurfaceFlow::~FreeSurfaceFlow() = default;
 
-FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
+FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bool> &given_skip,
                                  const Water &water, double submergence, size_t max_panels,
                                  const PotentialFlow3d &infinite_fluid)
     : water_(water), submergence_(submergence), impl_(std::make_unique<Impl>()) {
     const auto start = std::chrono::steady_clock::now();
     Impl &m = *impl_;
+    // The patches from the faces as the unbounded solve refines them.
+    const RefinedMesh refined = refine_for_panels(given, given_skip, kFacesPerPanel * max_panels);
+    const TriangleMesh &mesh = refined.mesh;
     std::vector<int> faces;
     for (size_t f = 0; f < mesh.faces.size(); ++f)
-        if (f >= skip_face.size() || !skip_face[f]) faces.push_back(static_cast<int>(f));
+        if (!refined.skip_face[f]) faces.push_back(static_cast<int>(f));
     const size_t wanted =
         std::max(faces.size() / kFacesPerPanel, std::min<size_t>(faces.size(), 500));
     m.patches = group_patches(mesh, faces, std::min(wanted, max_panels));

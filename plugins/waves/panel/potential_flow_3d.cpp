@@ -10,6 +10,7 @@
 
 #include "panel/gmres.hpp"
 #include "panel/panel_patches.hpp"
+#include "panel/panel_refinement.hpp"
 #include "panel/patch_influence.hpp"
 #include "panel/source_triangle.hpp"
 
@@ -156,24 +157,20 @@ Matrix6d PotentialFlow3d::mirror_symmetric(const Matrix6d &m) {
     return out;
 }
 
-PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
-                                 double density, size_t max_panels) {
-    std::vector<int> faces;
-    for (size_t f = 0; f < mesh.faces.size(); ++f)
-        if (f >= skip_face.size() || !skip_face[f]) faces.push_back(static_cast<int>(f));
-    report_.faces = mesh.faces.size();
-    report_.faces_inside = mesh.faces.size() - faces.size();
-    // A panel of several faces carries the mesh's own curvature into its
-    // near field; a panel of one flat face does not, and the error of flat
-    // panels on a curved body falls only like their size (the sphere's
-    // added mass: 1.1-1.6 % high with one face per panel, 0.2-0.6 % with
-    // four to eight). Coarse meshes keep one face per panel up to 500.
-    const size_t wanted =
-        std::max(faces.size() / kFacesPerPanel, std::min<size_t>(faces.size(), 500));
-    const std::vector<Patch> patches = group_patches(mesh, faces, std::min(wanted, max_panels));
-    report_.panels = patches.size();
-    if (patches.empty()) return;
+namespace {
 
+struct PatchSolution {
+    std::vector<FlowPanel> panels;
+    Matrix6d added_mass = Matrix6d::Zero(); // made symmetric
+    int iterations = 0;
+    double residual = 0, asymmetry = 0;
+};
+
+PatchSolution solve_patches(const TriangleMesh &mesh, const std::vector<int> &faces,
+                            size_t n_patches, double density) {
+    PatchSolution out;
+    const std::vector<Patch> patches = group_patches(mesh, faces, n_patches);
+    if (patches.empty()) return out;
     const Eigen::MatrixXd k =
         rankine_patch_influence(mesh, patches, std::nullopt, false).normal_velocity;
     const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
@@ -184,27 +181,94 @@ PotentialFlow3d::PotentialFlow3d(const TriangleMesh &mesh, const std::vector<boo
     }
     const GmresResult<double> s =
         gmres(k, rhs, 1e-10, 400, [&](const Eigen::MatrixXd &v) { return stream_product(k, v); });
-    report_.iterations = s.iterations;
-    report_.residual = s.residual;
+    out.iterations = s.iterations;
+    out.residual = s.residual;
     const PatchFluxes flux = potential_fluxes(mesh, patches, s.x);
-
-    panels_.resize(patches.size());
+    out.panels.resize(patches.size());
     for (size_t i = 0; i < patches.size(); ++i) {
         const Patch &p = patches[i];
-        FlowPanel &out = panels_[i];
-        out.point = p.centroid;
-        out.area_normal = p.area_normal;
-        out.area_moment = p.area_moment;
-        out.potential_flux = flux.force[i];
+        FlowPanel &f = out.panels[i];
+        f.point = p.centroid;
+        f.area_normal = p.area_normal;
+        f.area_moment = p.area_moment;
+        f.potential_flux = flux.force[i];
         // A_ij = -ρ ∫ φ_j n_i dS: the load in mode i per acceleration of mode j.
-        added_mass_.topRows<3>() -= density * flux.force[i];
-        added_mass_.bottomRows<3>() -= density * flux.moment[i];
+        out.added_mass.topRows<3>() -= density * flux.force[i];
+        out.added_mass.bottomRows<3>() -= density * flux.moment[i];
     }
-    const double size = added_mass_.norm();
-    report_.asymmetry = size > 0 ? (added_mass_ - added_mass_.transpose()).norm() / size : 0;
-    added_mass_ = 0.5 * (added_mass_ + added_mass_.transpose()).eval();
-    report_.port_starboard = mirror_symmetric_vertices(mesh);
+    const double size = out.added_mass.norm();
+    out.asymmetry = size > 0 ? (out.added_mass - out.added_mass.transpose()).norm() / size : 0;
+    out.added_mass = 0.5 * (out.added_mass + out.added_mass.transpose()).eval();
+    return out;
+}
+
+} // namespace
+
+PotentialFlow3d::PotentialFlow3d(const TriangleMesh &given, const std::vector<bool> &given_skip,
+                                 double density, size_t max_panels) {
+    report_.faces = given.faces.size();
+    for (size_t f = 0; f < given.faces.size() && f < given_skip.size(); ++f)
+        report_.faces_inside += given_skip[f] ? 1 : 0;
+    report_.length = given.faces.empty() ? 0 : (given.max_corner() - given.min_corner()).norm();
+    // A panel of several faces carries the mesh's own curvature into its
+    // near field; a panel of one flat face does not, and the error of flat
+    // panels on a curved body falls only like their size (the sphere's
+    // added mass: 1.1-1.6 % high with one face per panel, 0.2-0.6 % with
+    // four to eight). A mesh with fewer faces than that is refined first.
+    const RefinedMesh refined = refine_for_panels(given, given_skip, kFacesPerPanel * max_panels);
+    const TriangleMesh &mesh = refined.mesh;
+    std::vector<int> faces;
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+        if (!refined.skip_face[f]) faces.push_back(static_cast<int>(f));
+    report_.faces_solved = faces.size();
+    report_.refinement_levels = refined.levels;
+    const size_t wanted =
+        std::max(faces.size() / kFacesPerPanel, std::min<size_t>(faces.size(), 500));
+    PatchSolution fine = solve_patches(mesh, faces, std::min(wanted, max_panels), density);
+    report_.panels = fine.panels.size();
+    if (fine.panels.empty()) return;
+    report_.iterations = fine.iterations;
+    report_.residual = fine.residual;
+    report_.asymmetry = fine.asymmetry;
+    panels_ = std::move(fine.panels);
+    added_mass_ = fine.added_mass;
+    report_.port_starboard = mirror_symmetric_vertices(given);
     if (report_.port_starboard) added_mass_ = mirror_symmetric(added_mass_);
+    // The same faces in half as many panels (√2 times their size): the
+    // change between the two is the discretisation's measured error. (A
+    // quarter as many, 24 faces each, is no longer the same method: the
+    // REMUS's heave added mass is 6.5 % lower there, 1.7 % at half, where the
+    // 3000 panels' is within 0.1 % of the BEM's.)
+    const size_t coarse = report_.panels / 2;
+    if (coarse >= 25) {
+        const PatchSolution c = solve_patches(mesh, faces, coarse, density);
+        report_.coarse_panels = c.panels.size();
+        report_.coarse_added_mass =
+            report_.port_starboard ? mirror_symmetric(c.added_mass) : c.added_mass;
+    }
+}
+
+FlowConvergence PotentialFlow3d::convergence() const {
+    FlowConvergence c;
+    if (report_.coarse_panels == 0) return c;
+    c.solved = true;
+    // Flat constant panels err to first order in their size, and the coarse
+    // panels are √2 times as large: A ≈ A_fine + (A_fine - A_coarse)/(√2 - 1).
+    c.richardson =
+        added_mass_ + (added_mass_ - report_.coarse_added_mass) / (std::numbers::sqrt2 - 1);
+    double translation = 0;
+    for (int j = 0; j < 3; ++j) translation = std::max(translation, std::fabs(added_mass_(j, j)));
+    for (int j = 0; j < 6; ++j) {
+        const double a = added_mass_(j, j);
+        // A rotation's added mass a body's size makes negligible (a sphere's,
+        // from its facets) is no measure of convergence.
+        if (j >= 3 && !(std::fabs(a) > 1e-3 * translation * report_.length * report_.length))
+            continue;
+        if (!(std::fabs(a) > 0)) continue;
+        const double change = std::fabs(a - report_.coarse_added_mass(j, j)) / std::fabs(a);
+        if (change > c.largest_change) c.largest_change = change, c.mode = j;
+    }
+    return c;
 }
 
 } // namespace undertow::waves

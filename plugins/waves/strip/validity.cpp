@@ -40,6 +40,20 @@ std::vector<std::string> body_warnings(const StripModel &m, const ValidityLimits
                     std::to_string(m.flow()->report().iterations) +
                     " iterations; its diffraction, added mass and damping are not to be trusted "
                     "(\"corrections\": \"none\" gives strips alone)");
+    // The panels' own error, measured: the solve repeated on half as many
+    // panels changes a diagonal added mass by more than 2 %.
+    if (m.flow()) {
+        const FlowConvergence c = m.flow()->convergence();
+        static const char *modes[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+        if (c.solved && c.largest_change > 0.02)
+            w.push_back("the 3-D solution has not converged: the " + std::string(modes[c.mode]) +
+                        " added mass changes by " + fmt(100 * c.largest_change) + " % between " +
+                        std::to_string(m.flow()->report().panels) + " and " +
+                        std::to_string(m.flow()->report().coarse_panels) +
+                        " panels (Richardson estimate " + fmt(c.richardson(c.mode, c.mode)) +
+                        " against " + fmt(m.flow()->added_mass()(c.mode, c.mode)) +
+                        "); raise flow_panels or give a finer mesh");
+    }
     return w;
 }
 

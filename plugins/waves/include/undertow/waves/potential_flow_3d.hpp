@@ -33,19 +33,38 @@ struct FlowPanel {
 };
 
 struct FlowSolveReport {
-    size_t faces = 0, panels = 0, faces_inside = 0;
-    int iterations = 0;   // GMRES iterations, summed over the six modes
-    double residual = 0;  // largest relative residual of the six
-    double asymmetry = 0; // |A - Aᵀ| / |A|: the discretisation's own error estimate
+    size_t faces = 0, panels = 0, faces_inside = 0; // of the mesh as given
+    size_t faces_solved = 0;                        // the faces in water after refinement
+    int refinement_levels = 0; // times each face was split in four (panel_refinement.hpp)
+    double length = 0;         // the mesh's bounding-box diagonal, m
+    int iterations = 0;        // GMRES iterations, summed over the six modes
+    double residual = 0;       // largest relative residual of the six
+    double asymmetry = 0;      // |A - Aᵀ| / |A|: the discretisation's own error estimate
     // The mesh is its own mirror image in y = 0 (every vertex has its
     // mirror): its loads must be too, and are made so (mirror_symmetric()).
     bool port_starboard = false;
+    // The same faces solved in half as many panels (none: 0).
+    size_t coarse_panels = 0;
+    Matrix6d coarse_added_mass = Matrix6d::Zero();
+};
+
+// The added mass at the two panel sizes: the largest relative change of a
+// diagonal term between them (the rotations a body's size makes negligible
+// left out) and the Richardson estimate A_fine + (A_fine - A_coarse)/(√2 - 1)
+// (flat constant panels err to first order in their size, √2 times larger).
+struct FlowConvergence {
+    bool solved = false;
+    double largest_change = 0;
+    int mode = -1;
+    Matrix6d richardson = Matrix6d::Zero();
 };
 
 class PotentialFlow3d {
   public:
     // `skip_face[f]` leaves face f out (a fin's root inside the hull: it
-    // bounds no fluid). The mesh is body FLU, outward normals.
+    // bounds no fluid). The mesh is body FLU, outward normals. A mesh with
+    // fewer than four faces per panel is refined first, and the solve is
+    // repeated on half the panels to measure its convergence.
     PotentialFlow3d(const TriangleMesh &mesh, const std::vector<bool> &skip_face, double density,
                     size_t max_panels);
     // A solution as it was solved before (read back from the disk cache).
@@ -56,6 +75,7 @@ class PotentialFlow3d {
     const Matrix6d &added_mass() const { return added_mass_; } // kg, kg m, kg m²
     const std::vector<FlowPanel> &panels() const { return panels_; }
     const FlowSolveReport &report() const { return report_; }
+    FlowConvergence convergence() const;
 
     // The projection onto a body symmetric port and starboard: sway, roll and
     // yaw (modes 1, 3, 5) change sign in the mirror, the rest do not, so a

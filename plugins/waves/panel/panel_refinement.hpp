@@ -1,0 +1,26 @@
+// The faces the 3-D solves use, from any mesh: a user's mesh is often a visual
+// one (the LAUV's 124 triangles), whose faces taken as panels leave the flow
+// unresolved (its surge diffraction 36 % off). Each face is split into four
+// at its edges' midpoints, the same geometry finer, until there are enough
+// faces for every panel to hold several (the grouping into panels then
+// carries the surface's own shape into each panel's near field).
+#pragma once
+
+#include <vector>
+
+#include "undertow/waves/triangle_mesh.hpp"
+
+namespace undertow::waves {
+
+struct RefinedMesh {
+    TriangleMesh mesh;
+    std::vector<bool> skip_face; // a face's children keep its flag
+    int levels = 0;              // times every face was split in four
+};
+
+// Split until the faces that are not skipped number at least `min_faces`
+// (or after six levels). A mesh already that fine is returned as it is.
+RefinedMesh refine_for_panels(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
+                              size_t min_faces);
+
+} // namespace undertow::waves
