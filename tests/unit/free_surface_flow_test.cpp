@@ -25,9 +25,9 @@ namespace {
 
 constexpr double kRho = 1025.0, kG = 9.81, kPi = std::numbers::pi;
 
-TriangleMesh sphere_mesh(double r) {
+TriangleMesh sphere_mesh(double r, int around = 48, int along = 32) {
     std::vector<Eigen::Vector3d> corners;
-    for (const auto &t : meshes::sphere(r, 48, 32).tris)
+    for (const auto &t : meshes::sphere(r, around, along).tris)
         for (const auto &p : t) corners.emplace_back(p[0], p[1], p[2]);
     return weld_soup(corners);
 }
@@ -99,13 +99,16 @@ TEST(FreeSurfaceFlow, SphereLimitsAreTheImageSeries) {
 // computed another way. They agree when the potentials radiate correctly.
 // Below ω 2 the potentials' imaginary part is a difference of terms far
 // larger than itself (B ~ ω k³ while the Green function's imaginary part is
-// of order k) and is off by 3 % at ω 1: the model takes Newman's.
+// of order k) and is off by 3 % at ω 1: the model takes Newman's. The
+// agreement is the patches' resolution: on a 12 288-face sphere 2.0 % with 500
+// patches and within 2 % with 900; on a 3072-face one, 2.6 % with 900.
 TEST(FreeSurfaceFlow, DampingIsTheEnergyItsExcitingLoadCarries) {
     StripOptions options;
     options.free_surface_3d = StripOptions::FreeSurface3d::on;
     options.flow_panels = 1500;
-    options.free_surface_panels = 500;
-    VehicleBody v = build_vehicle(sphere_mesh(0.5), "sphere", 20, FinOptions{}, Water{}, options);
+    options.free_surface_panels = 900;
+    VehicleBody v =
+        build_vehicle(sphere_mesh(0.5, 96, 64), "sphere", 20, FinOptions{}, Water{}, options);
     const double sub = 0.8;
     const auto fs = v.model->free_surface(sub);
     ASSERT_TRUE(fs);

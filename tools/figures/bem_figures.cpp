@@ -81,18 +81,19 @@ nlohmann::json near_surface_figure(const std::string &bem_dir, const std::string
     added.x_ticks_at(wb);
     damping.x_ticks_at(wb);
     const Color heave = kBlue, surge = kOrange;
-    added.line(w, a33, heave, 2.5f);
-    added.line(w, a11, surge, 2.5f);
-    added.line(w, a33u, kGrey, 1.5f);
-    added.line(w, a11u, kGrey, 1.5f);
-    added.crosses(wb, a33b, heave, 7.0);
-    added.crosses(wb, a11b, surge, 7.0);
-    damping.line(w, b33, heave, 2.5f);
-    damping.line(w, b11, surge, 2.5f);
-    damping.line(w, b33u, kGrey, 1.5f);
-    damping.line(w, b11u, kGrey, 1.5f);
-    damping.crosses(wb, b33b, heave, 7.0);
-    damping.crosses(wb, b11b, surge, 7.0);
+    // Heave and surge: with the free surface, without it, and the BEM's.
+    auto draw = [&](Axes &ax, const std::vector<double> *ours, const std::vector<double> *theirs) {
+        ax.line(w, ours[0], heave, 2.5f);
+        ax.line(w, ours[1], surge, 2.5f);
+        ax.line(w, ours[2], kGrey, 1.5f);
+        ax.line(w, ours[3], kGrey, 1.5f);
+        ax.crosses(wb, theirs[0], heave, 7.0);
+        ax.crosses(wb, theirs[1], surge, 7.0);
+    };
+    const std::vector<double> a_ours[4] = {a33, a11, a33u, a11u}, a_bem[2] = {a33b, a11b};
+    const std::vector<double> b_ours[4] = {b33, b11, b33u, b11u}, b_bem[2] = {b33b, b11b};
+    draw(added, a_ours, a_bem);
+    draw(damping, b_ours, b_bem);
     added.frame("wave frequency omega [rad/s]", "added mass [kg]",
                 "sphere r 0.5 m, top 0.3 m under: added mass");
     damping.frame("wave frequency omega [rad/s]", "wave damping [kg/s]",

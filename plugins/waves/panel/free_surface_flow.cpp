@@ -51,7 +51,8 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
     const auto start = std::chrono::steady_clock::now();
     Impl &m = *impl_;
     // The patches from the faces as the unbounded solve refines them.
-    const RefinedMesh refined = refine_for_panels(given, given_skip, kFacesPerPanel * max_panels);
+    const RefinedMesh refined =
+        refine_for_panels(given, given_skip, kRefinedFacesPerPanel * max_panels);
     const TriangleMesh &mesh = refined.mesh;
     std::vector<int> faces;
     for (size_t f = 0; f < mesh.faces.size(); ++f)
@@ -88,7 +89,7 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
     // The same patches in the unbounded fluid: what the free surface changes.
     const GmresResult<double> s =
         gmres(m.rankine_k, m.rhs, 1e-10, 400,
-              [&](const Eigen::MatrixXd &v) { return Eigen::MatrixXd(m.rankine_k * v); });
+              [&](const Eigen::MatrixXd &v) { return stream_product(m.rankine_k, v); });
     const Eigen::MatrixXd phi = m.rankine_s * s.x;
     m.unbounded_flux.resize(n);
     for (size_t i = 0; i < n; ++i) {
@@ -105,6 +106,8 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
         const double k = q == kIntervals ? INFINITY : t / (m.top_depth * (1 - t));
         nodes_.push_back(solve_wave_number(k, std::sqrt(water.gravity * k)));
         ++report_.wave_numbers;
+        report_.iterations += nodes_.back().iterations;
+        report_.residual = std::max(report_.residual, nodes_.back().residual);
     }
     report_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -149,7 +152,7 @@ FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double om
     }
     const MatrixXc rhs = m.rhs.cast<cplx>();
     const GmresResult<cplx> s =
-        gmres(kc, rhs, 1e-10, 400, [&](const MatrixXc &v) { return MatrixXc(kc * v); });
+        gmres(kc, rhs, 1e-10, 400, [&](const MatrixXc &v) { return stream_product(kc, v); });
     const MatrixXc phi = sc * s.x;
     Solution out;
     Eigen::Matrix<cplx, 6, 6> load = Eigen::Matrix<cplx, 6, 6>::Zero(); // Σ [n; r × n] φ_jᵀ
@@ -175,9 +178,8 @@ FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double om
         b = PotentialFlow3d::mirror_symmetric(b);
     }
     out.added_mass = a, out.damping = b;
-    auto &r = const_cast<FreeSurfaceReport &>(report_);
-    r.iterations += s.iterations;
-    r.residual = std::max(r.residual, s.residual);
+    out.iterations = s.iterations;
+    out.residual = s.residual;
     return out;
 }
 

@@ -10,11 +10,75 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <thread>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Dense>
 
 namespace undertow::waves {
+
+// a v for a dense column-major a and the six columns of v, reading a once:
+// four rows at a time against all six columns, 24 sums held in registers while
+// a's columns stream past (a general matrix product would first copy a into
+// its own blocked layout, which for one pass over a costs about as much as the
+// pass: 14 % of a free-surface solve went to that copy). Complex products are
+// written out in real arithmetic (the library's operator* checks for
+// infinities on every call). Rows split between two threads; each entry sums
+// over a's columns in order, so the bits do not depend on the thread count.
+template <class Scalar>
+Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>
+stream_product(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &a,
+               const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &v) {
+    using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+    if (v.cols() != 6) return a * v;
+    const Eigen::Index n = a.rows(), columns = a.cols();
+    const Eigen::Matrix<Scalar, Eigen::Dynamic, 6, Eigen::RowMajor> vr = v;
+    Matrix w(n, 6);
+    auto rows = [&](Eigen::Index i0, Eigen::Index i1) {
+        const Scalar *pa = a.data(), *pv = vr.data();
+        Eigen::Index i = i0;
+        for (; i + 4 <= i1; i += 4) {
+            if constexpr (std::is_same_v<Scalar, double>) {
+                double s[4][6] = {};
+                for (Eigen::Index j = 0; j < columns; ++j) {
+                    const double *col = pa + j * n + i, *vj = pv + 6 * j;
+                    for (int r = 0; r < 4; ++r)
+                        for (int c = 0; c < 6; ++c) s[r][c] += col[r] * vj[c];
+                }
+                for (int r = 0; r < 4; ++r)
+                    for (int c = 0; c < 6; ++c) w(i + r, c) = s[r][c];
+            } else {
+                double re[4][6] = {}, im[4][6] = {};
+                for (Eigen::Index j = 0; j < columns; ++j) {
+                    const Scalar *col = pa + j * n + i, *vj = pv + 6 * j;
+                    for (int r = 0; r < 4; ++r) {
+                        const double ar = col[r].real(), ai = col[r].imag();
+                        for (int c = 0; c < 6; ++c) {
+                            const double vr_ = vj[c].real(), vi = vj[c].imag();
+                            re[r][c] += ar * vr_ - ai * vi;
+                            im[r][c] += ar * vi + ai * vr_;
+                        }
+                    }
+                }
+                for (int r = 0; r < 4; ++r)
+                    for (int c = 0; c < 6; ++c) w(i + r, c) = Scalar(re[r][c], im[r][c]);
+            }
+        }
+        for (; i < i1; ++i) {
+            Scalar s[6] = {};
+            for (Eigen::Index j = 0; j < columns; ++j)
+                for (int c = 0; c < 6; ++c) s[c] += pa[j * n + i] * pv[6 * j + c];
+            for (int c = 0; c < 6; ++c) w(i, c) = s[c];
+        }
+    };
+    const Eigen::Index half = (n / 2) / 4 * 4;
+    std::thread other(rows, half, n);
+    rows(0, half);
+    other.join();
+    return w;
+}
 
 template <class Scalar> struct GmresResult {
     Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> x;

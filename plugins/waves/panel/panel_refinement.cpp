@@ -3,6 +3,8 @@
 #include <map>
 #include <utility>
 
+#include <Eigen/Geometry>
+
 namespace undertow::waves {
 
 RefinedMesh refine_for_panels(const TriangleMesh &mesh, const std::vector<bool> &skip_face,

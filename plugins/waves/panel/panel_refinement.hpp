@@ -12,6 +12,12 @@
 
 namespace undertow::waves {
 
+// The faces per panel a coarse mesh is refined to: two. Four made the LAUV's
+// solve (its slivers' exact near fields) 13 s instead of 3.6 s; its added mass
+// then differs by 1.2-1.4 % in sway, heave and pitch and 5.8 % in surge, more
+// than the 0.7 % that half the panels on the same faces show (docs/waves.md).
+constexpr size_t kRefinedFacesPerPanel = 2;
+
 struct RefinedMesh {
     TriangleMesh mesh;
     std::vector<bool> skip_face; // a face's children keep its flag

@@ -87,44 +87,6 @@ PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> 
     return out;
 }
 
-// a v for a dense column-major a and the six columns of v, reading a once:
-// four rows at a time against all six columns, 24 sums held in registers while
-// a's columns stream past (a general matrix product would first copy a into
-// its own blocked layout, which for one pass over a costs about as much as the
-// pass). Rows split between two threads; each entry sums over a's columns in
-// order, so the bits do not depend on the thread count.
-Eigen::MatrixXd stream_product(const Eigen::MatrixXd &a, const Eigen::MatrixXd &v) {
-    if (v.cols() != 6) return a * v;
-    const Eigen::Index n = a.rows(), columns = a.cols();
-    const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> vr = v;
-    Eigen::MatrixXd w(n, 6);
-    auto rows = [&](Eigen::Index i0, Eigen::Index i1) {
-        const double *pa = a.data(), *pv = vr.data();
-        Eigen::Index i = i0;
-        for (; i + 4 <= i1; i += 4) {
-            double s[4][6] = {};
-            for (Eigen::Index j = 0; j < columns; ++j) {
-                const double *col = pa + j * n + i, *vj = pv + 6 * j;
-                for (int r = 0; r < 4; ++r)
-                    for (int c = 0; c < 6; ++c) s[r][c] += col[r] * vj[c];
-            }
-            for (int r = 0; r < 4; ++r)
-                for (int c = 0; c < 6; ++c) w(i + r, c) = s[r][c];
-        }
-        for (; i < i1; ++i) {
-            double s[6] = {};
-            for (Eigen::Index j = 0; j < columns; ++j)
-                for (int c = 0; c < 6; ++c) s[c] += pa[j * n + i] * pv[6 * j + c];
-            for (int c = 0; c < 6; ++c) w(i, c) = s[c];
-        }
-    };
-    const Eigen::Index half = (n / 2) / 4 * 4;
-    std::thread other(rows, half, n);
-    rows(0, half);
-    other.join();
-    return w;
-}
-
 // Every vertex has its mirror image in y = 0, to a millionth of the mesh's
 // size (a neighbour cell is searched too, so rounding cannot split a pair).
 bool mirror_symmetric_vertices(const TriangleMesh &mesh) {
@@ -214,8 +176,9 @@ PotentialFlow3d::PotentialFlow3d(const TriangleMesh &given, const std::vector<bo
     // near field; a panel of one flat face does not, and the error of flat
     // panels on a curved body falls only like their size (the sphere's
     // added mass: 1.1-1.6 % high with one face per panel, 0.2-0.6 % with
-    // four to eight). A mesh with fewer faces than that is refined first.
-    const RefinedMesh refined = refine_for_panels(given, given_skip, kFacesPerPanel * max_panels);
+    // four to eight). A mesh with fewer than two per panel is refined first.
+    const RefinedMesh refined =
+        refine_for_panels(given, given_skip, kRefinedFacesPerPanel * max_panels);
     const TriangleMesh &mesh = refined.mesh;
     std::vector<int> faces;
     for (size_t f = 0; f < mesh.faces.size(); ++f)

@@ -228,17 +228,23 @@ WaveTerm deep_water_wave_term(double x, double p) {
         double r, r_x;
         non_oscillating_series(x, p, r, r_x);
         w.l = r, w.l_x = r_x;
-        if (p < 40) {
-            // The oscillating part. Near the axis (only reached here with
-            // p ≥ 24) it is below e^{-24} |ln X| and Y₀'s logarithm is left
-            // out with the other terms of that order.
-            if (x > 1e-6) {
-                w.l -= std::numbers::pi * e * std::cyl_neumann(0.0, x);
-                w.l_x += std::numbers::pi * e * std::cyl_neumann(1.0, x);
-            }
+        if (p < kTableP) {
+            // Far along the surface (X beyond the table): the oscillating
+            // part and the waves, from the Bessel functions themselves.
+            w.l -= std::numbers::pi * e * std::cyl_neumann(0.0, x);
+            w.l_x += std::numbers::pi * e * std::cyl_neumann(1.0, x);
             w.j0 = e * std::cyl_bessel_j(0.0, x);
             w.j0_x = -e * std::cyl_bessel_j(1.0, x);
+        } else if (x < kTableX) {
+            // Deep (p ≥ 24): the oscillating part of L is below e^{-24} |Y₀| and
+            // left out; the waves from the table, as inside it.
+            double j0, dj0, j1, dj1;
+            t.one(t.bessel0, x, j0, dj0);
+            t.one(t.bessel1, x, j1, dj1);
+            w.j0 = e * j0;
+            w.j0_x = -e * j1;
         }
+        // Deeper still and far out: e^{-p} J₀ is below 4·10⁻¹¹ and left out.
     }
     w.l_p = -(w.l + 1 / rho);
     w.j0_p = -w.j0;

@@ -23,7 +23,8 @@
 // steps of 0.05, cubic Lagrange in each variable: the approach
 // of Delhommeau's tabulation in Nemoh and Capytaine); beyond the table, ρ₁ is at least 24 and
 // L = -π e^{-p} Y₀(X) + R with R the non-oscillating part's asymptotic series
-// -Σ n! P_n(p/ρ₁) / ρ₁^{n+1} (from 1/(u-1) = -Σ uⁿ near u = 0).
+// -Σ n! P_n(p/ρ₁) / ρ₁^{n+1} (from 1/(u-1) = -Σ uⁿ near u = 0); for p ≥ 24 the
+// oscillating part, under e^{-24} |Y₀|, is left out.
 #pragma once
 
 namespace undertow::waves {

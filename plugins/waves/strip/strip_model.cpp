@@ -255,8 +255,9 @@ StripModel::Coefficients StripModel::coefficients_at(double omega_e, double subm
 
 StripModel::HullTerms StripModel::hull_terms(double k, double omega, double heading,
                                              double submergence, double omega_e_for_damping,
-                                             bool allow_free_surface) const {
+                                             bool allow_free_surface, bool with_diffraction) const {
     HullTerms h;
+    const bool diffraction = options_.diffraction && with_diffraction;
     const RegularWave w = unit_wave(omega, k);
     const double rho = water_.density, gr = water_.gravity;
     const double cb = std::cos(heading), sb = std::sin(heading);
@@ -274,7 +275,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
         }
     }
     // With the 3-D solution, the zero-speed diffraction by Haskind's relation.
-    const bool haskind = flow_ && options_.diffraction;
+    const bool haskind = flow_ && diffraction;
     std::array<cplx, 6> haskind_d{};
     if (haskind) {
         haskind_d = symmetric_exciting_load(*flow_, water_, omega, heading, submergence, false);
@@ -286,8 +287,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
 
     const size_t n = sections_.size();
     Coefficients co;
-    if (options_.diffraction)
-        co = coefficients_at(omega_e_for_damping, submergence, allow_free_surface);
+    if (diffraction) co = coefficients_at(omega_e_for_damping, submergence, allow_free_surface);
     const std::vector<Eigen::Matrix2d> &b = co.b, &am = co.a;
     const double we = omega_e_for_damping > 1e-9 ? omega_e_for_damping : 0.0;
     // Sectional coefficient c = a - i b / ω_e, so that (i ω_e) c = i ω_e a + b.
@@ -320,7 +320,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
         h.fk[4] -= x * fz;
         h.fk[5] += x * fy;
 
-        if (!options_.diffraction) continue;
+        if (!diffraction) continue;
         // Momentum of the fluid the section carries, (iω_e - U ∂x)(c v):
         // the iω part at zero speed, and per unit U the -ik cos β part and,
         // with the forward-speed terms, the moment of -U ∂x integrated by parts.
@@ -341,7 +341,7 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
             h.d1[5] += m[0];
         }
     }
-    if (options_.diffraction && options_.forward_speed_terms && n >= 2) {
+    if (diffraction && options_.forward_speed_terms && n >= 2) {
         // End terms: -U [c v]_aft^fore for the forces, and its moments.
         auto end = [&](size_t e, size_t next, double xe) -> Eigen::Vector2cd {
             Eigen::Matrix2cd c = scale_a * extrapolate_end(am[e], am[next]).cast<cplx>();
@@ -408,6 +408,12 @@ TransferTerms StripModel::transfer(const WaveCondition &c) const {
         t.total[j] = t.froude_krylov[j] + t.diffraction[j] + t.fins[j];
     }
     return t;
+}
+
+std::pair<ModeVector, ModeVector> StripModel::froude_krylov(const WaveCondition &c) const {
+    const double k = wave_number(c.omega, water_.depth, water_.gravity);
+    const HullTerms h = hull_terms(k, c.omega, c.heading, c.submergence, 0.0, false, false);
+    return {h.fk, h.fk3d};
 }
 
 WaveModel::SpeedSplit StripModel::speed_split(double omega, double heading, double submergence,

@@ -66,13 +66,13 @@ std::vector<std::string> cross_check_warnings(const StripModel &m, const Validit
     // a closed body are the same load.
     const double k = 1.0 / m.length();
     const double omega = std::sqrt(m.water().gravity * k * std::tanh(k * m.water().depth));
-    const TransferTerms t = m.transfer({omega, std::numbers::pi / 4, 0.0, m.length()});
+    const auto [strips, mesh] = m.froude_krylov({omega, std::numbers::pi / 4, 0.0, m.length()});
     double worst = 0;
     int mode = 2;
     for (int j : {1, 2}) {
-        const double ref = std::abs(t.froude_krylov_3d[j]);
+        const double ref = std::abs(mesh[j]);
         if (!(ref > 0)) continue;
-        const double gap = std::abs(t.froude_krylov[j] - t.froude_krylov_3d[j]) / ref;
+        const double gap = std::abs(strips[j] - mesh[j]) / ref;
         if (gap > worst) worst = gap, mode = j;
     }
     if (!(worst > l.cross_check)) return w;

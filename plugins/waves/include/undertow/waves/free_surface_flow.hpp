@@ -75,6 +75,8 @@ class FreeSurfaceFlow {
     struct Solution {
         Matrix6d added_mass, damping;
         std::vector<FreeSurfacePanel> panels;
+        int iterations = 0;  // GMRES's
+        double residual = 0; // relative, the largest of the six modes'
     };
     Solution solve(double omega) const;
 

@@ -63,7 +63,7 @@ class PotentialFlow3d {
   public:
     // `skip_face[f]` leaves face f out (a fin's root inside the hull: it
     // bounds no fluid). The mesh is body FLU, outward normals. A mesh with
-    // fewer than four faces per panel is refined first, and the solve is
+    // fewer than two faces per panel is refined first, and the solve is
     // repeated on half the panels to measure its convergence.
     PotentialFlow3d(const TriangleMesh &mesh, const std::vector<bool> &skip_face, double density,
                     size_t max_panels);

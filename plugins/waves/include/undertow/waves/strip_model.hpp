@@ -78,6 +78,10 @@ class StripModel final : public WaveModel {
     ~StripModel() override;
 
     TransferTerms transfer(const WaveCondition &c) const override;
+    // The Froude-Krylov load alone, the strips' and the whole mesh's integral
+    // (TransferTerms::froude_krylov, froude_krylov_3d), with nothing solved:
+    // the cross-check's, which must not start a free-surface solve.
+    std::pair<ModeVector, ModeVector> froude_krylov(const WaveCondition &c) const;
     // The sectional damping is taken at the encounter frequency of the
     // nominal speed.
     SpeedSplit speed_split(double omega, double heading, double submergence,
@@ -130,8 +134,10 @@ class StripModel final : public WaveModel {
     struct HullTerms {
         ModeVector fk{}, fk3d{}, d0{}, d1{};
     };
+    // with_diffraction false: the Froude-Krylov terms alone, nothing solved.
     HullTerms hull_terms(double k, double omega, double heading, double submergence,
-                         double omega_e_for_damping, bool allow_free_surface) const;
+                         double omega_e_for_damping, bool allow_free_surface,
+                         bool with_diffraction = true) const;
     ModeVector fin_terms(double k, double omega, double heading, double submergence) const;
     std::vector<Eigen::Matrix2d> damping_at(double omega_e, double submergence) const;
     Matrix6d damping_3d(double omega_e, double submergence) const;
