@@ -24,7 +24,6 @@ constexpr cplx I(0.0, 1.0);
 // Intervals in q between the limits: A(ω), B(ω) and X(ω) of the bodies in
 // tests/unit/free_surface_flow_test.cpp interpolate to 0.5 % with them.
 constexpr int kIntervals = 24;
-constexpr size_t kFacesPerPanel = 4;
 
 } // namespace
 
@@ -51,15 +50,9 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
     const auto start = std::chrono::steady_clock::now();
     Impl &m = *impl_;
     // The patches from the faces as the unbounded solve refines them.
-    const RefinedMesh refined =
-        refine_for_panels(given, given_skip, kRefinedFacesPerPanel * max_panels);
-    const TriangleMesh &mesh = refined.mesh;
-    std::vector<int> faces;
-    for (size_t f = 0; f < mesh.faces.size(); ++f)
-        if (!refined.skip_face[f]) faces.push_back(static_cast<int>(f));
-    const size_t wanted =
-        std::max(faces.size() / kFacesPerPanel, std::min<size_t>(faces.size(), 500));
-    m.patches = group_patches(mesh, faces, std::min(wanted, max_panels));
+    const PanelFaces pf = panel_faces(given, given_skip, max_panels);
+    const TriangleMesh &mesh = pf.refined.mesh;
+    m.patches = group_patches(mesh, pf.faces, pf.panels);
     const size_t n = m.patches.size();
     report_.panels = n;
     m.top_depth = std::max(submergence - mesh.max_corner().z(), 1e-3);

@@ -1,5 +1,6 @@
 #include "panel/panel_refinement.hpp"
 
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -46,6 +47,18 @@ RefinedMesh refine_for_panels(const TriangleMesh &mesh, const std::vector<bool> 
         out.skip_face = std::move(skip);
         ++out.levels;
     }
+    return out;
+}
+
+PanelFaces panel_faces(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
+                       size_t max_panels) {
+    constexpr size_t kFacesPerPanel = 4;
+    PanelFaces out{refine_for_panels(mesh, skip_face, kRefinedFacesPerPanel * max_panels), {}, 0};
+    for (size_t f = 0; f < out.refined.mesh.faces.size(); ++f)
+        if (!out.refined.skip_face[f]) out.faces.push_back(static_cast<int>(f));
+    const size_t wanted =
+        std::max(out.faces.size() / kFacesPerPanel, std::min<size_t>(out.faces.size(), 500));
+    out.panels = std::min(wanted, max_panels);
     return out;
 }
 

@@ -29,4 +29,19 @@ struct RefinedMesh {
 RefinedMesh refine_for_panels(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
                               size_t min_faces);
 
+// What a solve of at most `max_panels` panels works on: the mesh refined for
+// them, its faces in water, and how many panels they make. A panel of several
+// faces carries the mesh's own curvature into its near field; a panel of one
+// flat face does not, and the error of flat panels on a curved body falls
+// only like their size (the sphere's added mass: 1.1-1.6 % high with one face
+// per panel, 0.2-0.6 % with four to eight): about four faces per panel, one
+// each up to 500.
+struct PanelFaces {
+    RefinedMesh refined;
+    std::vector<int> faces;
+    size_t panels = 0;
+};
+PanelFaces panel_faces(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
+                       size_t max_panels);
+
 } // namespace undertow::waves

@@ -18,8 +18,6 @@ namespace undertow::waves {
 
 namespace {
 
-constexpr size_t kFacesPerPanel = 4;
-
 // The potentials of the solved sources at the centroid of every face, summed
 // face by face into each patch's ∫ φ_j n dS and ∫ φ_j (r × n) dS. A patch's
 // potential varies across it, and its normal too (four faces of a 72-around
@@ -172,22 +170,12 @@ PotentialFlow3d::PotentialFlow3d(const TriangleMesh &given, const std::vector<bo
     for (size_t f = 0; f < given.faces.size() && f < given_skip.size(); ++f)
         report_.faces_inside += given_skip[f] ? 1 : 0;
     report_.length = given.faces.empty() ? 0 : (given.max_corner() - given.min_corner()).norm();
-    // A panel of several faces carries the mesh's own curvature into its
-    // near field; a panel of one flat face does not, and the error of flat
-    // panels on a curved body falls only like their size (the sphere's
-    // added mass: 1.1-1.6 % high with one face per panel, 0.2-0.6 % with
-    // four to eight). A mesh with fewer than two per panel is refined first.
-    const RefinedMesh refined =
-        refine_for_panels(given, given_skip, kRefinedFacesPerPanel * max_panels);
-    const TriangleMesh &mesh = refined.mesh;
-    std::vector<int> faces;
-    for (size_t f = 0; f < mesh.faces.size(); ++f)
-        if (!refined.skip_face[f]) faces.push_back(static_cast<int>(f));
+    const PanelFaces pf = panel_faces(given, given_skip, max_panels);
+    const TriangleMesh &mesh = pf.refined.mesh;
+    const std::vector<int> &faces = pf.faces;
     report_.faces_solved = faces.size();
-    report_.refinement_levels = refined.levels;
-    const size_t wanted =
-        std::max(faces.size() / kFacesPerPanel, std::min<size_t>(faces.size(), 500));
-    PatchSolution fine = solve_patches(mesh, faces, std::min(wanted, max_panels), density);
+    report_.refinement_levels = pf.refined.levels;
+    PatchSolution fine = solve_patches(mesh, faces, pf.panels, density);
     report_.panels = fine.panels.size();
     if (fine.panels.empty()) return;
     report_.iterations = fine.iterations;
