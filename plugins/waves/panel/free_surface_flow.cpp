@@ -20,7 +20,6 @@ namespace {
 
 using cplx = std::complex<double>;
 using MatrixXc = Eigen::MatrixXcd;
-constexpr cplx I(0.0, 1.0);
 // Intervals in q between the limits: A(ω), B(ω) and X(ω) of the bodies in
 // tests/unit/free_surface_flow_test.cpp interpolate to 0.5 % with them.
 constexpr int kIntervals = 24;
