@@ -11,7 +11,7 @@ target_link_libraries(grid_bench PRIVATE undertow_currents_internals benchmark::
 target_compile_definitions(grid_bench PRIVATE UNDERTOW_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 add_executable(waves_bench waves_bench.cpp)
-target_link_libraries(waves_bench PRIVATE undertow_waves_model undertow_mesh_bodies undertow benchmark::benchmark
+target_link_libraries(waves_bench PRIVATE undertow_waves_internals undertow_mesh_bodies undertow benchmark::benchmark
                       Threads::Threads)
 target_compile_definitions(waves_bench PRIVATE UNDERTOW_MESHES="${PROJECT_SOURCE_DIR}/meshes")
 add_dependencies(waves_bench undertow_waves)

@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "bodies.hpp"
+#include "mesh/builtin_meshes.hpp"
 #include "mesh_writer.hpp"
 #include "undertow/loader.h"
 #include "undertow/waves/free_surface_flow.hpp"
@@ -109,12 +110,7 @@ BENCHMARK(BM_FlowSolve3dRemus)->Arg(2000)->Arg(3000)->Arg(4000)->Unit(benchmark:
 // top 0.3 m under, at this many patches; the baseline is the same mesh's
 // unbounded solve at 3000 panels, which the free-surface solution builds on.
 const TriangleMesh &sphere_mesh() {
-    static const TriangleMesh mesh = [] {
-        std::vector<Eigen::Vector3d> corners;
-        for (const auto &t : undertow::meshes::sphere(0.5, 96, 64).tris)
-            for (const auto &p : t) corners.emplace_back(p[0], p[1], p[2]);
-        return weld_soup(corners);
-    }();
+    static const TriangleMesh mesh = mesh_from_soup(undertow::meshes::sphere(0.5, 96, 64));
     return mesh;
 }
 

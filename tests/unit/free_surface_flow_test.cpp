@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "bodies.hpp"
+#include "mesh/builtin_meshes.hpp"
 #include "panel/wave_green_function.hpp"
 #include "strip/far_field_damping.hpp"
 #include "undertow/waves/free_surface_flow.hpp"
@@ -26,10 +27,7 @@ namespace {
 constexpr double kRho = 1025.0, kG = 9.81, kPi = std::numbers::pi;
 
 TriangleMesh sphere_mesh(double r, int around = 48, int along = 32) {
-    std::vector<Eigen::Vector3d> corners;
-    for (const auto &t : meshes::sphere(r, around, along).tris)
-        for (const auto &p : t) corners.emplace_back(p[0], p[1], p[2]);
-    return weld_soup(corners);
+    return mesh_from_soup(meshes::sphere(r, around, along));
 }
 
 } // namespace
