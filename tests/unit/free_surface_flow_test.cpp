@@ -20,7 +20,6 @@
 
 using namespace undertow::waves;
 namespace meshes = undertow::meshes;
-using cplx = std::complex<double>;
 
 namespace {
 
