@@ -58,3 +58,6 @@ target_compile_definitions(hydro_database_test PRIVATE UNDERTOW_SHARED_BEM="${PR
 undertow_add_gtest(netcdf_probe_test netcdf_probe_test.cpp)
 target_link_libraries(netcdf_probe_test PRIVATE undertow_netcdf_probe undertow_netcdf_lock PkgConfig::NETCDF)
 target_compile_definitions(netcdf_probe_test PRIVATE UNDERTOW_SHARED_BEM="${PROJECT_SOURCE_DIR}/../shared/bem")
+
+undertow_add_gtest(mean_wave_load_test mean_wave_load_test.cpp)
+target_link_libraries(mean_wave_load_test PRIVATE undertow_waves_internals undertow_mesh_bodies)

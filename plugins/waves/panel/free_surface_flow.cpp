@@ -2,16 +2,14 @@
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
-#include <thread>
+#include <optional>
 
 #include <Eigen/Dense>
 
+#include "panel/free_surface_patches.hpp"
 #include "panel/gmres.hpp"
 #include "panel/panel_patches.hpp"
 #include "panel/panel_refinement.hpp"
-#include "panel/patch_influence.hpp"
-#include "panel/wave_green_function.hpp"
 #include "strip/far_field_damping.hpp"
 
 namespace undertow::waves {
@@ -27,11 +25,7 @@ constexpr int kIntervals = 24;
 } // namespace
 
 struct FreeSurfaceFlow::Impl {
-    std::vector<Patch> patches;
-    // Collocation points, normals and the patches' source points (area
-    // centroids) and areas, in flat arrays for the n² loop of the wave part.
-    std::vector<double> px, py, pz, nx, ny, nz, cx, cy, cz, area;
-    Eigen::MatrixXd rankine_k, image_k, rankine_s, image_s;
+    std::optional<FreeSurfacePatches> system;
     Eigen::MatrixXd rhs;
     Matrix6d unbounded_added_mass = Matrix6d::Zero();        // these patches', unbounded fluid
     std::vector<Eigen::Matrix<double, 3, 6>> unbounded_flux; // per patch
@@ -49,43 +43,35 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
     const auto start = std::chrono::steady_clock::now();
     Impl &m = *impl_;
     // The patches from the faces as the unbounded solve refines them.
-    const PanelFaces pf = panel_faces(given, given_skip, max_panels);
+    PanelFaces pf = panel_faces(given, given_skip, max_panels);
     const TriangleMesh &mesh = pf.refined.mesh;
-    m.patches = group_patches(mesh, pf.faces, pf.panels);
-    const size_t n = m.patches.size();
-    report_.panels = n;
     m.top_depth = std::max(submergence - mesh.max_corner().z(), 1e-3);
     m.middle_depth =
         std::max(submergence - 0.5 * (mesh.max_corner().z() + mesh.min_corner().z()), m.top_depth);
     report_.top_depth = m.top_depth;
     m.fine_added_mass = infinite_fluid.added_mass();
     m.port_starboard = infinite_fluid.report().port_starboard;
+    std::vector<Patch> grouped = group_patches(mesh, pf.faces, pf.panels);
+    const size_t n = grouped.size();
+    report_.panels = n;
     if (n == 0) return;
-    for (const Patch &p : m.patches) {
-        m.px.push_back(p.collocation.x()), m.py.push_back(p.collocation.y());
-        m.pz.push_back(p.collocation.z());
-        m.nx.push_back(p.normal.x()), m.ny.push_back(p.normal.y()), m.nz.push_back(p.normal.z());
-        m.cx.push_back(p.centroid.x()), m.cy.push_back(p.centroid.y());
-        m.cz.push_back(p.centroid.z()), m.area.push_back(p.area);
-    }
-    PatchInfluence own = rankine_patch_influence(mesh, m.patches, std::nullopt, true);
-    PatchInfluence image = rankine_patch_influence(mesh, m.patches, submergence, true);
-    m.rankine_k = std::move(own.normal_velocity), m.rankine_s = std::move(own.potential);
-    m.image_k = std::move(image.normal_velocity), m.image_s = std::move(image.potential);
+    m.system.emplace(std::move(pf.refined.mesh), std::move(grouped), submergence);
+    const std::vector<Patch> &patches = m.system->patches();
+    const Eigen::MatrixXd &rankine_k = m.system->rankine_normal_velocity();
     m.rhs.resize(static_cast<Eigen::Index>(n), 6);
     for (size_t i = 0; i < n; ++i) {
-        const Patch &p = m.patches[i];
+        const Patch &p = patches[i];
         m.rhs.row(static_cast<Eigen::Index>(i)) << p.area_normal.transpose() / p.area,
             p.area_moment.transpose() / p.area;
     }
     // The same patches in the unbounded fluid: what the free surface changes.
     const GmresResult<double> s =
-        gmres(m.rankine_k, m.rhs, 1e-10, 400,
-              [&](const Eigen::MatrixXd &v) { return stream_product(m.rankine_k, v); });
-    const Eigen::MatrixXd phi = m.rankine_s * s.x;
+        gmres(rankine_k, m.rhs, 1e-10, 400,
+              [&](const Eigen::MatrixXd &v) { return stream_product(rankine_k, v); });
+    const Eigen::MatrixXd phi = m.system->rankine_potential() * s.x;
     m.unbounded_flux.resize(n);
     for (size_t i = 0; i < n; ++i) {
-        const Patch &p = m.patches[i];
+        const Patch &p = patches[i];
         const Eigen::Matrix<double, 1, 6> row = phi.row(static_cast<Eigen::Index>(i));
         m.unbounded_flux[i] = p.area_normal * row;
         m.unbounded_added_mass.topRows<3>() -= water.density * p.area_normal * row;
@@ -107,50 +93,17 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
 
 FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double omega) const {
     const Impl &m = *impl_;
-    const Eigen::Index n = static_cast<Eigen::Index>(m.patches.size());
-    // k → ∞: φ = 0 on the surface, the image of the opposite sign; k → 0 and
-    // every finite k: the image of the same sign, and the wave part.
-    const double image_sign = std::isinf(k) ? -1.0 : 1.0;
-    MatrixXc kc = (m.rankine_k + image_sign * m.image_k).cast<cplx>();
-    MatrixXc sc = (m.rankine_s + image_sign * m.image_s).cast<cplx>();
-    if (k > 0 && std::isfinite(k)) {
-        const double two_s = 2 * submergence_;
-        auto columns = [&](Eigen::Index j0, Eigen::Index j1) {
-            for (Eigen::Index j = j0; j < j1; ++j) {
-                const size_t v = static_cast<size_t>(j);
-                // -(1/4π) 2k × area: the wave part of the patch as one source.
-                const double f = -k * m.area[v] / (2 * std::numbers::pi);
-                cplx *kcol = kc.col(j).data(), *scol = sc.col(j).data();
-                for (Eigen::Index i = 0; i < n; ++i) {
-                    const size_t u = static_cast<size_t>(i);
-                    const double dx = m.px[u] - m.cx[v], dy = m.py[u] - m.cy[v];
-                    const double r = std::hypot(dx, dy);
-                    const double p = k * (two_s - m.pz[u] - m.cz[v]);
-                    const WaveTerm w = deep_water_wave_term(k * r, p);
-                    const double pi = std::numbers::pi;
-                    scol[i] += f * cplx(w.l, -pi * w.j0);
-                    // ∇ in the point: ∂/∂R = k ∂_X, ∂/∂z = -k ∂_p.
-                    const cplx radial = k * cplx(w.l_x, -pi * w.j0_x);
-                    const cplx vertical = -k * cplx(w.l_p, -pi * w.j0_p);
-                    const double along = r > 0 ? (m.nx[u] * dx + m.ny[u] * dy) / r : 0.0;
-                    kcol[i] += f * (radial * along + vertical * m.nz[u]);
-                }
-            }
-        };
-        const Eigen::Index half = n / 2;
-        std::thread other(columns, half, n);
-        columns(0, half);
-        other.join();
-    }
+    const std::vector<Patch> &patches = m.system->patches();
+    const auto [kc, sc] = m.system->influence(k);
     const MatrixXc rhs = m.rhs.cast<cplx>();
     const GmresResult<cplx> s =
         gmres(kc, rhs, 1e-10, 400, [&](const MatrixXc &v) { return stream_product(kc, v); });
     const MatrixXc phi = sc * s.x;
     Solution out;
     Eigen::Matrix<cplx, 6, 6> load = Eigen::Matrix<cplx, 6, 6>::Zero(); // Σ [n; r × n] φ_jᵀ
-    out.panels.resize(m.patches.size());
-    for (size_t i = 0; i < m.patches.size(); ++i) {
-        const Patch &p = m.patches[i];
+    out.panels.resize(patches.size());
+    for (size_t i = 0; i < patches.size(); ++i) {
+        const Patch &p = patches[i];
         const Eigen::Matrix<cplx, 1, 6> row = phi.row(static_cast<Eigen::Index>(i));
         load.topRows<3>() += p.area_normal.cast<cplx>() * row;
         load.bottomRows<3>() += p.area_moment.cast<cplx>() * row;

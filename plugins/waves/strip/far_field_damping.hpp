@@ -36,7 +36,7 @@ panel_exciting_load(const std::vector<Panel> &panels, const Water &water, double
     constexpr std::complex<double> I(0.0, 1.0);
     const double k = wave_number(omega, water.depth, water.gravity);
     const RegularWave w{1.0, omega, 0.0, water.depth, 0.0, water.gravity, k};
-    const double rho = water.density, g = water.gravity, amp = g * k / omega;
+    const double rho = water.density, g = water.gravity;
     const double cb = std::cos(heading), sb = std::sin(heading);
     std::array<std::complex<double>, 6> x{};
     for (const Panel &p : panels) {
@@ -46,8 +46,7 @@ panel_exciting_load(const std::vector<Panel> &panels, const Water &water, double
         const std::complex<double> pressure = rho * g * w.C(z) * e;
         // The incident velocity at the panel's centroid, against each mode's
         // ∫ φ_j n dS: Haskind's ∫ φ_j ∂φ_0/∂n dS.
-        const std::complex<double> cx = amp * e * w.C(z) * cb, cy = amp * e * w.C(z) * sb,
-                                   cz = amp * e * I * w.S(z);
+        const auto [cx, cy, cz] = incident_velocity(w, heading, p.point.x(), p.point.y(), z);
         for (int j = 0; j < 6; ++j) {
             const auto f = p.potential_flux.col(j);
             x[j] -= I * omega * rho * (cx * f.x() + cy * f.y() + cz * f.z());

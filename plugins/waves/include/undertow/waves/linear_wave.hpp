@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -79,5 +80,20 @@ struct RegularWave {
     std::array<double, 3> velocity(double x, double y, double z, double t) const;
     std::array<double, 3> acceleration(double x, double y, double z, double t) const;
 };
+
+// The complex amplitude of the wave's velocity per metre of amplitude, for
+// the time factor e^{iωt} and the elevation e^{iωt} at the origin (the phase
+// convention of wave_model.hpp), at (x, y) and height z (clamped to the water)
+// in a frame whose x axis the heading β is measured from: the wave travels
+// towards (cos β, sin β). Inline: the panel loops call it per panel.
+inline std::array<std::complex<double>, 3> incident_velocity(const RegularWave &w, double heading,
+                                                             double x, double y, double z) {
+    constexpr std::complex<double> I(0.0, 1.0);
+    const double amp = w.g * w.k / w.omega;
+    const double cb = std::cos(heading), sb = std::sin(heading);
+    const double phase = -w.k * (x * cb + y * sb);
+    const std::complex<double> e(std::cos(phase), std::sin(phase));
+    return {amp * e * w.C(z) * cb, amp * e * w.C(z) * sb, amp * e * I * w.S(z)};
+}
 
 } // namespace undertow::waves

@@ -1,0 +1,79 @@
+// The second-order mean wave load on a submerged body held fixed in a
+// regular wave, by near-field pressure integration (Pinkster 1980; Ogilvie
+// 1983, §4). To second order the pressure holds -(ρ/2)|∇φ|², whose mean over
+// a period is -(ρ/4)|∇Φ|² for the complex amplitude Φ = Φ_I + Φ_D of the
+// incident and scattered flow; on a fixed, fully submerged hull that is the
+// whole mean load (no waterline, no motion):
+//
+//   F̄ = (ρ/4) ∫ |∇Φ|² n dS,   M̄ = (ρ/4) ∫ |∇Φ|² (r × n) dS,
+//
+// n outward from the body, r from the body origin. The flow is the
+// scattering problem's, ∂Φ/∂n = 0 on the hull, solved with constant-strength
+// source patches (free_surface_patches); in deep water with the free-surface
+// Green function, so that the surface's own effect on the scattered flow is
+// in, in finite depth (or when asked) in the unbounded fluid (the surface and
+// the floor then only in the incident wave: the report says so).
+//
+// The integral itself is evaluated by Lagally's theorem (Milne-Thomson 1968,
+// §19.7; Landweber and Yih 1956), which is the same integral transformed: the
+// force on a body represented by sources m_j is -ρ Σ m_j u_j with u_j the
+// flow at source j from everything else, the Rankine sources' pull on one
+// another cancelling in pairs. What is left, the incident flow and the free
+// surface's images and waves at the sources, is smooth, and the sources'
+// strengths are what the added mass is made of, where the pressure on the
+// hull needs its tangential flow to a fraction of kb (b the body's height),
+// which a slender body in long waves does not get.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "undertow/waves/triangle_mesh.hpp"
+#include "undertow/waves/wave_model.hpp"
+
+namespace undertow::waves {
+
+struct MeanLoadReport {
+    size_t panels = 0;         // patches of the scattering solve
+    bool free_surface = false; // its Green function the free surface's (deep water)
+    int iterations = 0;        // GMRES's, the most of any solve so far
+    double residual = 0;       // relative, the largest of any solve so far
+};
+
+class FreeSurfacePatches;
+class SurfaceGradient;
+
+class MeanWaveLoad {
+  public:
+    // The body level with its origin `submergence` m down, every face below
+    // the surface; at most `max_panels` patches. `free_surface` false: the
+    // unbounded fluid's Green function in deep water too.
+    MeanWaveLoad(const TriangleMesh &mesh, const std::vector<bool> &skip_face, const Water &water,
+                 double submergence, size_t max_panels, bool free_surface = true);
+    ~MeanWaveLoad();
+
+    // At wave frequency ω (rad/s) for each heading β (rad, as WaveCondition),
+    // per square metre of wave amplitude, body FLU about the body origin:
+    // force N/m², moment N m/m². The pressure integral is taken by Lagally's
+    // theorem (below); held_by_pressure integrates the pressure on the
+    // patches instead, the check.
+    std::vector<Vector6d> held(double omega, const std::vector<double> &headings) const;
+    std::vector<Vector6d> held_by_pressure(double omega, const std::vector<double> &headings) const;
+
+    // The report of the solves so far.
+    MeanLoadReport report() const;
+
+  private:
+    struct Scattering;
+    Scattering scatter(double omega, const std::vector<double> &headings) const;
+
+    Water water_;
+    double submergence_;
+    std::unique_ptr<const FreeSurfacePatches> patches_;
+    std::unique_ptr<const SurfaceGradient> gradient_;
+    mutable std::mutex mutex_; // guards report_'s solve statistics
+    mutable MeanLoadReport report_;
+};
+
+} // namespace undertow::waves

@@ -1,0 +1,65 @@
+// The patches of a body under the free surface in deep water with the
+// influence of their sources: the Rankine part of each patch and of its
+// image in the surface face by face (patch_influence), and the wave part of
+// the Green function (wave_green_function) one point per patch, at any wave
+// number. What the radiation solve (free_surface_flow) and the scattering
+// solve (mean_wave_load) share.
+#pragma once
+
+#include <array>
+#include <complex>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "panel/panel_patches.hpp"
+#include "undertow/waves/triangle_mesh.hpp"
+
+namespace undertow::waves {
+
+class FreeSurfacePatches {
+  public:
+    using MatrixXc = Eigen::MatrixXcd;
+
+    // `mesh` the faces the patches index, the body level with its origin
+    // `submergence` m down, every face below the surface.
+    FreeSurfacePatches(TriangleMesh mesh, std::vector<Patch> patches, double submergence);
+
+    const std::vector<Patch> &patches() const { return patches_; }
+    size_t size() const { return patches_.size(); }
+    // Unbounded fluid, these patches' own Rankine sources only.
+    const Eigen::MatrixXd &rankine_normal_velocity() const { return rankine_k_; }
+    const Eigen::MatrixXd &rankine_potential() const { return rankine_s_; }
+
+    // At each collocation point per unit strength on each patch, at wave
+    // number k (1/m; 0: the surface a rigid wall, ∞: at constant pressure):
+    // the normal velocity, the jump ½ on the diagonal, and the potential.
+    struct Influence {
+        MatrixXc normal_velocity, potential;
+    };
+    Influence influence(double k) const;
+
+    // What the free surface adds to the flow at each patch's centroid, its
+    // point source, for strengths `sigma` (n × m) at wave number k (finite,
+    // positive): the velocity, x, y and z (n × m each), of every patch's
+    // image and wave part, its own included.
+    std::array<MatrixXc, 3> surface_velocity_at_sources(double k, const MatrixXc &sigma) const;
+
+  private:
+    struct WavePart {
+        double dx = 0, dy = 0, r = 0, f = 0;
+        std::complex<double> potential, radial, vertical;
+    };
+    // At the point (x, y, z) of patch j's source.
+    WavePart wave_part(double k, double x, double y, double z, size_t j) const;
+
+    TriangleMesh mesh_;
+    std::vector<Patch> patches_;
+    double submergence_;
+    // Collocation points, normals and the patches' source points (area
+    // centroids) and areas, in flat arrays for the n² loop of the wave part.
+    std::vector<double> px_, py_, pz_, nx_, ny_, nz_, cx_, cy_, cz_, area_;
+    Eigen::MatrixXd rankine_k_, image_k_, rankine_s_, image_s_;
+};
+
+} // namespace undertow::waves

@@ -1,0 +1,184 @@
+#include "undertow/waves/mean_wave_load.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "panel/free_surface_patches.hpp"
+#include "panel/gmres.hpp"
+#include "panel/panel_refinement.hpp"
+#include "panel/surface_gradient.hpp"
+#include "undertow/waves/linear_wave.hpp"
+
+namespace undertow::waves {
+
+namespace {
+
+using cplx = std::complex<double>;
+using MatrixXc = Eigen::MatrixXcd;
+
+// The incident flow at the given points (body frame) for each heading: x, y
+// and z (points × headings each).
+std::array<MatrixXc, 3> incident_flow(const RegularWave &wave, const std::vector<double> &headings,
+                                      const std::vector<Eigen::Vector3d> &points,
+                                      double submergence) {
+    const Eigen::Index n = static_cast<Eigen::Index>(points.size());
+    const Eigen::Index m = static_cast<Eigen::Index>(headings.size());
+    std::array<MatrixXc, 3> out;
+    for (MatrixXc &v : out) v.resize(n, m);
+    for (Eigen::Index c = 0; c < m; ++c)
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const Eigen::Vector3d &x = points[static_cast<size_t>(i)];
+            const double z = std::clamp(x.z() - submergence, -wave.depth, 0.0);
+            const auto v =
+                incident_velocity(wave, headings[static_cast<size_t>(c)], x.x(), x.y(), z);
+            for (size_t d = 0; d < 3; ++d) out[d](i, c) = v[d];
+        }
+    return out;
+}
+
+} // namespace
+
+struct MeanWaveLoad::Scattering {
+    double k = 0;
+    RegularWave wave{};
+    MatrixXc sigma;     // source strength per patch and heading, m/s per m of amplitude
+    MatrixXc potential; // the potential's influence at the collocation points
+};
+
+MeanWaveLoad::~MeanWaveLoad() = default;
+
+MeanWaveLoad::MeanWaveLoad(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
+                           const Water &water, double submergence, size_t max_panels,
+                           bool free_surface)
+    : water_(water), submergence_(submergence) {
+    PanelFaces pf = panel_faces(mesh, skip_face, max_panels);
+    std::vector<Patch> grouped = group_patches(pf.refined.mesh, pf.faces, pf.panels);
+    report_.panels = grouped.size();
+    report_.free_surface = free_surface && !std::isfinite(water.depth);
+    gradient_ = std::make_unique<const SurfaceGradient>(grouped);
+    patches_ = std::make_unique<const FreeSurfacePatches>(std::move(pf.refined.mesh),
+                                                          std::move(grouped), submergence);
+}
+
+MeanLoadReport MeanWaveLoad::report() const {
+    std::lock_guard lock(mutex_);
+    return report_;
+}
+
+MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega,
+                                               const std::vector<double> &headings) const {
+    const std::vector<Patch> &patches = patches_->patches();
+    const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
+    Scattering s;
+    s.k = wave_number(omega, water_.depth, water_.gravity);
+    s.wave = RegularWave{1.0, omega, 0.0, water_.depth, 0.0, water_.gravity, s.k};
+    // The Green function: the free surface's at k in deep water; in finite
+    // depth the Rankine part alone (the unbounded fluid).
+    FreeSurfacePatches::Influence influence;
+    if (report_.free_surface) {
+        influence = patches_->influence(s.k);
+    } else {
+        influence.normal_velocity = patches_->rankine_normal_velocity().cast<cplx>();
+        influence.potential = patches_->rankine_potential().cast<cplx>();
+    }
+    // The strengths that cancel the incident flow's normal part at the
+    // collocation points: ∂Φ_D/∂n = -∂Φ_I/∂n.
+    std::vector<Eigen::Vector3d> points;
+    for (const Patch &p : patches) points.push_back(p.collocation);
+    const auto incident = incident_flow(s.wave, headings, points, submergence_);
+    MatrixXc rhs(n, static_cast<Eigen::Index>(headings.size()));
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Vector3d &nn = patches[static_cast<size_t>(i)].normal;
+        rhs.row(i) = -(nn.x() * incident[0].row(i) + nn.y() * incident[1].row(i) +
+                       nn.z() * incident[2].row(i));
+    }
+    const MatrixXc &kc = influence.normal_velocity;
+    const GmresResult<cplx> g =
+        gmres(kc, rhs, 1e-10, 400, [&](const MatrixXc &v) { return stream_product(kc, v); });
+    {
+        std::lock_guard lock(mutex_);
+        report_.iterations = std::max(report_.iterations, g.iterations);
+        report_.residual = std::max(report_.residual, g.residual);
+    }
+    s.sigma = g.x;
+    s.potential = std::move(influence.potential);
+    return s;
+}
+
+std::vector<Vector6d> MeanWaveLoad::held(double omega, const std::vector<double> &headings) const {
+    std::vector<Vector6d> out(headings.size(), Vector6d::Zero());
+    if (patches_->size() == 0 || headings.empty() || !(omega > 0)) return out;
+    const std::vector<Patch> &patches = patches_->patches();
+    const Scattering s = scatter(omega, headings);
+    // Lagally's theorem: the force on sources m_j in a flow is -ρ Σ m_j u_j,
+    // u_j the velocity at source j from everything but the body's own
+    // Rankine sources, whose pull on one another cancels in pairs (so does
+    // their moment, -ρ Σ x_j × m_j u_j); the mean of the product of two
+    // amplitudes is half the real part of one times the other's conjugate.
+    std::vector<Eigen::Vector3d> sources;
+    for (const Patch &p : patches) sources.push_back(p.centroid);
+    std::array<MatrixXc, 3> u = incident_flow(s.wave, headings, sources, submergence_);
+    if (report_.free_surface) {
+        const auto surface = patches_->surface_velocity_at_sources(s.k, s.sigma);
+        for (size_t d = 0; d < 3; ++d) u[d] += surface[d];
+    }
+    // A closed body held still sends out no net flow (∫ ∂Φ_D/∂n dS = -∫
+    // ∂Φ_I/∂n dS = 0); the patches' sum is not quite zero, and that residue
+    // in the incident flow, whose size does not shrink with k as the mean
+    // load does, is taken out, spread over the hull by area.
+    double total_area = 0;
+    for (const Patch &p : patches) total_area += p.area;
+    Eigen::RowVectorXcd net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
+    for (size_t i = 0; i < patches.size(); ++i)
+        net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
+    net /= total_area;
+    const double half_rho = 0.5 * water_.density;
+    for (size_t i = 0; i < patches.size(); ++i) {
+        const Patch &p = patches[i];
+        const Eigen::Index row = static_cast<Eigen::Index>(i);
+        for (size_t c = 0; c < headings.size(); ++c) {
+            const Eigen::Index col = static_cast<Eigen::Index>(c);
+            const cplx m = (s.sigma(row, col) - net(col)) * p.area;
+            const Eigen::Vector3d f(std::real(m * std::conj(u[0](row, col))),
+                                    std::real(m * std::conj(u[1](row, col))),
+                                    std::real(m * std::conj(u[2](row, col))));
+            out[c].head<3>() -= half_rho * f;
+            out[c].tail<3>() -= half_rho * p.centroid.cross(f);
+        }
+    }
+    return out;
+}
+
+std::vector<Vector6d> MeanWaveLoad::held_by_pressure(double omega,
+                                                     const std::vector<double> &headings) const {
+    std::vector<Vector6d> out(headings.size(), Vector6d::Zero());
+    if (patches_->size() == 0 || headings.empty() || !(omega > 0)) return out;
+    const std::vector<Patch> &patches = patches_->patches();
+    const Scattering s = scatter(omega, headings);
+    // Along the hull the scattered flow from its potential there, the
+    // incident flow exact.
+    std::vector<Eigen::Vector3d> points;
+    for (const Patch &p : patches) points.push_back(p.collocation);
+    std::array<MatrixXc, 3> u = (*gradient_)(s.potential * s.sigma);
+    const auto incident = incident_flow(s.wave, headings, points, submergence_);
+    for (size_t d = 0; d < 3; ++d) u[d] += incident[d];
+    const double quarter_rho = 0.25 * water_.density;
+    for (size_t i = 0; i < patches.size(); ++i) {
+        const Patch &p = patches[i];
+        const Eigen::Index row = static_cast<Eigen::Index>(i);
+        for (size_t c = 0; c < headings.size(); ++c) {
+            const Eigen::Index col = static_cast<Eigen::Index>(c);
+            const cplx un = p.normal.x() * u[0](row, col) + p.normal.y() * u[1](row, col) +
+                            p.normal.z() * u[2](row, col);
+            // |∇Φ|² of the tangential flow: the fit has no normal part, and
+            // the incident flow's is what the scattered flow cancels.
+            const double speed2 = std::norm(u[0](row, col)) + std::norm(u[1](row, col)) +
+                                  std::norm(u[2](row, col)) - std::norm(un);
+            out[c].head<3>() += quarter_rho * speed2 * p.area_normal;
+            out[c].tail<3>() += quarter_rho * speed2 * p.area_moment;
+        }
+    }
+    return out;
+}
+
+} // namespace undertow::waves

@@ -1,0 +1,136 @@
+// The mean second-order load on a body held in waves against what no one here
+// wrote: a small body deep down feels the mean of the force of a weakly
+// non-uniform unsteady flow (Taylor 1928; Auton, Hunt and Prud'homme 1988),
+// which for deep-water waves is
+//
+//   F̄z = (ρV + Ā) k ω² A² e^{-2kf},   Ā = (A_h + A33)/2,
+//
+// A_h the added mass along the waves' horizontal direction (docs/waves.md,
+// "Second-order loads", derives it); a sphere gives 2πρg a³k²A²e^{-2kf}. The
+// added masses of a prolate spheroid are Lamb's (1932, §373).
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "bodies.hpp"
+#include "mesh/builtin_meshes.hpp"
+#include "undertow/waves/mean_wave_load.hpp"
+
+using namespace undertow::waves;
+namespace meshes = undertow::meshes;
+
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.81, kPi = std::numbers::pi;
+
+struct Spheroid {
+    double half_length, radius;
+    double volume() const { return 4.0 / 3.0 * kPi * half_length * radius * radius; }
+    // Lamb's coefficients k₁ (along the axis) and k₂ (across it).
+    std::pair<double, double> coefficients() const {
+        const double e = std::sqrt(1 - radius * radius / (half_length * half_length));
+        const double log = std::log((1 + e) / (1 - e));
+        const double alpha = 2 * (1 - e * e) / (e * e * e) * (0.5 * log - e);
+        const double beta = 1 / (e * e) - (1 - e * e) / (2 * e * e * e) * log;
+        return {alpha / (2 - alpha), beta / (2 - beta)};
+    }
+};
+
+// (ρV + Ā) k ω² e^{-2kf} per m² of amplitude, ω² = g k.
+double deep_limit(double inertia, double k, double depth) {
+    return inertia * k * kG * k * std::exp(-2 * k * depth);
+}
+
+double sphere_limit(double a, double k, double depth) {
+    return deep_limit(1.5 * kRho * 4.0 / 3.0 * kPi * a * a * a, k, depth);
+}
+
+// The generator splits each quad of a body of revolution along the same
+// diagonal, which leaves the mesh without fore-aft mirror symmetry: the front
+// half mirrored, so that the mesh has the symmetry whose zero moment is
+// checked.
+meshes::Soup fore_aft_mirrored(const meshes::Soup &s) {
+    meshes::Soup out;
+    for (const auto &t : s.tris) {
+        if (t[0][0] + t[1][0] + t[2][0] < 0) continue;
+        auto mirror = [](meshes::P3 p) {
+            p[0] = -p[0];
+            return p;
+        };
+        out.tris.push_back(t);
+        out.add(mirror(t[0]), mirror(t[2]), mirror(t[1]));
+    }
+    return out;
+}
+
+} // namespace
+
+// A sphere of radius 0.5 m with its centre 5 m down, in any heading: the mean
+// force is vertical, upward, the closed form's, with no moment; the pressure
+// integrated on the hull gives the same.
+TEST(MeanWaveLoad, SmallSphereDeepDownIsTheClosedForm) {
+    const double a = 0.5, f = 5.0;
+    const TriangleMesh mesh = mesh_from_soup(meshes::sphere(a, 96, 64));
+    const MeanWaveLoad load(mesh, {}, Water{kRho, kG}, f, 1200);
+    for (double ka : {0.05, 0.1}) {
+        const double k = ka / a, omega = std::sqrt(kG * k);
+        const std::vector<double> headings{0.0, kPi / 2, 2.3};
+        const auto lagally = load.held(omega, headings);
+        const auto pressure = load.held_by_pressure(omega, headings);
+        const double limit = sphere_limit(a, k, f);
+        for (size_t h = 0; h < headings.size(); ++h) {
+            const Vector6d &m = lagally[h];
+            EXPECT_NEAR(m[2] / limit, 1.0, 0.02) << "ka " << ka;
+            EXPECT_LT(m.head<2>().norm(), 0.01 * m[2]) << "ka " << ka;
+            // The moment a uniform orbital flow would exert through an
+            // added mass not quite isotropic, the discretisation's, is what
+            // is left: against its own scale, (ρV + Ā) ω² a e^{-2kf}.
+            EXPECT_LT(m.tail<3>().norm(), 5e-3 * a * limit / k) << "ka " << ka;
+            EXPECT_NEAR(pressure[h][2] / m[2], 1.0, 0.02) << "ka " << ka;
+        }
+    }
+    EXPECT_EQ(load.report().panels, 1200u);
+    EXPECT_TRUE(load.report().free_surface);
+    EXPECT_LT(load.report().residual, 1e-9);
+}
+
+// A slender spheroid (length 2 m, diameter 0.25 m) 3 m down: in beam seas Ā
+// is A33, in head seas (A11 + A33)/2; level and fore-aft symmetric, it has no
+// mean pitch moment.
+TEST(MeanWaveLoad, SlenderSpheroidDeepDownIsTheClosedForm) {
+    const Spheroid s{1.0, 0.125};
+    const double f = 3.0;
+    const TriangleMesh mesh = mesh_from_soup(
+        fore_aft_mirrored(meshes::prolate_spheroid(s.half_length, s.radius, 32, 36)));
+    const MeanWaveLoad load(mesh, {}, Water{kRho, kG}, f, 1200);
+    const auto [k1, k2] = s.coefficients();
+    const double v = s.volume();
+    for (double k : {0.05, 0.1, 0.2}) {
+        const auto r = load.held(std::sqrt(kG * k), {kPi / 2, kPi});
+        const double beam = deep_limit(kRho * v * (1 + k2), k, f);
+        const double head = deep_limit(kRho * v * (1 + 0.5 * (k1 + k2)), k, f);
+        EXPECT_NEAR(r[0][2] / beam, 1.0, 0.02) << "beam, k " << k;
+        EXPECT_NEAR(r[1][2] / head, 1.0, 0.02) << "head, k " << k;
+        for (const Vector6d &m : r)
+            EXPECT_LT(std::fabs(m[4]), 2e-3 * s.half_length * m[2]) << "k " << k;
+    }
+}
+
+// The sphere of ../shared/bem/reference_near_surface.json, its top 0.3 m
+// under the surface: the free surface's own images and waves pull it up
+// well beyond the deep-water limit, which the unbounded fluid's solution,
+// the incident wave alone carrying the surface, stays near.
+TEST(MeanWaveLoad, SphereNearTheSurfaceIsPulledBeyondTheDeepLimit) {
+    const double a = 0.5, f = 0.8;
+    const TriangleMesh mesh = mesh_from_soup(meshes::sphere(a, 96, 64));
+    const MeanWaveLoad with(mesh, {}, Water{kRho, kG}, f, 1200);
+    const MeanWaveLoad without(mesh, {}, Water{kRho, kG}, f, 1200, false);
+    EXPECT_FALSE(without.report().free_surface);
+    for (double ka : {0.1, 0.2, 0.5, 1.0}) {
+        const double k = ka / a, omega = std::sqrt(kG * k), limit = sphere_limit(a, k, f);
+        const double fz = with.held(omega, {0.0})[0][2];
+        EXPECT_GT(fz / limit, 1.3) << "ka " << ka;
+        if (ka <= 0.5) EXPECT_LT(without.held(omega, {0.0})[0][2] / limit, 1.15) << "ka " << ka;
+    }
+}
