@@ -37,6 +37,7 @@ struct undertow_plugin {
     env_wave_transfer_TYPE wave_transfer = nullptr;
     env_wave_radiation_TYPE wave_radiation = nullptr;
     env_wave_impulse_response_TYPE wave_impulse_response = nullptr;
+    env_wave_mean_load_TYPE wave_mean_load = nullptr; // interface >= 1.3
 };
 
 struct undertow_env {
@@ -324,6 +325,14 @@ env_status open_plugin(const char *name_or_path, undertow_plugin **out) {
                         " claims interface 1.2 but does not export " + missing12);
         }
     }
+    if (ENV_VERSION_MINOR(info.version) >= 3) {
+        std::string missing13;
+        if (!bind(handle, "env_wave_mean_load", p->wave_mean_load, missing13)) {
+            release(p);
+            return fail("undertow_plugin_open: " + path +
+                        " claims interface 1.3 but does not export " + missing13);
+        }
+    }
     p->info = info;
     *out = p;
     return ENV_OK;
@@ -444,7 +453,7 @@ ENV_EXPORT env_status undertow_env_current_gradient(undertow_env *env, double t,
     }
 }
 
-// The 1.2 entry points: NULL env, or a plugin that serves an older
+// The 1.2 and 1.3 entry points: NULL env, or a plugin that serves an older
 // interface, is an error with a message, never a call through NULL.
 #define UNDERTOW_FORWARD_12(NAME, FIELD, ...)                                                      \
     if (!env) return fail(NAME ": env is NULL");                                                   \
@@ -477,6 +486,10 @@ ENV_EXPORT env_status
                                        double *added_mass_inf, double *kernel){
         UNDERTOW_FORWARD_12("undertow_env_wave_impulse_response", wave_impulse_response,
                             submergence, dt, n, added_mass_inf, kernel)}
+
+ENV_EXPORT env_status undertow_env_wave_mean_load(undertow_env *env,
+                                                  const env_wave_condition *condition, double *out){
+    UNDERTOW_FORWARD_12("undertow_env_wave_mean_load", wave_mean_load, condition, out)}
 
 ENV_EXPORT env_status undertow_env_wave_eval(undertow_env *env, double t,
                                              const env_body_state *body, double wrench[6]) {

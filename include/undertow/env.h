@@ -40,7 +40,7 @@ extern "C" {
 #define ENV_VERSION_MINOR(v) ((uint32_t)(v)&0xFFFFu)
 
 #define ENV_INTERFACE_VERSION_MAJOR 1
-#define ENV_INTERFACE_VERSION_MINOR 2
+#define ENV_INTERFACE_VERSION_MINOR 3
 #define ENV_INTERFACE_VERSION                                                                      \
     ENV_MAKE_VERSION(ENV_INTERFACE_VERSION_MAJOR, ENV_INTERFACE_VERSION_MINOR)
 
@@ -80,8 +80,9 @@ static inline const char *env_status_string(env_status status) {
 #define ENV_CAP_CURRENT_GRADIENT 0x4u /* env_current_gradient works (1.1) */
 #define ENV_CAP_WAVE_KINEMATICS 0x8u  /* env_wave_kinematics works (1.2) */
 #define ENV_CAP_WAVE_TRANSFER                                                                      \
-    0x10u /* env_wave_transfer, env_wave_radiation and                                             \
-             env_wave_impulse_response work (1.2) */
+    0x10u                            /* env_wave_transfer, env_wave_radiation and                  \
+                                        env_wave_impulse_response work (1.2) */
+#define ENV_CAP_WAVE_MEAN_LOAD 0x20u /* env_wave_mean_load works (1.3) */
 
 /* ---- Handshake -------------------------------------------------------- */
 
@@ -272,6 +273,21 @@ typedef env_status env_wave_impulse_response_FN(env_model *model, double submerg
                                                 size_t n, double *added_mass_inf, double *kernel);
 ENV_EXPORT env_wave_impulse_response_FN env_wave_impulse_response;
 typedef env_wave_impulse_response_FN *env_wave_impulse_response_TYPE;
+
+/* Interface 1.3. The mean second-order load on the body held level and
+ * still in a regular wave of unit amplitude, the condition's frequency and
+ * heading, its origin condition->submergence m down: the steady pull towards
+ * the surface and the steady moment that a depth controller meets, which
+ * grow as the square of the wave amplitude.
+ *   out: 6 doubles, caller-owned, body FLU about the body origin, per square
+ *   metre of wave amplitude: force N/m^2 (out[0..2]), moment N m/m^2
+ *   (out[3..5]). At zero speed: condition->speed is not used, and a nonzero
+ *   one gives ENV_WARNING saying so. Thread-safe; the first call at a depth
+ *   builds that depth's solver (about a second). */
+typedef env_status env_wave_mean_load_FN(env_model *model, const env_wave_condition *condition,
+                                         double *out);
+ENV_EXPORT env_wave_mean_load_FN env_wave_mean_load;
+typedef env_wave_mean_load_FN *env_wave_mean_load_TYPE;
 
 #ifdef __cplusplus
 }

@@ -77,6 +77,11 @@ ENV_EXPORT env_status undertow_env_wave_impulse_response(undertow_env *env, doub
                                                          double dt, size_t n,
                                                          double *added_mass_inf, double *kernel);
 
+/* The interface 1.3 entry point (env.h); ENV_ERROR with a message when the
+ * plugin serves an older interface. */
+ENV_EXPORT env_status undertow_env_wave_mean_load(undertow_env *env,
+                                                  const env_wave_condition *condition, double *out);
+
 /* Message of the calling thread's last failed or warned call on env (the
  * loader's own reason, or the plugin's message, whichever came last), or,
  * with env NULL, of its last failed undertow_plugin_open /

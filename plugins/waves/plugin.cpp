@@ -7,6 +7,7 @@
 #include "sea/wave_load_table.hpp"
 #include "undertow/sdk/plugin.hpp"
 #include "undertow/waves/database_model.hpp"
+#include "undertow/waves/mean_wave_load.hpp"
 #include "undertow/waves/validity.hpp"
 #include "undertow/waves/waves_config.hpp"
 
@@ -84,7 +85,20 @@ class TabulatedWaves : public undertow::Model {
         return check_condition(wc, 0.0);
     }
 
+    env_status wave_mean_load(const env_wave_condition &c, double out[6]) const override {
+        const WaveCondition wc{c.omega, c.heading, c.speed, c.submergence};
+        const Vector6d m = model_->mean_load(wc);
+        for (int j = 0; j < 6; ++j) out[j] = m[j];
+        std::vector<std::string> w = mean_load_warnings(wc);
+        if (c.speed != 0)
+            w.push_back("the mean load is at zero speed: the condition's speed " +
+                        std::to_string(c.speed) + " m/s is not in it");
+        return warn(w);
+    }
+
   protected:
+    // What the mean load of a condition leaves out, after it was computed.
+    virtual std::vector<std::string> mean_load_warnings(const WaveCondition &) const { return {}; }
     // The body origin `submergence` m down, every sea component acting.
     virtual env_status check_eval(double submergence) const = 0;
     // One condition (ω 0: none in particular), waves up to wave number k.
@@ -133,6 +147,20 @@ class StripWaves final : public TabulatedWaves {
     }
     env_status check_condition(const WaveCondition &c, double k) const override {
         return check(c.submergence, k, encounter(c));
+    }
+    std::vector<std::string> mean_load_warnings(const WaveCondition &c) const override {
+        std::vector<std::string> w;
+        const MeanLoadReport r = strips_.mean_wave_load(c.submergence)->report();
+        if (!r.free_surface)
+            w.push_back(std::string("mean load: the scattered flow is the unbounded fluid's (") +
+                        (std::isfinite(strips_.water().depth) ? "finite depth"
+                                                              : "'free_surface_3d': \"off\"") +
+                        "), the free surface and the floor only in the incident wave: near "
+                        "the surface it is off by up to 40 % (docs/waves.md)");
+        if (r.residual > 1e-6)
+            w.push_back("mean load: the scattering solve stopped at relative residual " +
+                        std::to_string(r.residual));
+        return w;
     }
     // `tabulated_at`: the depth of the loads when they are the table's.
     env_status check(double submergence, double k, std::vector<std::string> extra,
@@ -228,4 +256,4 @@ std::unique_ptr<undertow::Model> make_waves(const undertow::Config &config,
 UNDERTOW_PLUGIN(
     make_waves, "undertow.waves", "0.1.0",
     "wave loads by strip theory on sections cut from the vehicle's mesh, or from a BEM database",
-    ENV_CAP_WAVES | ENV_CAP_WAVE_KINEMATICS | ENV_CAP_WAVE_TRANSFER)
+    ENV_CAP_WAVES | ENV_CAP_WAVE_KINEMATICS | ENV_CAP_WAVE_TRANSFER | ENV_CAP_WAVE_MEAN_LOAD)

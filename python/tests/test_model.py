@@ -4,6 +4,7 @@ log callback, closing and threads."""
 
 import json
 import logging
+import math
 import os
 import subprocess
 import threading
@@ -144,6 +145,18 @@ def test_wave_calls_return_what_the_abi_documents():
     with undertow.open("vortex", "{}") as currents_only:
         with pytest.raises(undertow.UndertowError):
             currents_only.wave_transfer(1.0, 0.0)
+
+
+def test_mean_wave_load_is_the_small_sphere_limit():
+    # 2 pi rho g a^3 k^2 e^(-2kf) for a sphere deep down (docs/waves.md).
+    a, f, k = 0.1, 1.0, 1.0
+    with undertow.open("waves", '{"mesh": "builtin:sphere"}') as model:
+        m = model.mean_wave_load(math.sqrt(9.81 * k), 0.3, submergence=f)
+        assert m.shape == (6,)
+        limit = 2 * math.pi * 1025 * 9.81 * a**3 * k**2 * math.exp(-2 * k * f)
+        assert abs(m[2] / limit - 1) < 0.02
+        with pytest.warns(undertow.UndertowWarning, match="zero speed"):
+            model.mean_wave_load(math.sqrt(9.81 * k), 0.3, speed=1.0, submergence=f)
 
 
 def test_no_warning_on_a_clean_call():

@@ -28,6 +28,7 @@ CAPABILITIES = {
     "current_gradient": CONSTANTS["ENV_CAP_CURRENT_GRADIENT"],
     "wave_kinematics": CONSTANTS["ENV_CAP_WAVE_KINEMATICS"],
     "wave_transfer": CONSTANTS["ENV_CAP_WAVE_TRANSFER"],
+    "wave_mean_load": CONSTANTS["ENV_CAP_WAVE_MEAN_LOAD"],
 }
 
 _plugin_log = logging.getLogger("undertow.plugin")
@@ -278,6 +279,17 @@ class Model:
             _buffer(damping),
         )
         return added_mass, damping
+
+    def mean_wave_load(self, omega, heading, speed=0.0, submergence=5.0):
+        """The mean second-order load (6,) on the body held in a regular wave,
+        per square metre of amplitude: N/m^2 (surge, sway, heave), then
+        N m/m^2 (roll, pitch, yaw), body FLU about its origin. At zero speed: a
+        nonzero speed is not in it, and warns."""
+        out = np.empty(6)
+        self._call_warned(
+            "mean_wave_load", lib.undertow_env_wave_mean_load, self._condition(omega, heading, speed, submergence), _buffer(out)
+        )
+        return out
 
     def impulse_response(self, submergence, dt, n):
         """Cummins form at zero speed: A_inf (6, 6) and the kernel K (n, 6, 6)

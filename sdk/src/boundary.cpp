@@ -259,6 +259,10 @@ env_status Model::wave_impulse_response(double, double, size_t, double *, double
     throw Error(ENV_ERROR,
                 "this plugin has no radiation model (capability ENV_CAP_WAVE_TRANSFER not set)");
 }
+env_status Model::wave_mean_load(const env_wave_condition &, double *) const {
+    throw Error(ENV_ERROR, "this plugin has no mean second-order wave load (capability "
+                           "ENV_CAP_WAVE_MEAN_LOAD not set)");
+}
 
 namespace boundary {
 
@@ -476,6 +480,15 @@ env_status wave_impulse_response(env_model *model, double submergence, double dt
     });
     return check_outputs(model, "env_wave_impulse_response", st,
                          {{added_mass_inf, 36}, {kernel, 36 * n}});
+}
+
+env_status wave_mean_load(env_model *model, const env_wave_condition *c, double *out) noexcept {
+    if (!model) return fail(nullptr, ENV_ERROR, "env_wave_mean_load: model is NULL");
+    if (!out) return fail(model, ENV_ERROR, "env_wave_mean_load: out is NULL");
+    if (env_status st = check_condition(model, "env_wave_mean_load", c)) return st;
+    const env_status st = guarded(model, "env_wave_mean_load",
+                                  [&]() { return model->model->wave_mean_load(*c, out); });
+    return check_outputs(model, "env_wave_mean_load", st, {{out, 6}});
 }
 
 } // namespace boundary

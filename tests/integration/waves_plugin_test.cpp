@@ -402,3 +402,37 @@ TEST(WavesPlugin, AnEncounterFrequencyNearZeroOrNegativeIsSaid) {
     env_wave_condition head = condition(omega, kPi, 2.0, 3.0); // omega_e 1.2: nothing to say
     EXPECT_EQ(undertow_env_wave_transfer(e.env, &head, out), ENV_OK) << undertow_last_error(e.env);
 }
+
+// The mean second-order load through the ABI, against the small-body limit
+// 2πρg a³k²e^{-2kf} of a sphere (tests/unit/mean_wave_load_test.cpp derives
+// it), and what it says where it leaves something out.
+TEST(WavesPlugin, MeanLoadIsTheSmallSpheresLimitAndSaysWhatItLeavesOut) {
+    Env e(R"({"mesh": "builtin:sphere"})");
+    ASSERT_EQ(e.status, ENV_OK) << e.error;
+    const env_plugin_info *info = undertow_plugin_get_info(undertow_env_plugin(e.env));
+    EXPECT_TRUE(info->capabilities & ENV_CAP_WAVE_MEAN_LOAD);
+    const double a = 0.1, f = 1.0, k = 1.0, omega = std::sqrt(9.81 * k);
+    env_wave_condition c = condition(omega, 0.7, 0.0, f);
+    double out[6];
+    ASSERT_EQ(undertow_env_wave_mean_load(e.env, &c, out), ENV_OK) << undertow_last_error(e.env);
+    const double limit = 2 * kPi * 1025 * 9.81 * a * a * a * k * k * std::exp(-2 * k * f);
+    EXPECT_NEAR(out[2] / limit, 1.0, 0.02);
+    EXPECT_LT(std::hypot(out[0], out[1]), 0.01 * out[2]);
+
+    c.speed = 1.5;
+    EXPECT_EQ(undertow_env_wave_mean_load(e.env, &c, out), ENV_WARNING);
+    EXPECT_NE(std::string(undertow_last_error(e.env)).find("zero speed"), std::string::npos);
+    c.speed = 0;
+    EXPECT_EQ(undertow_env_wave_mean_load(e.env, &c, nullptr), ENV_ERROR);
+    c.submergence = 0.05; // the sphere's top above the surface
+    EXPECT_EQ(undertow_env_wave_mean_load(e.env, &c, out), ENV_ERROR);
+    EXPECT_NE(std::string(undertow_last_error(e.env)).find("breaches"), std::string::npos);
+
+    Env shallow(R"({"mesh": "builtin:sphere", "water": {"depth_m": 10}})");
+    ASSERT_EQ(shallow.status, ENV_OK) << shallow.error;
+    c.submergence = f;
+    EXPECT_EQ(undertow_env_wave_mean_load(shallow.env, &c, out), ENV_WARNING);
+    EXPECT_NE(std::string(undertow_last_error(shallow.env)).find("unbounded fluid"),
+              std::string::npos);
+    EXPECT_NEAR(out[2] / limit, 1.0, 0.05); // ten diameters of water: nearly deep
+}

@@ -131,6 +131,8 @@ TEST(MeanWaveLoad, SphereNearTheSurfaceIsPulledBeyondTheDeepLimit) {
         const double k = ka / a, omega = std::sqrt(kG * k), limit = sphere_limit(a, k, f);
         const double fz = with.held(omega, {0.0})[0][2];
         EXPECT_GT(fz / limit, 1.3) << "ka " << ka;
-        if (ka <= 0.5) EXPECT_LT(without.held(omega, {0.0})[0][2] / limit, 1.15) << "ka " << ka;
+        if (ka <= 0.5) {
+            EXPECT_LT(without.held(omega, {0.0})[0][2] / limit, 1.15) << "ka " << ka;
+        }
     }
 }

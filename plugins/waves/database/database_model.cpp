@@ -7,6 +7,7 @@
 #include "database/cubic_spline.hpp"
 #include "database/monotone_cubic.hpp"
 #include "sea/radiation_kernel.hpp"
+#include "undertow/sdk/error.hpp"
 #include "undertow/waves/linear_wave.hpp"
 
 namespace undertow::waves {
@@ -277,6 +278,12 @@ std::vector<std::string> DatabaseModel::condition_warnings(const WaveCondition &
             number(c.submergence) +
             " m: the exciting load is scaled by the wave's decay, the coefficients are not");
     return w;
+}
+
+Vector6d DatabaseModel::mean_load(const WaveCondition &) const {
+    throw undertow::Error(ENV_ERROR,
+                          "a BEM database holds first-order coefficients only, so no mean "
+                          "second-order load: use the mesh (strip) model for it");
 }
 
 } // namespace undertow::waves

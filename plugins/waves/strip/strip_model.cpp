@@ -8,8 +8,10 @@
 #include "strip/far_field_damping.hpp"
 #include "strip/section_added_mass.hpp"
 #include "strip/section_free_surface.hpp"
+#include "undertow/sdk/error.hpp"
 #include "undertow/waves/embree_solid.hpp"
 #include "undertow/waves/linear_wave.hpp"
+#include "undertow/waves/mean_wave_load.hpp"
 
 namespace undertow::waves {
 
@@ -90,17 +92,16 @@ StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::ve
     for (size_t f = 0; f < mesh.faces.size(); ++f) skip[f] = face_side_[f] == 0;
     flow_ =
         shared_potential_flow(mesh, skip, water_.density, options_.flow_panels, &flow_cache_note_);
-    if (options_.free_surface_3d != StripOptions::FreeSurface3d::off &&
-        !std::isfinite(water_.depth)) {
-        mesh_ = mesh;
-        skip_ = std::move(skip);
-        const Eigen::Vector3d extent = mesh.max_corner() - mesh.min_corner();
-        cross_size_ = std::max(extent.y(), extent.z());
-    }
+    mesh_ = mesh;
+    skip_ = std::move(skip);
+    const Eigen::Vector3d extent = mesh.max_corner() - mesh.min_corner();
+    cross_size_ = std::max(extent.y(), extent.z());
 }
 
 bool StripModel::free_surface_applies(double submergence) const {
-    if (!flow_ || mesh_.faces.empty()) return false;
+    if (!flow_ || mesh_.faces.empty() || !std::isfinite(water_.depth) ||
+        options_.free_surface_3d == StripOptions::FreeSurface3d::off)
+        return false;
     const double top = submergence - z_max_;
     if (!(top > 0)) return false; // the body breaches: strip theory's warnings say so
     return options_.free_surface_3d == StripOptions::FreeSurface3d::on || top < 2 * cross_size_;
@@ -116,6 +117,31 @@ std::shared_ptr<const FreeSurfaceFlow> StripModel::free_surface(double submergen
     if (free_surfaces_.size() >= 4) free_surfaces_.erase(free_surfaces_.begin());
     free_surfaces_.push_back(f);
     return f;
+}
+
+Vector6d StripModel::mean_load(const WaveCondition &c) const {
+    return mean_wave_load(c.submergence)->held(c.omega, {c.heading}).front();
+}
+
+std::shared_ptr<const MeanWaveLoad> StripModel::mean_wave_load(double submergence) const {
+    if (!flow_)
+        throw undertow::Error(ENV_ERROR,
+                              "the mean second-order load comes from the 3-D solution, which "
+                              "'corrections_3d': false (or no diffraction) leaves out");
+    if (!(submergence - z_max_ > 0))
+        throw undertow::Error(
+            ENV_ERROR, "the mean second-order load is for a body under the surface; "
+                       "with its origin " +
+                           std::to_string(submergence) + " m down the body's top breaches it");
+    std::lock_guard lock(free_surface_mutex_);
+    for (const auto &m : mean_loads_)
+        if (m->submergence() == submergence) return m;
+    auto m = std::make_shared<const MeanWaveLoad>(
+        mesh_, skip_, water_, submergence, options_.free_surface_panels,
+        options_.free_surface_3d != StripOptions::FreeSurface3d::off);
+    if (mean_loads_.size() >= 4) mean_loads_.erase(mean_loads_.begin());
+    mean_loads_.push_back(m);
+    return m;
 }
 
 void StripModel::whole_mesh_quadrature(const TriangleMesh &mesh, const EmbreeSolid *solid) {

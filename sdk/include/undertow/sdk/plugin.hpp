@@ -36,6 +36,8 @@ class Model {
                                       double damping[36]) const;
     virtual env_status wave_impulse_response(double submergence, double dt, size_t n,
                                              double added_mass_inf[36], double *kernel) const;
+    // Interface 1.3.
+    virtual env_status wave_mean_load(const env_wave_condition &c, double out[6]) const;
 };
 
 struct PluginDescription {
@@ -69,6 +71,7 @@ env_status wave_radiation(env_model *model, const env_wave_condition *c, double 
                           double *damping) noexcept;
 env_status wave_impulse_response(env_model *model, double submergence, double dt, size_t n,
                                  double *added_mass_inf, double *kernel) noexcept;
+env_status wave_mean_load(env_model *model, const env_wave_condition *c, double *out) noexcept;
 } // namespace boundary
 
 } // namespace undertow
@@ -121,5 +124,9 @@ env_status wave_impulse_response(env_model *model, double submergence, double dt
                                                     double *kernel) {                              \
         return undertow::boundary::wave_impulse_response(model, submergence, dt, n,                \
                                                          added_mass_inf, kernel);                  \
+    }                                                                                              \
+    ENV_EXPORT env_status env_wave_mean_load(env_model *model,                                     \
+                                             const env_wave_condition *condition, double *out) {   \
+        return undertow::boundary::wave_mean_load(model, condition, out);                          \
     }                                                                                              \
     }

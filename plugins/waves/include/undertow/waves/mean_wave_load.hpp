@@ -63,6 +63,7 @@ class MeanWaveLoad {
 
     // The report of the solves so far.
     MeanLoadReport report() const;
+    double submergence() const { return submergence_; }
 
   private:
     struct Scattering;

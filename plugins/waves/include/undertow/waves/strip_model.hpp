@@ -68,6 +68,7 @@ struct StripOptions {
 };
 
 class EmbreeSolid;
+class MeanWaveLoad;
 
 class StripModel final : public WaveModel {
   public:
@@ -120,6 +121,12 @@ class StripModel final : public WaveModel {
     std::shared_ptr<const FreeSurfaceFlow> free_surface(double submergence) const;
     // Whether free_surface() gives a solution at this depth, without solving.
     bool free_surface_applies(double submergence) const;
+    // The mean second-order load on the body held in a regular wave
+    // (mean_wave_load.hpp), at zero speed: the free surface's Green function
+    // in deep water at every depth unless 'free_surface_3d' is off. The
+    // solver for a depth is made at its first use and kept (the latest four).
+    Vector6d mean_load(const WaveCondition &c) const override;
+    std::shared_ptr<const MeanWaveLoad> mean_wave_load(double submergence) const;
     // What went wrong with the disk cache of the 3-D solution, or "".
     const std::string &flow_cache_note() const { return flow_cache_note_; }
     double length() const { return x_max_ - x_min_; }
@@ -166,6 +173,7 @@ class StripModel final : public WaveModel {
     double cross_size_ = 0; // the larger of the mesh's y and z extents, m
     mutable std::mutex free_surface_mutex_;
     mutable std::vector<std::shared_ptr<const FreeSurfaceFlow>> free_surfaces_;
+    mutable std::vector<std::shared_ptr<const MeanWaveLoad>> mean_loads_;
     std::vector<Fin> fins_;
     Water water_;
     StripOptions options_;

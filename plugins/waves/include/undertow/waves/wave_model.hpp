@@ -81,6 +81,12 @@ class WaveModel {
     virtual std::vector<Matrix6d> impulse_response(double submergence, double dt,
                                                    size_t n) const = 0;
 
+    // The mean second-order load on the body held level in a regular wave of
+    // c's frequency and heading with its origin c.submergence m down, per
+    // square metre of wave amplitude (N/m², N m/m²), at zero speed (c.speed
+    // is not used). Throws undertow::Error where the model has none.
+    virtual Vector6d mean_load(const WaveCondition &c) const = 0;
+
     virtual const Water &water() const = 0;
     // How many harmonics in heading the exciting load holds at wave number
     // k (1/m): the time-domain tables sample 2M+1 headings.
