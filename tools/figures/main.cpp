@@ -9,6 +9,7 @@
 #include "bem_figures.hpp"
 #include "currents_figures.hpp"
 #include "output/output_files.hpp"
+#include "second_order_figures.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/regular_file.hpp"
 #include "vortex_figures.hpp"
@@ -19,6 +20,7 @@ const char *kUsage =
     R"(usage: undertow-figures vortex   [--config FILE] [--out DIR] [--force] [--json] [--quiet]
        undertow-figures currents [--data-dir DIR] [--out DIR] [--force] [--json] [--quiet]
        undertow-figures bem      [--bem-dir DIR] [--out DIR] [--force] [--json] [--quiet]
+       undertow-figures second-order [--bem-dir DIR] [--out DIR] [--force] [--json] [--quiet]
 
 Draws the vortex field's figures as PNG files (OSMesa, offscreen):
   vortex_field_surface.png        speed, arrows and vortex centres at z = 0
@@ -35,6 +37,10 @@ Draws the wave loads against the 3-D BEM (reference.json in --bem-dir):
   waves_free_surface_sphere.png   the sphere 0.3 m under: A and B in heave and
                                   surge against omega, with the free surface,
                                   without it, and the BEM
+Draws the mean second-order wave load (second-order):
+  waves_mean_load.png             REMUS 100 mean heave and pitch against omega
+                                  at 1, 2, 3 m; the sphere of the near-surface
+                                  BEM file against the small-body limit
 
 Options:
   --config FILE   vortex plugin configuration (JSON or SDF); default: built-in
@@ -90,17 +96,18 @@ int main(int argc, char **argv) {
             return 2;
         }
     }
-    if (what != "vortex" && what != "currents" && what != "bem") {
+    if (what != "vortex" && what != "currents" && what != "bem" && what != "second-order") {
         std::cerr << kUsage;
         return 2;
     }
     try {
         undertow::output::OutputFiles files(out, force);
         const std::string dir = files.staging();
-        nlohmann::json r = what == "vortex" ? undertow::figures::vortex_figures(config, dir, !quiet)
-                           : what == "currents"
-                               ? undertow::figures::currents_figures(data_dir, dir, !quiet)
-                               : undertow::figures::bem_figures(bem_dir, dir, !quiet);
+        nlohmann::json r =
+            what == "vortex"     ? undertow::figures::vortex_figures(config, dir, !quiet)
+            : what == "currents" ? undertow::figures::currents_figures(data_dir, dir, !quiet)
+            : what == "bem"      ? undertow::figures::bem_figures(bem_dir, dir, !quiet)
+                                 : undertow::figures::second_order_figures(bem_dir, dir, !quiet);
         files.commit();
         for (auto &f : r)
             if (f.contains("file"))

@@ -23,6 +23,7 @@
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/limits.hpp"
 #include "undertow/sdk/regular_file.hpp"
+#include "undertow/waves/mean_wave_load.hpp"
 #include "undertow/waves/validity.hpp"
 #include "undertow/waves/waves_config.hpp"
 #ifdef UNDERTOW_WITH_FIGURES
@@ -41,7 +42,7 @@ const char *kUsage =
                    [--heading DEG] [--depth H] [--submergence S] [--speed U]
                    [--strips N] [--sweep W0:W1:N] [--coefficients MODEL]
                    [--corrections 3d|none] [--free-surface auto|on|off]
-                   [--compare] [--radiation]
+                   [--compare] [--radiation] [--second-order]
                    [--against DATABASE]
                    [--export gz-hydrodynamics|uuv-fossen --export-file FILE
                     [--export-omega W|inf] [--export-name NAME]]
@@ -89,6 +90,11 @@ phase) when the elevation at the body origin is A cos(w_e t)).
   --compare         also print the loads with the other --corrections setting
   --radiation       also print the added mass A(w) and damping B(w) (6 x 6, at
                     each frequency, zero speed unless --speed) and A(inf)
+  --second-order    also print the mean second-order load on the body held at
+                    --submergence (N/m^2 and N m/m^2 per square metre of wave
+                    amplitude, and at --amplitude), at each frequency, zero
+                    speed; from the 3-D scattering solution with the free
+                    surface's Green function in deep water
   --against DB      also hold the model against a BEM database at its own
                     frequencies, headings and depth, zero speed: a Capytaine
                     NetCDF (.nc) or WAMIT files (their stem or any of them;
@@ -120,7 +126,7 @@ struct Args {
     std::string export_format, export_file, export_name = "vehicle";
     double export_omega = INFINITY;
     std::vector<AppendageSpec> appendages;
-    bool compare = false, radiation = false;
+    bool compare = false, radiation = false, second_order = false;
     double omega = 1.0, amplitude = 1.0, heading_deg = 90, submergence = 2.0, speed = 0.0;
     double depth = INFINITY;
     bool depth_set = false, strips_set = false, json = false, quiet = false, force = false;
@@ -277,6 +283,8 @@ Args parse(int argc, char **argv) {
             a.compare = true;
         else if (s == "--radiation")
             a.radiation = true;
+        else if (s == "--second-order")
+            a.second_order = true;
         else if (s == "--figures")
             a.figures = value();
         else if (s == "--json")
@@ -473,7 +481,25 @@ int run(const Args &a) {
     if (tty && !a.quiet && omegas.size() > 1) std::cerr << "\n";
     double kmax = 0;
     for (auto &r : results) kmax = std::max(kmax, r.second.k);
+    // The mean second-order load at each frequency, one solve each.
+    std::vector<Vector6d> mean_loads;
+    std::shared_ptr<const MeanWaveLoad> mean_solver;
+    if (a.second_order) {
+        mean_solver = v.model->mean_wave_load(a.submergence);
+        for (size_t i = 0; i < omegas.size(); ++i) {
+            mean_loads.push_back(mean_solver->held(omegas[i], {heading}).front());
+            if (!a.quiet && omegas.size() > 1 &&
+                (i + 1) % std::max<size_t>(1, omegas.size() / 4) == 0)
+                std::cerr << "mesh2forces: mean load " << i + 1 << "/" << omegas.size() << "\n";
+        }
+    }
     std::vector<std::string> warnings = body_warnings(*v.model, s.limits);
+    if (mean_solver && !mean_solver->report().free_surface)
+        warnings.push_back("--second-order: the scattered flow is the unbounded fluid's (finite "
+                           "depth or --free-surface off): the free surface and the floor are only "
+                           "in the incident wave");
+    if (a.second_order && a.speed != 0)
+        warnings.push_back("--second-order: the mean load is at zero speed, not at --speed");
     for (auto &w : coefficient_warnings(*v.model, s.options.deep_free_surface))
         warnings.push_back(w);
     for (auto &w : condition_warnings(*v.model, s.limits, a.submergence, kmax))
@@ -646,6 +672,22 @@ int run(const Args &a) {
                 {"points", rad},
                 {"added_mass_infinite", matrix_json(v.model->added_mass_infinite(a.submergence))}};
         }
+        if (a.second_order) {
+            nlohmann::json points = nlohmann::json::array();
+            for (size_t i = 0; i < omegas.size(); ++i) {
+                nlohmann::json modes;
+                for (int m = 0; m < 6; ++m) modes[kModes[m]] = mean_loads[i][m];
+                points.push_back({{"omega_rad_s", omegas[i]}, {"per_m2", modes}});
+            }
+            const MeanLoadReport r = mean_solver->report();
+            j["mean_load"] = {
+                {"units", "force N/m^2, moment N m/m^2 per square metre of wave amplitude, body "
+                          "FLU about the body origin; the body held, zero speed"},
+                {"points", points},
+                {"panels", r.panels},
+                {"free_surface", r.free_surface},
+                {"relative_residual", r.residual}};
+        }
         if (!against.is_null()) j["against"] = against;
         if (!against_compared.is_null()) j["against_compared"] = against_compared;
         if (!exported.empty()) j["exported"] = {{"format", a.export_format}, {"file", exported}};
@@ -675,6 +717,22 @@ int run(const Args &a) {
             std::printf("\n");
             print_matrix("added mass A(inf)", "kg, kg m, kg m^2",
                          v.model->added_mass_infinite(a.submergence));
+        }
+        if (a.second_order) {
+            std::printf("\nmean second-order load, body held, zero speed: per m^2 of amplitude "
+                        "(N/m^2, N m/m^2) and at amplitude %g m (N, N m)\n",
+                        a.amplitude);
+            std::printf("%10s", "omega");
+            for (int m = 0; m < 6; ++m) std::printf(" %11s", kModes[m]);
+            std::printf("\n");
+            for (size_t i = 0; i < omegas.size(); ++i) {
+                std::printf("%10.4g", omegas[i]);
+                for (int m = 0; m < 6; ++m) std::printf(" %11.4g", mean_loads[i][m]);
+                std::printf("  per m^2\n%10s", "");
+                for (int m = 0; m < 6; ++m)
+                    std::printf(" %11.4g", mean_loads[i][m] * a.amplitude * a.amplitude);
+                std::printf("  at %g m\n", a.amplitude);
+            }
         }
         if (!against.is_null()) undertow::mesh2forces::print_against(against);
         if (!against_compared.is_null()) {

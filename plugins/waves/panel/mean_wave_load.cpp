@@ -49,8 +49,8 @@ MeanWaveLoad::~MeanWaveLoad() = default;
 
 MeanWaveLoad::MeanWaveLoad(const TriangleMesh &mesh, const std::vector<bool> &skip_face,
                            const Water &water, double submergence, size_t max_panels,
-                           bool free_surface)
-    : water_(water), submergence_(submergence) {
+                           bool free_surface, bool port_starboard)
+    : water_(water), submergence_(submergence), port_starboard_(port_starboard) {
     PanelFaces pf = panel_faces(mesh, skip_face, max_panels);
     std::vector<Patch> grouped = group_patches(pf.refined.mesh, pf.faces, pf.panels);
     report_.panels = grouped.size();
@@ -105,7 +105,31 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega,
     return s;
 }
 
+template <class Load>
+std::vector<Vector6d> MeanWaveLoad::symmetric(const std::vector<double> &headings,
+                                              Load load) const {
+    if (!port_starboard_) return load(headings);
+    std::vector<double> both = headings;
+    for (double b : headings) both.push_back(-b);
+    const std::vector<Vector6d> r = load(both);
+    std::vector<Vector6d> out(headings.size());
+    const Vector6d sign = (Vector6d() << 1, -1, 1, -1, 1, -1).finished();
+    for (size_t i = 0; i < headings.size(); ++i)
+        out[i] = 0.5 * (r[i] + sign.cwiseProduct(r[i + headings.size()]));
+    return out;
+}
+
 std::vector<Vector6d> MeanWaveLoad::held(double omega, const std::vector<double> &headings) const {
+    return symmetric(headings, [&](const std::vector<double> &h) { return lagally(omega, h); });
+}
+
+std::vector<Vector6d> MeanWaveLoad::held_by_pressure(double omega,
+                                                     const std::vector<double> &headings) const {
+    return symmetric(headings, [&](const std::vector<double> &h) { return pressure(omega, h); });
+}
+
+std::vector<Vector6d> MeanWaveLoad::lagally(double omega,
+                                            const std::vector<double> &headings) const {
     std::vector<Vector6d> out(headings.size(), Vector6d::Zero());
     if (patches_->size() == 0 || headings.empty() || !(omega > 0)) return out;
     const std::vector<Patch> &patches = patches_->patches();
@@ -149,8 +173,8 @@ std::vector<Vector6d> MeanWaveLoad::held(double omega, const std::vector<double>
     return out;
 }
 
-std::vector<Vector6d> MeanWaveLoad::held_by_pressure(double omega,
-                                                     const std::vector<double> &headings) const {
+std::vector<Vector6d> MeanWaveLoad::pressure(double omega,
+                                             const std::vector<double> &headings) const {
     std::vector<Vector6d> out(headings.size(), Vector6d::Zero());
     if (patches_->size() == 0 || headings.empty() || !(omega > 0)) return out;
     const std::vector<Patch> &patches = patches_->patches();

@@ -138,7 +138,8 @@ std::shared_ptr<const MeanWaveLoad> StripModel::mean_wave_load(double submergenc
         if (m->submergence() == submergence) return m;
     auto m = std::make_shared<const MeanWaveLoad>(
         mesh_, skip_, water_, submergence, options_.free_surface_panels,
-        options_.free_surface_3d != StripOptions::FreeSurface3d::off);
+        options_.free_surface_3d != StripOptions::FreeSurface3d::off,
+        flow_->report().port_starboard);
     if (mean_loads_.size() >= 4) mean_loads_.erase(mean_loads_.begin());
     mean_loads_.push_back(m);
     return m;

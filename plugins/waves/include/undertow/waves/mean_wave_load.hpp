@@ -48,9 +48,14 @@ class MeanWaveLoad {
   public:
     // The body level with its origin `submergence` m down, every face below
     // the surface; at most `max_panels` patches. `free_surface` false: the
-    // unbounded fluid's Green function in deep water too.
+    // unbounded fluid's Green function in deep water too. `port_starboard`:
+    // the body is its own mirror image in y (PotentialFlow3d's report), and
+    // its loads are made so, the mean of heading β and of -β mirrored (the
+    // patches are not quite symmetric, and a uniform orbital flow through an
+    // added mass not quite diagonal gives a moment of their asymmetry's size).
     MeanWaveLoad(const TriangleMesh &mesh, const std::vector<bool> &skip_face, const Water &water,
-                 double submergence, size_t max_panels, bool free_surface = true);
+                 double submergence, size_t max_panels, bool free_surface = true,
+                 bool port_starboard = false);
     ~MeanWaveLoad();
 
     // At wave frequency ω (rad/s) for each heading β (rad, as WaveCondition),
@@ -68,9 +73,15 @@ class MeanWaveLoad {
   private:
     struct Scattering;
     Scattering scatter(double omega, const std::vector<double> &headings) const;
+    std::vector<Vector6d> lagally(double omega, const std::vector<double> &headings) const;
+    std::vector<Vector6d> pressure(double omega, const std::vector<double> &headings) const;
+    // `load` at the headings, made symmetric when the body is.
+    template <class Load>
+    std::vector<Vector6d> symmetric(const std::vector<double> &headings, Load load) const;
 
     Water water_;
     double submergence_;
+    bool port_starboard_;
     std::unique_ptr<const FreeSurfacePatches> patches_;
     std::unique_ptr<const SurfaceGradient> gradient_;
     mutable std::mutex mutex_; // guards report_'s solve statistics
