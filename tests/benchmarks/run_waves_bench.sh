@@ -27,6 +27,8 @@ for n in (600, 1200):
     name = f"BM_FreeSurfaceSolveSphere/{n}/iterations:1"
     b = runs[name]
     print(f"free-surface solution, sphere 0.3 m under, {b.get('patches', n):.0f} patches, {b.get('wave_numbers', 25):.0f} wave numbers: {ms(name):8.0f} ms  (goal < 20000 ms; x{ms(name)/unb:.1f} its unbounded 3000-panel solve, {unb:.0f} ms; {ms(name)/b.get('wave_numbers', 25):.0f} ms per wave number)")
+per_k = ms("BM_FreeSurfaceSolveSphere/1200/iterations:1") / runs["BM_FreeSurfaceSolveSphere/1200/iterations:1"].get("wave_numbers", 25)
+print(f"mean second-order load, that sphere, 1200 patches, one frequency: {ms('BM_MeanLoadSphere'):8.0f} ms  (x{ms('BM_MeanLoadSphere')/per_k:.2f} one wave number of the free-surface solution)")
 reg = ms("BM_WaveEvalRegular") * 1e3; irr = ms("BM_WaveEvalIrregular256") * 1e3; base = ms("BM_CosineSum256Baseline") * 1e3
 print(f"env_wave_eval, regular wave         : {reg:8.3f} us  (goal < 1 us)")
 print(f"env_wave_eval, 256 components       : {irr:8.3f} us  (goal < 20 us; x{irr/base:.1f} a bare 256-cosine sum, {base:.3f} us)")

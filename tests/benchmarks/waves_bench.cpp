@@ -4,7 +4,8 @@
 // headings of transfer functions with cached section coefficients (against
 // a model build), the 3-D solve of the corrections at 2000-4000 panels
 // (against a strips-only model build), the free-surface solution of a sphere
-// near the surface (against its unbounded solve), and env_wave_eval through the ABI for a
+// near the surface (against its unbounded solve), one frequency of its mean
+// second-order load (against one of those wave numbers), and env_wave_eval through the ABI for a
 // regular wave and a 256-component sea (against a bare sum of cosines).
 #include <benchmark/benchmark.h>
 
@@ -17,6 +18,7 @@
 #include "mesh_writer.hpp"
 #include "undertow/loader.h"
 #include "undertow/waves/free_surface_flow.hpp"
+#include "undertow/waves/mean_wave_load.hpp"
 #include "undertow/waves/mesh_check.hpp"
 #include "undertow/waves/mesh_loader.hpp"
 #include "undertow/waves/potential_flow_3d.hpp"
@@ -131,6 +133,16 @@ BENCHMARK(BM_FreeSurfaceSolveSphere)
     ->Arg(1200)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+// One frequency of the mean second-order load (mean_wave_load.hpp) on the
+// same sphere at 1200 patches, its solver made once: the scattering solve
+// and Lagally's sum. Its baseline is one wave number of the free-surface
+// solution above (the same matrix, six right-hand sides).
+void BM_MeanLoadSphere(benchmark::State &st) {
+    static const MeanWaveLoad load(sphere_mesh(), {}, Water{}, 0.8, 1200);
+    for (auto _ : st) benchmark::DoNotOptimize(load.held(2.0, {0.0}));
+}
+BENCHMARK(BM_MeanLoadSphere)->Unit(benchmark::kMillisecond);
 
 void BM_FlowSolve3dSphere(benchmark::State &st) {
     for (auto _ : st) {

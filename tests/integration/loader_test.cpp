@@ -190,6 +190,13 @@ TEST(Loader, LastErrorIsTheLatestFailureOnThatEnv) {
     EXPECT_EQ(undertow_env_current_eval(b, 0.0, 1, xyz, out), ENV_ERROR);
     EXPECT_STREQ(undertow_last_error(b), "old plugin: no currents here");
     EXPECT_NE(std::string(undertow_last_error(a)).find("interface 1.0"), std::string::npos);
+    // The newest call on an old plugin: refused by the loader, never a call
+    // through a symbol the plugin does not have.
+    env_wave_condition c{sizeof(env_wave_condition), 0, 1.0, 0.0, 0.0, 2.0};
+    double mean[6];
+    EXPECT_EQ(undertow_env_wave_mean_load(b, &c, mean), ENV_ERROR);
+    EXPECT_NE(std::string(undertow_last_error(b)).find("has no wave_mean_load"), std::string::npos)
+        << undertow_last_error(b);
     undertow_env_destroy(a);
     undertow_env_destroy(b);
     undertow_plugin_close(p);

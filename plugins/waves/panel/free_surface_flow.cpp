@@ -94,7 +94,9 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
 FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double omega) const {
     const Impl &m = *impl_;
     const std::vector<Patch> &patches = m.system->patches();
-    const auto [kc, sc] = m.system->influence(k);
+    // Named members, not a structured binding: clang 14 cannot capture one.
+    const FreeSurfacePatches::Influence influence = m.system->influence(k);
+    const MatrixXc &kc = influence.normal_velocity, &sc = influence.potential;
     const MatrixXc rhs = m.rhs.cast<cplx>();
     const GmresResult<cplx> s =
         gmres(kc, rhs, 1e-10, 400, [&](const MatrixXc &v) { return stream_product(kc, v); });
