@@ -28,6 +28,7 @@ pub const ENV_CAP_WAVES: u32 = 0x2;
 pub const ENV_CAP_CURRENT_GRADIENT: u32 = 0x4;
 pub const ENV_CAP_WAVE_KINEMATICS: u32 = 0x8;
 pub const ENV_CAP_WAVE_TRANSFER: u32 = 0x10;
+pub const ENV_CAP_WAVE_MEAN_LOAD: u32 = 0x20;
 
 /// Terms of `env_wave_transfer`, each reported alone (interface 1.2).
 pub const ENV_WAVE_TERM_FROUDE_KRYLOV: usize = 0;
@@ -40,7 +41,7 @@ pub const ENV_WAVE_MODE_COUNT: usize = 6;
 pub const fn env_make_version(major: u32, minor: u32) -> u32 {
     (major << 16) | minor
 }
-pub const ENV_INTERFACE_VERSION: u32 = env_make_version(1, 2);
+pub const ENV_INTERFACE_VERSION: u32 = env_make_version(1, 3);
 
 #[repr(C)]
 pub struct env_model {
@@ -122,6 +123,9 @@ pub type env_wave_radiation_TYPE =
     unsafe extern "C" fn(*mut env_model, *const env_wave_condition, *mut f64, *mut f64) -> env_status;
 pub type env_wave_impulse_response_TYPE =
     unsafe extern "C" fn(*mut env_model, f64, f64, usize, *mut f64, *mut f64) -> env_status;
+/// Interface 1.3: the mean second-order load, 6 doubles per m^2 of amplitude.
+pub type env_wave_mean_load_TYPE =
+    unsafe extern "C" fn(*mut env_model, *const env_wave_condition, *mut f64) -> env_status;
 
 #[cfg(test)]
 mod layout {
@@ -169,6 +173,6 @@ mod layout {
 
     #[test]
     fn versions() {
-        assert_eq!(ENV_INTERFACE_VERSION, 0x0001_0002);
+        assert_eq!(ENV_INTERFACE_VERSION, 0x0001_0003);
     }
 }

@@ -50,6 +50,7 @@ struct Api {
     gradient: Option<sys::env_current_gradient_TYPE>,
     wave: sys::env_wave_eval_TYPE,
     v12: Option<Api12>,
+    mean_load: Option<sys::env_wave_mean_load_TYPE>, // interface 1.3
 }
 
 // The interface 1.2 entry points, all or none.
@@ -176,12 +177,17 @@ impl Plugin {
             } else {
                 None
             };
+            let mean_load = if info.version >= sys::env_make_version(1, 3) {
+                Some(sym!(b"env_wave_mean_load\0", sys::env_wave_mean_load_TYPE))
+            } else {
+                None
+            };
             Ok(Plugin {
                 id: text(info.plugin_id),
                 version: text(info.plugin_version),
                 interface: info.version,
                 capabilities: info.capabilities,
-                api: Arc::new(Api { _lib: lib, create, destroy, last_error, current, gradient, wave, v12 }),
+                api: Arc::new(Api { _lib: lib, create, destroy, last_error, current, gradient, wave, v12, mean_load }),
             })
         }
     }
@@ -330,6 +336,20 @@ impl Model {
         let mut b = [[0.0f64; 6]; 6];
         let st = unsafe { f(self.raw, &c.raw(), a.as_mut_ptr() as *mut f64, b.as_mut_ptr() as *mut f64) };
         self.check(st).map(|_| Radiation { added_mass: a, damping: b })
+    }
+
+    /// The mean second-order load on the body held in the condition's regular
+    /// wave, per m^2 of amplitude: force N/m^2 (surge, sway, heave), then
+    /// moment N m/m^2, body FLU about its origin; at zero speed (a nonzero
+    /// speed warns). Interface 1.3.
+    pub fn wave_mean_load(&self, c: &WaveCondition) -> Result<[f64; 6]> {
+        let f = self.api.mean_load.ok_or_else(|| Error {
+            status: sys::ENV_ERROR,
+            message: "the plugin serves an interface older than 1.3, which has no mean wave load".into(),
+        })?;
+        let mut out = [0.0f64; 6];
+        let st = unsafe { f(self.raw, &c.raw(), out.as_mut_ptr()) };
+        self.check(st).map(|_| out)
     }
 
     /// A(inf) and n samples of the Cummins kernel, dt s apart, at zero speed.

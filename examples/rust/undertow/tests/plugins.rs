@@ -84,3 +84,17 @@ fn wave_calls_of_interface_1_2() {
     let u = Plugin::open(plugin_path("uniform")).unwrap().create("{}").unwrap();
     assert!(u.wave_transfer(&c).is_err());
 }
+
+#[test]
+fn mean_wave_load_of_interface_1_3() {
+    // The small sphere's limit 2 pi rho g a^3 k^2 e^(-2kf) (docs/waves.md).
+    let p = Plugin::open(plugin_path("waves")).unwrap();
+    let m = p.create(r#"{"mesh": "builtin:sphere"}"#).unwrap();
+    let (a, f, k) = (0.1f64, 1.0f64, 1.0f64);
+    let c = WaveCondition { omega: (9.81 * k).sqrt(), heading: 0.4, speed: 0.0, submergence: f };
+    let load = m.wave_mean_load(&c).unwrap();
+    let limit = 2.0 * std::f64::consts::PI * 1025.0 * 9.81 * a.powi(3) * k * k * (-2.0 * k * f).exp();
+    assert!((load[2] / limit - 1.0).abs() < 0.02, "{} against {}", load[2], limit);
+    let u = Plugin::open(plugin_path("uniform")).unwrap().create("{}").unwrap();
+    assert!(u.wave_mean_load(&c).is_err());
+}
