@@ -18,7 +18,7 @@ add_library(undertow_waves_model STATIC
   database/hydro_database.cpp database/capytaine_reader.cpp database/wamit_reader.cpp
   database/monotone_cubic.cpp database/cubic_spline.cpp
   database/database_model.cpp
-  sea/linear_wave.cpp sea/sea_state.cpp sea/calibration.cpp sea/wave_load_table.cpp sea/radiation_kernel.cpp
+  sea/linear_wave.cpp sea/sea_state.cpp sea/calibration.cpp sea/wave_load_table.cpp sea/slow_drift_table.cpp sea/radiation_kernel.cpp
   waves_config.cpp)
 undertow_model_interface(waves)
 target_link_libraries(undertow_waves_model PUBLIC Eigen3::Eigen undertow_plugin_sdk Threads::Threads

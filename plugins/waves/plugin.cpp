@@ -3,7 +3,9 @@
 // entry points. No physics here.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
+#include "sea/slow_drift_table.hpp"
 #include "sea/wave_load_table.hpp"
 #include "undertow/sdk/plugin.hpp"
 #include "undertow/waves/database_model.hpp"
@@ -27,7 +29,15 @@ class TabulatedWaves : public undertow::Model {
                      if (total >= 16 && (done % (total / 8) == 0 || done == total))
                          log.info("waves: tabulated " + std::to_string(done) + " of " +
                                   std::to_string(total) + " sea components");
-                 }) {}
+                 }) {
+        if (setup_.second_order)
+            drift_.emplace(*model_, table_.sea(), setup_.submergence, setup_.calibration,
+                           [&](size_t done, size_t total) {
+                               log.info("waves: second order: mean load at " +
+                                        std::to_string(done) + " of " + std::to_string(total) +
+                                        " frequencies");
+                           });
+    }
 
     env_status wave(double t, const env_body_state &b, double w[6]) const override {
         const double *q = b.orientation;
@@ -36,6 +46,10 @@ class TabulatedWaves : public undertow::Model {
         const Eigen::Vector3d p(b.position[0], b.position[1], b.position[2]);
         const auto out = table_.wrench(t, p, yaw, b.linear_velocity[0]);
         for (int j = 0; j < 6; ++j) w[j] = out[j];
+        if (drift_) {
+            const auto second = drift_->wrench(t, p, yaw);
+            for (int j = 0; j < 6; ++j) w[j] += second[j];
+        }
         return check_eval(-p.z());
     }
 
@@ -87,7 +101,7 @@ class TabulatedWaves : public undertow::Model {
 
     env_status wave_mean_load(const env_wave_condition &c, double out[6]) const override {
         const WaveCondition wc{c.omega, c.heading, c.speed, c.submergence};
-        const Vector6d m = model_->mean_load(wc);
+        const Vector6d m = model_->mean_load(c.omega, {c.heading}, c.submergence).front();
         for (int j = 0; j < 6; ++j) out[j] = m[j];
         std::vector<std::string> w = mean_load_warnings(wc);
         if (c.speed != 0)
@@ -121,6 +135,7 @@ class TabulatedWaves : public undertow::Model {
     WavesSetup setup_;
     std::shared_ptr<const WaveModel> model_;
     WaveLoadTable table_;
+    std::optional<SlowDriftTable> drift_; // "second_order": true
 };
 
 // Strip theory: where it stops holding (validity.hpp).

@@ -108,6 +108,7 @@ WavesSetup read_waves_config(const Config &c) {
                                    "use \"auto\"");
     s.options.free_surface_panels =
         static_cast<size_t>(c.integer("free_surface_panels", 1200, 100, 4000));
+    s.second_order = c.boolean("second_order", false);
 
     const Config fins = c.child("fins");
     s.fins.from_mesh = fins.boolean("from_mesh", true);

@@ -61,3 +61,6 @@ target_compile_definitions(netcdf_probe_test PRIVATE UNDERTOW_SHARED_BEM="${PROJ
 
 undertow_add_gtest(mean_wave_load_test mean_wave_load_test.cpp)
 target_link_libraries(mean_wave_load_test PRIVATE undertow_waves_internals undertow_mesh_bodies)
+
+undertow_add_gtest(slow_drift_table_test slow_drift_table_test.cpp)
+target_link_libraries(slow_drift_table_test PRIVATE undertow_waves_internals)

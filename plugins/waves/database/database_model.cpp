@@ -280,7 +280,7 @@ std::vector<std::string> DatabaseModel::condition_warnings(const WaveCondition &
     return w;
 }
 
-Vector6d DatabaseModel::mean_load(const WaveCondition &) const {
+std::vector<Vector6d> DatabaseModel::mean_load(double, const std::vector<double> &, double) const {
     throw undertow::Error(ENV_ERROR,
                           "a BEM database holds first-order coefficients only, so no mean "
                           "second-order load: use the mesh (strip) model for it");

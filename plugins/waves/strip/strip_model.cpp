@@ -119,8 +119,9 @@ std::shared_ptr<const FreeSurfaceFlow> StripModel::free_surface(double submergen
     return f;
 }
 
-Vector6d StripModel::mean_load(const WaveCondition &c) const {
-    return mean_wave_load(c.submergence)->held(c.omega, {c.heading}).front();
+std::vector<Vector6d> StripModel::mean_load(double omega, const std::vector<double> &headings,
+                                            double submergence) const {
+    return mean_wave_load(submergence)->held(omega, headings);
 }
 
 std::shared_ptr<const MeanWaveLoad> StripModel::mean_wave_load(double submergence) const {

@@ -42,7 +42,8 @@ class DatabaseModel final : public WaveModel {
     Matrix6d added_mass_infinite(double submergence) const override;
     std::vector<Matrix6d> impulse_response(double submergence, double dt, size_t n) const override;
     // A database's first-order coefficients hold no mean load: throws.
-    Vector6d mean_load(const WaveCondition &c) const override;
+    std::vector<Vector6d> mean_load(double omega, const std::vector<double> &headings,
+                                    double submergence) const override;
     const Water &water() const override { return db_.water; }
     int heading_harmonics(double k) const override;
 

@@ -125,7 +125,8 @@ class StripModel final : public WaveModel {
     // (mean_wave_load.hpp), at zero speed: the free surface's Green function
     // in deep water at every depth unless 'free_surface_3d' is off. The
     // solver for a depth is made at its first use and kept (the latest four).
-    Vector6d mean_load(const WaveCondition &c) const override;
+    std::vector<Vector6d> mean_load(double omega, const std::vector<double> &headings,
+                                    double submergence) const override;
     std::shared_ptr<const MeanWaveLoad> mean_wave_load(double submergence) const;
     // What went wrong with the disk cache of the 3-D solution, or "".
     const std::string &flow_cache_note() const { return flow_cache_note_; }

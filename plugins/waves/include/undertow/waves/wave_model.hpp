@@ -82,10 +82,11 @@ class WaveModel {
                                                    size_t n) const = 0;
 
     // The mean second-order load on the body held level in a regular wave of
-    // c's frequency and heading with its origin c.submergence m down, per
-    // square metre of wave amplitude (N/m², N m/m²), at zero speed (c.speed
-    // is not used). Throws undertow::Error where the model has none.
-    virtual Vector6d mean_load(const WaveCondition &c) const = 0;
+    // frequency ω and each heading, with its origin `submergence` m down,
+    // per square metre of wave amplitude (N/m², N m/m²), at zero speed.
+    // Throws undertow::Error where the model has none.
+    virtual std::vector<Vector6d> mean_load(double omega, const std::vector<double> &headings,
+                                            double submergence) const = 0;
 
     virtual const Water &water() const = 0;
     // How many harmonics in heading the exciting load holds at wave number

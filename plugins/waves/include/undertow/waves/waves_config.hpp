@@ -47,6 +47,9 @@ struct WavesSetup {
     // own water and depth holds them against these.
     bool submergence_given = false, water_given = false;
     double speed = 0.0; // nominal, m/s
+    // env_wave_eval adds the second-order mean and slowly varying load
+    // (sea/slow_drift_table.hpp).
+    bool second_order = false;
     ValidityLimits limits;
     Calibration calibration;
 };
