@@ -31,6 +31,9 @@ Undertow's wave wrench, applied through xfrc_applied each step. Runs:
   rise     a buoyant vehicle released at -40 m rising through the vortex layers
   speed    current speed seen by a drifting vehicle, step against smooth evolution
   waves    heave and pitch held at 3 m under a regular wave, with and without radiation
+  second   held at 1.5 m under a regular 0.5 m wave with the second-order load on and
+           off: the depth controller's mean extra force against env_wave_mean_load,
+           and with the controller off the vehicle rising
 and writes a PNG for each into DIR (default mujoco-figures).
   --minutes M   length of the drift and speed runs, 1-600 (default 20)
   --json        results as one JSON object on stdout
@@ -379,6 +382,135 @@ nlohmann::json waves(const std::string &mesh, const std::string &out, bool &ok, 
         {"figure", out + "/mujoco_waves.png"}};
 }
 
+// The second-order mean load inside the host: a REMUS held at 1.5 m by a
+// depth controller (a spring and damper with integral action, the weight
+// trimmed out) under a regular head wave of 0.5 m, with "second_order" on and
+// off. The controller's mean vertical force differs between the two by minus
+// the mean load, A² times env_wave_mean_load; with the controller off (the
+// trim kept) the vehicle rises with the load on and stays near its depth
+// with it off.
+nlohmann::json second_order(const std::string &mesh, const std::string &out, bool &ok, bool quiet) {
+    const double amplitude = 0.5, omega = 2.0, depth = 1.5;
+    auto config = [&](bool on) {
+        return std::string(
+                   R"({"sea": {"amplitude_m": 0.5, "omega_rad_s": 2.0, "direction_deg": 180},
+        "nominal": {"submergence_m": 1.5}, "strips": 30, "second_order": )") +
+               (on ? "true" : "false") + "}";
+    };
+    // The mean load the plugin states, per m² of amplitude, at the held depth.
+    undertow_env *probe = nullptr;
+    if (undertow_env_open("waves", config(true).c_str(), nullptr, &probe) != ENV_OK)
+        throw std::runtime_error(std::string("waves: ") + undertow_last_error(nullptr));
+    const env_wave_condition c{sizeof(env_wave_condition), 0, omega, std::numbers::pi, 0.0, depth};
+    double mean[6];
+    const env_status st = undertow_env_wave_mean_load(probe, &c, mean);
+    const std::string why = undertow_last_error(probe);
+    undertow_env_destroy(probe);
+    if (st >= ENV_ERROR) throw std::runtime_error("env_wave_mean_load: " + why);
+    const double expected = amplitude * amplitude * mean[2]; // N, up
+
+    Run runs[4]; // held off, held on, free off, free on
+    double controller_mean[2] = {0, 0};
+    const double held_s = 90, window_s = 40, free_s = 30;
+    for (int r = 0; r < 4; ++r) {
+        const bool on = r % 2 == 1, held = r < 2;
+        HostOptions o;
+        o.waves_config = config(on);
+        o.starts = {{0, 0, -depth}};
+        o.mesh_path = mesh;
+        o.mjcf_out = out + "/remus100.xml";
+        MujocoHost h(o);
+        const double M = h.params().mass + h.folded().translational;
+        // The depth controller: 2 s, critically damped, with integral action
+        // at a tenth of its rate; the attitude held level by a 2 s spring in
+        // every run (the mean load is that of a level body, and a free pitch
+        // turns the body-frame damping into a mean force of its own).
+        const double W = std::numbers::pi, Wi = W / 10;
+        const Eigen::Vector3d I = h.params().inertia + h.folded().rotational;
+        const double wt =
+            h.params().mass * h.params().g - h.params().rho * h.params().g * h.params().volume;
+        double integral = 0, last_t = 0, force_sum = 0;
+        size_t force_n = 0;
+        auto control = [&](size_t, const BodyKinematics &k) {
+            const Eigen::Matrix3d R = k.orientation.toRotationMatrix();
+            const Eigen::Vector3d v = R * k.velocity, w = R * k.angular;
+            const Eigen::AngleAxisd turn(k.orientation);
+            const Eigen::Vector3d angle = turn.angle() * turn.axis();
+            const Eigen::Vector3d d = k.position - Eigen::Vector3d(0, 0, -depth);
+            std::array<double, 6> f{0, 0, wt, 0, 0, 0};
+            for (int j = 0; j < 3; ++j)
+                f[3 + static_cast<size_t>(j)] = -I[j] * W * W * angle[j] - 2 * I[j] * W * w[j];
+            if (!held) return f;
+            integral += d.z() * (h.time() - last_t);
+            last_t = h.time();
+            f[0] = -M * W * W * d.x() - 2 * M * W * v.x();
+            f[1] = -M * W * W * d.y() - 2 * M * W * v.y();
+            const double fz = -M * W * W * d.z() - 2 * M * W * v.z() - M * W * W * Wi * integral;
+            f[2] += fz;
+            if (h.time() > held_s - window_s) force_sum += fz, ++force_n;
+            return f;
+        };
+        const double length = held ? held_s : free_s;
+        while (h.time() < length) {
+            h.step(control);
+            const auto k = h.kinematics(0);
+            if (runs[r].t.empty() || h.time() - runs[r].t.back() >= 0.05)
+                runs[r].t.push_back(h.time()), runs[r].z.push_back(k.position.z());
+            if (!held && k.position.z() > -0.4) break; // the top near the surface
+        }
+        if (held)
+            controller_mean[r] = force_sum / static_cast<double>(std::max<size_t>(force_n, 1));
+        if (!quiet)
+            std::cerr << "undertow-mujoco-host: second order " << (on ? "on" : "off") << ", "
+                      << (held ? "held" : "controller off") << " done\n";
+    }
+    // The controller pushes down by what the second-order load pulls up.
+    const double extra = controller_mean[0] - controller_mean[1];
+    // Released, the depth over the last two wave periods of the shorter run:
+    // with the load on above the run without it. (Both drift down as well:
+    // the first-order load taken at the moving body, a product of its motion
+    // with the pressure gradient, is a mean force of the free body's that the
+    // held body's mean load does not hold.)
+    const double period = 2 * std::numbers::pi / omega;
+    const double until = std::min(runs[2].t.back(), runs[3].t.back());
+    auto late_mean = [&](const Run &run) {
+        double sum = 0;
+        size_t n = 0;
+        for (size_t i = 0; i < run.t.size(); ++i)
+            if (run.t[i] > until - 2 * period && run.t[i] <= until) sum += run.z[i], ++n;
+        return sum / static_cast<double>(std::max<size_t>(n, 1));
+    };
+    const double rise = late_mean(runs[3]) - late_mean(runs[2]);
+    const bool check = std::fabs(extra / expected - 1) < 0.05 && rise > 0.3 && expected > 0;
+    ok = ok && check;
+
+    Canvas canvas(1100, 940);
+    canvas.clear(kWhite);
+    Axes a(canvas, 110, 60, 1060, 400, 0, held_s, -depth - 0.4, -depth + 0.4);
+    a.line(runs[0].t, runs[0].z, kOrange, 1.8f);
+    a.line(runs[1].t, runs[1].z, kBlue, 1.8f);
+    a.legend({{"second order off", kOrange}, {"second order on", kBlue}});
+    a.frame("time [s]", "body origin z [m]",
+            "REMUS held at 1.5 m by a depth controller, regular head wave A 0.5 m, omega 2 rad/s");
+    Axes b(canvas, 110, 500, 1060, 840, 0, free_s, -depth - 2.5, 0.0);
+    b.line(runs[2].t, runs[2].z, kOrange, 1.8f);
+    b.line(runs[3].t, runs[3].z, kBlue, 1.8f);
+    b.legend({{"second order off", kOrange}, {"second order on", kBlue}});
+    b.frame("time [s]", "body origin z [m]",
+            "the same wave, the depth controller off (weight trimmed, attitude held): released");
+    canvas.text(110, 920,
+                "controller's mean extra force " + fmt(extra, "%.2f") +
+                    " N down; A^2 x env_wave_mean_load " + fmt(expected, "%.2f") + " N up",
+                14, kGrey);
+    canvas.save_png(out + "/mujoco_second_order.png");
+    return {{"mean_load_N", expected},
+            {"controller_mean_extra_N", extra},
+            {"released_rise_over_without_m", rise},
+            {"released_seconds", until},
+            {"check", check},
+            {"figure", out + "/mujoco_second_order.png"}};
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -442,6 +574,7 @@ int main(int argc, char **argv) {
         r["rise"] = rise(mesh, out, ok, quiet);
         r["speed"] = speed(mesh, out, minutes, ok, quiet);
         r["waves"] = waves(mesh, out, ok, quiet);
+        r["second_order"] = second_order(mesh, out, ok, quiet);
         r["all_checks_held"] = ok;
         if (json)
             std::cout << r.dump(2) << "\n";
