@@ -15,6 +15,7 @@
 
 #include "bodies.hpp"
 #include "mesh/builtin_meshes.hpp"
+#include "strip/section_mean_load.hpp"
 #include "undertow/waves/mean_wave_load.hpp"
 
 using namespace undertow::waves;
@@ -62,6 +63,20 @@ meshes::Soup fore_aft_mirrored(const meshes::Soup &s) {
         out.add(mirror(t[0]), mirror(t[2]), mirror(t[1]));
     }
     return out;
+}
+
+std::vector<Panel> circle_panels(double r, int n) {
+    std::vector<Panel> panels;
+    for (int i = 0; i < n; ++i) {
+        Panel p;
+        p.a = {r * std::cos(2 * kPi * i / n), r * std::sin(2 * kPi * i / n)};
+        p.b = {r * std::cos(2 * kPi * (i + 1) / n), r * std::sin(2 * kPi * (i + 1) / n)};
+        p.length = (p.b - p.a).norm();
+        p.normal = Eigen::Vector2d((p.b - p.a).y(), -(p.b - p.a).x()) / p.length;
+        p.contour = 0;
+        panels.push_back(p);
+    }
+    return panels;
 }
 
 } // namespace
@@ -133,6 +148,46 @@ TEST(MeanWaveLoad, SphereNearTheSurfaceIsPulledBeyondTheDeepLimit) {
         EXPECT_GT(fz / limit, 1.3) << "ka " << ka;
         if (ka <= 0.5) {
             EXPECT_LT(without.held(omega, {0.0})[0][2] / limit, 1.15) << "ka " << ka;
+        }
+    }
+}
+
+// The 2-D solution (section_mean_load: the sections' own free-surface Green
+// function, nothing of the 3-D code) on a circle: deep down, the 2-D
+// small-body limit (ρS + Ā) k ω² e^{-2kf} = 2πρg a²k²e^{-2kf} (Ā = ρπa²);
+// at any depth no horizontal mean force, as a submerged circle reflects no
+// wave (Dean 1948; Ogilvie 1963).
+TEST(SectionMeanLoad, DeepCircleIsTheTwoDimensionalLimitAndFeelsNoDrift) {
+    const double a = 0.1;
+    for (double ka : {0.05, 0.1}) {
+        const double k = ka / a, omega = std::sqrt(kG * k);
+        const Eigen::Vector2d f =
+            section_mean_load(circle_panels(a, 256), kRho, kG, omega, 2.0, 320, 256);
+        const double limit = 2 * kPi * kRho * kG * a * a * k * k * std::exp(-2 * k * 2.0);
+        EXPECT_NEAR(f.y() / limit, 1.0, 0.015) << "ka " << ka;
+    }
+    for (double depth : {0.15, 0.3})
+        for (double ka : {0.2, 0.8}) {
+            const double omega = std::sqrt(kG * ka / a);
+            const Eigen::Vector2d f =
+                section_mean_load(circle_panels(a, 128), kRho, kG, omega, depth);
+            EXPECT_LT(std::fabs(f.x()), 1e-9 * f.y()) << depth << " " << ka;
+        }
+}
+
+// A cylinder 4 m long, radius 0.1 m, in beam seas with its axis 1.5 to 3
+// radii down: its 3-D mean heave force per metre against the 2-D solution
+// (end effects in it: the ends are a twentieth of its length).
+TEST(MeanWaveLoad, LongCylinderNearTheSurfaceIsTheTwoDimensionalSolution) {
+    const double a = 0.1, length = 4.0;
+    const TriangleMesh mesh = mesh_from_soup(meshes::cylinder(a, length, 32, 60));
+    for (double depth : {0.15, 0.3}) {
+        const MeanWaveLoad load(mesh, {}, Water{kRho, kG}, depth, 1200);
+        for (double ka : {0.2, 0.8}) {
+            const double omega = std::sqrt(kG * ka / a);
+            const double three = load.held(omega, {kPi / 2})[0][2] / length;
+            const double two = section_mean_load(circle_panels(a, 128), kRho, kG, omega, depth).y();
+            EXPECT_NEAR(three / two, 1.0, 0.04) << "f/a " << depth / a << " ka " << ka;
         }
     }
 }

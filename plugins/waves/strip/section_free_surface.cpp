@@ -36,16 +36,11 @@ Wave wave_part(double X, double Y, double K) {
     return {-2.0 * I + R, -2.0 * Ix - cplx(0, 2 * kPi) * K * e * sn, -2.0 * Iy + K * R};
 }
 
-struct Influence {
-    cplx phi;
-    Eigen::Vector2cd vel;
-};
+} // namespace
 
-// The closed-form Rankine part (the source and its negative image above the
-// surface) plus the wave part by two-point Gauss on the source panel;
-// divided by 2π, per unit source density.
-Influence influence(const Panel &src, const Eigen::Vector2d &q, bool self, double K,
-                    double depth_of_origin) {
+SectionInfluence section_free_surface_influence(const Panel &src, const Eigen::Vector2d &q,
+                                                bool self, double K, double depth_of_origin,
+                                                bool direct) {
     auto world = [&](const Eigen::Vector2d &p) {
         return Eigen::Vector2d(p.x(), p.y() - depth_of_origin);
     };
@@ -56,11 +51,16 @@ Influence influence(const Panel &src, const Eigen::Vector2d &q, bool self, doubl
     Panel image = s;
     image.a.y() = -s.a.y();
     image.b.y() = -s.b.y();
-    const auto direct = rankine_influence(s, qw, self);
     const auto mirrored = rankine_influence(image, qw, false);
-    Influence out;
-    out.phi = direct.phi - mirrored.phi;
-    out.vel = (direct.vel - mirrored.vel).cast<cplx>();
+    SectionInfluence out;
+    if (direct) {
+        const auto own = rankine_influence(s, qw, self);
+        out.phi = own.phi - mirrored.phi;
+        out.vel = (own.vel - mirrored.vel).cast<cplx>();
+    } else {
+        out.phi = -mirrored.phi;
+        out.vel = (-mirrored.vel).cast<cplx>();
+    }
     // The wave part is smooth on a panel (it varies on the scale of the
     // wavelength and the depth), so two Gauss points hold it.
     static const double gx[2] = {-0.5773502691896258, 0.5773502691896258};
@@ -73,8 +73,6 @@ Influence influence(const Panel &src, const Eigen::Vector2d &q, bool self, doubl
     }
     return out;
 }
-
-} // namespace
 
 SectionCoefficients section_coefficients_deep_free_surface(const std::vector<Panel> &input,
                                                            double rho, double g, double omega,
@@ -92,7 +90,8 @@ SectionCoefficients section_coefficients_deep_free_surface(const std::vector<Pan
     for (Eigen::Index i = 0; i < n; ++i) {
         const Panel &pi = panels[i];
         for (Eigen::Index j = 0; j < n; ++j) {
-            const Influence f = influence(panels[j], pi.midpoint(), i == j, K, submergence);
+            const SectionInfluence f =
+                section_free_surface_influence(panels[j], pi.midpoint(), i == j, K, submergence);
             // Eigen's dot conjugates its left side: the real normal goes there.
             A(i, j) = pi.normal.cast<cplx>().dot(f.vel);
             P(i, j) = f.phi;

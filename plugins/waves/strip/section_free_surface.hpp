@@ -7,6 +7,7 @@
 // infinite-fluid ones.
 #pragma once
 
+#include <complex>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,5 +29,18 @@ SectionCoefficients section_coefficients_deep_free_surface(const std::vector<Pan
                                                            double submergence,
                                                            size_t max_panels = 160,
                                                            size_t min_panels = 128);
+
+// At q (section plane) per unit source density on `src`, divided by 2π as
+// above, at K = ω²/g: the potential and the velocity (y, z), complex for the
+// time factor e^{-iωt}. `direct` false leaves out the panel's own Rankine
+// source, keeping its image and wave part (what the rest of the flow sees of
+// the free surface).
+struct SectionInfluence {
+    std::complex<double> phi;
+    Eigen::Vector2cd vel;
+};
+SectionInfluence section_free_surface_influence(const Panel &src, const Eigen::Vector2d &q,
+                                                bool self, double K, double submergence,
+                                                bool direct = true);
 
 } // namespace undertow::waves
