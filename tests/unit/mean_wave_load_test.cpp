@@ -152,6 +152,37 @@ TEST(MeanWaveLoad, SphereNearTheSurfaceIsPulledBeyondTheDeepLimit) {
     }
 }
 
+// The horizontal drift two ways from one solution, on the sphere 0.3 m under
+// (the surface makes it scatter): the pressure on the hull by Lagally's
+// theorem, and the momentum its scattered waves carry away (Maruo), whose
+// power the optical theorem balances against the forward-scattered wave.
+// Deeper and shorter, where the drift is ten thousand times smaller than the
+// heave force, the far field stays along the waves as it must (the near
+// field there was -0.005 N/m² against +0.0002): what held() reports is the
+// far field's.
+TEST(MeanWaveLoad, NearAndFarFieldDriftAgreeWhereThereIsDrift) {
+    const TriangleMesh mesh = mesh_from_soup(meshes::sphere(0.5, 96, 64));
+    const MeanWaveLoad near_surface(mesh, {}, Water{kRho, kG}, 0.8, 1200);
+    for (double ka : {0.5, 1.0}) {
+        const double omega = std::sqrt(kG * ka / 0.5);
+        const std::vector<double> headings{0.0, kPi / 4};
+        const auto near = near_surface.held_near_field(omega, headings);
+        const auto far = near_surface.far_field(omega, headings);
+        const auto reported = near_surface.held(omega, headings);
+        for (size_t h = 0; h < headings.size(); ++h) {
+            EXPECT_NEAR(near[h][0] / far[h].fx, 1.0, 0.03) << "ka " << ka;
+            EXPECT_NEAR(near[h][1] / far[h].fy, 1.0, 0.03) << "ka " << ka;
+            EXPECT_LT(std::fabs(far[h].optical_balance), 0.01) << "ka " << ka;
+            EXPECT_EQ(reported[h][0], far[h].fx);
+            EXPECT_NEAR(reported[h][2], near[h][2], 1e-9 * near[h][2]);
+        }
+    }
+    const MeanWaveLoad deeper(mesh, {}, Water{kRho, kG}, 1.5, 1200);
+    const double omega = std::sqrt(kG * 2.0 / 0.5);
+    const auto far = deeper.far_field(omega, {0.0});
+    EXPECT_GT(far[0].fx, 0.0);
+}
+
 // The 2-D solution (section_mean_load: the sections' own free-surface Green
 // function, nothing of the 3-D code) on a circle: deep down, the 2-D
 // small-body limit (ρS + Ā) k ω² e^{-2kf} = 2πρg a²k²e^{-2kf} (Ā = ρπa²);

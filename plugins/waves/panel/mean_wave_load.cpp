@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "panel/free_surface_patches.hpp"
 #include "panel/gmres.hpp"
@@ -120,7 +121,29 @@ std::vector<Vector6d> MeanWaveLoad::symmetric(const std::vector<double> &heading
 }
 
 std::vector<Vector6d> MeanWaveLoad::held(double omega, const std::vector<double> &headings) const {
-    return symmetric(headings, [&](const std::vector<double> &h) { return lagally(omega, h); });
+    return symmetric(headings, [&](const std::vector<double> &h) {
+        if (patches_->size() == 0 || h.empty() || !(omega > 0))
+            return std::vector<Vector6d>(h.size(), Vector6d::Zero());
+        const Scattering s = scatter(omega, h);
+        std::vector<Vector6d> out = lagally(s, h);
+        // The horizontal force by the far field, where there is one: it is
+        // the scattered waves' momentum, never against the waves, where the
+        // near field's is a small difference of the hull's large terms (a
+        // sphere 1.5 m down at ka 2: -0.005 near, +0.0002 far, N/m²).
+        const std::vector<FarField> far = far_field(s, h);
+        if (report_.free_surface)
+            for (size_t i = 0; i < h.size(); ++i) out[i][0] = far[i].fx, out[i][1] = far[i].fy;
+        return out;
+    });
+}
+
+std::vector<Vector6d> MeanWaveLoad::held_near_field(double omega,
+                                                    const std::vector<double> &headings) const {
+    return symmetric(headings, [&](const std::vector<double> &h) {
+        if (patches_->size() == 0 || h.empty() || !(omega > 0))
+            return std::vector<Vector6d>(h.size(), Vector6d::Zero());
+        return lagally(scatter(omega, h), h);
+    });
 }
 
 std::vector<Vector6d> MeanWaveLoad::held_by_pressure(double omega,
@@ -128,12 +151,10 @@ std::vector<Vector6d> MeanWaveLoad::held_by_pressure(double omega,
     return symmetric(headings, [&](const std::vector<double> &h) { return pressure(omega, h); });
 }
 
-std::vector<Vector6d> MeanWaveLoad::lagally(double omega,
+std::vector<Vector6d> MeanWaveLoad::lagally(const Scattering &s,
                                             const std::vector<double> &headings) const {
     std::vector<Vector6d> out(headings.size(), Vector6d::Zero());
-    if (patches_->size() == 0 || headings.empty() || !(omega > 0)) return out;
     const std::vector<Patch> &patches = patches_->patches();
-    const Scattering s = scatter(omega, headings);
     // Lagally's theorem: the force on sources m_j in a flow is -ρ Σ m_j u_j,
     // u_j the velocity at source j from everything but the body's own
     // Rankine sources, whose pull on one another cancels in pairs (so does
@@ -169,6 +190,66 @@ std::vector<Vector6d> MeanWaveLoad::lagally(double omega,
             out[c].head<3>() -= half_rho * f;
             out[c].tail<3>() -= half_rho * p.centroid.cross(f);
         }
+    }
+    return out;
+}
+
+std::vector<MeanWaveLoad::FarField>
+MeanWaveLoad::far_field(double omega, const std::vector<double> &headings) const {
+    if (!report_.free_surface || patches_->size() == 0 || headings.empty() || !(omega > 0))
+        return std::vector<FarField>(headings.size());
+    return far_field(scatter(omega, headings), headings);
+}
+
+std::vector<MeanWaveLoad::FarField>
+MeanWaveLoad::far_field(const Scattering &s, const std::vector<double> &headings) const {
+    std::vector<FarField> out(headings.size());
+    if (!report_.free_surface) return out;
+    const std::vector<Patch> &patches = patches_->patches();
+    const double k = s.k, omega = s.wave.omega, pi = std::numbers::pi;
+    double total_area = 0;
+    for (const Patch &p : patches) total_area += p.area;
+    // The far field per unit amplitude, φ_s ~ a(θ) e^{kz} e^{-ikR} / √(kR) with
+    // a = (ik/2) √(2/π) e^{iπ/4} H(θ) (the wave part's -(k/2π)(L - iπ e^{-p}J₀)
+    // tends to (ik/2) e^{-p} H₀⁽²⁾(kR)); the incident φ_I = b e^{kz}
+    // e^{-ik(x cos β + y sin β)}, b = ig/ω. Momentum through a far cylinder
+    // and the surface gives F̄ = (ρ/4) ∫ |a|² (e_β - e_θ) dθ once energy
+    // conservation, ∫ |a|² dθ = -2√(2π) Re{b a*(β) e^{iπ/4}}, is used.
+    constexpr int kAngles = 720;
+    const cplx factor = cplx(0, 0.5 * k) * std::sqrt(2 / pi) * std::polar(1.0, pi / 4);
+    const cplx b(0, water_.gravity / omega);
+    for (size_t c = 0; c < headings.size(); ++c) {
+        const Eigen::Index col = static_cast<Eigen::Index>(c);
+        cplx net = 0;
+        for (size_t j = 0; j < patches.size(); ++j)
+            net += patches[j].area * s.sigma(static_cast<Eigen::Index>(j), col);
+        net /= total_area;
+        auto amplitude = [&](double theta) {
+            cplx h = 0;
+            const double ct = std::cos(theta), st = std::sin(theta);
+            for (size_t j = 0; j < patches.size(); ++j) {
+                const Patch &p = patches[j];
+                const cplx m = (s.sigma(static_cast<Eigen::Index>(j), col) - net) * p.area;
+                const double zeta = p.centroid.z() - submergence_;
+                h += m * std::exp(k * zeta) *
+                     std::polar(1.0, k * (p.centroid.x() * ct + p.centroid.y() * st));
+            }
+            return factor * h;
+        };
+        const double beta = headings[c];
+        double power = 0, fx = 0, fy = 0;
+        for (int i = 0; i < kAngles; ++i) {
+            const double theta = 2 * pi * i / kAngles;
+            const double a2 = std::norm(amplitude(theta)) * 2 * pi / kAngles;
+            power += a2;
+            fx += a2 * (std::cos(beta) - std::cos(theta));
+            fy += a2 * (std::sin(beta) - std::sin(theta));
+        }
+        const double forward = -2 * std::sqrt(2 * pi) *
+                               std::real(b * std::conj(amplitude(beta)) * std::polar(1.0, pi / 4));
+        out[c].fx = 0.25 * water_.density * fx;
+        out[c].fy = 0.25 * water_.density * fy;
+        out[c].optical_balance = power > 0 ? (power - forward) / power : 0.0;
     }
     return out;
 }

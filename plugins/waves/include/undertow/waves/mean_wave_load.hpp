@@ -60,11 +60,29 @@ class MeanWaveLoad {
 
     // At wave frequency ω (rad/s) for each heading β (rad, as WaveCondition),
     // per square metre of wave amplitude, body FLU about the body origin:
-    // force N/m², moment N m/m². The pressure integral is taken by Lagally's
-    // theorem (below); held_by_pressure integrates the pressure on the
-    // patches instead, the check.
+    // force N/m², moment N m/m². The vertical force and the moments are the
+    // pressure integral by Lagally's theorem (below); the horizontal force is
+    // the far field's (far_field) with the free surface, the near field's
+    // without. held_near_field gives all six by Lagally's theorem, and
+    // held_by_pressure integrates the pressure on the patches instead: the
+    // checks.
     std::vector<Vector6d> held(double omega, const std::vector<double> &headings) const;
+    std::vector<Vector6d> held_near_field(double omega, const std::vector<double> &headings) const;
     std::vector<Vector6d> held_by_pressure(double omega, const std::vector<double> &headings) const;
+
+    // The horizontal mean force the same solution gives by the far field
+    // (Maruo 1960): momentum carried away by the scattered waves, F̄ =
+    // (ρk²/8π) ∫ |H(θ)|² (e_β - e_θ) dθ with H(θ) = Σ m_j e^{kζ_j} e^{ik(x_j cos θ
+    // + y_j sin θ)} the sources' Kochin function (ζ_j below the surface), and
+    // the optical theorem's balance of the scattered power against the
+    // forward-scattered interference, relative to the scattered power (zero
+    // for a body that absorbs nothing): the check of the near-field force,
+    // and of the solve. Deep water only (empty otherwise).
+    struct FarField {
+        double fx = 0, fy = 0;      // N/m² per m² of amplitude, body FLU
+        double optical_balance = 0; // relative
+    };
+    std::vector<FarField> far_field(double omega, const std::vector<double> &headings) const;
 
     // The report of the solves so far.
     MeanLoadReport report() const;
@@ -73,7 +91,8 @@ class MeanWaveLoad {
   private:
     struct Scattering;
     Scattering scatter(double omega, const std::vector<double> &headings) const;
-    std::vector<Vector6d> lagally(double omega, const std::vector<double> &headings) const;
+    std::vector<Vector6d> lagally(const Scattering &s, const std::vector<double> &headings) const;
+    std::vector<FarField> far_field(const Scattering &s, const std::vector<double> &headings) const;
     std::vector<Vector6d> pressure(double omega, const std::vector<double> &headings) const;
     // `load` at the headings, made symmetric when the body is.
     template <class Load>
