@@ -99,7 +99,7 @@ StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::ve
 }
 
 bool StripModel::free_surface_applies(double submergence) const {
-    if (!flow_ || mesh_.faces.empty() || !std::isfinite(water_.depth) ||
+    if (!flow_ || mesh_.faces.empty() || std::isfinite(water_.depth) ||
         options_.free_surface_3d == StripOptions::FreeSurface3d::off)
         return false;
     const double top = submergence - z_max_;
