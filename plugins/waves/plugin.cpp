@@ -44,7 +44,8 @@ class TabulatedWaves : public undertow::Model {
         const double yaw =
             std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
         const Eigen::Vector3d p(b.position[0], b.position[1], b.position[2]);
-        const auto out = table_.wrench(t, p, yaw, b.linear_velocity[0]);
+        const auto out = setup_.first_order ? table_.wrench(t, p, yaw, b.linear_velocity[0])
+                                            : std::array<double, 6>{};
         for (int j = 0; j < 6; ++j) w[j] = out[j];
         if (drift_) {
             const auto second = drift_->wrench(t, p, yaw);

@@ -89,6 +89,7 @@ WavesSetup read_waves_config(const Config &c) {
     s.options.diffraction = t.boolean("diffraction", true);
     s.options.fins = t.boolean("fins", true);
     s.options.forward_speed_terms = t.boolean("forward_speed_terms", true);
+    s.first_order = t.boolean("first_order", true);
     s.options.deep_free_surface =
         c.choice("section_coefficients", "infinite_fluid",
                  {"infinite_fluid", "deep_free_surface"}) == "deep_free_surface";
@@ -109,6 +110,10 @@ WavesSetup read_waves_config(const Config &c) {
     s.options.free_surface_panels =
         static_cast<size_t>(c.integer("free_surface_panels", 1200, 100, 4000));
     s.second_order = c.boolean("second_order", false);
+    if (!s.first_order && !s.second_order)
+        throw Error(ENV_ERROR, t.path_of("first_order") +
+                                   ": false leaves env_wave_eval nothing; it is for "
+                                   "\"second_order\": true, to have that load alone");
 
     const Config fins = c.child("fins");
     s.fins.from_mesh = fins.boolean("from_mesh", true);

@@ -443,20 +443,28 @@ TEST(WavesPlugin, MeanLoadIsTheSmallSpheresLimitAndSaysWhatItLeavesOut) {
 TEST(WavesPlugin, SecondOrderAddsTheMeanLoadToTheWrench) {
     const std::string sea =
         R"("mesh": "builtin:sphere", "nominal": {"submergence_m": 0.5}, "sea": {"amplitude_m": 0.4, "omega_rad_s": 2.5, "direction_deg": 90})";
-    Env on("{" + sea + R"(, "second_order": true})"), off("{" + sea + "}");
+    Env on("{" + sea + R"(, "second_order": true})"), off("{" + sea + "}"),
+        alone("{" + sea + R"(, "second_order": true, "terms": {"first_order": false}})");
     ASSERT_EQ(on.status, ENV_OK) << on.error;
     ASSERT_EQ(off.status, ENV_OK) << off.error;
+    ASSERT_EQ(alone.status, ENV_OK) << alone.error;
+    Env nothing("{" + sea + R"(, "terms": {"first_order": false}})");
+    EXPECT_EQ(nothing.status, ENV_ERROR);
+    EXPECT_NE(nothing.error.find("terms.first_order"), std::string::npos) << nothing.error;
     env_wave_condition c = condition(2.5, kPi / 2, 0.0, 0.5);
     double mean[6];
     ASSERT_EQ(undertow_env_wave_mean_load(on.env, &c, mean), ENV_OK);
     EXPECT_GT(mean[2], 0.0);
     for (double t : {0.0, 0.9, 3.1}) {
         env_body_state b = body_at(1.0, 2.0, -0.5, 0.0, 0.0);
-        double w_on[6], w_off[6];
+        double w_on[6], w_off[6], w_alone[6];
         ASSERT_LE(undertow_env_wave_eval(on.env, t, &b, w_on), ENV_WARNING);
         ASSERT_LE(undertow_env_wave_eval(off.env, t, &b, w_off), ENV_WARNING);
-        for (int j = 0; j < 6; ++j)
+        ASSERT_LE(undertow_env_wave_eval(alone.env, t, &b, w_alone), ENV_WARNING);
+        for (int j = 0; j < 6; ++j) {
             EXPECT_NEAR(w_on[j] - w_off[j], 0.16 * mean[j], 1e-9 * (1 + std::fabs(mean[2])))
                 << "t " << t << " mode " << j;
+            EXPECT_NEAR(w_alone[j], 0.16 * mean[j], 1e-9 * (1 + std::fabs(mean[2])));
+        }
     }
 }

@@ -48,8 +48,9 @@ struct WavesSetup {
     bool submergence_given = false, water_given = false;
     double speed = 0.0; // nominal, m/s
     // env_wave_eval adds the second-order mean and slowly varying load
-    // (sea/slow_drift_table.hpp).
-    bool second_order = false;
+    // (sea/slow_drift_table.hpp); without the first order ("terms":
+    // {"first_order": false}) it is that load alone.
+    bool second_order = false, first_order = true;
     ValidityLimits limits;
     Calibration calibration;
 };
