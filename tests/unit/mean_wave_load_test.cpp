@@ -14,11 +14,13 @@
 #include <gtest/gtest.h>
 
 #include "bodies.hpp"
+#include "circle_panels.hpp"
 #include "mesh/builtin_meshes.hpp"
 #include "strip/section_mean_load.hpp"
 #include "undertow/waves/mean_wave_load.hpp"
 
 using namespace undertow::waves;
+using undertow::waves::testing::circle_panels;
 namespace meshes = undertow::meshes;
 
 namespace {
@@ -63,20 +65,6 @@ meshes::Soup fore_aft_mirrored(const meshes::Soup &s) {
         out.add(mirror(t[0]), mirror(t[2]), mirror(t[1]));
     }
     return out;
-}
-
-std::vector<Panel> circle_panels(double r, int n) {
-    std::vector<Panel> panels;
-    for (int i = 0; i < n; ++i) {
-        Panel p;
-        p.a = {r * std::cos(2 * kPi * i / n), r * std::sin(2 * kPi * i / n)};
-        p.b = {r * std::cos(2 * kPi * (i + 1) / n), r * std::sin(2 * kPi * (i + 1) / n)};
-        p.length = (p.b - p.a).norm();
-        p.normal = Eigen::Vector2d((p.b - p.a).y(), -(p.b - p.a).x()) / p.length;
-        p.contour = 0;
-        panels.push_back(p);
-    }
-    return panels;
 }
 
 } // namespace

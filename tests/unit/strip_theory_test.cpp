@@ -10,6 +10,7 @@
 
 #include "bodies.hpp"
 #include "body_profiles.hpp"
+#include "circle_panels.hpp"
 #include "mesh_writer.hpp"
 #include "strip/section_added_mass.hpp"
 #include "strip/section_free_surface.hpp"
@@ -18,6 +19,7 @@
 #include "undertow/waves/vehicle_body.hpp"
 
 using namespace undertow::waves;
+using undertow::waves::testing::circle_panels;
 namespace meshes = undertow::meshes;
 
 namespace {
@@ -291,22 +293,6 @@ TEST(Diffraction, StripSumsApproachLambAsSpheroidsGetSlender) {
     }
     EXPECT_LT(last_gap, 0.03);
 }
-
-namespace {
-std::vector<Panel> circle_panels(double r, int n) {
-    std::vector<Panel> panels;
-    for (int i = 0; i < n; ++i) {
-        Panel p;
-        p.a = {r * std::cos(2 * kPi * i / n), r * std::sin(2 * kPi * i / n)};
-        p.b = {r * std::cos(2 * kPi * (i + 1) / n), r * std::sin(2 * kPi * (i + 1) / n)};
-        p.length = (p.b - p.a).norm();
-        p.normal = Eigen::Vector2d((p.b - p.a).y(), -(p.b - p.a).x()) / p.length;
-        p.contour = 0;
-        panels.push_back(p);
-    }
-    return panels;
-}
-} // namespace
 
 TEST(FreeSurface, SubmergedCircleHasEqualSwayAndHeaveCoefficients) {
     // Ogilvie (1963): a submerged circle in deep water has a22 = a33 and

@@ -43,6 +43,7 @@ struct MeanWaveLoad::Scattering {
     double k = 0;
     RegularWave wave{};
     MatrixXc sigma;     // source strength per patch and heading, m/s per m of amplitude
+    MatrixXc strength;  // each patch's source, σ A less the net residue (below), m³/s
     MatrixXc potential; // the potential's influence at the collocation points
 };
 
@@ -103,6 +104,21 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega,
     }
     s.sigma = g.x;
     s.potential = std::move(influence.potential);
+    // A closed body held still sends out no net flow (∫ ∂Φ_D/∂n dS = -∫
+    // ∂Φ_I/∂n dS = 0); the patches' sum is not quite zero, and that residue
+    // in the incident flow, whose size does not shrink with k as the mean
+    // load does, is taken out, spread over the hull by area.
+    double total_area = 0;
+    for (const Patch &p : patches) total_area += p.area;
+    Eigen::RowVectorXcd net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
+    for (size_t i = 0; i < patches.size(); ++i)
+        net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
+    net /= total_area;
+    s.strength.resize(s.sigma.rows(), s.sigma.cols());
+    for (size_t i = 0; i < patches.size(); ++i) {
+        const Eigen::Index row = static_cast<Eigen::Index>(i);
+        s.strength.row(row) = patches[i].area * (s.sigma.row(row) - net);
+    }
     return s;
 }
 
@@ -167,23 +183,13 @@ std::vector<Vector6d> MeanWaveLoad::lagally(const Scattering &s,
         const auto surface = patches_->surface_velocity_at_sources(s.k, s.sigma);
         for (size_t d = 0; d < 3; ++d) u[d] += surface[d];
     }
-    // A closed body held still sends out no net flow (∫ ∂Φ_D/∂n dS = -∫
-    // ∂Φ_I/∂n dS = 0); the patches' sum is not quite zero, and that residue
-    // in the incident flow, whose size does not shrink with k as the mean
-    // load does, is taken out, spread over the hull by area.
-    double total_area = 0;
-    for (const Patch &p : patches) total_area += p.area;
-    Eigen::RowVectorXcd net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
-    for (size_t i = 0; i < patches.size(); ++i)
-        net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
-    net /= total_area;
     const double half_rho = 0.5 * water_.density;
     for (size_t i = 0; i < patches.size(); ++i) {
         const Patch &p = patches[i];
         const Eigen::Index row = static_cast<Eigen::Index>(i);
         for (size_t c = 0; c < headings.size(); ++c) {
             const Eigen::Index col = static_cast<Eigen::Index>(c);
-            const cplx m = (s.sigma(row, col) - net(col)) * p.area;
+            const cplx m = s.strength(row, col);
             const Eigen::Vector3d f(std::real(m * std::conj(u[0](row, col))),
                                     std::real(m * std::conj(u[1](row, col))),
                                     std::real(m * std::conj(u[2](row, col))));
@@ -207,8 +213,6 @@ MeanWaveLoad::far_field(const Scattering &s, const std::vector<double> &headings
     if (!report_.free_surface) return out;
     const std::vector<Patch> &patches = patches_->patches();
     const double k = s.k, omega = s.wave.omega, pi = std::numbers::pi;
-    double total_area = 0;
-    for (const Patch &p : patches) total_area += p.area;
     // The far field per unit amplitude, φ_s ~ a(θ) e^{kz} e^{-ikR} / √(kR) with
     // a = (ik/2) √(2/π) e^{iπ/4} H(θ) (the wave part's -(k/2π)(L - iπ e^{-p}J₀)
     // tends to (ik/2) e^{-p} H₀⁽²⁾(kR)); the incident φ_I = b e^{kz}
@@ -220,16 +224,12 @@ MeanWaveLoad::far_field(const Scattering &s, const std::vector<double> &headings
     const cplx b(0, water_.gravity / omega);
     for (size_t c = 0; c < headings.size(); ++c) {
         const Eigen::Index col = static_cast<Eigen::Index>(c);
-        cplx net = 0;
-        for (size_t j = 0; j < patches.size(); ++j)
-            net += patches[j].area * s.sigma(static_cast<Eigen::Index>(j), col);
-        net /= total_area;
         auto amplitude = [&](double theta) {
             cplx h = 0;
             const double ct = std::cos(theta), st = std::sin(theta);
             for (size_t j = 0; j < patches.size(); ++j) {
                 const Patch &p = patches[j];
-                const cplx m = (s.sigma(static_cast<Eigen::Index>(j), col) - net) * p.area;
+                const cplx m = s.strength(static_cast<Eigen::Index>(j), col);
                 const double zeta = p.centroid.z() - submergence_;
                 h += m * std::exp(k * zeta) *
                      std::polar(1.0, k * (p.centroid.x() * ct + p.centroid.y() * st));
