@@ -226,8 +226,9 @@ TEST(WavesPlugin, SaysWhereStripTheoryStopsHolding) {
 TEST(WavesPlugin, RealMeshesAreSlicedOrRefusedWithReasons) {
     const std::string shared = kSource + "/../shared/meshes/";
     for (const char *mesh : {"eca_a9.stl", "lauv_body.stl", "rexrov_no_props.stl"}) {
-        Env e(std::string(R"({"mesh": ")") + shared + mesh +
-              R"(", "strips": 30, "mesh_frame": {"unit_scale": 1}})");
+        Env e(
+            std::string(R"({"mesh": ")") + shared + mesh +
+            R"(", "strips": 30, "mesh_frame": {"unit_scale": 1}, "nominal": {"submergence_m": 20}})");
         if (e.status != ENV_OK) {
             EXPECT_NE(e.error.find(mesh), std::string::npos) << e.error;
             EXPECT_NE(e.error.find("refused"), std::string::npos) << e.error;
@@ -442,7 +443,7 @@ TEST(WavesPlugin, MeanLoadIsTheSmallSpheresLimitAndSaysWhatItLeavesOut) {
 // at every time (no slowly varying part with one component).
 TEST(WavesPlugin, SecondOrderAddsTheMeanLoadToTheWrench) {
     const std::string sea =
-        R"("mesh": "builtin:sphere", "nominal": {"submergence_m": 0.5}, "sea": {"amplitude_m": 0.4, "omega_rad_s": 2.5, "direction_deg": 90})";
+        R"("mesh": "builtin:sphere", "free_surface_panels": 400, "nominal": {"submergence_m": 0.5}, "sea": {"amplitude_m": 0.4, "omega_rad_s": 2.5, "direction_deg": 90})";
     Env on("{" + sea + R"(, "second_order": true})"), off("{" + sea + "}"),
         alone("{" + sea + R"(, "second_order": true, "terms": {"first_order": false}})");
     ASSERT_EQ(on.status, ENV_OK) << on.error;

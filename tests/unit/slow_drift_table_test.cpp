@@ -17,11 +17,18 @@ using namespace undertow::waves;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
+
+// The builtin sphere (r 0.1 m) on 400 patches: these tests are of the table,
+// not of the mean load's accuracy (mean_wave_load_test).
+const VehicleBody &sphere() {
+    static const VehicleBody v = build_vehicle(read_waves_config(
+        undertow::Config::parse(R"({"mesh": "builtin:sphere", "free_surface_panels": 400})")));
+    return v;
 }
+} // namespace
 
 TEST(SlowDriftTable, TwoComponentsAreNewmansFormWrittenOut) {
-    const VehicleBody v =
-        build_vehicle(read_waves_config(undertow::Config::parse(R"({"mesh": "builtin:sphere"})")));
+    const VehicleBody &v = sphere();
     const double sub = 0.4, yaw = 0.3;
     // World directions 10° apart and on the 10° grid relative to the yaw.
     const std::vector<WaveComponent> sea{{2.0, 0.3, yaw + kPi / 2, 0.4},
@@ -55,8 +62,7 @@ TEST(SlowDriftTable, TwoComponentsAreNewmansFormWrittenOut) {
 
 // Deeper than the nominal depth the load falls with both components' decay.
 TEST(SlowDriftTable, ARegularWaveDeeperDownFallsAsItsDecaySquared) {
-    const VehicleBody v =
-        build_vehicle(read_waves_config(undertow::Config::parse(R"({"mesh": "builtin:sphere"})")));
+    const VehicleBody &v = sphere();
     const std::vector<WaveComponent> sea{{2.5, 0.5, 0.0, 0.0}};
     const SlowDriftTable table(*v.model, sea, 0.5, Calibration{});
     const double k = 2.5 * 2.5 / 9.81;
