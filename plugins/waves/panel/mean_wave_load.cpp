@@ -42,9 +42,10 @@ std::array<MatrixXc, 3> incident_flow(const RegularWave &wave, const std::vector
 struct MeanWaveLoad::Scattering {
     double k = 0;
     RegularWave wave{};
-    MatrixXc sigma;     // source strength per patch and heading, m/s per m of amplitude
-    MatrixXc strength;  // each patch's source, σ A less the net residue (below), m³/s
-    MatrixXc potential; // the potential's influence at the collocation points
+    MatrixXc sigma;          // source strength per patch and heading, m/s per m of amplitude
+    Eigen::RowVectorXcd net; // the area-weighted mean of σ per heading (below)
+    MatrixXc strength;       // each patch's source, (σ - net) A, m³/s
+    MatrixXc potential;      // the potential's influence at the collocation points
 };
 
 MeanWaveLoad::~MeanWaveLoad() = default;
@@ -110,14 +111,14 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega,
     // load does, is taken out, spread over the hull by area.
     double total_area = 0;
     for (const Patch &p : patches) total_area += p.area;
-    Eigen::RowVectorXcd net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
+    s.net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
     for (size_t i = 0; i < patches.size(); ++i)
-        net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
-    net /= total_area;
+        s.net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
+    s.net /= total_area;
     s.strength.resize(s.sigma.rows(), s.sigma.cols());
     for (size_t i = 0; i < patches.size(); ++i) {
         const Eigen::Index row = static_cast<Eigen::Index>(i);
-        s.strength.row(row) = patches[i].area * (s.sigma.row(row) - net);
+        s.strength.row(row) = patches[i].area * (s.sigma.row(row) - s.net);
     }
     return s;
 }
@@ -180,7 +181,8 @@ std::vector<Vector6d> MeanWaveLoad::lagally(const Scattering &s,
     for (const Patch &p : patches) sources.push_back(p.centroid);
     std::array<MatrixXc, 3> u = incident_flow(s.wave, headings, sources, submergence_);
     if (report_.free_surface) {
-        const auto surface = patches_->surface_velocity_at_sources(s.k, s.sigma);
+        const MatrixXc sigma = s.sigma.rowwise() - s.net;
+        const auto surface = patches_->surface_velocity_at_sources(s.k, sigma);
         for (size_t d = 0; d < 3; ++d) u[d] += surface[d];
     }
     const double half_rho = 0.5 * water_.density;
