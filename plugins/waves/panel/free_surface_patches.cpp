@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <numbers>
-#include <thread>
 
 #include "panel/patch_influence.hpp"
+#include "panel/two_halves.hpp"
 #include "panel/wave_green_function.hpp"
 
 namespace undertow::waves {
@@ -72,10 +72,7 @@ FreeSurfacePatches::Influence FreeSurfacePatches::influence(double k) const {
             }
         }
     };
-    const Eigen::Index half = n / 2;
-    std::thread other(columns, half, n);
-    columns(0, half);
-    other.join();
+    in_two_halves(n / 2, n, columns);
     return out;
 }
 
@@ -106,10 +103,7 @@ FreeSurfacePatches::surface_velocity_at_sources(double k, const MatrixXc &sigma)
             }
         }
     };
-    const Eigen::Index half = n / 2;
-    std::thread other(rows, half, n);
-    rows(0, half);
-    other.join();
+    in_two_halves(n / 2, n, rows);
     return out;
 }
 

@@ -11,11 +11,12 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <thread>
 #include <type_traits>
 #include <vector>
 
 #include <Eigen/Dense>
+
+#include "panel/two_halves.hpp"
 
 namespace undertow::waves {
 
@@ -73,10 +74,7 @@ stream_product(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &a,
             for (int c = 0; c < 6; ++c) w(i, c) = s[c];
         }
     };
-    const Eigen::Index half = (n / 2) / 4 * 4;
-    std::thread other(rows, half, n);
-    rows(0, half);
-    other.join();
+    in_two_halves((n / 2) / 4 * 4, n, rows);
     return w;
 }
 

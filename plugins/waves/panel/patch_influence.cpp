@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <numbers>
-#include <thread>
 
 #include "panel/source_triangle.hpp"
+#include "panel/two_halves.hpp"
 
 namespace undertow::waves {
 
@@ -69,10 +69,7 @@ PatchInfluence rankine_patch_influence(const TriangleMesh &mesh, const std::vect
             }
         }
     };
-    const Eigen::Index half = n / 2;
-    std::thread other(columns, half, n);
-    columns(0, half);
-    other.join();
+    in_two_halves(n / 2, n, columns);
     return out;
 }
 

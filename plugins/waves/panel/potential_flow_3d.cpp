@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 #include <set>
-#include <thread>
 
 #include <Eigen/Dense>
 
@@ -13,6 +12,7 @@
 #include "panel/panel_refinement.hpp"
 #include "panel/patch_influence.hpp"
 #include "panel/source_triangle.hpp"
+#include "panel/two_halves.hpp"
 
 namespace undertow::waves {
 
@@ -79,9 +79,7 @@ PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> 
             }
         }
     };
-    std::thread other(targets, n / 2, n);
-    targets(0, n / 2);
-    other.join();
+    in_two_halves(n / 2, n, targets);
     return out;
 }
 
