@@ -282,8 +282,10 @@ typedef env_wave_impulse_response_FN *env_wave_impulse_response_TYPE;
  *   out: 6 doubles, caller-owned, body FLU about the body origin, per square
  *   metre of wave amplitude: force N/m^2 (out[0..2]), moment N m/m^2
  *   (out[3..5]). At zero speed: condition->speed is not used, and a nonzero
- *   one gives ENV_WARNING saying so. Thread-safe; the first call at a depth
- *   builds that depth's solver (about a second). */
+ *   one gives ENV_WARNING saying so. Thread-safe. The first call at a depth
+ *   builds that depth's solver (about a second, tens of MB; the latest four
+ *   depths are kept): a host whose body changes depth asks at a few depths,
+ *   or sets "second_order" for env_wave_eval, which tabulates it once. */
 typedef env_status env_wave_mean_load_FN(env_model *model, const env_wave_condition *condition,
                                          double *out);
 ENV_EXPORT env_wave_mean_load_FN env_wave_mean_load;
