@@ -104,15 +104,12 @@ class TabulatedWaves : public undertow::Model {
         const WaveCondition wc{c.omega, c.heading, c.speed, c.submergence};
         const Vector6d m = model_->mean_load(c.omega, {c.heading}, c.submergence).front();
         for (int j = 0; j < 6; ++j) out[j] = m[j];
-        std::vector<std::string> w = mean_load_warnings(wc);
-        if (c.speed != 0)
-            w.push_back("the mean load is at zero speed: the condition's speed " +
-                        std::to_string(c.speed) + " m/s is not in it");
-        return warn(w);
+        return warn(mean_load_warnings(wc));
     }
 
   protected:
-    // What the mean load of a condition leaves out, after it was computed.
+    // What the mean load of a condition leaves out, after it was computed (a
+    // database refuses before: it has none).
     virtual std::vector<std::string> mean_load_warnings(const WaveCondition &) const { return {}; }
     // The body origin `submergence` m down, every sea component acting.
     virtual env_status check_eval(double submergence) const = 0;
@@ -165,18 +162,8 @@ class StripWaves final : public TabulatedWaves {
         return check(c.submergence, k, encounter(c));
     }
     std::vector<std::string> mean_load_warnings(const WaveCondition &c) const override {
-        std::vector<std::string> w;
-        const MeanLoadReport r = strips_.mean_wave_load(c.submergence)->report();
-        if (!r.free_surface)
-            w.push_back(std::string("mean load: the scattered flow is the unbounded fluid's (") +
-                        (std::isfinite(strips_.water().depth) ? "finite depth"
-                                                              : "'free_surface_3d': \"off\"") +
-                        "), the free surface and the floor only in the incident wave: near "
-                        "the surface it is off by up to 40 % (docs/waves.md)");
-        if (r.residual > 1e-6)
-            w.push_back("mean load: the scattering solve stopped at relative residual " +
-                        std::to_string(r.residual));
-        return w;
+        return undertow::waves::mean_load_warnings(strips_.mean_wave_load(c.submergence)->report(),
+                                                   strips_.water(), c.speed);
     }
     // `tabulated_at`: the depth of the loads when they are the table's.
     env_status check(double submergence, double k, std::vector<std::string> extra,

@@ -494,12 +494,9 @@ int run(const Args &a) {
         }
     }
     std::vector<std::string> warnings = body_warnings(*v.model, s.limits);
-    if (mean_solver && !mean_solver->report().free_surface)
-        warnings.push_back("--second-order: the scattered flow is the unbounded fluid's (finite "
-                           "depth or --free-surface off): the free surface and the floor are only "
-                           "in the incident wave");
-    if (a.second_order && a.speed != 0)
-        warnings.push_back("--second-order: the mean load is at zero speed, not at --speed");
+    if (mean_solver)
+        for (auto &w : mean_load_warnings(mean_solver->report(), s.water, a.speed))
+            warnings.push_back(w);
     for (auto &w : coefficient_warnings(*v.model, s.options.deep_free_surface))
         warnings.push_back(w);
     for (auto &w : condition_warnings(*v.model, s.limits, a.submergence, kmax))

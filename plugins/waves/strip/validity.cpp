@@ -180,6 +180,22 @@ std::vector<std::string> condition_warnings(const StripModel &m, const ValidityL
     return w;
 }
 
+std::vector<std::string> mean_load_warnings(const MeanLoadReport &r, const Water &water,
+                                            double speed) {
+    std::vector<std::string> w;
+    if (!r.free_surface)
+        w.push_back(std::string("mean load: the scattered flow is the unbounded fluid's (") +
+                    (std::isfinite(water.depth) ? "finite depth" : "free_surface_3d off") +
+                    "), the free surface and the floor only in the incident wave: near the "
+                    "surface it is off by up to 40 % (docs/waves.md)");
+    if (speed != 0)
+        w.push_back("mean load: at zero speed; the speed " + fmt(speed) + " m/s is not in it");
+    if (r.residual > 1e-6)
+        w.push_back("mean load: the scattering solve stopped at relative residual " +
+                    fmt(r.residual));
+    return w;
+}
+
 std::string join_warnings(const std::vector<std::string> &w) {
     std::string s;
     for (const auto &x : w) s += (s.empty() ? "" : "; ") + x;

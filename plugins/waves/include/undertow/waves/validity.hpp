@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "undertow/waves/mean_wave_load.hpp"
 #include "undertow/waves/strip_model.hpp"
 
 namespace undertow::waves {
@@ -39,6 +40,12 @@ std::vector<std::string> coefficient_warnings(const StripModel &m, bool deep_fre
 std::vector<std::string> condition_warnings(const StripModel &m, const ValidityLimits &l,
                                             double submergence, double k_max,
                                             double tabulated_at = NAN);
+
+// What a mean second-order load of this solver leaves out: the free surface
+// in the scattered flow (finite depth, or free_surface_3d off), forward speed
+// (`speed` m/s not zero), or a solve that did not converge.
+std::vector<std::string> mean_load_warnings(const MeanLoadReport &r, const Water &water,
+                                            double speed);
 
 std::string join_warnings(const std::vector<std::string> &w);
 
