@@ -43,7 +43,7 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
     const auto start = std::chrono::steady_clock::now();
     Impl &m = *impl_;
     // The patches from the faces as the unbounded solve refines them.
-    PanelFaces pf = panel_faces(given, given_skip, max_panels);
+    const PanelFaces pf = panel_faces(given, given_skip, max_panels);
     const TriangleMesh &mesh = pf.refined.mesh;
     m.top_depth = std::max(submergence - mesh.max_corner().z(), 1e-3);
     m.middle_depth =
@@ -55,7 +55,7 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
     const size_t n = grouped.size();
     report_.panels = n;
     if (n == 0) return;
-    m.system.emplace(std::move(pf.refined.mesh), std::move(grouped), submergence);
+    m.system.emplace(mesh, std::move(grouped), submergence);
     const std::vector<Patch> &patches = m.system->patches();
     const Eigen::MatrixXd &rankine_k = m.system->rankine_normal_velocity();
     m.rhs.resize(static_cast<Eigen::Index>(n), 6);

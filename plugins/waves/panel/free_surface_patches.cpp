@@ -13,9 +13,9 @@ namespace {
 using cplx = std::complex<double>;
 } // namespace
 
-FreeSurfacePatches::FreeSurfacePatches(TriangleMesh mesh, std::vector<Patch> patches,
+FreeSurfacePatches::FreeSurfacePatches(const TriangleMesh &mesh, std::vector<Patch> patches,
                                        double submergence)
-    : mesh_(std::move(mesh)), patches_(std::move(patches)), submergence_(submergence) {
+    : patches_(std::move(patches)), submergence_(submergence) {
     for (const Patch &p : patches_) {
         px_.push_back(p.collocation.x()), py_.push_back(p.collocation.y());
         pz_.push_back(p.collocation.z());
@@ -24,8 +24,8 @@ FreeSurfacePatches::FreeSurfacePatches(TriangleMesh mesh, std::vector<Patch> pat
         cz_.push_back(p.centroid.z()), area_.push_back(p.area);
     }
     if (patches_.empty()) return;
-    PatchInfluence own = rankine_patch_influence(mesh_, patches_, std::nullopt, true);
-    PatchInfluence image = rankine_patch_influence(mesh_, patches_, submergence_, true);
+    PatchInfluence own = rankine_patch_influence(mesh, patches_, std::nullopt, true);
+    PatchInfluence image = rankine_patch_influence(mesh, patches_, submergence_, true);
     rankine_k_ = std::move(own.normal_velocity), rankine_s_ = std::move(own.potential);
     image_k_ = std::move(image.normal_velocity), image_s_ = std::move(image.potential);
 }

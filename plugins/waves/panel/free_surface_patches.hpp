@@ -21,9 +21,10 @@ class FreeSurfacePatches {
   public:
     using MatrixXc = Eigen::MatrixXcd;
 
-    // `mesh` the faces the patches index, the body level with its origin
+    // `mesh` the faces the patches index (read here only: the near field's
+    // faces go into the Rankine matrices), the body level with its origin
     // `submergence` m down, every face below the surface.
-    FreeSurfacePatches(TriangleMesh mesh, std::vector<Patch> patches, double submergence);
+    FreeSurfacePatches(const TriangleMesh &mesh, std::vector<Patch> patches, double submergence);
 
     const std::vector<Patch> &patches() const { return patches_; }
     size_t size() const { return patches_.size(); }
@@ -53,7 +54,6 @@ class FreeSurfacePatches {
     // At the point (x, y, z) of patch j's source.
     WavePart wave_part(double k, double x, double y, double z, size_t j) const;
 
-    TriangleMesh mesh_;
     std::vector<Patch> patches_;
     double submergence_;
     // Collocation points, normals and the patches' source points (area

@@ -42,10 +42,9 @@ std::array<MatrixXc, 3> incident_flow(const RegularWave &wave, const std::vector
 struct MeanWaveLoad::Scattering {
     double k = 0;
     RegularWave wave{};
-    MatrixXc sigma;          // source strength per patch and heading, m/s per m of amplitude
-    Eigen::RowVectorXcd net; // the area-weighted mean of σ per heading (below)
-    MatrixXc strength;       // each patch's source, (σ - net) A, m³/s
-    MatrixXc potential;      // the potential's influence at the collocation points
+    MatrixXc sigma;     // source strength per patch and heading, m/s per m of amplitude
+    MatrixXc corrected; // the same less its area-weighted mean per heading (below)
+    MatrixXc potential; // the potential's influence at the collocation points
 };
 
 MeanWaveLoad::~MeanWaveLoad() = default;
@@ -54,13 +53,12 @@ MeanWaveLoad::MeanWaveLoad(const TriangleMesh &mesh, const std::vector<bool> &sk
                            const Water &water, double submergence, size_t max_panels,
                            bool free_surface, bool port_starboard)
     : water_(water), submergence_(submergence), port_starboard_(port_starboard) {
-    PanelFaces pf = panel_faces(mesh, skip_face, max_panels);
+    const PanelFaces pf = panel_faces(mesh, skip_face, max_panels);
     std::vector<Patch> grouped = group_patches(pf.refined.mesh, pf.faces, pf.panels);
     report_.panels = grouped.size();
     report_.free_surface = free_surface && !std::isfinite(water.depth);
-    gradient_ = std::make_unique<const SurfaceGradient>(grouped);
-    patches_ = std::make_unique<const FreeSurfacePatches>(std::move(pf.refined.mesh),
-                                                          std::move(grouped), submergence);
+    patches_ = std::make_unique<const FreeSurfacePatches>(pf.refined.mesh, std::move(grouped),
+                                                          submergence);
 }
 
 MeanLoadReport MeanWaveLoad::report() const {
@@ -111,15 +109,10 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega,
     // load does, is taken out, spread over the hull by area.
     double total_area = 0;
     for (const Patch &p : patches) total_area += p.area;
-    s.net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
+    Eigen::RowVectorXcd net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
     for (size_t i = 0; i < patches.size(); ++i)
-        s.net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
-    s.net /= total_area;
-    s.strength.resize(s.sigma.rows(), s.sigma.cols());
-    for (size_t i = 0; i < patches.size(); ++i) {
-        const Eigen::Index row = static_cast<Eigen::Index>(i);
-        s.strength.row(row) = patches[i].area * (s.sigma.row(row) - s.net);
-    }
+        net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
+    s.corrected = s.sigma.rowwise() - net / total_area;
     return s;
 }
 
@@ -181,8 +174,7 @@ std::vector<Vector6d> MeanWaveLoad::lagally(const Scattering &s,
     for (const Patch &p : patches) sources.push_back(p.centroid);
     std::array<MatrixXc, 3> u = incident_flow(s.wave, headings, sources, submergence_);
     if (report_.free_surface) {
-        const MatrixXc sigma = s.sigma.rowwise() - s.net;
-        const auto surface = patches_->surface_velocity_at_sources(s.k, sigma);
+        const auto surface = patches_->surface_velocity_at_sources(s.k, s.corrected);
         for (size_t d = 0; d < 3; ++d) u[d] += surface[d];
     }
     const double half_rho = 0.5 * water_.density;
@@ -191,7 +183,7 @@ std::vector<Vector6d> MeanWaveLoad::lagally(const Scattering &s,
         const Eigen::Index row = static_cast<Eigen::Index>(i);
         for (size_t c = 0; c < headings.size(); ++c) {
             const Eigen::Index col = static_cast<Eigen::Index>(c);
-            const cplx m = s.strength(row, col);
+            const cplx m = s.corrected(row, col) * p.area;
             const Eigen::Vector3d f(std::real(m * std::conj(u[0](row, col))),
                                     std::real(m * std::conj(u[1](row, col))),
                                     std::real(m * std::conj(u[2](row, col))));
@@ -231,7 +223,7 @@ MeanWaveLoad::far_field(const Scattering &s, const std::vector<double> &headings
             const double ct = std::cos(theta), st = std::sin(theta);
             for (size_t j = 0; j < patches.size(); ++j) {
                 const Patch &p = patches[j];
-                const cplx m = s.strength(static_cast<Eigen::Index>(j), col);
+                const cplx m = s.corrected(static_cast<Eigen::Index>(j), col) * p.area;
                 const double zeta = p.centroid.z() - submergence_;
                 h += m * std::exp(k * zeta) *
                      std::polar(1.0, k * (p.centroid.x() * ct + p.centroid.y() * st));
@@ -266,7 +258,9 @@ std::vector<Vector6d> MeanWaveLoad::pressure(double omega,
     // incident flow exact.
     std::vector<Eigen::Vector3d> points;
     for (const Patch &p : patches) points.push_back(p.collocation);
-    std::array<MatrixXc, 3> u = (*gradient_)(s.potential * s.sigma);
+    // Fitted here, not kept: this is the check, not the load's path.
+    const SurfaceGradient gradient(patches);
+    std::array<MatrixXc, 3> u = gradient(s.potential * s.sigma);
     const auto incident = incident_flow(s.wave, headings, points, submergence_);
     for (size_t d = 0; d < 3; ++d) u[d] += incident[d];
     const double quarter_rho = 0.25 * water_.density;

@@ -14,11 +14,6 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 using cplx = std::complex<double>;
 } // namespace
 
-double SlowDriftTable::C(double k, double z) const {
-    if (!std::isfinite(depth_) || k * depth_ > 20.0) return std::exp(k * z);
-    return std::cosh(k * (z + depth_)) / std::cosh(k * depth_);
-}
-
 SlowDriftTable::SlowDriftTable(const WaveModel &model, const std::vector<WaveComponent> &sea,
                                double submergence, const Calibration &cal,
                                const std::function<void(size_t, size_t)> &progress)
@@ -31,10 +26,17 @@ SlowDriftTable::SlowDriftTable(const WaveModel &model, const std::vector<WaveCom
     comp_.resize(sea_.size());
     for (size_t n = 0; n < sea_.size(); ++n) {
         Component &c = comp_[n];
-        c.k = wave_number_in_current(sea_[n].omega, depth_, cal.current_along_waves, sigma[n],
-                                     model.water().gravity);
+        const double g = model.water().gravity;
+        c.wave = RegularWave{
+            sea_[n].amplitude,
+            sea_[n].omega,
+            sea_[n].direction,
+            depth_,
+            sea_[n].phase,
+            g,
+            wave_number_in_current(sea_[n].omega, depth_, cal.current_along_waves, sigma[n], g)};
         c.cosd = std::cos(sea_[n].direction), c.sind = std::sin(sea_[n].direction);
-        c.c0 = C(c.k, z0_);
+        c.c0 = c.wave.C(z0_);
     }
     // The frequencies solved: each distinct one when there are few, else
     // kFrequencies spread evenly over the sea's band, linear between them.
@@ -84,8 +86,8 @@ std::array<double, 6> SlowDriftTable::wrench(double t, const Eigen::Vector3d &p,
     for (size_t n = 0; n < comp_.size(); ++n) {
         const Component &c = comp_[n];
         const WaveComponent &w = sea_[n];
-        const double theta = w.omega * t - c.k * (p.x() * c.cosd + p.y() * c.sind) + w.phase;
-        const cplx e = w.amplitude * (C(c.k, z) / c.c0) * cplx(std::cos(theta), std::sin(theta));
+        const double theta = w.omega * t - c.wave.k * (p.x() * c.cosd + p.y() * c.sind) + w.phase;
+        const cplx e = w.amplitude * (c.wave.C(z) / c.c0) * cplx(std::cos(theta), std::sin(theta));
         weighted += at(c, w.direction - yaw).cast<cplx>() * e;
         plain += e;
     }

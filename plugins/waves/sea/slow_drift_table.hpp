@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "undertow/waves/calibration.hpp"
+#include "undertow/waves/linear_wave.hpp"
 #include "undertow/waves/sea_state.hpp"
 #include "undertow/waves/wave_model.hpp"
 
@@ -45,11 +46,11 @@ class SlowDriftTable {
 
   private:
     struct Component {
-        double k, cosd, sind, c0;
+        RegularWave wave; // its k and the water's depth: C(z)
+        double cosd, sind, c0;
         std::vector<Vector6d> table; // kHeadings, relative heading 10° apart
     };
     Vector6d at(const Component &c, double relative_heading) const;
-    double C(double k, double z) const;
 
     std::vector<WaveComponent> sea_;
     std::vector<Component> comp_;

@@ -42,7 +42,6 @@ struct MeanLoadReport {
 };
 
 class FreeSurfacePatches;
-class SurfaceGradient;
 
 class MeanWaveLoad {
   public:
@@ -102,7 +101,6 @@ class MeanWaveLoad {
     double submergence_;
     bool port_starboard_;
     std::unique_ptr<const FreeSurfacePatches> patches_;
-    std::unique_ptr<const SurfaceGradient> gradient_;
     mutable std::mutex mutex_; // guards report_'s solve statistics
     mutable MeanLoadReport report_;
 };
