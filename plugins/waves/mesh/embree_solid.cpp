@@ -164,10 +164,14 @@ bool EmbreeSolid::inside(const Eigen::Vector3d &p) const {
     static const Eigen::Vector3d dirs[3] = {Eigen::Vector3d(0.5773, 0.6172, 0.5345).normalized(),
                                             Eigen::Vector3d(-0.7071, 0.3015, -0.6396).normalized(),
                                             Eigen::Vector3d(0.1104, -0.8729, 0.4752).normalized()};
+    // Two rays that agree decide the vote: the third is cast only to break
+    // a tie (a third of the rays, the same answers).
     int votes = 0;
-    for (const auto &d : dirs)
+    for (int k = 0; k < 3; ++k) {
         votes += std::any_of(impl_->scenes.begin(), impl_->scenes.end(),
-                             [&](RTCScene s) { return odd_crossings(s, p, d); });
+                             [&](RTCScene s) { return odd_crossings(s, p, dirs[k]); });
+        if (votes >= 2 || votes + (2 - k) < 2) break;
+    }
     return votes >= 2;
 }
 

@@ -5,7 +5,6 @@
 #include <map>
 #include <numeric>
 #include <set>
-#include <unordered_map>
 
 #include "undertow/sdk/error.hpp"
 
@@ -56,14 +55,37 @@ void simplify_loop(std::vector<Eigen::Vector2d> &p) {
     }
 }
 
-struct EdgeKey {
-    int lo, hi;
-    bool operator==(const EdgeKey &o) const { return lo == o.lo && hi == o.hi; }
-};
-struct EdgeKeyHash {
-    size_t operator()(const EdgeKey &k) const {
-        return std::hash<uint64_t>()((uint64_t(uint32_t(k.lo)) << 32) | uint32_t(k.hi));
+// The node of each cut edge, keyed by the edge's two vertex indices: an
+// open-addressing table sized for one section's edges (a node map per
+// section was a fifth of a slice's time in allocation and hashing).
+class EdgeNodes {
+  public:
+    explicit EdgeNodes(size_t edges) {
+        size_t n = 16;
+        while (n < 2 * edges) n *= 2;
+        slots_.assign(n, Slot{kEmpty, -1});
+        mask_ = n - 1;
     }
+    // The node of edge (lo, hi), or `fresh` after storing it as that.
+    std::pair<int, bool> find_or_add(int lo, int hi, int fresh) {
+        const uint64_t key = (uint64_t(uint32_t(lo)) << 32) | uint32_t(hi);
+        for (size_t i = (key * 0x9E3779B97F4A7C15ull) >> 20 & mask_;; i = (i + 1) & mask_) {
+            if (slots_[i].key == key) return {slots_[i].node, false};
+            if (slots_[i].key == kEmpty) {
+                slots_[i] = {key, fresh};
+                return {fresh, true};
+            }
+        }
+    }
+
+  private:
+    static constexpr uint64_t kEmpty = ~uint64_t(0);
+    struct Slot {
+        uint64_t key;
+        int node;
+    };
+    std::vector<Slot> slots_;
+    size_t mask_ = 0;
 };
 
 struct Seg {
@@ -89,20 +111,19 @@ Cut cut_faces(const TriangleMesh &mesh, const std::vector<int> &part_of_face,
     // Vertices on the plane count as in front of it (a symbolic
     // perturbation): the cut stays a set of closed loops.
     Cut cut;
-    std::unordered_map<EdgeKey, int, EdgeKeyHash> node_of_edge;
-    node_of_edge.reserve(2 * faces.size());
+    EdgeNodes node_of_edge(faces.size());
     std::vector<Eigen::Vector2d> &nodes = cut.nodes;
     nodes.reserve(faces.size());
     std::vector<Seg> &segs = cut.segs;
     auto node = [&](int i, int j) {
-        const EdgeKey k{std::min(i, j), std::max(i, j)};
-        auto [it, fresh] = node_of_edge.emplace(k, static_cast<int>(nodes.size()));
+        const int lo = std::min(i, j), hi = std::max(i, j);
+        const auto [n, fresh] = node_of_edge.find_or_add(lo, hi, static_cast<int>(nodes.size()));
         if (fresh) {
-            const Eigen::Vector3d &p = mesh.vertices[k.lo], &q = mesh.vertices[k.hi];
+            const Eigen::Vector3d &p = mesh.vertices[lo], &q = mesh.vertices[hi];
             const double t = (x - p.x()) / (q.x() - p.x());
             nodes.emplace_back(p.y() + t * (q.y() - p.y()), p.z() + t * (q.z() - p.z()));
         }
-        return it->second;
+        return n;
     };
     for (int fi : faces) {
         const auto &f = mesh.faces[fi];
@@ -122,16 +143,22 @@ Cut cut_faces(const TriangleMesh &mesh, const std::vector<int> &part_of_face,
 // Chain segments into loops through the shared crossings.
 std::vector<Chain> chain_segments(const Cut &cut) {
     const std::vector<Seg> &segs = cut.segs;
-    std::vector<std::vector<int>> at(cut.nodes.size());
-    for (size_t i = 0; i < segs.size(); ++i) {
-        at[segs[i].n0].push_back(static_cast<int>(i));
-        at[segs[i].n1].push_back(static_cast<int>(i));
+    // The segments at each node, in segment order, as one array.
+    std::vector<int> first(cut.nodes.size() + 1, 0), at(2 * segs.size());
+    for (const Seg &s : segs) ++first[s.n0 + 1], ++first[s.n1 + 1];
+    for (size_t n = 0; n < cut.nodes.size(); ++n) first[n + 1] += first[n];
+    {
+        std::vector<int> fill(first.begin(), first.end() - 1);
+        for (size_t i = 0; i < segs.size(); ++i) {
+            at[fill[segs[i].n0]++] = static_cast<int>(i);
+            at[fill[segs[i].n1]++] = static_cast<int>(i);
+        }
     }
     std::vector<char> used(segs.size(), 0);
     std::vector<Chain> chains;
     auto next_segment = [&](int n) {
-        for (int si : at[n])
-            if (!used[si]) return si;
+        for (int k = first[n]; k < first[n + 1]; ++k)
+            if (!used[at[k]]) return at[k];
         return -1;
     };
     for (size_t start = 0; start < segs.size(); ++start) {
@@ -207,18 +234,18 @@ std::vector<Chain> close_chains(std::vector<Chain> chains,
 // Orient each loop counter-clockwise and ask Embree which side is solid:
 // a loop around no solid is a cavity or a tunnel, not displaced water.
 std::vector<Contour> solid_contours(const std::vector<Chain> &loops,
-                                    const std::vector<Eigen::Vector2d> &nodes, int hull_part,
-                                    const EmbreeSolid &solid, double x, SliceReport &report) {
+                                    const std::vector<std::vector<Eigen::Vector2d>> &outlines,
+                                    int hull_part, const EmbreeSolid &solid, double x,
+                                    SliceReport &report) {
     std::vector<Contour> contours;
-    for (const auto &c : loops) {
-        if (c.nodes.size() < 3) continue;
+    for (size_t li = 0; li < loops.size(); ++li) {
+        const Chain &c = loops[li];
+        if (outlines[li].size() < 3) continue;
         Contour k;
         k.part = c.part;
         k.appendage = c.part != hull_part;
         k.closed_by_gap = !c.closed;
-        for (int n : c.nodes) k.points.push_back(nodes[n]);
-        simplify_loop(k.points);
-        if (k.points.size() < 3) continue;
+        k.points = outlines[li];
         double area;
         polygon_area(k.points, area, k.centroid);
         if (area == 0) continue;
@@ -253,6 +280,7 @@ std::vector<Contour> solid_contours(const std::vector<Chain> &loops,
 // whatever the contours' own orientation, overlap or duplication; the
 // normal points to the water side.
 std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
+                                  const std::vector<std::vector<Eigen::Vector2d>> &outlines,
                                   const std::vector<Eigen::Vector2d> &nodes,
                                   const EmbreeSolid &solid, double x, double size) {
     // Every piece once, with its loop, then each cut where another crosses
@@ -261,23 +289,26 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
     struct Piece {
         Eigen::Vector2d a, b;
         int loop;
+        int n0, n1; // the cut's nodes at a and b
     };
     std::vector<Piece> pieces;
     std::set<std::pair<int, int>> seen;
     std::vector<Panel> panels;
-    // +1: the solid is on the left of a to b; -1: on the right; 0: on both
-    // sides or neither.
-    auto solid_side = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+    // The side of a to b the solid is on, from a probe just off its middle
+    // on each side (0: on both sides or neither).
+    enum Side : signed char { kUnknown = -2, kNone = 0, kLeft = 1, kRight = -1 };
+    const double reach = 1e-4 * size;
+    auto side_of = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b) -> signed char {
         const double len = (b - a).norm();
-        if (!(len > 0)) return 0; // a piece of no length has no sides
+        if (!(len > 0)) return kNone; // a piece of no length has no sides
         const Eigen::Vector2d t = (b - a) / len, right(t.y(), -t.x());
-        const double eps = std::min(0.05 * len, 1e-4 * size);
+        const double eps = std::min(0.05 * len, reach);
         const Eigen::Vector2d m = 0.5 * (a + b);
         const bool in_right =
             solid.inside(Eigen::Vector3d(x, m.x() + eps * right.x(), m.y() + eps * right.y()));
         const bool in_left =
             solid.inside(Eigen::Vector3d(x, m.x() - eps * right.x(), m.y() - eps * right.y()));
-        return in_right == in_left ? 0 : (in_left ? 1 : -1);
+        return in_right == in_left ? kNone : (in_left ? kLeft : kRight);
     };
     // A section that is one closed loop (most sections of most bodies: the
     // hull alone) has the solid on one side all round: its straight runs are
@@ -295,14 +326,12 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
             a = lj == li || !loop_box[li].intersects(loop_box[lj]);
         alone[li] = a;
         if (!a) continue;
-        std::vector<Eigen::Vector2d> pts;
-        for (int n : loops[li].nodes) pts.push_back(nodes[n]);
-        simplify_loop(pts);
+        const std::vector<Eigen::Vector2d> &pts = outlines[li];
         if (pts.size() < 3) continue;
         int vote = 0;
         const size_t step = std::max<size_t>(1, pts.size() / 7);
         for (size_t i = 0; i < pts.size(); i += step)
-            vote += solid_side(pts[i], pts[(i + 1) % pts.size()]);
+            vote += side_of(pts[i], pts[(i + 1) % pts.size()]);
         if (vote == 0) continue;
         for (size_t i = 0; i < pts.size(); ++i) {
             Panel p;
@@ -325,9 +354,10 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
             if (i0 == i1 || nodes[i0] == nodes[i1] ||
                 !seen.insert({std::min(i0, i1), std::max(i0, i1)}).second)
                 continue;
-            pieces.push_back({nodes[i0], nodes[i1], static_cast<int>(li)});
+            pieces.push_back({nodes[i0], nodes[i1], static_cast<int>(li), i0, i1});
         }
     }
+    if (pieces.empty()) return panels;
     std::vector<Eigen::AlignedBox2d> box(pieces.size());
     Eigen::AlignedBox2d all;
     for (size_t i = 0; i < pieces.size(); ++i) {
@@ -365,16 +395,34 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
     };
     std::map<std::pair<int64_t, int64_t>, std::vector<size_t>> by_midpoint;
     for (size_t k = 0; k < panels.size(); ++k) by_midpoint[midpoint_cell(panels[k])].push_back(k);
+    // Every piece's cuts, and whether anything but its neighbours along its
+    // own loop comes within a probe's reach of it.
+    std::vector<std::pair<size_t, size_t>> loop_pieces(loops.size(), {SIZE_MAX, 0});
+    for (size_t i = 0; i < pieces.size(); ++i) {
+        auto &[lo, hi] = loop_pieces[static_cast<size_t>(pieces[i].loop)];
+        lo = std::min(lo, i), hi = i;
+    }
+    auto neighbours = [&](size_t i, size_t j) {
+        if (pieces[i].loop != pieces[j].loop) return false;
+        const auto [lo, hi] = loop_pieces[static_cast<size_t>(pieces[i].loop)];
+        const bool next = j == i + 1 || (i == hi && j == lo);
+        const bool prev = i == j + 1 || (j == hi && i == lo);
+        return (next && pieces[i].n1 == pieces[j].n0) || (prev && pieces[i].n0 == pieces[j].n1);
+    };
     std::vector<size_t> visited(pieces.size(), SIZE_MAX);
     std::vector<size_t> near;
-    std::vector<double> cuts;
+    std::vector<std::vector<double>> cuts(pieces.size());
+    std::vector<char> contested(pieces.size(), 0);
     for (size_t i = 0; i < pieces.size(); ++i) {
         const Eigen::Vector2d a = pieces[i].a, d = pieces[i].b - pieces[i].a;
-        cuts.assign({0.0, 1.0});
+        cuts[i].assign({0.0, 1.0});
         near.clear();
+        Eigen::AlignedBox2d reached = box[i];
+        reached.min().array() -= reach;
+        reached.max().array() += reach;
         {
-            const auto [x0, x1] = cell_range(box[i], 0);
-            const auto [y0, y1] = cell_range(box[i], 1);
+            const auto [x0, x1] = cell_range(reached, 0);
+            const auto [y0, y1] = cell_range(reached, 1);
             for (int cy = y0; cy <= y1; ++cy)
                 for (int cx = x0; cx <= x1; ++cx)
                     for (int j : cells[static_cast<size_t>(cy * grid + cx)])
@@ -384,7 +432,9 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
                         }
         }
         for (const size_t j : near) {
-            if (j == i || !box[i].intersects(box[j])) continue;
+            if (j == i || !reached.intersects(box[j])) continue;
+            if (!neighbours(i, j)) contested[i] = 1;
+            if (!box[i].intersects(box[j])) continue;
             const Eigen::Vector2d c = pieces[j].a, e = pieces[j].b - pieces[j].a;
             const double den = cross2(d, e);
             if (std::fabs(den) <= 1e-6 * d.norm() * e.norm()) {
@@ -394,29 +444,50 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
                 if (std::fabs(cross2(c - a, d)) > 1e-7 * d.norm() * size) continue;
                 for (const Eigen::Vector2d &q : {c, Eigen::Vector2d(c + e)}) {
                     const double t = (q - a).dot(d) / d.squaredNorm();
-                    if (t > 1e-9 && t < 1 - 1e-9) cuts.push_back(t);
+                    if (t > 1e-9 && t < 1 - 1e-9) cuts[i].push_back(t);
                 }
                 continue;
             }
             const double t = cross2(c - a, e) / den, u = cross2(c - a, d) / den;
-            if (t > 1e-9 && t < 1 - 1e-9 && u >= -1e-12 && u <= 1 + 1e-12) cuts.push_back(t);
+            if (t > 1e-9 && t < 1 - 1e-9 && u >= -1e-12 && u <= 1 + 1e-12) cuts[i].push_back(t);
         }
-        std::sort(cuts.begin(), cuts.end());
-        for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+        std::sort(cuts[i].begin(), cuts[i].end());
+        if (cuts[i].size() > 2) contested[i] = 1;
+    }
+    // A run of uncut, uncontested pieces along one loop has the solid on the
+    // same side all along: nothing else comes near it, so nothing can change
+    // the side. Its first, middle and last pieces are asked; when they
+    // agree, the run takes their answer, otherwise each piece is asked (the
+    // queries per piece made a section through fins 60 times as slow as
+    // one through the hull alone).
+    std::vector<signed char> run_side(pieces.size(), kUnknown);
+    for (size_t first = 0; first < pieces.size();) {
+        size_t last = first;
+        if (!contested[first])
+            while (last + 1 < pieces.size() && !contested[last + 1] &&
+                   pieces[last + 1].loop == pieces[first].loop &&
+                   pieces[last + 1].n0 == pieces[last].n1)
+                ++last;
+        if (!contested[first] && last - first >= 2) {
+            const signed char s0 = side_of(pieces[first].a, pieces[first].b);
+            const size_t mid = (first + last) / 2;
+            if (side_of(pieces[mid].a, pieces[mid].b) == s0 &&
+                side_of(pieces[last].a, pieces[last].b) == s0)
+                std::fill(run_side.begin() + static_cast<std::ptrdiff_t>(first),
+                          run_side.begin() + static_cast<std::ptrdiff_t>(last) + 1, s0);
+        }
+        first = last + 1;
+    }
+    for (size_t i = 0; i < pieces.size(); ++i) {
+        const Eigen::Vector2d a = pieces[i].a, d = pieces[i].b - pieces[i].a;
+        for (size_t k = 0; k + 1 < cuts[i].size(); ++k) {
             Panel p;
-            p.a = a + cuts[k] * d;
-            p.b = a + cuts[k + 1] * d;
+            p.a = a + cuts[i][k] * d;
+            p.b = a + cuts[i][k + 1] * d;
             p.length = (p.b - p.a).norm();
             if (p.length == 0) continue;
-            const Eigen::Vector2d t = (p.b - p.a) / p.length;
-            const Eigen::Vector2d right(t.y(), -t.x());
-            const double eps = std::min(0.05 * p.length, 1e-4 * size);
-            const Eigen::Vector2d m = p.midpoint();
-            const bool in_right =
-                solid.inside(Eigen::Vector3d(x, m.x() + eps * right.x(), m.y() + eps * right.y()));
-            const bool in_left =
-                solid.inside(Eigen::Vector3d(x, m.x() - eps * right.x(), m.y() - eps * right.y()));
-            if (in_right == in_left) continue;
+            const signed char side = run_side[i] != kUnknown ? run_side[i] : side_of(p.a, p.b);
+            if (side == kNone) continue;
             // One copy of a piece that two parts share: a copy's midpoint is
             // within `same` of the original's, so in the same or a
             // neighbouring cell of the index.
@@ -436,7 +507,7 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
                     }
                 }
             if (copy) continue;
-            if (in_right) std::swap(p.a, p.b); // the solid on the left of a to b
+            if (side == kRight) std::swap(p.a, p.b); // the solid on the left of a to b
             const Eigen::Vector2d e = (p.b - p.a) / p.length;
             p.normal = Eigen::Vector2d(e.y(), -e.x());
             p.contour = pieces[i].loop;
@@ -461,10 +532,17 @@ Section cut_section(const TriangleMesh &mesh, const std::vector<int> &part_of_fa
         return s;
     }
     const std::vector<Chain> loops = close_chains(chain_segments(cut), cut.nodes, report);
-    s.contours = solid_contours(loops, cut.nodes, hull_part, solid, x, report);
+    // Each loop's points without repeats and straight runs, for the contours
+    // and for a lone loop's panels.
+    std::vector<std::vector<Eigen::Vector2d>> outlines(loops.size());
+    for (size_t li = 0; li < loops.size(); ++li) {
+        for (int n : loops[li].nodes) outlines[li].push_back(cut.nodes[n]);
+        simplify_loop(outlines[li]);
+    }
+    s.contours = solid_contours(loops, outlines, hull_part, solid, x, report);
     report.contours += s.contours.size();
     for (const auto &k : s.contours) report.appendage_contours += k.appendage;
-    s.panels = union_boundary(loops, cut.nodes, solid, x, mesh_size);
+    s.panels = union_boundary(loops, outlines, cut.nodes, solid, x, mesh_size);
     // Area and centroid of the union from its boundary (divergence theorem).
     double a2 = 0;
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
@@ -518,7 +596,8 @@ SlicedBody slice_body(const TriangleMesh &mesh, const EmbreeSolid &solid, int st
         by_lo[i] = {std::min({a, b, c}), static_cast<int>(i)};
         hi[i] = std::max({a, b, c});
     }
-    std::sort(by_lo.begin(), by_lo.end());
+    std::stable_sort(by_lo.begin(), by_lo.end(),
+                     [](const auto &a, const auto &b) { return a.first < b.first; });
     std::vector<int> active;
     size_t next = 0;
     for (int i = 0; i < strips; ++i) {
