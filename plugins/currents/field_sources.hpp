@@ -54,14 +54,18 @@ class NoiseSource final : public CurrentSource {
         : field_(shape, seed), sigma_(sigma_m_s) {}
     void eval(double t, std::span<const double> xyz, std::span<double> uvw,
               std::span<uint8_t> valid) const override {
-        for (size_t q = 0; q < xyz.size() / 3; ++q) {
-            double xi[2];
-            field_.sample(xyz[3 * q], xyz[3 * q + 1], std::min(0.0, xyz[3 * q + 2]), t, xi,
-                          nullptr);
-            uvw[3 * q] = sigma_ * xi[0];
-            uvw[3 * q + 1] = sigma_ * xi[1];
-            uvw[3 * q + 2] = 0.0;
-            valid[q] = 1;
+        constexpr size_t kChunk = 64;
+        double xi[2 * kChunk];
+        const size_t n = xyz.size() / 3;
+        for (size_t q0 = 0; q0 < n; q0 += kChunk) {
+            const size_t m = std::min(kChunk, n - q0);
+            field_.sample(t, xyz.subspan(3 * q0, 3 * m), std::span<double>(xi, 2 * m));
+            for (size_t j = 0; j < m; ++j) {
+                uvw[3 * (q0 + j)] = sigma_ * xi[2 * j];
+                uvw[3 * (q0 + j) + 1] = sigma_ * xi[2 * j + 1];
+                uvw[3 * (q0 + j) + 2] = 0.0;
+                valid[q0 + j] = 1;
+            }
         }
     }
     std::string describe() const override {

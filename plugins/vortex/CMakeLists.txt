@@ -4,7 +4,7 @@ add_library(undertow_vortex_model STATIC
 undertow_model_interface(vortex)
 target_link_libraries(undertow_vortex_model PUBLIC undertow_plugin_sdk)
 # Bit-identical clones: no fused multiply-add contraction, same operation order.
-set_source_files_properties(vortex_kernel.cpp vortex_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off;-fopenmp-simd")
+set_source_files_properties(vortex_kernel.cpp vortex_kernel_avx512.cpp forecast_noise.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off;-fopenmp-simd")
 target_compile_options(undertow_vortex_model PRIVATE -ffp-contract=off)
 
 undertow_add_plugin(vortex plugin.cpp)

@@ -278,11 +278,9 @@ std::pair<int, double> VortexField::layer_pair(double z) const {
 void VortexField::velocity(double t, std::span<const double> xyz, std::span<double> uvw) const {
     const std::shared_ptr<const FieldState> state = state_at(t);
     const size_t n = xyz.size() / 3;
-    const double rel_sigma = noise_.relative_sigma(t);
     for (size_t q = 0; q < n; ++q) {
         const double x = xyz[3 * q], y = xyz[3 * q + 1];
-        const double z = std::min(xyz[3 * q + 2], 0.0);
-        const auto [k, w] = layer_pair(z);
+        const auto [k, w] = layer_pair(std::min(xyz[3 * q + 2], 0.0));
         double u = 0.0, v = 0.0;
         layer_velocity(state->layers[static_cast<size_t>(k)], x, y, u, v);
         if (w > 0.0) {
@@ -291,16 +289,24 @@ void VortexField::velocity(double t, std::span<const double> xyz, std::span<doub
             u = (1.0 - w) * u + w * u2;
             v = (1.0 - w) * v + w * v2;
         }
-        if (rel_sigma > 0.0) {
-            double xi[2];
-            noise_.sample(x, y, z, t, xi, nullptr);
-            const double sigma = rel_sigma * std::hypot(u, v);
-            u += sigma * xi[0];
-            v += sigma * xi[1];
-        }
         uvw[3 * q] = u;
         uvw[3 * q + 1] = v;
         uvw[3 * q + 2] = 0.0;
+    }
+    const double rel_sigma = noise_.relative_sigma(t);
+    if (!(rel_sigma > 0.0)) return;
+    // The noise in chunks: its kernel takes eight points at a time.
+    constexpr size_t kChunk = 64;
+    double xi[2 * kChunk];
+    for (size_t q0 = 0; q0 < n; q0 += kChunk) {
+        const size_t m = std::min(kChunk, n - q0);
+        noise_.sample(t, xyz.subspan(3 * q0, 3 * m), std::span<double>(xi, 2 * m));
+        for (size_t j = 0; j < m; ++j) {
+            double *out = &uvw[3 * (q0 + j)];
+            const double sigma = rel_sigma * std::sqrt(std::fma(out[0], out[0], out[1] * out[1]));
+            out[0] += sigma * xi[2 * j];
+            out[1] += sigma * xi[2 * j + 1];
+        }
     }
 }
 
@@ -308,32 +314,45 @@ void VortexField::gradient(double t, std::span<const double> xyz, std::span<doub
     const std::shared_ptr<const FieldState> state = state_at(t);
     const size_t n = xyz.size() / 3;
     const double rel_sigma = noise_.relative_sigma(t);
-    for (size_t q = 0; q < n; ++q) {
-        const double x = xyz[3 * q], y = xyz[3 * q + 1];
-        const double z = std::min(xyz[3 * q + 2], 0.0);
-        const auto [k, w] = layer_pair(z);
-        double u = 0.0, v = 0.0, g[4];
-        layer_velocity_gradient(state->layers[static_cast<size_t>(k)], x, y, u, v, g);
-        if (w > 0.0) {
-            double u2 = 0.0, v2 = 0.0, g2[4];
-            layer_velocity_gradient(state->layers[static_cast<size_t>(k + 1)], x, y, u2, v2, g2);
-            u = (1.0 - w) * u + w * u2;
-            v = (1.0 - w) * v + w * v2;
-            for (int c = 0; c < 4; ++c) g[c] = (1.0 - w) * g[c] + w * g2[c];
+    constexpr size_t kChunk = 64;
+    double speed_grad[3 * kChunk], xi[2 * kChunk], dxi[4 * kChunk];
+    for (size_t q0 = 0; q0 < n; q0 += kChunk) {
+        const size_t chunk = std::min(kChunk, n - q0);
+        for (size_t j = 0; j < chunk; ++j) {
+            const size_t q = q0 + j;
+            const double x = xyz[3 * q], y = xyz[3 * q + 1];
+            const auto [k, w] = layer_pair(std::min(xyz[3 * q + 2], 0.0));
+            double u = 0.0, v = 0.0, g[4];
+            layer_velocity_gradient(state->layers[static_cast<size_t>(k)], x, y, u, v, g);
+            if (w > 0.0) {
+                double u2 = 0.0, v2 = 0.0, g2[4];
+                layer_velocity_gradient(state->layers[static_cast<size_t>(k + 1)], x, y, u2, v2,
+                                        g2);
+                u = (1.0 - w) * u + w * u2;
+                v = (1.0 - w) * v + w * v2;
+                for (int c = 0; c < 4; ++c) g[c] = (1.0 - w) * g[c] + w * g2[c];
+            }
+            for (int c = 0; c < 4; ++c) grad[4 * q + static_cast<size_t>(c)] = g[c];
+            // |V| and its x and y derivatives, for the noise's sigma.
+            const double speed = std::sqrt(std::fma(u, u, v * v));
+            speed_grad[3 * j] = speed;
+            speed_grad[3 * j + 1] = speed > 0.0 ? (u * g[0] + v * g[2]) / speed : 0.0;
+            speed_grad[3 * j + 2] = speed > 0.0 ? (u * g[1] + v * g[3]) / speed : 0.0;
         }
-        if (rel_sigma > 0.0) {
-            // d(sigma xi)/dx = rel_sigma (d|V|/dx xi + |V| dxi/dx).
-            double xi[2], dxi[4];
-            noise_.sample(x, y, z, t, xi, dxi);
-            const double speed = std::hypot(u, v);
-            const double dsdx = speed > 0.0 ? (u * g[0] + v * g[2]) / speed : 0.0;
-            const double dsdy = speed > 0.0 ? (u * g[1] + v * g[3]) / speed : 0.0;
-            g[0] += rel_sigma * (dsdx * xi[0] + speed * dxi[0]);
-            g[1] += rel_sigma * (dsdy * xi[0] + speed * dxi[1]);
-            g[2] += rel_sigma * (dsdx * xi[1] + speed * dxi[2]);
-            g[3] += rel_sigma * (dsdy * xi[1] + speed * dxi[3]);
+        if (!(rel_sigma > 0.0)) continue;
+        // d(sigma xi)/dx = rel_sigma (d|V|/dx xi + |V| dxi/dx).
+        noise_.sample(t, xyz.subspan(3 * q0, 3 * chunk), std::span<double>(xi, 2 * chunk),
+                      std::span<double>(dxi, 4 * chunk));
+        for (size_t j = 0; j < chunk; ++j) {
+            double *g = &grad[4 * (q0 + j)];
+            const double speed = speed_grad[3 * j], dsdx = speed_grad[3 * j + 1],
+                         dsdy = speed_grad[3 * j + 2];
+            const double *e = &xi[2 * j], *de = &dxi[4 * j];
+            g[0] += rel_sigma * (dsdx * e[0] + speed * de[0]);
+            g[1] += rel_sigma * (dsdy * e[0] + speed * de[1]);
+            g[2] += rel_sigma * (dsdx * e[1] + speed * de[2]);
+            g[3] += rel_sigma * (dsdy * e[1] + speed * de[3]);
         }
-        for (int c = 0; c < 4; ++c) grad[4 * q + static_cast<size_t>(c)] = g[c];
     }
 }
 

@@ -5,18 +5,12 @@
 // machines). So the AVX-512, AVX2 and baseline versions agree to the bit.
 #include "undertow/vortex/vortex_kernel.hpp"
 
+#include "simd_clones.hpp"
 #include "vortex_avx512.hpp"
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
-
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(UNDERTOW_NO_CLONES)
-#define UNDERTOW_CLONES                                                                            \
-    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define UNDERTOW_CLONES
-#endif
 
 namespace undertow::vortex {
 
@@ -61,10 +55,6 @@ inline double Q_of_s(double s, double g) {
 
 // kFarS (vortex_avx512.hpp): layers are sorted along a Morton curve so that
 // blocks are spatially compact and most of them are far from any one point.
-
-inline double lane_sum(const double a[kLanes]) {
-    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
-}
 
 } // namespace
 

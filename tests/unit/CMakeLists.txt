@@ -4,7 +4,8 @@ target_link_libraries(sdk_config_test PRIVATE undertow_plugin_sdk)
 undertow_add_gtest(frames_test frames_test.cpp)
 target_link_libraries(frames_test PRIVATE undertow_headers Eigen3::Eigen)
 
-undertow_add_gtest(vortex_test vortex_kernel_test.cpp vortex_field_test.cpp vortex_statistics_test.cpp
+undertow_add_gtest(vortex_test vortex_kernel_test.cpp sin_cos_kernel_test.cpp vortex_field_test.cpp
+                   vortex_statistics_test.cpp
                    vortex_drifter_test.cpp)
 target_link_libraries(vortex_test PRIVATE undertow_vortex_internals undertow_host)
 

@@ -222,13 +222,88 @@ TEST(VortexField, ForecastNoiseGrowsAsTheSeedSaysIsCappedAndCoherent) {
 
 // The forecast noise's values, stored as bits: a change of how the noise is
 // evaluated (for speed) must leave every bit of the field and its gradient.
-// Made on Debian 12's glibc; another libm's cos may differ in the last bit.
+// Its sines and cosines are the plugin's own (sin_cos_kernel.hpp), so the
+// bits hold on any x86-64 machine and any libm. `libm_made` are the values
+// of the same field when glibc's cos and sin made them, with each phase
+// summed in another order: a phase of 10^3 rad (three days at the default
+// correlation time) is rounded to 1e-13 rad either way, which moves the
+// noise by up to sigma * 1e-13. Measured: 2.1e-15 m/s and 2.0e-17 1/s at
+// most; allowed 1e-14 and 1e-16.
+namespace {
+struct Stored {
+    double t;
+    std::vector<double> uv, grad;
+};
+void expect_field(const VortexField &f, const std::vector<Stored> &values, bool bits) {
+    const std::vector<double> xyz = {0,   0,   0,   -812.5,  433.25, -3.5, 250, -997, -17,
+                                     999, 999, -60, -120.75, -640.5, -88,  37,  5,    -41.25};
+    for (const Stored &s : values) {
+        std::vector<double> uvw(18), g(24);
+        f.velocity(s.t, xyz, uvw);
+        f.gradient(s.t, xyz, g);
+        auto expect = [&](double got, double want, double tolerance, const std::string &what) {
+            if (bits)
+                EXPECT_EQ(std::bit_cast<uint64_t>(got), std::bit_cast<uint64_t>(want)) << what;
+            else
+                EXPECT_NEAR(got, want, tolerance) << what;
+        };
+        for (size_t i = 0; i < 6; ++i) {
+            const std::string at = ", point " + std::to_string(i) + ", t " + std::to_string(s.t);
+            expect(uvw[3 * i], s.uv[2 * i], 1e-14, "u" + at);
+            expect(uvw[3 * i + 1], s.uv[2 * i + 1], 1e-14, "v" + at);
+        }
+        for (size_t i = 0; i < 24; ++i)
+            expect(g[i], s.grad[i], 1e-16,
+                   "gradient entry " + std::to_string(i) + ", t " + std::to_string(s.t));
+    }
+}
+} // namespace
+
 TEST(VortexField, ForecastNoiseKeepsItsStoredBits) {
-    struct Stored {
-        double t;
-        std::vector<double> uv, grad;
-    };
     const std::vector<Stored> stored = {
+        {0x1.ep+4,
+         {-0x1.5dbb4c3720089p-4, 0x1.4ec2eab67dcf5p-4, 0x1.7f4003f85b69ap-6, -0x1.108431969cb08p-4,
+          -0x1.18165e110060ep-6, 0x1.2be45e44e6cdp-5, 0x1.c312aa983966p-5, -0x1.3d95e2a94724dp-3,
+          -0x1.33d36d47a8282p-6, 0x1.57a2a959ad8b7p-3, -0x1.532517d014fa8p-4, 0x1.6d4a16d707a48p-5},
+         {-0x1.96d6eed923dbbp-14, -0x1.efbe12106ffadp-11, -0x1.efaf4f58f7b7p-11,
+          0x1.96de3d4b08e27p-14,  -0x1.65621ac038e7p-14,  0x1.4fa3731e05e27p-15,
+          0x1.4ff4fccdbfc38p-15,  0x1.659f7dcc79c5bp-14,  -0x1.62bc6fcc34e78p-14,
+          0x1.003c5dc7c3932p-16,  0x1.ff454c9f674dep-17,  0x1.62b85b460fb22p-14,
+          -0x1.9e7f598ad1695p-12, 0x1.1d7b8508bdf65p-10,  0x1.1d21bec246d3ap-10,
+          0x1.9e8db1f11d713p-12,  -0x1.51893a5f6323p-13,  -0x1.09866471d8223p-8,
+          0x1.7551e49fa62b7p-9,   0x1.5145435f89c46p-13,  0x1.47fb9e8470f6ep-13,
+          -0x1.e118dc5388374p-11, -0x1.e0fc8482b4622p-11, -0x1.47db9afe219f4p-13}},
+        {0x1.c2p+12,
+         {-0x1.71cee6a653b8cp-4, 0x1.28bd20c4cd1a2p-4, 0x1.d898db62a465cp-6, -0x1.1d4941d6e914bp-4,
+          -0x1.fd09bfb934331p-7, 0x1.0e26619bbd9cep-5, 0x1.7ad8f06545177p-5, -0x1.3244255a9ea85p-3,
+          -0x1.20a9077d8266p-8, 0x1.37d012d286163p-3, -0x1.54514f44e5d61p-4, 0x1.2060a795a28f9p-5},
+         {-0x1.e2b2515cd0132p-15, -0x1.096258b680043p-10, -0x1.ec1ab8c643ebp-11,
+          0x1.998b2b0244534p-17,  -0x1.461cf9cbe1dfp-14,  0x1.573bbdec6895p-16,
+          0x1.ec9556a66dfcbp-16,  0x1.4f9f08f93d02fp-14,  -0x1.45cfeed67649ap-14,
+          0x1.21383de4b0d1ep-16,  0x1.b431f2904c593p-17,  0x1.540290ffc7935p-14,
+          -0x1.50308e148617bp-12, 0x1.ff133b3cf8836p-11,  0x1.050db7801b1e1p-10,
+          0x1.73e6ba61f668cp-12,  0x1.0989a8fecf93ap-13,  -0x1.1a2fc24214f0cp-8,
+          0x1.b86c958b41b48p-9,   0x1.0c26dfce9e456p-13,  0x1.a47ff5e7ef733p-13,
+          -0x1.f8c6a7e825ce1p-11, -0x1.d8e7367c8aea6p-11, -0x1.df1c760e3f5edp-13}},
+        {0x1.fa404p+17,
+         {-0x1.b9413bb2422cbp-4, 0x1.590eb735a4244p-3, 0x1.09827efc2247p-5, -0x1.c0fd78de1c4eep-4,
+          -0x1.f4d54d8d5606p-8, 0x1.7d14936ffe428p-7, 0x1.b5a4af4d6813cp-4, -0x1.868e1255c8606p-3,
+          -0x1.15e4930ada944p-3, 0x1.50a3c03c364dfp-3, -0x1.fae353309315cp-4, 0x1.f9f40e5d3907p-4},
+         {-0x1.e9fdf447ae79p-12,  -0x1.1b9face2e4818p-10, -0x1.896fc66a63573p-10,
+          0x1.91e5ee2fced7ep-11,  0x1.35125ec3cc3b4p-14,  -0x1.5a65a552b7a0cp-14,
+          0x1.a1f1c1633f89p-13,   0x1.21754a7f06152p-12,  0x1.cd4fb56df8b48p-16,
+          -0x1.b4724bb000aadp-14, 0x1.d4ca9ed17c5fap-14,  -0x1.d42a37c0ac5b8p-17,
+          -0x1.c26d98301f576p-11, 0x1.b4907aacacd5p-11,   0x1.38999d54321f8p-10,
+          0x1.9e0e69978c647p-12,  -0x1.e54163d3a3ab5p-10, -0x1.dbf20b9d84e2p-9,
+          0x1.6d3d6ea629c4fp-9,   0x1.955c0c694242fp-11,  0x1.bb033eddc8cp-13,
+          -0x1.6d377948b60dap-10, -0x1.94222ab499caap-10, 0x1.c61f49f22c756p-12}},
+    };
+    VortexField f(config(R"({"seed": 11, "noise": {"enabled": true, "growth_per_step": 0.05}})"));
+    expect_field(f, stored, true);
+}
+
+TEST(VortexField, ForecastNoiseIsTheFieldLibmMadeToItsPhasesRounding) {
+    const std::vector<Stored> libm_made = {
         {0x1.ep+4,
          {-0x1.5dbb4c3720089p-4, 0x1.4ec2eab67dcf5p-4, 0x1.7f4003f85b69ap-6, -0x1.108431969cb08p-4,
           -0x1.18165e110060ep-6, 0x1.2be45e44e6cdp-5, 0x1.c312aa983966p-5, -0x1.3d95e2a94724dp-3,
@@ -267,22 +342,30 @@ TEST(VortexField, ForecastNoiseKeepsItsStoredBits) {
           -0x1.6d377948b607ep-10, -0x1.94222ab499cbep-10, 0x1.c61f49f22c812p-12}},
     };
     VortexField f(config(R"({"seed": 11, "noise": {"enabled": true, "growth_per_step": 0.05}})"));
-    const std::vector<double> xyz = {0,   0,   0,   -812.5,  433.25, -3.5, 250, -997, -17,
-                                     999, 999, -60, -120.75, -640.5, -88,  37,  5,    -41.25};
-    for (const Stored &s : stored) {
-        std::vector<double> uvw(18), g(24);
-        f.velocity(s.t, xyz, uvw);
-        f.gradient(s.t, xyz, g);
-        for (size_t i = 0; i < 6; ++i) {
-            EXPECT_EQ(std::bit_cast<uint64_t>(uvw[3 * i]), std::bit_cast<uint64_t>(s.uv[2 * i]))
-                << "u, point " << i << ", t " << s.t;
-            EXPECT_EQ(std::bit_cast<uint64_t>(uvw[3 * i + 1]),
-                      std::bit_cast<uint64_t>(s.uv[2 * i + 1]))
-                << "v, point " << i << ", t " << s.t;
-        }
-        for (size_t i = 0; i < 24; ++i)
-            EXPECT_EQ(std::bit_cast<uint64_t>(g[i]), std::bit_cast<uint64_t>(s.grad[i]))
-                << "gradient entry " << i << ", t " << s.t;
+    expect_field(f, libm_made, false);
+}
+
+// Eight points share a vector of the noise's kernel; a point whose phases
+// pass its bound (here 10^12 m away) sends its block down the scalar path.
+// Both must give the same bits, so a point's value does not depend on what
+// it is evaluated beside.
+TEST(VortexField, ForecastNoiseIsTheSameBesideAFarPoint) {
+    VortexField f(config(R"({"seed": 5, "noise": {"enabled": true, "growth_per_step": 0.05}})"));
+    const std::vector<double> near = random_points(7, 3, -60.0, 0.0);
+    std::vector<double> with_far = near;
+    with_far.insert(with_far.end(), {1e12, -3e11, -20.0});
+    for (const double t : {3600.0, 86400.0 * 30}) {
+        std::vector<double> a(near.size()), b(with_far.size()), ga(near.size() / 3 * 4),
+            gb(with_far.size() / 3 * 4);
+        f.velocity(t, near, a);
+        f.velocity(t, with_far, b);
+        f.gradient(t, near, ga);
+        f.gradient(t, with_far, gb);
+        for (size_t i = 0; i < a.size(); ++i)
+            EXPECT_EQ(std::bit_cast<uint64_t>(a[i]), std::bit_cast<uint64_t>(b[i])) << i;
+        for (size_t i = 0; i < ga.size(); ++i)
+            EXPECT_EQ(std::bit_cast<uint64_t>(ga[i]), std::bit_cast<uint64_t>(gb[i])) << i;
+        EXPECT_TRUE(std::isfinite(b.back() + b[b.size() - 3]));
     }
 }
 

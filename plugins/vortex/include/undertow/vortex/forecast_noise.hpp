@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "undertow/vortex/vortex_params.hpp"
@@ -19,16 +20,19 @@ class ForecastNoiseField {
     bool enabled() const { return p_.enabled; }
     // sigma / |V_pred| at time t.
     double relative_sigma(double t) const;
-    // Unit-variance field values for u and v, and optionally their x and y
-    // derivatives (d xi_u/dx, d xi_u/dy, d xi_v/dx, d xi_v/dy).
-    void sample(double x, double y, double z, double t, double xi[2], double dxi[4]) const;
+    // Unit-variance field values at the points xyz (3n, world ENU m; above
+    // the surface the surface's) and time t: xi gets u and v per point (2n);
+    // dxi, when not empty, d xi_u/dx, d xi_u/dy, d xi_v/dx, d xi_v/dy (4n).
+    void sample(double t, std::span<const double> xyz, std::span<double> xi,
+                std::span<double> dxi = {}) const;
 
   private:
-    struct Mode {
-        double kx, ky, kz, w, phase;
+    struct Modes {
+        std::vector<double> kx, ky, kz, w, phase;
     };
     ForecastNoise p_;
-    std::vector<Mode> modes_[2];
+    Modes modes_[2];
+    double max_k_[4] = {}; // the largest |kx|, |ky|, |kz|, |w| of either component
     double amplitude_ = 0.0;
 };
 
