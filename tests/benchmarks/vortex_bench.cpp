@@ -100,7 +100,8 @@ BENCHMARK(BM_VortexBatchForecastNoise)
 void BM_VortexBatchNewTime(benchmark::State &state) { batches_at_new_times(state, plugin()); }
 BENCHMARK(BM_VortexBatchNewTime)->UseRealTime()->Unit(benchmark::kMillisecond);
 
-// What the noise costs at its root: one glibc cos per mode and component.
+// What the noise once cost at its root: one glibc cos per mode and component
+// (its own vector kernel replaced it; this stays as the reference).
 void BM_GlibcCos(benchmark::State &state) {
     std::vector<double> args(4096);
     for (size_t i = 0; i < args.size(); ++i) args[i] = 0.37 * static_cast<double>(i) - 700.0;
