@@ -22,6 +22,11 @@ strips = ms('BM_ModelBuildRemus40StripsOnly')
 for n in (2000, 3000, 4000):
     b = runs[f"BM_FlowSolve3dRemus/{n}"]
     print(f"3-D solve, REMUS 100, {b.get('panels', n):.0f} panels  : {ms(f'BM_FlowSolve3dRemus/{n}'):8.2f} ms  (goal < 2000 ms; x{ms(f'BM_FlowSolve3dRemus/{n}')/strips:.2f} a strips-only model build, {strips:.0f} ms)")
+def cpu_ms(name):
+    b = runs[name]; f = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b["time_unit"]]
+    return b["cpu_time"] * f
+cyl = cpu_ms("BM_FlowSolve3dCylinder41k/process_time"); rem = cpu_ms("BM_FlowSolve3dRemusCpu/process_time")
+print(f"3-D solve at 3000 panels, CPU of both threads: cylinder 41 472 faces {cyl:8.0f} ms, REMUS 18 384 faces {rem:8.0f} ms  (x{cyl/rem:.2f}; goal <= 1.5)")
 unb = ms("BM_FlowSolve3dSphere/iterations:1")
 for n in (600, 1200):
     name = f"BM_FreeSurfaceSolveSphere/{n}/iterations:1"

@@ -3,7 +3,8 @@
 // assimp load of the same file and the Embree build), 50 frequencies x 8
 // headings of transfer functions with cached section coefficients (against
 // a model build), the 3-D solve of the corrections at 2000-4000 panels
-// (against a strips-only model build), the free-surface solution of a sphere
+// (against a strips-only model build) and on a 41 472-face cylinder (against
+// the REMUS at the same panels), the free-surface solution of a sphere
 // near the surface (against its unbounded solve), one frequency of its mean
 // second-order load (against one of those wave numbers), and env_wave_eval through the ABI for a
 // regular wave and a 256-component sea (against a bare sum of cosines).
@@ -106,6 +107,31 @@ void BM_FlowSolve3dRemus(benchmark::State &st) {
     st.counters["panels"] = static_cast<double>(panels);
 }
 BENCHMARK(BM_FlowSolve3dRemus)->Arg(2000)->Arg(3000)->Arg(4000)->Unit(benchmark::kMillisecond);
+
+// The same solve at 3000 panels on a fine but ordinary export, a cylinder of
+// 256 × 80 quads (41 472 faces, 14 a panel), and on the REMUS again, as the
+// CPU of both threads: the panels, not the faces, should set the cost.
+void flow_solve_cpu(benchmark::State &st, const TriangleMesh &mesh) {
+    size_t panels = 0;
+    for (auto _ : st) {
+        const PotentialFlow3d flow(mesh, {}, 1025.0, 3000);
+        panels = flow.report().panels;
+        benchmark::DoNotOptimize(flow.added_mass());
+    }
+    st.counters["panels"] = static_cast<double>(panels);
+    st.counters["faces"] = static_cast<double>(mesh.faces.size());
+}
+void BM_FlowSolve3dCylinder41k(benchmark::State &st) {
+    static const TriangleMesh mesh =
+        mesh_from_soup(undertow::meshes::cylinder(0.0955, 2.0, 256, 80));
+    flow_solve_cpu(st, mesh);
+}
+BENCHMARK(BM_FlowSolve3dCylinder41k)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+void BM_FlowSolve3dRemusCpu(benchmark::State &st) {
+    static const TriangleMesh mesh = load_mesh(std::string(UNDERTOW_MESHES) + "/remus100.stl");
+    flow_solve_cpu(st, mesh);
+}
+BENCHMARK(BM_FlowSolve3dRemusCpu)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 // The free-surface solution a near-surface model solves at its first use of a
 // depth (25 wave numbers), on a sphere of radius 0.5 m (12 096 faces) with its

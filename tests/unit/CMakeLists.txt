@@ -65,3 +65,6 @@ target_link_libraries(mean_wave_load_test PRIVATE undertow_waves_internals under
 
 undertow_add_gtest(slow_drift_table_test slow_drift_table_test.cpp)
 target_link_libraries(slow_drift_table_test PRIVATE undertow_waves_internals)
+
+undertow_add_gtest(patch_tree_test patch_tree_test.cpp)
+target_link_libraries(patch_tree_test PRIVATE undertow_waves_internals undertow_mesh_bodies)

@@ -38,7 +38,7 @@ constexpr size_t kKept = 8;
 
 // The disk cache's file: a fixed header, then every number as it is in
 // memory. Bump the version whenever the solve's numbers could change.
-constexpr char kMagic[16] = "undertow-flow7\n";
+constexpr char kMagic[16] = "undertow-flow8\n";
 constexpr size_t kPerPanel = 27; // point, area normal, area moment, 18 of potential flux
 constexpr size_t kMaxStoredPanels = 100000;
 

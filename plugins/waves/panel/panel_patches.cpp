@@ -16,7 +16,8 @@ struct FaceGeometry {
 
 class Grouper {
   public:
-    explicit Grouper(std::vector<FaceGeometry> geometry) : geo_(std::move(geometry)) {}
+    Grouper(const TriangleMesh &mesh, std::vector<FaceGeometry> geometry)
+        : mesh_(mesh), geo_(std::move(geometry)) {}
 
     void split(std::vector<int>::iterator begin, std::vector<int>::iterator end, size_t parts,
                std::vector<Patch> &out) const {
@@ -92,9 +93,11 @@ class Grouper {
         const double length = p.area_normal.norm();
         p.normal = length > 0.5 * p.area ? Eigen::Vector3d(p.area_normal / length)
                                          : geo_[p.collocation_face].normal;
+        p.tree = PatchTree(mesh_, p.faces);
         return p;
     }
 
+    const TriangleMesh &mesh_;
     std::vector<FaceGeometry> geo_;
 };
 
@@ -120,7 +123,7 @@ std::vector<Patch> group_patches(const TriangleMesh &mesh, const std::vector<int
     if (order.empty() || max_patches == 0) return out;
     const size_t parts = std::min(order.size(), max_patches);
     out.reserve(parts);
-    Grouper(std::move(geo)).split(order.begin(), order.end(), parts, out);
+    Grouper(mesh, std::move(geo)).split(order.begin(), order.end(), parts, out);
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "panel/patch_tree.hpp"
 #include "undertow/waves/triangle_mesh.hpp"
 
 namespace undertow::waves {
@@ -23,6 +24,7 @@ struct Patch {
     Eigen::Vector3d collocation; // centroid of the face nearest the area centroid
     int collocation_face = -1;
     double radius = 0; // every face lies within this of the centroid, m
+    PatchTree tree;    // its faces as clusters, for the near field
 };
 
 // Recursive bisection at the median of whichever of position and

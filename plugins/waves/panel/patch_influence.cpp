@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "panel/source_triangle.hpp"
 #include "panel/two_halves.hpp"
 
 namespace undertow::waves {
@@ -47,23 +46,10 @@ PatchInfluence rankine_patch_influence(const TriangleMesh &mesh, const std::vect
                     continue;
                 }
                 const Patch &pi = patches[u];
-                Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-                double phi = 0;
-                for (int f : pj.faces) {
-                    const auto &t = mesh.faces[static_cast<size_t>(f)];
-                    // The image of a face, wound the other way so that its
-                    // normal stays outward from the image body.
-                    const SourceInfluence s =
-                        image
-                            ? source_triangle(mirrored(mesh.vertices[t[0]]),
-                                              mirrored(mesh.vertices[t[2]]),
-                                              mirrored(mesh.vertices[t[1]]), pi.collocation, false)
-                            : source_triangle(mesh.vertices[t[0]], mesh.vertices[t[1]],
-                                              mesh.vertices[t[2]], pi.collocation,
-                                              f == pi.collocation_face);
-                    velocity += s.velocity;
-                    phi += s.potential;
-                }
+                const SourceInfluence s = pj.tree.source_at(
+                    mesh, pi.collocation, image ? -1 : pi.collocation_face, mirror_z);
+                const Eigen::Vector3d &velocity = s.velocity;
+                const double phi = s.potential;
                 normal[i] = pi.normal.dot(velocity) + (self ? 0.5 : 0.0);
                 if (potential) potential[i] = phi;
             }

@@ -1,9 +1,8 @@
 // The Rankine influence of constant-strength source patches at every patch's
 // collocation point: the normal velocity and, when asked, the potential per
 // unit source strength, of the patches themselves or of their mirror images in
-// a horizontal plane (the free surface's image system). Near a patch, its
-// faces are integrated exactly (source_triangle); far from it, the patch is one
-// source at its centroid.
+// a horizontal plane (the free surface's image system). Far from a patch it is
+// one source at its centroid; nearer, its tree of clusters (patch_tree).
 #pragma once
 
 #include <optional>
@@ -14,11 +13,6 @@
 #include "panel/panel_patches.hpp"
 
 namespace undertow::waves {
-
-// A patch farther than this many of its radii from a point acts as one
-// source at its centroid: about its area centroid the patch has no dipole
-// moment, so the error falls like (radius / distance)².
-constexpr double kPatchFarRadii = 4.0;
 
 struct PatchInfluence {
     // Row i, column j: at patch i's collocation point per unit strength on

@@ -11,21 +11,21 @@
 #include "panel/panel_patches.hpp"
 #include "panel/panel_refinement.hpp"
 #include "panel/patch_influence.hpp"
-#include "panel/source_triangle.hpp"
 #include "panel/two_halves.hpp"
 
 namespace undertow::waves {
 
 namespace {
 
-// The potentials of the solved sources at the centroid of every face, summed
-// face by face into each patch's ∫ φ_j n dS and ∫ φ_j (r × n) dS. A patch's
-// potential varies across it, and its normal too (four faces of a 72-around
-// hull span 20° of its circumference): the one value at its collocation face
-// puts the REMUS hull's A35 at 0.288 kg m at 3000 patches and 0.287 at
-// 3924, where this sum gives 0.276 and 0.265 and the solve with every face
-// its own panel 0.267 (docs/waves.md). Targets split between two threads;
-// each sum runs in one order on any count.
+// The potentials of the solved sources at each patch's samples (its faces'
+// centroids, or up to PatchTree::kSamples clusters of its faces), summed into
+// each patch's ∫ φ_j n dS and ∫ φ_j (r × n) dS. A patch's potential varies
+// across it, and its normal too (four faces of a 72-around hull span 20° of
+// its circumference): the one value at its collocation face puts the REMUS
+// hull's A35 at 0.288 kg m at 3000 patches and 0.287 at 3924, where the sum
+// over its faces gives 0.276 and 0.265 and the solve with every face its own
+// panel 0.267 (docs/waves.md). Targets split between two threads; each sum
+// runs in one order on any count.
 struct PatchFluxes {
     std::vector<Eigen::Matrix<double, 3, 6>> force, moment;
 };
@@ -34,7 +34,7 @@ PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> 
                              const Eigen::MatrixXd &strength) {
     const size_t n = patches.size();
     // The far-field test and term for every source patch in flat arrays: the
-    // inner loop below runs faces × patches times.
+    // inner loop below runs samples × patches times.
     std::vector<double> cx(n), cy(n), cz(n), far2(n), weight(n), sigma(6 * n);
     for (size_t j = 0; j < n; ++j) {
         const Patch &p = patches[j];
@@ -49,33 +49,22 @@ PatchFluxes potential_fluxes(const TriangleMesh &mesh, const std::vector<Patch> 
         for (size_t i = i0; i < i1; ++i) {
             out.force[i].setZero();
             out.moment[i].setZero();
-            for (int f : patches[i].faces) {
-                const auto &t = mesh.faces[static_cast<size_t>(f)];
-                const Eigen::Vector3d &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]],
-                                      &c = mesh.vertices[t[2]];
-                const Eigen::Vector3d x = (a + b + c) / 3.0,
-                                      area_normal = 0.5 * (b - a).cross(c - a);
+            for (const PatchTree::Sample &at : patches[i].tree.samples()) {
+                const Eigen::Vector3d &x = at.point;
                 double phi[6] = {};
                 for (size_t j = 0; j < n; ++j) {
                     const double dx = x.x() - cx[j], dy = x.y() - cy[j], dz = x.z() - cz[j];
                     const double d2 = dx * dx + dy * dy + dz * dz;
-                    double s = 0;
-                    if (d2 > far2[j]) {
-                        s = weight[j] / std::sqrt(d2);
-                    } else {
-                        for (int g : patches[j].faces) {
-                            const auto &u = mesh.faces[static_cast<size_t>(g)];
-                            s += source_triangle(mesh.vertices[u[0]], mesh.vertices[u[1]],
-                                                 mesh.vertices[u[2]], x, g == f)
-                                     .potential;
-                        }
-                    }
+                    const double s =
+                        d2 > far2[j]
+                            ? weight[j] / std::sqrt(d2)
+                            : patches[j].tree.source_at(mesh, x, at.face, std::nullopt).potential;
                     const double *sj = sigma.data() + 6 * j;
                     for (int m = 0; m < 6; ++m) phi[m] += s * sj[m];
                 }
                 const Eigen::Map<const Vector6d> p(phi);
-                out.force[i] += area_normal * p.transpose();
-                out.moment[i] += x.cross(area_normal) * p.transpose();
+                out.force[i] += at.area_normal * p.transpose();
+                out.moment[i] += at.area_moment * p.transpose();
             }
         }
     };
