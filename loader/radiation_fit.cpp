@@ -15,6 +15,16 @@ double Term::g(double t) const {
     return e * (std::cos(w * t) + sign * (a / w) * std::sin(w * t));
 }
 
+double Term::cosine_transform(double omega) const {
+    // ∫ e^{-at} cos Ωt dt = a / (a² + Ω²); with cos wt or sin wt beside, the
+    // sum and difference frequencies.
+    if (w == 0) return a / (a * a + omega * omega);
+    const double plus = w + omega, minus = w - omega;
+    const double c = 0.5 * (a / (a * a + plus * plus) + a / (a * a + minus * minus));
+    const double s = 0.5 * (plus / (a * a + plus * plus) + minus / (a * a + minus * minus));
+    return c + sign * (a / w) * s;
+}
+
 Matrix6d Fit::kernel(double t) const {
     Matrix6d k = Matrix6d::Zero();
     for (const Term &term : terms) k += term.g(t) * term.P;
@@ -239,6 +249,42 @@ Fit fit_kernel(const std::vector<Matrix6d> &samples, double h, double tolerance)
         }
         return std::sqrt(e2 / norm2);
     };
+    // And in frequency: each diagonal entry's damping B_ii(w), the samples'
+    // cosine transform (the kernel has died away within the span), against
+    // the fit's over all time, relative to its largest, on the band. A kernel
+    // fitted to 1 % within the span can still ripple 6 % in B: its lightly
+    // damped filters ring on beyond it.
+    const int n_omega = 160;
+    std::vector<double> omega(n_omega);
+    for (int j = 0; j < n_omega; ++j) omega[static_cast<size_t>(j)] = wmax * (j + 0.5) / n_omega;
+    std::vector<std::vector<double>> damping(6);
+    for (int i = 0; i < 6; ++i) {
+        if (s2[i] < 1e-6 * top) continue;
+        std::vector<double> &b = damping[static_cast<size_t>(i)];
+        b.assign(n_omega, 0.0);
+        for (size_t n = 0; n < N; ++n) {
+            const double k = scaled[n](i, i) * pb.weight[n], t = h * static_cast<double>(n);
+            for (int j = 0; j < n_omega; ++j)
+                b[static_cast<size_t>(j)] += k * std::cos(omega[static_cast<size_t>(j)] * t);
+        }
+    }
+    auto damping_error_of = [&](const std::vector<Term> &terms) {
+        double worst = 0;
+        for (int i = 0; i < 6; ++i) {
+            const std::vector<double> &b = damping[static_cast<size_t>(i)];
+            if (b.empty()) continue;
+            double largest = 0;
+            for (double v : b) largest = std::max(largest, std::fabs(v));
+            if (!(largest > 0)) continue;
+            for (int j = 0; j < n_omega; ++j) {
+                double fitted = 0;
+                for (const Term &t : terms)
+                    fitted += t.P(i, i) * t.cosine_transform(omega[static_cast<size_t>(j)]);
+                worst = std::max(worst, std::fabs(fitted - b[static_cast<size_t>(j)]) / largest);
+            }
+        }
+        return worst;
+    };
     // The filters each diagonal entry needs (non-negative least squares on
     // it alone), then the matrices on their union, positive semidefinite.
     bool have = false;
@@ -271,7 +317,7 @@ Fit fit_kernel(const std::vector<Matrix6d> &samples, double h, double tolerance)
                 active[k].P = X[k];
                 kept.push_back(active[k]);
             }
-        const double e = error_of(kept);
+        const double e = std::max(error_of(kept), damping_error_of(kept));
         if (!have || e < out.error) {
             out.terms = kept;
             out.error = e;

@@ -46,7 +46,7 @@ flow_cache build-asan/flow-cache
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E 'abi_gate|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)'
+  -E 'abi_gate|RadiationStateSpace.Recovers|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)'
 
 stage "fuzz targets (${fuzz_seconds} s each, on the asan build)"
 bash tests/fuzz/run_fuzzers.sh "$fuzz_seconds" build-asan

@@ -34,7 +34,9 @@ typedef struct undertow_radiation_report {
     size_t state_size;    /* doubles of state per vehicle */
     double dt;            /* s, the step the model advances by */
     double kernel_length; /* s, the span of the kernel fitted */
-    double fit_error;     /* ||K - K_fit|| / ||K|| over the kernel's samples (Frobenius) */
+    double fit_error;     /* the larger of ||K - K_fit|| / ||K|| over the kernel's samples
+                             (Frobenius) and the largest error of a diagonal damping
+                             B_ii(w), its cosine transform, relative to its own largest */
 } undertow_radiation_report;
 
 /* Fits the radiation memory of a waves model at `submergence` (m below the

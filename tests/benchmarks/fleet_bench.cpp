@@ -127,4 +127,77 @@ void BM_RadiationStateSpace100(benchmark::State &st) {
 }
 BENCHMARK(BM_RadiationStateSpace100)->Unit(benchmark::kMicrosecond);
 
+// A vehicle's velocities in an irregular sea for 600 s at 0.01 s: per mode 40
+// sines of random phase at 0.3-3 rad/s under a peaked spectrum, from rest.
+std::vector<double> irregular_motion(size_t steps, double dt) {
+    std::vector<double> v(6 * steps, 0.0);
+    uint64_t state = 12345;
+    auto uniform = [&] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    for (int i = 0; i < 6; ++i)
+        for (int c = 0; c < 40; ++c) {
+            const double w = 0.3 + 2.7 * (c + uniform()) / 40.0;
+            const double amplitude = (i < 3 ? 0.3 : 0.1) * std::exp(-std::pow(w - 0.9, 2) / 0.5);
+            const double phase = 6.283185307179586 * uniform();
+            for (size_t n = 0; n < steps; ++n) {
+                const double t = dt * static_cast<double>(n);
+                v[6 * n + static_cast<size_t>(i)] +=
+                    amplitude * std::cos(w * t + phase) * (1 - std::exp(-t / 5.0));
+            }
+        }
+    return v;
+}
+
+// The state-space load against the trapezoidal convolution of the same
+// kernel over that run: the largest relative RMS over the modes that carry
+// memory (roll's is 1e-9 of heave's). The sea peaks at 0.9 rad/s, where the
+// REMUS 2 m down radiates little: the load lives on the flank of B(ω).
+double state_space_rms_error() {
+    Memory &m = memory();
+    const double dt = 0.01;
+    const size_t steps = 60000, nk = m.kernel.size() / 36;
+    const std::vector<double> v = irregular_motion(steps, dt);
+    std::vector<double> state(m.state_size, 0.0), force(6);
+    double err2[6] = {}, ref2[6] = {};
+    for (size_t n = 0; n < steps; ++n) {
+        undertow_radiation_step(m.model, 1, &v[6 * n], state.data(), force.data());
+        double ref[6] = {};
+        for (size_t j = 0; j < nk && j <= n; ++j) {
+            const double w = (j == 0 || j + 1 == nk) ? 0.5 * dt : dt;
+            const double *k = &m.kernel[36 * j], *vel = &v[6 * (n - j)];
+            for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c) ref[r] -= w * k[6 * r + c] * vel[c];
+        }
+        for (int r = 0; r < 6; ++r) {
+            err2[r] += std::pow(force[static_cast<size_t>(r)] - ref[r], 2);
+            ref2[r] += ref[r] * ref[r];
+        }
+    }
+    double worst = 0;
+    for (int r : {0, 1, 2, 4, 5}) worst = std::max(worst, std::sqrt(err2[r] / ref2[r]));
+    return worst;
+}
+
+// The goal's fleet: 1000 vehicles at 100 Hz, one call a step.
+void BM_RadiationStateSpace1000(benchmark::State &st) {
+    Memory &m = memory();
+    static const double rms = state_space_rms_error();
+    const size_t n = 1000;
+    std::vector<double> state(n * m.state_size, 0.0), nu(6 * n), force(6 * n);
+    int step = 0;
+    for (auto _ : st) {
+        for (size_t v = 0; v < n; ++v) {
+            const auto q = nu_at(v, step);
+            std::copy(q.begin(), q.end(), nu.begin() + static_cast<long>(6 * v));
+        }
+        undertow_radiation_step(m.model, n, nu.data(), state.data(), force.data());
+        benchmark::DoNotOptimize(force.data());
+        ++step;
+    }
+    st.counters["rms_against_convolution"] = rms;
+}
+BENCHMARK(BM_RadiationStateSpace1000)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_MAIN();

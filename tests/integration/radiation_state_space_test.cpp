@@ -3,6 +3,7 @@
 // give, and the arguments it must refuse.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -107,6 +108,89 @@ TEST(RadiationStateSpace, ReplacesTheConvolutionWithinItsFitError) {
     }
     std::printf("%u filters, %zu doubles of state, fit error %.4f\n", f.report.terms,
                 f.report.state_size, f.report.fit_error);
+}
+
+// The fitted model holds the frequency domain it came from: B(ω) = ∫ K(t) cos ωt dt
+// and A(ω) = A∞ − (1/ω) ∫ K(t) sin ωt dt (Ogilvie), integrated from the fitted
+// kernel, against the plugin's B(ω) and the A(ω) its kernel implies (the
+// kernel is made from B alone; where the plugin's own A(ω) does not follow
+// its B by Ogilvie's relation, no fit of the kernel could give it).
+namespace {
+struct Recovery {
+    double added_mass = 0; // the fit's A against the kernel's, over |A|
+    double damping = 0;    // the fit's B against the plugin's, over its largest
+    double model_gap = 0;  // the plugin's A(ω) against its kernel's, over |A|
+};
+Recovery recovery(undertow_env *env, undertow_radiation *model, double submergence) {
+    Recovery r;
+    const double dt = 0.01, span = 200.0; // the slowest filter has decayed by then
+    const size_t nt = static_cast<size_t>(span / dt) + 1;
+    std::vector<double> kernel(36 * nt);
+    for (size_t n = 0; n < nt; ++n)
+        EXPECT_EQ(undertow_radiation_kernel(model, dt * static_cast<double>(n), &kernel[36 * n]),
+                  ENV_OK);
+    // The plugin's kernel, 60 s at the same step (it has died away by then).
+    const size_t nk = static_cast<size_t>(60.0 / dt) + 1;
+    std::vector<double> ainf(36), own(36 * nk);
+    EXPECT_EQ(undertow_env_wave_impulse_response(env, submergence, dt, nk, ainf.data(), own.data()),
+              ENV_OK);
+    std::vector<double> omegas;
+    for (double om = 0.25; om <= 8.0; om *= 1.15) omegas.push_back(om);
+    std::vector<std::array<double, 36>> added(omegas.size()), damped(omegas.size());
+    for (size_t k = 0; k < omegas.size(); ++k) {
+        env_wave_condition c{sizeof(env_wave_condition), 0, omegas[k], 0.0, 0.0, submergence};
+        EXPECT_LT(undertow_env_wave_radiation(env, &c, added[k].data(), damped[k].data()),
+                  ENV_ERROR);
+    }
+    for (int m : {0, 1, 2, 4, 5}) { // roll's memory is 1e-9 of heave's
+        const size_t e = static_cast<size_t>(7 * m);
+        double b_max = 0;
+        for (size_t k = 0; k < omegas.size(); ++k) b_max = std::max(b_max, std::fabs(damped[k][e]));
+        for (size_t k = 0; k < omegas.size(); ++k) {
+            double cs = 0, sn = 0, sk = 0; // trapezoidal
+            for (size_t n = 0; n < nt; ++n) {
+                const double t = dt * static_cast<double>(n), wgt = n == 0 ? 0.5 * dt : dt;
+                cs += wgt * kernel[36 * n + e] * std::cos(omegas[k] * t);
+                sn += wgt * kernel[36 * n + e] * std::sin(omegas[k] * t);
+                if (n < nk) sk += wgt * own[36 * n + e] * std::sin(omegas[k] * t);
+            }
+            const double a = added[k][e], a_fit = ainf[e] - sn / omegas[k],
+                         a_kernel = ainf[e] - sk / omegas[k];
+            r.added_mass = std::max(r.added_mass, std::fabs(a_fit - a_kernel) / std::fabs(a));
+            r.damping = std::max(r.damping, std::fabs(cs - damped[k][e]) / b_max);
+            r.model_gap = std::max(r.model_gap, std::fabs(a - a_kernel) / std::fabs(a));
+        }
+    }
+    return r;
+}
+} // namespace
+
+TEST(RadiationStateSpace, RecoversTheAddedMassAndDampingItWasFittedTo) {
+    // The REMUS 2 m down, where A(ω) is its infinite-frequency value (the
+    // free surface is left out that deep), and its strips 0.5 m down, whose
+    // sections' added mass changes with ω by the free surface.
+    Waves &w = waves();
+    Fitted &deep = fitted();
+    ASSERT_TRUE(deep.model);
+    const Recovery d = recovery(w.env, deep.model, 2.0);
+    undertow_env *strips = nullptr;
+    ASSERT_LT(undertow_env_open("waves", R"({"corrections": "none"})", nullptr, &strips),
+              ENV_ERROR);
+    undertow_radiation *near = nullptr;
+    ASSERT_LT(undertow_radiation_fit(strips, 0.5, 0.01, 0.02, &near), ENV_ERROR);
+    const Recovery n = recovery(strips, near, 0.5);
+    undertow_radiation_destroy(near);
+    undertow_env_destroy(strips);
+    for (const auto &[name, r] : {std::pair{"2 m", d}, std::pair{"0.5 m, strips", n}})
+        std::printf("%s: A within %.4f of A, B within %.4f of its largest; the plugin's A(w) "
+                    "%.4f of A from its kernel's\n",
+                    name, r.added_mass, r.damping, r.model_gap);
+    // The issue's goal, 2 %. B is the fit's error in frequency, which the fit
+    // bounds by its tolerance (0.02) as it bounds the kernel's.
+    for (const Recovery &r : {d, n}) {
+        EXPECT_LT(r.added_mass, 0.02);
+        EXPECT_LT(r.damping, 0.02);
+    }
 }
 
 TEST(RadiationStateSpace, NeverGivesTheBodyEnergy) {
