@@ -30,9 +30,11 @@ PatchTree::PatchTree(const TriangleMesh &mesh, std::vector<int> faces) : faces_(
         int widest = -1;
         for (size_t k = 0; k < cut.size(); ++k) {
             const Node &n = nodes_[static_cast<size_t>(cut[k])];
+            // Radii within 1e-9 of each other tie (the first goes), as above.
             if (n.left >= 0 &&
                 (widest < 0 ||
-                 n.radius > nodes_[static_cast<size_t>(cut[static_cast<size_t>(widest)])].radius))
+                 n.radius > nodes_[static_cast<size_t>(cut[static_cast<size_t>(widest)])].radius *
+                                (1 + 1e-9)))
                 widest = static_cast<int>(k);
         }
         if (widest < 0) break;
@@ -90,13 +92,20 @@ int PatchTree::build(const TriangleMesh &mesh, int begin, int end) {
         node.radius = std::max(node.radius, (x - node.centroid).norm() + own);
     }
     if (end - begin > 1) {
-        // Halves at the median of the face centroids along their widest spread.
+        // Halves at the median of the face centroids along their widest
+        // spread. Spreads and positions are compared on a grid of about 1e-9
+        // of the spread, so that the same geometry with its last bits
+        // rounded otherwise (a fin posed by a rotation of 90°) is split
+        // the same way; ties go by face index.
+        const Eigen::Vector3d spread = hi - lo;
+        const double widest = spread.maxCoeff();
         int axis = 0;
-        (hi - lo).maxCoeff(&axis);
+        while (spread[axis] < widest * (1 - 1e-9)) ++axis;
+        const double quantum = std::exp2(std::ceil(std::log2(widest > 0 ? widest : 1.0)) - 30);
         const int middle = begin + (end - begin) / 2;
         auto key = [&](int f) {
             const Corners t = corners(mesh, f);
-            return (t.a[axis] + t.b[axis] + t.c[axis]) / 3.0;
+            return std::round((t.a[axis] + t.b[axis] + t.c[axis]) / 3.0 / quantum);
         };
         std::nth_element(faces_.begin() + begin, faces_.begin() + middle, faces_.begin() + end,
                          [&](int a, int b) {
