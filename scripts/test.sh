@@ -41,14 +41,16 @@ flow_cache build-asan/flow-cache
 # build's DWARF), and the repeats of the wave diagnosis that walk the same
 # code with other numbers (six of the seven hidden effects, the same-answer
 # rerun, the seed's story, whose rounds of causes from a Froude-Krylov-only
-# baseline TwoEffectsGiveTwoCausesEachPaying walks too), and three of the
-# radiation state-space tests, each a fit of its own (ManyVehicles and
-# BadArguments walk the fit, the step and the kernel): under ASan each takes
-# one to three minutes and finds nothing the others do not.
+# baseline TwoEffectsGiveTwoCausesEachPaying walks too), four of the
+# radiation state-space tests, each a fit of its own (BadArguments walks the
+# fit, the step and the kernel), the submerged circle's damping oracle (the
+# FreeSurface tests walk its section solve) and the three near-surface BEM
+# cases (the FreeSurfaceFlow tests walk the free-surface solve): under ASan
+# each takes one to four minutes and finds nothing the others do not.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E 'abi_gate|RadiationStateSpace.(Recovers|ReplacesTheConvolution|NeverGives)|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)'
+  -E 'abi_gate|RadiationStateSpace.(Recovers|ReplacesTheConvolution|NeverGives|ManyVehicles)|Diffraction.SubmergedCircleDamping|NearSurfaceBemCase|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)'
 
 stage "fuzz targets (${fuzz_seconds} s each, on the asan build)"
 bash tests/fuzz/run_fuzzers.sh "$fuzz_seconds" build-asan
