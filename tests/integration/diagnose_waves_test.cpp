@@ -28,7 +28,6 @@
 #include "waves/wave_synthesis.hpp"
 
 using namespace undertow::diagnose;
-using cplx = std::complex<double>;
 
 namespace {
 

@@ -68,3 +68,6 @@ target_link_libraries(slow_drift_table_test PRIVATE undertow_waves_internals)
 
 undertow_add_gtest(patch_tree_test patch_tree_test.cpp)
 target_link_libraries(patch_tree_test PRIVATE undertow_waves_internals undertow_mesh_bodies)
+
+undertow_add_gtest(bracketed_minimum_test bracketed_minimum_test.cpp)
+target_link_libraries(bracketed_minimum_test PRIVATE undertow_diagnose)

@@ -41,12 +41,11 @@ panel_exciting_load(const std::vector<Panel> &panels, const Water &water, double
     std::array<std::complex<double>, 6> x{};
     for (const Panel &p : panels) {
         const double z = std::clamp(p.point.z() - submergence, -water.depth, 0.0);
-        const double phase = -k * (p.point.x() * cb + p.point.y() * sb);
-        const std::complex<double> e(std::cos(phase), std::sin(phase));
-        const std::complex<double> pressure = rho * g * w.C(z) * e;
+        const IncidentWaveAt a = incident_wave_at(w, cb, sb, p.point.x(), p.point.y(), z);
+        const std::complex<double> pressure = rho * g * a.c * a.e;
         // The incident velocity at the panel's centroid, against each mode's
         // ∫ φ_j n dS: Haskind's ∫ φ_j ∂φ_0/∂n dS.
-        const auto [cx, cy, cz] = incident_velocity(w, heading, p.point.x(), p.point.y(), z);
+        const auto [cx, cy, cz] = incident_velocity(w, cb, sb, a);
         for (int j = 0; j < 6; ++j) {
             const auto f = p.potential_flux.col(j);
             x[j] -= I * omega * rho * (cx * f.x() + cy * f.y() + cz * f.z());

@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "common/bracketed_minimum.hpp"
+
 namespace undertow::diagnose {
 
 namespace {
@@ -158,7 +160,7 @@ std::optional<WaveParameters> fit_wave_effect(const std::string &name, const Wav
         p.*(e->field) = std::max(0.0, num / den);
         return p;
     }
-    // A grid over the range, then golden section around the best point.
+    // A grid over the range, then Brent's search around the best point.
     auto cost = [&](double v) {
         WaveParameters q = p;
         q.*(e->field) = v;
@@ -175,17 +177,11 @@ std::optional<WaveParameters> fit_wave_effect(const std::string &name, const Wav
         why = "no value in the search range is admissible";
         return std::nullopt;
     }
-    const double g = (std::sqrt(5.0) - 1) / 2;
-    double a = best - e->step, b = best + e->step;
-    double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = cost(x1), f2 = cost(x2);
-    for (int it = 0; it < 14; ++it) {
-        if (f1 < f2)
-            b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = cost(x1);
-        else
-            a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = cost(x2);
-    }
-    const double v = f1 < f2 ? x1 : x2;
-    if (std::min(f1, f2) < best_cost) best = v;
+    // Within one grid step of the best point, to a 400th of the step (0.02°
+    // of heading, 0.5 mm/s of current, 25 µs of delay).
+    const BracketedMinimum m =
+        bracketed_minimum(cost, best - e->step, best + e->step, best, best_cost, e->step / 400);
+    if (m.f < best_cost) best = m.x;
     p.*(e->field) = best;
     return p;
 }

@@ -15,8 +15,8 @@
 //                        (a baseline of strips alone; nothing is fitted)
 //
 // The first four and the channels enter the load linearly and are fitted in
-// closed form; the delay, heading and current by a grid and golden-section
-// search. Weighted least squares,
+// closed form; the delay, heading and current by a grid and Brent's search
+// (common/bracketed_minimum.hpp). Weighted least squares,
 // each mode's error relative to its measured RMS load.
 #pragma once
 

@@ -81,19 +81,39 @@ struct RegularWave {
     std::array<double, 3> acceleration(double x, double y, double z, double t) const;
 };
 
+// The incident wave at a point, per metre of amplitude: its phase factor
+// e^{-ik(x cos β + y sin β)} and the depth ratios C(z), S(z), computed once
+// for the pressure and the velocity together (the panel loops' cost is these
+// transcendentals). cb, sb: cos β, sin β.
+struct IncidentWaveAt {
+    std::complex<double> e;
+    double c, s;
+};
+inline IncidentWaveAt incident_wave_at(const RegularWave &w, double cb, double sb, double x,
+                                       double y, double z) {
+    const double phase = -w.k * (x * cb + y * sb);
+    const double c = w.C(z);
+    const bool exponential = !std::isfinite(w.depth) || w.k * w.depth > 20.0;
+    return {{std::cos(phase), std::sin(phase)}, c, exponential ? c : w.S(z)};
+}
+
 // The complex amplitude of the wave's velocity per metre of amplitude, for
 // the time factor e^{iωt} and the elevation e^{iωt} at the origin (the phase
-// convention of wave_model.hpp), at (x, y) and height z (clamped to the water)
-// in a frame whose x axis the heading β is measured from: the wave travels
-// towards (cos β, sin β). Inline: the panel loops call it per panel.
-inline std::array<std::complex<double>, 3> incident_velocity(const RegularWave &w, double heading,
-                                                             double x, double y, double z) {
+// convention of wave_model.hpp), at a point whose incident wave is `a`, in a
+// frame whose x axis the heading β is measured from: the wave travels
+// towards (cos β, sin β).
+inline std::array<std::complex<double>, 3> incident_velocity(const RegularWave &w, double cb,
+                                                             double sb, const IncidentWaveAt &a) {
     constexpr std::complex<double> I(0.0, 1.0);
     const double amp = w.g * w.k / w.omega;
+    return {amp * a.e * a.c * cb, amp * a.e * a.c * sb, amp * a.e * I * a.s};
+}
+
+// The same at (x, y) and height z (clamped to the water).
+inline std::array<std::complex<double>, 3> incident_velocity(const RegularWave &w, double heading,
+                                                             double x, double y, double z) {
     const double cb = std::cos(heading), sb = std::sin(heading);
-    const double phase = -w.k * (x * cb + y * sb);
-    const std::complex<double> e(std::cos(phase), std::sin(phase));
-    return {amp * e * w.C(z) * cb, amp * e * w.C(z) * sb, amp * e * I * w.S(z)};
+    return incident_velocity(w, cb, sb, incident_wave_at(w, cb, sb, x, y, z));
 }
 
 } // namespace undertow::waves
