@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <type_traits>
 #include <vector>
 
 #include "undertow/waves/free_surface_flow.hpp"
@@ -46,9 +47,13 @@ panel_exciting_load(const std::vector<Panel> &panels, const Water &water, double
         // The incident velocity at the panel's centroid, against each mode's
         // ∫ φ_j n dS: Haskind's ∫ φ_j ∂φ_0/∂n dS.
         const auto [cx, cy, cz] = incident_velocity(w, cb, sb, a);
+        // Column j of the column-major 3 × 6 flux, read through its data:
+        // the sanitized builds keep Eigen's block accessors as calls.
+        const auto *flux = p.potential_flux.data();
+        static_assert(!std::decay_t<decltype(p.potential_flux)>::IsRowMajor);
         for (int j = 0; j < 6; ++j) {
-            const auto f = p.potential_flux.col(j);
-            x[j] -= I * omega * rho * (cx * f.x() + cy * f.y() + cz * f.z());
+            const auto *f = flux + 3 * j;
+            x[j] -= I * omega * rho * (cx * f[0] + cy * f[1] + cz * f[2]);
             if (with_froude_krylov)
                 x[j] -= pressure * (j < 3 ? p.area_normal[j] : p.area_moment[j - 3]);
         }

@@ -52,8 +52,6 @@ RegularWave StripModel::unit_wave(double omega, double k) const {
     return RegularWave{1.0, omega, 0.0, water_.depth, 0.0, water_.gravity, k};
 }
 
-double StripModel::in_water(double z) const { return std::clamp(z, -water_.depth, 0.0); }
-
 StripModel::~StripModel() = default;
 
 StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::vector<Fin> fins,
@@ -160,6 +158,7 @@ void StripModel::whole_mesh_quadrature(const TriangleMesh &mesh, const EmbreeSol
                               &c = mesh.vertices[f[2]];
         mesh_point_.push_back((a + b + c) / 3.0);
         mesh_normal_area_.push_back(0.5 * (b - a).cross(c - a));
+        mesh_moment_area_.push_back(mesh_point_.back().cross(mesh_normal_area_.back()));
         mesh_x_extent_.emplace_back(std::min({a.x(), b.x(), c.x()}),
                                     std::max({a.x(), b.x(), c.x()}));
         const double area = mesh_normal_area_.back().norm();
@@ -293,10 +292,10 @@ StripModel::HullTerms StripModel::hull_terms(double k, double omega, double head
 
     // Whole-mesh Froude-Krylov: -∫ p n dS and -∫ p (r × n) dS.
     for (size_t f = 0; f < mesh_point_.size(); ++f) {
-        const Eigen::Vector3d &r = mesh_point_[f], &na = mesh_normal_area_[f];
+        const Eigen::Vector3d &r = mesh_point_[f], &na = mesh_normal_area_[f],
+                              &m = mesh_moment_area_[f];
         const cplx p =
             rho * gr * w.C(in_water(r.z() - submergence)) * expi(-k * (r.x() * cb + r.y() * sb));
-        const Eigen::Vector3d m = r.cross(na);
         for (int j = 0; j < 3; ++j) {
             h.fk3d[j] -= p * na[j];
             h.fk3d[3 + j] -= p * m[j];

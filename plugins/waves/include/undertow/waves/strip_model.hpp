@@ -5,6 +5,8 @@
 // amplitude, with the phases and modes of wave_model.hpp.
 #pragma once
 
+#include <algorithm>
+
 #include <array>
 #include <complex>
 #include <limits>
@@ -149,7 +151,8 @@ class StripModel final : public WaveModel {
     ModeVector fin_terms(double k, double omega, double heading, double submergence) const;
     std::vector<Eigen::Matrix2d> damping_at(double omega_e, double submergence) const;
     Matrix6d damping_3d(double omega_e, double submergence) const;
-    double in_water(double z) const;
+    // Inline: the whole-mesh loop calls it per face.
+    double in_water(double z) const { return std::clamp(z, -water_.depth, 0.0); }
     void whole_mesh_quadrature(const TriangleMesh &mesh, const EmbreeSolid *solid);
     RegularWave unit_wave(double omega, double k) const;
     // Added mass and damping of every section at (ω_e, submergence), from
@@ -162,8 +165,9 @@ class StripModel final : public WaveModel {
     std::vector<Section> sections_;
     std::vector<std::vector<Quad>> quad_;
     std::vector<Eigen::Matrix2d> added_mass_;
-    // Whole-mesh quadrature: point, and outward normal times area.
-    std::vector<Eigen::Vector3d> mesh_point_, mesh_normal_area_;
+    // Whole-mesh quadrature: point, outward normal times area, and its
+    // moment about the origin (r × n dS).
+    std::vector<Eigen::Vector3d> mesh_point_, mesh_normal_area_, mesh_moment_area_;
     std::vector<std::pair<double, double>> mesh_x_extent_;
     std::vector<int> face_side_; // 0: the face's outer side is inside the solid
     std::shared_ptr<const PotentialFlow3d> flow_;
