@@ -16,8 +16,10 @@ if(UNDERTOW_BUILD_TESTS)
   add_test(NAME cli_diagnose_waves_names_the_added_mass
            COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank.csv --force --omegas 0.8,1.4,2.0,2.6 --headings 0,90,180 --seed 3 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_fk_only_model.json --data cli_tank.csv --json > cli_tank.json && grep -q '\"effect\": \"diffraction_inertia\"' cli_tank.json")
   add_test(NAME cli_diagnose_refuses_wave_data_for_a_current_model
-           COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank2.csv --force --omegas 1 --headings 90 --speeds 0 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data cli_tank2.csv")
-  set_tests_properties(cli_diagnose_refuses_wave_data_for_a_current_model PROPERTIES WILL_FAIL TRUE)
+           COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank2.csv --force --omegas 1 --headings 90 --speeds 0 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data cli_tank2.csv 2>&1; echo exit-status=$?")
+  # Refused with exit code 1 and the reason, not any failure on the way.
+  set_tests_properties(cli_diagnose_refuses_wave_data_for_a_current_model PROPERTIES
+                       PASS_REGULAR_EXPRESSION "wave-load data needs a waves plugin model.*exit-status=1")
 endif()
 if(UNDERTOW_BUILD_TESTS)
   # Text mode gives a NaN's reason, as --json's "message" does.
