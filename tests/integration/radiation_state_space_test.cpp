@@ -26,9 +26,9 @@ struct Waves {
 struct Fitted {
     undertow_radiation *model = nullptr;
     undertow_radiation_report report{};
-    Fitted(undertow_env *env, double dt) {
+    Fitted(undertow_env *env, double dt, double tolerance = 0.02) {
         report.struct_size = sizeof(undertow_radiation_report);
-        EXPECT_EQ(undertow_radiation_fit(env, 2.0, dt, 0.02, &model), ENV_OK)
+        EXPECT_EQ(undertow_radiation_fit(env, 2.0, dt, tolerance, &model), ENV_OK)
             << undertow_radiation_last_error(nullptr);
         if (model) {
             EXPECT_EQ(undertow_radiation_get_report(model, &report), ENV_OK);
@@ -272,7 +272,9 @@ TEST(RadiationStateSpace, BadArgumentsAreRefusedWithAReason) {
     EXPECT_EQ(undertow_radiation_fit(vortex, 2, 0.01, 0.02, &m), ENV_ERROR);
     undertow_env_destroy(vortex);
 
-    Fitted &f = fitted();
+    // Any model refuses the same way: the coarsest tolerance, a fit of a
+    // few filters.
+    Fitted f(w.env, 0.01, 0.5);
     ASSERT_TRUE(f.model);
     std::vector<double> state(f.report.state_size, 0.25), before = state, force(6);
     double v[6] = {0.1, 0, NAN, 0, 0, 0};
