@@ -7,7 +7,10 @@ set -euo pipefail
 m2f=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-run() { "$m2f" builtin:sphere --sweep 0.5:4:5 --radiation --json --quiet | grep -v '"mesh"'; }
+# A solution of 600 panels: what is tested is the file, not the solve (a
+# run is 11 s under ASan at the default 3000, 4 s at 600).
+printf '{"flow_panels": 600}' >"$dir/config.json"
+run() { "$m2f" builtin:sphere --config "$dir/config.json" --sweep 0.5:4:5 --radiation --json --quiet | grep -v '"mesh"'; }
 export UNDERTOW_FLOW_CACHE=off
 run >"$dir/none.json"
 # On by default, in the user's cache folder.
@@ -48,7 +51,7 @@ cmp "$dir/good.bin" "${files[0]}" || { echo "tampered cache file accepted or not
 
 # A FIFO at the file's name is not waited on.
 rm "${files[0]}" && mkfifo "${files[0]}"
-timeout 120 bash -c "$(declare -f run); m2f='$m2f' run" >"$dir/fifo.json" ||
+timeout 120 bash -c "$(declare -f run); m2f='$m2f' dir='$dir' run" >"$dir/fifo.json" ||
   { echo "a FIFO at the cache file's name blocked the model" >&2; exit 1; }
 cmp "$dir/first.json" "$dir/fifo.json"
 
