@@ -36,7 +36,15 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=
 cmake --build build-asan -j"$jobs"
 
 stage "asan+ubsan: tests"
+# Seeded with the plain stage's solutions (same meshes, same keys): the
+# plugin-level tests read them, as a second user process would, and the
+# sanitizers watch the reading. The solve itself runs sanitized in the
+# unit tests that call it directly (PotentialFlow3d, FreeSurfaceFlow, the
+# patch tree) and in flow_cache_gives_the_same_bits, which solves with the
+# cache off; a solution read here may differ from clang's own by GMRES's
+# 1e-10 (about 1e-9 of A), which no test asks finer than.
 flow_cache build-asan/flow-cache
+cp -p build/flow-cache/flow-*.bin build-asan/flow-cache/ 2>/dev/null || true
 # Left out here, run in the plain build: the ABI gate (it reads the plain
 # build's DWARF), and the repeats of the wave diagnosis that walk the same
 # code with other numbers (six of the seven hidden effects, the same-answer
