@@ -7,6 +7,7 @@
 #include <netcdf.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,6 +17,7 @@
 
 #include "currents/diagnose_currents.hpp"
 #include "records/current_record.hpp"
+#include "records/heldout_join.hpp"
 #include "records/record_limits.hpp"
 #include "undertow/loader.h"
 #include "undertow/sdk/error.hpp"
@@ -237,6 +239,70 @@ TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {
     // What is left is weather, not noise: significant, and said so.
     EXPECT_TRUE(r["unexplained"]["significant"].get<bool>());
     EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/report.md"));
+}
+
+TEST(DiagnoseReal, ASplitTheUserMakesIsJudgedAgainstTheClassicalFitOnTheSameTraining) {
+    // The NOAA station cut as a user would cut it, into two files of the
+    // station's own format: the middle quarter of its span held out (the
+    // fit has what came before and after it), each file with its own epoch.
+    const std::string path = std::string(UNDERTOW_SHARED_DATA) + "/noaa_s08010_adcp.json";
+    nlohmann::json whole;
+    std::ifstream(path) >> whole;
+    double first = INFINITY, last = -INFINITY;
+    for (const auto &[key, v] : whole["s"].items()) {
+        const double t = std::stod(key) / 1000;
+        first = std::min(first, t), last = std::max(last, t);
+    }
+    const double from = first + 0.375 * (last - first), to = first + 0.625 * (last - first);
+    nlohmann::json fit = {{"metadata", whole["metadata"]}}, held = fit;
+    for (const char *series : {"s", "d", "b"})
+        for (const auto &[key, v] : whole[series].items()) {
+            const double t = std::stod(key) / 1000;
+            (t >= from && t < to ? held : fit)[series][key] = v;
+        }
+    const auto dir = std::filesystem::temp_directory_path();
+    const std::string fit_path = (dir / "undertow_noaa_fit.json").string(),
+                      held_path = (dir / "undertow_noaa_heldout.json").string();
+    std::ofstream(fit_path) << fit.dump();
+    std::ofstream(held_path) << held.dump();
+
+    const CurrentRecord original = read_current_record(path);
+    const JoinedCurrentRecord joined =
+        join_heldout(read_current_record(fit_path), read_current_record(held_path));
+    ASSERT_EQ(joined.rec.size(), original.size());
+    // The held-out times are back on the fitted file's clock, which is the
+    // whole record's (its first sample is the record's).
+    size_t k = joined.training;
+    for (size_t i = 0; i < original.size(); ++i)
+        if (original.t[i] >= from - first && original.t[i] < to - first) {
+            ASSERT_LT(k, joined.rec.size());
+            EXPECT_NEAR(joined.rec.t[k], original.t[i], 1e-6);
+            EXPECT_EQ(joined.rec.u[k], original.u[i]);
+            ++k;
+        }
+    EXPECT_EQ(k, joined.rec.size());
+
+    nlohmann::json model;
+    std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/vortex_default.json") >>
+        model;
+    DiagnoseOptions o;
+    o.training_samples = joined.training;
+    o.heldout_file = held_path;
+    const auto r = diagnose_currents(model, joined.rec, o);
+    EXPECT_EQ(r["data"]["training"].get<size_t>(), joined.training);
+    EXPECT_EQ(r["data"]["heldout_file"], held_path);
+    ASSERT_FALSE(r["causes"].empty());
+    EXPECT_EQ(r["causes"][0]["effect"], "tide");
+    // The goal on any split: the extended model does at least as
+    // well on the held-out file as a least-squares fit of the constituents
+    // the same training part resolves.
+    const auto &classical = r["classical_harmonic_analysis"];
+    ASSERT_TRUE(classical["fitted"].get<bool>()) << classical.dump();
+    EXPECT_LE(r["heldout_rms_after"].get<double>(), classical["heldout_rms"].get<double>() + 1e-6);
+    EXPECT_LT(r["heldout_rms_after"].get<double>(), 0.5 * r["heldout_rms_before"].get<double>());
+    std::printf("held-out file: baseline %.4f, extended %.4f, classical %.4f m/s\n",
+                r["heldout_rms_before"].get<double>(), r["heldout_rms_after"].get<double>(),
+                classical["heldout_rms"].get<double>());
 }
 
 TEST(DiagnoseReal, AnAdcpBurstIsReadAsProfilesAndItsMeanProfileReported) {

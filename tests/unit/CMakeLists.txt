@@ -71,3 +71,6 @@ target_link_libraries(patch_tree_test PRIVATE undertow_waves_internals undertow_
 
 undertow_add_gtest(bracketed_minimum_test bracketed_minimum_test.cpp)
 target_link_libraries(bracketed_minimum_test PRIVATE undertow_diagnose)
+
+undertow_add_gtest(heldout_join_test heldout_join_test.cpp)
+target_link_libraries(heldout_join_test PRIVATE undertow_diagnose)

@@ -15,6 +15,13 @@ if(UNDERTOW_BUILD_TESTS)
   # diagnosed from the Froude-Krylov-only one, read back as JSON.
   add_test(NAME cli_diagnose_waves_names_the_added_mass
            COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank.csv --force --omegas 0.8,1.4,2.0,2.6 --headings 0,90,180 --seed 3 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_fk_only_model.json --data cli_tank.csv --json > cli_tank.json && grep -q '\"effect\": \"diffraction_inertia\"' cli_tank.json")
+  # The user's split: fitted on one table, judged on another of other headings.
+  add_test(NAME cli_diagnose_waves_judged_on_a_heldout_file
+           COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_fit.csv --force --omegas 0.8,1.4,2.0,2.6 --headings 0,90,180 --seed 5 && $<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_heldout.csv --force --omegas 0.8,1.4,2.0,2.6 --headings 45,135 --seed 6 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_fk_only_model.json --data cli_fit.csv --heldout cli_heldout.csv --json > cli_heldout.json && grep -q '\"heldout_file\": \"cli_heldout.csv\"' cli_heldout.json && grep -q '\"effect\": \"diffraction_inertia\"' cli_heldout.json")
+  add_test(NAME cli_diagnose_takes_one_way_to_hold_out
+           COMMAND sh -c "$<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data a.csv --holdout 0.2 --heldout b.csv 2>&1; echo exit-status=$?")
+  set_tests_properties(cli_diagnose_takes_one_way_to_hold_out PROPERTIES
+                       PASS_REGULAR_EXPRESSION "give one.*exit-status=2")
   add_test(NAME cli_diagnose_refuses_wave_data_for_a_current_model
            COMMAND sh -c "$<TARGET_FILE:undertow_cli> synthesize-waves --config ${PROJECT_SOURCE_DIR}/examples/configs/waves_full_model.json --out cli_tank2.csv --force --omegas 1 --headings 90 --speeds 0 && $<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data cli_tank2.csv 2>&1; echo exit-status=$?")
   # Refused with exit code 1 and the reason, not any failure on the way.

@@ -1,4 +1,5 @@
-// undertow diagnose --config MODEL.json --data FILE [--holdout F] [--seed N] [--report DIR]
+// undertow diagnose --config MODEL.json --data FILE [--holdout F | --heldout FILE] [--seed N]
+// [--report DIR]
 // [--json] undertow synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include "output/output_files.hpp"
 #include "records/current_record.hpp"
 #include "records/database_record.hpp"
+#include "records/heldout_join.hpp"
 #include "records/wave_record.hpp"
 #include "undertow/sdk/error.hpp"
 #include "undertow/sdk/regular_file.hpp"
@@ -25,8 +27,9 @@
 namespace {
 
 struct Args {
-    std::string model_path, data, report, out;
+    std::string model_path, data, heldout, report, out;
     double holdout = 0.3, noise = 0.02;
+    bool holdout_given = false;
     unsigned long long seed = 1;
     bool json = false, quiet = false, force = false;
     std::vector<double> omegas, headings, speeds, submergences;
@@ -89,6 +92,9 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
             a.quiet = true;
         } else if (o == "--holdout" && cmd == "diagnose") {
             if (!number(a.holdout, 0, 1, false, "a fraction in (0, 1)")) return 2;
+            a.holdout_given = true;
+        } else if (o == "--heldout" && cmd == "diagnose") {
+            if (!value(a.heldout)) return 2;
         } else if (o == "--noise" && cmd == "synthesize-waves") {
             if (!number(a.noise, 0, 10, true, "a fraction in [0, 10)")) return 2;
         } else if (cmd == "synthesize-waves" &&
@@ -161,10 +167,16 @@ int cmd_diagnose(const std::vector<std::string> &args) {
         std::cerr << "undertow diagnose: needs --config MODEL.json and --data FILE\n";
         return 2;
     }
+    if (a.holdout_given && !a.heldout.empty()) {
+        std::cerr << "undertow diagnose: --holdout F and --heldout FILE are two ways to choose "
+                     "the held-out part; give one\n";
+        return 2;
+    }
     try {
         const nlohmann::json model = undertow::tools::read_model_file(a.model_path);
         undertow::diagnose::DiagnoseOptions o;
         o.holdout = a.holdout;
+        o.heldout_file = a.heldout;
         o.report_dir = a.report;
         o.overwrite_report = a.force;
         if (!a.quiet)
@@ -175,11 +187,20 @@ int cmd_diagnose(const std::vector<std::string> &args) {
         if (waves) {
             namespace d = undertow::diagnose;
             // A BEM database is measurements too: the 3-D answer held against the model.
+            const bool database = d::looks_like_database(a.data);
+            if (database && !a.heldout.empty())
+                throw undertow::Error(ENV_ERROR, a.data + ": a solver's database is the answer "
+                                                          "held against the model; --heldout "
+                                                          "takes measurements");
+            // With a held-out file, each file is read whole (a time series
+            // as one part) and the two joined.
             const auto rec =
-                d::looks_like_database(a.data)
+                database
                     ? d::read_database_record(
                           a.data, d::database_settings_of(model.value("config", nlohmann::json())))
-                    : d::read_wave_record(a.data, a.holdout);
+                : a.heldout.empty() ? d::read_wave_record(a.data, a.holdout)
+                                    : d::join_heldout(d::read_wave_record(a.data, 0),
+                                                      d::read_wave_record(a.heldout, 0));
             r = d::diagnose_waves(model, rec, o, a.seed);
         } else {
             if (undertow::diagnose::looks_like_wave_record(a.data))
@@ -187,8 +208,16 @@ int cmd_diagnose(const std::vector<std::string> &args) {
                                                      ": wave-load data needs a waves plugin "
                                                      "model, and " +
                                                      a.model_path + " is not one");
-            const auto rec = undertow::diagnose::read_current_record(a.data);
-            r = undertow::diagnose::diagnose_currents(model, rec, o);
+            namespace d = undertow::diagnose;
+            if (a.heldout.empty()) {
+                r = d::diagnose_currents(model, d::read_current_record(a.data), o);
+            } else {
+                if (o.progress) o.progress("reading " + a.heldout);
+                const auto joined = d::join_heldout(d::read_current_record(a.data),
+                                                    d::read_current_record(a.heldout));
+                o.training_samples = joined.training;
+                r = d::diagnose_currents(model, joined.rec, o);
+            }
         }
         if (a.json)
             std::cout << r.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

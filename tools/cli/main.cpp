@@ -27,12 +27,14 @@ Commands:
                                 configuration and print what it computes
   info PLUGIN [--json]          handshake with a plugin (name or path) and
                                 print its id, version and capabilities
-  diagnose --config MODEL.json --data FILE [--holdout F] [--report DIR] [--json]
-       [--seed N] [--quiet] [--force]
+  diagnose --config MODEL.json --data FILE [--holdout F | --heldout FILE2]
+       [--report DIR] [--json] [--seed N] [--quiet] [--force]
                                 simulate measured currents or wave loads
                                 with a model, name what it misses, extend
-                                it, measure the gain on held-out data
-                                (docs/diagnose.md); FILE may be a BEM
+                                it, measure the gain on held-out data:
+                                the last fraction F of the record (0.3),
+                                or all of FILE2 with the fit on all of
+                                FILE (docs/diagnose.md); FILE may be a BEM
                                 database (Capytaine .nc, WAMIT .1/.3)
                                 for a waves model; progress on stderr
                                 unless --quiet; a report replaces files

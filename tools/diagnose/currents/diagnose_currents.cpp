@@ -89,6 +89,18 @@ size_t training_count(const CurrentRecord &rec, double holdout) {
     return n_train;
 }
 
+// A split the user made: the fitted file's samples first, then the held-out
+// file's, with the same least counts as a fraction held out.
+size_t training_count_given(const CurrentRecord &rec, const DiagnoseOptions &o) {
+    const size_t n = rec.size(), n_train = o.training_samples;
+    if (n_train > n || n_train < 20 || n - n_train < 10)
+        throw Error(ENV_ERROR, rec.file + " and " + o.heldout_file + ": " +
+                                   std::to_string(std::min(n_train, n)) + " samples to fit and " +
+                                   std::to_string(n - std::min(n_train, n)) +
+                                   " held out; need at least 20 and 10");
+    return n_train;
+}
+
 // The extended model: the baseline as it was (its weights scaled when
 // baseline_scale is named) plus the new terms and the sensor block, as one
 // currents plugin configuration.
@@ -218,7 +230,8 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     const nlohmann::json config = model.value("config", nlohmann::json::object());
     if (!(o.holdout > 0 && o.holdout < 1))
         throw Error(ENV_ERROR, "diagnose: --holdout must be in (0, 1)");
-    const size_t n = rec.size(), n_train = training_count(rec, o.holdout);
+    const size_t n = rec.size(), n_train = o.training_samples > 0 ? training_count_given(rec, o)
+                                                                  : training_count(rec, o.holdout);
     auto say = [&](const std::string &m) {
         if (o.progress) o.progress(m);
     };
@@ -236,6 +249,12 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
                    {"training", n_train},
                    {"heldout", n - n_train},
                    {"heldout_from_t_s", rec.t[n_train]}};
+    if (o.training_samples > 0) {
+        out["data"]["heldout_file"] = o.heldout_file;
+        out["data"]["split"] = "the held-out file";
+    } else {
+        out["data"]["split"] = "the last " + format_fraction(o.holdout) + " of the samples in time";
+    }
     out["baseline"] = to_json(residual_stats(ru, rv, 0, n));
     out["baseline"]["heldout"] = to_json(residual_stats(ru, rv, n_train, n));
     out["residual_rotary_peaks"] = rotary_peaks(rec, ru, rv, n_train);

@@ -14,7 +14,12 @@
 namespace undertow::diagnose {
 
 struct DiagnoseOptions {
-    double holdout = 0.3;   // the last fraction of the record in time
+    double holdout = 0.3; // the last fraction of the record in time
+    // A held-out part given as a file of its own (records/heldout_join.hpp):
+    // its name, and for currents how many of the joined record's samples,
+    // from the first, are the fitted part. Empty and 0: `holdout` splits.
+    std::string heldout_file;
+    size_t training_samples = 0;
     double min_gain = 0;    // a floor, beside the significance test, on the relative fall of the
                             // held-out mean square
     std::string report_dir; // empty: no report

@@ -270,19 +270,21 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
         for (size_t m = 0; m < modes.size(); ++m)
             load[m][i] = t.number(i, kLoadColumns[modes[m]][0]);
     }
-    const size_t nf = omegas.size(), unknowns = 2 * nf + 1;
-    if (t.size() < 2 * 10 * unknowns)
+    if (!(holdout >= 0 && holdout < 1)) fail(path, "the held-out fraction must be in (0, 1)");
+    const size_t nf = omegas.size(), unknowns = 2 * nf + 1, parts = holdout > 0 ? 2 : 1;
+    if (t.size() < parts * 10 * unknowns)
         fail(path, std::to_string(t.size()) + " samples are too few to fit " + std::to_string(nf) +
-                       " frequencies on two parts (need " + std::to_string(2 * 10 * unknowns) +
-                       ")");
+                       " frequencies on " + (parts == 2 ? "two parts" : "one part") + " (need " +
+                       std::to_string(parts * 10 * unknowns) + ")");
     const double split = time.front() + (1 - holdout) * (time.back() - time.front());
     WaveRecord r;
     r.file = path;
     r.time_series = true;
-    if (!(holdout > 0 && holdout < 1)) fail(path, "the held-out fraction must be in (0, 1)");
     const size_t cut =
-        static_cast<size_t>(std::lower_bound(time.begin(), time.end(), split) - time.begin());
-    for (int part = 0; part < 2; ++part) {
+        parts == 1
+            ? time.size()
+            : static_cast<size_t>(std::lower_bound(time.begin(), time.end(), split) - time.begin());
+    for (int part = 0; part < static_cast<int>(parts); ++part) {
         const size_t b = part == 0 ? 0 : cut, e = part == 0 ? cut : time.size();
         if (e < b + 2)
             fail(path, std::string("the ") + (part ? "held-out" : "training") +

@@ -53,7 +53,9 @@ struct WaveRecord {
 size_t number_conditions(const WaveRecord &rec, std::vector<size_t> &of);
 
 // Chooses the reader by the header: t_s starts a time series. holdout is
-// the last fraction in time a time series holds out.
+// the last fraction in time a time series holds out; 0 fits the whole
+// series as one part (its rows' part 0), for a held-out part given as a
+// file of its own (records/heldout_join.hpp).
 WaveRecord read_wave_record(const std::string &path, double holdout = 0.3);
 
 // True when the file's header row names wave-load columns, so the CLI can

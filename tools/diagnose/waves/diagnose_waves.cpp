@@ -204,9 +204,11 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
                    {"measurements", n},
                    {"training", n_train},
                    {"heldout", n_held},
-                   {"split", rec.time_series ? "the last fraction of the record in time"
-                                             : "a seeded share of the conditions"},
+                   {"split", !o.heldout_file.empty() ? "the held-out file"
+                             : rec.time_series       ? "the last fraction of the record in time"
+                                                     : "a seeded share of the conditions"},
                    {"split_seed", seed}};
+    if (!o.heldout_file.empty()) out["data"]["heldout_file"] = o.heldout_file;
     if (!warnings.empty()) out["model_warnings"] = warnings;
     if (!ignored.empty()) out["ignored_channels"] = ignored;
     out["baseline"] = error_of(rec, base, weight, train, -1);

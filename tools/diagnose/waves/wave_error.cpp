@@ -38,7 +38,11 @@ struct Agreement {
 // specified to the bit, unlike std::shuffle's), the first share held out.
 std::vector<char> split_wave_rows(const WaveRecord &rec, double holdout, uint64_t seed) {
     std::vector<char> train(rec.rows.size(), 1);
-    if (rec.time_series) {
+    // A time series's parts, or those a held-out file gave (heldout_join).
+    const bool parts_given =
+        !rec.rows.empty() &&
+        std::all_of(rec.rows.begin(), rec.rows.end(), [](const auto &m) { return m.part >= 0; });
+    if (parts_given) {
         for (size_t r = 0; r < rec.rows.size(); ++r) train[r] = rec.rows[r].part == 0;
         return train;
     }

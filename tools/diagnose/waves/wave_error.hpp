@@ -20,7 +20,8 @@ using cplx = std::complex<double>;
 extern const char *const kWaveUnits[6];
 
 // 1 for the rows the fit may see. A frequency table holds out a seeded share
-// of its conditions; a time series its last part in time.
+// of its conditions; a time series its last part in time; a record joined
+// with a held-out file (records/heldout_join.hpp) that file's rows.
 std::vector<char> split_wave_rows(const WaveRecord &rec, double holdout, uint64_t seed);
 
 // Per row, 1 / (its mode's RMS measured training load)², so that forces and
