@@ -54,13 +54,13 @@ cp -p build/flow-cache/flow-*.bin build-asan/flow-cache/ 2>/dev/null || true
 # fit, the step and the kernel), the submerged circle's damping oracle (the
 # FreeSurface tests walk its section solve) and the three near-surface BEM
 # cases (the FreeSurfaceFlow tests walk the free-surface solve), and the
-# diagnoses judged on a held-out file (heldout_join_test walks the join, the
-# NOAA test the diagnosis): under ASan each takes one to four minutes and
+# NOAA station split by a user or turned by a compass (heldout_join_test
+# walks the join, the NOAA test the diagnosis): under ASan each takes one to four minutes and
 # finds nothing the others do not.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E 'abi_gate|RadiationStateSpace.(Recovers|ReplacesTheConvolution|NeverGives|ManyVehicles)|Diffraction.SubmergedCircleDamping|NearSurfaceBemCase|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)|DiagnoseReal.ASplitTheUser|cli_diagnose_waves_judged_on_a_heldout_file'
+  -E 'abi_gate|RadiationStateSpace.(Recovers|ReplacesTheConvolution|NeverGives|ManyVehicles)|Diffraction.SubmergedCircleDamping|NearSurfaceBemCase|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)|DiagnoseReal.(ASplitTheUser|ATurnedRecord)|cli_diagnose_waves_judged_on_a_heldout_file'
 
 stage "fuzz targets (${fuzz_seconds} s each, on the asan build)"
 bash tests/fuzz/run_fuzzers.sh "$fuzz_seconds" build-asan

@@ -305,6 +305,33 @@ TEST(DiagnoseReal, ASplitTheUserMakesIsJudgedAgainstTheClassicalFitOnTheSameTrai
                 classical["heldout_rms"].get<double>());
 }
 
+TEST(DiagnoseReal, ATurnedRecordAgainstItsOwnTideModelIsOneAngleNotEveryConstituent) {
+    // The station's record as a compass 7° off would give it (every
+    // direction 7° clockwise), against the tide model the tool fits to the
+    // untouched record. A tide correction of every constituent explains the
+    // same as one angle: the angle must be named, and nothing else. What
+    // the weather leaves, neither explains: the angle is not refused for it.
+    const CurrentRecord rec =
+        read_current_record(std::string(UNDERTOW_SHARED_DATA) + "/noaa_s08010_adcp.json");
+    nlohmann::json vortex;
+    std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/vortex_default.json") >>
+        vortex;
+    const auto first = diagnose_currents(vortex, rec, DiagnoseOptions{});
+    CurrentRecord turned = rec;
+    const double a = 7.0 * std::numbers::pi / 180;
+    for (size_t i = 0; i < rec.size(); ++i) {
+        turned.u[i] = rec.u[i] * std::cos(a) + rec.v[i] * std::sin(a);
+        turned.v[i] = -rec.u[i] * std::sin(a) + rec.v[i] * std::cos(a);
+    }
+    const auto r = diagnose_currents(first["extended_config"], turned, DiagnoseOptions{});
+    ASSERT_EQ(r["causes"].size(), 1u) << r["causes"].dump(1);
+    EXPECT_EQ(r["causes"][0]["effect"], "compass_offset");
+    EXPECT_NEAR(r["causes"][0]["parameters"]["compass_offset_deg"].get<double>(), -7.0, 0.5);
+    // The turned record's held-out error falls back to the untouched one's.
+    EXPECT_NEAR(r["heldout_rms_after"].get<double>(), first["heldout_rms_after"].get<double>(),
+                1e-3);
+}
+
 TEST(DiagnoseReal, AnAdcpBurstIsReadAsProfilesAndItsMeanProfileReported) {
     // A real Nortek Signature1000 burst in DOLfYN's NetCDF: 100 pings of 28
     // bins, upward-looking from the sea floor at about 9.7 m.

@@ -20,8 +20,7 @@ CauseSelection select_causes(std::vector<std::string> left, std::vector<cplx> re
     while (!left.empty()) {
         const double z_star = critical_z(left.size(), judge.alpha);
         std::map<std::string, EffectTrial> eligible;
-        std::optional<std::string> best;
-        double best_score = INFINITY;
+        std::vector<std::string> order; // the round's eligible effects, as tried
         for (const std::string &effect : left) {
             EffectTrial t = search.trial(effect);
             if (!t.fitted) {
@@ -50,8 +49,6 @@ CauseSelection select_causes(std::vector<std::string> left, std::vector<cplx> re
                           "with a penalty of 2 per parameter over the held-out count)";
             else if (!(t.heldout_mse < (1 - judge.min_gain) * current_mse))
                 verdict = "below the minimum gain";
-            else if (!t.inadequate.empty())
-                verdict = t.inadequate;
             if (!verdict.empty()) j["not_named_because"] = verdict;
             if (progress) {
                 char line[200];
@@ -62,8 +59,49 @@ CauseSelection select_causes(std::vector<std::string> left, std::vector<cplx> re
                 progress(line);
             }
             if (!verdict.empty()) continue;
-            if (score < best_score) best_score = score, best = effect;
+            order.push_back(effect);
             eligible.emplace(effect, std::move(t));
+        }
+        // An exact form that leaves structure is held against the freer
+        // effect that pays and leaves least on the same rows: leaving more
+        // than it (a tenth of slack for its own noise) says the data show
+        // something else; as little says what is left is what no
+        // candidate's form explains.
+        for (auto it = order.begin(); it != order.end();) {
+            const EffectTrial &t = eligible.at(*it);
+            if (!t.exact_form || !t.left.judged || !t.left.significant) {
+                ++it;
+                continue;
+            }
+            double least = INFINITY;
+            std::string least_name;
+            for (const auto &[name, f] : eligible)
+                if (!f.exact_form && f.left.judged && f.form_scope == t.form_scope &&
+                    f.left.statistic < least)
+                    least = f.left.statistic, least_name = name;
+            char numbers[160], other[160] = "";
+            std::snprintf(numbers, sizeof numbers, "%.3g against %.3g for noise%s",
+                          t.left.statistic, t.left.threshold, t.form_scope.c_str());
+            if (!least_name.empty())
+                std::snprintf(other, sizeof other, "; %s leaves %.3g", least_name.c_str(), least);
+            nlohmann::json &j = tried[*it];
+            if (t.left.statistic <= least / 0.9) {
+                j["form_leaves"] = std::string("structure that no candidate's form explains (") +
+                                   numbers + other + ")";
+                ++it;
+                continue;
+            }
+            j["not_named_because"] = std::string("an effect exact in form that leaves structure "
+                                                 "noise does not explain (") +
+                                     numbers + other + "): the data show something else";
+            eligible.erase(*it);
+            it = order.erase(it);
+        }
+        std::optional<std::string> best;
+        double best_score = INFINITY;
+        for (const std::string &effect : order) {
+            const double score = tried[effect]["penalised_score"].get<double>();
+            if (score < best_score) best_score = score, best = effect;
         }
         if (!best) break;
         // Effects the held-out data cannot tell from the best one.

@@ -4,10 +4,14 @@
 // what is left pays by chance (significance.hpp's payment test, Bonferroni
 // over the round's effects), when its parameters pay for themselves (an
 // Akaike-like penalty) and, for an effect that claims an exact form (a
-// sensor's or the sea's), when its form leaves no structure beyond noise.
-// Among those, the best penalised score is named; any other whose held-out
-// error is not significantly worse is a candidate beside it, and the cause
-// is then not certain. What an effect is and how it is fitted belongs to
+// sensor's or the sea's), when what its form leaves is noise, or no more
+// structure than a freer effect of the same round that pays leaves (what
+// no candidate's form explains, a record's weather, is not held against
+// one). Among those, the best penalised score is named, so that of
+// candidates that fit alike the one with fewer parameters wins (a compass
+// offset of one angle over a tide correction of every constituent); any
+// other whose held-out error is not significantly worse is a candidate
+// beside it, and the cause is then not certain. What an effect is and how it is fitted belongs to
 // each diagnosis; the rule that names it lives here.
 #pragma once
 
@@ -18,6 +22,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/significance.hpp"
+
 namespace undertow::diagnose {
 
 struct EffectTrial {
@@ -27,7 +33,13 @@ struct EffectTrial {
     double parameter_count = 1;                 // what the penalty counts
     nlohmann::json parameters;                  // shown with the trial (null: not shown)
     std::vector<std::complex<double>> residual; // every row, with the effect added
-    std::string inadequate; // non-empty: why its form is not what the data shows
+    // The structure of what it leaves (StructureTest::judged false: not
+    // tested), and whether the effect claims an exact form; `form_scope`
+    // says which rows the test looked at (" in heave"; empty: all), and
+    // only tests of the same rows are compared.
+    StructureTest left;
+    bool exact_form = false;
+    std::string form_scope;
 };
 
 struct NamedCause {

@@ -282,16 +282,10 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
         t.parameter_count = e->parameter_count;
         t.parameters = e->parameters;
         t.residual = as_complex(au, av);
-        // A sensor's effect is exact in form: with it, what is left must be
-        // noise.
-        if (current_effect_kind(name) == "sensor") {
-            const StructureTest left = test_structure(t.residual, unit, everywhere);
-            if (left.judged && left.significant)
-                t.inadequate = "a sensor effect, exact in form, that leaves structure noise does "
-                               "not explain (" +
-                               std::to_string(left.statistic) + " against " +
-                               std::to_string(left.threshold) + " for noise)";
-        }
+        // A sensor's effect is exact in form (cause_selection.hpp holds what
+        // it leaves against what the freer effects leave).
+        t.exact_form = current_effect_kind(name) == "sensor";
+        t.left = test_structure(t.residual, unit, everywhere);
         trials[name] = std::move(*e);
         return t;
     };

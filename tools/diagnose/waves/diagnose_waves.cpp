@@ -256,24 +256,15 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         t.parameters = wave_effect_parameters(name, *q, &predictor);
         t.residual = residual_of(rec, with);
         t.parameter_count = wave_effect_parameter_count(name);
-        // A sensor's or the sea's effect is exact in form: with it, the
-        // rows it acts on must look like noise.
-        const std::string kind = wave_effect_kind(name);
-        if (kind != "model_term") {
-            const int j = wave_effect_mode(name);
-            const StructureTest left =
-                test_structure(t.residual, weight, wave_sequences(rec, weight, [&](size_t r) {
-                                   return j < 0 || rec.rows[r].mode == j;
-                               }));
-            if (left.judged && left.significant)
-                t.inadequate = "a " + kind +
-                               " effect, exact in form, that leaves structure noise "
-                               "does not explain (" +
-                               fixed(left.statistic, 1) + " against " + fixed(left.threshold, 2) +
-                               " for noise" +
-                               (j >= 0 ? std::string(" in ") + kWaveModes[j] : std::string()) +
-                               "): the data show something else";
-        }
+        // A sensor's or the sea's effect is exact in form: the rows it acts
+        // on are tested (cause_selection.hpp holds what it leaves against
+        // what the freer effects leave).
+        const int j = wave_effect_mode(name);
+        t.exact_form = wave_effect_kind(name) != "model_term";
+        t.left = test_structure(t.residual, weight, wave_sequences(rec, weight, [&](size_t r) {
+                                    return j < 0 || rec.rows[r].mode == j;
+                                }));
+        if (j >= 0) t.form_scope = std::string(" in ") + kWaveModes[j];
         trials[name] = *q;
         return t;
     };
