@@ -42,7 +42,7 @@ stage "asan+ubsan: tests"
 # unit tests that call it directly (PotentialFlow3d, FreeSurfaceFlow, the
 # patch tree) and in flow_cache_gives_the_same_bits, which solves with the
 # cache off; a solution read here may differ from clang's own by GMRES's
-# 1e-10 (about 1e-9 of A), which no test asks finer than.
+# 1e-10 (about 3e-9 of A on a sphere), which no test asks finer than.
 flow_cache build-asan/flow-cache
 cp -p build/flow-cache/flow-*.bin build-asan/flow-cache/ 2>/dev/null || true
 # Left out here, run in the plain build: the ABI gate (it reads the plain
