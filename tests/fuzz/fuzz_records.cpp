@@ -40,12 +40,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                     r.z[i] > 0)
                     __builtin_trap();
         } else {
-            const WaveRecord r = read_wave_record(path, 0.3);
-            for (const auto &m : r.rows)
-                if (!std::isfinite(m.omega + m.wave_amplitude + m.heading + m.submergence +
-                                   m.speed + std::abs(m.load)) ||
-                    m.mode < 0 || m.mode > 5)
-                    __builtin_trap();
+            // A fraction held out, and the whole record as one part (a
+            // record that --heldout joins with another).
+            for (double holdout : {0.3, 0.0}) {
+                const WaveRecord r = read_wave_record(path, holdout);
+                for (const auto &m : r.rows)
+                    if (!std::isfinite(m.omega + m.wave_amplitude + m.heading + m.submergence +
+                                       m.speed + std::abs(m.load)) ||
+                        m.mode < 0 || m.mode > 5 ||
+                        (holdout == 0.0 && r.time_series && m.part != 0))
+                        __builtin_trap();
+            }
         }
     } catch (const undertow::Error &e) {
         if (std::string(e.what()).find(path) == std::string::npos) __builtin_trap();
