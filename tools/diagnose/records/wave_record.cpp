@@ -270,7 +270,9 @@ WaveRecord read_time_series(const std::string &path, std::istream &in, double ho
         for (size_t m = 0; m < modes.size(); ++m)
             load[m][i] = t.number(i, kLoadColumns[modes[m]][0]);
     }
-    if (!(holdout >= 0 && holdout < 1)) fail(path, "the held-out fraction must be in (0, 1)");
+    if (!(holdout >= 0 && holdout < 1))
+        fail(path,
+             "the held-out fraction must be in (0, 1), or 0 for the whole series as one part");
     const size_t nf = omegas.size(), unknowns = 2 * nf + 1, parts = holdout > 0 ? 2 : 1;
     if (t.size() < parts * 10 * unknowns)
         fail(path, std::to_string(t.size()) + " samples are too few to fit " + std::to_string(nf) +
