@@ -21,6 +21,7 @@ CauseSelection select_causes(std::vector<std::string> left, std::vector<cplx> re
         const double z_star = critical_z(left.size(), judge.alpha);
         std::map<std::string, EffectTrial> eligible;
         std::vector<std::string> order; // the round's eligible effects, as tried
+        std::map<std::string, double> score_of;
         for (const std::string &effect : left) {
             EffectTrial t = search.trial(effect);
             if (!t.fitted) {
@@ -60,6 +61,7 @@ CauseSelection select_causes(std::vector<std::string> left, std::vector<cplx> re
             }
             if (!verdict.empty()) continue;
             order.push_back(effect);
+            score_of[effect] = score;
             eligible.emplace(effect, std::move(t));
         }
         // An exact form that leaves structure is held against the freer
@@ -99,10 +101,8 @@ CauseSelection select_causes(std::vector<std::string> left, std::vector<cplx> re
         }
         std::optional<std::string> best;
         double best_score = INFINITY;
-        for (const std::string &effect : order) {
-            const double score = tried[effect]["penalised_score"].get<double>();
-            if (score < best_score) best_score = score, best = effect;
-        }
+        for (const std::string &effect : order)
+            if (score_of.at(effect) < best_score) best_score = score_of.at(effect), best = effect;
         if (!best) break;
         // Effects the held-out data cannot tell from the best one.
         std::vector<std::string> alike;
