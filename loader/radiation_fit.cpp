@@ -1,6 +1,7 @@
 #include "radiation_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -15,14 +16,15 @@ double Term::g(double t) const {
     return e * (std::cos(w * t) + sign * (a / w) * std::sin(w * t));
 }
 
-double Term::cosine_transform(double omega) const {
-    // ∫ e^{-at} cos Ωt dt = a / (a² + Ω²); with cos wt or sin wt beside, the
-    // sum and difference frequencies.
-    if (w == 0) return a / (a * a + omega * omega);
-    const double plus = w + omega, minus = w - omega;
-    const double c = 0.5 * (a / (a * a + plus * plus) + a / (a * a + minus * minus));
-    const double s = 0.5 * (plus / (a * a + plus * plus) + minus / (a * a + minus * minus));
-    return c + sign * (a / w) * s;
+std::complex<double> Term::transform(double omega) const {
+    // e^{(-a + iw)t} transforms to 1 / (a + i(omega - w)); cos and sin are
+    // its halves with the conjugate pole's.
+    const std::complex<double> low = 1.0 / std::complex<double>(a, omega - w);
+    if (w == 0) return low;
+    const std::complex<double> high = 1.0 / std::complex<double>(a, omega + w);
+    const std::complex<double> cosine = 0.5 * (low + high),
+                               sine = (low - high) / std::complex<double>(0, 2);
+    return cosine + (sign * a / w) * sine;
 }
 
 Matrix6d Fit::kernel(double t) const {
@@ -39,40 +41,51 @@ Matrix6d project_psd(const Matrix6d &m) {
     return es.eigenvectors() * d.asDiagonal() * es.eigenvectors().transpose();
 }
 
-// Candidate filters: lightly damped oscillations (damping ratio 0.02) on a
-// grid of frequencies up to w_max, each with both signs of its sine part, and
-// real poles on a geometric grid from 1/T to w_max. A kernel is the cosine
-// transform of a damping B(w) >= 0; light damping lets the grid follow B(w)
-// closely (on the REMUS 100, a ratio of 0.1 fitted its heave kernel to 5 %, 0.02 to 0.7 %).
-std::vector<Term> dictionary(double T, double wmax, int n_real, int n_freq) {
+// Candidate filters at one resolution `step`: real poles on a geometric grid
+// from 1/T to w_max, and oscillations whose half-width is the grid's spacing
+// (damping ratio `step`), spaced by step * knee below the knee and by a
+// factor 1 + step above it, each with both signs of its sine part. The
+// narrower the filters, the faster their transfer functions die away from
+// their peaks, and the closer the sum follows the steep flanks of a body's
+// B(w); halving the step halves the fit's error.
+std::vector<Term> dictionary(double T, double wmax, double step) {
     std::vector<Term> d;
+    constexpr int n_real = 12;
     for (int m = 0; m < n_real; ++m) {
         Term t;
         t.a = (1.0 / T) * std::pow(wmax * T, static_cast<double>(m) / (n_real - 1));
         d.push_back(t);
     }
-    constexpr double zeta = 0.02;
-    for (int j = 0; j < n_freq; ++j) {
-        const double w = wmax * (j + 1) / n_freq;
+    auto add = [&](double w) {
         for (int sign : {1, -1}) {
             Term t;
             t.w = w;
-            t.a = zeta * w / std::sqrt(1 - zeta * zeta);
+            t.a = step * w / std::sqrt(1 - step * step);
             t.sign = sign;
             d.push_back(t);
         }
+    };
+    const double knee = 0.2 * wmax;
+    const int below = static_cast<int>(std::lround(1 / step));
+    for (int j = 1; j < below; ++j) add(knee * step * j);
+    for (int j = 0;; ++j) {
+        const double w = knee * std::pow(1 + step, j);
+        if (w > wmax) break;
+        add(w);
     }
     return d;
 }
 
-// Lawson and Hanson's non-negative least squares, min |A x - b| with x >= 0.
-Eigen::VectorXd nnls(const Eigen::MatrixXd &A, const Eigen::VectorXd &b) {
-    const Eigen::Index n = A.cols();
+// Lawson and Hanson's non-negative least squares, min |A x - b| with x >= 0,
+// on the normal equations: G = A^T A (unit diagonal: columns of unit norm)
+// and c = A^T b, so that each step solves only the passive set's small system.
+Eigen::VectorXd nnls(const Eigen::MatrixXd &G, const Eigen::VectorXd &c) {
+    const Eigen::Index n = G.cols();
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
     std::vector<bool> passive(static_cast<size_t>(n), false);
-    const double tol = 1e-12 * A.norm() * b.norm();
+    const double tol = 1e-12 * c.cwiseAbs().maxCoeff();
     for (int outer = 0; outer < 3 * n; ++outer) {
-        const Eigen::VectorXd w = A.transpose() * (b - A * x);
+        const Eigen::VectorXd w = c - G * x;
         Eigen::Index best = -1;
         double top = tol;
         for (Eigen::Index i = 0; i < n; ++i)
@@ -83,80 +96,81 @@ Eigen::VectorXd nnls(const Eigen::MatrixXd &A, const Eigen::VectorXd &b) {
             std::vector<Eigen::Index> idx;
             for (Eigen::Index i = 0; i < n; ++i)
                 if (passive[static_cast<size_t>(i)]) idx.push_back(i);
-            Eigen::MatrixXd As(A.rows(), static_cast<Eigen::Index>(idx.size()));
-            for (size_t k = 0; k < idx.size(); ++k)
-                As.col(static_cast<Eigen::Index>(k)) = A.col(idx[k]);
-            const Eigen::VectorXd z = As.colPivHouseholderQr().solve(b);
+            const auto k = static_cast<Eigen::Index>(idx.size());
+            Eigen::MatrixXd Gs(k, k);
+            Eigen::VectorXd cs(k);
+            for (Eigen::Index r = 0; r < k; ++r) {
+                cs[r] = c[idx[static_cast<size_t>(r)]];
+                for (Eigen::Index q = 0; q < k; ++q)
+                    Gs(r, q) = G(idx[static_cast<size_t>(r)], idx[static_cast<size_t>(q)]);
+            }
+            const Eigen::VectorXd z = Gs.ldlt().solve(cs);
             if (z.minCoeff() > 0) {
                 x.setZero();
-                for (size_t k = 0; k < idx.size(); ++k) x[idx[k]] = z[static_cast<Eigen::Index>(k)];
+                for (size_t q = 0; q < idx.size(); ++q) x[idx[q]] = z[static_cast<Eigen::Index>(q)];
                 break;
             }
             double alpha = 1;
-            for (size_t k = 0; k < idx.size(); ++k)
-                if (z[static_cast<Eigen::Index>(k)] <= 0)
+            for (size_t q = 0; q < idx.size(); ++q)
+                if (z[static_cast<Eigen::Index>(q)] <= 0)
                     alpha =
-                        std::min(alpha, x[idx[k]] / (x[idx[k]] - z[static_cast<Eigen::Index>(k)]));
-            for (size_t k = 0; k < idx.size(); ++k)
-                x[idx[k]] += alpha * (z[static_cast<Eigen::Index>(k)] - x[idx[k]]);
-            for (size_t k = 0; k < idx.size(); ++k)
-                if (x[idx[k]] <= 1e-15 * x.cwiseAbs().maxCoeff()) {
-                    x[idx[k]] = 0;
-                    passive[static_cast<size_t>(idx[k])] = false;
+                        std::min(alpha, x[idx[q]] / (x[idx[q]] - z[static_cast<Eigen::Index>(q)]));
+            for (size_t q = 0; q < idx.size(); ++q)
+                x[idx[q]] += alpha * (z[static_cast<Eigen::Index>(q)] - x[idx[q]]);
+            for (size_t q = 0; q < idx.size(); ++q)
+                if (x[idx[q]] <= 1e-15 * x.cwiseAbs().maxCoeff()) {
+                    x[idx[q]] = 0;
+                    passive[static_cast<size_t>(idx[q])] = false;
                 }
         }
     }
     return x;
 }
 
-struct Problem {
-    std::vector<Matrix6d> K; // scaled, symmetric part
-    std::vector<double> weight;
-    double h = 0;
+using Rows = Eigen::Matrix<double, Eigen::Dynamic, 36, Eigen::RowMajor>; // a 6 x 6 per row
+
+// A weighted least-squares problem in the filters' matrices: rows are the
+// samples (already multiplied by the square root of their weight), one column
+// per candidate filter, and the targets' 36 entries per row.
+struct Design {
+    Eigen::MatrixXd basis; // rows x candidates
+    Rows target;           // rows x 36
 };
 
 // The projected fast gradient (FISTA with adaptive restart) on
-// sum_n w_n |K_n - sum_k X_k g_k(t_n)|^2 over symmetric PSD X_k.
-std::vector<Matrix6d> solve(const Problem &pb, const std::vector<Term> &dict) {
-    const size_t m = dict.size(), N = pb.K.size();
-    Eigen::MatrixXd g(m, N);
-    for (size_t k = 0; k < m; ++k)
-        for (size_t n = 0; n < N; ++n) g(k, n) = dict[k].g(pb.h * static_cast<double>(n));
-    Eigen::MatrixXd gw = g;
-    for (size_t n = 0; n < N; ++n) gw.col(n) *= pb.weight[n];
-    const Eigen::MatrixXd G = gw * g.transpose();
-    using Rows = Eigen::Matrix<double, Eigen::Dynamic, 36, Eigen::RowMajor>; // a 6 x 6 per row
-    Rows Kmat(N, 36);
-    for (size_t n = 0; n < N; ++n)
-        Kmat.row(n) = Eigen::Map<const Eigen::Matrix<double, 1, 36>>(pb.K[n].data());
-    const Rows C = gw * Kmat;
+// |basis X - target|^2 over symmetric PSD X_k.
+std::vector<Matrix6d> solve(const Design &d) {
+    // Columns of unit norm: a positive scale per filter keeps each matrix's
+    // cone, and the gradient's steps no longer crawl along the small ones.
+    const Eigen::Index m = d.basis.cols();
+    const Eigen::VectorXd scale =
+        d.basis.colwise().norm().transpose().cwiseMax(1e-300).cwiseInverse();
+    const Eigen::MatrixXd B = d.basis * scale.asDiagonal();
+    const Eigen::MatrixXd G = B.transpose() * B;
+    const Rows C = B.transpose() * d.target;
     const double L = 2.0 * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(G, Eigen::EigenvaluesOnly)
                                .eigenvalues()
                                .maxCoeff();
+    auto project = [&](Rows &X) {
+        for (Eigen::Index k = 0; k < m; ++k) {
+            Matrix6d p = Eigen::Map<const Matrix6d>(X.row(k).data());
+            p = project_psd(p);
+            X.row(k) = Eigen::Map<const Eigen::Matrix<double, 1, 36>>(p.data());
+        }
+    };
     // A start near the answer: the unconstrained least squares, projected.
-    Rows X = (G + 1e-12 * G.trace() / static_cast<double>(m) *
-                      Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(m),
-                                                static_cast<Eigen::Index>(m)))
+    Rows X = (G + 1e-12 * G.trace() / static_cast<double>(m) * Eigen::MatrixXd::Identity(m, m))
                  .ldlt()
                  .solve(C);
-    for (size_t k = 0; k < m; ++k) {
-        Matrix6d p = Eigen::Map<const Matrix6d>(X.row(static_cast<Eigen::Index>(k)).data());
-        p = project_psd(p);
-        X.row(static_cast<Eigen::Index>(k)) =
-            Eigen::Map<const Eigen::Matrix<double, 1, 36>>(p.data());
-    }
+    project(X);
     Rows Y = X, Xn(m, 36);
     double t = 1, last = INFINITY;
     auto objective = [&](const Rows &Z) {
         return (Z.transpose() * G * Z).trace() - 2.0 * (Z.transpose() * C).trace();
     };
     for (int it = 0; it < 20000; ++it) {
-        const Rows step = Y - (2.0 / L) * (G * Y - C);
-        for (size_t k = 0; k < m; ++k) {
-            Matrix6d p = Eigen::Map<const Matrix6d>(step.row(k).data());
-            p = project_psd(p);
-            Xn.row(k) = Eigen::Map<const Eigen::Matrix<double, 1, 36>>(p.data());
-        }
+        Xn = Y - (2.0 / L) * (G * Y - C);
+        project(Xn);
         const double f = objective(Xn);
         if (f > last) { // restart the momentum where it overshoots
             t = 1;
@@ -171,9 +185,206 @@ std::vector<Matrix6d> solve(const Problem &pb, const std::vector<Term> &dict) {
         last = f;
         if (converged) break;
     }
-    std::vector<Matrix6d> out(m);
-    for (size_t k = 0; k < m; ++k) out[k] = Eigen::Map<const Matrix6d>(X.row(k).data());
+    std::vector<Matrix6d> out(static_cast<size_t>(m));
+    for (Eigen::Index k = 0; k < m; ++k)
+        out[static_cast<size_t>(k)] = scale[k] * Eigen::Map<const Matrix6d>(X.row(k).data());
     return out;
+}
+
+using CMatrix6d = Eigen::Matrix<std::complex<double>, 6, 6>;
+
+// The kernel, scaled so that each mode counts alike, on its trapezoidal weights.
+struct Samples {
+    std::vector<Matrix6d> K; // symmetric part
+    std::vector<double> weight;
+    double h = 0;
+    std::array<bool, 6> live{}; // the modes with memory
+    double span() const { return h * static_cast<double>(K.size() - 1); }
+};
+
+// The band: below `band` the trace's cosine transform, B(w), holds 99.99 % of
+// its energy; the filters go half as far again, to `top`.
+struct Band {
+    double band, top;
+};
+Band band_of(const Samples &s) {
+    const double nyquist = std::numbers::pi / s.h;
+    const int M = 400;
+    std::vector<double> energy(M);
+    double total = 0;
+    for (int j = 0; j < M; ++j) {
+        const double w = nyquist * (j + 0.5) / M;
+        double re = 0;
+        for (size_t n = 0; n < s.K.size(); ++n)
+            re += s.K[n].trace() * s.weight[n] * std::cos(w * s.h * static_cast<double>(n));
+        energy[static_cast<size_t>(j)] = re * re;
+        total += energy[static_cast<size_t>(j)];
+    }
+    double acc = 0;
+    for (int j = 0; j < M; ++j) {
+        acc += energy[static_cast<size_t>(j)];
+        if (acc >= 0.9999 * total) {
+            const double band = nyquist * (j + 1) / M;
+            return {band, std::min(nyquist, 1.5 * band)};
+        }
+    }
+    return {nyquist, nyquist};
+}
+
+// The kernel's transfer function K(iw) = int K(t) e^{-iwt} dt = B(w) + iw(A_inf - A(w))
+// on a geometric grid of frequencies from top / 300 to top, and the weight each
+// frequency gets: the inverse square of the kernel's size there, floored at a
+// hundredth of its largest. The load a sea puts on a body is as accurate as
+// the transfer function is relative to itself where that sea lives, on the
+// flanks of B(w) as at its peak.
+constexpr double kFloor = 0.01;
+struct Spectrum {
+    std::vector<double> omega, weight;
+    std::vector<CMatrix6d> K;
+    std::vector<std::array<double, 6>> size; // |K_ii(iw)|
+    std::array<double, 6> largest{};         // over the grid
+};
+Spectrum spectrum_of(const Samples &s, double top, double ratio) {
+    Spectrum sp;
+    for (double w = top; w >= top / 300; w /= ratio) sp.omega.push_back(w);
+    std::reverse(sp.omega.begin(), sp.omega.end());
+    const size_t J = sp.omega.size(), N = s.K.size();
+    const double h = s.h, T = s.span();
+    // Euler and Maclaurin's end corrections: the trapezoidal sum of a kernel
+    // that starts at K(0) != 0 is off by (w h)^2 / 12 of it at w.
+    const Matrix6d d0 = (-3 * s.K[0] + 4 * s.K[1] - s.K[2]) / (2 * h);
+    const Matrix6d dT = (3 * s.K[N - 1] - 4 * s.K[N - 2] + s.K[N - 3]) / (2 * h);
+    sp.K.resize(J);
+    sp.size.resize(J);
+    double biggest = 0;
+    for (size_t j = 0; j < J; ++j) {
+        const double w = sp.omega[j];
+        CMatrix6d acc = CMatrix6d::Zero();
+        for (size_t n = 0; n < N; ++n) {
+            const double t = h * static_cast<double>(n);
+            acc += (s.weight[n] * std::complex<double>(std::cos(w * t), -std::sin(w * t))) *
+                   s.K[n].cast<std::complex<double>>();
+        }
+        const std::complex<double> iw(0, w), end = std::exp(std::complex<double>(0, -w * T));
+        acc += (h * h / 12) *
+               (d0.cast<std::complex<double>>() - iw * s.K[0].cast<std::complex<double>>());
+        acc -= (h * h / 12) * end *
+               (dT.cast<std::complex<double>>() - iw * s.K[N - 1].cast<std::complex<double>>());
+        sp.K[j] = acc;
+        for (size_t i = 0; i < 6; ++i) {
+            sp.size[j][i] =
+                std::abs(acc(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)));
+            sp.largest[i] = std::max(sp.largest[i], sp.size[j][i]);
+        }
+    }
+    for (double v : sp.largest) biggest = std::max(biggest, v);
+    sp.weight.resize(J);
+    for (size_t j = 0; j < J; ++j) {
+        const double r = *std::max_element(sp.size[j].begin(), sp.size[j].end());
+        sp.weight[j] = 1.0 / (r * r + kFloor * kFloor * biggest * biggest);
+    }
+    return sp;
+}
+
+// The real and imaginary parts of each frequency as two rows.
+Design design_of(const Spectrum &sp, const std::vector<Term> &dict) {
+    const size_t J = sp.omega.size();
+    Design d;
+    d.basis.resize(static_cast<Eigen::Index>(2 * J), static_cast<Eigen::Index>(dict.size()));
+    d.target.resize(static_cast<Eigen::Index>(2 * J), 36);
+    for (size_t j = 0; j < J; ++j) {
+        const double sw = std::sqrt(sp.weight[j]);
+        const auto re = static_cast<Eigen::Index>(2 * j), im = re + 1;
+        for (size_t k = 0; k < dict.size(); ++k) {
+            const std::complex<double> g = dict[k].transform(sp.omega[j]);
+            d.basis(re, static_cast<Eigen::Index>(k)) = sw * g.real();
+            d.basis(im, static_cast<Eigen::Index>(k)) = sw * g.imag();
+        }
+        const Matrix6d kr = sp.K[j].real(), ki = sp.K[j].imag();
+        d.target.row(re) = sw * Eigen::Map<const Eigen::Matrix<double, 1, 36>>(kr.data());
+        d.target.row(im) = sw * Eigen::Map<const Eigen::Matrix<double, 1, 36>>(ki.data());
+    }
+    return d;
+}
+
+// The filters that the kernel's quadratic forms need (non-negative least
+// squares on each alone), then the matrices on their union, positive
+// semidefinite.
+std::vector<Term> fit_on(const Spectrum &sp, const std::array<bool, 6> &live,
+                         std::vector<Term> dict) {
+    Design all = design_of(sp, dict);
+    const Eigen::VectorXd unit =
+        all.basis.colwise().norm().transpose().cwiseMax(1e-300).cwiseInverse();
+    all.basis = all.basis * unit.asDiagonal();
+    const Eigen::MatrixXd gram = all.basis.transpose() * all.basis;
+    std::vector<bool> used(dict.size(), false);
+    auto select = [&](const Eigen::VectorXd &b) {
+        if (!(b.norm() > 0)) return;
+        const Eigen::VectorXd x = nnls(gram, all.basis.transpose() * b);
+        for (size_t k = 0; k < dict.size(); ++k)
+            used[k] = used[k] || x[static_cast<Eigen::Index>(k)] > 0;
+    };
+    // The form along each mode, and along each coupled pair's diagonals
+    // e_i +- e_j: each is a non-negative sum of the filters, and together they
+    // need what the couplings need.
+    for (int i = 0; i < 6; ++i) {
+        if (!live[static_cast<size_t>(i)]) continue;
+        select(all.target.col(7 * i));
+        for (int j = i + 1; j < 6; ++j) {
+            if (!live[static_cast<size_t>(j)]) continue;
+            const Eigen::VectorXd c = all.target.col(i + 6 * j);
+            if (!(c.norm() > 1e-6 * all.target.col(7 * i).norm())) continue;
+            const Eigen::VectorXd d = all.target.col(7 * i) + all.target.col(7 * j);
+            select(d + 2 * c);
+            select(d - 2 * c);
+        }
+    }
+    std::vector<Term> active;
+    for (size_t k = 0; k < dict.size(); ++k)
+        if (used[k]) active.push_back(dict[k]);
+    const std::vector<Matrix6d> X = solve(design_of(sp, active));
+    double biggest = 0;
+    for (const Matrix6d &x : X) biggest = std::max(biggest, x.norm());
+    std::vector<Term> kept;
+    for (size_t k = 0; k < active.size(); ++k)
+        if (X[k].norm() > 1e-9 * biggest) {
+            active[k].P = X[k];
+            kept.push_back(active[k]);
+        }
+    return kept;
+}
+
+// The kernel's error in time over its samples, relative.
+double time_error(const Samples &s, const std::vector<Term> &terms) {
+    double e2 = 0, norm2 = 0;
+    for (size_t n = 0; n < s.K.size(); ++n) {
+        Matrix6d r = s.K[n];
+        for (const Term &t : terms) r -= t.g(s.h * static_cast<double>(n)) * t.P;
+        e2 += s.weight[n] * r.squaredNorm();
+        norm2 += s.weight[n] * s.K[n].squaredNorm();
+    }
+    return std::sqrt(e2 / norm2);
+}
+
+// Each diagonal transfer function's error relative to its own size there
+// (floored as the weights are), up to the band.
+double frequency_error(const Spectrum &sp, double band, const std::array<bool, 6> &live,
+                       const std::vector<Term> &terms) {
+    double worst = 0;
+    for (size_t j = 0; j < sp.omega.size() && sp.omega[j] <= band; ++j) {
+        std::array<std::complex<double>, 6> fitted{};
+        for (const Term &t : terms) {
+            const std::complex<double> g = t.transform(sp.omega[j]);
+            for (int i = 0; i < 6; ++i) fitted[static_cast<size_t>(i)] += t.P(i, i) * g;
+        }
+        for (int i = 0; i < 6; ++i) {
+            const auto u = static_cast<size_t>(i);
+            if (!live[u] || !(sp.largest[u] > 0)) continue;
+            const double ref = std::max(sp.size[j][u], kFloor * sp.largest[u]);
+            worst = std::max(worst, std::abs(fitted[u] - sp.K[j](i, i)) / ref);
+        }
+    }
+    return worst;
 }
 
 } // namespace
@@ -183,150 +394,44 @@ Fit fit_kernel(const std::vector<Matrix6d> &samples, double h, double tolerance)
     for (const Matrix6d &k : samples)
         if (!k.allFinite()) throw std::invalid_argument("the kernel has a non-finite sample");
     if (samples.size() < 4) throw std::invalid_argument("the kernel has fewer than 4 samples");
+    out.length = h * static_cast<double>(samples.size() - 1);
     // Each mode counts alike: K_ij / (s_i s_j), s_i^2 the largest |K_ii|.
     Eigen::Matrix<double, 6, 1> s2 = Eigen::Matrix<double, 6, 1>::Zero();
     for (const Matrix6d &k : samples) s2 = s2.cwiseMax(k.diagonal().cwiseAbs());
     const double top = s2.maxCoeff();
     if (!(top > 0)) {
         out.met = true;
-        out.length = h * static_cast<double>(samples.size() - 1);
         return out;
     }
     const Eigen::Matrix<double, 6, 1> s = s2.cwiseMax(1e-6 * top).cwiseSqrt();
     const Matrix6d inv = (s * s.transpose()).cwiseInverse();
-    std::vector<Matrix6d> scaled(samples.size());
-    double peak = 0;
+    Samples k;
+    k.h = h;
+    k.K.resize(samples.size());
     for (size_t n = 0; n < samples.size(); ++n) {
-        scaled[n] = samples[n].cwiseProduct(inv);
-        peak = std::max(peak, scaled[n].cwiseAbs().maxCoeff());
+        const Matrix6d m = samples[n].cwiseProduct(inv);
+        k.K[n] = 0.5 * (m + m.transpose());
     }
-    // The span: to one and a half times the last sample above 1e-4 of the peak.
-    size_t last = 0;
-    for (size_t n = 0; n < scaled.size(); ++n)
-        if (scaled[n].cwiseAbs().maxCoeff() > 1e-4 * peak) last = n;
-    // The whole span is fitted (light damping must not ring where the kernel
-    // has died away); the band is measured where it lives.
-    const size_t N = scaled.size();
-    const size_t live = std::min(scaled.size(), std::max<size_t>(8, last + last / 2 + 1));
-    Problem pb;
-    pb.h = h;
-    pb.K.assign(scaled.begin(), scaled.begin() + static_cast<long>(N));
-    for (Matrix6d &k : pb.K) k = 0.5 * (k + k.transpose()).eval();
-    pb.weight.assign(N, h);
-    pb.weight.front() = pb.weight.back() = 0.5 * h;
-    const double T = h * static_cast<double>(N - 1);
-    // The band: where the trace's cosine transform (B(w), compact, where the
-    // sine transform of the added mass's change is not) holds 99.99 % of its
-    // energy, and half as much again.
-    const double nyquist = std::numbers::pi / h;
-    const int M = 400;
-    std::vector<double> energy(M);
-    double total = 0;
-    for (int j = 0; j < M; ++j) {
-        const double w = nyquist * (j + 0.5) / M;
-        double re = 0;
-        for (size_t n = 0; n < live; ++n)
-            re += pb.K[n].trace() * pb.weight[n] * std::cos(w * h * static_cast<double>(n));
-        energy[static_cast<size_t>(j)] = re * re;
-        total += energy[static_cast<size_t>(j)];
-    }
-    double wmax = nyquist, acc = 0;
-    for (int j = 0; j < M; ++j) {
-        acc += energy[static_cast<size_t>(j)];
-        if (acc >= 0.9999 * total) {
-            wmax = std::min(nyquist, 1.5 * nyquist * (j + 1) / M);
-            break;
-        }
-    }
-    double norm2 = 0;
-    for (size_t n = 0; n < N; ++n) norm2 += pb.weight[n] * scaled[n].squaredNorm();
-    auto error_of = [&](const std::vector<Term> &terms) {
-        double e2 = 0;
-        for (size_t n = 0; n < N; ++n) {
-            Matrix6d r = scaled[n];
-            for (const Term &t : terms) r -= t.g(h * static_cast<double>(n)) * t.P;
-            e2 += pb.weight[n] * r.squaredNorm();
-        }
-        return std::sqrt(e2 / norm2);
-    };
-    // And in frequency: each diagonal entry's damping B_ii(w), the samples'
-    // cosine transform (the kernel has died away within the span), against
-    // the fit's over all time, relative to its largest, on the band. A kernel
-    // fitted to 1 % within the span can still ripple 6 % in B: its lightly
-    // damped filters ring on beyond it.
-    const int n_omega = 160;
-    std::vector<double> omega(n_omega);
-    for (int j = 0; j < n_omega; ++j) omega[static_cast<size_t>(j)] = wmax * (j + 0.5) / n_omega;
-    std::vector<std::vector<double>> damping(6);
-    for (int i = 0; i < 6; ++i) {
-        if (s2[i] < 1e-6 * top) continue;
-        std::vector<double> &b = damping[static_cast<size_t>(i)];
-        b.assign(n_omega, 0.0);
-        for (size_t n = 0; n < N; ++n) {
-            const double k = scaled[n](i, i) * pb.weight[n], t = h * static_cast<double>(n);
-            for (int j = 0; j < n_omega; ++j)
-                b[static_cast<size_t>(j)] += k * std::cos(omega[static_cast<size_t>(j)] * t);
-        }
-    }
-    auto damping_error_of = [&](const std::vector<Term> &terms) {
-        double worst = 0;
-        for (int i = 0; i < 6; ++i) {
-            const std::vector<double> &b = damping[static_cast<size_t>(i)];
-            if (b.empty()) continue;
-            double largest = 0;
-            for (double v : b) largest = std::max(largest, std::fabs(v));
-            if (!(largest > 0)) continue;
-            for (int j = 0; j < n_omega; ++j) {
-                double fitted = 0;
-                for (const Term &t : terms)
-                    fitted += t.P(i, i) * t.cosine_transform(omega[static_cast<size_t>(j)]);
-                worst = std::max(worst, std::fabs(fitted - b[static_cast<size_t>(j)]) / largest);
-            }
-        }
-        return worst;
-    };
-    // The filters each diagonal entry needs (non-negative least squares on
-    // it alone), then the matrices on their union, positive semidefinite.
+    k.weight.assign(samples.size(), h);
+    k.weight.front() = k.weight.back() = 0.5 * h;
+    for (int i = 0; i < 6; ++i) k.live[static_cast<size_t>(i)] = s2[i] >= 1e-6 * top;
+    const Band band = band_of(k);
+    // Finer until the tolerance is met; the grid the fit is made and judged on
+    // steps by half a filter's half-width, so that no peak falls between.
     bool have = false;
-    for (const int n_freq : {48, 96, 160}) {
-        const std::vector<Term> dict = dictionary(T, wmax, 8, n_freq);
-        Eigen::MatrixXd A(static_cast<Eigen::Index>(N), static_cast<Eigen::Index>(dict.size()));
-        for (size_t k = 0; k < dict.size(); ++k)
-            for (size_t n = 0; n < N; ++n)
-                A(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(k)) =
-                    std::sqrt(pb.weight[n]) * dict[k].g(h * static_cast<double>(n));
-        std::vector<bool> used(dict.size(), false);
-        for (int i = 0; i < 6; ++i) {
-            if (s2[i] < 1e-6 * top) continue;
-            Eigen::VectorXd b(static_cast<Eigen::Index>(N));
-            for (size_t n = 0; n < N; ++n)
-                b[static_cast<Eigen::Index>(n)] = std::sqrt(pb.weight[n]) * pb.K[n](i, i);
-            const Eigen::VectorXd x = nnls(A, b);
-            for (size_t k = 0; k < dict.size(); ++k)
-                used[k] = used[k] || x[static_cast<Eigen::Index>(k)] > 0;
-        }
-        std::vector<Term> active;
-        for (size_t k = 0; k < dict.size(); ++k)
-            if (used[k]) active.push_back(dict[k]);
-        const std::vector<Matrix6d> X = solve(pb, active);
-        double largest = 0;
-        for (const Matrix6d &x : X) largest = std::max(largest, x.norm());
-        std::vector<Term> kept;
-        for (size_t k = 0; k < active.size(); ++k)
-            if (X[k].norm() > 1e-9 * largest) {
-                active[k].P = X[k];
-                kept.push_back(active[k]);
-            }
-        const double e = std::max(error_of(kept), damping_error_of(kept));
+    for (const double step : {0.04, 0.02, 0.01, 1.0 / 150, 0.005}) {
+        const Spectrum sp = spectrum_of(k, band.top, 1 + step / 2);
+        std::vector<Term> terms = fit_on(sp, k.live, dictionary(k.span(), band.top, step));
+        const double e =
+            std::max(time_error(k, terms), frequency_error(sp, band.band, k.live, terms));
         if (!have || e < out.error) {
-            out.terms = kept;
+            out.terms = std::move(terms);
             out.error = e;
             have = true;
         }
         if (out.error <= tolerance) break;
     }
     out.met = out.error <= tolerance;
-    out.length = T;
     for (Term &t : out.terms) t.P = t.P.cwiseProduct(s * s.transpose()); // back to the units
     return out;
 }

@@ -18,12 +18,12 @@ struct Term {
     int sign = 0;
     Matrix6d P = Matrix6d::Zero(); // symmetric, positive semidefinite
     double g(double t) const;
-    double cosine_transform(double omega) const; // ∫_0^∞ g(t) cos ωt dt
+    std::complex<double> transform(double omega) const; // ∫_0^∞ g(t) e^{-iωt} dt
 };
 
 struct Fit {
     std::vector<Term> terms;
-    double error = 0;  // relative, on the scaled kernel, or on its diagonal's B(w) if more
+    double error = 0;  // relative: on the scaled kernel, or on a diagonal K_ii(iw) if more
     double length = 0; // s, the span fitted
     bool met = false;  // error <= the tolerance asked for
     Matrix6d kernel(double t) const;

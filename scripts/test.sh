@@ -49,18 +49,18 @@ cp -p build/flow-cache/flow-*.bin build-asan/flow-cache/ 2>/dev/null || true
 # build's DWARF), and the repeats of the wave diagnosis that walk the same
 # code with other numbers (six of the seven hidden effects, the same-answer
 # rerun, the seed's story, whose rounds of causes from a Froude-Krylov-only
-# baseline TwoEffectsGiveTwoCausesEachPaying walks too), four of the
+# baseline TwoEffectsGiveTwoCausesEachPaying walks too), five of the
 # radiation state-space tests, each a fit of its own (BadArguments walks the
 # fit, the step and the kernel), the submerged circle's damping oracle (the
 # FreeSurface tests walk its section solve) and the three near-surface BEM
 # cases (the FreeSurfaceFlow tests walk the free-surface solve), and the
 # NOAA station split by a user or turned by a compass (heldout_join_test
-# walks the join, the NOAA test the diagnosis): under ASan each takes one to four minutes and
+# walks the join, the NOAA test the diagnosis): under ASan each takes half a minute to four minutes and
 # finds nothing the others do not.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E 'abi_gate|RadiationStateSpace.(Recovers|ReplacesTheConvolution|NeverGives|ManyVehicles)|Diffraction.SubmergedCircleDamping|NearSurfaceBemCase|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)|DiagnoseReal.(ASplitTheUser|ATurnedRecord)|cli_diagnose_waves_judged_on_a_heldout_file'
+  -E 'abi_gate|RadiationStateSpace.(Recovers|ReplacesTheConvolution|WithinOnePercent|NeverGives|ManyVehicles)|Diffraction.SubmergedCircleDamping|NearSurfaceBemCase|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)|DiagnoseReal.(ASplitTheUser|ATurnedRecord)|cli_diagnose_waves_judged_on_a_heldout_file'
 
 stage "fuzz targets (${fuzz_seconds} s each, on the asan build)"
 bash tests/fuzz/run_fuzzers.sh "$fuzz_seconds" build-asan

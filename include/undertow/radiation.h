@@ -35,8 +35,10 @@ typedef struct undertow_radiation_report {
     double dt;            /* s, the step the model advances by */
     double kernel_length; /* s, the span of the kernel fitted */
     double fit_error;     /* the larger of ||K - K_fit|| / ||K|| over the kernel's samples
-                             (Frobenius) and the largest error of a diagonal damping
-                             B_ii(w), its cosine transform, relative to its own largest */
+                             (Frobenius) and the largest error of a diagonal transfer
+                             function K_ii(iw) = int K_ii(t) e^(-iwt) dt over the band,
+                             relative to its size there (floored at 1 % of its largest):
+                             the relative error a motion in the band sees in its load */
 } undertow_radiation_report;
 
 /* Fits the radiation memory of a waves model at `submergence` (m below the

@@ -32,7 +32,7 @@ def test_the_state_space_memory_is_numpys_convolution_of_the_kernel(waves):
         ref[k] = -np.einsum("j,jrc,jc->r", w[j], kernel[j], v[k - j])
     for mode in (2, 4):
         err = np.sqrt(np.mean((got[:, mode] - ref[:, mode]) ** 2) / np.mean(ref[:, mode] ** 2))
-        assert err < 0.03, (mode, err)
+        assert err < r.fit_error, (mode, err, r.fit_error)
 
 
 def test_a_state_of_the_wrong_shape_is_refused_in_our_words(waves):

@@ -19,7 +19,7 @@ add_dependencies(waves_bench undertow_waves)
 if(TARGET undertow_mujoco_host)
   set(_host ${PROJECT_SOURCE_DIR}/examples/mujoco_host)
   add_executable(fleet_bench fleet_bench.cpp ${_host}/mujoco_host.cpp ${_host}/vehicle.cpp ${_host}/radiation_memory.cpp)
-  target_include_directories(fleet_bench PRIVATE ${_host} ${MUJOCO_INCLUDE_DIR})
+  target_include_directories(fleet_bench PRIVATE ${_host} ${MUJOCO_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(fleet_bench PRIVATE ${MUJOCO_LIBRARY} undertow Eigen3::Eigen benchmark::benchmark Threads::Threads)
   target_compile_definitions(fleet_bench PRIVATE UNDERTOW_REMUS_STL="${PROJECT_SOURCE_DIR}/meshes/remus100.stl"
                              UNDERTOW_PLUGIN_DIR="${UNDERTOW_PLUGIN_DIR}")

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "irregular_motion.hpp"
 #include "mujoco_host.hpp"
 #include "radiation_memory.hpp"
 #include "undertow/loader.h"
@@ -127,29 +128,6 @@ void BM_RadiationStateSpace100(benchmark::State &st) {
 }
 BENCHMARK(BM_RadiationStateSpace100)->Unit(benchmark::kMicrosecond);
 
-// A vehicle's velocities in an irregular sea for 600 s at 0.01 s: per mode 40
-// sines of random phase at 0.3-3 rad/s under a peaked spectrum, from rest.
-std::vector<double> irregular_motion(size_t steps, double dt) {
-    std::vector<double> v(6 * steps, 0.0);
-    uint64_t state = 12345;
-    auto uniform = [&] {
-        state = state * 6364136223846793005ull + 1442695040888963407ull;
-        return static_cast<double>(state >> 11) * 0x1.0p-53;
-    };
-    for (int i = 0; i < 6; ++i)
-        for (int c = 0; c < 40; ++c) {
-            const double w = 0.3 + 2.7 * (c + uniform()) / 40.0;
-            const double amplitude = (i < 3 ? 0.3 : 0.1) * std::exp(-std::pow(w - 0.9, 2) / 0.5);
-            const double phase = 6.283185307179586 * uniform();
-            for (size_t n = 0; n < steps; ++n) {
-                const double t = dt * static_cast<double>(n);
-                v[6 * n + static_cast<size_t>(i)] +=
-                    amplitude * std::cos(w * t + phase) * (1 - std::exp(-t / 5.0));
-            }
-        }
-    return v;
-}
-
 // The state-space load against the trapezoidal convolution of the same
 // kernel over that run: the largest relative RMS over the modes that carry
 // memory (roll's is 1e-9 of heave's). The sea peaks at 0.9 rad/s, where the
@@ -158,7 +136,7 @@ double state_space_rms_error() {
     Memory &m = memory();
     const double dt = 0.01;
     const size_t steps = 60000, nk = m.kernel.size() / 36;
-    const std::vector<double> v = irregular_motion(steps, dt);
+    const std::vector<double> v = undertow::testing::irregular_motion(steps, dt);
     std::vector<double> state(m.state_size, 0.0), force(6);
     double err2[6] = {}, ref2[6] = {};
     for (size_t n = 0; n < steps; ++n) {

@@ -70,4 +70,5 @@ target_compile_definitions(waves_database_test PRIVATE UNDERTOW_SHARED_BEM="${PR
 add_dependencies(waves_database_test undertow_waves)
 undertow_add_gtest(radiation_state_space_test radiation_state_space_test.cpp)
 target_link_libraries(radiation_state_space_test PRIVATE undertow)
+target_include_directories(radiation_state_space_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(radiation_state_space_test undertow_waves undertow_vortex)

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "irregular_motion.hpp"
 #include "undertow/radiation.h"
 
 namespace {
@@ -68,23 +69,22 @@ std::vector<double> velocities(size_t steps, double dt) {
 
 } // namespace
 
-TEST(RadiationStateSpace, ReplacesTheConvolutionWithinItsFitError) {
-    Waves &w = waves();
-    const double dt = 0.01;
-    Fitted &f = fitted();
-    ASSERT_TRUE(f.model);
-    EXPECT_LE(f.report.fit_error, 0.02);
-    EXPECT_GT(f.report.terms, 0u);
-    // The reference: the plugin's kernel convolved, trapezoidal, as a host does.
-    const size_t nk = 2000, steps = 6000;
+namespace {
+
+// The state-space load over a motion against the plugin's kernel convolved,
+// trapezoidal, as a host does: the relative RMS per mode.
+std::array<double, 6> relative_rms_against_convolution(const Fitted &f,
+                                                       const std::vector<double> &v, double dt,
+                                                       size_t nk) {
+    const size_t steps = v.size() / 6;
     std::vector<double> ainf(36), kernel(36 * nk);
-    ASSERT_EQ(undertow_env_wave_impulse_response(w.env, 2.0, dt, nk, ainf.data(), kernel.data()),
-              ENV_OK);
-    const std::vector<double> v = velocities(steps, dt);
+    EXPECT_EQ(
+        undertow_env_wave_impulse_response(waves().env, 2.0, dt, nk, ainf.data(), kernel.data()),
+        ENV_OK);
     std::vector<double> state(f.report.state_size, 0.0), force(6);
-    double err2[6] = {}, ref2[6] = {};
+    std::array<double, 6> err2{}, ref2{}, out{};
     for (size_t n = 0; n < steps; ++n) {
-        ASSERT_EQ(undertow_radiation_step(f.model, 1, &v[6 * n], state.data(), force.data()),
+        EXPECT_EQ(undertow_radiation_step(f.model, 1, &v[6 * n], state.data(), force.data()),
                   ENV_OK);
         double ref[6] = {};
         for (size_t j = 0; j < nk && j <= n; ++j) {
@@ -94,20 +94,53 @@ TEST(RadiationStateSpace, ReplacesTheConvolutionWithinItsFitError) {
                     ref[r] -= wgt * kernel[36 * j + static_cast<size_t>(6 * r + c)] *
                               v[6 * (n - j) + static_cast<size_t>(c)];
         }
-        for (int r = 0; r < 6; ++r) {
-            err2[r] +=
-                (force[static_cast<size_t>(r)] - ref[r]) * (force[static_cast<size_t>(r)] - ref[r]);
+        for (size_t r = 0; r < 6; ++r) {
+            err2[r] += (force[r] - ref[r]) * (force[r] - ref[r]);
             ref2[r] += ref[r] * ref[r];
         }
     }
+    for (size_t r = 0; r < 6; ++r) out[r] = std::sqrt(err2[r] / ref2[r]);
+    return out;
+}
+
+} // namespace
+
+TEST(RadiationStateSpace, ReplacesTheConvolutionWithinItsFitError) {
+    Fitted &f = fitted();
+    ASSERT_TRUE(f.model);
+    EXPECT_LE(f.report.fit_error, 0.02);
+    EXPECT_GT(f.report.terms, 0u);
+    // The fit bounds each transfer function's error relative to its own size
+    // over the band, so no motion within the band sees more in its load.
+    const double dt = 0.01;
+    const std::array<double, 6> rms =
+        relative_rms_against_convolution(f, velocities(6000, dt), dt, 2000);
     // Heave, sway, surge, pitch, yaw carry the memory (roll's is 1e-9 of heave's).
     for (int r : {0, 1, 2, 4, 5}) {
         std::printf("mode %d: relative RMS against the convolution %.4f\n", r,
-                    std::sqrt(err2[r] / ref2[r]));
-        EXPECT_LT(std::sqrt(err2[r] / ref2[r]), 0.03) << "mode " << r;
+                    rms[static_cast<size_t>(r)]);
+        EXPECT_LT(rms[static_cast<size_t>(r)], f.report.fit_error) << "mode " << r;
     }
     std::printf("%u filters, %zu doubles of state, fit error %.4f\n", f.report.terms,
                 f.report.state_size, f.report.fit_error);
+}
+
+TEST(RadiationStateSpace, WithinOnePercentInASeaOnTheFlankOfItsDamping) {
+    // The goal: a sea peaked at 0.9 rad/s (and one at 0.6), where the
+    // REMUS 2 m down radiates 10-20 % of its peak damping: 300 s each, the
+    // kernel convolved over 10 s (it is 1e-6 of its peak by then).
+    Fitted &f = fitted();
+    ASSERT_TRUE(f.model);
+    const double dt = 0.01;
+    for (const double peak : {0.6, 0.9}) {
+        const std::array<double, 6> rms = relative_rms_against_convolution(
+            f, undertow::testing::irregular_motion(30000, dt, peak), dt, 1000);
+        for (int r : {0, 1, 2, 4, 5}) {
+            std::printf("sea peaked at %.1f rad/s, mode %d: relative RMS %.4f\n", peak, r,
+                        rms[static_cast<size_t>(r)]);
+            EXPECT_LT(rms[static_cast<size_t>(r)], 0.01) << "mode " << r << ", peak " << peak;
+        }
+    }
 }
 
 // The fitted model holds the frequency domain it came from: B(ω) = ∫ K(t) cos ωt dt
