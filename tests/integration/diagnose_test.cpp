@@ -37,6 +37,10 @@ struct Hidden {
     double m2 = 0, m2_phase = 0, k1 = 0, k1_phase = 0;
     double inertial_amp = 0, latitude = 0, inertial_phase = 0;
     double du_dz = 0, dv_dz = 0;
+    // A bottom boundary layer's mean, (h / h_ref)^alpha or ln(h / z0) / ln(h_ref / z0)
+    // times (layer_u, layer_v), h the height above the bed, h_ref the top bin's.
+    std::string layer;
+    double layer_u = 0, layer_v = 0, alpha = 0, z0 = 0;
 };
 
 // 14 days every 10 min along a slow track that dives between 5 and 45 m.
@@ -73,6 +77,42 @@ std::string make_record(const Hidden &h, uint64_t seed, const std::string &name)
     return path;
 }
 
+// A moored ADCP as the issue draws it: 14 bins from 2 to 28 m above the bed
+// of 30 m of water, two days every 10 min, 2 cm/s noise; the hidden shear is
+// about the surface, as make_record's.
+std::string make_profile_record(const Hidden &h, uint64_t seed, const std::string &name) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    undertow_env *env = nullptr;
+    if (undertow_env_open("vortex", kModel["config"].dump().c_str(), nullptr, &env) != ENV_OK)
+        std::abort();
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("undertow_diag_" + name + ".csv")).string();
+    std::ofstream out(path);
+    out << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n";
+    const double wm2 = 2 * kPi / (12.4206012 * 3600);
+    for (int i = 0; i < 288; ++i) {
+        const double t = 600.0 * i;
+        for (int bin = 0; bin < 14; ++bin) {
+            const double z = -30 + 2 + 2 * bin, xyz[3] = {100, -50, z};
+            double uvw[3];
+            undertow_env_current_eval(env, t, 1, xyz, uvw);
+            const double wk1 = 2 * kPi / (23.9344721 * 3600), above = z + 30, top = 28;
+            const double layer = h.layer == "power" ? std::pow(above / top, h.alpha)
+                                 : h.layer == "log" ? std::log(above / h.z0) / std::log(top / h.z0)
+                                                    : 0.0;
+            double u = uvw[0] + h.mean_u + h.m2 * std::cos(wm2 * t - h.m2_phase) +
+                       h.k1 * std::cos(wk1 * t - h.k1_phase) + h.du_dz * z + layer * h.layer_u;
+            double v = uvw[1] + h.mean_v + 0.6 * h.m2 * std::cos(wm2 * t - h.m2_phase - 0.7) +
+                       0.5 * h.k1 * std::cos(wk1 * t - h.k1_phase) + h.dv_dz * z +
+                       layer * h.layer_v;
+            out << t << ",100,-50," << z << "," << u + noise(rng) << "," << v + noise(rng) << "\n";
+        }
+    }
+    undertow_env_destroy(env);
+    return path;
+}
+
 Hidden draw(const std::set<std::string> &effects, uint64_t seed) {
     std::mt19937_64 g(seed);
     auto U = [&](double a, double b) {
@@ -90,6 +130,11 @@ Hidden draw(const std::set<std::string> &effects, uint64_t seed) {
         h.inertial_amp = U(0.06, 0.2), h.latitude = U(35, 60), h.inertial_phase = U(0, 2 * kPi);
     if (effects.count("vertical_shear"))
         h.du_dz = sign() * U(0.002, 0.006), h.dv_dz = sign() * U(0.002, 0.006);
+    if (effects.count("depth_profile")) {
+        h.layer = g() & 1 ? "power" : "log";
+        h.layer_u = sign() * U(0.1, 0.3), h.layer_v = sign() * U(0.1, 0.3);
+        h.alpha = U(0.1, 0.3), h.z0 = std::pow(10.0, U(-4, -2));
+    }
     return h;
 }
 
@@ -102,6 +147,19 @@ std::set<std::string> named(const nlohmann::json &r) {
     std::set<std::string> s;
     for (const auto &c : r["causes"]) s.insert(c["effect"].get<std::string>());
     return s;
+}
+
+// A campaign's confusion matrix as a markdown table's rows.
+void print_confusion(const std::vector<std::string> &classes,
+                     std::map<std::string, std::map<std::string, int>> &confusion) {
+    std::printf("truth \\ named");
+    for (const auto &c : classes) std::printf(" | %s", c.c_str());
+    std::printf(" | several\n");
+    for (const auto &t : classes) {
+        std::printf("%s", t.c_str());
+        for (const auto &c : classes) std::printf(" | %d", confusion[t][c]);
+        std::printf(" | %d\n", confusion[t]["several"]);
+    }
 }
 
 } // namespace
@@ -150,6 +208,45 @@ TEST(DiagnoseHidden, VerticalShearIsNamedAndRecovered) {
         << d.dump();
 }
 
+// The issue's profile: a shear of 0.003 1/s under an M2 tide, and alone.
+// Fitted apart, a tide's mean took half of it, and alone it came back as a
+// mean, 0.0022 1/s and a tide that was not there.
+TEST(DiagnoseHidden, AProfilesShearUnderATideIsItsOwnNotTheTidesMean) {
+    Hidden h;
+    h.effects = {"tide", "vertical_shear"};
+    h.m2 = 0.3, h.m2_phase = 1.0, h.du_dz = 0.003;
+    const auto r = diagnose_currents(
+        kModel, read_current_record(make_profile_record(h, 31, "adcp_tide")), DiagnoseOptions{});
+    ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
+    for (const auto &c : r["causes"])
+        if (c["effect"] == "vertical_shear") {
+            std::printf("under a tide: du/dz %.5f, dv/dz %.5f 1/s\n",
+                        c["parameters"]["du_dz_1_s"].get<double>(),
+                        c["parameters"]["dv_dz_1_s"].get<double>());
+            EXPECT_NEAR(c["parameters"]["du_dz_1_s"].get<double>(), 0.003, 0.0003) << c.dump(1);
+            EXPECT_NEAR(c["parameters"]["dv_dz_1_s"].get<double>(), 0.0, 0.0003) << c.dump(1);
+        }
+}
+
+TEST(DiagnoseHidden, AProfilesShearAloneNamesNoPhantomTide) {
+    Hidden h;
+    h.effects = {"vertical_shear"};
+    h.du_dz = 0.003;
+    const auto r = diagnose_currents(
+        kModel, read_current_record(make_profile_record(h, 32, "adcp_shear")), DiagnoseOptions{});
+    ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
+    const auto &p = r["causes"][0]["parameters"];
+    std::printf("alone: du/dz %.5f, dv/dz %.5f 1/s, %.4f m/s at %.1f m\n",
+                p["du_dz_1_s"].get<double>(), p["dv_dz_1_s"].get<double>(),
+                p["velocity_at_z_ref_m_s"][0].get<double>(), p["z_ref_m"].get<double>());
+    EXPECT_NEAR(p["du_dz_1_s"].get<double>(), 0.003, 0.0003) << p.dump(1);
+    EXPECT_NEAR(p["dv_dz_1_s"].get<double>(), 0.0, 0.0003) << p.dump(1);
+    // About the record's mid-depth, 15 m down, the shear about the surface
+    // is a mean of 0.003 x -15 m.
+    EXPECT_NEAR(p["z_ref_m"].get<double>(), -15.0, 1e-9);
+    EXPECT_NEAR(p["velocity_at_z_ref_m_s"][0].get<double>(), -0.045, 0.005) << p.dump(1);
+}
+
 TEST(DiagnoseHidden, NothingHiddenNamesNothing) {
     for (uint64_t seed : {505u, 606u}) {
         const auto r = run(draw({}, seed), seed, "none" + std::to_string(seed));
@@ -189,21 +286,74 @@ TEST(DiagnoseHidden, DISABLED_Campaign100Draws) {
                                    : got.size() == 1 ? *got.begin()
                                                      : "several";
         ++confusion[truth][answer];
-        if (answer != truth) ++wrong;
+        if (answer != truth) {
+            ++wrong;
+            std::printf("draw %d: %s named %s\n", k, truth.c_str(), r["causes"].dump().c_str());
+        }
         if (truth == "none" && answer == "none") ++none_clean;
     }
-    std::printf("truth \\ named");
-    for (const auto &c : classes) std::printf(" | %s", c.c_str());
-    std::printf(" | several\n");
-    for (const auto &t : classes) {
-        std::printf("%s", t.c_str());
-        for (const auto &c : classes) std::printf(" | %d", confusion[t][c]);
-        std::printf(" | %d\n", confusion[t]["several"]);
-    }
+    print_confusion(classes, confusion);
     std::printf("named wrongly: %d of 100; no-effect draws with no cause: %d of 20\n", wrong,
                 none_clean);
     EXPECT_LE(wrong, 5);
     EXPECT_GE(none_clean, 19);
+}
+
+// By hand: diagnose_test --gtest_also_run_disabled_tests --gtest_filter='*ProfileCampaign*'
+// 100 moored-profiler records (make_profile_record, the sea floor known), 20
+// of each class, a boundary layer's shape drawn as a power law or a log layer;
+// prints the confusion matrix and the parameters' misses for docs/diagnose.md.
+TEST(DiagnoseHidden, DISABLED_ProfileCampaign100Draws) {
+    const std::vector<std::string> classes = {"none", "tide", "mean_flow", "vertical_shear",
+                                              "depth_profile"};
+    std::map<std::string, std::map<std::string, int>> confusion;
+    int wrong = 0, none_clean = 0, params_ok = 0, params_judged = 0;
+    for (int k = 0; k < 100; ++k) {
+        const std::string truth = classes[k % 5];
+        const Hidden h = draw(
+            truth == "none" ? std::set<std::string>{} : std::set<std::string>{truth}, 7000 + k);
+        CurrentRecord rec = read_current_record(make_profile_record(h, 3000 + k, "profiles"));
+        rec.seabed_depth_m = 30;
+        const auto r = diagnose_currents(kModel, rec, DiagnoseOptions{});
+        const auto got = named(r);
+        const std::string answer = got.empty()       ? "none"
+                                   : got.size() == 1 ? *got.begin()
+                                                     : "several";
+        ++confusion[truth][answer];
+        if (answer != truth) {
+            ++wrong;
+            std::printf("draw %d: %s named %s\n", k, truth.c_str(), r["causes"].dump().c_str());
+        }
+        if (truth == "none" && answer == "none") ++none_clean;
+        if (answer != truth || truth == "none") continue;
+        // The parameters, against the tolerances of docs/diagnose.md.
+        const auto &p = r["causes"][0]["parameters"];
+        bool ok = true;
+        if (truth == "vertical_shear")
+            ok = std::fabs(p["du_dz_1_s"].get<double>() - h.du_dz) < 0.1 * std::fabs(h.du_dz) &&
+                 std::fabs(p["dv_dz_1_s"].get<double>() - h.dv_dz) < 0.1 * std::fabs(h.dv_dz);
+        if (truth == "mean_flow")
+            ok = std::fabs(p["u_m_s"].get<double>() - h.mean_u) < 0.005 &&
+                 std::fabs(p["v_m_s"].get<double>() - h.mean_v) < 0.005;
+        if (truth == "tide")
+            for (const auto &c : p["constituents"])
+                if (c["name"] == "M2") ok = std::fabs(c["u"][0].get<double>() - h.m2) < 0.1 * h.m2;
+        if (truth == "depth_profile")
+            ok = p["shape"] == h.layer && std::fabs(p["mean_at_reference_m_s"][0].get<double>() -
+                                                    h.layer_u) < 0.05 * std::fabs(h.layer_u);
+        ++params_judged;
+        if (ok)
+            ++params_ok;
+        else
+            std::printf("draw %d: %s parameters %s\n", k, truth.c_str(), p.dump().c_str());
+    }
+    print_confusion(classes, confusion);
+    std::printf("named wrongly: %d of 100; no-effect draws with no cause: %d of 20; parameters "
+                "within tolerance: %d of %d\n",
+                wrong, none_clean, params_ok, params_judged);
+    EXPECT_LE(wrong, 5);
+    EXPECT_GE(none_clean, 19);
+    EXPECT_GE(params_ok, params_judged * 95 / 100);
 }
 
 TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {

@@ -178,13 +178,25 @@ std::optional<FittedEffect> fit_inertial(const CurrentRecord &rec, const std::ve
 
 std::optional<FittedEffect> fit_shear(const CurrentRecord &rec, const std::vector<double> &ru,
                                       const std::vector<double> &rv, size_t n, std::string &why) {
-    double zmin = 1e300, zmax = -1e300, zz = 0, zu = 0, zv = 0;
+    // A mean and a shear about the record's own mid-depth, fitted together:
+    // over one profile's depths a shear about the surface is nearly the same
+    // column as a mean, and fitted apart the two trade (a tide's mean took
+    // half a shear of 0.003 1/s). About the mid-depth the shear's column is
+    // orthogonal to every function of time alone, a tide's among them.
+    double zmin = 1e300, zmax = -1e300, zbar = 0, mu = 0, mv = 0;
     for (size_t i = 0; i < n; ++i) {
         const double z = std::min(rec.z[i], 0.0);
         zmin = std::min(zmin, z), zmax = std::max(zmax, z);
-        zz += z * z, zu += z * ru[i], zv += z * rv[i];
+        zbar += z, mu += ru[i], mv += rv[i];
     }
-    if (n < 3 || zmax - zmin < 1.0 || zz <= 0) {
+    const double dn = static_cast<double>(n);
+    zbar /= dn, mu /= dn, mv /= dn;
+    double zz = 0, zu = 0, zv = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const double dz = std::min(rec.z[i], 0.0) - zbar;
+        zz += dz * dz, zu += dz * (ru[i] - mu), zv += dz * (rv[i] - mv);
+    }
+    if (n < 4 || zmax - zmin < 1.0 || zz <= 0) {
         why = "the record spans " + std::to_string(zmax - zmin) +
               " m of depth: a shear needs at least 1 m";
         return std::nullopt;
@@ -192,12 +204,17 @@ std::optional<FittedEffect> fit_shear(const CurrentRecord &rec, const std::vecto
     const double a = zu / zz, b = zv / zz;
     FittedEffect e;
     e.effect = "vertical_shear";
-    e.parameter_count = 2;
-    e.parameters = {{"du_dz_1_s", a}, {"dv_dz_1_s", b}, {"z_ref_m", 0.0}};
-    e.source = {{"type", "shear"}, {"du_dz_1_s", a}, {"dv_dz_1_s", b}, {"z_ref_m", 0.0}};
-    for (double z : rec.z)
-        e.du.push_back(a * std::min(z, 0.0)), e.dv.push_back(b * std::min(z, 0.0));
-    e.evidence = "residual grows linearly with depth over " + std::to_string(zmax - zmin) + " m";
+    e.parameter_count = 4;
+    e.parameters = {
+        {"du_dz_1_s", a}, {"dv_dz_1_s", b}, {"z_ref_m", zbar}, {"velocity_at_z_ref_m_s", {mu, mv}}};
+    e.source = nlohmann::json::array(
+        {{{"type", "shear"}, {"du_dz_1_s", a}, {"dv_dz_1_s", b}, {"z_ref_m", zbar}},
+         {{"type", "uniform"}, {"velocity", {mu, mv, 0.0}}}});
+    for (double z : rec.z) {
+        const double dz = std::min(z, 0.0) - zbar;
+        e.du.push_back(mu + a * dz), e.dv.push_back(mv + b * dz);
+    }
+    e.evidence = "residual varies linearly with depth over " + std::to_string(zmax - zmin) + " m";
     return e;
 }
 

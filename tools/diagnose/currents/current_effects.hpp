@@ -35,8 +35,8 @@ namespace undertow::diagnose {
 struct FittedEffect {
     std::string effect;
     nlohmann::json parameters; // names with units
-    nlohmann::json source;     // a currents plugin "sources" entry (null: none)
-    nlohmann::json sensor;     // keys of the plugin's "sensor" block (null: none)
+    nlohmann::json source; // a currents plugin "sources" entry, or an array of them (null: none)
+    nlohmann::json sensor; // keys of the plugin's "sensor" block (null: none)
     double baseline_scale = 1; // what the baseline's source weights are multiplied by
     int parameter_count = 0;
     std::vector<double> du, dv; // prediction at every sample

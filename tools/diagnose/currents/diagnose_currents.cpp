@@ -112,7 +112,10 @@ nlohmann::json extended_model(const std::string &plugin, const nlohmann::json &c
         if (e.baseline_scale != 1)
             for (auto &s : sources) s["weight"] = s.value("weight", 1.0) * e.baseline_scale;
     for (const auto &e : chosen)
-        if (!e.source.is_null()) sources.push_back(e.source);
+        if (e.source.is_array())
+            sources.insert(sources.end(), e.source.begin(), e.source.end());
+        else if (!e.source.is_null())
+            sources.push_back(e.source);
     ext["sources"] = sources;
     for (const auto &e : chosen)
         if (!e.sensor.is_null())
@@ -307,7 +310,8 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
         c.parameters = chosen.back().parameters;
         c.evidence = chosen.back().evidence;
         c.residual = as_complex(ru, rv);
-        if (name == "tide") c.retire = {"mean_flow", "channel_bias"}; // the tide carries its mean
+        // The tide and the depth profile carry their means.
+        if (name == "tide" || name == "vertical_shear") c.retire = {"mean_flow", "channel_bias"};
         if (name == "mean_flow") c.retire = {"channel_bias"};
         if (name == "channel_bias") c.retire = {"mean_flow"};
         return c;
