@@ -1,6 +1,7 @@
 #include "undertow/waves/waves_config.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "mesh/builtin_meshes.hpp"
@@ -110,6 +111,33 @@ WavesSetup read_waves_config(const Config &c) {
     s.options.free_surface_panels =
         static_cast<size_t>(c.integer("free_surface_panels", 1200, 100, 4000));
     s.second_order = c.boolean("second_order", false);
+    // The body of the mean second-order load: held still, or free at the
+    // wave frequency (mean_wave_load.hpp).
+    const Config body = c.child("body");
+    if (body.choice("motion", "held", {"held", "free"}) == "free") {
+        if (s.second_order)
+            throw Error(ENV_ERROR,
+                        body.path_of("motion") +
+                            ": \"free\" is the frequency-domain answer (env_wave_mean_load, "
+                            "mesh2forces --second-order); a host that steps the body in time "
+                            "makes the motion's part of the mean load itself, taking the "
+                            "first-order load at the body's pose, so \"second_order\": true "
+                            "takes \"held\"");
+        if (!body.has("inertia_kg_m2"))
+            throw Error(ENV_ERROR, body.path_of("inertia_kg_m2") +
+                                       ": a free body needs its inertia about its centre of "
+                                       "gravity, [Ixx, Iyy, Izz] kg m² in body axes");
+        RigidBody b;
+        b.mass = body.number("mass_kg", 0, 0, 1e9);
+        b.centre_of_gravity.setConstant(std::numeric_limits<double>::quiet_NaN());
+        if (body.has("centre_of_gravity_m")) {
+            const auto g = body.numbers("centre_of_gravity_m", {0, 0, 0}, 3, -1e4, 1e4);
+            b.centre_of_gravity = Eigen::Vector3d(g[0], g[1], g[2]);
+        }
+        const auto i = body.numbers("inertia_kg_m2", {0, 0, 0}, 3, 1e-9, 1e12);
+        b.inertia = Eigen::Vector3d(i[0], i[1], i[2]).asDiagonal();
+        s.options.free_body = b;
+    }
     if (!s.first_order && !s.second_order)
         throw Error(ENV_ERROR, t.path_of("first_order") +
                                    ": false leaves env_wave_eval nothing; it is for "

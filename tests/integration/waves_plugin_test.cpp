@@ -438,6 +438,36 @@ TEST(WavesPlugin, MeanLoadIsTheSmallSpheresLimitAndSaysWhatItLeavesOut) {
     EXPECT_NEAR(out[2] / limit, 1.0, 0.05); // ten diameters of water: nearly deep
 }
 
+// "body": {"motion": "free"}: the builtin sphere, neutrally buoyant by
+// default, rides with the water and its mean load nearly vanishes; a free
+// body's motion is the frequency domain's, which a host stepping the body in
+// time makes itself, so it does not go with "second_order": true.
+TEST(WavesPlugin, AFreeBodysMeanLoadThroughTheAbiAndWhereItIsRefused) {
+    Env held(R"({"mesh": "builtin:sphere"})");
+    Env free(
+        R"({"mesh": "builtin:sphere", "body": {"motion": "free", "inertia_kg_m2": [0.017, 0.017, 0.017]}})");
+    ASSERT_EQ(held.status, ENV_OK) << held.error;
+    ASSERT_EQ(free.status, ENV_OK) << free.error;
+    const double k = 1.0, omega = std::sqrt(9.81 * k);
+    env_wave_condition c = condition(omega, 0.7, 0.0, 1.0);
+    double h[6], f[6];
+    ASSERT_EQ(undertow_env_wave_mean_load(held.env, &c, h), ENV_OK)
+        << undertow_last_error(held.env);
+    ASSERT_EQ(undertow_env_wave_mean_load(free.env, &c, f), ENV_OK)
+        << undertow_last_error(free.env);
+    EXPECT_GT(h[2], 0);
+    EXPECT_LT(std::fabs(f[2]), 0.02 * h[2]) << f[2] << " against " << h[2];
+
+    Env both(
+        R"({"mesh": "builtin:sphere", "second_order": true, "body": {"motion": "free", "inertia_kg_m2": [1, 1, 1]}})");
+    EXPECT_EQ(both.status, ENV_ERROR);
+    EXPECT_NE(both.error.find("body.motion"), std::string::npos) << both.error;
+    EXPECT_NE(both.error.find("\"held\""), std::string::npos) << both.error;
+    Env no_inertia(R"({"mesh": "builtin:sphere", "body": {"motion": "free"}})");
+    EXPECT_EQ(no_inertia.status, ENV_ERROR);
+    EXPECT_NE(no_inertia.error.find("inertia_kg_m2"), std::string::npos) << no_inertia.error;
+}
+
 // "second_order": true adds the mean load to env_wave_eval: in a regular wave
 // the wrench with it less the wrench without is A² times env_wave_mean_load,
 // at every time (no slowly varying part with one component).

@@ -210,3 +210,73 @@ TEST(MeanWaveLoad, LongCylinderNearTheSurfaceIsTheTwoDimensionalSolution) {
         }
     }
 }
+
+// A body free at the wave frequency, against its two limits. Neutrally
+// buoyant and small, it rides with the water: its motion is the water's
+// orbit, (ρV + A)(-ω²ξ) = (ρV + A) × the water's acceleration, and a body
+// that moves with the water sends out no disturbance, so its mean load
+// vanishes with ka (the orbit is closed: no mean force moves a water
+// particle up or down). Ten thousand times heavier it barely moves, and its
+// mean load is the held body's.
+TEST(MeanWaveLoad, AFreeSmallNeutralBodyRidesWithTheWaterAndAHeavyOneIsHeld) {
+    const double a = 0.5, f = 5.0;
+    const TriangleMesh mesh = mesh_from_soup(meshes::sphere(a, 96, 64));
+    const MeanWaveLoad load(mesh, {}, Water{kRho, kG}, f, 1200);
+    EXPECT_NEAR(load.volume() / (4.0 / 3.0 * kPi * a * a * a), 1.0, 0.002); // the faceting
+    EXPECT_LT(load.centre_of_buoyancy().norm(), 1e-12);
+    RigidBody neutral;
+    neutral.mass = kRho * load.volume();
+    neutral.inertia = 0.4 * neutral.mass * a * a * Eigen::Matrix3d::Identity();
+    RigidBody heavy = neutral;
+    heavy.mass *= 1e4, heavy.inertia *= 1e4;
+    for (double ka : {0.05, 0.1}) {
+        const double k = ka / a, omega = std::sqrt(kG * k), orbit = std::exp(-k * f);
+        const Vector6d held = load.held(omega, {0.0}).front();
+        const Vector6d free = load.free(omega, {0.0}, neutral).front();
+        const auto xi = load.free_motion(omega, {0.0}, neutral).front();
+        // The water's displacement at the centre: -i e^{-kf} along the waves,
+        // e^{-kf} up, per metre of amplitude.
+        EXPECT_NEAR(std::abs(xi[0]) / orbit, 1.0, 0.005) << ka;
+        EXPECT_NEAR(std::abs(xi[2]) / orbit, 1.0, 0.005) << ka;
+        EXPECT_NEAR(std::arg(xi[0]), -kPi / 2, 0.01) << ka;
+        EXPECT_NEAR(std::arg(xi[2]), 0.0, 0.01) << ka;
+        EXPECT_LT(free.head<3>().norm(), 0.01 * held[2]) << ka << ": " << free.transpose();
+        // Moments as small as the held sphere's test asks: 0.5 % of (ρV + Ā)ω²a e^{-2kf}.
+        EXPECT_LT(free.tail<3>().norm(),
+                  0.005 * 1.5 * neutral.mass * omega * omega * a * std::exp(-2 * k * f))
+            << ka;
+        const Vector6d still = load.free(omega, {0.0}, heavy).front();
+        EXPECT_NEAR(still[2] / held[2], 1.0, 5e-4) << ka;
+        std::printf("ka %.2f: held %.4g N/m², free and neutral %.3g (%.2f %%), 10^4 times heavier "
+                    "%.6g\n",
+                    ka, held[2], free[2], 100 * free[2] / held[2], still[2]);
+    }
+}
+
+// Near the surface a free body's drift by the near field equals the far
+// field's momentum flux of its scattered and radiated waves together.
+TEST(MeanWaveLoad, AFreeBodysDriftIsTheFarFieldsOfItsScatteredAndRadiatedWaves) {
+    const double a = 0.5, f = 0.8;
+    const TriangleMesh mesh = mesh_from_soup(meshes::sphere(a, 96, 64));
+    const MeanWaveLoad load(mesh, {}, Water{kRho, kG}, f, 1200);
+    RigidBody body;
+    // Five times as dense as the water: a body light enough to move but
+    // heavy enough to scatter (one that rides with the water sends out
+    // almost nothing, and its drift is a small difference of the two fields,
+    // 0.2-2 N/m² against the held body's 45-74).
+    body.mass = 5 * kRho * load.volume();
+    body.inertia = 0.4 * body.mass * a * a * Eigen::Matrix3d::Identity();
+    for (double ka : {0.5, 1.0}) {
+        const double k = ka / a, omega = std::sqrt(kG * k);
+        const Vector6d far = load.free(omega, {0.0}, body).front();
+        const Vector6d near = load.free_near_field(omega, {0.0}, body).front();
+        const Vector6d held = load.held(omega, {0.0}).front();
+        std::printf("ka %.1f: drift near %.4g far %.4g N/m² (held %.4g); Fz free %.4g held %.4g\n",
+                    ka, near[0], far[0], held[0], far[2], held[2]);
+        EXPECT_NEAR(near[0] / far[0], 1.0, 0.03) << ka;
+        // Along the waves, and less than the held body's, which scatters all.
+        EXPECT_GT(far[0], 0) << ka;
+        EXPECT_LT(far[0], held[0]) << ka;
+        EXPECT_EQ(near[2], far[2]);
+    }
+}

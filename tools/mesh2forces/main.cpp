@@ -90,8 +90,10 @@ phase) when the elevation at the body origin is A cos(w_e t)).
   --compare         also print the loads with the other --corrections setting
   --radiation       also print the added mass A(w) and damping B(w) (6 x 6, at
                     each frequency, zero speed unless --speed) and A(inf)
-  --second-order    also print the mean second-order load on the body held at
-                    --submergence (N/m^2 and N m/m^2 per square metre of wave
+  --second-order    also print the mean second-order load on the body at
+                    --submergence, held or, with the configuration's
+                    "body": {"motion": "free", ...}, free at the wave
+                    frequency (N/m^2 and N m/m^2 per square metre of wave
                     amplitude, and at --amplitude), at each frequency, zero
                     speed; from the 3-D scattering solution with the free
                     surface's Green function in deep water
@@ -487,7 +489,7 @@ int run(const Args &a) {
     if (a.second_order) {
         mean_solver = v.model->mean_wave_load(a.submergence);
         for (size_t i = 0; i < omegas.size(); ++i) {
-            mean_loads.push_back(mean_solver->held(omegas[i], {heading}).front());
+            mean_loads.push_back(v.model->mean_load(omegas[i], {heading}, a.submergence).front());
             if (!a.quiet && omegas.size() > 1 &&
                 (i + 1) % std::max<size_t>(1, omegas.size() / 4) == 0)
                 std::cerr << "mesh2forces: mean load " << i + 1 << "/" << omegas.size() << "\n";
@@ -679,7 +681,8 @@ int run(const Args &a) {
             const MeanLoadReport r = mean_solver->report();
             j["mean_load"] = {
                 {"units", "force N/m^2, moment N m/m^2 per square metre of wave amplitude, body "
-                          "FLU about the body origin; the body held, zero speed"},
+                          "FLU about the body origin; zero speed"},
+                {"body", s.options.free_body ? "free" : "held"},
                 {"points", points},
                 {"panels", r.panels},
                 {"free_surface", r.free_surface},
@@ -716,9 +719,9 @@ int run(const Args &a) {
                          v.model->added_mass_infinite(a.submergence));
         }
         if (a.second_order) {
-            std::printf("\nmean second-order load, body held, zero speed: per m^2 of amplitude "
+            std::printf("\nmean second-order load, body %s, zero speed: per m^2 of amplitude "
                         "(N/m^2, N m/m^2) and at amplitude %g m (N, N m)\n",
-                        a.amplitude);
+                        s.options.free_body ? "free" : "held", a.amplitude);
             std::printf("%10s", "omega");
             for (int m = 0; m < 6; ++m) std::printf(" %11s", kModes[m]);
             std::printf("\n");

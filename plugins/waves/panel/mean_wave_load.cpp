@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Dense>
+
 #include "panel/free_surface_patches.hpp"
 #include "panel/gmres.hpp"
 #include "panel/panel_refinement.hpp"
@@ -45,6 +47,12 @@ struct MeanWaveLoad::Scattering {
     MatrixXc sigma;     // source strength per patch and heading, m/s per m of amplitude
     MatrixXc corrected; // the same less its area-weighted mean per heading (below)
     MatrixXc potential; // the potential's influence at the collocation points
+    MatrixXc radiation; // per patch and mode, per unit velocity (when asked)
+};
+
+struct MeanWaveLoad::FreeSolution {
+    std::vector<Vector6d> load;
+    std::vector<Eigen::Matrix<cplx, 6, 1>> motion;
 };
 
 MeanWaveLoad::~MeanWaveLoad() = default;
@@ -53,6 +61,20 @@ MeanWaveLoad::MeanWaveLoad(const TriangleMesh &mesh, const std::vector<bool> &sk
                            const Water &water, double submergence, size_t max_panels,
                            bool free_surface, bool port_starboard)
     : water_(water), submergence_(submergence), port_starboard_(port_starboard) {
+    // The hull's volume and centre of buoyancy over the faces that bound it
+    // (tetrahedra from the origin: the divergence theorem on flat faces).
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+        if (f < skip_face.size() && skip_face[f]) continue;
+        const auto &[i, j, l] = mesh.faces[f];
+        const Eigen::Vector3d &a = mesh.vertices[static_cast<size_t>(i)],
+                              &b = mesh.vertices[static_cast<size_t>(j)],
+                              &c = mesh.vertices[static_cast<size_t>(l)];
+        const double v = a.dot(b.cross(c)) / 6;
+        volume_ += v;
+        moment += v * (a + b + c) / 4;
+    }
+    if (volume_ > 0) buoyancy_centre_ = moment / volume_;
     const PanelFaces pf = panel_faces(mesh, skip_face, max_panels);
     std::vector<Patch> grouped = group_patches(pf.refined.mesh, pf.faces, pf.panels);
     report_.panels = grouped.size();
@@ -66,8 +88,8 @@ MeanLoadReport MeanWaveLoad::report() const {
     return report_;
 }
 
-MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega,
-                                               const std::vector<double> &headings) const {
+MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega, const std::vector<double> &headings,
+                                               bool radiation) const {
     const std::vector<Patch> &patches = patches_->patches();
     const Eigen::Index n = static_cast<Eigen::Index>(patches.size());
     Scattering s;
@@ -87,11 +109,20 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega,
     std::vector<Eigen::Vector3d> points;
     for (const Patch &p : patches) points.push_back(p.collocation);
     const auto incident = incident_flow(s.wave, headings, points, submergence_);
-    MatrixXc rhs(n, static_cast<Eigen::Index>(headings.size()));
+    // And, when asked, the radiation sources of the six modes' unit
+    // velocities, ∂φ_j/∂n = n_j, (r × n)_j, in the same solve.
+    const Eigen::Index m = static_cast<Eigen::Index>(headings.size());
+    MatrixXc rhs(n, m + (radiation ? 6 : 0));
     for (Eigen::Index i = 0; i < n; ++i) {
-        const Eigen::Vector3d &nn = patches[static_cast<size_t>(i)].normal;
-        rhs.row(i) = -(nn.x() * incident[0].row(i) + nn.y() * incident[1].row(i) +
-                       nn.z() * incident[2].row(i));
+        const Patch &p = patches[static_cast<size_t>(i)];
+        const Eigen::Vector3d &nn = p.normal;
+        rhs.row(i).head(m) = -(nn.x() * incident[0].row(i) + nn.y() * incident[1].row(i) +
+                               nn.z() * incident[2].row(i));
+        if (radiation)
+            for (int j = 0; j < 3; ++j) {
+                rhs(i, m + j) = p.area_normal[j] / p.area;
+                rhs(i, m + 3 + j) = p.area_moment[j] / p.area;
+            }
     }
     const MatrixXc &kc = influence.normal_velocity;
     const GmresResult<cplx> g =
@@ -101,7 +132,8 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega,
         report_.iterations = std::max(report_.iterations, g.iterations);
         report_.residual = std::max(report_.residual, g.residual);
     }
-    s.sigma = g.x;
+    s.sigma = g.x.leftCols(m);
+    if (radiation) s.radiation = g.x.rightCols(6);
     s.potential = std::move(influence.potential);
     // A closed body held still sends out no net flow (∫ ∂Φ_D/∂n dS = -∫
     // ∂Φ_I/∂n dS = 0); the patches' sum is not quite zero, and that residue
@@ -159,6 +191,103 @@ std::vector<Vector6d> MeanWaveLoad::held_near_field(double omega,
 std::vector<Vector6d> MeanWaveLoad::held_by_pressure(double omega,
                                                      const std::vector<double> &headings) const {
     return symmetric(headings, [&](const std::vector<double> &h) { return pressure(omega, h); });
+}
+
+MeanWaveLoad::FreeSolution MeanWaveLoad::free_solution(double omega,
+                                                       const std::vector<double> &headings,
+                                                       const RigidBody &body, bool far) const {
+    FreeSolution out;
+    const size_t m = headings.size();
+    out.load.assign(m, Vector6d::Zero());
+    out.motion.assign(m, Eigen::Matrix<cplx, 6, 1>::Zero());
+    if (patches_->size() == 0 || headings.empty() || !(omega > 0)) return out;
+    const std::vector<Patch> &patches = patches_->patches();
+    const double rho = water_.density, g = water_.gravity;
+    Scattering s = scatter(omega, headings, true);
+    // A_ij = -ρ Re ∫ φ_j n_i dS, B_ij = ρω Im ∫ φ_j n_i dS (e^{iωt}), and the
+    // exciting load X_i = -∫ (p_I + p_D) n_i dS, p_I = ρ g C(z) e^{-ik·x} and
+    // p_D = -iωρ Φ_D, on the same patches.
+    const MatrixXc phi_r = s.potential * s.radiation, phi_d = s.potential * s.sigma;
+    Eigen::Matrix<cplx, 6, 6> flux = Eigen::Matrix<cplx, 6, 6>::Zero();
+    Eigen::Matrix<cplx, 6, Eigen::Dynamic> exciting =
+        Eigen::Matrix<cplx, 6, Eigen::Dynamic>::Zero(6, static_cast<Eigen::Index>(m));
+    for (size_t i = 0; i < patches.size(); ++i) {
+        const Patch &p = patches[i];
+        const Eigen::Index row = static_cast<Eigen::Index>(i);
+        Vector6d normal;
+        normal << p.area_normal, p.area_moment;
+        flux += normal.cast<cplx>() * phi_r.row(row);
+        const Eigen::Vector3d &x = p.collocation;
+        const double z = std::clamp(x.z() - submergence_, -s.wave.depth, 0.0);
+        for (size_t c = 0; c < m; ++c) {
+            const double cb = std::cos(headings[c]), sb = std::sin(headings[c]);
+            const IncidentWaveAt a = incident_wave_at(s.wave, cb, sb, x.x(), x.y(), z);
+            const cplx pressure = rho * g * a.e * a.c -
+                                  cplx(0, omega * rho) * phi_d(row, static_cast<Eigen::Index>(c));
+            exciting.col(static_cast<Eigen::Index>(c)) -= pressure * normal.cast<cplx>();
+        }
+    }
+    const Matrix6d added = -rho * flux.real(), damping = rho * omega * flux.imag();
+    // The rigid body about the origin, and the restoring moment of buoyancy
+    // ρgV at the centre of buoyancy and gravity mg at the centre of gravity
+    // turned by α: α_z (ρgV r_B - mg r_G) - α (ρgV z_B - mg z_G).
+    const Eigen::Vector3d &rg = body.centre_of_gravity;
+    Eigen::Matrix3d cross;
+    cross << 0, -rg.z(), rg.y(), rg.z(), 0, -rg.x(), -rg.y(), rg.x(), 0;
+    Matrix6d mass = Matrix6d::Zero();
+    mass.topLeftCorner<3, 3>() = body.mass * Eigen::Matrix3d::Identity();
+    mass.topRightCorner<3, 3>() = -body.mass * cross;
+    mass.bottomLeftCorner<3, 3>() = body.mass * cross;
+    mass.bottomRightCorner<3, 3>() = body.inertia - body.mass * cross * cross;
+    const double weight = body.mass * g, buoyancy = rho * g * volume_;
+    const Eigen::Vector3d w = buoyancy * buoyancy_centre_ - weight * rg;
+    Matrix6d restoring = Matrix6d::Zero();
+    restoring.bottomRightCorner<3, 3>() =
+        (buoyancy * buoyancy_centre_.z() - weight * rg.z()) * Eigen::Matrix3d::Identity() -
+        w * Eigen::RowVector3d::UnitZ();
+    const Eigen::Matrix<cplx, 6, 6> impedance =
+        (-omega * omega * (mass + added) + restoring).cast<cplx>() +
+        cplx(0, omega) * damping.cast<cplx>();
+    const Eigen::PartialPivLU<Eigen::Matrix<cplx, 6, 6>> lu(impedance);
+    const Eigen::Matrix<cplx, 6, Eigen::Dynamic> xi = lu.solve(exciting);
+    for (size_t c = 0; c < m; ++c) out.motion[c] = xi.col(static_cast<Eigen::Index>(c));
+    // The total flow's sources: the scattering ones and the radiation ones
+    // at the body's velocity iωξ, their net source taken out as the
+    // scattering's is (a rigid closed body sends out none).
+    s.sigma += s.radiation * (cplx(0, omega) * xi);
+    double total_area = 0;
+    for (const Patch &p : patches) total_area += p.area;
+    Eigen::RowVectorXcd net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
+    for (size_t i = 0; i < patches.size(); ++i)
+        net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
+    s.corrected = s.sigma.rowwise() - net / total_area;
+    out.load = lagally(s, headings);
+    if (far && report_.free_surface) {
+        const std::vector<FarField> momentum = far_field(s, headings);
+        for (size_t c = 0; c < m; ++c)
+            out.load[c][0] = momentum[c].fx, out.load[c][1] = momentum[c].fy;
+    }
+    return out;
+}
+
+std::vector<Vector6d> MeanWaveLoad::free(double omega, const std::vector<double> &headings,
+                                         const RigidBody &body) const {
+    return symmetric(
+        headings, [&](const std::vector<double> &h) { return free_solution(omega, h, body).load; });
+}
+
+std::vector<Vector6d> MeanWaveLoad::free_near_field(double omega,
+                                                    const std::vector<double> &headings,
+                                                    const RigidBody &body) const {
+    return symmetric(headings, [&](const std::vector<double> &h) {
+        return free_solution(omega, h, body, false).load;
+    });
+}
+
+std::vector<Eigen::Matrix<cplx, 6, 1>>
+MeanWaveLoad::free_motion(double omega, const std::vector<double> &headings,
+                          const RigidBody &body) const {
+    return free_solution(omega, headings, body).motion;
 }
 
 std::vector<Vector6d> MeanWaveLoad::lagally(const Scattering &s,

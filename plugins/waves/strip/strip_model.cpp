@@ -119,7 +119,12 @@ std::shared_ptr<const FreeSurfaceFlow> StripModel::free_surface(double submergen
 
 std::vector<Vector6d> StripModel::mean_load(double omega, const std::vector<double> &headings,
                                             double submergence) const {
-    return mean_wave_load(submergence)->held(omega, headings);
+    const std::shared_ptr<const MeanWaveLoad> m = mean_wave_load(submergence);
+    if (!options_.free_body) return m->held(omega, headings);
+    RigidBody body = *options_.free_body;
+    if (!(body.mass > 0)) body.mass = water_.density * m->volume();
+    if (!body.centre_of_gravity.allFinite()) body.centre_of_gravity = m->centre_of_buoyancy();
+    return m->free(omega, headings, body);
 }
 
 std::shared_ptr<const MeanWaveLoad> StripModel::mean_wave_load(double submergence) const {

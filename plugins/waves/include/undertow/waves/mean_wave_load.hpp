@@ -1,9 +1,8 @@
-// The second-order mean wave load on a submerged body held fixed in a
-// regular wave, by near-field pressure integration (Pinkster 1980; Ogilvie
-// 1983, §4). To second order the pressure holds -(ρ/2)|∇φ|², whose mean over
-// a period is -(ρ/4)|∇Φ|² for the complex amplitude Φ = Φ_I + Φ_D of the
-// incident and scattered flow; on a fixed, fully submerged hull that is the
-// whole mean load (no waterline, no motion):
+// The second-order mean wave load on a submerged body held fixed (or free at
+// the wave frequency: free() below) in a regular wave, by near-field pressure integration (Pinkster
+// 1980; Ogilvie 1983, §4). To second order the pressure holds -(ρ/2)|∇φ|², whose mean over a period
+// is -(ρ/4)|∇Φ|² for the complex amplitude Φ = Φ_I + Φ_D of the incident and scattered flow; on a
+// fixed, fully submerged hull that is the whole mean load (no waterline, no motion):
 //
 //   F̄ = (ρ/4) ∫ |∇Φ|² n dS,   M̄ = (ρ/4) ∫ |∇Φ|² (r × n) dS,
 //
@@ -29,6 +28,7 @@
 #include <mutex>
 #include <vector>
 
+#include "undertow/waves/rigid_body.hpp"
 #include "undertow/waves/triangle_mesh.hpp"
 #include "undertow/waves/wave_model.hpp"
 
@@ -69,6 +69,29 @@ class MeanWaveLoad {
     std::vector<Vector6d> held_near_field(double omega, const std::vector<double> &headings) const;
     std::vector<Vector6d> held_by_pressure(double omega, const std::vector<double> &headings) const;
 
+    // The same for a body free at the wave frequency: its first-order motion
+    // from (-ω²(M + A) + iωB + C) ξ = X on the same patches (A, B from the
+    // radiation sources, X from the scattered ones, C the restoring of
+    // buoyancy at the hull's centre of buoyancy and of gravity at the body's),
+    // and the mean load of the total first-order flow, incident, scattered and
+    // radiated, by Lagally's theorem with the radiation sources added to the
+    // scattering ones (the far field's horizontal force likewise). That is the
+    // mean momentum flux through a fixed surface around the moving body, so
+    // its pressure's products with the motion are in it: the load is in the
+    // body's mean axes, the moment about the origin's mean position, and
+    // buoyancy's own second-order moment (the hull's centre of buoyancy
+    // turned) is left to the host, which has the pose. free_motion gives ξ
+    // per metre of amplitude (m, rad; amplitude with the elevation's phase).
+    std::vector<Vector6d> free(double omega, const std::vector<double> &headings,
+                               const RigidBody &body) const;
+    std::vector<Vector6d> free_near_field(double omega, const std::vector<double> &headings,
+                                          const RigidBody &body) const;
+    std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>
+    free_motion(double omega, const std::vector<double> &headings, const RigidBody &body) const;
+    // The closed hull's displaced volume (m³) and centre of buoyancy (m, body FLU).
+    double volume() const { return volume_; }
+    const Eigen::Vector3d &centre_of_buoyancy() const { return buoyancy_centre_; }
+
     // The horizontal mean force the same solution gives by the far field
     // (Maruo 1960): momentum carried away by the scattered waves, F̄ =
     // (ρk²/8π) ∫ |H(θ)|² (e_β - e_θ) dθ with H(θ) = Σ m_j e^{kζ_j} e^{ik(x_j cos θ
@@ -89,7 +112,11 @@ class MeanWaveLoad {
 
   private:
     struct Scattering;
-    Scattering scatter(double omega, const std::vector<double> &headings) const;
+    Scattering scatter(double omega, const std::vector<double> &headings,
+                       bool radiation = false) const;
+    struct FreeSolution;
+    FreeSolution free_solution(double omega, const std::vector<double> &headings,
+                               const RigidBody &body, bool far = true) const;
     std::vector<Vector6d> lagally(const Scattering &s, const std::vector<double> &headings) const;
     std::vector<FarField> far_field(const Scattering &s, const std::vector<double> &headings) const;
     std::vector<Vector6d> pressure(double omega, const std::vector<double> &headings) const;
@@ -99,6 +126,8 @@ class MeanWaveLoad {
 
     Water water_;
     double submergence_;
+    double volume_ = 0;
+    Eigen::Vector3d buoyancy_centre_ = Eigen::Vector3d::Zero();
     bool port_starboard_;
     std::unique_ptr<const FreeSurfacePatches> patches_;
     mutable std::mutex mutex_; // guards report_'s solve statistics

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +21,7 @@
 #include "undertow/waves/free_surface_flow.hpp"
 #include "undertow/waves/linear_wave.hpp"
 #include "undertow/waves/potential_flow_3d.hpp"
+#include "undertow/waves/rigid_body.hpp"
 #include "undertow/waves/section_slicer.hpp"
 #include "undertow/waves/triangle_mesh.hpp"
 #include "undertow/waves/wave_model.hpp"
@@ -66,6 +68,11 @@ struct StripOptions {
     enum class FreeSurface3d { automatic, on, off };
     FreeSurface3d free_surface_3d = FreeSurface3d::automatic;
     size_t free_surface_panels = 1200; // most patches of the free-surface solve
+    // The body of the mean second-order load (`"body"`): held still (none),
+    // or free at the wave frequency with these mass properties; a mass of 0
+    // is neutral buoyancy (ρV) and a non-finite centre of gravity the centre
+    // of buoyancy.
+    std::optional<RigidBody> free_body;
 };
 
 class EmbreeSolid;
