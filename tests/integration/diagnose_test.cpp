@@ -44,16 +44,29 @@ struct Hidden {
 };
 
 // 14 days every 10 min along a slow track that dives between 5 and 45 m.
-std::string make_record(const Hidden &h, uint64_t seed, const std::string &name) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> noise(0.0, 0.02);
+// A record file of the baseline model's currents: the model open, the CSV
+// header written, 0.02 m/s of noise to add per channel.
+struct RecordWriter {
+    std::mt19937_64 rng;
+    std::normal_distribution<double> noise{0.0, 0.02};
     undertow_env *env = nullptr;
-    if (undertow_env_open("vortex", kModel["config"].dump().c_str(), nullptr, &env) != ENV_OK)
-        std::abort();
-    const std::string path =
-        (std::filesystem::temp_directory_path() / ("undertow_diag_" + name + ".csv")).string();
-    std::ofstream out(path);
-    out << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n";
+    std::string path;
+    std::ofstream out;
+    RecordWriter(uint64_t seed, const std::string &name)
+        : rng(seed),
+          path((std::filesystem::temp_directory_path() / ("undertow_diag_" + name + ".csv"))
+                   .string()),
+          out(path) {
+        if (undertow_env_open("vortex", kModel["config"].dump().c_str(), nullptr, &env) != ENV_OK)
+            std::abort();
+        out << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n";
+    }
+    ~RecordWriter() { undertow_env_destroy(env); }
+};
+
+std::string make_record(const Hidden &h, uint64_t seed, const std::string &name) {
+    RecordWriter w(seed, name);
+    auto &[rng, noise, env, path, out] = w;
     const double f = 2 * 7.2921e-5 * std::sin(h.latitude * kPi / 180);
     const double wm2 = 2 * kPi / (12.4206012 * 3600), wk1 = 2 * kPi / (23.9344721 * 3600);
     for (int i = 0; i < 2016; ++i) {
@@ -73,7 +86,6 @@ std::string make_record(const Hidden &h, uint64_t seed, const std::string &name)
         out << t << "," << x << "," << y << "," << z << "," << u + noise(rng) << ","
             << v + noise(rng) << "\n";
     }
-    undertow_env_destroy(env);
     return path;
 }
 
@@ -81,15 +93,8 @@ std::string make_record(const Hidden &h, uint64_t seed, const std::string &name)
 // of 30 m of water, two days every 10 min, 2 cm/s noise; the hidden shear is
 // about the surface, as make_record's.
 std::string make_profile_record(const Hidden &h, uint64_t seed, const std::string &name) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> noise(0.0, 0.02);
-    undertow_env *env = nullptr;
-    if (undertow_env_open("vortex", kModel["config"].dump().c_str(), nullptr, &env) != ENV_OK)
-        std::abort();
-    const std::string path =
-        (std::filesystem::temp_directory_path() / ("undertow_diag_" + name + ".csv")).string();
-    std::ofstream out(path);
-    out << "t_s,x_m,y_m,z_m,u_m_s,v_m_s\n";
+    RecordWriter w(seed, name);
+    auto &[rng, noise, env, path, out] = w;
     const double wm2 = 2 * kPi / (12.4206012 * 3600);
     for (int i = 0; i < 288; ++i) {
         const double t = 600.0 * i;
@@ -109,7 +114,6 @@ std::string make_profile_record(const Hidden &h, uint64_t seed, const std::strin
             out << t << ",100,-50," << z << "," << u + noise(rng) << "," << v + noise(rng) << "\n";
         }
     }
-    undertow_env_destroy(env);
     return path;
 }
 

@@ -135,17 +135,22 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega, const std::vector<d
     s.sigma = g.x.leftCols(m);
     if (radiation) s.radiation = g.x.rightCols(6);
     s.potential = std::move(influence.potential);
-    // A closed body held still sends out no net flow (∫ ∂Φ_D/∂n dS = -∫
-    // ∂Φ_I/∂n dS = 0); the patches' sum is not quite zero, and that residue
-    // in the incident flow, whose size does not shrink with k as the mean
-    // load does, is taken out, spread over the hull by area.
+    s.corrected = without_net_source(s.sigma);
+    return s;
+}
+
+MatrixXc MeanWaveLoad::without_net_source(const MatrixXc &sigma) const {
+    // A closed rigid body sends out no net flow (held, ∫ ∂Φ_D/∂n dS = -∫
+    // ∂Φ_I/∂n dS = 0; moving, ∫ V·n dS = 0); the patches' sum is not quite
+    // zero, and that residue in the incident flow, whose size does not shrink
+    // with k as the mean load does, is taken out, spread over the hull by area.
+    const std::vector<Patch> &patches = patches_->patches();
     double total_area = 0;
     for (const Patch &p : patches) total_area += p.area;
-    Eigen::RowVectorXcd net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
+    Eigen::RowVectorXcd net = Eigen::RowVectorXcd::Zero(sigma.cols());
     for (size_t i = 0; i < patches.size(); ++i)
-        net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
-    s.corrected = s.sigma.rowwise() - net / total_area;
-    return s;
+        net += patches[i].area * sigma.row(static_cast<Eigen::Index>(i));
+    return sigma.rowwise() - net / total_area;
 }
 
 template <class Load>
@@ -252,15 +257,9 @@ MeanWaveLoad::FreeSolution MeanWaveLoad::free_solution(double omega,
     const Eigen::Matrix<cplx, 6, Eigen::Dynamic> xi = lu.solve(exciting);
     for (size_t c = 0; c < m; ++c) out.motion[c] = xi.col(static_cast<Eigen::Index>(c));
     // The total flow's sources: the scattering ones and the radiation ones
-    // at the body's velocity iωξ, their net source taken out as the
-    // scattering's is (a rigid closed body sends out none).
+    // at the body's velocity iωξ.
     s.sigma += s.radiation * (cplx(0, omega) * xi);
-    double total_area = 0;
-    for (const Patch &p : patches) total_area += p.area;
-    Eigen::RowVectorXcd net = Eigen::RowVectorXcd::Zero(s.sigma.cols());
-    for (size_t i = 0; i < patches.size(); ++i)
-        net += patches[i].area * s.sigma.row(static_cast<Eigen::Index>(i));
-    s.corrected = s.sigma.rowwise() - net / total_area;
+    s.corrected = without_net_source(s.sigma);
     out.load = lagally(s, headings);
     if (far && report_.free_surface) {
         const std::vector<FarField> momentum = far_field(s, headings);

@@ -114,6 +114,7 @@ class MeanWaveLoad {
     struct Scattering;
     Scattering scatter(double omega, const std::vector<double> &headings,
                        bool radiation = false) const;
+    Eigen::MatrixXcd without_net_source(const Eigen::MatrixXcd &sigma) const;
     struct FreeSolution;
     FreeSolution free_solution(double omega, const std::vector<double> &headings,
                                const RigidBody &body, bool far = true) const;
