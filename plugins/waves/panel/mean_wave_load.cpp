@@ -271,6 +271,10 @@ MeanWaveLoad::FreeSolution MeanWaveLoad::free_solution(double omega,
 
 std::vector<Vector6d> MeanWaveLoad::free(double omega, const std::vector<double> &headings,
                                          const RigidBody &body) const {
+    // A hull that is its own mirror image carries a body that need not be
+    // (the centre of gravity off the middle, beyond rounding).
+    if (std::fabs(body.centre_of_gravity.y()) > 1e-9)
+        return free_solution(omega, headings, body).load;
     return symmetric(
         headings, [&](const std::vector<double> &h) { return free_solution(omega, h, body).load; });
 }
@@ -278,6 +282,8 @@ std::vector<Vector6d> MeanWaveLoad::free(double omega, const std::vector<double>
 std::vector<Vector6d> MeanWaveLoad::free_near_field(double omega,
                                                     const std::vector<double> &headings,
                                                     const RigidBody &body) const {
+    if (std::fabs(body.centre_of_gravity.y()) > 1e-9)
+        return free_solution(omega, headings, body, false).load;
     return symmetric(headings, [&](const std::vector<double> &h) {
         return free_solution(omega, h, body, false).load;
     });
