@@ -280,3 +280,23 @@ TEST(MeanWaveLoad, AFreeBodysDriftIsTheFarFieldsOfItsScatteredAndRadiatedWaves) 
         EXPECT_EQ(near[2], far[2]);
     }
 }
+
+// The same free body by the pressure on its hull, in its own axes, with the
+// pressure's products with the motion: the momentum flux's load within what
+// the held body's two paths differ by (1.7-2.5 % here).
+TEST(MeanWaveLoad, AFreeBodysHullPressureIsItsMomentumFluxWhereItTranslates) {
+    const double a = 0.5, f = 0.8;
+    const TriangleMesh mesh = mesh_from_soup(meshes::sphere(a, 96, 64));
+    const MeanWaveLoad load(mesh, {}, Water{kRho, kG}, f, 1200);
+    RigidBody body;
+    body.mass = 5 * kRho * load.volume();
+    body.inertia = 0.4 * body.mass * a * a * Eigen::Matrix3d::Identity();
+    for (double ka : {0.5, 1.0}) {
+        const double k = ka / a, omega = std::sqrt(kG * k);
+        const Vector6d flux = load.free_near_field(omega, {0.0}, body).front();
+        const Vector6d hull = load.free_by_pressure(omega, {0.0}, body).front();
+        std::printf("ka %.1f: Fz momentum flux %.5g, hull pressure %.5g N/m²\n", ka, flux[2],
+                    hull[2]);
+        EXPECT_NEAR(hull[2] / flux[2], 1.0, 0.04) << ka;
+    }
+}

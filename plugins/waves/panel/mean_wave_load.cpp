@@ -200,7 +200,7 @@ std::vector<Vector6d> MeanWaveLoad::held_by_pressure(double omega,
 
 MeanWaveLoad::FreeSolution MeanWaveLoad::free_solution(double omega,
                                                        const std::vector<double> &headings,
-                                                       const RigidBody &body, bool far) const {
+                                                       const RigidBody &body, FreePath path) const {
     FreeSolution out;
     const size_t m = headings.size();
     out.load.assign(m, Vector6d::Zero());
@@ -260,8 +260,12 @@ MeanWaveLoad::FreeSolution MeanWaveLoad::free_solution(double omega,
     // at the body's velocity iωξ.
     s.sigma += s.radiation * (cplx(0, omega) * xi);
     s.corrected = without_net_source(s.sigma);
+    if (path == FreePath::pressure) {
+        out.load = free_pressure(s, headings, xi);
+        return out;
+    }
     out.load = lagally(s, headings);
-    if (far && report_.free_surface) {
+    if (path == FreePath::far_field && report_.free_surface) {
         const std::vector<FarField> momentum = far_field(s, headings);
         for (size_t c = 0; c < m; ++c)
             out.load[c][0] = momentum[c].fx, out.load[c][1] = momentum[c].fy;
@@ -283,10 +287,54 @@ std::vector<Vector6d> MeanWaveLoad::free_near_field(double omega,
                                                     const std::vector<double> &headings,
                                                     const RigidBody &body) const {
     if (std::fabs(body.centre_of_gravity.y()) > 1e-9)
-        return free_solution(omega, headings, body, false).load;
+        return free_solution(omega, headings, body, FreePath::near_field).load;
     return symmetric(headings, [&](const std::vector<double> &h) {
-        return free_solution(omega, h, body, false).load;
+        return free_solution(omega, h, body, FreePath::near_field).load;
     });
+}
+
+std::vector<Vector6d> MeanWaveLoad::free_by_pressure(double omega,
+                                                     const std::vector<double> &headings,
+                                                     const RigidBody &body) const {
+    return free_solution(omega, headings, body, FreePath::pressure).load;
+}
+
+std::vector<Vector6d> MeanWaveLoad::free_pressure(const Scattering &s,
+                                                  const std::vector<double> &headings,
+                                                  const Eigen::MatrixXcd &xi) const {
+    // In the body's axes the hull's normals stay as they are, and the
+    // pressure at a hull point y that has moved by X = ξ + α × y is p(y) +
+    // X·∇p: the mean load is −∫ [p̄₂ + mean(X·∇p₁)] n dS, p₂ = −½ρ|∇Φ|² and
+    // ∇p₁ = −iωρ∇Φ for the total flow, whose normal part on the hull is the
+    // hull's own velocity iωX·n (buoyancy's share, −ρg X₂_z, the host's).
+    std::vector<Vector6d> out(headings.size(), Vector6d::Zero());
+    const std::vector<Patch> &patches = patches_->patches();
+    std::vector<Eigen::Vector3d> points;
+    for (const Patch &p : patches) points.push_back(p.collocation);
+    const SurfaceGradient gradient(patches);
+    const std::array<MatrixXc, 3> fitted = gradient(s.potential * s.sigma);
+    const auto incident = incident_flow(s.wave, headings, points, submergence_);
+    const double rho = water_.density, omega = s.wave.omega;
+    for (size_t i = 0; i < patches.size(); ++i) {
+        const Patch &p = patches[i];
+        const Eigen::Index row = static_cast<Eigen::Index>(i);
+        for (size_t c = 0; c < headings.size(); ++c) {
+            const Eigen::Index col = static_cast<Eigen::Index>(c);
+            const Eigen::Vector3cd ui(incident[0](row, col), incident[1](row, col),
+                                      incident[2](row, col));
+            const Eigen::Vector3cd shift = xi.col(col).head<3>(), turn = xi.col(col).tail<3>();
+            const Eigen::Vector3cd moved = shift + turn.cross(p.collocation.cast<cplx>());
+            const Eigen::Vector3cd n = p.normal.cast<cplx>();
+            Eigen::Vector3cd u(fitted[0](row, col), fitted[1](row, col), fitted[2](row, col));
+            u += ui - n * n.dot(ui);                  // tangential: fitted and incident
+            u += n * (cplx(0, omega) * n.dot(moved)); // the hull's own
+            const double quadratic = 0.25 * rho * u.squaredNorm();
+            const double motion = -0.5 * std::real(cplx(0, omega * rho) * u.dot(moved));
+            out[c].head<3>() += (quadratic + motion) * p.area_normal;
+            out[c].tail<3>() += (quadratic + motion) * p.area_moment;
+        }
+    }
+    return out;
 }
 
 std::vector<Eigen::Matrix<cplx, 6, 1>>

@@ -84,8 +84,13 @@ class MeanWaveLoad {
     // per metre of amplitude (m, rad; amplitude with the elevation's phase).
     std::vector<Vector6d> free(double omega, const std::vector<double> &headings,
                                const RigidBody &body) const;
+    // The checks, as for the held body: all six by Lagally's theorem, and
+    // the pressure of the total flow on the hull in the body's axes, with
+    // its products with the motion, −∫ (½ρ|∇Φ|² ... ) : docs/waves.md.
     std::vector<Vector6d> free_near_field(double omega, const std::vector<double> &headings,
                                           const RigidBody &body) const;
+    std::vector<Vector6d> free_by_pressure(double omega, const std::vector<double> &headings,
+                                           const RigidBody &body) const;
     std::vector<Eigen::Matrix<std::complex<double>, 6, 1>>
     free_motion(double omega, const std::vector<double> &headings, const RigidBody &body) const;
     // The closed hull's displaced volume (m³) and centre of buoyancy (m, body FLU).
@@ -116,11 +121,14 @@ class MeanWaveLoad {
                        bool radiation = false) const;
     Eigen::MatrixXcd without_net_source(const Eigen::MatrixXcd &sigma) const;
     struct FreeSolution;
+    enum class FreePath { far_field, near_field, pressure };
     FreeSolution free_solution(double omega, const std::vector<double> &headings,
-                               const RigidBody &body, bool far = true) const;
+                               const RigidBody &body, FreePath path = FreePath::far_field) const;
     std::vector<Vector6d> lagally(const Scattering &s, const std::vector<double> &headings) const;
     std::vector<FarField> far_field(const Scattering &s, const std::vector<double> &headings) const;
     std::vector<Vector6d> pressure(double omega, const std::vector<double> &headings) const;
+    std::vector<Vector6d> free_pressure(const Scattering &s, const std::vector<double> &headings,
+                                        const Eigen::MatrixXcd &xi) const;
     // `load` at the headings, made symmetric when the body is.
     template <class Load>
     std::vector<Vector6d> symmetric(const std::vector<double> &headings, Load load) const;
