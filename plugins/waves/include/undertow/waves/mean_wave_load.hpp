@@ -80,8 +80,10 @@ class MeanWaveLoad {
     // its pressure's products with the motion are in it: the load is in the
     // body's mean axes, the moment about the origin's mean position, and
     // buoyancy's own second-order moment (the hull's centre of buoyancy
-    // turned) is left to the host, which has the pose. free_motion gives ξ
-    // per metre of amplitude (m, rad; amplitude with the elevation's phase).
+    // turned) is left to the host, which has the pose. Checked where the
+    // body translates; where it turns, this and free_by_pressure disagree
+    // (docs/waves.md). free_motion gives ξ per metre of amplitude (m, rad;
+    // amplitude with the elevation's phase).
     std::vector<Vector6d> free(double omega, const std::vector<double> &headings,
                                const RigidBody &body) const;
     // The checks, as for the held body: all six by Lagally's theorem, and
