@@ -275,7 +275,9 @@ ENV_EXPORT env_wave_impulse_response_FN env_wave_impulse_response;
 typedef env_wave_impulse_response_FN *env_wave_impulse_response_TYPE;
 
 /* Interface 1.3. The mean second-order load on the body held level and
- * still in a regular wave of unit amplitude, the condition's frequency and
+ * still (or, where the plugin's configuration says so, free at the wave
+ * frequency and held only in the mean) in a regular wave of unit
+ * amplitude, the condition's frequency and
  * heading, its origin condition->submergence m down: the steady pull towards
  * the surface and the steady moment that a depth controller meets, which
  * grow as the square of the wave amplitude.

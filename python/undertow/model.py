@@ -281,8 +281,9 @@ class Model:
         return added_mass, damping
 
     def mean_wave_load(self, omega, heading, speed=0.0, submergence=5.0):
-        """The mean second-order load (6,) on the body held in a regular wave,
-        per square metre of amplitude: N/m^2 (surge, sway, heave), then
+        """The mean second-order load (6,) on the body in a regular wave, held
+        or, with the model's "body": {"motion": "free", ...}, free at the wave
+        frequency, per square metre of amplitude: N/m^2 (surge, sway, heave), then
         N m/m^2 (roll, pitch, yaw), body FLU about its origin. At zero speed: a
         nonzero speed is not in it, and warns."""
         out = np.empty(6)
