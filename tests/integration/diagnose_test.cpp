@@ -153,6 +153,26 @@ std::set<std::string> named(const nlohmann::json &r) {
     return s;
 }
 
+// A campaign's count: each draw's answer (none, one effect, or several)
+// against its truth, the misses printed.
+struct Tally {
+    std::map<std::string, std::map<std::string, int>> confusion;
+    int wrong = 0, none_clean = 0;
+    std::string add(int k, const std::string &truth, const nlohmann::json &r) {
+        const auto got = named(r);
+        const std::string answer = got.empty()       ? "none"
+                                   : got.size() == 1 ? *got.begin()
+                                                     : "several";
+        ++confusion[truth][answer];
+        if (answer != truth) {
+            ++wrong;
+            std::printf("draw %d: %s named %s\n", k, truth.c_str(), r["causes"].dump().c_str());
+        }
+        if (truth == "none" && answer == "none") ++none_clean;
+        return answer;
+    }
+};
+
 // A campaign's confusion matrix as a markdown table's rows.
 void print_confusion(const std::vector<std::string> &classes,
                      std::map<std::string, std::map<std::string, int>> &confusion) {
@@ -278,29 +298,19 @@ TEST(DiagnoseHidden, SameDataSameAnswer) {
 TEST(DiagnoseHidden, DISABLED_Campaign100Draws) {
     const std::vector<std::string> classes = {"none", "tide", "mean_flow", "inertial_oscillation",
                                               "vertical_shear"};
-    std::map<std::string, std::map<std::string, int>> confusion;
-    int wrong = 0, none_clean = 0;
+    Tally tally;
     for (int k = 0; k < 100; ++k) {
         const std::string truth = classes[k % 5];
         const Hidden h = draw(
             truth == "none" ? std::set<std::string>{} : std::set<std::string>{truth}, 9000 + k);
         const auto r = run(h, 5000 + k, "campaign");
-        const auto got = named(r);
-        const std::string answer = got.empty()       ? "none"
-                                   : got.size() == 1 ? *got.begin()
-                                                     : "several";
-        ++confusion[truth][answer];
-        if (answer != truth) {
-            ++wrong;
-            std::printf("draw %d: %s named %s\n", k, truth.c_str(), r["causes"].dump().c_str());
-        }
-        if (truth == "none" && answer == "none") ++none_clean;
+        tally.add(k, truth, r);
     }
-    print_confusion(classes, confusion);
-    std::printf("named wrongly: %d of 100; no-effect draws with no cause: %d of 20\n", wrong,
-                none_clean);
-    EXPECT_LE(wrong, 5);
-    EXPECT_GE(none_clean, 19);
+    print_confusion(classes, tally.confusion);
+    std::printf("named wrongly: %d of 100; no-effect draws with no cause: %d of 20\n", tally.wrong,
+                tally.none_clean);
+    EXPECT_LE(tally.wrong, 5);
+    EXPECT_GE(tally.none_clean, 19);
 }
 
 // By hand: diagnose_test --gtest_also_run_disabled_tests --gtest_filter='*ProfileCampaign*'
@@ -310,8 +320,8 @@ TEST(DiagnoseHidden, DISABLED_Campaign100Draws) {
 TEST(DiagnoseHidden, DISABLED_ProfileCampaign100Draws) {
     const std::vector<std::string> classes = {"none", "tide", "mean_flow", "vertical_shear",
                                               "depth_profile"};
-    std::map<std::string, std::map<std::string, int>> confusion;
-    int wrong = 0, none_clean = 0, params_ok = 0, params_judged = 0;
+    Tally tally;
+    int params_ok = 0, params_judged = 0;
     for (int k = 0; k < 100; ++k) {
         const std::string truth = classes[k % 5];
         const Hidden h = draw(
@@ -319,16 +329,7 @@ TEST(DiagnoseHidden, DISABLED_ProfileCampaign100Draws) {
         CurrentRecord rec = read_current_record(make_profile_record(h, 3000 + k, "profiles"));
         rec.seabed_depth_m = 30;
         const auto r = diagnose_currents(kModel, rec, DiagnoseOptions{});
-        const auto got = named(r);
-        const std::string answer = got.empty()       ? "none"
-                                   : got.size() == 1 ? *got.begin()
-                                                     : "several";
-        ++confusion[truth][answer];
-        if (answer != truth) {
-            ++wrong;
-            std::printf("draw %d: %s named %s\n", k, truth.c_str(), r["causes"].dump().c_str());
-        }
-        if (truth == "none" && answer == "none") ++none_clean;
+        const std::string answer = tally.add(k, truth, r);
         if (answer != truth || truth == "none") continue;
         // The parameters, against the tolerances of docs/diagnose.md.
         const auto &p = r["causes"][0]["parameters"];
@@ -351,12 +352,12 @@ TEST(DiagnoseHidden, DISABLED_ProfileCampaign100Draws) {
         else
             std::printf("draw %d: %s parameters %s\n", k, truth.c_str(), p.dump().c_str());
     }
-    print_confusion(classes, confusion);
+    print_confusion(classes, tally.confusion);
     std::printf("named wrongly: %d of 100; no-effect draws with no cause: %d of 20; parameters "
                 "within tolerance: %d of %d\n",
-                wrong, none_clean, params_ok, params_judged);
-    EXPECT_LE(wrong, 5);
-    EXPECT_GE(none_clean, 19);
+                tally.wrong, tally.none_clean, params_ok, params_judged);
+    EXPECT_LE(tally.wrong, 5);
+    EXPECT_GE(tally.none_clean, 19);
     EXPECT_GE(params_ok, params_judged * 95 / 100);
 }
 

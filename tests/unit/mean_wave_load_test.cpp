@@ -67,6 +67,21 @@ meshes::Soup fore_aft_mirrored(const meshes::Soup &s) {
     return out;
 }
 
+// The sphere of reference_near_surface.json, its top 0.3 m under the
+// surface, five times as dense as the water: a body light enough to move but
+// heavy enough to scatter (one that rides with the water sends out almost
+// nothing, and its drift is a small difference of the two fields, 0.2-2 N/m²
+// against the held body's 45-74).
+struct DenseSphereNearTheSurface {
+    double a = 0.5;
+    MeanWaveLoad load{mesh_from_soup(meshes::sphere(0.5, 96, 64)), {}, Water{kRho, kG}, 0.8, 1200};
+    RigidBody body;
+    DenseSphereNearTheSurface() {
+        body.mass = 5 * kRho * load.volume();
+        body.inertia = 0.4 * body.mass * a * a * Eigen::Matrix3d::Identity();
+    }
+};
+
 } // namespace
 
 // A sphere of radius 0.5 m with its centre 5 m down, in any heading: the mean
@@ -256,16 +271,10 @@ TEST(MeanWaveLoad, AFreeSmallNeutralBodyRidesWithTheWaterAndAHeavyOneIsHeld) {
 // Near the surface a free body's drift by the near field equals the far
 // field's momentum flux of its scattered and radiated waves together.
 TEST(MeanWaveLoad, AFreeBodysDriftIsTheFarFieldsOfItsScatteredAndRadiatedWaves) {
-    const double a = 0.5, f = 0.8;
-    const TriangleMesh mesh = mesh_from_soup(meshes::sphere(a, 96, 64));
-    const MeanWaveLoad load(mesh, {}, Water{kRho, kG}, f, 1200);
-    RigidBody body;
-    // Five times as dense as the water: a body light enough to move but
-    // heavy enough to scatter (one that rides with the water sends out
-    // almost nothing, and its drift is a small difference of the two fields,
-    // 0.2-2 N/m² against the held body's 45-74).
-    body.mass = 5 * kRho * load.volume();
-    body.inertia = 0.4 * body.mass * a * a * Eigen::Matrix3d::Identity();
+    const DenseSphereNearTheSurface sphere;
+    const double a = sphere.a;
+    const MeanWaveLoad &load = sphere.load;
+    const RigidBody &body = sphere.body;
     for (double ka : {0.5, 1.0}) {
         const double k = ka / a, omega = std::sqrt(kG * k);
         const Vector6d far = load.free(omega, {0.0}, body).front();
@@ -285,12 +294,10 @@ TEST(MeanWaveLoad, AFreeBodysDriftIsTheFarFieldsOfItsScatteredAndRadiatedWaves) 
 // pressure's products with the motion: the momentum flux's load within what
 // the held body's two paths differ by (1.7-2.5 % here).
 TEST(MeanWaveLoad, AFreeBodysHullPressureIsItsMomentumFluxWhereItTranslates) {
-    const double a = 0.5, f = 0.8;
-    const TriangleMesh mesh = mesh_from_soup(meshes::sphere(a, 96, 64));
-    const MeanWaveLoad load(mesh, {}, Water{kRho, kG}, f, 1200);
-    RigidBody body;
-    body.mass = 5 * kRho * load.volume();
-    body.inertia = 0.4 * body.mass * a * a * Eigen::Matrix3d::Identity();
+    const DenseSphereNearTheSurface sphere;
+    const double a = sphere.a;
+    const MeanWaveLoad &load = sphere.load;
+    const RigidBody &body = sphere.body;
     for (double ka : {0.5, 1.0}) {
         const double k = ka / a, omega = std::sqrt(kG * k);
         const Vector6d flux = load.free_near_field(omega, {0.0}, body).front();
