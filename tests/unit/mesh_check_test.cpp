@@ -377,3 +377,27 @@ TEST(MeshCheck, APlyFaceListingMoreVerticesThanItsTypeHoldsIsRefused) {
     EXPECT_NE(e.find("more than 255"), std::string::npos) << e;
     fs::remove(p);
 }
+
+// fuzz_slice: a NUL inside a vertex line ended the line for assimp, not for
+// the check, and a face's count of 3·10²⁷ passed it as a coordinate. Lines
+// are text; a Windows line end is still one.
+TEST(MeshCheck, APlyBodyWithAControlByteIsRefusedAndWindowsLineEndsLoad) {
+    const fs::path p = fs::temp_directory_path() / "undertow_ply_control_byte.ply";
+    auto write = [&](const std::string &second_vertex, const char *eol) {
+        std::ofstream out(p, std::ios::binary);
+        out << "ply" << eol << "format ascii 1.0" << eol << "element vertex 4" << eol
+            << "property float x" << eol << "property float y" << eol << "property float z" << eol
+            << "element face 4" << eol << "property list uchar int vertex_indices" << eol
+            << "end_header" << eol << "0 0 0" << eol << second_vertex << eol << "0 1 0" << eol
+            << "0 0 1" << eol << "3 0 2 1" << eol << "3 0 1 3" << eol << "3 0 3 2" << eol
+            << "3 1 2 3" << eol;
+    };
+    write("1 0 0", "\r\n");
+    EXPECT_NO_THROW(load_mesh(p.string()));
+    write(std::string("1 0", 3) + '\0' + " 0", "\n");
+    const std::string e = load_error(p.string());
+    EXPECT_NE(e.find("PLY ascii vertex 1 (line 2 after the header) holds the control byte 0"),
+              std::string::npos)
+        << e;
+    fs::remove(p);
+}

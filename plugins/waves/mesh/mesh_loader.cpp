@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
@@ -60,7 +61,8 @@ bool ply_header_ok(const std::string &path, std::string &why) {
 // assimp's ASCII PLY reader allocates a face's index list by the count the
 // line gives (found by fuzz_slice: a count of 3·10²⁴ asked for 30 GB), so in
 // an ASCII file each list count is read first and must fit its declared type
-// and at most 65535 vertices a face. Binary files are left to assimp.
+// and at most 65535 vertices a face, on lines of text. Binary files are left
+// to assimp.
 bool ply_lists_ok(const std::string &path, std::string &why) {
     std::ifstream in(path, std::ios::binary);
     struct Element {
@@ -107,6 +109,18 @@ bool ply_lists_ok(const std::string &path, std::string &why) {
     for (const Element &e : elements)
         for (unsigned long long k = 0; k < e.count && std::getline(in, line); ++k) {
             ++line_no;
+            if (!line.empty() && line.back() == '\r') line.pop_back();
+            // assimp ends a line at a NUL where getline does not, and the
+            // count it then reads is one this check never saw (fuzz_slice).
+            const auto control = std::find_if(line.begin(), line.end(), [](char ch) {
+                return static_cast<unsigned char>(ch) < 0x20 && ch != '\t';
+            });
+            if (control != line.end())
+                return why = "PLY ascii " + e.name + " " + std::to_string(k) + " (line " +
+                             std::to_string(line_no) +
+                             " after the header) holds the control byte " +
+                             std::to_string(static_cast<unsigned char>(*control)),
+                       false;
             if (!e.list_first) continue;
             const size_t b = line.find_first_not_of(" \t");
             if (b == std::string::npos) continue;

@@ -372,8 +372,11 @@ std::vector<Panel> union_boundary(const std::vector<Chain> &loops,
     const Eigen::Vector2d span =
         (all.max() - all.min()).cwiseMax(Eigen::Vector2d::Constant(1e-300));
     auto cell_range = [&](const Eigen::AlignedBox2d &bx, int k) {
+        // Clamped before the cast: a probe's box reaches past a section that
+        // is flat in one axis by far more cells than an int holds.
         auto at = [&](double v) {
-            return std::clamp(static_cast<int>((v - all.min()[k]) / span[k] * grid), 0, grid - 1);
+            const double cell = (v - all.min()[k]) / span[k] * grid;
+            return !(cell >= 1) ? 0 : cell >= grid - 1 ? grid - 1 : static_cast<int>(cell);
         };
         return std::pair{at(bx.min()[k]), at(bx.max()[k])};
     };
