@@ -119,6 +119,9 @@ double astronomical_argument_deg(const Constituent &c, double unix_s) {
     return std::fmod(std::fmod(v, 360.0) + 360.0, 360.0);
 }
 
+constexpr double kObliquity = 23.4523 * M_PI / 180.0;       // of the ecliptic, ω
+constexpr double kLunarInclination = 5.1453 * M_PI / 180.0; // of the Moon's orbit to it, i
+
 void nodal_correction(const Constituent &c, double unix_s, double &f, double &u) {
     const double N = longitudes(unix_s).N * M_PI / 180.0;
     const double c1 = std::cos(N), c2 = std::cos(2 * N), c3 = std::cos(3 * N);
@@ -133,9 +136,20 @@ void nodal_correction(const Constituent &c, double unix_s, double &f, double &u)
     u = 0.0;
     const double fK2 = 1.0241 + 0.2863 * c1 + 0.0083 * c2 - 0.0015 * c3;
     const double uK2 = -17.74 * s1 + 0.68 * s2 - 0.04 * s3;
-    if (n == "M2" || n == "N2" || n == "2N2" || n == "MU2" || n == "NU2" || n == "L2" ||
-        n == "MS4" || n == "SN4" || n == "LDA2" || n == "EPS2") {
-        f = fM2, u = uM2; // L2 takes M2's factors: a simplification, within 10 % of its own
+    if (n == "M2" || n == "N2" || n == "2N2" || n == "MU2" || n == "NU2" || n == "MS4" ||
+        n == "SN4" || n == "LDA2" || n == "EPS2") {
+        f = fM2, u = uM2;
+    } else if (n == "L2") {
+        // L2's factor turns with the lunar perigee as well as the node
+        // (Schureman 1958, eqs. 213-215): M2's times 1/Ra, its phase less R.
+        // M2's alone was 12 % off over 2016-17 (UTide's 1.153 against 1.032).
+        const double p = longitudes(unix_s).p;
+        const double incl = std::acos(std::cos(kObliquity) * std::cos(kLunarInclination) -
+                                      std::sin(kObliquity) * std::sin(kLunarInclination) * c1);
+        const double nu = 12.94 * s1 - 1.34 * s2 + 0.19 * s3, xi = nu - 1.07 * s1;
+        const double P2 = 2 * (p - xi) * M_PI / 180.0, t2 = std::pow(std::tan(incl / 2), 2);
+        f = fM2 * std::sqrt(1 - 12 * t2 * std::cos(P2) + 36 * t2 * t2);
+        u = uM2 - std::atan2(std::sin(P2), 1 / (6 * t2) - std::cos(P2)) * 180.0 / M_PI;
     } else if (n == "K2") {
         f = fK2, u = uK2;
     } else if (n == "MK3") { // a compound takes the product of its parents' factors

@@ -23,9 +23,10 @@ if(UNDERTOW_BUILD_FIGURES)
 endif()
 
 undertow_add_gtest(currents_test currents_time_test.cpp currents_grid_test.cpp currents_tide_test.cpp
-                   currents_compose_test.cpp)
+                   currents_compose_test.cpp harmonic_analysis_test.cpp)
 target_link_libraries(currents_test PRIVATE undertow_currents_internals undertow_analysis PkgConfig::NETCDF Eigen3::Eigen)
-target_compile_definitions(currents_test PRIVATE UNDERTOW_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_definitions(currents_test PRIVATE UNDERTOW_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                                                UNDERTOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 undertow_add_gtest(meshes_test meshes_test.cpp)
 target_link_libraries(meshes_test PRIVATE undertow_mesh_bodies)

@@ -5,7 +5,7 @@
 add_library(undertow_diagnose STATIC
   records/csv_table.cpp records/current_record.cpp records/dolfyn_profile.cpp
   records/wave_record.cpp records/database_record.cpp records/heldout_join.cpp
-  currents/current_effects.cpp currents/current_residual.cpp currents/current_report.cpp
+  currents/constituent_table.cpp currents/current_effects.cpp currents/current_residual.cpp currents/current_report.cpp
   currents/diagnose_currents.cpp currents/mean_profile.cpp
   waves/wave_model.cpp waves/wave_effects.cpp waves/wave_error.cpp waves/wave_report.cpp
   waves/diagnose_waves.cpp waves/wave_synthesis.cpp

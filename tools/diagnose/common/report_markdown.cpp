@@ -1,5 +1,6 @@
 #include "common/report_markdown.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <ios>
@@ -22,15 +23,27 @@ void write_rms_table(std::ostream &md, const std::string &what, const nlohmann::
 }
 
 void write_causes_markdown(std::ostream &md, const nlohmann::json &causes,
-                           const nlohmann::json &extended) {
+                           const nlohmann::json &extended,
+                           const ParametersWriter &parameters_writer) {
     if (causes.empty())
         md << "No effect of the library paid significantly on held-out data: none is named.\n\n";
-    for (const auto &c : causes)
+    for (const auto &c : causes) {
         md << "## " << c["effect"].get<std::string>()
            << (c.value("certain", true) ? "" : " (a candidate)") << "\n\n"
-           << c["evidence"].get<std::string>() << "\n\n```json\n"
-           << c["parameters"].dump(2) << "\n```\n\n";
-    md << "## Extended configuration\n\n```json\n" << extended.dump(2) << "\n```\n";
+           << c["evidence"].get<std::string>() << "\n\n";
+        if (!(parameters_writer && parameters_writer(md, c)))
+            md << "```json\n" << c["parameters"].dump(2) << "\n```\n\n";
+    }
+    // A configuration of hundreds of lines (a tide's constituents) is read
+    // from its file, not scrolled past.
+    const std::string text = extended.dump(2);
+    constexpr long kInlineLines = 60;
+    md << "## Extended configuration\n\n";
+    if (std::count(text.begin(), text.end(), '\n') < kInlineLines)
+        md << "```json\n" << text << "\n```\n";
+    else
+        md << "In `extended_config.json` (" << std::count(text.begin(), text.end(), '\n') + 1
+           << " lines).\n";
 }
 
 void write_extended_config(output::OutputFiles &files, const nlohmann::json &extended) {

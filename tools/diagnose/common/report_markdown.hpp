@@ -3,6 +3,7 @@
 // extended configuration (in the report and as its own file).
 #pragma once
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -19,8 +20,15 @@ namespace undertow::diagnose {
 void write_rms_table(std::ostream &md, const std::string &what, const nlohmann::json &diagnosis,
                      int digits);
 
+// A cause's parameters as a reader wants them (a table), where the domain
+// knows how; false leaves them to the JSON block.
+using ParametersWriter = std::function<bool(std::ostream &, const nlohmann::json &cause)>;
+
+// Each cause with its evidence and parameters, then the extended
+// configuration: inline where it is short, else only its file's name.
 void write_causes_markdown(std::ostream &md, const nlohmann::json &causes,
-                           const nlohmann::json &extended);
+                           const nlohmann::json &extended,
+                           const ParametersWriter &parameters_writer = {});
 
 // extended_config.json beside report.md: {"plugin", "config"}, which
 // `undertow eval --config` and `undertow diagnose --config` load as written.

@@ -16,6 +16,29 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 using cplx = std::complex<double>;
 
+// Each constituent's current ellipse with its 95 % intervals and SNR, in
+// UTide's conventions (analysis/tidal_ellipse.hpp), for a table beside
+// UTide's: the intervals by the linearised method with coloured noise.
+nlohmann::json ellipse_table(const currents::HarmonicFit &fit) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const currents::ConstituentEstimate &c : fit.constituents) {
+        const currents::Ellipse &e = c.ellipse, &w = c.half_width_95;
+        rows.push_back({{"name", c.constituent->name},
+                        {"period_h", 360.0 / c.constituent->speed_deg_per_hour},
+                        {"major_m_s", e.major},
+                        {"minor_m_s", e.minor},
+                        {"inclination_deg", e.inclination_deg},
+                        {"phase_deg", e.phase_deg},
+                        {"ci95",
+                         {{"major_m_s", w.major},
+                          {"minor_m_s", w.minor},
+                          {"inclination_deg", w.inclination_deg},
+                          {"phase_deg", w.phase_deg}}},
+                        {"snr", c.snr}});
+    }
+    return rows;
+}
+
 std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector<double> &ru,
                                      const std::vector<double> &rv, size_t n, std::string &why) {
     const double span = rec.t[n - 1] - rec.t[0];
@@ -63,6 +86,8 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
                         {"v", {c.amp_v, c.phase_v_deg}}});
     e.parameters = {{"mean_m_s", {fit.params.mean_u, fit.params.mean_v}},
                     {"constituents", cons},
+                    {"ellipses", ellipse_table(fit)},
+                    {"phases", fit.params.utc_phases ? "utc" : "relative"},
                     {"units", fit.params.utc_phases
                                   ? "amplitudes m/s (before the nodal factor), phases deg: "
                                     "Greenwich lags (V + u)"

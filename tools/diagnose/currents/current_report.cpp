@@ -6,6 +6,7 @@
 
 #include "common/median_step.hpp"
 #include "common/report_markdown.hpp"
+#include "currents/constituent_table.hpp"
 #include "output/output_files.hpp"
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
 #include "common/report_figures.hpp"
@@ -192,7 +193,12 @@ std::string write_current_report(const std::string &dir, bool overwrite, const C
        << "Model: `" << plugin << "`; " << n << " samples, the last " << n - n_train
        << " held out (from t = " << rec.t[n_train] << " s).\n\n";
     write_rms_table(md, "held-out RMS vector error (m/s)", out, 6);
-    write_causes_markdown(md, out["causes"], out["extended_config"]);
+    write_causes_markdown(md, out["causes"], out["extended_config"],
+                          [](std::ostream &m, const nlohmann::json &cause) {
+                              if (!cause["parameters"].contains("ellipses")) return false;
+                              write_constituent_table(m, "Constituents", cause["parameters"]);
+                              return true;
+                          });
     write_unexplained_markdown(md, out["unexplained"], {{"by_channel", "channel"}});
     if (out["classical_harmonic_analysis"].value("fitted", false))
         md << "The classical answer beside it: a harmonic analysis of the record alone ("
@@ -201,6 +207,9 @@ std::string write_current_report(const std::string &dir, bool overwrite, const C
            << out["classical_harmonic_analysis"]["heldout_rms"].get<double>()
            << " m/s held out; the extended model " << out["heldout_rms_after"].get<double>()
            << " m/s.\n\n";
+    if (out["classical_harmonic_analysis"].value("fitted", false))
+        write_constituent_table(md, "Constituents of the classical analysis",
+                                out["classical_harmonic_analysis"]["parameters"]);
     write_extended_config(files, out["extended_config"]);
     md << "The extended configuration is also in `extended_config.json`: `undertow eval` and "
           "`undertow diagnose --config` load it as written.\n\n";
