@@ -4,6 +4,7 @@
 // against UTide's own (tests/oracles/utide, made by UTide itself).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "analysis/harmonic_fit.hpp"
 #include "analysis/tidal_ellipse.hpp"
 #include "undertow/currents/station_series.hpp"
+#include "undertow/sdk/error.hpp"
 
 using namespace undertow::currents;
 
@@ -264,4 +266,135 @@ TEST(HarmonicAnalysis, NoaaStationTableAgreesWithUTideWithinItsIntervals) {
         EXPECT_GE(compared, 30);
         EXPECT_GE(intervals_within_5, intervals * (white ? 85 : 80) / 100);
     }
+}
+
+// A month cannot tell K2 from S2 (they part by one cycle in 183 days). With
+// K2 in the water at the equilibrium tide's 0.27 of S2 and 10 degrees behind
+// it, fitting S2 alone gives a beat of the two as S2; inferring K2 from S2 at
+// that ratio and offset gives both ellipses back, and predicts the next
+// month better.
+TEST(HarmonicAnalysis, AnInferredConstituentIsCarriedByItsReference) {
+    const double epoch = 1.6e9; // 2020-09-13 UTC
+    TideParams truth;
+    truth.utc_phases = true;
+    truth.epoch_unix_s = epoch;
+    truth.components = {from_ellipse(find_constituent("M2"), 0.6, 0.1, 30, 40),
+                        from_ellipse(find_constituent("S2"), 0.3, 0.05, 35, 80),
+                        from_ellipse(find_constituent("K2"), 0.081, 0.0135, 35, 90)};
+    const TidalCurrent tide(truth);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> noise(0, 0.02);
+    Record fit_part, next_month;
+    for (int i = 0; i < 2 * 30 * 24; ++i) {
+        const double t = 3600.0 * i;
+        double u, v;
+        tide.at(t, u, v);
+        Record &r = i < 30 * 24 ? fit_part : next_month;
+        r.t.push_back(t), r.u.push_back(u + noise(rng)), r.v.push_back(v + noise(rng));
+    }
+    auto heldout_rms = [&](const HarmonicFit &f) {
+        const TidalCurrent model(f.params);
+        double s = 0;
+        for (size_t i = 0; i < next_month.t.size(); ++i) {
+            double u, v;
+            model.at(next_month.t[i], u, v);
+            s += std::pow(u - next_month.u[i], 2) + std::pow(v - next_month.v[i], 2);
+        }
+        return std::sqrt(s / static_cast<double>(next_month.t.size()));
+    };
+    const HarmonicFit alone =
+        fit_harmonics(fit_part.t, fit_part.u, fit_part.v, {"M2", "S2"}, &epoch);
+    HarmonicOptions o;
+    o.inferred = {{"K2", "S2", 0.27, 10}};
+    const HarmonicFit with_k2 =
+        fit_harmonics(fit_part.t, fit_part.u, fit_part.v, {"M2", "S2"}, &epoch, o);
+    ASSERT_EQ(with_k2.constituents.size(), 3u);
+    const ConstituentEstimate &s2 = with_k2.constituents[1], &k2 = with_k2.constituents[2];
+    EXPECT_EQ(std::string(k2.constituent->name), "K2");
+    ASSERT_NE(k2.inferred_from, nullptr);
+    EXPECT_EQ(std::string(k2.inferred_from->name), "S2");
+    const double s2_alone_error = std::fabs(alone.constituents[1].ellipse.major - 0.3);
+    std::printf("S2 major: %.4f alone, %.4f with K2 inferred (+- %.4f), truth 0.3; K2 %.4f "
+                "(truth 0.081), phase %.1f (truth 90); next month's RMS %.4f against %.4f\n",
+                alone.constituents[1].ellipse.major, s2.ellipse.major, s2.half_width_95.major,
+                k2.ellipse.major, k2.ellipse.phase_deg, heldout_rms(with_k2), heldout_rms(alone));
+    EXPECT_LT(std::fabs(s2.ellipse.major - 0.3), s2.half_width_95.major);
+    EXPECT_LT(std::fabs(wrapped(s2.ellipse.phase_deg - 80)), s2.half_width_95.phase_deg);
+    EXPECT_GT(s2_alone_error, 3 * s2.half_width_95.major);
+    EXPECT_NEAR(k2.ellipse.major, 0.27 * s2.ellipse.major, 1e-12);
+    EXPECT_NEAR(wrapped(k2.ellipse.phase_deg - s2.ellipse.phase_deg), 10, 1e-9);
+    EXPECT_NEAR(k2.half_width_95.major, 0.27 * s2.half_width_95.major, 1e-12);
+    EXPECT_LT(heldout_rms(with_k2), 0.6 * heldout_rms(alone));
+    // What cannot be inferred is refused, with the reason.
+    for (const InferredConstituent &bad :
+         {InferredConstituent{"K2", "N2", 0.27, 0}, InferredConstituent{"S2", "M2", 0.5, 0},
+          InferredConstituent{"K2", "S2", -1, 0}, InferredConstituent{"XX", "S2", 0.2, 0}}) {
+        HarmonicOptions b;
+        b.inferred = {bad};
+        EXPECT_THROW(fit_harmonics(fit_part.t, fit_part.u, fit_part.v, {"M2", "S2"}, &epoch, b),
+                     undertow::Error)
+            << bad.name << " from " << bad.reference;
+    }
+    EXPECT_THROW(fit_harmonics(fit_part.t, fit_part.u, fit_part.v, {"M2", "S2"}, nullptr, o),
+                 undertow::Error);
+}
+
+// The NOAA station's longest stretch without a gap (days 268 to 374 of its
+// record): 60 days fitted, the 45 after them judged. The span resolves S2
+// and K1 but parts neither K2 from S2 nor P1 from K1. Inferred at
+// the equilibrium tide's ratios (what the diagnosis does without a nearby
+// station), both bring the prediction closer than leaving them out; against
+// the whole record's own K2 and P1, the equilibrium ratios are low (this
+// station's are about 0.4 for both), which the inferred amplitudes show.
+TEST(HarmonicAnalysis, InferringK2AndP1HelpsAShortRealRecord) {
+    const StationRecord s =
+        read_noaa_station_json(std::string(UNDERTOW_DATA_DIR) + "/noaa_s08010_adcp.json");
+    const double start = s.unix_s.front() + 268.5 * 86400.0;
+    const auto first = std::lower_bound(s.unix_s.begin(), s.unix_s.end(), start);
+    const double epoch = *first;
+    Record fit_part, next;
+    for (auto i = static_cast<size_t>(first - s.unix_s.begin()); i < s.unix_s.size(); ++i) {
+        const double t = s.unix_s[i] - epoch;
+        if (t > 105 * 86400.0) break;
+        Record &r = t < 60 * 86400.0 ? fit_part : next;
+        r.t.push_back(t), r.u.push_back(s.east_m_s[i]), r.v.push_back(s.north_m_s[i]);
+    }
+    ASSERT_GT(next.t.size(), 1000u);
+    const std::vector<std::string> names = {"M2", "K1", "S2", "O1", "N2", "M4", "Q1", "MS4"};
+    auto heldout_rms = [&](const HarmonicFit &f) {
+        const TidalCurrent model(f.params);
+        double sum = 0;
+        for (size_t i = 0; i < next.t.size(); ++i) {
+            double u, v;
+            model.at(next.t[i], u, v);
+            sum += std::pow(u - next.u[i], 2) + std::pow(v - next.v[i], 2);
+        }
+        return std::sqrt(sum / static_cast<double>(next.t.size()));
+    };
+    const HarmonicFit without = fit_harmonics(fit_part.t, fit_part.u, fit_part.v, names, &epoch);
+    HarmonicOptions o;
+    o.inferred = {{"K2", "S2", 0.272, 0}, {"P1", "K1", 0.331, 0}};
+    const HarmonicFit with = fit_harmonics(fit_part.t, fit_part.u, fit_part.v, names, &epoch, o);
+    const double rms_without = heldout_rms(without), rms_with = heldout_rms(with);
+    // The whole record (509 days) resolves K2 and P1 itself.
+    std::vector<double> t_all;
+    for (double ti : s.unix_s) t_all.push_back(ti - epoch);
+    std::vector<std::string> all_names = names;
+    all_names.insert(all_names.end(), {"K2", "P1"});
+    const HarmonicFit whole = fit_harmonics(t_all, s.east_m_s, s.north_m_s, all_names, &epoch);
+    const Ellipse &k2 = with.constituents[names.size()].ellipse,
+                  &p1 = with.constituents[names.size() + 1].ellipse,
+                  &k2_whole = whole.constituents[names.size()].ellipse,
+                  &p1_whole = whole.constituents[names.size() + 1].ellipse;
+    std::printf("NOAA, 60 days fitted, 45 judged: held-out RMS %.4f m/s without K2 and P1, %.4f "
+                "with them inferred; K2 %.4f m/s at %.0f deg, P1 %.4f at %.0f (the whole "
+                "record's %.4f at %.0f, %.4f at %.0f)\n",
+                rms_without, rms_with, k2.major, k2.phase_deg, p1.major, p1.phase_deg,
+                k2_whole.major, k2_whole.phase_deg, p1_whole.major, p1_whole.phase_deg);
+    EXPECT_LT(rms_with, 0.9 * rms_without);
+    // Equilibrium ratios are a prior, not this station's: within a factor 2.
+    EXPECT_GT(k2.major, 0.5 * k2_whole.major);
+    EXPECT_LT(k2.major, 2 * k2_whole.major);
+    EXPECT_GT(p1.major, 0.5 * p1_whole.major);
+    EXPECT_LT(p1.major, 2 * p1_whole.major);
 }

@@ -47,6 +47,31 @@ HarmonicFit fit_harmonics(const std::vector<double> &t, const std::vector<double
         if (!c) throw Error(ENV_ERROR, "harmonic fit: unknown constituent \"" + n + "\"");
         cs.push_back(c);
     }
+    struct Inference {
+        const Constituent *constituent;
+        size_t reference; // index into cs
+        double ratio, offset_rad;
+    };
+    std::vector<Inference> inferred;
+    for (const InferredConstituent &in : options.inferred) {
+        const Constituent *c = find_constituent(in.name);
+        const auto ref = std::find(names.begin(), names.end(), in.reference);
+        if (!c) throw Error(ENV_ERROR, "harmonic fit: unknown constituent \"" + in.name + "\"");
+        if (std::find(names.begin(), names.end(), in.name) != names.end())
+            throw Error(ENV_ERROR, "harmonic fit: " + in.name + " is fitted and inferred at once");
+        if (ref == names.end())
+            throw Error(ENV_ERROR, "harmonic fit: " + in.name + " is inferred from " +
+                                       in.reference + ", which is not fitted");
+        if (!epoch_unix_s)
+            throw Error(ENV_ERROR, "harmonic fit: inferring " + in.name +
+                                       " needs the record's UTC epoch (its ratio and offset "
+                                       "are Greenwich quantities)");
+        if (!(in.amplitude_ratio >= 0) || !std::isfinite(in.phase_offset_deg))
+            throw Error(ENV_ERROR, "harmonic fit: " + in.name +
+                                       "'s amplitude ratio must be >= 0 and its offset finite");
+        inferred.push_back({c, static_cast<size_t>(ref - names.begin()), in.amplitude_ratio,
+                            in.phase_offset_deg * M_PI / 180.0});
+    }
     const auto rows = static_cast<Eigen::Index>(t.size()),
                cols = static_cast<Eigen::Index>(1 + 2 * cs.size());
     if (rows < 2 * cols)
@@ -66,6 +91,18 @@ HarmonicFit fit_harmonics(const std::vector<double> &t, const std::vector<double
             }
             A(r, static_cast<Eigen::Index>(1 + 2 * k)) = f * std::cos(arg);
             A(r, static_cast<Eigen::Index>(2 + 2 * k)) = f * std::sin(arg);
+        }
+        // X cos a + Y sin a of the reference, plus R (X cos(a' − Δ) + Y sin(a' − Δ))
+        // of the constituent it carries.
+        for (const Inference &in : inferred) {
+            double f = 1.0, un = 0;
+            nodal_correction(*in.constituent, *epoch_unix_s + tt, f, un);
+            const double arg =
+                (astronomical_argument_deg(*in.constituent, *epoch_unix_s + tt) + un) * M_PI /
+                    180.0 -
+                in.offset_rad;
+            A(r, static_cast<Eigen::Index>(1 + 2 * in.reference)) += in.ratio * f * std::cos(arg);
+            A(r, static_cast<Eigen::Index>(2 + 2 * in.reference)) += in.ratio * f * std::sin(arg);
         }
         b(r, 0) = u[static_cast<size_t>(r)];
         b(r, 1) = v[static_cast<size_t>(r)];
@@ -158,6 +195,30 @@ HarmonicFit fit_harmonics(const std::vector<double> &t, const std::vector<double
         e.covariance.block<2, 2>(2, 2) = sv * g;
         e.covariance.block<2, 2>(0, 2) = sc * g;
         e.covariance.block<2, 2>(2, 0) = sc * g;
+        f.constituents.push_back(e);
+    }
+    // An inferred constituent's coefficients are its reference's, scaled by
+    // R and turned by Δ: R (X cos(a − Δ) + Y sin(a − Δ)) = X' cos a + Y' sin a.
+    for (const Inference &in : inferred) {
+        const ConstituentEstimate &ref = f.constituents[in.reference];
+        const double c = std::cos(in.offset_rad), sn = std::sin(in.offset_rad);
+        Eigen::Matrix2d turn;
+        turn << c, -sn, sn, c;
+        Eigen::Matrix4d J = Eigen::Matrix4d::Zero();
+        J.block<2, 2>(0, 0) = in.ratio * turn;
+        J.block<2, 2>(2, 2) = in.ratio * turn;
+        ConstituentEstimate e;
+        e.constituent = in.constituent;
+        e.inferred_from = ref.constituent;
+        e.coefficients = J * ref.coefficients;
+        e.covariance = J * ref.covariance * J.transpose();
+        f.constituents.push_back(e);
+        const TidalComponent &rc = f.params.components[in.reference];
+        f.params.components.push_back(
+            {in.constituent, in.ratio * rc.amp_u, rc.phase_u_deg + in.offset_rad * 180.0 / M_PI,
+             in.ratio * rc.amp_v, rc.phase_v_deg + in.offset_rad * 180.0 / M_PI});
+    }
+    for (ConstituentEstimate &e : f.constituents) {
         e.ellipse = ellipse_of(e.coefficients);
         e.half_width_95 = half_widths_95(e.coefficients,
                                          options.uncorrelated_intervals
@@ -166,7 +227,6 @@ HarmonicFit fit_harmonics(const std::vector<double> &t, const std::vector<double
         const double smaj = e.half_width_95.major / 1.96, smin = e.half_width_95.minor / 1.96;
         e.snr = (e.ellipse.major * e.ellipse.major + e.ellipse.minor * e.ellipse.minor) /
                 std::max(smaj * smaj + smin * smin, 1e-300);
-        f.constituents.push_back(e);
     }
     return f;
 }

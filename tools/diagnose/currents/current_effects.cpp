@@ -1,8 +1,10 @@
 #include "currents/current_effects.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <tuple>
 
 #include "analysis/harmonic_fit.hpp"
 #include "undertow/currents/ocean_terms.hpp"
@@ -35,6 +37,7 @@ nlohmann::json ellipse_table(const currents::HarmonicFit &fit) {
                           {"inclination_deg", w.inclination_deg},
                           {"phase_deg", w.phase_deg}}},
                         {"snr", c.snr}});
+        if (c.inferred_from) rows.back()["inferred_from"] = c.inferred_from->name;
     }
     return rows;
 }
@@ -72,9 +75,30 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
     }
     const std::vector<double> t(rec.t.begin(), rec.t.begin() + n), u(ru.begin(), ru.begin() + n),
         v(rv.begin(), rv.begin() + n);
+    // A record too short to part K2 from S2 (183 days) or P1 from K1 (182)
+    // still holds them, each more than a quarter of its neighbour: with the
+    // record's epoch they are inferred at the equilibrium tide's ratios
+    // (Cartwright and Tayler's amplitudes: K2/S2 0.272, P1/K1 0.331) and
+    // the same Greenwich phase, as an analyst does without a nearby station.
+    currents::HarmonicOptions options;
+    nlohmann::json inferred = nlohmann::json::array();
+    if (rec.has_epoch)
+        for (const auto &[name, reference, ratio] :
+             {std::tuple{"K2", "S2", 0.272}, std::tuple{"P1", "K1", 0.331}}) {
+            const bool has_reference =
+                std::find(names.begin(), names.end(), reference) != names.end();
+            if (!has_reference || std::find(names.begin(), names.end(), name) != names.end())
+                continue;
+            options.inferred.push_back({name, reference, ratio, 0.0});
+            inferred.push_back({{"name", name},
+                                {"from", reference},
+                                {"amplitude_ratio", ratio},
+                                {"phase_offset_deg", 0.0},
+                                {"source", "equilibrium tide"}});
+        }
     // With the record's UTC epoch, nodal corrections and Greenwich phases.
-    const currents::HarmonicFit fit =
-        currents::fit_harmonics(t, u, v, names, rec.has_epoch ? &rec.epoch_unix_s : nullptr);
+    const currents::HarmonicFit fit = currents::fit_harmonics(
+        t, u, v, names, rec.has_epoch ? &rec.epoch_unix_s : nullptr, options);
     const currents::TidalCurrent tide(fit.params);
     FittedEffect e;
     e.effect = "tide";
@@ -88,6 +112,7 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
                     {"constituents", cons},
                     {"ellipses", ellipse_table(fit)},
                     {"phases", fit.params.utc_phases ? "utc" : "relative"},
+                    {"inferred", inferred},
                     {"units", fit.params.utc_phases
                                   ? "amplitudes m/s (before the nodal factor), phases deg: "
                                     "Greenwich lags (V + u)"
@@ -105,9 +130,11 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
     for (const auto &c : fit.params.components)
         if (std::hypot(c.amp_u, c.amp_v) > big)
             big = std::hypot(c.amp_u, c.amp_v), biggest = c.constituent->name;
-    e.evidence = std::to_string(names.size()) +
-                 " constituents resolved by the training span; largest " + biggest + " at " +
-                 std::to_string(big) + " m/s";
+    e.evidence = std::to_string(names.size()) + " constituents resolved by the training span" +
+                 (inferred.empty() ? std::string()
+                                   : " (" + std::to_string(inferred.size()) +
+                                         " more inferred from a neighbour)") +
+                 "; largest " + biggest + " at " + std::to_string(big) + " m/s";
     return e;
 }
 
