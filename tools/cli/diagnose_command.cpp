@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/number_text.hpp"
 #include "currents/diagnose_currents.hpp"
 #include "model_file/model_file.hpp"
 #include "output/output_files.hpp"
@@ -129,8 +130,20 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
     return 0;
 }
 
+// A cause's parameters for a reader: four significant figures, and a
+// tide's per-constituent lists left to --json and the report's table.
+nlohmann::json shown_parameters(const nlohmann::json &p) {
+    nlohmann::json out = p;
+    if (p.is_object() && p.contains("ellipses"))
+        for (const char *key : {"constituents", "ellipses", "inferred", "units"}) out.erase(key);
+    return undertow::diagnose::rounded(out, 4);
+}
+
 void print_summary(const nlohmann::json &r, const std::string &unit) {
-    std::cout << "baseline held-out RMS " << r["heldout_rms_before"].get<double>() << unit << "\n";
+    const auto rms = [](const nlohmann::json &v) {
+        return undertow::diagnose::significant(v.get<double>(), 4);
+    };
+    std::cout << "baseline held-out RMS " << rms(r["heldout_rms_before"]) << unit << "\n";
     if (r["causes"].empty()) std::cout << "no cause pays on held-out data\n";
     for (const auto &c : r["causes"]) {
         // The 3-D solution a cause carries goes on a line of its own.
@@ -139,10 +152,10 @@ void print_summary(const nlohmann::json &r, const std::string &unit) {
             solution = shown["solution"];
             shown.erase("solution");
         }
-        std::cout << "cause: " << c["effect"].get<std::string>() << " " << shown.dump()
-                  << "  held-out RMS " << c["heldout_rms_before"].get<double>() << " -> "
-                  << c["heldout_rms_after"].get<double>() << unit << "\n  ("
-                  << c["evidence"].get<std::string>() << ")\n";
+        std::cout << "cause: " << c["effect"].get<std::string>() << " "
+                  << shown_parameters(shown).dump() << "  held-out RMS "
+                  << rms(c["heldout_rms_before"]) << " -> " << rms(c["heldout_rms_after"]) << unit
+                  << "\n  (" << c["evidence"].get<std::string>() << ")\n";
         if (solution.is_object() && solution.contains("strips")) {
             std::cout << "  3-D solution at " << solution["omega_rad_s"].get<double>() << " rad/s, "
                       << solution["submergence_m"].get<double>() << " m down (strips -> 3-D):";
@@ -152,9 +165,9 @@ void print_summary(const nlohmann::json &r, const std::string &unit) {
             std::cout << "\n";
         }
     }
-    std::cout << "extended model through the ABI: held-out RMS "
-              << r["heldout_rms_after"].get<double>() << unit << ", gain x"
-              << r["gain"].get<double>() << "\n";
+    std::cout << "extended model through the ABI: held-out RMS " << rms(r["heldout_rms_after"])
+              << unit << ", gain x" << undertow::diagnose::significant(r["gain"].get<double>(), 3)
+              << "\n";
     if (r.contains("report")) std::cout << "report: " << r["report"].get<std::string>() << "\n";
 }
 

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <ios>
 
+#include "common/number_text.hpp"
+
 namespace undertow::diagnose {
 
 void write_rms_table(std::ostream &md, const std::string &what, const nlohmann::json &d,
@@ -32,7 +34,7 @@ void write_causes_markdown(std::ostream &md, const nlohmann::json &causes,
            << (c.value("certain", true) ? "" : " (a candidate)") << "\n\n"
            << c["evidence"].get<std::string>() << "\n\n";
         if (!(parameters_writer && parameters_writer(md, c)))
-            md << "```json\n" << c["parameters"].dump(2) << "\n```\n\n";
+            md << "```json\n" << rounded(c["parameters"], 4).dump(2) << "\n```\n\n";
     }
     // A configuration of hundreds of lines (a tide's constituents) is read
     // from its file, not scrolled past.

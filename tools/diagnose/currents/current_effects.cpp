@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "analysis/harmonic_fit.hpp"
+#include "common/number_text.hpp"
 #include "undertow/currents/ocean_terms.hpp"
 #include "undertow/currents/tidal_constituents.hpp"
 #include "undertow/currents/tidal_current.hpp"
@@ -63,8 +64,8 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
         if (resolved) names.push_back(name), speeds.push_back(w);
     }
     if (names.empty()) {
-        why = "the training span (" + std::to_string(span / 3600) +
-              " h) resolves no tidal constituent";
+        why =
+            "the training span (" + significant(span / 3600) + " h) resolves no tidal constituent";
         return std::nullopt;
     }
     // A short record keeps its largest constituents: four samples each.
@@ -134,7 +135,7 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
                  (inferred.empty() ? std::string()
                                    : " (" + std::to_string(inferred.size()) +
                                          " more inferred from a neighbour)") +
-                 "; largest " + biggest + " at " + std::to_string(big) + " m/s";
+                 "; largest " + biggest + " at " + significant(big) + " m/s";
     return e;
 }
 
@@ -154,7 +155,7 @@ std::optional<FittedEffect> fit_mean(const CurrentRecord &rec, const std::vector
     e.source = {{"type", "uniform"}, {"velocity", {mu, mv, 0.0}}};
     e.du.assign(rec.size(), mu);
     e.dv.assign(rec.size(), mv);
-    e.evidence = "residual mean " + std::to_string(std::hypot(mu, mv)) + " m/s";
+    e.evidence = "residual mean " + significant(std::hypot(mu, mv)) + " m/s";
     return e;
 }
 
@@ -166,7 +167,7 @@ std::optional<FittedEffect> fit_inertial(const CurrentRecord &rec, const std::ve
     // to 69 h (latitude 10°); a record must hold two of the longest it tries.
     const double p_lo = 12.7 * 3600, p_hi = std::min(69.0 * 3600, span / 2);
     if (n < 20 || p_hi <= p_lo) {
-        why = "the training span (" + std::to_string(span / 3600) +
+        why = "the training span (" + significant(span / 3600) +
               " h) is too short for an inertial period";
         return std::nullopt;
     }
@@ -223,7 +224,7 @@ std::optional<FittedEffect> fit_inertial(const CurrentRecord &rec, const std::ve
         e.du.push_back(r.real()), e.dv.push_back(r.imag());
     }
     e.evidence = std::string(best_s > 0 ? "clockwise" : "counter-clockwise") +
-                 " rotation at period " + std::to_string(2 * kPi / f / 3600) +
+                 " rotation at period " + significant(2 * kPi / f / 3600) +
                  " h holds the most rotary power";
     return e;
 }
@@ -249,7 +250,7 @@ std::optional<FittedEffect> fit_shear(const CurrentRecord &rec, const std::vecto
         zz += dz * dz, zu += dz * (ru[i] - mu), zv += dz * (rv[i] - mv);
     }
     if (n < 4 || zmax - zmin < 1.0 || zz <= 0) {
-        why = "the record spans " + std::to_string(zmax - zmin) +
+        why = "the record spans " + significant(zmax - zmin) +
               " m of depth: a shear needs at least 1 m";
         return std::nullopt;
     }
@@ -266,7 +267,7 @@ std::optional<FittedEffect> fit_shear(const CurrentRecord &rec, const std::vecto
         const double dz = std::min(z, 0.0) - zbar;
         e.du.push_back(mu + a * dz), e.dv.push_back(mv + b * dz);
     }
-    e.evidence = "residual varies linearly with depth over " + std::to_string(zmax - zmin) + " m";
+    e.evidence = "residual varies linearly with depth over " + significant(zmax - zmin) + " m";
     return e;
 }
 
@@ -324,11 +325,11 @@ fit_baseline_scale(const CurrentRecord &rec, const std::vector<double> &ru,
     e.source = {{"type", "uniform"}, {"velocity", {(1 - s) * mbu, (1 - s) * mbv, 0.0}}};
     for (size_t i = 0; i < rec.size(); ++i)
         e.du.push_back((s - 1) * (bu[i] - mbu)), e.dv.push_back((s - 1) * (bv[i] - mbv));
-    e.evidence = s < 0.05 ? "the baseline's own current is uncorrelated with the record: it only "
-                            "adds error (scale " +
-                                std::to_string(s) + ")"
-                          : "the baseline's own current fits best at " + std::to_string(s) +
-                                " times its size";
+    e.evidence =
+        s < 0.05 ? "the baseline's own current is uncorrelated with the record: it only "
+                   "adds error (scale " +
+                       significant(s) + ")"
+                 : "the baseline's own current fits best at " + significant(s) + " times its size";
     return e;
 }
 
@@ -353,7 +354,7 @@ std::optional<FittedEffect> fit_sensor(const std::string &name, const CurrentRec
         e.parameter_count = 2;
         e.parameters = {{"bias_m_s", {bu, bv}}};
         e.sensor = {{"bias_m_s", {bu, bv}}};
-        e.evidence = "a constant offset of " + std::to_string(std::hypot(bu, bv)) +
+        e.evidence = "a constant offset of " + significant(std::hypot(bu, bv)) +
                      " m/s in the instrument's channels";
     } else {
         const auto f = factor_of(pu, pv, rec, n, why);
@@ -364,13 +365,13 @@ std::optional<FittedEffect> fit_sensor(const std::string &name, const CurrentRec
             const double deg = std::arg(*f) * 180 / kPi;
             e.parameters = {{"compass_offset_deg", deg}};
             e.sensor = {{"compass_offset_deg", deg}};
-            e.evidence = "the record is the model turned " + std::to_string(deg) +
+            e.evidence = "the record is the model turned " + significant(deg) +
                          " degrees counter-clockwise, as a compass offset makes it";
         } else {
             c = std::max(0.0, f->real());
             e.parameters = {{"speed_gain", c.real()}};
             e.sensor = {{"speed_gain", c.real()}};
-            e.evidence = "the record is " + std::to_string(c.real()) +
+            e.evidence = "the record is " + significant(c.real()) +
                          " times the model's current in the model's direction, as a speed gain "
                          "makes it";
         }
@@ -469,19 +470,18 @@ std::optional<FittedEffect> fit_depth_profile(const CurrentRecord &rec,
         const double f = use_log ? log_layer(best.value, std::max(h, 0.0)) : power(best.value, h);
         e.du.push_back(f * best.mean.real()), e.dv.push_back(f * best.mean.imag());
     }
-    e.evidence = use_log
-                     ? "the residual's mean grows with height above the sea floor as a log "
-                       "layer of roughness length " +
-                           std::to_string(best.value) + " m"
-                     : "the residual's mean grows with height above the sea floor as h^" +
-                           std::to_string(best.value) + " (1/7 is a turbulent boundary layer's)";
+    e.evidence = use_log ? "the residual's mean grows with height above the sea floor as a log "
+                           "layer of roughness length " +
+                               significant(best.value) + " m"
+                         : "the residual's mean grows with height above the sea floor as h^" +
+                               significant(best.value) + " (1/7 is a turbulent boundary layer's)";
     // Two shapes the data cannot tell apart are said to be alike.
     const double rms_best = std::sqrt(best.sse / static_cast<double>(n)),
                  rms_other = std::sqrt(other.sse / static_cast<double>(n));
     if (rms_other < 1.02 * rms_best)
         e.evidence += "; the " + std::string(other.type) + " shape (" + other.key + " " +
-                      std::to_string(other.value) + ") fits the training part alike (RMS " +
-                      std::to_string(rms_other) + " against " + std::to_string(rms_best) +
+                      significant(other.value) + ") fits the training part alike (RMS " +
+                      significant(rms_other) + " against " + significant(rms_best) +
                       " m/s): the data do not tell the two apart";
     return e;
 }

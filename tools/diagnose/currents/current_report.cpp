@@ -192,7 +192,7 @@ std::string write_current_report(const std::string &dir, bool overwrite, const C
     md << "# undertow diagnose: " << rec.file << "\n\n"
        << "Model: `" << plugin << "`; " << n << " samples, the last " << n - n_train
        << " held out (from t = " << rec.t[n_train] << " s).\n\n";
-    write_rms_table(md, "held-out RMS vector error (m/s)", out, 6);
+    write_rms_table(md, "held-out RMS vector error (m/s)", out, 4);
     write_causes_markdown(md, out["causes"], out["extended_config"],
                           [](std::ostream &m, const nlohmann::json &cause) {
                               if (!cause["parameters"].contains("ellipses")) return false;

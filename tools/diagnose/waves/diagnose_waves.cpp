@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "common/cause_selection.hpp"
+#include "common/number_text.hpp"
 #include "common/significance.hpp"
 #include "undertow/sdk/error.hpp"
 #include "waves/wave_effects.hpp"

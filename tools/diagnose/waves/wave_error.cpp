@@ -5,7 +5,6 @@
 #include <map>
 #include <numbers>
 #include <random>
-#include <sstream>
 
 #include "undertow/sdk/error.hpp"
 
@@ -60,14 +59,16 @@ std::vector<char> split_wave_rows(const WaveRecord &rec, double holdout, uint64_
 }
 
 // Error of a prediction: relative RMS over every row (each mode's error over
-// its RMS measured load), and per mode in its units.
+// its RMS measured load), and per mode in its units (the load itself, N or
+// N m, not per wave amplitude) beside the mode's RMS measured load and the
+// ratio of the two.
 nlohmann::json error_of(const WaveRecord &rec, const std::vector<cplx> &pred,
                         const std::vector<double> &weight, const std::vector<char> &train,
                         int part) {
     double total = 0;
     size_t n = 0;
     struct Mode {
-        double se = 0, bias = 0;
+        double se = 0, bias = 0, measured_sq = 0;
         size_t count = 0;
         Agreement agree;
     };
@@ -80,16 +81,20 @@ nlohmann::json error_of(const WaveRecord &rec, const std::vector<cplx> &pred,
         total += weight[r] * std::norm(e), ++n;
         Mode &x = m[row.mode];
         x.se += std::norm(e), x.bias += std::abs(pred[r]) - std::abs(row.load), ++x.count;
+        x.measured_sq += std::norm(row.load);
         x.agree.add(pred[r], row.load);
     }
     nlohmann::json by = nlohmann::json::object();
     for (const auto &[mode, x] : m) {
         const double c = static_cast<double>(x.count);
-        by[kWaveModes[mode]] = {{"rms", std::sqrt(x.se / c)},
-                                {"unit", kWaveUnits[mode]},
-                                {"bias", x.bias / c},
-                                {"amplitude_ratio", x.agree.ratio()},
-                                {"phase_error_deg", x.agree.phase_deg()}};
+        by[kWaveModes[mode]] = {
+            {"rms", std::sqrt(x.se / c)},
+            {"unit", kWaveUnits[mode]},
+            {"measured_rms", std::sqrt(x.measured_sq / c)},
+            {"relative_rms", x.measured_sq > 0 ? std::sqrt(x.se / x.measured_sq) : 0.0},
+            {"bias", x.bias / c},
+            {"amplitude_ratio", x.agree.ratio()},
+            {"phase_error_deg", x.agree.phase_deg()}};
     }
     return {{"rms", n ? std::sqrt(total / static_cast<double>(n)) : 0.0}, {"by_channel", by}};
 }
@@ -179,13 +184,6 @@ std::vector<double> weigh_channels(const WaveRecord &rec, const std::vector<char
         weight[r] = 1.0 / (rms * rms);
     }
     return weight;
-}
-
-std::string fixed(double v, int digits) {
-    std::ostringstream s;
-    s.precision(digits);
-    s << std::fixed << v;
-    return s.str();
 }
 
 } // namespace undertow::diagnose

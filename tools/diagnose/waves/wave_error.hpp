@@ -50,6 +50,4 @@ struct PhaseSplit {
 PhaseSplit phase_split(const std::vector<cplx> &d, const std::vector<cplx> &ref,
                        const std::vector<double> &we, const std::vector<double> &w);
 
-std::string fixed(double v, int digits = 3);
-
 } // namespace undertow::diagnose

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/number_text.hpp"
 #include "common/report_markdown.hpp"
 #include "output/output_files.hpp"
 #include "waves/wave_error.hpp"
@@ -155,14 +156,23 @@ std::string write_wave_report(const std::string &dir, bool overwrite, const Wave
        << " held out (" << out["data"]["split"].get<std::string>() << ").\n"
        << "Errors are relative: each mode's complex error over its RMS measured load.\n\n";
     write_rms_table(md, "held-out relative RMS", out, 4);
-    md << "## Per mode, held out\n\n| mode | baseline RMS | amplitude ratio | phase error "
-          "(deg) | extended RMS | amplitude ratio | phase error (deg) "
-          "|\n|---|---|---|---|---|---|---|\n";
+    // Each mode's error as the load itself (N, N m) beside the mode's
+    // measured RMS, so that a reader can set it against the relative
+    // numbers above and against the figures' per-amplitude axes.
+    md << "## Per mode, held out\n\nRMS of the complex load error over the held-out "
+          "measurements, in the load's units and as a share of the mode's RMS measured load.\n\n"
+          "| mode | measured RMS load | baseline error | share | amplitude ratio | phase error "
+          "(deg) | extended error | share | amplitude ratio | phase error (deg) |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto &[mode, b] : out["heldout_before"]["by_channel"].items()) {
         const auto &a = out["heldout_after"]["by_channel"][mode];
-        md << "| " << mode << " | " << b["rms"].get<double>() << " " << b["unit"].get<std::string>()
-           << " | " << fixed(b["amplitude_ratio"]) << " | " << fixed(b["phase_error_deg"], 1)
-           << " | " << a["rms"].get<double>() << " " << a["unit"].get<std::string>() << " | "
+        const std::string unit = " " + b["unit"].get<std::string>();
+        md << "| " << mode << " | " << significant(b["measured_rms"], 3) << unit << " | "
+           << significant(b["rms"], 3) << unit << " | "
+           << fixed(100 * b["relative_rms"].get<double>(), 1) << " % | "
+           << fixed(b["amplitude_ratio"]) << " | " << fixed(b["phase_error_deg"], 1) << " | "
+           << significant(a["rms"], 3) << unit << " | "
+           << fixed(100 * a["relative_rms"].get<double>(), 1) << " % | "
            << fixed(a["amplitude_ratio"]) << " | " << fixed(a["phase_error_deg"], 1) << " |\n";
     }
     const auto &ph = out["residual"]["phase_against_incident"];
