@@ -15,6 +15,7 @@
 #include <random>
 #include <set>
 
+#include "currents/current_effects.hpp"
 #include "currents/diagnose_currents.hpp"
 #include "records/current_record.hpp"
 #include "records/heldout_join.hpp"
@@ -450,10 +451,13 @@ TEST(DiagnoseReal, ASplitTheUserMakesIsJudgedAgainstTheClassicalFitOnTheSameTrai
     EXPECT_EQ(r["causes"][0]["effect"], "tide");
     // The goal on any split: the extended model does at least as
     // well on the held-out file as a least-squares fit of the constituents
-    // the same training part resolves.
+    // the same training part resolves. Both fit the same constituents to the
+    // same samples (the extended model on what 2 % of the vortex field
+    // leaves, through the ABI), so "as well" is equal to a part in 10⁴.
     const auto &classical = r["classical_harmonic_analysis"];
     ASSERT_TRUE(classical["fitted"].get<bool>()) << classical.dump();
-    EXPECT_LE(r["heldout_rms_after"].get<double>(), classical["heldout_rms"].get<double>() + 1e-6);
+    EXPECT_LE(r["heldout_rms_after"].get<double>(),
+              classical["heldout_rms"].get<double>() * (1 + 1e-4));
     EXPECT_LT(r["heldout_rms_after"].get<double>(), 0.5 * r["heldout_rms_before"].get<double>());
     std::printf("held-out file: baseline %.4f, extended %.4f, classical %.4f m/s\n",
                 r["heldout_rms_before"].get<double>(), r["heldout_rms_after"].get<double>(),
@@ -601,6 +605,48 @@ TEST(DiagnoseHonesty, ACompassOffsetIsASensorEffectAndNothingIsLeft) {
     EXPECT_NEAR(r["extended_config"]["config"]["sensor"]["compass_offset_deg"].get<double>(), 8.0,
                 0.5);
     EXPECT_NEAR(r["heldout_rms_after"].get<double>(), 0.02 * std::sqrt(2.0), 0.004);
+}
+
+// Ten days at 37.9 N (the NOAA station's latitude, inertial period 19.5 h)
+// with a rotation of 0.1 m/s: counter-clockwise at 24.9 h, a diurnal
+// residual no inertial oscillation there can be, or clockwise at 19.5 h.
+// Where the record states its latitude only the second is inertial; without
+// it, the first is taken as inertial at a latitude of -29 degrees.
+TEST(DiagnoseHonesty, ARotationTheRecordsLatitudeCannotHoldIsNotInertial) {
+    auto record = [](double period_h, double sense, bool with_latitude) {
+        CurrentRecord r;
+        std::mt19937_64 rng(21);
+        std::normal_distribution<double> noise(0, 0.01);
+        const double w = 2 * std::numbers::pi / (period_h * 3600);
+        for (int i = 0; i < 10 * 48; ++i) {
+            const double t = 1800.0 * i;
+            r.t.push_back(t), r.x.push_back(0), r.y.push_back(0), r.z.push_back(-5);
+            r.u.push_back(0.1 * std::cos(w * t) + noise(rng));
+            r.v.push_back(-sense * 0.1 * std::sin(w * t) + noise(rng)); // sense +1: clockwise
+        }
+        r.has_latitude = with_latitude, r.lat_deg = 37.9;
+        return r;
+    };
+    auto fit = [](const CurrentRecord &r) {
+        std::string why;
+        auto e = fit_current_effect("inertial_oscillation", r, r.u, r.v, r.size(), why);
+        EXPECT_TRUE(e.has_value()) << why;
+        return e ? e->parameters : nlohmann::json();
+    };
+    const auto unplaced = fit(record(24.9, -1, false));
+    EXPECT_EQ(unplaced["rotation"], "counter-clockwise");
+    EXPECT_NEAR(unplaced["amplitude_m_s"].get<double>(), 0.1, 0.01);
+    const auto placed = fit(record(24.9, -1, true));
+    EXPECT_EQ(placed["rotation"], "clockwise");
+    EXPECT_GE(placed["period_h"].get<double>(), 19.5 / 1.3);
+    EXPECT_LE(placed["period_h"].get<double>(), 19.5 / 0.9);
+    EXPECT_LT(placed["amplitude_m_s"].get<double>(), 0.03) << placed.dump();
+    const auto inertial = fit(record(19.5, 1, true));
+    EXPECT_EQ(inertial["rotation"], "clockwise");
+    EXPECT_NEAR(inertial["amplitude_m_s"].get<double>(), 0.1, 0.01);
+    EXPECT_NEAR(inertial["implied_latitude_deg"].get<double>(), 37.9, 2.0);
+    std::printf("24.9 h counter-clockwise: %s; placed at 37.9 N: %s\n", unplaced.dump().c_str(),
+                placed.dump().c_str());
 }
 
 TEST(DiagnoseHonesty, NoiseAloneIsNotSignificant) {

@@ -165,10 +165,28 @@ std::optional<FittedEffect> fit_inertial(const CurrentRecord &rec, const std::ve
     const double span = rec.t[n - 1] - rec.t[0];
     // Periods from 12.7 h (just above the semidiurnal tides, latitude 70°)
     // to 69 h (latitude 10°); a record must hold two of the longest it tries.
-    const double p_lo = 12.7 * 3600, p_hi = std::min(69.0 * 3600, span / 2);
+    double p_lo = 12.7 * 3600, p_hi = std::min(69.0 * 3600, span / 2);
+    std::vector<double> senses = {1.0, -1.0}; // clockwise, counter-clockwise
+    // Where the record says where it is, only what an inertial oscillation
+    // can be there: near the local f (0.9 f to 1.3 f, as the flow's vorticity
+    // and the waves' dispersion shift it), turning clockwise in the north.
+    // Elsewhere a diurnal residual turning either way would be named inertial
+    // at a latitude the record is not at.
+    double local_period_h = NAN;
+    if (rec.has_latitude && std::fabs(rec.lat_deg) >= 1) {
+        const double f_local =
+            2 * currents::kEarthRotation * std::sin(std::fabs(rec.lat_deg) * kPi / 180);
+        local_period_h = 2 * kPi / f_local / 3600;
+        p_lo = std::max(p_lo, 2 * kPi / (1.3 * f_local));
+        p_hi = std::min(p_hi, 2 * kPi / (0.9 * f_local));
+        senses = {rec.lat_deg > 0 ? 1.0 : -1.0};
+    }
     if (n < 20 || p_hi <= p_lo) {
         why = "the training span (" + significant(span / 3600) +
-              " h) is too short for an inertial period";
+              " h) is too short for an inertial period" +
+              (std::isnan(local_period_h)
+                   ? std::string()
+                   : " (at the record's latitude, " + significant(local_period_h) + " h)");
         return std::nullopt;
     }
     double mu = 0, mv = 0;
@@ -185,12 +203,12 @@ std::optional<FittedEffect> fit_inertial(const CurrentRecord &rec, const std::ve
     const double f0 = 2 * kPi / p_hi, f1 = 2 * kPi / p_lo, df = 2 * kPi / (8 * span);
     double best_f = f0, best_p = -1, best_s = 1;
     for (double f = f0; f <= f1; f += df)
-        for (double s : {1.0, -1.0}) {
+        for (double s : senses) {
             const double p = std::norm(power(f, s));
             if (p > best_p) best_p = p, best_f = f, best_s = s;
         }
-    // Golden-section refinement within one grid step.
-    double a = best_f - df, b = best_f + df;
+    // Golden-section refinement within one grid step, inside the band.
+    double a = std::max(best_f - df, f0), b = std::min(best_f + df, f1);
     const double g = (std::sqrt(5.0) - 1) / 2;
     for (int it = 0; it < 40; ++it) {
         const double c1 = b - g * (b - a), c2 = a + g * (b - a);
