@@ -649,6 +649,43 @@ TEST(DiagnoseHonesty, ARotationTheRecordsLatitudeCannotHoldIsNotInertial) {
                 placed.dump().c_str());
 }
 
+// Twenty days of an M2 ellipse, 3 % of the samples spikes of 2 m/s (a
+// fouled beam): the least-squares tide's M2 moves by a few cm/s, the robust
+// one (--robust) stays within its own interval of the truth, and says how it
+// was fitted.
+TEST(DiagnoseHonesty, ARobustTideIsNotPulledBySpikes) {
+    CurrentRecord r;
+    std::mt19937_64 rng(33);
+    std::normal_distribution<double> noise(0, 0.02);
+    std::uniform_real_distribution<double> pick(0, 1);
+    const double w = 2 * std::numbers::pi / (12.4206012 * 3600);
+    for (int i = 0; i < 20 * 48; ++i) {
+        const double t = 1800.0 * i;
+        r.t.push_back(t), r.x.push_back(0), r.y.push_back(0), r.z.push_back(-5);
+        r.u.push_back(0.5 * std::cos(w * t - 1) + noise(rng) +
+                      (pick(rng) < 0.03 ? (pick(rng) < 0.5 ? 2 : -2) : 0));
+        r.v.push_back(0.1 * std::sin(w * t - 1) + noise(rng));
+    }
+    auto m2_of = [&](bool robust) {
+        std::string why;
+        const auto e =
+            fit_current_effect("tide", r, r.u, r.v, r.size(), why, {}, {}, {.robust_tide = robust});
+        EXPECT_TRUE(e.has_value()) << why;
+        EXPECT_EQ(e->parameters["fit"]["method"],
+                  robust ? "robust (IRLS, Cauchy weights)" : "least squares");
+        for (const auto &c : e->parameters["ellipses"])
+            if (c["name"] == "M2") return c;
+        return nlohmann::json();
+    };
+    const auto plain = m2_of(false), robust = m2_of(true);
+    const double plain_error = std::fabs(plain["major_m_s"].get<double>() - 0.5),
+                 robust_error = std::fabs(robust["major_m_s"].get<double>() - 0.5);
+    std::printf("M2 major off by %.4f m/s (least squares) and %.4f (robust, +- %.4f)\n",
+                plain_error, robust_error, robust["ci95"]["major_m_s"].get<double>());
+    EXPECT_LT(robust_error, robust["ci95"]["major_m_s"].get<double>());
+    EXPECT_GT(plain_error, 3 * robust_error);
+}
+
 TEST(DiagnoseHonesty, NoiseAloneIsNotSignificant) {
     const auto r = run(draw({}, 909), 9, "noise_only");
     EXPECT_TRUE(r["causes"].empty()) << r["causes"].dump(1);

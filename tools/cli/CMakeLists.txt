@@ -51,6 +51,13 @@ if(UNDERTOW_BUILD_TESTS)
     COMMAND sh -c "$<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data ${PROJECT_SOURCE_DIR}/../shared/data/noaa_s08010_adcp.json --holdout 1e-9 --quiet 2>&1 | grep -q '18890 to fit and 0 held out (the last 1e-09 of them)'")
 endif()
 if(UNDERTOW_BUILD_TESTS)
+  # Issue 28: --robust on the NOAA station. Reweighting sets aside the
+  # record's weather and bad pings; on the held-out part the tide it fits
+  # does better than least squares (0.1346 m/s, the classical answer's).
+  add_test(NAME cli_diagnose_robust_tide_on_the_noaa_station
+    COMMAND sh -c "$<TARGET_FILE:undertow_cli> diagnose --config ${PROJECT_SOURCE_DIR}/examples/configs/vortex_default.json --data ${PROJECT_SOURCE_DIR}/../shared/data/noaa_s08010_adcp.json --robust --quiet --json > cli_robust.json && /usr/bin/python3 -c \"import json; r=json.load(open('cli_robust.json')); fit = r['causes'][0]['parameters']['fit']; assert r['causes'][0]['effect'] == 'tide' and fit['method'].startswith('robust') and fit['iterations'] > 1, fit; assert r['heldout_rms_after'] < 0.1335, r['heldout_rms_after']; assert r['classical_harmonic_analysis']['parameters']['fit']['method'].startswith('robust')\"")
+endif()
+if(UNDERTOW_BUILD_TESTS)
   # Issue 29: the vortex statistics fitted to the RTOFS grid, as a configuration
   # the vortex plugin loads; the fitted mean speed is the grid's, the
   # correlation length within the fit's grid of core scales (10^(1/12) apart).

@@ -1,5 +1,5 @@
 // undertow diagnose --config MODEL.json --data FILE [--holdout F | --heldout FILE] [--seed N]
-// [--report DIR]
+// [--report DIR] [--robust]
 // [--json] undertow synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]
 #include <cmath>
 #include <cstdlib>
@@ -32,7 +32,7 @@ struct Args {
     double holdout = 0.3, noise = 0.02;
     bool holdout_given = false;
     unsigned long long seed = 1;
-    bool json = false, quiet = false, force = false;
+    bool json = false, quiet = false, force = false, robust = false;
     std::vector<double> omegas, headings, speeds, submergences;
     double depth = 0; // 0: the default grid's
 };
@@ -91,6 +91,8 @@ int parse(const std::string &cmd, const std::vector<std::string> &args, Args &a)
             a.json = true;
         } else if (o == "--quiet" && cmd == "diagnose") {
             a.quiet = true;
+        } else if (o == "--robust" && cmd == "diagnose") {
+            a.robust = true;
         } else if (o == "--holdout" && cmd == "diagnose") {
             if (!number(a.holdout, 0, 1, false, "a fraction in (0, 1)")) return 2;
             a.holdout_given = true;
@@ -192,6 +194,7 @@ int cmd_diagnose(const std::vector<std::string> &args) {
         o.heldout_file = a.heldout;
         o.report_dir = a.report;
         o.overwrite_report = a.force;
+        o.robust_tide = a.robust;
         if (!a.quiet)
             o.progress = [](const std::string &m) { std::cerr << "diagnose: " << m << std::endl; };
         const bool waves = model.is_object() && model.value("plugin", "") == "waves";

@@ -28,7 +28,7 @@ Commands:
   info PLUGIN [--json]          handshake with a plugin (name or path) and
                                 print its id, version and capabilities
   diagnose --config MODEL.json --data FILE [--holdout F | --heldout FILE2]
-       [--report DIR] [--json] [--seed N] [--quiet] [--force]
+       [--report DIR] [--json] [--seed N] [--robust] [--quiet] [--force]
                                 simulate measured currents or wave loads
                                 with a model, name what it misses, extend
                                 it, measure the gain on held-out data:
@@ -36,7 +36,9 @@ Commands:
                                 or all of FILE2 with the fit on all of
                                 FILE (docs/diagnose.md); FILE may be a BEM
                                 database (Capytaine .nc, WAMIT .1/.3)
-                                for a waves model; progress on stderr
+                                for a waves model; --robust fits a
+                                current record's tide by reweighted
+                                least squares; progress on stderr
                                 unless --quiet; a report replaces files
                                 in DIR only with --force
   synthesize-waves --config MODEL.json --out FILE [--noise F] [--seed N]

@@ -44,7 +44,8 @@ nlohmann::json ellipse_table(const currents::HarmonicFit &fit) {
 }
 
 std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector<double> &ru,
-                                     const std::vector<double> &rv, size_t n, std::string &why) {
+                                     const std::vector<double> &rv, size_t n, std::string &why,
+                                     bool robust) {
     const double span = rec.t[n - 1] - rec.t[0];
     // Rayleigh: keep a constituent only if the training span separates it
     // from every one kept before it (ordered by usual size).
@@ -82,6 +83,7 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
     // (Cartwright and Tayler's amplitudes: K2/S2 0.272, P1/K1 0.331) and
     // the same Greenwich phase, as an analyst does without a nearby station.
     currents::HarmonicOptions options;
+    options.robust = robust;
     nlohmann::json inferred = nlohmann::json::array();
     if (rec.has_epoch)
         for (const auto &[name, reference, ratio] :
@@ -114,6 +116,10 @@ std::optional<FittedEffect> fit_tide(const CurrentRecord &rec, const std::vector
                     {"ellipses", ellipse_table(fit)},
                     {"phases", fit.params.utc_phases ? "utc" : "relative"},
                     {"inferred", inferred},
+                    {"fit", robust ? nlohmann::json{{"method", "robust (IRLS, Cauchy weights)"},
+                                                    {"iterations", fit.robust_iterations},
+                                                    {"smallest_weight", fit.smallest_weight}}
+                                   : nlohmann::json{{"method", "least squares"}}},
                     {"units", fit.params.utc_phases
                                   ? "amplitudes m/s (before the nodal factor), phases deg: "
                                     "Greenwich lags (V + u)"
@@ -522,10 +528,11 @@ std::optional<FittedEffect> fit_current_effect(const std::string &name, const Cu
                                                const std::vector<double> &ru,
                                                const std::vector<double> &rv, size_t n_train,
                                                std::string &why, const std::vector<double> &bu,
-                                               const std::vector<double> &bv) {
+                                               const std::vector<double> &bv,
+                                               const EffectFitOptions &options) {
     if (name == "baseline_scale") return fit_baseline_scale(rec, ru, rv, bu, bv, n_train, why);
     if (current_effect_kind(name) == "sensor") return fit_sensor(name, rec, ru, rv, n_train, why);
-    if (name == "tide") return fit_tide(rec, ru, rv, n_train, why);
+    if (name == "tide") return fit_tide(rec, ru, rv, n_train, why, options.robust_tide);
     if (name == "mean_flow") return fit_mean(rec, ru, rv, n_train, why);
     if (name == "inertial_oscillation") return fit_inertial(rec, ru, rv, n_train, why);
     if (name == "vertical_shear") return fit_shear(rec, ru, rv, n_train, why);

@@ -43,6 +43,14 @@ struct FittedEffect {
     std::string evidence;
 };
 
+// How the effects are fitted, where a user may choose.
+struct EffectFitOptions {
+    // The tide by iteratively reweighted least squares (UTide's "robust"),
+    // so that spikes (a fouled beam, a bad ping) do not pull every
+    // constituent; the held-out judgement stays the RMS.
+    bool robust_tide = false;
+};
+
 std::vector<std::string> current_effect_names();
 
 // "model_term", or "sensor" for an effect of the instrument.
@@ -57,6 +65,7 @@ std::optional<FittedEffect> fit_current_effect(const std::string &name, const Cu
                                                const std::vector<double> &ru,
                                                const std::vector<double> &rv, size_t n_train,
                                                std::string &why, const std::vector<double> &bu = {},
-                                               const std::vector<double> &bv = {});
+                                               const std::vector<double> &bv = {},
+                                               const EffectFitOptions &options = {});
 
 } // namespace undertow::diagnose

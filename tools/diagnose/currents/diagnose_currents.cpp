@@ -207,9 +207,10 @@ nlohmann::json unexplained_of(const CurrentRecord &rec, const std::vector<double
 // it: a mean and the constituents the training span resolves (Rayleigh),
 // least squares on the measured training part, nodal corrections; judged on
 // the held-out part like the model.
-nlohmann::json classical_answer(const CurrentRecord &rec, size_t n_train) {
+nlohmann::json classical_answer(const CurrentRecord &rec, size_t n_train,
+                                const EffectFitOptions &fitting) {
     std::string why;
-    const auto tide = fit_current_effect("tide", rec, rec.u, rec.v, n_train, why);
+    const auto tide = fit_current_effect("tide", rec, rec.u, rec.v, n_train, why, {}, {}, fitting);
     if (!tide) return {{"fitted", false}, {"why", why}};
     double s = 0;
     for (size_t i = n_train; i < rec.size(); ++i)
@@ -235,6 +236,7 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
         throw Error(ENV_ERROR, "diagnose: --holdout must be in (0, 1)");
     const size_t n = rec.size(), n_train = o.training_samples > 0 ? training_count_given(rec, o)
                                                                   : training_count(rec, o.holdout);
+    const EffectFitOptions fitting{o.robust_tide};
     auto say = [&](const std::string &m) {
         if (o.progress) o.progress(m);
     };
@@ -275,8 +277,8 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     CauseSearch search;
     search.trial = [&](const std::string &name) {
         EffectTrial t;
-        auto e =
-            fit_current_effect(name, rec, ru, rv, n_train, t.why, series.base_u, series.base_v);
+        auto e = fit_current_effect(name, rec, ru, rv, n_train, t.why, series.base_u, series.base_v,
+                                    fitting);
         if (!e) return t;
         std::vector<double> au(n), av(n);
         for (size_t i = 0; i < n; ++i) au[i] = ru[i] - e->du[i], av[i] = rv[i] - e->dv[i];
@@ -301,7 +303,7 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
                 for (size_t i = 0; i < n; ++i) ru[i] += k.du[i], rv[i] += k.dv[i];
                 std::string why;
                 if (auto again = fit_current_effect(k.effect, rec, ru, rv, n_train, why,
-                                                    series.base_u, series.base_v))
+                                                    series.base_u, series.base_v, fitting))
                     k = std::move(*again);
                 for (size_t i = 0; i < n; ++i) ru[i] -= k.du[i], rv[i] -= k.dv[i];
             }
@@ -344,7 +346,7 @@ nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecor
     out["gain"] = before / after.rms;
     out["unexplained"] = unexplained_of(rec, xu, xv, n_train);
     if (auto p = mean_profile(rec, series)) out["profile"] = *p;
-    out["classical_harmonic_analysis"] = classical_answer(rec, n_train);
+    out["classical_harmonic_analysis"] = classical_answer(rec, n_train, fitting);
     if (!o.report_dir.empty())
         out["report"] = write_current_report(o.report_dir, o.overwrite_report, rec, plugin, n_train,
                                              out, series);

@@ -20,9 +20,10 @@ struct DiagnoseOptions {
     // from the first, are the fitted part. Empty and 0: `holdout` splits.
     std::string heldout_file;
     size_t training_samples = 0;
-    double min_gain = 0;    // a floor, beside the significance test, on the relative fall of the
-                            // held-out mean square
-    std::string report_dir; // empty: no report
+    bool robust_tide = false; // the tide (and the classical answer) fitted robustly (--robust)
+    double min_gain = 0;      // a floor, beside the significance test, on the relative fall of the
+                              // held-out mean square
+    std::string report_dir;   // empty: no report
     bool overwrite_report = false; // replace files already in report_dir (--force)
     size_t threads = 0;            // wave loads: threads sweeping the conditions (0: up to 2); the
                                    // answer is the same for any
