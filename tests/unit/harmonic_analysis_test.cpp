@@ -61,6 +61,18 @@ Record synthetic(const Ellipse &m2, const Ellipse &k1, double noise, unsigned se
     return r;
 }
 
+// The RMS vector error of a fitted tide on a record it was not fitted to.
+double rms_against(const HarmonicFit &f, const Record &r) {
+    const TidalCurrent model(f.params);
+    double sum = 0;
+    for (size_t i = 0; i < r.t.size(); ++i) {
+        double u, v;
+        model.at(r.t[i], u, v);
+        sum += std::pow(u - r.u[i], 2) + std::pow(v - r.v[i], 2);
+    }
+    return std::sqrt(sum / static_cast<double>(r.t.size()));
+}
+
 const Ellipse kM2{0.6, 0.1, 30, 40};     // counter-clockwise
 const Ellipse kK1{0.2, -0.05, 120, 300}; // clockwise
 
@@ -292,16 +304,6 @@ TEST(HarmonicAnalysis, AnInferredConstituentIsCarriedByItsReference) {
         Record &r = i < 30 * 24 ? fit_part : next_month;
         r.t.push_back(t), r.u.push_back(u + noise(rng)), r.v.push_back(v + noise(rng));
     }
-    auto heldout_rms = [&](const HarmonicFit &f) {
-        const TidalCurrent model(f.params);
-        double s = 0;
-        for (size_t i = 0; i < next_month.t.size(); ++i) {
-            double u, v;
-            model.at(next_month.t[i], u, v);
-            s += std::pow(u - next_month.u[i], 2) + std::pow(v - next_month.v[i], 2);
-        }
-        return std::sqrt(s / static_cast<double>(next_month.t.size()));
-    };
     const HarmonicFit alone =
         fit_harmonics(fit_part.t, fit_part.u, fit_part.v, {"M2", "S2"}, &epoch);
     HarmonicOptions o;
@@ -317,14 +319,15 @@ TEST(HarmonicAnalysis, AnInferredConstituentIsCarriedByItsReference) {
     std::printf("S2 major: %.4f alone, %.4f with K2 inferred (+- %.4f), truth 0.3; K2 %.4f "
                 "(truth 0.081), phase %.1f (truth 90); next month's RMS %.4f against %.4f\n",
                 alone.constituents[1].ellipse.major, s2.ellipse.major, s2.half_width_95.major,
-                k2.ellipse.major, k2.ellipse.phase_deg, heldout_rms(with_k2), heldout_rms(alone));
+                k2.ellipse.major, k2.ellipse.phase_deg, rms_against(with_k2, next_month),
+                rms_against(alone, next_month));
     EXPECT_LT(std::fabs(s2.ellipse.major - 0.3), s2.half_width_95.major);
     EXPECT_LT(std::fabs(wrapped(s2.ellipse.phase_deg - 80)), s2.half_width_95.phase_deg);
     EXPECT_GT(s2_alone_error, 3 * s2.half_width_95.major);
     EXPECT_NEAR(k2.ellipse.major, 0.27 * s2.ellipse.major, 1e-12);
     EXPECT_NEAR(wrapped(k2.ellipse.phase_deg - s2.ellipse.phase_deg), 10, 1e-9);
     EXPECT_NEAR(k2.half_width_95.major, 0.27 * s2.half_width_95.major, 1e-12);
-    EXPECT_LT(heldout_rms(with_k2), 0.6 * heldout_rms(alone));
+    EXPECT_LT(rms_against(with_k2, next_month), 0.6 * rms_against(alone, next_month));
     // What cannot be inferred is refused, with the reason.
     for (const InferredConstituent &bad :
          {InferredConstituent{"K2", "N2", 0.27, 0}, InferredConstituent{"S2", "M2", 0.5, 0},
@@ -361,21 +364,11 @@ TEST(HarmonicAnalysis, InferringK2AndP1HelpsAShortRealRecord) {
     }
     ASSERT_GT(next.t.size(), 1000u);
     const std::vector<std::string> names = {"M2", "K1", "S2", "O1", "N2", "M4", "Q1", "MS4"};
-    auto heldout_rms = [&](const HarmonicFit &f) {
-        const TidalCurrent model(f.params);
-        double sum = 0;
-        for (size_t i = 0; i < next.t.size(); ++i) {
-            double u, v;
-            model.at(next.t[i], u, v);
-            sum += std::pow(u - next.u[i], 2) + std::pow(v - next.v[i], 2);
-        }
-        return std::sqrt(sum / static_cast<double>(next.t.size()));
-    };
     const HarmonicFit without = fit_harmonics(fit_part.t, fit_part.u, fit_part.v, names, &epoch);
     HarmonicOptions o;
     o.inferred = {{"K2", "S2", 0.272, 0}, {"P1", "K1", 0.331, 0}};
     const HarmonicFit with = fit_harmonics(fit_part.t, fit_part.u, fit_part.v, names, &epoch, o);
-    const double rms_without = heldout_rms(without), rms_with = heldout_rms(with);
+    const double rms_without = rms_against(without, next), rms_with = rms_against(with, next);
     // The whole record (509 days) resolves K2 and P1 itself.
     std::vector<double> t_all;
     for (double ti : s.unix_s) t_all.push_back(ti - epoch);
