@@ -80,6 +80,8 @@ struct DenseSphereNearTheSurface {
         body.mass = 5 * kRho * load.volume();
         body.inertia = 0.4 * body.mass * a * a * Eigen::Matrix3d::Identity();
     }
+    // The deep-water frequency of waves of wavenumber ka / a.
+    double omega_at(double ka) const { return std::sqrt(kG * ka / a); }
 };
 
 } // namespace
@@ -272,14 +274,11 @@ TEST(MeanWaveLoad, AFreeSmallNeutralBodyRidesWithTheWaterAndAHeavyOneIsHeld) {
 // field's momentum flux of its scattered and radiated waves together.
 TEST(MeanWaveLoad, AFreeBodysDriftIsTheFarFieldsOfItsScatteredAndRadiatedWaves) {
     const DenseSphereNearTheSurface sphere;
-    const double a = sphere.a;
-    const MeanWaveLoad &load = sphere.load;
-    const RigidBody &body = sphere.body;
     for (double ka : {0.5, 1.0}) {
-        const double k = ka / a, omega = std::sqrt(kG * k);
-        const Vector6d far = load.free(omega, {0.0}, body).front();
-        const Vector6d near = load.free_near_field(omega, {0.0}, body).front();
-        const Vector6d held = load.held(omega, {0.0}).front();
+        const double omega = sphere.omega_at(ka);
+        const Vector6d far = sphere.load.free(omega, {0.0}, sphere.body).front();
+        const Vector6d near = sphere.load.free_near_field(omega, {0.0}, sphere.body).front();
+        const Vector6d held = sphere.load.held(omega, {0.0}).front();
         std::printf("ka %.1f: drift near %.4g far %.4g N/m² (held %.4g); Fz free %.4g held %.4g\n",
                     ka, near[0], far[0], held[0], far[2], held[2]);
         EXPECT_NEAR(near[0] / far[0], 1.0, 0.03) << ka;
@@ -295,13 +294,10 @@ TEST(MeanWaveLoad, AFreeBodysDriftIsTheFarFieldsOfItsScatteredAndRadiatedWaves) 
 // the held body's two paths differ by (1.7-2.5 % here).
 TEST(MeanWaveLoad, AFreeBodysHullPressureIsItsMomentumFluxWhereItTranslates) {
     const DenseSphereNearTheSurface sphere;
-    const double a = sphere.a;
-    const MeanWaveLoad &load = sphere.load;
-    const RigidBody &body = sphere.body;
     for (double ka : {0.5, 1.0}) {
-        const double k = ka / a, omega = std::sqrt(kG * k);
-        const Vector6d flux = load.free_near_field(omega, {0.0}, body).front();
-        const Vector6d hull = load.free_by_pressure(omega, {0.0}, body).front();
+        const double omega = sphere.omega_at(ka);
+        const Vector6d flux = sphere.load.free_near_field(omega, {0.0}, sphere.body).front();
+        const Vector6d hull = sphere.load.free_by_pressure(omega, {0.0}, sphere.body).front();
         std::printf("ka %.1f: Fz momentum flux %.5g, hull pressure %.5g N/m²\n", ka, flux[2],
                     hull[2]);
         EXPECT_NEAR(hull[2] / flux[2], 1.0, 0.04) << ka;
