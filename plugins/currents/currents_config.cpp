@@ -26,7 +26,8 @@ constexpr long long kSourcesMax = 1024;
 
 std::string source_type(const Config &c) {
     return c.choice("type", "",
-                    {"uniform", "vortex", "grid", "tide", "station", "noise", "inertial", "shear"});
+                    {"uniform", "vortex", "grid", "tide", "station", "noise", "inertial", "shear",
+                     "boundary_layer"});
 }
 
 struct Context {
@@ -212,6 +213,15 @@ std::unique_ptr<CurrentSource> make_source(const Config &c, const Context &ctx) 
         return std::make_unique<VerticalShear>(c.number("du_dz_1_s", 0, -10, 10),
                                                c.number("dv_dz_1_s", 0, -10, 10),
                                                c.number("z_ref_m", 0, -1e5, 0));
+    if (type == "boundary_layer") {
+        const DepthProfile p = read_profile(c.child("depth_profile"));
+        if (p.kind == DepthProfile::Kind::Uniform)
+            throw Error(ENV_ERROR, "config key '" + c.path_of("depth_profile") +
+                                       "': a boundary layer needs a log or power profile "
+                                       "(a uniform current is the uniform source)");
+        const std::vector<double> v = c.numbers("velocity", {0, 0}, 2, -20, 20);
+        return std::make_unique<BoundaryLayer>(v[0], v[1], p);
+    }
     vortex::ForecastNoise shape;
     shape.enabled = true;
     shape.correlation_length_m = c.number("correlation_length_m", 250, 1e-3, 1e8);

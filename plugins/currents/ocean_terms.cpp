@@ -16,4 +16,14 @@ std::string VerticalShear::describe() const {
            " 1/s about z = " + std::to_string(z0_) + " m";
 }
 
+std::string BoundaryLayer::describe() const {
+    const bool log = profile_.kind == DepthProfile::Kind::Log;
+    return "bottom boundary layer (" +
+           std::string(log ? "log, roughness " + std::to_string(profile_.roughness_m) + " m"
+                           : "power " + std::to_string(profile_.exponent)) +
+           "), " + std::to_string(u_) + ", " + std::to_string(v_) + " m/s at " +
+           std::to_string(profile_.reference_depth_m) + " m depth in " +
+           std::to_string(profile_.water_depth_m) + " m of water";
+}
+
 } // namespace undertow::currents

@@ -44,8 +44,8 @@ json vortex_config(Choices &c) {
 }
 
 json source(Choices &c, int depth) {
-    static const char *types[] = {"uniform", "vortex",   "grid", "tide",
-                                  "noise",   "inertial", "shear"};
+    static const char *types[] = {"uniform", "vortex",   "grid",  "tide",
+                                  "noise",   "inertial", "shear", "boundary_layer"};
     const std::string type = c.pick(types);
     json s = {{"type", type}};
     if (type == "vortex") s["config"] = vortex_config(c);
@@ -62,6 +62,13 @@ json source(Choices &c, int depth) {
         s["constituents"] = list;
     }
     if (type == "noise") s["modes"] = c.pick(kModes);
+    if (type == "boundary_layer" || (type == "tide" && c.flip())) {
+        static const char *shapes[] = {"log", "power", "uniform"};
+        static const double depths[] = {0.01, 1, 20, 12000, 13000};
+        s["depth_profile"] = {{"type", c.pick(shapes)},
+                              {"water_depth_m", c.pick(depths)},
+                              {"reference_depth_m", c.pick(depths)}};
+    }
     if (c.flip()) s["weight"] = c.flip() ? 0.5 : -1e4;
     return s;
 }

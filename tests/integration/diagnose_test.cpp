@@ -145,7 +145,7 @@ Hidden draw(const std::set<std::string> &effects, uint64_t seed) {
 
 nlohmann::json run(const Hidden &h, uint64_t seed, const std::string &name) {
     const CurrentRecord rec = read_current_record(make_record(h, seed, name));
-    return diagnose_currents(kModel, rec, DiagnoseOptions{});
+    return to_json(diagnose_currents(kModel, rec, DiagnoseOptions{}));
 }
 
 std::set<std::string> named(const nlohmann::json &r) {
@@ -240,8 +240,8 @@ TEST(DiagnoseHidden, AProfilesShearUnderATideIsItsOwnNotTheTidesMean) {
     Hidden h;
     h.effects = {"tide", "vertical_shear"};
     h.m2 = 0.3, h.m2_phase = 1.0, h.du_dz = 0.003;
-    const auto r = diagnose_currents(
-        kModel, read_current_record(make_profile_record(h, 31, "adcp_tide")), DiagnoseOptions{});
+    const auto r = to_json(diagnose_currents(
+        kModel, read_current_record(make_profile_record(h, 31, "adcp_tide")), DiagnoseOptions{}));
     ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
     for (const auto &c : r["causes"])
         if (c["effect"] == "vertical_shear") {
@@ -257,8 +257,8 @@ TEST(DiagnoseHidden, AProfilesShearAloneNamesNoPhantomTide) {
     Hidden h;
     h.effects = {"vertical_shear"};
     h.du_dz = 0.003;
-    const auto r = diagnose_currents(
-        kModel, read_current_record(make_profile_record(h, 32, "adcp_shear")), DiagnoseOptions{});
+    const auto r = to_json(diagnose_currents(
+        kModel, read_current_record(make_profile_record(h, 32, "adcp_shear")), DiagnoseOptions{}));
     ASSERT_EQ(named(r), h.effects) << r["causes"].dump(1);
     const auto &p = r["causes"][0]["parameters"];
     std::printf("alone: du/dz %.5f, dv/dz %.5f 1/s, %.4f m/s at %.1f m\n",
@@ -329,7 +329,7 @@ TEST(DiagnoseHidden, DISABLED_ProfileCampaign100Draws) {
             truth == "none" ? std::set<std::string>{} : std::set<std::string>{truth}, 7000 + k);
         CurrentRecord rec = read_current_record(make_profile_record(h, 3000 + k, "profiles"));
         rec.seabed_depth_m = 30;
-        const auto r = diagnose_currents(kModel, rec, DiagnoseOptions{});
+        const auto r = to_json(diagnose_currents(kModel, rec, DiagnoseOptions{}));
         const std::string answer = tally.add(k, truth, r);
         if (answer != truth || truth == "none") continue;
         // The parameters, against the tolerances of docs/diagnose.md.
@@ -371,7 +371,7 @@ TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {
     DiagnoseOptions o;
     o.report_dir = (std::filesystem::temp_directory_path() / "undertow_diagnose_noaa").string();
     o.overwrite_report = true; // this test's own folder, from its earlier runs
-    const auto r = diagnose_currents(model, rec, o);
+    const auto r = to_json(diagnose_currents(model, rec, o));
     ASSERT_FALSE(r["causes"].empty());
     EXPECT_EQ(r["causes"][0]["effect"], "tide");
     EXPECT_GT(r["heldout_rms_before"].get<double>(), 0.4);
@@ -382,6 +382,19 @@ TEST(DiagnoseReal, NoaaStationNamesTideFirstAndMeetsTheHeldOutError) {
     const auto &classical = r["classical_harmonic_analysis"];
     ASSERT_TRUE(classical["fitted"].get<bool>()) << classical.dump();
     EXPECT_NEAR(classical["heldout_rms"].get<double>(), 0.1345, 0.002);
+    // Against UTide choosing its own 67 constituents on the same training
+    // part and reconstructing the held-out part (tests/oracles/utide/):
+    // 0.1388 m/s by least squares, its Python default; 0.1345 robust, its
+    // MATLAB default. The tool's least squares does better than the one and
+    // within 0.1 % of the other (measured 0.13456 against 0.13451).
+    nlohmann::json utide;
+    std::ifstream(std::string(UNDERTOW_SOURCE_DIR) +
+                  "/tests/oracles/utide/noaa_s08010_training.json") >>
+        utide;
+    const double utide_ols = utide["auto_heldout"]["ols"]["heldout_rms_m_s"],
+                 utide_robust = utide["auto_heldout"]["robust"]["heldout_rms_m_s"];
+    EXPECT_LT(classical["heldout_rms"].get<double>(), utide_ols);
+    EXPECT_LT(classical["heldout_rms"].get<double>(), 1.001 * utide_robust);
     // The extended model does at least as well, and meets the issue's
     // 0.143: the random vortex field only adds error, and the tool says so
     // by scaling it to nothing.
@@ -444,7 +457,7 @@ TEST(DiagnoseReal, ASplitTheUserMakesIsJudgedAgainstTheClassicalFitOnTheSameTrai
     DiagnoseOptions o;
     o.training_samples = joined.training;
     o.heldout_file = held_path;
-    const auto r = diagnose_currents(model, joined.rec, o);
+    const auto r = to_json(diagnose_currents(model, joined.rec, o));
     EXPECT_EQ(r["data"]["training"].get<size_t>(), joined.training);
     EXPECT_EQ(r["data"]["heldout_file"], held_path);
     ASSERT_FALSE(r["causes"].empty());
@@ -475,14 +488,14 @@ TEST(DiagnoseReal, ATurnedRecordAgainstItsOwnTideModelIsOneAngleNotEveryConstitu
     nlohmann::json vortex;
     std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/vortex_default.json") >>
         vortex;
-    const auto first = diagnose_currents(vortex, rec, DiagnoseOptions{});
+    const auto first = to_json(diagnose_currents(vortex, rec, DiagnoseOptions{}));
     CurrentRecord turned = rec;
     const double a = 7.0 * std::numbers::pi / 180;
     for (size_t i = 0; i < rec.size(); ++i) {
         turned.u[i] = rec.u[i] * std::cos(a) + rec.v[i] * std::sin(a);
         turned.v[i] = -rec.u[i] * std::sin(a) + rec.v[i] * std::cos(a);
     }
-    const auto r = diagnose_currents(first["extended_config"], turned, DiagnoseOptions{});
+    const auto r = to_json(diagnose_currents(first["extended_config"], turned, DiagnoseOptions{}));
     ASSERT_EQ(r["causes"].size(), 1u) << r["causes"].dump(1);
     EXPECT_EQ(r["causes"][0]["effect"], "compass_offset");
     EXPECT_NEAR(r["causes"][0]["parameters"]["compass_offset_deg"].get<double>(), -7.0, 0.5);
@@ -521,7 +534,7 @@ TEST(DiagnoseReal, AnAdcpBurstIsReadAsProfilesAndItsMeanProfileReported) {
     DiagnoseOptions o;
     o.report_dir = (std::filesystem::temp_directory_path() / "undertow_diagnose_adcp").string();
     o.overwrite_report = true;
-    const auto r = diagnose_currents(model, rec, o);
+    const auto r = to_json(diagnose_currents(model, rec, o));
     ASSERT_TRUE(r.contains("profile"));
     const auto &p = r["profile"];
     EXPECT_EQ(p["depths"].size(), 16u);
@@ -545,6 +558,12 @@ TEST(DiagnoseReal, AnAdcpBurstIsReadAsProfilesAndItsMeanProfileReported) {
     EXPECT_GT(log["roughness_m"].get<double>(), 1e-4); // a rough sea floor's
     EXPECT_LT(log["roughness_m"].get<double>(), 0.2);
     EXPECT_LT(r["heldout_rms_after"].get<double>(), 0.5 * r["heldout_rms_before"].get<double>());
+    // The extended model holds it as what it is, a boundary layer.
+    bool layer = false;
+    for (const auto &src : r["extended_config"]["config"]["sources"])
+        layer = layer ||
+                (src["type"] == "boundary_layer" && src["depth_profile"]["type"] == shape["shape"]);
+    EXPECT_TRUE(layer) << r["extended_config"].dump(1);
     EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/diagnose_profile.png"));
     EXPECT_TRUE(std::filesystem::exists(o.report_dir + "/extended_config.json"));
 }
@@ -597,7 +616,7 @@ TEST(DiagnoseHonesty, ACompassOffsetIsASensorEffectAndNothingIsLeft) {
         }
         undertow_env_destroy(env);
     }
-    const auto r = diagnose_currents(kModel, read_current_record(path), DiagnoseOptions{});
+    const auto r = to_json(diagnose_currents(kModel, read_current_record(path), DiagnoseOptions{}));
     ASSERT_EQ(named(r), std::set<std::string>{"compass_offset"}) << r["causes"].dump(1);
     EXPECT_NEAR(r["causes"][0]["parameters"]["compass_offset_deg"].get<double>(), 8.0, 0.5);
     EXPECT_FALSE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
@@ -711,13 +730,13 @@ TEST(DiagnoseHonesty, StatedUncertaintiesAreUsedForWhatIsLeft) {
         while (std::getline(in, line)) out << line << "," << sd << "," << sd << "\n";
         return path;
     };
-    auto r = diagnose_currents(kModel, read_current_record(with_std(0.02, "stated_right")),
-                               DiagnoseOptions{});
+    auto r = to_json(diagnose_currents(kModel, read_current_record(with_std(0.02, "stated_right")),
+                                       DiagnoseOptions{}));
     EXPECT_EQ(r["unexplained"]["noise_from"], "stated uncertainty");
     EXPECT_NEAR(r["unexplained"]["noise_rms"].get<double>(), 0.02 * std::sqrt(2.0), 1e-9);
     EXPECT_FALSE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
-    r = diagnose_currents(kModel, read_current_record(with_std(0.005, "stated_low")),
-                          DiagnoseOptions{});
+    r = to_json(diagnose_currents(kModel, read_current_record(with_std(0.005, "stated_low")),
+                                  DiagnoseOptions{}));
     EXPECT_TRUE(r["unexplained"]["significant"].get<bool>()) << r["unexplained"].dump(1);
 }
 
@@ -743,7 +762,7 @@ TEST(DiagnoseReal, RtofsGridIsReadAsMeasurementsAndShowsAnInertialOscillation) {
     nlohmann::json model;
     std::ifstream(std::string(UNDERTOW_SOURCE_DIR) + "/examples/configs/vortex_default.json") >>
         model;
-    const auto r = diagnose_currents(model, rec, DiagnoseOptions{});
+    const auto r = to_json(diagnose_currents(model, rec, DiagnoseOptions{}));
     ASSERT_FALSE(r["causes"].empty());
     const auto &c = r["causes"][0];
     EXPECT_EQ(c["effect"], "inertial_oscillation") << r["causes"].dump(1);
@@ -787,7 +806,7 @@ TEST(DiagnoseBadInput, ErrorsNameTheFileRowAndColumn) {
     const CurrentRecord one = read_current_record(radar);
     EXPECT_GT(one.size(), 1000u);
     try {
-        diagnose_currents(kModel, one, DiagnoseOptions{});
+        to_json(diagnose_currents(kModel, one, DiagnoseOptions{}));
         ADD_FAILURE() << "answered on a record with one time";
     } catch (const undertow::Error &e) {
         EXPECT_NE(std::string(e.what()).find("one time"), std::string::npos) << e.what();

@@ -106,7 +106,7 @@ nlohmann::json run(const Hidden &h, uint64_t seed, const std::string &name) {
         (std::filesystem::temp_directory_path() / ("undertow_diag_waves_" + name + ".csv"))
             .string();
     write_wave_table(made, path);
-    return diagnose_waves(kBaseline, read_wave_record(path), DiagnoseOptions{});
+    return to_json(diagnose_waves(kBaseline, read_wave_record(path), DiagnoseOptions{}));
 }
 
 std::set<std::string> named(const nlohmann::json &r) {
@@ -176,7 +176,8 @@ TEST(DiagnoseWavesConcurrency, OneThreadAndTwoGiveTheSameAnswerBitForBit) {
     const WaveRecord rec = synthesize_wave_table(h.truth, g, 0.02, 52);
     DiagnoseOptions one, two;
     one.threads = 1, two.threads = 2;
-    const auto a = diagnose_waves(kBaseline, rec, one), b = diagnose_waves(kBaseline, rec, two);
+    const auto a = to_json(diagnose_waves(kBaseline, rec, one)),
+               b = to_json(diagnose_waves(kBaseline, rec, two));
     EXPECT_EQ(a.dump(), b.dump());
 }
 
@@ -242,7 +243,8 @@ TEST(DiagnoseWavesHonesty, AMiscalibratedHeaveCellIsAChannelGainAndNothingIsLeft
     full.erase("terms");
     const WaveRecord rec = spoiled_table(
         full, 61, [](const WaveMeasurement &m) { return m.mode == 2 ? 0.9 * m.load : m.load; });
-    const auto r = diagnose_waves({{"plugin", "waves"}, {"config", full}}, rec, DiagnoseOptions{});
+    const auto r =
+        to_json(diagnose_waves({{"plugin", "waves"}, {"config", full}}, rec, DiagnoseOptions{}));
     ASSERT_EQ(named(r), std::set<std::string>{"channel_gain_heave"}) << r["causes"].dump(1);
     const auto &p = r["causes"][0]["parameters"];
     EXPECT_NEAR(p["channel_gain"].get<double>(), 0.9, 0.01);
@@ -266,7 +268,7 @@ TEST(DiagnoseWavesHonesty, ALowPassOutsideTheLibraryIsNeverACauseThatDoesNotPay)
         const double we = std::fabs(m.omega - k * m.speed * std::cos(m.heading));
         return m.load / cplx(1.0, we * tau);
     });
-    const auto r = diagnose_waves(kBaseline, rec, DiagnoseOptions{});
+    const auto r = to_json(diagnose_waves(kBaseline, rec, DiagnoseOptions{}));
     for (const auto &c : r["causes"]) {
         // Each named cause paid significantly in its round.
         const std::string e = c["effect"];
@@ -306,7 +308,7 @@ TEST(DiagnoseWavesHonesty, OnTheBemsLoadsOnlyModelTermsAreNamedAndTheRestIsSaid)
     const WaveRecord rec = read_database_record(kBemDir + "/remus_d2_capytaine.nc");
     const nlohmann::json strips = {{"plugin", "waves"},
                                    {"config", config("waves_remus_hull_strips.json")}};
-    const auto r = diagnose_waves(strips, rec, DiagnoseOptions{});
+    const auto r = to_json(diagnose_waves(strips, rec, DiagnoseOptions{}));
     ASSERT_FALSE(r["causes"].empty());
     for (const auto &c : r["causes"])
         EXPECT_EQ(wave_effect_kind(c["effect"]), "model_term") << c.dump(1);
@@ -460,7 +462,7 @@ TEST(DiagnoseWaves, TankTimeSeriesIsFittedByLeastSquaresAndDiagnosed) {
     }
     for (undertow_env *e : env) undertow_env_destroy(e);
     nlohmann::json fk = kBaseline;
-    const auto r = diagnose_waves(fk, rec, DiagnoseOptions{});
+    const auto r = to_json(diagnose_waves(fk, rec, DiagnoseOptions{}));
     ASSERT_FALSE(r["causes"].empty()) << r.dump(1);
     EXPECT_EQ(r["causes"][0]["effect"], "diffraction_inertia");
     EXPECT_NEAR(r["causes"][0]["parameters"]["added_mass_scale"].get<double>(), 1.0, 0.03);
@@ -530,7 +532,7 @@ TEST(DiagnoseWavesHonesty, AStatedUncertaintyIsUsedForWhatIsLeft) {
         const std::string path =
             (std::filesystem::temp_directory_path() / "undertow_diag_waves_stated.csv").string();
         write_wave_table(rec, path);
-        return diagnose_waves(kBaseline, read_wave_record(path), DiagnoseOptions{});
+        return to_json(diagnose_waves(kBaseline, read_wave_record(path), DiagnoseOptions{}));
     };
     auto r = run_with(0.02);
     EXPECT_EQ(r["unexplained"]["noise_from"], "stated uncertainty");
@@ -584,7 +586,7 @@ TEST(DiagnoseWavesBadInput, ErrorsNameTheFileRowAndColumn) {
     std::ofstream(path) << header
                         << "1.0,0.1,90,inf,2,0,heave,10,5\n1.2,0.1,90,inf,2,0,heave,12,5\n";
     try {
-        diagnose_waves(kBaseline, read_wave_record(path), DiagnoseOptions{});
+        to_json(diagnose_waves(kBaseline, read_wave_record(path), DiagnoseOptions{}));
         ADD_FAILURE() << "answered on two measurements";
     } catch (const undertow::Error &e) {
         EXPECT_NE(std::string(e.what()).find("too few"), std::string::npos) << e.what();

@@ -75,3 +75,6 @@ target_link_libraries(bracketed_minimum_test PRIVATE undertow_diagnose)
 
 undertow_add_gtest(heldout_join_test heldout_join_test.cpp)
 target_link_libraries(heldout_join_test PRIVATE undertow_diagnose)
+
+undertow_add_gtest(diagnosis_driver_test diagnosis_driver_test.cpp)
+target_link_libraries(diagnosis_driver_test PRIVATE undertow_diagnose)

@@ -68,6 +68,40 @@ TEST(Compose, GridWithVortexDetailAndFallbackOverLand) {
     EXPECT_TRUE(std::isfinite(u[0]));
 }
 
+// The closed forms: u(h) = u_r ln(h/z0)/ln(h_r/z0) and u_r (h/h_r)^α, h the
+// height above the sea floor; nothing below it; the surface's value above.
+TEST(Compose, ABoundaryLayerIsTheLogOrPowerLawOfHeightAboveTheSeaFloor) {
+    const std::vector<double> xyz = {0, 0, -4, 0, 0, -12, 0, 0, -19.9, 0, 0, -25, 0, 0, 2};
+    std::vector<uint8_t> valid;
+    const auto log = run(R"({"sources": [{"type": "boundary_layer", "velocity": [0.3, -0.1],
+        "depth_profile": {"type": "log", "water_depth_m": 20, "reference_depth_m": 4,
+                          "roughness_m": 0.01}}]})",
+                         0, xyz, &valid);
+    const double h[] = {16, 8, 0.1, 0, 20};
+    for (int q : {0, 1, 2, 4}) {
+        const double f = std::log(h[q] / 0.01) / std::log(16 / 0.01);
+        EXPECT_EQ(valid[q], 1);
+        EXPECT_NEAR(log[3 * q], 0.3 * f, 1e-14) << q;
+        EXPECT_NEAR(log[3 * q + 1], -0.1 * f, 1e-14) << q;
+        EXPECT_EQ(log[3 * q + 2], 0.0);
+    }
+    EXPECT_EQ(valid[3], 0); // 5 m into the sea floor
+    EXPECT_TRUE(std::isnan(log[9]));
+    const auto power = run(R"({"sources": [{"type": "boundary_layer", "velocity": [0.5, 0],
+        "depth_profile": {"type": "power", "water_depth_m": 20, "reference_depth_m": 0,
+                          "exponent": 0.142857142857}}]})",
+                           0, xyz);
+    for (int q : {0, 1, 2})
+        EXPECT_NEAR(power[3 * q], 0.5 * std::pow(h[q] / 20, 0.142857142857), 1e-14) << q;
+    // A uniform profile is the uniform source, said so.
+    try {
+        run(R"({"sources": [{"type": "boundary_layer", "velocity": [0.5, 0]}]})", 0, xyz);
+        ADD_FAILURE() << "a boundary layer without a profile was accepted";
+    } catch (const undertow::Error &e) {
+        EXPECT_NE(std::string(e.what()).find("log or power"), std::string::npos) << e.what();
+    }
+}
+
 TEST(Compose, UnknownKeysAndTypesAreNamed) {
     auto error_of = [](const std::string &json) {
         try {

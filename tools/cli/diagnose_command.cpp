@@ -141,23 +141,21 @@ nlohmann::json shown_parameters(const nlohmann::json &p) {
     return undertow::diagnose::rounded(out, 4);
 }
 
-void print_summary(const nlohmann::json &r, const std::string &unit) {
-    const auto rms = [](const nlohmann::json &v) {
-        return undertow::diagnose::significant(v.get<double>(), 4);
-    };
-    std::cout << "baseline held-out RMS " << rms(r["heldout_rms_before"]) << unit << "\n";
-    if (r["causes"].empty()) std::cout << "no cause pays on held-out data\n";
-    for (const auto &c : r["causes"]) {
+void print_summary(const undertow::diagnose::Diagnosis &r) {
+    const auto rms = [](double v) { return undertow::diagnose::significant(v, 4); };
+    const std::string unit = r.rms_unit == "relative" ? " (relative)" : " " + r.rms_unit;
+    std::cout << "baseline held-out RMS " << rms(r.heldout_rms_before) << unit << "\n";
+    if (r.causes.empty()) std::cout << "no cause pays on held-out data\n";
+    for (const auto &c : r.causes) {
         // The 3-D solution a cause carries goes on a line of its own.
-        nlohmann::json shown = c["parameters"], solution;
+        nlohmann::json shown = c.parameters, solution;
         if (shown.is_object() && shown.contains("solution")) {
             solution = shown["solution"];
             shown.erase("solution");
         }
-        std::cout << "cause: " << c["effect"].get<std::string>() << " "
-                  << shown_parameters(shown).dump() << "  held-out RMS "
-                  << rms(c["heldout_rms_before"]) << " -> " << rms(c["heldout_rms_after"]) << unit
-                  << "\n  (" << c["evidence"].get<std::string>() << ")\n";
+        std::cout << "cause: " << c.effect << " " << shown_parameters(shown).dump()
+                  << "  held-out RMS " << rms(c.heldout_rms_before) << " -> "
+                  << rms(c.heldout_rms_after) << unit << "\n  (" << c.evidence << ")\n";
         if (solution.is_object() && solution.contains("strips")) {
             std::cout << "  3-D solution at " << solution["omega_rad_s"].get<double>() << " rad/s, "
                       << solution["submergence_m"].get<double>() << " m down (strips -> 3-D):";
@@ -167,10 +165,9 @@ void print_summary(const nlohmann::json &r, const std::string &unit) {
             std::cout << "\n";
         }
     }
-    std::cout << "extended model through the ABI: held-out RMS " << rms(r["heldout_rms_after"])
-              << unit << ", gain x" << undertow::diagnose::significant(r["gain"].get<double>(), 3)
-              << "\n";
-    if (r.contains("report")) std::cout << "report: " << r["report"].get<std::string>() << "\n";
+    std::cout << "extended model through the ABI: held-out RMS " << rms(r.heldout_rms_after) << unit
+              << ", gain x" << undertow::diagnose::significant(r.gain(), 3) << "\n";
+    if (!r.report.empty()) std::cout << "report: " << r.report << "\n";
 }
 
 } // namespace
@@ -199,7 +196,7 @@ int cmd_diagnose(const std::vector<std::string> &args) {
             o.progress = [](const std::string &m) { std::cerr << "diagnose: " << m << std::endl; };
         const bool waves = model.is_object() && model.value("plugin", "") == "waves";
         if (o.progress) o.progress("reading " + a.data);
-        nlohmann::json r;
+        undertow::diagnose::Diagnosis r;
         if (waves) {
             namespace d = undertow::diagnose;
             // A BEM database is measurements too: the 3-D answer held against the model.
@@ -236,9 +233,11 @@ int cmd_diagnose(const std::vector<std::string> &args) {
             }
         }
         if (a.json)
-            std::cout << r.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+            std::cout << undertow::diagnose::to_json(r).dump(
+                             2, ' ', false, nlohmann::json::error_handler_t::replace)
+                      << "\n";
         else
-            print_summary(r, waves ? " (relative)" : " m/s");
+            print_summary(r);
         return 0;
     } catch (const std::exception &e) {
         std::cerr << "undertow diagnose: " << e.what() << "\n";

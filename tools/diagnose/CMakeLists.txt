@@ -9,7 +9,8 @@ add_library(undertow_diagnose STATIC
   currents/diagnose_currents.cpp currents/mean_profile.cpp
   waves/wave_model.cpp waves/wave_effects.cpp waves/wave_error.cpp waves/wave_report.cpp
   waves/diagnose_waves.cpp waves/wave_synthesis.cpp
-  common/report_markdown.cpp common/cause_selection.cpp common/significance.cpp)
+  common/report_markdown.cpp common/cause_selection.cpp common/significance.cpp
+  common/diagnosis.cpp common/diagnosis_driver.cpp)
 target_include_directories(undertow_diagnose PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(undertow_diagnose PUBLIC nlohmann_json::nlohmann_json undertow undertow_plugin_sdk undertow_output
                       PRIVATE undertow_currents_model undertow_waves_model undertow_analysis

@@ -16,7 +16,8 @@ first 70 % of the samples in time. The constituents are the 38 the tool fits
 on that span; UTide is asked for exactly those, with no trend (the tool fits a
 mean), nodal corrections, Greenwich phases, ordinary least squares, and both
 of its linearised intervals (white and coloured noise). Each constituent is
-stored under the tool's name.
+stored under the tool's name. Beside them, `auto_heldout`: UTide choosing its own
+constituents on the training part and judged on the held-out part.
 """
 import json
 import sys
@@ -66,5 +67,17 @@ for white in (False, True):
     out["white" if white else "coloured"] = {"mean_m_s": [float(coef["umean"]),
                                                           float(coef["vmean"])],
                                              "constituents": table}
+# UTide's own choice of constituents (constit="auto": Rayleigh over its 146) on the same
+# training part, judged by its reconstruction on the held-out 30 %: the held-out error a
+# tidal analyst gets from UTide, OLS (Python UTide's default) and robust (MATLAB UTide's).
+out["auto_heldout"] = {}
+for method in ("ols", "robust"):
+    coef = utide.solve(days, u[:n_train], v[:n_train], lat=lat, constit="auto", trend=False,
+                       nodal=True, phase="Greenwich", method=method, conf_int="none",
+                       epoch="python", verbose=False)
+    rec = utide.reconstruct(unix[n_train:] / 86400.0 + 719163.0, coef, epoch="python",
+                            verbose=False)
+    rms = np.sqrt(np.mean((u[n_train:] - rec.u) ** 2 + (v[n_train:] - rec.v) ** 2))
+    out["auto_heldout"][method] = {"constituents": len(coef["name"]), "heldout_rms_m_s": float(rms)}
 json.dump(out, sys.stdout, indent=1)
 print()

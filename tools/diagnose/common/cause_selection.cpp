@@ -113,22 +113,23 @@ CauseSelection select_causes(std::vector<std::string> left, std::vector<cplx> re
             if (!(diff.z > z_star)) alike.push_back(name);
         }
         NamedCause c = search.name(*best);
-        nlohmann::json cause = {{"effect", *best},
-                                {"parameters", c.parameters},
-                                {"evidence", c.evidence},
-                                {"heldout_rms_before", std::sqrt(current_mse)},
-                                {"heldout_rms_after", std::sqrt(c.heldout_mse)},
-                                {"certain", alike.empty()},
-                                {"tried", tried}};
+        DiagnosedCause cause;
+        cause.effect = *best;
+        cause.parameters = c.parameters;
+        cause.evidence = c.evidence;
+        cause.heldout_rms_before = std::sqrt(current_mse);
+        cause.heldout_rms_after = std::sqrt(c.heldout_mse);
+        cause.certain = alike.empty();
+        cause.alike = alike;
+        cause.tried = tried;
         if (!alike.empty()) {
-            cause["alike"] = alike;
-            cause["evidence"] = c.evidence + ". The held-out data cannot tell it from " + [&] {
+            cause.evidence = c.evidence + ". The held-out data cannot tell it from " + [&] {
                 std::string s;
                 for (const auto &a : alike) s += (s.empty() ? "" : ", ") + a;
                 return s;
             }() + ": a candidate, not a certain cause";
         }
-        out.causes.push_back(cause);
+        out.causes.push_back(std::move(cause));
         if (progress)
             progress("named " + *best + (alike.empty() ? "" : " (with candidates alike)"));
         tried = nlohmann::json::object();

@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/diagnosis.hpp"
 #include "common/significance.hpp"
 
 namespace undertow::diagnose {
@@ -66,7 +67,7 @@ struct CauseJudging {
 };
 
 struct CauseSelection {
-    nlohmann::json causes = nlohmann::json::array();     // in the order named
+    std::vector<DiagnosedCause> causes;                  // in the order named
     nlohmann::json not_named = nlohmann::json::object(); // the last round's trials
 };
 

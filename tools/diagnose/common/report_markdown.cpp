@@ -9,32 +9,28 @@
 
 namespace undertow::diagnose {
 
-void write_rms_table(std::ostream &md, const std::string &what, const nlohmann::json &d,
-                     int digits) {
+void write_rms_table(std::ostream &md, const std::string &what, const Diagnosis &d, int digits) {
     const auto old_precision = md.precision(digits);
     const auto old_flags = md.flags();
     md.setf(std::ios::fixed, std::ios::floatfield);
-    md << "| | " << what << " |\n|---|---|\n| baseline | " << d["heldout_rms_before"].get<double>()
-       << " |\n";
-    for (const auto &c : d["causes"])
-        md << "| + " << c["effect"].get<std::string>() << " | "
-           << c["heldout_rms_after"].get<double>() << " |\n";
-    md << "| extended model through the ABI | " << d["heldout_rms_after"].get<double>() << " |\n\n";
+    md << "| | " << what << " |\n|---|---|\n| baseline | " << d.heldout_rms_before << " |\n";
+    for (const auto &c : d.causes)
+        md << "| + " << c.effect << " | " << c.heldout_rms_after << " |\n";
+    md << "| extended model through the ABI | " << d.heldout_rms_after << " |\n\n";
     md.flags(old_flags);
     md.precision(old_precision);
 }
 
-void write_causes_markdown(std::ostream &md, const nlohmann::json &causes,
+void write_causes_markdown(std::ostream &md, const std::vector<DiagnosedCause> &causes,
                            const nlohmann::json &extended,
                            const ParametersWriter &parameters_writer) {
     if (causes.empty())
         md << "No effect of the library paid significantly on held-out data: none is named.\n\n";
     for (const auto &c : causes) {
-        md << "## " << c["effect"].get<std::string>()
-           << (c.value("certain", true) ? "" : " (a candidate)") << "\n\n"
-           << c["evidence"].get<std::string>() << "\n\n";
+        md << "## " << c.effect << (c.certain ? "" : " (a candidate)") << "\n\n"
+           << c.evidence << "\n\n";
         if (!(parameters_writer && parameters_writer(md, c)))
-            md << "```json\n" << rounded(c["parameters"], 4).dump(2) << "\n```\n\n";
+            md << "```json\n" << rounded(c.parameters, 4).dump(2) << "\n```\n\n";
     }
     // A configuration of hundreds of lines (a tide's constituents) is read
     // from its file, not scrolled past.

@@ -11,22 +11,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/diagnosis.hpp"
 #include "output/output_files.hpp"
 
 namespace undertow::diagnose {
 
 // The held-out error from the baseline through each named cause to the
-// extended model measured through the ABI, from a diagnosis' JSON.
-void write_rms_table(std::ostream &md, const std::string &what, const nlohmann::json &diagnosis,
-                     int digits);
+// extended model measured through the ABI.
+void write_rms_table(std::ostream &md, const std::string &what, const Diagnosis &d, int digits);
 
 // A cause's parameters as a reader wants them (a table), where the domain
 // knows how; false leaves them to the JSON block.
-using ParametersWriter = std::function<bool(std::ostream &, const nlohmann::json &cause)>;
+using ParametersWriter = std::function<bool(std::ostream &, const DiagnosedCause &)>;
 
 // Each cause with its evidence and parameters, then the extended
 // configuration: inline where it is short, else only its file's name.
-void write_causes_markdown(std::ostream &md, const nlohmann::json &causes,
+void write_causes_markdown(std::ostream &md, const std::vector<DiagnosedCause> &causes,
                            const nlohmann::json &extended,
                            const ParametersWriter &parameters_writer = {});
 

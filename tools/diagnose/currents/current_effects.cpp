@@ -485,9 +485,8 @@ std::optional<FittedEffect> fit_depth_profile(const CurrentRecord &rec,
                               {"water_depth_m", D},
                               {"reference_depth_m", ref_depth},
                               {best.key, best.value}};
-    e.source = {{"type", "tide"},
-                {"mean", {best.mean.real(), best.mean.imag()}},
-                {"constituents", nlohmann::json::array()},
+    e.source = {{"type", "boundary_layer"},
+                {"velocity", {best.mean.real(), best.mean.imag()}},
                 {"depth_profile", profile}};
     for (size_t i = 0; i < rec.size(); ++i) {
         const double h = D + rec.z[i];

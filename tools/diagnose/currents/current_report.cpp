@@ -182,39 +182,38 @@ void draw_profile(std::ostream &md, output::OutputFiles &files, const nlohmann::
 
 } // namespace
 
-std::string write_current_report(const std::string &dir, bool overwrite, const CurrentRecord &rec,
-                                 const std::string &plugin, size_t n_train,
-                                 const nlohmann::json &out, const CurrentSeries &series) {
+std::string write_current_report(const std::string &dir, bool overwrite, const Diagnosis &d,
+                                 const CurrentReportInputs &in) {
+    const CurrentRecord &rec = in.rec;
     output::OutputFiles files(dir, overwrite);
     const std::string path = files.path_for("report.md");
     std::ofstream md(path);
     const size_t n = rec.size();
     md << "# undertow diagnose: " << rec.file << "\n\n"
-       << "Model: `" << plugin << "`; " << n << " samples, the last " << n - n_train
-       << " held out (from t = " << rec.t[n_train] << " s).\n\n";
-    write_rms_table(md, "held-out RMS vector error (m/s)", out, 4);
-    write_causes_markdown(md, out["causes"], out["extended_config"],
-                          [](std::ostream &m, const nlohmann::json &cause) {
-                              if (!cause["parameters"].contains("ellipses")) return false;
-                              write_constituent_table(m, "Constituents", cause["parameters"]);
+       << "Model: `" << in.plugin << "`; " << n << " samples, the last " << n - in.n_train
+       << " held out (from t = " << rec.t[in.n_train] << " s).\n\n";
+    write_rms_table(md, "held-out RMS vector error (m/s)", d, 4);
+    write_causes_markdown(md, d.causes, d.extended_config,
+                          [](std::ostream &m, const DiagnosedCause &cause) {
+                              if (!cause.parameters.contains("ellipses")) return false;
+                              write_constituent_table(m, "Constituents", cause.parameters);
                               return true;
                           });
-    write_unexplained_markdown(md, out["unexplained"], {{"by_channel", "channel"}});
-    if (out["classical_harmonic_analysis"].value("fitted", false))
+    write_unexplained_markdown(md, d.unexplained, {{"by_channel", "channel"}});
+    if (in.classical.value("fitted", false)) {
         md << "The classical answer beside it: a harmonic analysis of the record alone ("
-           << out["classical_harmonic_analysis"]["parameters"]["constituents"].size()
+           << in.classical["parameters"]["constituents"].size()
            << " constituents resolved on the training part, nodal corrections) leaves "
-           << out["classical_harmonic_analysis"]["heldout_rms"].get<double>()
-           << " m/s held out; the extended model " << out["heldout_rms_after"].get<double>()
-           << " m/s.\n\n";
-    if (out["classical_harmonic_analysis"].value("fitted", false))
+           << in.classical["heldout_rms"].get<double>() << " m/s held out; the extended model "
+           << d.heldout_rms_after << " m/s.\n\n";
         write_constituent_table(md, "Constituents of the classical analysis",
-                                out["classical_harmonic_analysis"]["parameters"]);
-    write_extended_config(files, out["extended_config"]);
+                                in.classical["parameters"]);
+    }
+    write_extended_config(files, d.extended_config);
     md << "The extended configuration is also in `extended_config.json`: `undertow eval` and "
           "`undertow diagnose --config` load it as written.\n\n";
-    if (out.contains("profile")) {
-        const auto &p = out["profile"];
+    if (in.profile) {
+        const auto &p = *in.profile;
         md << "## Mean profile\n\n" << p["depths"].size() << " depths";
         if (p.contains("instrument"))
             md << ", from a " << p["instrument"]["looking"].get<std::string>()
@@ -225,10 +224,8 @@ std::string write_current_report(const std::string &dir, bool overwrite, const C
         md << ".\n";
     }
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
-    if (out.contains("profile")) draw_profile(md, files, out["profile"]);
-    draw_channels(md, files, rec, n_train, series);
-#else
-    (void)series;
+    if (in.profile) draw_profile(md, files, *in.profile);
+    draw_channels(md, files, rec, in.n_train, in.series);
 #endif
     output::close_checked(md, files.final_path("report.md"));
     files.commit();

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <complex>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
 #include "common/cause_selection.hpp"
+#include "common/diagnosis_driver.hpp"
 #include "common/median_step.hpp"
 #include "common/model_instance.hpp"
 #include "common/significance.hpp"
@@ -222,135 +224,174 @@ nlohmann::json classical_answer(const CurrentRecord &rec, size_t n_train,
             {"parameters", tide->parameters}};
 }
 
-} // namespace
-
-nlohmann::json diagnose_currents(const nlohmann::json &model, const CurrentRecord &rec,
-                                 const DiagnoseOptions &o) {
-    if (!model.contains("plugin") || !model["plugin"].is_string())
-        throw Error(
-            ENV_ERROR,
-            "diagnose: the model file needs \"plugin\" (a name) and \"config\" (an object)");
-    const std::string plugin = model["plugin"];
-    const nlohmann::json config = model.value("config", nlohmann::json::object());
-    if (!(o.holdout > 0 && o.holdout < 1))
-        throw Error(ENV_ERROR, "diagnose: --holdout must be in (0, 1)");
-    const size_t n = rec.size(), n_train = o.training_samples > 0 ? training_count_given(rec, o)
-                                                                  : training_count(rec, o.holdout);
-    const EffectFitOptions fitting{o.robust_tide};
-    auto say = [&](const std::string &m) {
-        if (o.progress) o.progress(m);
-    };
-
-    // 1-2. Simulate through the ABI and show what the model gets wrong.
-    say("simulating " + std::to_string(n) + " samples with the baseline through the ABI");
-    CurrentSeries series;
-    simulate(plugin, config, rec, series.base_u, series.base_v);
-    std::vector<double> ru(n), rv(n);
-    for (size_t i = 0; i < n; ++i)
-        ru[i] = rec.u[i] - series.base_u[i], rv[i] = rec.v[i] - series.base_v[i];
-    nlohmann::json out;
-    out["data"] = {{"file", rec.file},
-                   {"samples", n},
-                   {"training", n_train},
-                   {"heldout", n - n_train},
-                   {"heldout_from_t_s", rec.t[n_train]}};
-    if (o.training_samples > 0) {
-        out["data"]["heldout_file"] = o.heldout_file;
-        out["data"]["split"] = "the held-out file";
-    } else {
-        out["data"]["split"] = "the last " + format_fraction(o.holdout) + " of the samples in time";
+// The currents domain: a record of current vectors, the effects of
+// current_effects.hpp, a currents plugin configuration.
+class CurrentsDiagnosis final : public DiagnosisDomain {
+  public:
+    CurrentsDiagnosis(const nlohmann::json &model, const CurrentRecord &rec,
+                      const DiagnoseOptions &o)
+        : rec_(rec), o_(o), fitting_{o.robust_tide} {
+        if (!model.contains("plugin") || !model["plugin"].is_string())
+            throw Error(
+                ENV_ERROR,
+                "diagnose: the model file needs \"plugin\" (a name) and \"config\" (an object)");
+        plugin_ = model["plugin"];
+        config_ = model.value("config", nlohmann::json::object());
+        if (!(o.holdout > 0 && o.holdout < 1))
+            throw Error(ENV_ERROR, "diagnose: --holdout must be in (0, 1)");
+        n_train_ =
+            o.training_samples > 0 ? training_count_given(rec, o) : training_count(rec, o.holdout);
     }
-    out["baseline"] = to_json(residual_stats(ru, rv, 0, n));
-    out["baseline"]["heldout"] = to_json(residual_stats(ru, rv, n_train, n));
-    out["residual_rotary_peaks"] = rotary_peaks(rec, ru, rv, n_train);
-    out["residual_by_depth"] = residual_by_depth(rec, ru, rv);
 
-    // 3. Name the causes while each pays significantly on held-out data;
-    // each is fitted on what the ones before it left, and after each the
-    // named ones are refitted in turn on what the others leave (backfitting),
-    // since a new one may explain what an earlier one borrowed.
-    const double before = residual_stats(ru, rv, n_train, n).rms;
-    const std::vector<double> unit(n, 1.0);
-    const Sequences everywhere = current_sequences(rec, 0, n);
-    std::map<std::string, FittedEffect> trials;
-    std::vector<FittedEffect> chosen;
-    CauseSearch search;
-    search.trial = [&](const std::string &name) {
+    void simulate_baseline(Diagnosis &d) override {
+        const size_t n = rec_.size();
+        say("simulating " + std::to_string(n) + " samples with the baseline through the ABI");
+        simulate(plugin_, config_, rec_, series_.base_u, series_.base_v);
+        ru_.assign(n, 0), rv_.assign(n, 0);
+        for (size_t i = 0; i < n; ++i)
+            ru_[i] = rec_.u[i] - series_.base_u[i], rv_[i] = rec_.v[i] - series_.base_v[i];
+        d.rms_unit = "m/s";
+        d.data = {{"file", rec_.file},
+                  {"samples", n},
+                  {"training", n_train_},
+                  {"heldout", n - n_train_},
+                  {"heldout_from_t_s", rec_.t[n_train_]}};
+        if (o_.training_samples > 0) {
+            d.data["heldout_file"] = o_.heldout_file;
+            d.data["split"] = "the held-out file";
+        } else {
+            d.data["split"] = "the last " + format_fraction(o_.holdout) + " of the samples in time";
+        }
+        d.baseline = to_json(residual_stats(ru_, rv_, 0, n));
+        d.baseline["heldout"] = to_json(residual_stats(ru_, rv_, n_train_, n));
+        d.details["residual_rotary_peaks"] = rotary_peaks(rec_, ru_, rv_, n_train_);
+        d.details["residual_by_depth"] = residual_by_depth(rec_, ru_, rv_);
+    }
+
+    // Each effect is fitted on what the ones before it left, and after each
+    // the named ones are refitted in turn on what the others leave
+    // (backfitting), since a new one may explain what an earlier one
+    // borrowed.
+    CauseProblem cause_problem() override {
+        const size_t n = rec_.size();
+        CauseProblem p;
+        p.effects = current_effect_names();
+        p.residual = as_complex(ru_, rv_);
+        p.heldout_mse = std::pow(residual_stats(ru_, rv_, n_train_, n).rms, 2);
+        unit_.assign(n, 1.0);
+        everywhere_ = current_sequences(rec_, 0, n);
+        p.judging.weight = unit_;
+        for (const auto &s : current_sequences(rec_, n_train_, n))
+            p.judging.heldout.insert(p.judging.heldout.end(), s.begin(), s.end());
+        p.search.trial = [this](const std::string &name) { return trial(name); };
+        p.search.name = [this](const std::string &name) { return take(name); };
+        return p;
+    }
+
+    nlohmann::json final_parameters(size_t k, const std::string &) const override {
+        return chosen_.at(k).parameters;
+    }
+
+    nlohmann::json extended_model() const override {
+        return diagnose::extended_model(plugin_, config_, chosen_, rec_);
+    }
+
+    void measure_extended(const nlohmann::json &extended, Diagnosis &d) override {
+        const size_t n = rec_.size();
+        simulate("currents", extended["config"], rec_, series_.ext_u, series_.ext_v);
+        std::vector<double> xu(n), xv(n);
+        for (size_t i = 0; i < n; ++i)
+            xu[i] = rec_.u[i] - series_.ext_u[i], xv[i] = rec_.v[i] - series_.ext_v[i];
+        const ResidualStats after = residual_stats(xu, xv, n_train_, n);
+        d.heldout_rms_after = after.rms;
+        d.details["heldout_after"] = to_json(after);
+        d.unexplained = unexplained_of(rec_, xu, xv, n_train_);
+        profile_ = mean_profile(rec_, series_);
+        if (profile_) d.details["profile"] = *profile_;
+        classical_ = classical_answer(rec_, n_train_, fitting_);
+        d.details["classical_harmonic_analysis"] = classical_;
+    }
+
+    std::string write_report(const std::string &dir, bool overwrite,
+                             const Diagnosis &d) const override {
+        return write_current_report(dir, overwrite, d,
+                                    {rec_, plugin_, n_train_, series_, classical_, profile_});
+    }
+
+  private:
+    void say(const std::string &m) const {
+        if (o_.progress) o_.progress(m);
+    }
+
+    EffectTrial trial(const std::string &name) {
+        const size_t n = rec_.size();
         EffectTrial t;
-        auto e = fit_current_effect(name, rec, ru, rv, n_train, t.why, series.base_u, series.base_v,
-                                    fitting);
+        auto e = fit_current_effect(name, rec_, ru_, rv_, n_train_, t.why, series_.base_u,
+                                    series_.base_v, fitting_);
         if (!e) return t;
         std::vector<double> au(n), av(n);
-        for (size_t i = 0; i < n; ++i) au[i] = ru[i] - e->du[i], av[i] = rv[i] - e->dv[i];
+        for (size_t i = 0; i < n; ++i) au[i] = ru_[i] - e->du[i], av[i] = rv_[i] - e->dv[i];
         t.fitted = true;
-        t.heldout_mse = std::pow(residual_stats(au, av, n_train, n).rms, 2);
+        t.heldout_mse = std::pow(residual_stats(au, av, n_train_, n).rms, 2);
         t.parameter_count = e->parameter_count;
         t.parameters = e->parameters;
         t.residual = as_complex(au, av);
         // A sensor's effect is exact in form (cause_selection.hpp holds what
         // it leaves against what the freer effects leave).
         t.exact_form = current_effect_kind(name) == "sensor";
-        t.left = test_structure(t.residual, unit, everywhere);
-        trials[name] = std::move(*e);
+        t.left = test_structure(t.residual, unit_, everywhere_);
+        trials_[name] = std::move(*e);
         return t;
-    };
-    search.name = [&](const std::string &name) {
-        FittedEffect &e = trials.at(name);
-        for (size_t i = 0; i < n; ++i) ru[i] -= e.du[i], rv[i] -= e.dv[i];
-        chosen.push_back(std::move(e));
-        for (int round = 0; round < 2 && chosen.size() > 1; ++round)
-            for (FittedEffect &k : chosen) {
-                for (size_t i = 0; i < n; ++i) ru[i] += k.du[i], rv[i] += k.dv[i];
+    }
+
+    NamedCause take(const std::string &name) {
+        const size_t n = rec_.size();
+        FittedEffect &e = trials_.at(name);
+        for (size_t i = 0; i < n; ++i) ru_[i] -= e.du[i], rv_[i] -= e.dv[i];
+        chosen_.push_back(std::move(e));
+        for (int round = 0; round < 2 && chosen_.size() > 1; ++round)
+            for (FittedEffect &k : chosen_) {
+                for (size_t i = 0; i < n; ++i) ru_[i] += k.du[i], rv_[i] += k.dv[i];
                 std::string why;
-                if (auto again = fit_current_effect(k.effect, rec, ru, rv, n_train, why,
-                                                    series.base_u, series.base_v, fitting))
+                if (auto again = fit_current_effect(k.effect, rec_, ru_, rv_, n_train_, why,
+                                                    series_.base_u, series_.base_v, fitting_))
                     k = std::move(*again);
-                for (size_t i = 0; i < n; ++i) ru[i] -= k.du[i], rv[i] -= k.dv[i];
+                for (size_t i = 0; i < n; ++i) ru_[i] -= k.du[i], rv_[i] -= k.dv[i];
             }
         NamedCause c;
-        c.heldout_mse = std::pow(residual_stats(ru, rv, n_train, n).rms, 2);
-        c.parameters = chosen.back().parameters;
-        c.evidence = chosen.back().evidence;
-        c.residual = as_complex(ru, rv);
+        c.heldout_mse = std::pow(residual_stats(ru_, rv_, n_train_, n).rms, 2);
+        c.parameters = chosen_.back().parameters;
+        c.evidence = chosen_.back().evidence;
+        c.residual = as_complex(ru_, rv_);
         // The tide and the depth profile carry their means.
         if (name == "tide" || name == "vertical_shear") c.retire = {"mean_flow", "channel_bias"};
         if (name == "mean_flow") c.retire = {"channel_bias"};
         if (name == "channel_bias") c.retire = {"mean_flow"};
         return c;
-    };
-    CauseJudging judge;
-    judge.weight = unit;
-    judge.min_gain = o.min_gain;
-    for (const auto &s : current_sequences(rec, n_train, n))
-        judge.heldout.insert(judge.heldout.end(), s.begin(), s.end());
-    const CauseSelection sel = select_causes(current_effect_names(), as_complex(ru, rv),
-                                             before * before, judge, search, say);
-    out["causes"] = sel.causes;
-    // The parameters of every cause as they ended after the backfitting.
-    for (size_t k = 0; k < chosen.size(); ++k)
-        out["causes"][k]["parameters"] = chosen[k].parameters;
-    out["not_named"] = sel.not_named;
+    }
 
-    // 4-5. The extended model, loaded and measured through the ABI.
-    say("measuring the extended model through the ABI");
-    const nlohmann::json extended = extended_model(plugin, config, chosen, rec);
-    simulate("currents", extended["config"], rec, series.ext_u, series.ext_v);
-    std::vector<double> xu(n), xv(n);
-    for (size_t i = 0; i < n; ++i)
-        xu[i] = rec.u[i] - series.ext_u[i], xv[i] = rec.v[i] - series.ext_v[i];
-    const ResidualStats after = residual_stats(xu, xv, n_train, n);
-    out["extended_config"] = extended;
-    out["heldout_rms_before"] = before;
-    out["heldout_rms_after"] = after.rms;
-    out["heldout_after"] = to_json(after);
-    out["gain"] = before / after.rms;
-    out["unexplained"] = unexplained_of(rec, xu, xv, n_train);
-    if (auto p = mean_profile(rec, series)) out["profile"] = *p;
-    out["classical_harmonic_analysis"] = classical_answer(rec, n_train, fitting);
-    if (!o.report_dir.empty())
-        out["report"] = write_current_report(o.report_dir, o.overwrite_report, rec, plugin, n_train,
-                                             out, series);
-    return out;
+    const CurrentRecord &rec_;
+    const DiagnoseOptions &o_;
+    const EffectFitOptions fitting_;
+    std::string plugin_;
+    nlohmann::json config_;
+    size_t n_train_ = 0;
+    CurrentSeries series_;
+    std::vector<double> ru_, rv_; // what the model with the causes named so far leaves, m/s
+    std::vector<double> unit_;
+    Sequences everywhere_;
+    std::map<std::string, FittedEffect> trials_; // this round's fits
+    std::vector<FittedEffect> chosen_;           // the named causes, refitted
+    std::optional<nlohmann::json> profile_;
+    nlohmann::json classical_;
+};
+
+} // namespace
+
+Diagnosis diagnose_currents(const nlohmann::json &model, const CurrentRecord &rec,
+                            const DiagnoseOptions &o) {
+    CurrentsDiagnosis domain(model, rec, o);
+    return run_diagnosis(domain, o);
 }
 
 } // namespace undertow::diagnose

@@ -5,9 +5,11 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <tuple>
 
 #include "common/cause_selection.hpp"
+#include "common/diagnosis_driver.hpp"
 #include "common/number_text.hpp"
 #include "common/significance.hpp"
 #include "undertow/sdk/error.hpp"
@@ -152,93 +154,138 @@ nlohmann::json unexplained_of(const WaveRecord &rec, const std::vector<cplx> &pr
     return out;
 }
 
-// The extended configuration: the baseline with the fitted terms and
-// calibration, in the record's water depth when it has only one.
-nlohmann::json extended_config(const nlohmann::json &config, const WaveRecord &rec,
-                               const WaveParameters &p) {
-    nlohmann::json ext = wave_config_with(config, p);
-    std::vector<double> depths;
-    for (const auto &m : rec.rows)
-        if (std::find(depths.begin(), depths.end(), m.depth) == depths.end())
-            depths.push_back(m.depth);
-    if (depths.size() == 1) ext = with_depth(ext, depths[0]);
-    return {{"plugin", "waves"}, {"config", ext}};
-}
+// The wave-load domain: a table or time series of loads per mode, the
+// effects of wave_effects.hpp fitted through the plugin's own form
+// (wave_model.hpp), a waves plugin configuration.
+class WavesDiagnosis final : public DiagnosisDomain {
+  public:
+    WavesDiagnosis(const nlohmann::json &model, const WaveRecord &rec, const DiagnoseOptions &o,
+                   uint64_t seed)
+        : rec_(rec), o_(o), seed_(seed) {
+        if (!model.contains("plugin") || model["plugin"] != "waves")
+            throw Error(ENV_ERROR, "diagnose: wave-load data needs a waves plugin model "
+                                   "({\"plugin\": \"waves\", \"config\": {...}})");
+        config_ = model.value("config", nlohmann::json::object());
+        if (!(o.holdout > 0 && o.holdout < 1))
+            throw Error(ENV_ERROR, "diagnose: --holdout must be in (0, 1)");
+        const size_t n = rec.rows.size();
+        train_ = split_wave_rows(rec, o.holdout, seed);
+        weight_ = weigh_channels(rec, train_, ignored_);
+        for (size_t r = 0; r < n; ++r)
+            if (weight_[r] > 0) ++(train_[r] ? n_train_ : n_held_);
+        if (n_train_ < 12 || n_held_ < 6)
+            throw Error(ENV_ERROR, rec.file + ": " + std::to_string(n_train_) + " and " +
+                                       std::to_string(n_held_) +
+                                       " measurements are too few to fit an effect on one part "
+                                       "and judge it on the other (need 12 and 6)");
+    }
 
-} // namespace
-
-nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec,
-                              const DiagnoseOptions &o, uint64_t seed) {
-    if (!model.contains("plugin") || model["plugin"] != "waves")
-        throw Error(ENV_ERROR, "diagnose: wave-load data needs a waves plugin model "
-                               "({\"plugin\": \"waves\", \"config\": {...}})");
-    const nlohmann::json config = model.value("config", nlohmann::json::object());
-    if (!(o.holdout > 0 && o.holdout < 1))
-        throw Error(ENV_ERROR, "diagnose: --holdout must be in (0, 1)");
-    const size_t n = rec.rows.size();
-    const std::vector<char> train = split_wave_rows(rec, o.holdout, seed);
-    nlohmann::json ignored;
-    const std::vector<double> weight = weigh_channels(rec, train, ignored);
-    size_t n_train = 0, n_held = 0;
-    for (size_t r = 0; r < n; ++r)
-        if (weight[r] > 0) ++(train[r] ? n_train : n_held);
-    if (n_train < 12 || n_held < 6)
-        throw Error(ENV_ERROR, rec.file + ": " + std::to_string(n_train) + " and " +
-                                   std::to_string(n_held) +
-                                   " measurements are too few to fit an effect on one part and "
-                                   "judge it on the other (need 12 and 6)");
-    auto say = [&](const std::string &m) {
-        if (o.progress) o.progress(m);
-    };
-
-    // 1-2. Simulate through the ABI and show what the model gets wrong.
-    say("simulating " + std::to_string(n) + " measurements with the baseline through the ABI");
-    std::vector<std::string> warnings;
-    const std::vector<cplx> base = simulate_wave_loads(config, rec, warnings, o.threads);
-    const WaveLoadPredictor predictor(config, rec, o.threads);
-    const WaveParameters p0 = wave_parameters_of(config);
-    check_fitted_form(predictor, p0, base, weight);
-    const WaveFit fit{rec, predictor, weight, train};
-    nlohmann::json out;
-    out["data"] = {{"file", rec.file},
-                   {"kind", rec.time_series ? "time_series" : "frequency_table"},
-                   {"measurements", n},
-                   {"training", n_train},
-                   {"heldout", n_held},
-                   {"split", !o.heldout_file.empty() ? "the held-out file"
-                             : rec.time_series       ? "the last fraction of the record in time"
+    void simulate_baseline(Diagnosis &d) override {
+        const size_t n = rec_.rows.size();
+        say("simulating " + std::to_string(n) + " measurements with the baseline through the ABI");
+        std::vector<std::string> warnings;
+        base_ = simulate_wave_loads(config_, rec_, warnings, o_.threads);
+        predictor_.emplace(config_, rec_, o_.threads);
+        p0_ = wave_parameters_of(config_);
+        check_fitted_form(*predictor_, p0_, base_, weight_);
+        fit_.emplace(WaveFit{rec_, *predictor_, weight_, train_});
+        d.rms_unit = "relative";
+        d.data = {{"file", rec_.file},
+                  {"kind", rec_.time_series ? "time_series" : "frequency_table"},
+                  {"measurements", n},
+                  {"training", n_train_},
+                  {"heldout", n_held_},
+                  {"split", !o_.heldout_file.empty() ? "the held-out file"
+                            : rec_.time_series       ? "the last fraction of the record in time"
                                                      : "a seeded share of the conditions"},
-                   {"split_seed", seed}};
-    if (!o.heldout_file.empty()) out["data"]["heldout_file"] = o.heldout_file;
-    if (!warnings.empty()) out["model_warnings"] = warnings;
-    if (!ignored.empty()) out["ignored_channels"] = ignored;
-    out["baseline"] = error_of(rec, base, weight, train, -1);
-    out["baseline"]["heldout"] = error_of(rec, base, weight, train, 1);
-    out["baseline"]["against_frequency"] = against_frequency(rec, base, weight);
-    const auto ref = predictor.acceleration_reference(p0);
-    const auto we0 = predictor.encounter(p0);
-    out["residual"] = describe_residual(rec, base, weight, ref, we0);
+                  {"split_seed", seed_}};
+        if (!o_.heldout_file.empty()) d.data["heldout_file"] = o_.heldout_file;
+        if (!warnings.empty()) d.details["model_warnings"] = warnings;
+        if (!ignored_.empty()) d.details["ignored_channels"] = ignored_;
+        d.baseline = error_of(rec_, base_, weight_, train_, -1);
+        d.baseline["heldout"] = error_of(rec_, base_, weight_, train_, 1);
+        d.baseline["against_frequency"] = against_frequency(rec_, base_, weight_);
+        ref_ = predictor_->acceleration_reference(p0_);
+        we0_ = predictor_->encounter(p0_);
+        d.details["residual"] = describe_residual(rec_, base_, weight_, ref_, we0_);
+        d.details["heldout_before"] = d.baseline["heldout"];
+        d.details["rms_meaning"] =
+            "relative: each mode's complex load error over its RMS measured training load";
+        // On a solver's table a sensor effect can only stand in for
+        // something else: the database's own mesh puts the REMUS hull's
+        // surge excitation at 0.996 of the converged BEM (FORMATS.md), which
+        // a surge load cell's gain would fit exactly.
+        if (rec_.computed)
+            d.details["not_tried"] =
+                "sensor effects: the data are a solver's table, not an instrument's";
+    }
 
-    // 3. Name the causes while each pays on held-out data; after each, every
-    // named effect is refitted together, since the new one may explain what
-    // an earlier one borrowed.
-    const double before = std::sqrt(fit.error(base, true));
-    WaveParameters p = p0;
-    std::vector<cplx> pred = predictor.predict(p);
-    std::map<std::string, WaveParameters> trials;
-    std::vector<std::string> chosen;
-    CauseSearch search;
-    search.trial = [&](const std::string &name) {
+    // After each cause is named, every named effect is refitted together,
+    // since the new one may explain what an earlier one borrowed.
+    CauseProblem cause_problem() override {
+        CauseProblem c;
+        for (const auto &e : wave_effect_names())
+            if (!rec_.computed || wave_effect_kind(e) != "sensor") c.effects.push_back(e);
+        p_ = p0_;
+        pred_ = predictor_->predict(p_);
+        c.residual = residual_of(rec_, pred_);
+        c.heldout_mse = fit_->error(base_, true);
+        c.judging.weight = weight_;
+        for (const auto &s : wave_sequences(rec_, weight_, [&](size_t r) { return !train_[r]; }))
+            c.judging.heldout.insert(c.judging.heldout.end(), s.begin(), s.end());
+        c.search.trial = [this](const std::string &name) { return trial(name); };
+        c.search.name = [this](const std::string &name) { return take(name); };
+        return c;
+    }
+
+    nlohmann::json final_parameters(size_t, const std::string &effect) const override {
+        return wave_effect_parameters(effect, p_, &*predictor_);
+    }
+
+    // The baseline with the fitted terms and calibration, in the record's
+    // water depth when it has only one.
+    nlohmann::json extended_model() const override {
+        nlohmann::json ext = wave_config_with(config_, p_);
+        std::vector<double> depths;
+        for (const auto &m : rec_.rows)
+            if (std::find(depths.begin(), depths.end(), m.depth) == depths.end())
+                depths.push_back(m.depth);
+        if (depths.size() == 1) ext = with_depth(ext, depths[0]);
+        return {{"plugin", "waves"}, {"config", ext}};
+    }
+
+    void measure_extended(const nlohmann::json &extended, Diagnosis &d) override {
+        std::vector<std::string> ext_warnings;
+        after_ = simulate_wave_loads(extended["config"], rec_, ext_warnings, o_.threads);
+        d.heldout_rms_after = std::sqrt(fit_->error(after_, true));
+        d.details["heldout_after"] = error_of(rec_, after_, weight_, train_, 1);
+        d.details["extended_against_frequency"] = against_frequency(rec_, after_, weight_);
+        d.unexplained = unexplained_of(rec_, after_, weight_);
+    }
+
+    std::string write_report(const std::string &dir, bool overwrite,
+                             const Diagnosis &d) const override {
+        return write_wave_report(dir, overwrite, rec_, d, {base_, after_, weight_});
+    }
+
+  private:
+    void say(const std::string &m) const {
+        if (o_.progress) o_.progress(m);
+    }
+
+    EffectTrial trial(const std::string &name) {
+        const WaveLoadPredictor &predictor = *predictor_;
+        const WaveFit &fit = *fit_;
         EffectTrial t;
-        auto q = fit_wave_effect(name, fit, p, t.why);
+        auto q = fit_wave_effect(name, fit, p_, t.why);
         if (!q) return t;
         // With the linear parts of the causes named before it refitted
         // beside it, and it fitted once more after them: a lag left out of
         // an earlier fit is then not held against the lag itself. (The
         // full joint refit, with new sweeps of the plugin, waits until it
         // is named.)
-        if (!chosen.empty()) {
-            std::vector<std::string> with_it = chosen;
+        if (!chosen_.empty()) {
+            std::vector<std::string> with_it = chosen_;
             with_it.push_back(name);
             WaveParameters joint = refit_wave_effects(with_it, fit, *q, true);
             std::string why_not;
@@ -255,83 +302,70 @@ nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec
         const std::vector<cplx> with = predictor.predict(*q);
         t.heldout_mse = fit.error(with, true);
         t.parameters = wave_effect_parameters(name, *q, &predictor);
-        t.residual = residual_of(rec, with);
+        t.residual = residual_of(rec_, with);
         t.parameter_count = wave_effect_parameter_count(name);
         // A sensor's or the sea's effect is exact in form: the rows it acts
         // on are tested (cause_selection.hpp holds what it leaves against
         // what the freer effects leave).
         const int j = wave_effect_mode(name);
         t.exact_form = wave_effect_kind(name) != "model_term";
-        t.left = test_structure(t.residual, weight, wave_sequences(rec, weight, [&](size_t r) {
-                                    return j < 0 || rec.rows[r].mode == j;
+        t.left = test_structure(t.residual, weight_, wave_sequences(rec_, weight_, [&](size_t r) {
+                                    return j < 0 || rec_.rows[r].mode == j;
                                 }));
         if (j >= 0) t.form_scope = std::string(" in ") + kWaveModes[j];
-        trials[name] = *q;
+        trials_[name] = *q;
         return t;
-    };
-    search.name = [&](const std::string &name) {
-        const WaveParameters best = trials.at(name);
+    }
+
+    NamedCause take(const std::string &name) {
+        const WaveLoadPredictor &predictor = *predictor_;
+        const WaveFit &fit = *fit_;
+        const size_t n = rec_.rows.size();
+        const WaveParameters best = trials_.at(name);
         const double best_mse = fit.error(predictor.predict(best), true);
-        chosen.push_back(name);
-        WaveParameters q = chosen.size() > 1 ? refit_wave_effects(chosen, fit, best) : best;
+        chosen_.push_back(name);
+        WaveParameters q = chosen_.size() > 1 ? refit_wave_effects(chosen_, fit, best) : best;
         double mse = fit.error(predictor.predict(q), true);
         if (!(mse < best_mse)) q = best, mse = best_mse;
         const auto next = predictor.predict(q);
         std::vector<cplx> added(n);
-        for (size_t r = 0; r < n; ++r) added[r] = next[r] - pred[r];
-        const double rms_before = std::sqrt(fit.error(pred, true));
+        for (size_t r = 0; r < n; ++r) added[r] = next[r] - pred_[r];
+        const double rms_before = std::sqrt(fit.error(pred_, true));
         NamedCause c;
         c.heldout_mse = mse;
-        c.residual = residual_of(rec, next);
+        c.residual = residual_of(rec_, next);
         c.parameters = wave_effect_parameters(name, q, &predictor);
         c.evidence =
-            evidence_of(name, phase_split(added, ref, we0, weight), rms_before, std::sqrt(mse));
-        p = q, pred = next;
+            evidence_of(name, phase_split(added, ref_, we0_, weight_), rms_before, std::sqrt(mse));
+        p_ = q, pred_ = next;
         return c;
-    };
-    CauseJudging judge;
-    judge.weight = weight;
-    judge.min_gain = o.min_gain;
-    for (const auto &s : wave_sequences(rec, weight, [&](size_t r) { return !train[r]; }))
-        judge.heldout.insert(judge.heldout.end(), s.begin(), s.end());
-    // On a solver's table a sensor effect can only stand in for something
-    // else: the database's own mesh puts the REMUS hull's surge excitation
-    // at 0.996 of the converged BEM (FORMATS.md), which a surge load cell's
-    // gain would fit exactly.
-    std::vector<std::string> candidates;
-    for (const auto &e : wave_effect_names())
-        if (!rec.computed || wave_effect_kind(e) != "sensor") candidates.push_back(e);
-    if (rec.computed)
-        out["not_tried"] = "sensor effects: the data are a solver's table, not an instrument's";
-    const CauseSelection sel =
-        select_causes(candidates, residual_of(rec, pred), before * before, judge, search, say);
-    out["causes"] = sel.causes;
-    // The parameters of every cause as they ended after the joint refits.
-    for (auto &c : out["causes"])
-        c["parameters"] = wave_effect_parameters(c["effect"], p, &predictor);
-    out["not_named"] = sel.not_named;
+    }
 
-    // 4-5. The extended model, loaded and measured through the ABI.
-    say("measuring the extended model through the ABI");
-    const nlohmann::json extended = extended_config(config, rec, p);
-    std::vector<std::string> ext_warnings;
-    const std::vector<cplx> after =
-        simulate_wave_loads(extended["config"], rec, ext_warnings, o.threads);
-    const double after_rms = std::sqrt(fit.error(after, true));
-    out["extended_config"] = extended;
-    out["heldout_rms_before"] = before;
-    out["heldout_rms_after"] = after_rms;
-    out["heldout_before"] = error_of(rec, base, weight, train, 1);
-    out["heldout_after"] = error_of(rec, after, weight, train, 1);
-    out["extended_against_frequency"] = against_frequency(rec, after, weight);
-    out["gain"] = before / after_rms;
-    out["unexplained"] = unexplained_of(rec, after, weight);
-    out["rms_meaning"] =
-        "relative: each mode's complex load error over its RMS measured training load";
-    if (!o.report_dir.empty())
-        out["report"] =
-            write_wave_report(o.report_dir, o.overwrite_report, rec, out, {base, after, weight});
-    return out;
+    const WaveRecord &rec_;
+    const DiagnoseOptions &o_;
+    const uint64_t seed_;
+    nlohmann::json config_;
+    std::vector<char> train_;    // per row: in the fitted part
+    std::vector<double> weight_; // per row: 0 for a channel left out
+    nlohmann::json ignored_;
+    size_t n_train_ = 0, n_held_ = 0;
+    std::vector<cplx> base_, after_; // the baseline's and the extended model's loads, per row
+    std::optional<WaveLoadPredictor> predictor_;
+    std::optional<WaveFit> fit_;
+    WaveParameters p0_, p_;   // the configured parameters, and with the causes named so far
+    std::vector<cplx> pred_;  // the loads p_ predicts
+    std::vector<cplx> ref_;   // the incident acceleration's phase, per row
+    std::vector<double> we0_; // the encounter frequency, per row
+    std::map<std::string, WaveParameters> trials_; // this round's fits
+    std::vector<std::string> chosen_;              // the named causes
+};
+
+} // namespace
+
+Diagnosis diagnose_waves(const nlohmann::json &model, const WaveRecord &rec,
+                         const DiagnoseOptions &o, uint64_t seed) {
+    WavesDiagnosis domain(model, rec, o, seed);
+    return run_diagnosis(domain, o);
 }
 
 } // namespace undertow::diagnose

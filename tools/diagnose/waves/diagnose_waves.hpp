@@ -11,7 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "currents/diagnose_currents.hpp"
+#include "common/diagnose_options.hpp"
+#include "common/diagnosis.hpp"
 #include "records/wave_record.hpp"
 
 namespace undertow::diagnose {
@@ -19,7 +20,7 @@ namespace undertow::diagnose {
 // model: {"plugin": "waves", "config": {...}}. A frequency table holds out
 // a seeded share of its conditions (every mode of a condition together); a
 // time series its last part in time, as read.
-nlohmann::json diagnose_waves(const nlohmann::json &model, const WaveRecord &rec,
-                              const DiagnoseOptions &o, uint64_t split_seed = 1);
+Diagnosis diagnose_waves(const nlohmann::json &model, const WaveRecord &rec,
+                         const DiagnoseOptions &o, uint64_t split_seed = 1);
 
 } // namespace undertow::diagnose

@@ -21,11 +21,11 @@ namespace {
 // Amplitude ratio and phase error against ω per mode, and for the mode the
 // baseline gets most wrong (and heave, the seed's) measured against simulated.
 void draw_wave_figures(std::ostream &md, output::OutputFiles &files, const WaveRecord &rec,
-                       const nlohmann::json &out, const WaveSeries &s) {
+                       const Diagnosis &d, const WaveSeries &s) {
     using namespace undertow::render;
     const size_t n = rec.rows.size();
-    const auto &fb = out["baseline"]["against_frequency"];
-    const auto &fa = out["extended_against_frequency"];
+    const auto &fb = d.baseline.at("against_frequency");
+    const auto &fa = d.details.at("extended_against_frequency");
     const Color mode_colors[6] = {kGrey, viridis(0.75), kBlue, viridis(0.0), kOrange, kRed};
     double wmin = 1e9, wmax = 0;
     for (const auto &m : rec.rows) wmin = std::min(wmin, m.omega), wmax = std::max(wmax, m.omega);
@@ -84,7 +84,7 @@ void draw_wave_figures(std::ostream &md, output::OutputFiles &files, const WaveR
     {
         double worst = -1;
         int worst_mode = -1;
-        for (const auto &[name, b] : out["baseline"]["by_channel"].items()) {
+        for (const auto &[name, b] : d.baseline.at("by_channel").items()) {
             int j = 0;
             while (kWaveModes[j] != name) ++j;
             double se = 0, mm = 0;
@@ -95,7 +95,7 @@ void draw_wave_figures(std::ostream &md, output::OutputFiles &files, const WaveR
             if (mm > 0 && se / mm > worst) worst = se / mm, worst_mode = j;
         }
         if (worst_mode >= 0) shown.push_back(worst_mode);
-        if (worst_mode != 2 && out["baseline"]["by_channel"].contains("heave")) shown.push_back(2);
+        if (worst_mode != 2 && d.baseline.at("by_channel").contains("heave")) shown.push_back(2);
     }
     for (const int mode : shown) {
         std::vector<double> xs, meas, sb, sa, rb, ra;
@@ -144,18 +144,18 @@ void draw_wave_figures(std::ostream &md, output::OutputFiles &files, const WaveR
 } // namespace
 
 std::string write_wave_report(const std::string &dir, bool overwrite, const WaveRecord &rec,
-                              const nlohmann::json &out, const WaveSeries &series) {
+                              const Diagnosis &d, const WaveSeries &series) {
     output::OutputFiles files(dir, overwrite);
     const std::string path = files.path_for("report.md");
     std::ofstream md(path);
     const size_t n = rec.rows.size();
-    const size_t n_held = out["data"]["heldout"].get<size_t>();
+    const size_t n_held = d.data.at("heldout").get<size_t>();
     md << "# undertow diagnose: " << rec.file << "\n\n"
        << "Model: `waves`; " << n << " measurements ("
        << (rec.time_series ? "fitted from a time series" : "a frequency table") << "), " << n_held
-       << " held out (" << out["data"]["split"].get<std::string>() << ").\n"
+       << " held out (" << d.data.at("split").get<std::string>() << ").\n"
        << "Errors are relative: each mode's complex error over its RMS measured load.\n\n";
-    write_rms_table(md, "held-out relative RMS", out, 4);
+    write_rms_table(md, "held-out relative RMS", d, 4);
     // Each mode's error as the load itself (N, N m) beside the mode's
     // measured RMS, so that a reader can set it against the relative
     // numbers above and against the figures' per-amplitude axes.
@@ -164,8 +164,8 @@ std::string write_wave_report(const std::string &dir, bool overwrite, const Wave
           "| mode | measured RMS load | baseline error | share | amplitude ratio | phase error "
           "(deg) | extended error | share | amplitude ratio | phase error (deg) |\n"
           "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const auto &[mode, b] : out["heldout_before"]["by_channel"].items()) {
-        const auto &a = out["heldout_after"]["by_channel"][mode];
+    for (const auto &[mode, b] : d.details.at("heldout_before").at("by_channel").items()) {
+        const auto &a = d.details.at("heldout_after").at("by_channel").at(mode);
         const std::string unit = " " + b["unit"].get<std::string>();
         md << "| " << mode << " | " << significant(b["measured_rms"], 3) << unit << " | "
            << significant(b["rms"], 3) << unit << " | "
@@ -175,18 +175,18 @@ std::string write_wave_report(const std::string &dir, bool overwrite, const Wave
            << fixed(100 * a["relative_rms"].get<double>(), 1) << " % | "
            << fixed(a["amplitude_ratio"]) << " | " << fixed(a["phase_error_deg"], 1) << " |\n";
     }
-    const auto &ph = out["residual"]["phase_against_incident"];
+    const auto &ph = d.details.at("residual").at("phase_against_incident");
     md << "\nThe baseline's residual is "
        << fixed(100 * ph["acceleration_fraction"].get<double>(), 0)
        << " % in phase with the incident acceleration and "
        << fixed(100 * ph["velocity_fraction"].get<double>(), 0) << " % with the velocity.\n\n";
-    write_causes_markdown(md, out["causes"], out["extended_config"]);
-    write_unexplained_markdown(md, out["unexplained"], {{"by_mode", "mode"}});
-    write_extended_config(files, out["extended_config"]);
+    write_causes_markdown(md, d.causes, d.extended_config);
+    write_unexplained_markdown(md, d.unexplained, {{"by_mode", "mode"}});
+    write_extended_config(files, d.extended_config);
     md << "The extended configuration is also in `extended_config.json`: `undertow eval` and "
           "`undertow diagnose --config` load it as written.\n\n";
 #ifdef UNDERTOW_DIAGNOSE_FIGURES
-    draw_wave_figures(md, files, rec, out, series);
+    draw_wave_figures(md, files, rec, d, series);
 #else
     (void)series;
 #endif

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/diagnosis.hpp"
 #include "records/wave_record.hpp"
 
 namespace undertow::diagnose {
@@ -22,6 +23,6 @@ struct WaveSeries {
 // Writes dir/report.md and its PNGs, all or nothing (tools/output); returns
 // the report's path.
 std::string write_wave_report(const std::string &dir, bool overwrite, const WaveRecord &rec,
-                              const nlohmann::json &out, const WaveSeries &series);
+                              const Diagnosis &d, const WaveSeries &series);
 
 } // namespace undertow::diagnose

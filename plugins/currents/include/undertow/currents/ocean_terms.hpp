@@ -1,11 +1,13 @@
-// Two terms a measured record can ask for (undertow diagnose names them):
-// an inertial oscillation, which turns clockwise in the northern hemisphere
-// at f = 2Ω sin(latitude), and a linear vertical shear.
+// Terms a measured record can ask for (undertow diagnose names them): an
+// inertial oscillation, which turns clockwise in the northern hemisphere at
+// f = 2Ω sin(latitude), a linear vertical shear, and a steady bottom
+// boundary layer.
 #pragma once
 
 #include <cmath>
 
 #include "undertow/currents/current_source.hpp"
+#include "undertow/currents/depth_profile.hpp"
 
 namespace undertow::currents {
 
@@ -51,6 +53,32 @@ class VerticalShear final : public CurrentSource {
 
   private:
     double du_, dv_, z0_;
+};
+
+// A steady current (u, v) at the profile's reference depth, scaled with
+// height above the sea floor by its log or power layer: a bottom boundary
+// layer. Below the sea floor there is no water, and no value (as a tide's
+// profile); above the surface it takes the surface's value.
+class BoundaryLayer final : public CurrentSource {
+  public:
+    BoundaryLayer(double u, double v, const DepthProfile &profile)
+        : u_(u), v_(v), profile_(profile) {}
+    void eval(double, std::span<const double> xyz, std::span<double> uvw,
+              std::span<uint8_t> valid) const override {
+        for (size_t q = 0; q < xyz.size() / 3; ++q) {
+            const double f = profile_.factor(-xyz[3 * q + 2]);
+            const bool water = f >= 0;
+            uvw[3 * q] = water ? f * u_ : std::nan("");
+            uvw[3 * q + 1] = water ? f * v_ : std::nan("");
+            uvw[3 * q + 2] = water ? 0 : std::nan("");
+            valid[q] = water ? 1 : 0;
+        }
+    }
+    std::string describe() const override;
+
+  private:
+    double u_, v_;
+    DepthProfile profile_;
 };
 
 } // namespace undertow::currents
