@@ -18,6 +18,7 @@
 #include "mesh/builtin_meshes.hpp"
 #include "strip/section_mean_load.hpp"
 #include "undertow/waves/mean_wave_load.hpp"
+#include "undertow/waves/phasor_cross.hpp"
 
 using namespace undertow::waves;
 using undertow::waves::testing::circle_panels;
@@ -301,5 +302,45 @@ TEST(MeanWaveLoad, AFreeBodysHullPressureIsItsMomentumFluxWhereItTranslates) {
         std::printf("ka %.1f: Fz momentum flux %.5g, hull pressure %.5g N/m²\n", ka, flux[2],
                     hull[2]);
         EXPECT_NEAR(hull[2] / flux[2], 1.0, 0.04) << ka;
+    }
+}
+
+// A body that turns: a neutral sphere 5 m down with its centre of gravity
+// 0.15 m below its centre pitches with the surge it is pushed by. The hull's
+// pressure is in the body's axes, the momentum flux in the earth's: they
+// differ by the first-order force turned by the pitch, mean(α × F₁) =
+// ½Re(α × F₁*), F₁ = −ω²m(ξ + α × r_G) (Pinkster's fourth term), which here
+// is twenty times the load itself (the sphere's pitch moves nothing in the
+// water, so the flux is the translating sphere's).
+TEST(MeanWaveLoad, AFreeBodysHullPressureIsItsMomentumFluxWhereItTurns) {
+    const double a = 0.5, f = 5.0;
+    const MeanWaveLoad load(mesh_from_soup(meshes::sphere(a, 96, 64)), {}, Water{kRho, kG}, f,
+                            1200);
+    RigidBody body;
+    body.mass = kRho * load.volume();
+    body.inertia = 0.4 * body.mass * a * a * Eigen::Matrix3d::Identity();
+    body.centre_of_gravity = Eigen::Vector3d(0, 0, -0.15);
+    for (double ka : {0.1, 0.3}) {
+        const double omega = std::sqrt(kG * ka / a);
+        const Vector6d flux = load.free_near_field(omega, {0.0}, body).front();
+        const Vector6d hull = load.free_by_pressure(omega, {0.0}, body).front();
+        const auto xi = load.free_motion(omega, {0.0}, body).front();
+        const Eigen::Vector3cd shift = xi.head<3>(), turn = xi.tail<3>();
+        EXPECT_GT(std::abs(turn[1]), 0.05) << ka; // it pitches (0.086 and 0.052 rad per m)
+        const Eigen::Vector3cd force =
+            -omega * omega * body.mass *
+            (shift + phasor_cross(turn, body.centre_of_gravity.cast<cplx>()));
+        const Eigen::Vector3d turned = 0.5 * phasor_cross(turn, force.conjugate()).real();
+        std::printf("ka %.1f: Fz hull (body axes) %.5g + turned force %.5g = %.5g; momentum "
+                    "flux %.5g N/m²\n",
+                    ka, hull[2], turned[2], hull[2] + turned[2], flux[2]);
+        // Measured 0.9 % and 1.6 % of the flux, 0.04 % and 0.2 % of the turned force.
+        EXPECT_NEAR((hull[2] + turned[2]) / flux[2], 1.0, 0.03) << ka;
+        EXPECT_GT(std::fabs(turned[2]), 4 * std::fabs(flux[2])) << ka;
+        // Nothing along or across the waves but what the paths part by (measured
+        // 2 % of the vertical force).
+        for (int j : {0, 1})
+            EXPECT_LT(std::fabs(hull[j] + turned[j] - flux[j]), 0.03 * std::fabs(flux[2]))
+                << ka << " " << j;
     }
 }

@@ -119,6 +119,29 @@ TEST(Slicing, RemusHullRadiiFollowMyringAndFinsAreTheirOwnContours) {
     }
 }
 
+// A fin's lift acts at the fin: in seas along the body the stern planes' pitch moment
+// is their heave force times their arm, and in beam seas the rudders' yaw
+// moment their sway force times theirs, phase and all (a moment taken with
+// Eigen's complex cross product comes out conjugated: phasor_cross.hpp).
+TEST(Fins, LiftMomentsAreTheForceAtTheFinPhaseAndAll) {
+    StripOptions fins_only = strips_alone();
+    fins_only.diffraction = false;
+    fins_only.froude_krylov = false;
+    VehicleBody v = build(kMeshes + "/remus100.stl", 60, Water{}, fins_only);
+    double plane_x = 0, rudder_x = 0;
+    for (const Fin &f : v.model->fins())
+        (std::fabs(f.normal.z()) > 0.9 ? plane_x : rudder_x) += 0.5 * f.position.x();
+    const auto head = v.model->transfer({1.2, 0.0, 1.5, 2.0}).fins;
+    ASSERT_GT(std::abs(head[2]), 1.0); // N per m of amplitude at 1.5 m/s
+    EXPECT_GT(std::fabs(head[2].imag()), 0.1 * std::abs(head[2])); // a phase to get wrong
+    EXPECT_NEAR(head[4].real(), -plane_x * head[2].real(), 1e-9 * std::abs(head[2]));
+    EXPECT_NEAR(head[4].imag(), -plane_x * head[2].imag(), 1e-9 * std::abs(head[2]));
+    const auto beam = v.model->transfer({1.2, kPi / 2, 1.5, 2.0}).fins;
+    ASSERT_GT(std::abs(beam[1]), 1.0);
+    EXPECT_NEAR(beam[5].real(), rudder_x * beam[1].real(), 1e-9 * std::abs(beam[1]));
+    EXPECT_NEAR(beam[5].imag(), rudder_x * beam[1].imag(), 1e-9 * std::abs(beam[1]));
+}
+
 TEST(AddedMass, CircleInInfiniteFluidIsRhoPiRSquared) {
     VehicleBody v = build(kMeshes + "/cylinder.stl", 10);
     const Eigen::Matrix2d a = v.model->section_added_mass()[5];

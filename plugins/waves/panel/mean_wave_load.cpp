@@ -11,6 +11,7 @@
 #include "panel/panel_refinement.hpp"
 #include "panel/surface_gradient.hpp"
 #include "undertow/waves/linear_wave.hpp"
+#include "undertow/waves/phasor_cross.hpp"
 
 namespace undertow::waves {
 
@@ -323,7 +324,7 @@ std::vector<Vector6d> MeanWaveLoad::free_pressure(const Scattering &s,
             const Eigen::Vector3cd ui(incident[0](row, col), incident[1](row, col),
                                       incident[2](row, col));
             const Eigen::Vector3cd shift = xi.col(col).head<3>(), turn = xi.col(col).tail<3>();
-            const Eigen::Vector3cd moved = shift + turn.cross(p.collocation.cast<cplx>());
+            const Eigen::Vector3cd moved = shift + phasor_cross(turn, p.collocation.cast<cplx>());
             const Eigen::Vector3cd n = p.normal.cast<cplx>();
             Eigen::Vector3cd u(fitted[0](row, col), fitted[1](row, col), fitted[2](row, col));
             u += ui - n * n.dot(ui);                  // tangential: fitted and incident

@@ -12,6 +12,7 @@
 #include "undertow/waves/embree_solid.hpp"
 #include "undertow/waves/linear_wave.hpp"
 #include "undertow/waves/mean_wave_load.hpp"
+#include "undertow/waves/phasor_cross.hpp"
 
 namespace undertow::waves {
 
@@ -416,7 +417,7 @@ ModeVector StripModel::fin_terms(double k, double omega, double heading, double 
         const cplx vn = f.normal.cast<cplx>().dot(v);
         const Eigen::Vector3cd force = 0.5 * water_.density * f.area * f.lift_slope *
                                        options_.fin_lift_scale * vn * f.normal.cast<cplx>();
-        const Eigen::Vector3cd moment = r.cast<cplx>().cross(force);
+        const Eigen::Vector3cd moment = phasor_cross(r.cast<cplx>(), force);
         for (int j = 0; j < 3; ++j) {
             out[j] += force[j];
             out[3 + j] += moment[j];
