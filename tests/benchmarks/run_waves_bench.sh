@@ -32,6 +32,8 @@ for n in (600, 1200):
     name = f"BM_FreeSurfaceSolveSphere/{n}/iterations:1"
     b = runs[name]
     print(f"free-surface solution, sphere 0.3 m under, {b.get('patches', n):.0f} patches, {b.get('wave_numbers', 25):.0f} wave numbers: {ms(name):8.0f} ms  (goal < 20000 ms; x{ms(name)/unb:.1f} its unbounded 3000-panel solve, {unb:.0f} ms; {ms(name)/b.get('wave_numbers', 25):.0f} ms per wave number)")
+solve = ms("BM_FreeSurfaceSolveSphere/1200/iterations:1"); cached = ms("BM_FreeSurfaceCachedSphere")
+print(f"  the same read back from the disk cache: {cached:8.1f} ms  (goal < 500 ms; 1/{solve/cached:.0f} of the solve)")
 per_k = ms("BM_FreeSurfaceSolveSphere/1200/iterations:1") / runs["BM_FreeSurfaceSolveSphere/1200/iterations:1"].get("wave_numbers", 25)
 print(f"mean second-order load, that sphere, 1200 patches, one frequency: {ms('BM_MeanLoadSphere'):8.0f} ms  (x{ms('BM_MeanLoadSphere')/per_k:.2f} one wave number of the free-surface solution)")
 reg = ms("BM_WaveEvalRegular") * 1e3; irr = ms("BM_WaveEvalIrregular256") * 1e3; base = ms("BM_CosineSum256Baseline") * 1e3

@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 
@@ -142,8 +143,14 @@ const TriangleMesh &sphere_mesh() {
     return mesh;
 }
 
-void BM_FreeSurfaceSolveSphere(benchmark::State &st) {
+const PotentialFlow3d &sphere_unbounded() {
     static const PotentialFlow3d unbounded(sphere_mesh(), {}, 1025.0, 3000);
+    return unbounded;
+}
+
+void BM_FreeSurfaceSolveSphere(benchmark::State &st) {
+    const PotentialFlow3d &unbounded = sphere_unbounded();
+    setenv("UNDERTOW_FLOW_CACHE", "off", 1); // solved, not read back
     FreeSurfaceReport r;
     for (auto _ : st) {
         const FreeSurfaceFlow flow(sphere_mesh(), {}, Water{}, 0.8,
@@ -159,6 +166,28 @@ BENCHMARK(BM_FreeSurfaceSolveSphere)
     ->Arg(1200)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+// The same solution at 1200 patches read back from the disk cache, as a
+// later process opening the model at that depth does (the file written by a
+// solve before the timing, in a folder of the benchmark's own).
+void BM_FreeSurfaceCachedSphere(benchmark::State &st) {
+    const PotentialFlow3d &unbounded = sphere_unbounded();
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / "undertow_bench_fs_cache").string();
+    std::filesystem::remove_all(dir);
+    setenv("UNDERTOW_FLOW_CACHE", dir.c_str(), 1);
+    { const FreeSurfaceFlow solved(sphere_mesh(), {}, Water{}, 0.8, 1200, unbounded); }
+    bool from_cache = true;
+    for (auto _ : st) {
+        const FreeSurfaceFlow flow(sphere_mesh(), {}, Water{}, 0.8, 1200, unbounded);
+        from_cache = from_cache && flow.report().from_cache;
+        benchmark::DoNotOptimize(flow.added_mass(2.0));
+    }
+    if (!from_cache) st.SkipWithError("the solution was not read back from the cache");
+    setenv("UNDERTOW_FLOW_CACHE", "off", 1);
+    std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_FreeSurfaceCachedSphere)->Unit(benchmark::kMillisecond);
 
 // One frequency of the mean second-order load (mean_wave_load.hpp) on the
 // same sphere at 1200 patches, its solver made once: the scattering solve

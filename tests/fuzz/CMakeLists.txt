@@ -38,4 +38,4 @@ undertow_fuzz_target(fuzz_records SOURCES fuzz_records.cpp LIBS undertow_diagnos
 undertow_fuzz_target(fuzz_config_tree SOURCES fuzz_config_tree.cpp LIBS undertow_headers nlohmann_json::nlohmann_json
   CORPUS ${corpus}/config_tree DEPENDS undertow_uniform undertow_vortex undertow_currents undertow_waves)
 undertow_fuzz_target(fuzz_database SOURCES fuzz_database.cpp LIBS undertow_waves_model CORPUS ${corpus}/database)
-undertow_fuzz_target(fuzz_flow_cache SOURCES fuzz_flow_cache.cpp LIBS undertow_waves_model CORPUS ${corpus}/flow_cache)
+undertow_fuzz_target(fuzz_flow_cache SOURCES fuzz_flow_cache.cpp LIBS undertow_waves_internals CORPUS ${corpus}/flow_cache)

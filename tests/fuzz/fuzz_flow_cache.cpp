@@ -1,8 +1,11 @@
-// The 3-D flow cache's reader (flow_cache.cpp) on arbitrary file contents:
-// a file is a solution for this body, with finite numbers, or it is not
-// one (null) and the body would be solved again; nothing else. The body is
-// an octahedron, small enough that a seed holds a whole solution; the seed
-// was written by the cache itself (UNDERTOW_FUZZ_WRITE_SEED=FILE writes it).
+// The 3-D solutions' cache readers, the unbounded flow's (flow_cache.cpp)
+// and the free surface's (free_surface_cache.cpp), on arbitrary file
+// contents: a file is a solution for this body, with finite numbers, or it
+// is not one (null) and the body would be solved again; nothing else. The
+// body is an octahedron, small enough that a seed holds a whole solution;
+// the seeds were written by the caches themselves (UNDERTOW_FUZZ_WRITE_SEED=
+// FILE writes the flow's, UNDERTOW_FUZZ_WRITE_FS_SEED=FILE the free
+// surface's, 2 m down).
 #include <unistd.h>
 
 #include <cmath>
@@ -11,6 +14,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "panel/free_surface_cache.hpp"
+#include "undertow/waves/free_surface_flow.hpp"
 #include "undertow/waves/potential_flow_3d.hpp"
 
 using namespace undertow::waves;
@@ -30,6 +35,19 @@ const TriangleMesh &octahedron() {
 
 constexpr double kDensity = 1025.0;
 constexpr size_t kPanels = 8;
+constexpr double kSubmergence = 2.0;
+constexpr size_t kWaveNumbers = 25;
+
+const PotentialFlow3d &unbounded() {
+    static const PotentialFlow3d flow(octahedron(), {}, kDensity, kPanels);
+    return flow;
+}
+
+uint64_t free_surface_key() {
+    static const uint64_t key = free_surface_cache_key(octahedron(), {}, Water{kDensity},
+                                                       kSubmergence, kPanels, unbounded());
+    return key;
+}
 
 } // namespace
 
@@ -47,6 +65,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         rmdir(dir.c_str());
         std::exit(0);
     }
+    if (const char *seed = std::getenv("UNDERTOW_FUZZ_WRITE_FS_SEED")) {
+        const std::string dir =
+            std::string("/tmp/undertow_fuzz_fs_seed_") + std::to_string(getpid());
+        setenv("UNDERTOW_FLOW_CACHE", dir.c_str(), 1);
+        const FreeSurfaceFlow solved(octahedron(), {}, Water{kDensity}, kSubmergence, kPanels,
+                                     unbounded());
+        const std::string file = dir + "/" + free_surface_cache_name(free_surface_key());
+        std::rename(file.c_str(), seed);
+        rmdir(dir.c_str());
+        std::exit(0);
+    }
     if (size > 1 << 20) return 0;
     const std::string path = "/tmp/undertow_fuzz_flow_cache_" + std::to_string(getpid()) + ".bin";
     FILE *f = std::fopen(path.c_str(), "wb");
@@ -59,6 +88,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         for (const FlowPanel &p : flow->panels())
             if (!p.point.allFinite() || !p.area_normal.allFinite() || !p.potential_flux.allFinite())
                 __builtin_trap();
+    }
+    if (const auto fs = read_free_surface_cache_file(path, free_surface_key(), kWaveNumbers)) {
+        if (fs->nodes.size() != kWaveNumbers || !fs->fine_added_mass.allFinite()) __builtin_trap();
+        for (const auto &node : fs->nodes) {
+            if (!node.added_mass.allFinite() || !node.damping.allFinite()) __builtin_trap();
+            for (const auto &p : node.panels)
+                if (!p.point.allFinite() || !p.potential_flux.allFinite()) __builtin_trap();
+        }
     }
     std::remove(path.c_str());
     return 0;

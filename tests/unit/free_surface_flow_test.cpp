@@ -6,6 +6,9 @@
 // between the solved wave numbers against direct solves.
 #include <cmath>
 #include <complex>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -147,4 +150,54 @@ TEST(FreeSurfaceFlow, InterpolatesBetweenItsWaveNumbersToHalfAPercent) {
         const double fk = std::abs(with_fk[2] - direct[2]);
         EXPECT_LT(std::abs(interpolated[2] - direct[2]), 0.005 * fk) << w;
     }
+}
+
+// The solution read back from the disk cache is the one solved, to the bit,
+// and a direct solve still works on it; a file with one byte changed is not
+// taken, and is solved and written again.
+TEST(FreeSurfaceFlow, TheDiskCacheGivesTheSameBitsAndRefusesAnAlteredFile) {
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / "undertow_fs_cache_test").string();
+    std::filesystem::remove_all(dir);
+    setenv("UNDERTOW_FLOW_CACHE", dir.c_str(), 1);
+    const TriangleMesh mesh = sphere_mesh(0.5, 24, 16);
+    const PotentialFlow3d unbounded(mesh, {}, kRho, 400);
+    const Water water{kRho, kG};
+    const FreeSurfaceFlow solved(mesh, {}, water, 0.8, 200, unbounded);
+    const FreeSurfaceFlow read(mesh, {}, water, 0.8, 200, unbounded);
+    EXPECT_FALSE(solved.report().from_cache);
+    ASSERT_TRUE(read.report().from_cache);
+    EXPECT_EQ(read.report().panels, solved.report().panels);
+    EXPECT_EQ(read.report().iterations, solved.report().iterations);
+    auto same = [](const FreeSurfaceFlow &a, const FreeSurfaceFlow &b) {
+        for (double omega : {0.0, 0.7, 2.3, 6.0}) {
+            EXPECT_EQ(a.added_mass(omega), b.added_mass(omega)) << omega;
+            EXPECT_EQ(a.damping(omega), b.damping(omega)) << omega;
+            const auto x = a.diffraction_change(omega, 0.4), y = b.diffraction_change(omega, 0.4);
+            for (int j = 0; j < 6; ++j) EXPECT_EQ(x[j], y[j]) << omega << " " << j;
+        }
+        EXPECT_EQ(a.added_mass_infinite(), b.added_mass_infinite());
+    };
+    same(solved, read);
+    const auto direct = solved.solve(1.9), again = read.solve(1.9);
+    EXPECT_EQ(direct.added_mass, again.added_mass);
+    EXPECT_EQ(direct.damping, again.damping);
+    // One byte changed in the middle of the numbers.
+    std::string file;
+    for (const auto &e : std::filesystem::directory_iterator(dir))
+        if (e.path().filename().string().rfind("flow-fs-", 0) == 0) file = e.path().string();
+    ASSERT_FALSE(file.empty());
+    {
+        std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(static_cast<std::streamoff>(std::filesystem::file_size(file) / 2));
+        f.put('\x5a');
+    }
+    const FreeSurfaceFlow altered(mesh, {}, water, 0.8, 200, unbounded);
+    EXPECT_FALSE(altered.report().from_cache);
+    same(solved, altered);
+    EXPECT_TRUE(FreeSurfaceFlow(mesh, {}, water, 0.8, 200, unbounded).report().from_cache);
+    // Another depth is another solution.
+    EXPECT_FALSE(FreeSurfaceFlow(mesh, {}, water, 0.9, 200, unbounded).report().from_cache);
+    unsetenv("UNDERTOW_FLOW_CACHE");
+    std::filesystem::remove_all(dir);
 }

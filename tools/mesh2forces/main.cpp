@@ -448,7 +448,9 @@ int run(const Args &a) {
     if (talk && free_surface)
         std::cerr << "mesh2forces: free-surface solution on " << free_surface->report().panels
                   << " patches at " << free_surface->report().wave_numbers << " wave numbers ("
-                  << free_surface->report().seconds << " s)\n";
+                  << free_surface->report().seconds << " s"
+                  << (free_surface->report().from_cache ? ", read from the disk cache" : "")
+                  << ")\n";
     // The other setting, for --compare: the same mesh and sections.
     std::unique_ptr<StripModel> other;
     if (a.compare) {

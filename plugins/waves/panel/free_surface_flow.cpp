@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <optional>
 
 #include <Eigen/Dense>
 
+#include "panel/free_surface_cache.hpp"
 #include "panel/free_surface_patches.hpp"
 #include "panel/gmres.hpp"
 #include "panel/panel_patches.hpp"
@@ -25,6 +27,12 @@ constexpr int kIntervals = 24;
 } // namespace
 
 struct FreeSurfaceFlow::Impl {
+    // The inputs, kept: a solution read from the disk cache builds its
+    // patch system only when a direct solve is asked for (the tests' check).
+    TriangleMesh given;
+    std::vector<bool> given_skip;
+    size_t max_panels = 0;
+    std::once_flag prepared;
     std::optional<FreeSurfacePatches> system;
     Eigen::MatrixXd rhs;
     Matrix6d unbounded_added_mass = Matrix6d::Zero();        // these patches', unbounded fluid
@@ -32,6 +40,8 @@ struct FreeSurfaceFlow::Impl {
     Matrix6d fine_added_mass = Matrix6d::Zero();             // the infinite-fluid solution's
     bool port_starboard = false;
     double top_depth = 0, middle_depth = 0; // of the body's top and of its middle, m
+    int unbounded_iterations = 0;
+    double unbounded_residual = 0;
 };
 
 FreeSurfaceFlow::~FreeSurfaceFlow() = default;
@@ -41,21 +51,61 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
                                  const PotentialFlow3d &infinite_fluid)
     : water_(water), submergence_(submergence), impl_(std::make_unique<Impl>()) {
     const auto start = std::chrono::steady_clock::now();
+    auto seconds = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     Impl &m = *impl_;
-    // The patches from the faces as the unbounded solve refines them.
-    const PanelFaces pf = panel_faces(given, given_skip, max_panels);
-    const TriangleMesh &mesh = pf.refined.mesh;
-    m.top_depth = std::max(submergence - mesh.max_corner().z(), 1e-3);
-    m.middle_depth =
-        std::max(submergence - 0.5 * (mesh.max_corner().z() + mesh.min_corner().z()), m.top_depth);
-    report_.top_depth = m.top_depth;
+    m.given = given, m.given_skip = given_skip, m.max_panels = max_panels;
     m.fine_added_mass = infinite_fluid.added_mass();
     m.port_starboard = infinite_fluid.report().port_starboard;
+    const uint64_t key =
+        free_surface_cache_key(given, given_skip, water, submergence, max_panels, infinite_fluid);
+    const cache_files::Folder folder;
+    if (const int fd = folder.open_for_reading(free_surface_cache_name(key)); fd >= 0)
+        if (auto stored = read_free_surface_cache(fd, key, kIntervals + 1)) {
+            report_ = stored->report;
+            report_.from_cache = true;
+            report_.seconds = seconds();
+            m.top_depth = stored->top_depth, m.middle_depth = stored->middle_depth;
+            nodes_ = std::move(stored->nodes);
+            return;
+        }
+    std::call_once(m.prepared, [&] { prepare(); });
+    report_.top_depth = m.top_depth;
+    report_.panels = m.system ? m.system->patches().size() : 0;
+    if (report_.panels == 0) return;
+    report_.iterations = m.unbounded_iterations;
+    report_.residual = m.unbounded_residual;
+    for (int q = 0; q <= kIntervals; ++q) {
+        const double t = static_cast<double>(q) / kIntervals;
+        const double k = q == kIntervals ? INFINITY : t / (m.top_depth * (1 - t));
+        nodes_.push_back(solve_wave_number(k, std::sqrt(water.gravity * k)));
+        ++report_.wave_numbers;
+        report_.iterations += nodes_.back().iterations;
+        report_.residual = std::max(report_.residual, nodes_.back().residual);
+    }
+    report_.seconds = seconds();
+    // A cache that cannot be written costs only the next process's solve
+    // (the unbounded flow's cache, in the same folder, says so in the model's
+    // messages).
+    if (folder.usable())
+        write_free_surface_cache(
+            folder, key,
+            {report_, m.fine_added_mass, m.port_starboard, m.top_depth, m.middle_depth, nodes_});
+}
+
+void FreeSurfaceFlow::prepare() const {
+    Impl &m = *impl_;
+    // The patches from the faces as the unbounded solve refines them.
+    const PanelFaces pf = panel_faces(m.given, m.given_skip, m.max_panels);
+    const TriangleMesh &mesh = pf.refined.mesh;
+    m.top_depth = std::max(submergence_ - mesh.max_corner().z(), 1e-3);
+    m.middle_depth =
+        std::max(submergence_ - 0.5 * (mesh.max_corner().z() + mesh.min_corner().z()), m.top_depth);
     std::vector<Patch> grouped = group_patches(mesh, pf.faces, pf.panels);
     const size_t n = grouped.size();
-    report_.panels = n;
     if (n == 0) return;
-    m.system.emplace(mesh, std::move(grouped), submergence);
+    m.system.emplace(mesh, std::move(grouped), submergence_);
     const std::vector<Patch> &patches = m.system->patches();
     const Eigen::MatrixXd &rankine_k = m.system->rankine_normal_velocity();
     m.rhs.resize(static_cast<Eigen::Index>(n), 6);
@@ -74,21 +124,11 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
         const Patch &p = patches[i];
         const Eigen::Matrix<double, 1, 6> row = phi.row(static_cast<Eigen::Index>(i));
         m.unbounded_flux[i] = p.area_normal * row;
-        m.unbounded_added_mass.topRows<3>() -= water.density * p.area_normal * row;
-        m.unbounded_added_mass.bottomRows<3>() -= water.density * p.area_moment * row;
+        m.unbounded_added_mass.topRows<3>() -= water_.density * p.area_normal * row;
+        m.unbounded_added_mass.bottomRows<3>() -= water_.density * p.area_moment * row;
     }
-    report_.iterations = s.iterations;
-    report_.residual = s.residual;
-    for (int q = 0; q <= kIntervals; ++q) {
-        const double t = static_cast<double>(q) / kIntervals;
-        const double k = q == kIntervals ? INFINITY : t / (m.top_depth * (1 - t));
-        nodes_.push_back(solve_wave_number(k, std::sqrt(water.gravity * k)));
-        ++report_.wave_numbers;
-        report_.iterations += nodes_.back().iterations;
-        report_.residual = std::max(report_.residual, nodes_.back().residual);
-    }
-    report_.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    m.unbounded_iterations = s.iterations;
+    m.unbounded_residual = s.residual;
 }
 
 FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double omega) const {
@@ -131,6 +171,8 @@ FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double om
 }
 
 FreeSurfaceFlow::Solution FreeSurfaceFlow::solve(double omega) const {
+    std::call_once(impl_->prepared, [&] { prepare(); });
+    if (!impl_->system) return {};
     const double k = omega * omega / water_.gravity;
     return solve_wave_number(k, omega);
 }

@@ -34,12 +34,13 @@
 namespace undertow::waves {
 
 struct FreeSurfaceReport {
-    size_t panels = 0;    // patches of the free-surface solve
-    int wave_numbers = 0; // solved, the two limits included
-    int iterations = 0;   // GMRES iterations, summed over every solve
-    double residual = 0;  // the largest relative residual of every solve
-    double top_depth = 0; // ℓ, m
-    double seconds = 0;   // wall time of the solves
+    size_t panels = 0;       // patches of the free-surface solve
+    int wave_numbers = 0;    // solved, the two limits included
+    int iterations = 0;      // GMRES iterations, summed over every solve
+    double residual = 0;     // the largest relative residual of every solve
+    double top_depth = 0;    // ℓ, m
+    double seconds = 0;      // wall time of the solves, or of reading them back
+    bool from_cache = false; // read from the disk cache (potential_flow_3d.hpp's folder)
 };
 
 // A patch of the free-surface solve, as panel_exciting_load reads it: the
@@ -85,6 +86,9 @@ class FreeSurfaceFlow {
 
   private:
     struct Impl;
+    // The patches, their unbounded solution and the right-hand sides: once,
+    // before the first solve.
+    void prepare() const;
     Solution solve_wave_number(double k, double omega) const;
     // The interpolation's variable, and its nodes and weights at ω.
     double q_of(double omega) const;
