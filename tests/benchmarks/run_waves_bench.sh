@@ -28,7 +28,7 @@ def cpu_ms(name):
 cyl = cpu_ms("BM_FlowSolve3dCylinder41k/process_time"); rem = cpu_ms("BM_FlowSolve3dRemusCpu/process_time")
 print(f"3-D solve at 3000 panels, CPU of both threads: cylinder 41 472 faces {cyl:8.0f} ms, REMUS 18 384 faces {rem:8.0f} ms  (x{cyl/rem:.2f}; goal <= 1.5)")
 unb = ms("BM_FlowSolve3dSphere/iterations:1")
-for n in (600, 1200):
+for n in (600, 1200, 3000):
     name = f"BM_FreeSurfaceSolveSphere/{n}/iterations:1"
     b = runs[name]
     print(f"free-surface solution, sphere 0.3 m under, {b.get('patches', n):.0f} patches, {b.get('wave_numbers', 25):.0f} wave numbers: {ms(name):8.0f} ms  (goal < 20000 ms; x{ms(name)/unb:.1f} its unbounded 3000-panel solve, {unb:.0f} ms; {ms(name)/b.get('wave_numbers', 25):.0f} ms per wave number)")

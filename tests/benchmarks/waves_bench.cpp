@@ -164,6 +164,7 @@ void BM_FreeSurfaceSolveSphere(benchmark::State &st) {
 BENCHMARK(BM_FreeSurfaceSolveSphere)
     ->Arg(600)
     ->Arg(1200)
+    ->Arg(3000)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
