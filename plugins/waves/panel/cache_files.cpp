@@ -39,6 +39,32 @@ bool read_all(int fd, void *buffer, size_t bytes) {
     return true;
 }
 
+int open_for_reading(const std::string &path) {
+    return open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+}
+
+std::optional<std::vector<double>>
+read_numbers(int fd, void *header, size_t header_bytes,
+             const std::function<std::optional<size_t>()> &count,
+             const std::function<bool(const std::vector<double> &)> &checked) {
+    struct Closer {
+        int fd;
+        ~Closer() { close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != geteuid()) return std::nullopt;
+    if (!read_all(fd, header, header_bytes)) return std::nullopt;
+    const std::optional<size_t> n = count();
+    if (!n || static_cast<uintmax_t>(st.st_size) != header_bytes + *n * sizeof(double))
+        return std::nullopt;
+    std::vector<double> data(*n);
+    if (!read_all(fd, data.data(), data.size() * sizeof(double)) || !checked(data))
+        return std::nullopt;
+    for (double v : data)
+        if (!std::isfinite(v)) return std::nullopt;
+    return data;
+}
+
 namespace {
 
 bool write_all(int fd, const void *buffer, size_t bytes) {

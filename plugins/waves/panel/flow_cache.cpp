@@ -1,7 +1,3 @@
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -60,16 +56,8 @@ struct Header {
     uint64_t report_faces, report_faces_inside, report_panels, report_iterations, symmetric;
     uint64_t report_faces_solved, report_levels, report_coarse_panels;
     double residual, asymmetry, length, added_mass[36], coarse_added_mass[36];
-    // FNV-1a of the header (with this field zero) and every number after it:
-    // a file with the right header and wrong numbers is not a solution.
-    uint64_t checksum;
+    uint64_t checksum; // cache_files::content_checksum
 };
-
-uint64_t content_checksum(Header h, const std::vector<double> &data) {
-    h.checksum = 0;
-    return fnv1a(fnv1a(cache_files::kFnvBasis, &h, sizeof h), data.data(),
-                 data.size() * sizeof(double));
-}
 
 std::string cache_name(uint64_t key) {
     char name[40];
@@ -77,28 +65,18 @@ std::string cache_name(uint64_t key) {
     return name;
 }
 
-// The checks on an open file: only a regular file of this user's, of exactly
-// the size its header says, whose checksum holds, for these inputs.
+// The file's own checks, for these inputs (cache_files.hpp the rest).
 std::shared_ptr<const PotentialFlow3d> read_cached(int fd, const Key &k, uint64_t key) {
-    struct Closer {
-        int fd;
-        ~Closer() { close(fd); }
-    } closer{fd};
-    struct stat st {};
-    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != geteuid()) return nullptr;
     Header h{};
-    if (!cache_files::read_all(fd, &h, sizeof h)) return nullptr;
-    if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.key != key ||
-        h.vertices != k.vertices.size() || h.faces != k.faces.size() ||
-        h.panels > kMaxStoredPanels || h.panels != h.report_panels)
-        return nullptr;
-    std::vector<double> data(kPerPanel * h.panels);
-    if (static_cast<uintmax_t>(st.st_size) != sizeof h + data.size() * sizeof(double) ||
-        !cache_files::read_all(fd, data.data(), data.size() * sizeof(double)))
-        return nullptr;
-    if (content_checksum(h, data) != h.checksum) return nullptr;
-    for (double v : data)
-        if (!std::isfinite(v)) return nullptr;
+    const auto numbers = cache_files::read_solution_file(fd, h, [&]() -> std::optional<size_t> {
+        if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.key != key ||
+            h.vertices != k.vertices.size() || h.faces != k.faces.size() ||
+            h.panels > kMaxStoredPanels || h.panels != h.report_panels)
+            return std::nullopt;
+        return kPerPanel * h.panels;
+    });
+    if (!numbers) return nullptr;
+    const std::vector<double> &data = *numbers;
     std::vector<FlowPanel> panels(h.panels);
     for (size_t i = 0; i < h.panels; ++i) {
         const double *d = data.data() + kPerPanel * i;
@@ -165,7 +143,7 @@ std::string write_cached(const cache_files::Folder &folder, const std::string &n
         data.insert(data.end(), p.area_moment.data(), p.area_moment.data() + 3);
         data.insert(data.end(), p.potential_flux.data(), p.potential_flux.data() + 18);
     }
-    h.checksum = content_checksum(h, data);
+    h.checksum = cache_files::content_checksum(h, data);
     return folder.write(name, &h, sizeof h, data);
 }
 
@@ -176,7 +154,7 @@ std::shared_ptr<const PotentialFlow3d> read_flow_cache_file(const std::string &p
                                                             const std::vector<bool> &skip_face,
                                                             double density, size_t max_panels) {
     const Key key{mesh.vertices, mesh.faces, skip_face, density, max_panels};
-    const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    const int fd = cache_files::open_for_reading(path);
     return fd < 0 ? nullptr : read_cached(fd, key, key_hash(key));
 }
 

@@ -1,9 +1,5 @@
 #include "panel/free_surface_cache.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -29,14 +25,8 @@ struct Header {
     uint64_t report_panels, report_wave_numbers, report_iterations, port_starboard;
     double report_residual, report_top_depth, report_seconds, top_depth, middle_depth;
     double fine_added_mass[36];
-    uint64_t checksum; // FNV-1a of the header (this field zero) and every number after it
+    uint64_t checksum; // cache_files::content_checksum
 };
-
-uint64_t content_checksum(Header h, const std::vector<double> &data) {
-    h.checksum = 0;
-    return fnv1a(fnv1a(cache_files::kFnvBasis, &h, sizeof h), data.data(),
-                 data.size() * sizeof(double));
-}
 
 } // namespace
 
@@ -66,25 +56,16 @@ std::string free_surface_cache_name(uint64_t key) {
 }
 
 std::optional<FreeSurfaceState> read_free_surface_cache(int fd, uint64_t key, size_t nodes) {
-    struct Closer {
-        int fd;
-        ~Closer() { close(fd); }
-    } closer{fd};
-    struct stat st {};
-    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_uid != geteuid()) return std::nullopt;
     Header h{};
-    if (!cache_files::read_all(fd, &h, sizeof h)) return std::nullopt;
-    if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.key != key || h.nodes != nodes ||
-        nodes > kMaxNodes || h.panels > kMaxStoredPanels || h.panels != h.report_panels ||
-        h.report_wave_numbers != nodes)
-        return std::nullopt;
-    std::vector<double> data((kPerNode + kPerPanel * h.panels) * h.nodes);
-    if (static_cast<uintmax_t>(st.st_size) != sizeof h + data.size() * sizeof(double) ||
-        !cache_files::read_all(fd, data.data(), data.size() * sizeof(double)))
-        return std::nullopt;
-    if (content_checksum(h, data) != h.checksum) return std::nullopt;
-    for (double v : data)
-        if (!std::isfinite(v)) return std::nullopt;
+    const auto numbers = cache_files::read_solution_file(fd, h, [&]() -> std::optional<size_t> {
+        if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0 || h.key != key || h.nodes != nodes ||
+            nodes > kMaxNodes || h.panels > kMaxStoredPanels || h.panels != h.report_panels ||
+            h.report_wave_numbers != nodes)
+            return std::nullopt;
+        return (kPerNode + kPerPanel * h.panels) * h.nodes;
+    });
+    if (!numbers) return std::nullopt;
+    const std::vector<double> &data = *numbers;
     for (double v :
          {h.report_residual, h.report_top_depth, h.report_seconds, h.top_depth, h.middle_depth})
         if (!std::isfinite(v)) return std::nullopt;
@@ -124,7 +105,7 @@ std::optional<FreeSurfaceState> read_free_surface_cache(int fd, uint64_t key, si
 
 std::optional<FreeSurfaceState> read_free_surface_cache_file(const std::string &path, uint64_t key,
                                                              size_t nodes) {
-    const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    const int fd = cache_files::open_for_reading(path);
     return fd < 0 ? std::nullopt : read_free_surface_cache(fd, key, nodes);
 }
 
@@ -161,7 +142,7 @@ std::string write_free_surface_cache(const cache_files::Folder &folder, uint64_t
             data.insert(data.end(), flux, flux + 36);
         }
     }
-    h.checksum = content_checksum(h, data);
+    h.checksum = cache_files::content_checksum(h, data);
     return folder.write(free_surface_cache_name(key), &h, sizeof h, data);
 }
 

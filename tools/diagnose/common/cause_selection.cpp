@@ -119,7 +119,6 @@ CauseSelection select_causes(std::vector<std::string> left, std::vector<cplx> re
         cause.evidence = c.evidence;
         cause.heldout_rms_before = std::sqrt(current_mse);
         cause.heldout_rms_after = std::sqrt(c.heldout_mse);
-        cause.certain = alike.empty();
         cause.alike = alike;
         cause.tried = tried;
         if (!alike.empty()) {

@@ -8,7 +8,7 @@ nlohmann::json to_json(const DiagnosedCause &c) {
                         {"evidence", c.evidence},
                         {"heldout_rms_before", c.heldout_rms_before},
                         {"heldout_rms_after", c.heldout_rms_after},
-                        {"certain", c.certain},
+                        {"certain", c.certain()},
                         {"tried", c.tried}};
     if (!c.alike.empty()) j["alike"] = c.alike;
     return j;

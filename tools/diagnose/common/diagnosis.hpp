@@ -20,9 +20,10 @@ struct DiagnosedCause {
     std::string evidence;           // one sentence a reader can check
     double heldout_rms_before = 0;  // the held-out RMS error before it was named
     double heldout_rms_after = 0;   // and after
-    bool certain = true;            // false: the held-out data cannot tell it from `alike`
-    std::vector<std::string> alike; // effects that fit the held-out part as well
+    std::vector<std::string> alike; // effects the held-out data cannot tell it from
     nlohmann::json tried;           // its round's trials, named or not, with their verdicts
+
+    bool certain() const { return alike.empty(); } // else a candidate, not a certain cause
 };
 
 struct Diagnosis {

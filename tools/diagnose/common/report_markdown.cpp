@@ -27,7 +27,7 @@ void write_causes_markdown(std::ostream &md, const std::vector<DiagnosedCause> &
     if (causes.empty())
         md << "No effect of the library paid significantly on held-out data: none is named.\n\n";
     for (const auto &c : causes) {
-        md << "## " << c.effect << (c.certain ? "" : " (a candidate)") << "\n\n"
+        md << "## " << c.effect << (c.certain() ? "" : " (a candidate)") << "\n\n"
            << c.evidence << "\n\n";
         if (!(parameters_writer && parameters_writer(md, c)))
             md << "```json\n" << rounded(c.parameters, 4).dump(2) << "\n```\n\n";
