@@ -160,6 +160,10 @@ void BM_FreeSurfaceSolveSphere(benchmark::State &st) {
     }
     st.counters["patches"] = static_cast<double>(r.panels);
     st.counters["wave_numbers"] = r.wave_numbers;
+    st.counters["iterations"] = r.iterations; // GMRES's, all wave numbers and the unbounded solve
+    // One frequency as the model solves it: a wave number in the sweep, the
+    // patches' setup left out (under `taskset -c 0`, one core's).
+    st.counters["ms_per_wave_number"] = 1e3 * r.wave_number_seconds / r.wave_numbers;
 }
 BENCHMARK(BM_FreeSurfaceSolveSphere)
     ->Arg(600)
@@ -167,6 +171,36 @@ BENCHMARK(BM_FreeSurfaceSolveSphere)
     ->Arg(3000)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+// One frequency solved directly on a flow whose patches are already made
+// (read back from a cache written before the timing): the influence at that
+// wave number, the six radiation modes' GMRES, the loads, and the
+// diffraction at eight headings by Haskind's relation. Issue 26's goal is
+// one core: run it under `taskset -c 0` (the panel loops' two threads then
+// share the core).
+void BM_FreeSurfaceOneFrequency(benchmark::State &st) {
+    const PotentialFlow3d &unbounded = sphere_unbounded();
+    const size_t patches = static_cast<size_t>(st.range(0));
+    const std::string dir =
+        (std::filesystem::temp_directory_path() / "undertow_bench_fs_one").string();
+    std::filesystem::remove_all(dir);
+    setenv("UNDERTOW_FLOW_CACHE", dir.c_str(), 1);
+    { const FreeSurfaceFlow solved(sphere_mesh(), {}, Water{}, 0.8, patches, unbounded); }
+    const FreeSurfaceFlow flow(sphere_mesh(), {}, Water{}, 0.8, patches, unbounded);
+    benchmark::DoNotOptimize(flow.solve(1.0)); // the patches' own matrices, once
+    for (auto _ : st) {
+        const FreeSurfaceFlow::Solution s = flow.solve(2.0);
+        benchmark::DoNotOptimize(s.added_mass);
+        for (int h = 0; h < 8; ++h)
+            benchmark::DoNotOptimize(flow.diffraction_change(2.0, h * std::numbers::pi / 4));
+        st.counters["iterations"] = s.iterations;
+    }
+    st.counters["patches"] = static_cast<double>(flow.report().panels);
+    if (!flow.report().from_cache) st.SkipWithError("the patches were solved, not read back");
+    setenv("UNDERTOW_FLOW_CACHE", "off", 1);
+    std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_FreeSurfaceOneFrequency)->Arg(1200)->Arg(3000)->Unit(benchmark::kMillisecond);
 
 // The same solution at 1200 patches read back from the disk cache, as a
 // later process opening the model at that depth does (the file written by a

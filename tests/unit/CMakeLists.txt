@@ -67,6 +67,8 @@ target_link_libraries(mean_wave_load_test PRIVATE undertow_waves_internals under
 undertow_add_gtest(slow_drift_table_test slow_drift_table_test.cpp)
 target_link_libraries(slow_drift_table_test PRIVATE undertow_waves_internals)
 
+undertow_add_gtest(low_rank_influence_test low_rank_influence_test.cpp)
+target_link_libraries(low_rank_influence_test PRIVATE undertow_waves_internals undertow_mesh_bodies)
 undertow_add_gtest(patch_tree_test patch_tree_test.cpp)
 target_link_libraries(patch_tree_test PRIVATE undertow_waves_internals undertow_mesh_bodies)
 

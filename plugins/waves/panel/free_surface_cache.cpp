@@ -13,7 +13,7 @@ namespace {
 using cache_files::fnv1a;
 
 // Bump the version whenever the solve's numbers could change.
-constexpr char kMagic[16] = "undertow-fs1\n";
+constexpr char kMagic[16] = "undertow-fs2\n";
 constexpr size_t kPerPanel = 45; // point, area normal, area moment, 18 complex of flux
 constexpr size_t kPerNode = 74;  // added mass, damping, iterations, residual
 constexpr size_t kMaxStoredPanels = 100000;

@@ -26,6 +26,11 @@ constexpr int kIntervals = 24;
 
 } // namespace
 
+struct FreeSurfaceFlow::Neighbour {
+    MatrixXc strengths;
+    FreeSurfacePatches::Influence influence;
+};
+
 struct FreeSurfaceFlow::Impl {
     // The inputs, kept: a solution read from the disk cache builds its
     // patch system only when a direct solve is asked for (the tests' check).
@@ -76,15 +81,22 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
     if (report_.panels == 0) return;
     report_.iterations = m.unbounded_iterations;
     report_.residual = m.unbounded_residual;
+    // Each wave number starts from its neighbour's sources, which differ from
+    // its own only by what the change in k makes (209 GMRES iterations for
+    // the 25 instead of 250 on the sphere of tests/benchmarks/waves_bench.cpp
+    // at 1200 patches), and takes over its matrices' memory.
+    Neighbour neighbour;
+    const double setup = seconds();
     for (int q = 0; q <= kIntervals; ++q) {
         const double t = static_cast<double>(q) / kIntervals;
         const double k = q == kIntervals ? INFINITY : t / (m.top_depth * (1 - t));
-        nodes_.push_back(solve_wave_number(k, std::sqrt(water.gravity * k)));
+        nodes_.push_back(solve_wave_number(k, std::sqrt(water.gravity * k), neighbour));
         ++report_.wave_numbers;
         report_.iterations += nodes_.back().iterations;
         report_.residual = std::max(report_.residual, nodes_.back().residual);
     }
     report_.seconds = seconds();
+    report_.wave_number_seconds = report_.seconds - setup;
     // A cache that cannot be written costs only the next process's solve
     // (the unbounded flow's cache, in the same folder, says so in the model's
     // messages).
@@ -115,9 +127,8 @@ void FreeSurfaceFlow::prepare() const {
             p.area_moment.transpose() / p.area;
     }
     // The same patches in the unbounded fluid: what the free surface changes.
-    const GmresResult<double> s =
-        gmres(rankine_k, m.rhs, 1e-10, 400,
-              [&](const Eigen::MatrixXd &v) { return stream_product(rankine_k, v); });
+    const GmresResult<double> s = gmres(
+        m.rhs, 1e-10, 400, [&](const Eigen::MatrixXd &v) { return stream_product(rankine_k, v); });
     const Eigen::MatrixXd phi = m.system->rankine_potential() * s.x;
     m.unbounded_flux.resize(n);
     for (size_t i = 0; i < n; ++i) {
@@ -131,16 +142,20 @@ void FreeSurfaceFlow::prepare() const {
     m.unbounded_residual = s.residual;
 }
 
-FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double omega) const {
+FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double omega,
+                                                             Neighbour &neighbour) const {
     const Impl &m = *impl_;
     const std::vector<Patch> &patches = m.system->patches();
     // Named members, not a structured binding: clang 14 cannot capture one.
-    const FreeSurfacePatches::Influence influence = m.system->influence(k);
-    const MatrixXc &kc = influence.normal_velocity, &sc = influence.potential;
+    neighbour.influence = m.system->influence(k, FreeSurfacePatches::kImaginaryTolerance,
+                                              std::move(neighbour.influence));
+    const FreeSurfacePatches::Influence &influence = neighbour.influence;
     const MatrixXc rhs = m.rhs.cast<cplx>();
-    const GmresResult<cplx> s =
-        gmres(kc, rhs, 1e-10, 400, [&](const MatrixXc &v) { return stream_product(kc, v); });
-    const MatrixXc phi = sc * s.x;
+    GmresResult<cplx> s = gmres(
+        rhs, 1e-10, 400, [&](const MatrixXc &v) { return influence.normal_velocity(v); },
+        neighbour.strengths);
+    neighbour.strengths = std::move(s.x);
+    const MatrixXc phi = influence.potential(neighbour.strengths);
     Solution out;
     Eigen::Matrix<cplx, 6, 6> load = Eigen::Matrix<cplx, 6, 6>::Zero(); // Σ [n; r × n] φ_jᵀ
     out.panels.resize(patches.size());
@@ -174,7 +189,8 @@ FreeSurfaceFlow::Solution FreeSurfaceFlow::solve(double omega) const {
     std::call_once(impl_->prepared, [&] { prepare(); });
     if (!impl_->system) return {};
     const double k = omega * omega / water_.gravity;
-    return solve_wave_number(k, omega);
+    Neighbour none; // no first guess: the direct check stands alone
+    return solve_wave_number(k, omega, none);
 }
 
 std::array<std::pair<int, double>, 4> FreeSurfaceFlow::stencil(double omega) const {

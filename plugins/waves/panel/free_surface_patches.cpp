@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "panel/gmres.hpp"
 #include "panel/patch_influence.hpp"
 #include "panel/two_halves.hpp"
 #include "panel/wave_green_function.hpp"
@@ -27,7 +28,36 @@ FreeSurfacePatches::FreeSurfacePatches(const TriangleMesh &mesh, std::vector<Pat
     PatchInfluence own = rankine_patch_influence(mesh, patches_, std::nullopt, true);
     PatchInfluence image = rankine_patch_influence(mesh, patches_, submergence_, true);
     rankine_k_ = std::move(own.normal_velocity), rankine_s_ = std::move(own.potential);
-    image_k_ = std::move(image.normal_velocity), image_s_ = std::move(image.potential);
+    with_image_k_ = std::make_shared<const Eigen::MatrixXd>(rankine_k_ + image.normal_velocity);
+    with_image_s_ = std::make_shared<const Eigen::MatrixXd>(rankine_s_ + image.potential);
+}
+
+FreeSurfacePatches::MatrixXc
+FreeSurfacePatches::Influence::normal_velocity(const MatrixXc &sigma) const {
+    MatrixXc out = stream_product(*real_normal_, sigma);
+    if (imaginary_normal_) out += cplx(0, 1) * imaginary_normal_->times(sigma);
+    return out;
+}
+
+FreeSurfacePatches::MatrixXc FreeSurfacePatches::Influence::potential(const MatrixXc &sigma) const {
+    MatrixXc out = stream_product(*real_potential_, sigma);
+    if (imaginary_potential_) out += cplx(0, 1) * imaginary_potential_->times(sigma);
+    return out;
+}
+
+std::array<Eigen::Index, 2> FreeSurfacePatches::Influence::imaginary_rank() const {
+    return {imaginary_normal_ ? imaginary_normal_->rank() : 0,
+            imaginary_potential_ ? imaginary_potential_->rank() : 0};
+}
+
+FreeSurfacePatches::Influence FreeSurfacePatches::unbounded_influence() const {
+    Influence out;
+    // Views of this object's matrices, not copies: the influence lives no
+    // longer than the patches it was made from.
+    out.real_normal_ = std::shared_ptr<const Eigen::MatrixXd>(std::shared_ptr<void>(), &rankine_k_);
+    out.real_potential_ =
+        std::shared_ptr<const Eigen::MatrixXd>(std::shared_ptr<void>(), &rankine_s_);
+    return out;
 }
 
 // The wave part of the Green function between a point and patch j's
@@ -35,13 +65,14 @@ FreeSurfacePatches::FreeSurfacePatches(const TriangleMesh &mesh, std::vector<Pat
 // strength, and its gradient in the point per unit f (the patch's strength
 // factor), radial along the horizontal from the source and vertical.
 FreeSurfacePatches::WavePart FreeSurfacePatches::wave_part(double k, double x, double y, double z,
-                                                           size_t j) const {
+                                                           size_t j, bool waves) const {
     constexpr double pi = std::numbers::pi;
     WavePart out;
     out.dx = x - cx_[j], out.dy = y - cy_[j];
-    out.r = std::hypot(out.dx, out.dy);
+    out.r = std::sqrt(out.dx * out.dx + out.dy * out.dy); // a body's size: no overflow
     const double p = k * (2 * submergence_ - z - cz_[j]);
-    const WaveTerm w = deep_water_wave_term(k * out.r, p);
+    const WaveTerm w =
+        waves ? deep_water_wave_term(k * out.r, p) : deep_water_principal_value(k * out.r, p);
     // -(1/4π) 2k × area: the wave part of the patch as one source.
     out.f = -k * area_[j] / (2 * pi);
     out.potential = out.f * cplx(w.l, -pi * w.j0);
@@ -51,28 +82,90 @@ FreeSurfacePatches::WavePart FreeSurfacePatches::wave_part(double k, double x, d
     return out;
 }
 
-FreeSurfacePatches::Influence FreeSurfacePatches::influence(double k) const {
+namespace {
+
+// `recycled`'s matrix when it alone holds one of the right size, else a new
+// one; either way to be overwritten whole.
+std::shared_ptr<Eigen::MatrixXd> reuse(std::shared_ptr<const Eigen::MatrixXd> &&recycled,
+                                       const std::shared_ptr<const Eigen::MatrixXd> &shared,
+                                       Eigen::Index n) {
+    if (recycled && recycled != shared && recycled.use_count() == 1 && recycled->rows() == n &&
+        recycled->cols() == n)
+        // Made non-const by this file (below): writing it again is allowed.
+        return std::const_pointer_cast<Eigen::MatrixXd>(std::move(recycled));
+    return std::make_shared<Eigen::MatrixXd>(n, n);
+}
+
+} // namespace
+
+FreeSurfacePatches::Influence FreeSurfacePatches::influence(double k, double tolerance,
+                                                            Influence recycled) const {
     const Eigen::Index n = static_cast<Eigen::Index>(patches_.size());
+    Influence out;
     // k → ∞: φ = 0 on the surface, the image of the opposite sign; k → 0 and
     // every finite k: the image of the same sign, and the wave part.
-    const double image_sign = std::isinf(k) ? -1.0 : 1.0;
-    Influence out{(rankine_k_ + image_sign * image_k_).cast<cplx>(),
-                  (rankine_s_ + image_sign * image_s_).cast<cplx>()};
-    if (!(k > 0 && std::isfinite(k)) || n == 0) return out;
-    auto columns = [&](Eigen::Index j0, Eigen::Index j1) {
+    if (std::isinf(k)) {
+        out.real_normal_ = std::make_shared<const Eigen::MatrixXd>(2 * rankine_k_ - *with_image_k_);
+        out.real_potential_ =
+            std::make_shared<const Eigen::MatrixXd>(2 * rankine_s_ - *with_image_s_);
+        return out;
+    }
+    out.real_normal_ = with_image_k_, out.real_potential_ = with_image_s_;
+    if (!(k > 0) || n == 0) return out;
+    auto normal = [&](Eigen::Index i, Eigen::Index j) {
+        const size_t u = static_cast<size_t>(i);
+        const WavePart w = wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j));
+        const double along = w.r > 0 ? (nx_[u] * w.dx + ny_[u] * w.dy) / w.r : 0.0;
+        return w.f * (w.radial * along + w.vertical * nz_[u]);
+    };
+    auto potential = [&](Eigen::Index i, Eigen::Index j) {
+        const size_t u = static_cast<size_t>(i);
+        return wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j)).potential;
+    };
+    // The real parts whole, column by column on two threads, each entry
+    // written once.
+    std::shared_ptr<Eigen::MatrixXd> real_k =
+        reuse(std::move(recycled.real_normal_), with_image_k_, n);
+    std::shared_ptr<Eigen::MatrixXd> real_s =
+        reuse(std::move(recycled.real_potential_), with_image_s_, n);
+    in_two_halves(n / 2, n, [&](Eigen::Index j0, Eigen::Index j1) {
         for (Eigen::Index j = j0; j < j1; ++j) {
-            const size_t v = static_cast<size_t>(j);
-            cplx *kcol = out.normal_velocity.col(j).data(), *scol = out.potential.col(j).data();
+            double *kcol = real_k->col(j).data(), *scol = real_s->col(j).data();
+            const double *kbase = with_image_k_->col(j).data(),
+                         *sbase = with_image_s_->col(j).data();
             for (Eigen::Index i = 0; i < n; ++i) {
                 const size_t u = static_cast<size_t>(i);
-                const WavePart w = wave_part(k, px_[u], py_[u], pz_[u], v);
-                scol[i] += w.potential;
+                const WavePart w =
+                    wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), false);
                 const double along = w.r > 0 ? (nx_[u] * w.dx + ny_[u] * w.dy) / w.r : 0.0;
-                kcol[i] += w.f * (w.radial * along + w.vertical * nz_[u]);
+                scol[i] = sbase[i] + w.potential.real();
+                kcol[i] = kbase[i] + (w.f * (w.radial * along + w.vertical * nz_[u])).real();
             }
         }
+    });
+    out.real_normal_ = std::move(real_k), out.real_potential_ = std::move(real_s);
+    // The imaginary parts from their rows and columns, the two on their own
+    // threads: each is built the same way on either, whatever the count.
+    auto imaginary = [&](auto entry) {
+        auto row = [&](Eigen::Index i) {
+            Eigen::VectorXd r(n);
+            for (Eigen::Index j = 0; j < n; ++j) r(j) = entry(i, j).imag();
+            return r;
+        };
+        auto column = [&](Eigen::Index j) {
+            Eigen::VectorXd c(n);
+            for (Eigen::Index i = 0; i < n; ++i) c(i) = entry(i, j).imag();
+            return c;
+        };
+        // A tolerance of 0 never converges: the matrix whole, from its rows.
+        return LowRankMatrix::approximate(n, n, row, column, tolerance, tolerance > 0 ? n / 8 : 0);
     };
-    in_two_halves(n / 2, n, columns);
+    in_two_halves(1, 2, [&](int first, int) {
+        if (first == 0)
+            out.imaginary_normal_ = imaginary(normal);
+        else
+            out.imaginary_potential_ = imaginary(potential);
+    });
     return out;
 }
 

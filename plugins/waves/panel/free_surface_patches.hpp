@@ -8,10 +8,13 @@
 
 #include <array>
 #include <complex>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "panel/low_rank_matrix.hpp"
 #include "panel/panel_patches.hpp"
 #include "undertow/waves/triangle_mesh.hpp"
 
@@ -34,11 +37,32 @@ class FreeSurfacePatches {
 
     // At each collocation point per unit strength on each patch, at wave
     // number k (1/m; 0: the surface a rigid wall, ∞: at constant pressure):
-    // the normal velocity, the jump ½ on the diagonal, and the potential.
-    struct Influence {
-        MatrixXc normal_velocity, potential;
+    // the normal velocity, the jump ½ on the diagonal, and the potential. Held
+    // as operators: the real part dense (the patches' own sources, their
+    // image, the waves' principal value) and the imaginary part, the
+    // outgoing waves' e^{-p} J₀, of low rank.
+    class Influence {
+      public:
+        MatrixXc normal_velocity(const MatrixXc &sigma) const;
+        MatrixXc potential(const MatrixXc &sigma) const;
+        // The imaginary part's crosses (LowRankMatrix::rank), normal velocity
+        // and potential; 0 where there is none.
+        std::array<Eigen::Index, 2> imaginary_rank() const;
+
+      private:
+        friend class FreeSurfacePatches;
+        std::shared_ptr<const Eigen::MatrixXd> real_normal_, real_potential_;
+        std::optional<LowRankMatrix> imaginary_normal_, imaginary_potential_;
     };
-    Influence influence(double k) const;
+    // `tolerance`: of the imaginary part's approximation, relative to its own
+    // Frobenius norm (0: taken whole, the check of the approximation).
+    // `recycled`: an influence no longer needed, whose memory the new one
+    // takes over (a fresh 3000-patch pair is 144 MB of page faults).
+    Influence influence(double k, double tolerance = kImaginaryTolerance,
+                        Influence recycled = {}) const;
+    // The unbounded fluid's: the patches' own sources alone.
+    Influence unbounded_influence() const;
+    static constexpr double kImaginaryTolerance = 1e-10;
 
     // What the free surface adds to the flow at each patch's centroid, its
     // point source, for strengths `sigma` (n × m) at wave number k (finite,
@@ -51,15 +75,19 @@ class FreeSurfacePatches {
         double dx = 0, dy = 0, r = 0, f = 0;
         std::complex<double> potential, radial, vertical;
     };
-    // At the point (x, y, z) of patch j's source.
-    WavePart wave_part(double k, double x, double y, double z, size_t j) const;
+    // At the point (x, y, z) of patch j's source; with `waves` false the
+    // real part alone (the outgoing waves' imaginary part left zero).
+    WavePart wave_part(double k, double x, double y, double z, size_t j, bool waves = true) const;
 
     std::vector<Patch> patches_;
     double submergence_;
     // Collocation points, normals and the patches' source points (area
     // centroids) and areas, in flat arrays for the n² loop of the wave part.
     std::vector<double> px_, py_, pz_, nx_, ny_, nz_, cx_, cy_, cz_, area_;
-    Eigen::MatrixXd rankine_k_, image_k_, rankine_s_, image_s_;
+    Eigen::MatrixXd rankine_k_, rankine_s_;
+    // The patches' own sources with their image of the same sign: every
+    // finite wave number's Rankine part.
+    std::shared_ptr<const Eigen::MatrixXd> with_image_k_, with_image_s_;
 };
 
 } // namespace undertow::waves

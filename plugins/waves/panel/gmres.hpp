@@ -78,20 +78,66 @@ stream_product(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &a,
     return w;
 }
 
+// a v for a real dense a and complex v of six columns, reading a once: each
+// entry of a meets the real and imaginary parts of all six, half the
+// arithmetic and half the memory of a complex a (the free surface's Rankine
+// part and the wave part's principal value are real: free_surface_patches).
+// Two rows at a time (24 sums in registers); the same order on any split.
+inline Eigen::MatrixXcd stream_product(const Eigen::MatrixXd &a, const Eigen::MatrixXcd &v) {
+    const Eigen::Index n = a.rows(), columns = a.cols(), m = v.cols();
+    if (m != 6) {
+        Eigen::MatrixXcd w(n, m);
+        w.real() = a * Eigen::MatrixXd(v.real()), w.imag() = a * Eigen::MatrixXd(v.imag());
+        return w;
+    }
+    // Row j: the six real parts, then the six imaginary ones.
+    Eigen::Matrix<double, Eigen::Dynamic, 12, Eigen::RowMajor> vr(columns, 12);
+    vr.leftCols<6>() = v.real(), vr.rightCols<6>() = v.imag();
+    Eigen::MatrixXcd w(n, 6);
+    auto rows = [&](Eigen::Index i0, Eigen::Index i1) {
+        const double *pa = a.data(), *pv = vr.data();
+        Eigen::Index i = i0;
+        for (; i + 2 <= i1; i += 2) {
+            double s[2][12] = {};
+            for (Eigen::Index j = 0; j < columns; ++j) {
+                const double *col = pa + j * n + i, *vj = pv + 12 * j;
+                for (int r = 0; r < 2; ++r)
+                    for (int c = 0; c < 12; ++c) s[r][c] += col[r] * vj[c];
+            }
+            for (int r = 0; r < 2; ++r)
+                for (int c = 0; c < 6; ++c) w(i + r, c) = {s[r][c], s[r][6 + c]};
+        }
+        for (; i < i1; ++i) {
+            double s[12] = {};
+            for (Eigen::Index j = 0; j < columns; ++j)
+                for (int c = 0; c < 12; ++c) s[c] += pa[j * n + i] * pv[12 * j + c];
+            for (int c = 0; c < 6; ++c) w(i, c) = {s[c], s[6 + c]};
+        }
+    };
+    in_two_halves((n / 2) / 2 * 2, n, rows);
+    return w;
+}
+
 template <class Scalar> struct GmresResult {
     Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> x;
     int iterations = 0;
     double residual = 0; // the largest of the columns', relative
 };
 
-// `product(v)` is a v for the n × m block v.
+// `product(v)` is a v for the n × m block v. `initial`, if not empty, is the
+// first guess (the solution at a neighbouring wave number: the iterations
+// then reduce only what differs); the tolerance stays relative to b.
 template <class Scalar, class Product>
-GmresResult<Scalar> gmres(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &a,
-                          const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &b,
-                          double tolerance, int max_iterations, Product &&product) {
+GmresResult<Scalar>
+gmres(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &b_full, double tolerance,
+      int max_iterations, Product &&product,
+      const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> &initial = {}) {
     using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
     using Eigen::numext::conj;
-    const Eigen::Index n = b.rows(), m = b.cols();
+    const Eigen::Index n = b_full.rows(), m = b_full.cols();
+    const bool guessed = initial.rows() == n && initial.cols() == m;
+    // What is left to solve for: b, less what the guess already gives.
+    const Matrix b = guessed ? Matrix(b_full - product(initial)) : b_full;
     GmresResult<Scalar> out{Matrix::Zero(n, m), 0, 0};
     const int depth = static_cast<int>(std::min<Eigen::Index>(max_iterations, n));
     std::vector<Matrix> basis; // basis[k]: column c is the k-th vector of system c
@@ -99,12 +145,13 @@ GmresResult<Scalar> gmres(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dyn
     Matrix h = Matrix::Zero(static_cast<Eigen::Index>(depth) + 1, depth * m);
     Matrix cs = Matrix::Zero(depth, m), sn = Matrix::Zero(depth, m);
     Matrix g = Matrix::Zero(static_cast<Eigen::Index>(depth) + 1, m);
-    Eigen::VectorXd b_norm = b.colwise().norm().transpose();
+    const Eigen::VectorXd b_norm = b.colwise().norm().transpose(),
+                          full_norm = b_full.colwise().norm().transpose();
     std::vector<int> steps(static_cast<size_t>(m), 0); // Krylov dimension reached per system
     std::vector<bool> done(static_cast<size_t>(m), false);
     Matrix v0(n, m);
     for (Eigen::Index c = 0; c < m; ++c) {
-        done[static_cast<size_t>(c)] = !(b_norm(c) > 0);
+        done[static_cast<size_t>(c)] = !(b_norm(c) > tolerance * full_norm(c));
         v0.col(c) = done[static_cast<size_t>(c)]
                         ? Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Zero(n)
                         : Eigen::Matrix<Scalar, Eigen::Dynamic, 1>(b.col(c) / b_norm(c));
@@ -140,7 +187,8 @@ GmresResult<Scalar> gmres(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dyn
             g(k + 1, c) = -sn(k, c) * g(k, c);
             g(k, c) = conj(cs(k, c)) * g(k, c);
             steps[static_cast<size_t>(c)] = k + 1;
-            if (std::abs(g(k + 1, c)) < tolerance * b_norm(c)) done[static_cast<size_t>(c)] = true;
+            if (std::abs(g(k + 1, c)) < tolerance * full_norm(c))
+                done[static_cast<size_t>(c)] = true;
         }
         basis.push_back(std::move(w));
     }
@@ -152,9 +200,12 @@ GmresResult<Scalar> gmres(const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dyn
         const Eigen::Matrix<Scalar, Eigen::Dynamic, 1> y =
             r.template triangularView<Eigen::Upper>().solve(g.col(c).head(kc));
         for (int j = 0; j < kc; ++j) out.x.col(c) += y(j) * basis[static_cast<size_t>(j)].col(c);
-        if (b_norm(c) > 0)
-            out.residual = std::max(out.residual, (b.col(c) - a * out.x.col(c)).norm() / b_norm(c));
     }
+    if (guessed) out.x += initial;
+    // The residual of every column from one more product, all columns at once.
+    const Matrix r = b_full - product(out.x);
+    for (Eigen::Index c = 0; c < m; ++c)
+        if (full_norm(c) > 0) out.residual = std::max(out.residual, r.col(c).norm() / full_norm(c));
     return out;
 }
 

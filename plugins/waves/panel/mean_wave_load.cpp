@@ -47,8 +47,8 @@ struct MeanWaveLoad::Scattering {
     RegularWave wave{};
     MatrixXc sigma;     // source strength per patch and heading, m/s per m of amplitude
     MatrixXc corrected; // the same less its area-weighted mean per heading (below)
-    MatrixXc potential; // the potential's influence at the collocation points
-    MatrixXc radiation; // per patch and mode, per unit velocity (when asked)
+    FreeSurfacePatches::Influence influence; // its potential: at the collocation points
+    MatrixXc radiation;                      // per patch and mode, per unit velocity (when asked)
 };
 
 struct MeanWaveLoad::FreeSolution {
@@ -98,13 +98,8 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega, const std::vector<d
     s.wave = RegularWave{1.0, omega, 0.0, water_.depth, 0.0, water_.gravity, s.k};
     // The Green function: the free surface's at k in deep water; in finite
     // depth the Rankine part alone (the unbounded fluid).
-    FreeSurfacePatches::Influence influence;
-    if (report_.free_surface) {
-        influence = patches_->influence(s.k);
-    } else {
-        influence.normal_velocity = patches_->rankine_normal_velocity().cast<cplx>();
-        influence.potential = patches_->rankine_potential().cast<cplx>();
-    }
+    FreeSurfacePatches::Influence influence =
+        report_.free_surface ? patches_->influence(s.k) : patches_->unbounded_influence();
     // The strengths that cancel the incident flow's normal part at the
     // collocation points: ∂Φ_D/∂n = -∂Φ_I/∂n.
     std::vector<Eigen::Vector3d> points;
@@ -125,9 +120,8 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega, const std::vector<d
                 rhs(i, m + 3 + j) = p.area_moment[j] / p.area;
             }
     }
-    const MatrixXc &kc = influence.normal_velocity;
     const GmresResult<cplx> g =
-        gmres(kc, rhs, 1e-10, 400, [&](const MatrixXc &v) { return stream_product(kc, v); });
+        gmres(rhs, 1e-10, 400, [&](const MatrixXc &v) { return influence.normal_velocity(v); });
     {
         std::lock_guard lock(mutex_);
         report_.iterations = std::max(report_.iterations, g.iterations);
@@ -135,7 +129,7 @@ MeanWaveLoad::Scattering MeanWaveLoad::scatter(double omega, const std::vector<d
     }
     s.sigma = g.x.leftCols(m);
     if (radiation) s.radiation = g.x.rightCols(6);
-    s.potential = std::move(influence.potential);
+    s.influence = std::move(influence);
     s.corrected = without_net_source(s.sigma);
     return s;
 }
@@ -213,7 +207,8 @@ MeanWaveLoad::FreeSolution MeanWaveLoad::free_solution(double omega,
     // A_ij = -ρ Re ∫ φ_j n_i dS, B_ij = ρω Im ∫ φ_j n_i dS (e^{iωt}), and the
     // exciting load X_i = -∫ (p_I + p_D) n_i dS, p_I = ρ g C(z) e^{-ik·x} and
     // p_D = -iωρ Φ_D, on the same patches.
-    const MatrixXc phi_r = s.potential * s.radiation, phi_d = s.potential * s.sigma;
+    const MatrixXc phi_r = s.influence.potential(s.radiation),
+                   phi_d = s.influence.potential(s.sigma);
     Eigen::Matrix<cplx, 6, 6> flux = Eigen::Matrix<cplx, 6, 6>::Zero();
     Eigen::Matrix<cplx, 6, Eigen::Dynamic> exciting =
         Eigen::Matrix<cplx, 6, Eigen::Dynamic>::Zero(6, static_cast<Eigen::Index>(m));
@@ -313,7 +308,7 @@ std::vector<Vector6d> MeanWaveLoad::free_pressure(const Scattering &s,
     std::vector<Eigen::Vector3d> points;
     for (const Patch &p : patches) points.push_back(p.collocation);
     const SurfaceGradient gradient(patches);
-    const std::array<MatrixXc, 3> fitted = gradient(s.potential * s.sigma);
+    const std::array<MatrixXc, 3> fitted = gradient(s.influence.potential(s.sigma));
     const auto incident = incident_flow(s.wave, headings, points, submergence_);
     const double rho = water_.density, omega = s.wave.omega;
     for (size_t i = 0; i < patches.size(); ++i) {
@@ -443,7 +438,7 @@ std::vector<Vector6d> MeanWaveLoad::pressure(double omega,
     for (const Patch &p : patches) points.push_back(p.collocation);
     // Fitted here, not kept: this is the check, not the load's path.
     const SurfaceGradient gradient(patches);
-    std::array<MatrixXc, 3> u = gradient(s.potential * s.sigma);
+    std::array<MatrixXc, 3> u = gradient(s.influence.potential(s.sigma));
     const auto incident = incident_flow(s.wave, headings, points, submergence_);
     for (size_t d = 0; d < 3; ++d) u[d] += incident[d];
     const double quarter_rho = 0.25 * water_.density;

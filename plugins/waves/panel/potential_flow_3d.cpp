@@ -127,7 +127,7 @@ PatchSolution solve_patches(const TriangleMesh &mesh, const std::vector<int> &fa
         rhs.row(i) << p.area_normal.transpose() / p.area, p.area_moment.transpose() / p.area;
     }
     const GmresResult<double> s =
-        gmres(k, rhs, 1e-10, 400, [&](const Eigen::MatrixXd &v) { return stream_product(k, v); });
+        gmres(rhs, 1e-10, 400, [&](const Eigen::MatrixXd &v) { return stream_product(k, v); });
     out.iterations = s.iterations;
     out.residual = s.residual;
     const PatchFluxes flux = potential_fluxes(mesh, patches, s.x);

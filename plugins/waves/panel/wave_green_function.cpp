@@ -98,26 +98,22 @@ struct Tables {
     Grid g1{kStep1d, static_cast<int>(std::lround(kTableX / kStep1d)) + 1};
     Grid gx{kStep2d, static_cast<int>(std::lround(kTableX / kStep2d)) + 1};
     Grid gp{kStep2d, static_cast<int>(std::lround(kTableP / kStep2d)) + 1};
-    std::vector<double> surface, bessel0, bessel1; // padded, g1
-    std::vector<double> k;                         // padded (x, p), x fastest
-    int kx = 0;                                    // padded row length
+    // The surface value's regular part, J₀ and J₁ at each node of g1 (padded),
+    // side by side: one stencil and one pass over memory for all three.
+    std::vector<std::array<double, 3>> line;
+    std::vector<double> k; // padded (x, p), x fastest
+    int kx = 0;            // padded row length
 
     Tables() {
-        const int n1 = g1.nodes + 3;
-        surface.resize(n1);
-        bessel0.resize(n1);
-        bessel1.resize(n1);
+        line.resize(static_cast<size_t>(g1.nodes) + 3);
         for (int i = 0; i < g1.nodes + 2; ++i) {
             const double x = i * g1.step;
-            surface[i + 1] = surface_value_regular(x);
-            bessel0[i + 1] = std::cyl_bessel_j(0.0, x);
-            bessel1[i + 1] = std::cyl_bessel_j(1.0, x);
+            line[static_cast<size_t>(i) + 1] = {surface_value_regular(x), std::cyl_bessel_j(0.0, x),
+                                                std::cyl_bessel_j(1.0, x)};
         }
         // Below X = 0: J₀ is even, J₁ odd; the surface value's regular part is
         // extrapolated (it holds an odd part from H₀).
-        bessel0[0] = bessel0[2];
-        bessel1[0] = -bessel1[2];
-        surface[0] = 3 * surface[1] - 3 * surface[2] + surface[3];
+        line[0] = {3 * line[1][0] - 3 * line[2][0] + line[3][0], line[2][1], -line[2][2]};
 
         kx = gx.nodes + 3;
         const int kp = gp.nodes + 3;
@@ -144,18 +140,36 @@ struct Tables {
         for (int i = 0; i < kx; ++i) k[i] = 3 * k[kx + i] - 3 * k[2 * kx + i] + k[3 * kx + i];
     }
 
-    // Value and derivative of a padded 1-D table.
-    void one(const std::vector<double> &t, double x, double &v, double &dv) const {
+    // The three functions of `line` and their derivatives at x.
+    void one(double x, std::array<double, 3> &v, std::array<double, 3> &dv) const {
         int i;
         double s;
         g1.locate(x, i, s);
         const Cubic c(s);
-        v = dv = 0;
+        // Sums in locals: stores through v and dv could alias the table, and
+        // kept the compiler writing each partial sum back to memory.
+        double v0 = 0, v1 = 0, v2 = 0, d0 = 0, d1 = 0, d2 = 0;
         for (int a = 0; a < 4; ++a) {
-            v += c.w[a] * t[i + a];
-            dv += c.d[a] * t[i + a];
+            const std::array<double, 3> &node = line[static_cast<size_t>(i + a)];
+            v0 += c.w[a] * node[0], v1 += c.w[a] * node[1], v2 += c.w[a] * node[2];
+            d0 += c.d[a] * node[0], d1 += c.d[a] * node[1], d2 += c.d[a] * node[2];
         }
-        dv /= g1.step;
+        v = {v0, v1, v2};
+        dv = {d0 / g1.step, d1 / g1.step, d2 / g1.step};
+    }
+
+    // The surface value's regular part alone.
+    void surface(double x, double &v, double &dv) const {
+        int i;
+        double s;
+        g1.locate(x, i, s);
+        const Cubic c(s);
+        double v0 = 0, d0 = 0;
+        for (int a = 0; a < 4; ++a) {
+            v0 += c.w[a] * line[static_cast<size_t>(i + a)][0];
+            d0 += c.d[a] * line[static_cast<size_t>(i + a)][0];
+        }
+        v = v0, dv = d0 / g1.step;
     }
 
     void two(double x, double p, double &v, double &dv_x) const {
@@ -205,25 +219,28 @@ void non_oscillating_series(double x, double p, double &r, double &r_x) {
     }
 }
 
-} // namespace
-
-WaveTerm deep_water_wave_term(double x, double p) {
+// With `Waves` false, L alone: the outgoing waves' e^{-p} J₀ left zero.
+template <bool Waves> WaveTerm wave_term(double x, double p) {
     const Tables &t = tables();
     WaveTerm w;
-    const double rho = std::hypot(x, p), e = std::exp(-p);
+    // x and p are wave numbers times lengths of a body and its depth: no
+    // overflow for hypot to guard against, and sqrt is several times faster.
+    const double rho = std::sqrt(x * x + p * p), e = std::exp(-p);
     if (x < kTableX && p < kTableP) {
-        double s, ds, kv, kd, j0, dj0, j1, dj1;
-        t.one(t.surface, x, s, ds);
+        std::array<double, 3> v, dv;
+        double kv, kd;
+        if constexpr (Waves)
+            t.one(x, v, dv);
+        else
+            t.surface(x, v[0], dv[0]);
         t.two(x, p, kv, kd);
-        t.one(t.bessel0, x, j0, dj0);
-        t.one(t.bessel1, x, j1, dj1);
+        const double s = v[0], ds = dv[0];
         const double log = std::log(p + rho), x2 = 0.25 * x * x;
         w.l = e * (s - log * (1 - x2) - rho * (1 + 0.25 * p)) - kv;
         w.l_x =
             e * (ds - x / (rho * (p + rho)) * (1 - x2) + 0.5 * x * log - x / rho * (1 + 0.25 * p)) -
             kd;
-        w.j0 = e * j0;
-        w.j0_x = -e * j1;
+        if constexpr (Waves) w.j0 = e * v[1], w.j0_x = -e * v[2];
     } else {
         double r, r_x;
         non_oscillating_series(x, p, r, r_x);
@@ -233,16 +250,17 @@ WaveTerm deep_water_wave_term(double x, double p) {
             // part and the waves, from the Bessel functions themselves.
             w.l -= std::numbers::pi * e * std::cyl_neumann(0.0, x);
             w.l_x += std::numbers::pi * e * std::cyl_neumann(1.0, x);
-            w.j0 = e * std::cyl_bessel_j(0.0, x);
-            w.j0_x = -e * std::cyl_bessel_j(1.0, x);
-        } else if (x < kTableX) {
+            if constexpr (Waves) {
+                w.j0 = e * std::cyl_bessel_j(0.0, x);
+                w.j0_x = -e * std::cyl_bessel_j(1.0, x);
+            }
+        } else if (Waves && x < kTableX) {
             // Deep (p ≥ 24): the oscillating part of L is below e^{-24} |Y₀| and
             // left out; the waves from the table, as inside it.
-            double j0, dj0, j1, dj1;
-            t.one(t.bessel0, x, j0, dj0);
-            t.one(t.bessel1, x, j1, dj1);
-            w.j0 = e * j0;
-            w.j0_x = -e * j1;
+            std::array<double, 3> v, dv;
+            t.one(x, v, dv);
+            w.j0 = e * v[1];
+            w.j0_x = -e * v[2];
         }
         // Deeper still and far out: e^{-p} J₀ is below 4·10⁻¹¹ and left out.
     }
@@ -250,6 +268,12 @@ WaveTerm deep_water_wave_term(double x, double p) {
     w.j0_p = -w.j0;
     return w;
 }
+
+} // namespace
+
+WaveTerm deep_water_wave_term(double x, double p) { return wave_term<true>(x, p); }
+
+WaveTerm deep_water_principal_value(double x, double p) { return wave_term<false>(x, p); }
 
 double deep_water_wave_term_by_quadrature(double x, double p) {
     // PV ∫₀^∞ f(u)/(u-1) du with f = e^{-up} J₀(uX): on [0, 2] the difference

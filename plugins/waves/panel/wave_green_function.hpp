@@ -36,6 +36,9 @@ struct WaveTerm {
 
 // X ≥ 0, p > 0 (the source and the point below the surface, not both on it).
 WaveTerm deep_water_wave_term(double x, double p);
+// The same with only L (the principal value, the real part): j0 and its
+// derivatives zero. The same bits in L as deep_water_wave_term's.
+WaveTerm deep_water_principal_value(double x, double p);
 
 // The same by direct numerical quadrature of the defining integral, slow: the
 // independent check of the tabulation (tests).

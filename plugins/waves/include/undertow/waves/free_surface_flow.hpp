@@ -34,12 +34,14 @@
 namespace undertow::waves {
 
 struct FreeSurfaceReport {
-    size_t panels = 0;       // patches of the free-surface solve
-    int wave_numbers = 0;    // solved, the two limits included
-    int iterations = 0;      // GMRES iterations, summed over every solve
-    double residual = 0;     // the largest relative residual of every solve
-    double top_depth = 0;    // ℓ, m
-    double seconds = 0;      // wall time of the solves, or of reading them back
+    size_t panels = 0;    // patches of the free-surface solve
+    int wave_numbers = 0; // solved, the two limits included
+    int iterations = 0;   // GMRES iterations, summed over every solve
+    double residual = 0;  // the largest relative residual of every solve
+    double top_depth = 0; // ℓ, m
+    double seconds = 0;   // wall time of the solves, or of reading them back
+    double wave_number_seconds =
+        0; // of the wave numbers' solves alone, after the patches' setup (0 read back)
     bool from_cache = false; // read from the disk cache (potential_flow_3d.hpp's folder)
 };
 
@@ -89,7 +91,10 @@ class FreeSurfaceFlow {
     // The patches, their unbounded solution and the right-hand sides: once,
     // before the first solve.
     void prepare() const;
-    Solution solve_wave_number(double k, double omega) const;
+    // What one wave number's solve hands the next: its source strengths (the
+    // first guess) and its matrices' memory. Empty: neither.
+    struct Neighbour;
+    Solution solve_wave_number(double k, double omega, Neighbour &neighbour) const;
     // The interpolation's variable, and its nodes and weights at ω.
     double q_of(double omega) const;
     std::array<std::pair<int, double>, 4> stencil(double omega) const;
