@@ -21,13 +21,16 @@ namespace {
 // among them) that the pivots' rows and columns never see.
 Eigen::MatrixXd kernel_with_a_hidden_block(Eigen::Index n) {
     Eigen::MatrixXd a(n, n);
+    const double size = static_cast<double>(n);
     for (Eigen::Index i = 0; i < n; ++i)
         for (Eigen::Index j = 0; j < n; ++j) {
-            const double x = static_cast<double>(i) / n, y = 3.0 + static_cast<double>(j) / n;
+            const double x = static_cast<double>(i) / size, y = 3.0 + static_cast<double>(j) / size;
             a(i, j) = i < n - 10 && j < n - 10 ? 1.0 / (y - x) : 0.0;
         }
     for (Eigen::Index i = n - 10; i < n; ++i)
-        for (Eigen::Index j = n - 10; j < n; ++j) a(i, j) = std::cos(0.3 * i) * std::sin(0.2 * j);
+        for (Eigen::Index j = n - 10; j < n; ++j)
+            a(i, j) =
+                std::cos(0.3 * static_cast<double>(i)) * std::sin(0.2 * static_cast<double>(j));
     return a;
 }
 
