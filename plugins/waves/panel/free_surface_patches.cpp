@@ -28,8 +28,10 @@ FreeSurfacePatches::FreeSurfacePatches(const TriangleMesh &mesh, std::vector<Pat
     PatchInfluence own = rankine_patch_influence(mesh, patches_, std::nullopt, true);
     PatchInfluence image = rankine_patch_influence(mesh, patches_, submergence_, true);
     rankine_k_ = std::move(own.normal_velocity), rankine_s_ = std::move(own.potential);
-    with_image_k_ = std::make_shared<const Eigen::MatrixXd>(rankine_k_ + image.normal_velocity);
-    with_image_s_ = std::make_shared<const Eigen::MatrixXd>(rankine_s_ + image.potential);
+    // In place: at 3000 patches each of these is 72 MB.
+    image.normal_velocity += rankine_k_, image.potential += rankine_s_;
+    with_image_k_ = std::make_shared<const Eigen::MatrixXd>(std::move(image.normal_velocity));
+    with_image_s_ = std::make_shared<const Eigen::MatrixXd>(std::move(image.potential));
 }
 
 FreeSurfacePatches::MatrixXc
@@ -105,11 +107,16 @@ FreeSurfacePatches::Influence FreeSurfacePatches::influence(double k, double tol
     // k → ∞: φ = 0 on the surface, the image of the opposite sign; k → 0 and
     // every finite k: the image of the same sign, and the wave part.
     if (std::isinf(k)) {
-        out.real_normal_ = std::make_shared<const Eigen::MatrixXd>(2 * rankine_k_ - *with_image_k_);
-        out.real_potential_ =
-            std::make_shared<const Eigen::MatrixXd>(2 * rankine_s_ - *with_image_s_);
+        std::shared_ptr<Eigen::MatrixXd> real_k =
+            reuse(std::move(recycled.real_normal_), with_image_k_, n);
+        std::shared_ptr<Eigen::MatrixXd> real_s =
+            reuse(std::move(recycled.real_potential_), with_image_s_, n);
+        *real_k = 2 * rankine_k_ - *with_image_k_;
+        *real_s = 2 * rankine_s_ - *with_image_s_;
+        out.real_normal_ = std::move(real_k), out.real_potential_ = std::move(real_s);
         return out;
     }
+
     out.real_normal_ = with_image_k_, out.real_potential_ = with_image_s_;
     if (!(k > 0) || n == 0) return out;
     auto normal = [&](Eigen::Index i, Eigen::Index j) {

@@ -200,22 +200,34 @@ const Tables &tables() {
 
 // -Σ n! P_n(c) / ρ₁^{n+1} and its X-derivative, to the smallest term.
 void non_oscillating_series(double x, double p, double &r, double &r_x) {
-    const double rho = std::hypot(x, p), c = p / rho;
+    // Multiplications by reciprocals, not divisions, in the loop: three
+    // divisions a term were most of its cost, at every pair beyond the table.
+    static constexpr int kTerms = 60;
+    static const std::array<double, kTerms + 1> inverse = [] {
+        std::array<double, kTerms + 1> a{};
+        for (int n = 1; n <= kTerms; ++n) a[static_cast<size_t>(n)] = 1.0 / n;
+        return a;
+    }();
+    const double rho = std::sqrt(x * x + p * p), inv_rho = 1 / rho, c = p * inv_rho;
+    const double radial = x * inv_rho * inv_rho;
     double pn_1 = 0, pn = 1, dn_1 = 0, dn = 0; // P_{n-1}, P_n and their derivatives
-    double factor = 1 / rho;                   // n! / ρ₁^{n+1}
+    double factor = inv_rho;                   // n! / ρ₁^{n+1}
     r = 0, r_x = 0;
     double last = INFINITY;
-    for (int n = 0; n < 60; ++n) {
+    for (int n = 0; n < kTerms; ++n) {
         const double term = factor * pn;
         if (std::fabs(factor) > last) break; // the asymptotic series turns
         last = std::fabs(factor);
         r -= term;
-        r_x += factor * x / (rho * rho) * ((n + 1) * pn + c * dn);
-        if (last < 1e-18 * std::fabs(r)) break;
-        const double pn1 = ((2 * n + 1) * c * pn - n * pn_1) / (n + 1);
+        r_x += factor * radial * ((n + 1) * pn + c * dn);
+        // 10⁻¹⁴ of the sum: four orders under the solves' 10⁻¹⁰, and at
+        // ρ₁ ≈ 46 (the highest wave number's top pairs) 18 terms instead of
+        // the 30 that 10⁻¹⁸ took.
+        if (last < 1e-14 * std::fabs(r)) break;
+        const double pn1 = ((2 * n + 1) * c * pn - n * pn_1) * inverse[static_cast<size_t>(n + 1)];
         const double dn1 = dn_1 + (2 * n + 1) * pn;
         pn_1 = pn, pn = pn1, dn_1 = dn, dn = dn1;
-        factor *= (n + 1) / rho;
+        factor *= (n + 1) * inv_rho;
     }
 }
 
