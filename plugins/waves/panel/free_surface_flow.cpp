@@ -146,7 +146,6 @@ FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double om
                                                              Neighbour &neighbour) const {
     const Impl &m = *impl_;
     const std::vector<Patch> &patches = m.system->patches();
-    // Named members, not a structured binding: clang 14 cannot capture one.
     neighbour.influence = m.system->influence(k, FreeSurfacePatches::kImaginaryTolerance,
                                               std::move(neighbour.influence));
     const FreeSurfacePatches::Influence &influence = neighbour.influence;

@@ -34,15 +34,14 @@
 namespace undertow::waves {
 
 struct FreeSurfaceReport {
-    size_t panels = 0;    // patches of the free-surface solve
-    int wave_numbers = 0; // solved, the two limits included
-    int iterations = 0;   // GMRES iterations, summed over every solve
-    double residual = 0;  // the largest relative residual of every solve
-    double top_depth = 0; // ℓ, m
-    double seconds = 0;   // wall time of the solves, or of reading them back
-    double wave_number_seconds =
-        0; // of the wave numbers' solves alone, after the patches' setup (0 read back)
-    bool from_cache = false; // read from the disk cache (potential_flow_3d.hpp's folder)
+    size_t panels = 0;              // patches of the free-surface solve
+    int wave_numbers = 0;           // solved, the two limits included
+    int iterations = 0;             // GMRES iterations, summed over every solve
+    double residual = 0;            // the largest relative residual of every solve
+    double top_depth = 0;           // ℓ, m
+    double seconds = 0;             // wall time of the solves, or of reading them back
+    double wave_number_seconds = 0; // the wave numbers' solves alone, setup left out
+    bool from_cache = false;        // read from the disk cache (potential_flow_3d.hpp's folder)
 };
 
 // A patch of the free-surface solve, as panel_exciting_load reads it: the
