@@ -198,7 +198,8 @@ const Tables &tables() {
     return t;
 }
 
-// -Σ n! P_n(c) / ρ₁^{n+1} and its X-derivative, to the smallest term.
+// -Σ n! P_n(c) / ρ₁^{n+1} and its X-derivative, to the smallest term or to
+// 10⁻¹⁴ of the sum.
 void non_oscillating_series(double x, double p, double &r, double &r_x) {
     // Multiplications by reciprocals, not divisions, in the loop: three
     // divisions a term were most of its cost, at every pair beyond the table.
