@@ -34,7 +34,6 @@ LowRankMatrix LowRankMatrix::approximate(Eigen::Index n, Eigen::Index m, const R
     if (max_rank <= 0) return whole();
     max_rank = std::min({max_rank, n, m});
     Eigen::Index pivot_row = 0;
-    int small_in_a_row = 0;
     // Rows spread over the matrix, the check that no part was missed: a
     // cross that is small says only that its own row and column are fitted.
     // A part narrower than n/16 rows between two of them can still be missed
@@ -65,9 +64,8 @@ LowRankMatrix LowRankMatrix::approximate(Eigen::Index n, Eigen::Index m, const R
             us.push_back(std::move(u));
             vs.push_back(std::move(v));
         }
-        small_in_a_row = small ? small_in_a_row + 1 : 0;
         // The next pivot: the largest entry of the last column among the rows
-        // not used, or the next row in order when that column is spent.
+        // not used.
         Eigen::Index next = -1;
         if (!small && !us.empty()) {
             double largest = -1;
@@ -75,8 +73,9 @@ LowRankMatrix LowRankMatrix::approximate(Eigen::Index n, Eigen::Index m, const R
                 if (!row_used[static_cast<size_t>(i)] && std::abs(us.back()(i)) > largest)
                     largest = std::abs(us.back()(i)), next = i;
         }
-        if (small_in_a_row >= 2 || next < 0) {
-            // Converged on the pivots' rows: test rows spread over the rest.
+        if (next < 0) {
+            // Converged on the pivots' rows (or no row is left to pivot on):
+            // test rows spread over the rest.
             Eigen::Index missed = -1;
             for (; checked < checks && missed < 0; ++checked) {
                 const Eigen::Index i = (checked * n) / checks + n / (2 * checks);
@@ -86,7 +85,7 @@ LowRankMatrix LowRankMatrix::approximate(Eigen::Index n, Eigen::Index m, const R
                     missed = i;
             }
             if (missed < 0) break;
-            next = missed, small_in_a_row = 0;
+            next = missed;
         }
         pivot_row = next;
         if (pivot_row < 0) break;

@@ -26,10 +26,11 @@ class LowRankMatrix {
     // The zero n × m matrix.
     LowRankMatrix(Eigen::Index n, Eigen::Index m);
 
-    // Crosses until the last two each change the approximation by less than
-    // `tolerance` times its Frobenius norm, and sixteen rows spread over the
-    // matrix agree with it to that tolerance; at most `max_rank` crosses, after which
-    // the matrix is taken whole from its rows (a rank that high saves nothing).
+    // Crosses until one changes the approximation by less than `tolerance`
+    // times its Frobenius norm and sixteen rows spread over the matrix agree
+    // with it to that tolerance (a row that does not is the next pivot); at most `max_rank`
+    // crosses, after which the matrix is taken whole from its rows (a rank that high saves
+    // nothing).
     static LowRankMatrix approximate(Eigen::Index n, Eigen::Index m, const RowOf &row,
                                      const ColumnOf &column, double tolerance,
                                      Eigen::Index max_rank);
