@@ -12,7 +12,7 @@ add_library(undertow_waves_model STATIC
   mesh/triangle_mesh.cpp mesh/mesh_loader.cpp mesh/mesh_check.cpp mesh/embree_solid.cpp
   mesh/section_slicer.cpp mesh/builtin_meshes.cpp mesh/mesh_assembly.cpp
   panel/source_triangle.cpp panel/patch_tree.cpp panel/panel_patches.cpp panel/patch_influence.cpp panel/potential_flow_3d.cpp
-  panel/cache_files.cpp panel/flow_cache.cpp panel/panel_refinement.cpp panel/wave_green_function.cpp panel/low_rank_matrix.cpp panel/free_surface_patches.cpp panel/free_surface_cache.cpp panel/free_surface_flow.cpp panel/mean_wave_load.cpp panel/surface_gradient.cpp
+  panel/cache_files.cpp panel/flow_cache.cpp panel/panel_refinement.cpp panel/wave_green_function.cpp panel/finite_depth_green_function.cpp panel/low_rank_matrix.cpp panel/free_surface_patches.cpp panel/free_surface_cache.cpp panel/free_surface_flow.cpp panel/mean_wave_load.cpp panel/surface_gradient.cpp
   strip/section_added_mass.cpp strip/section_free_surface.cpp strip/section_mean_load.cpp strip/exponential_integral.cpp
   strip/strip_model.cpp strip/far_field_damping.cpp strip/fin_placement.cpp strip/vehicle_body.cpp strip/validity.cpp
   database/hydro_database.cpp database/capytaine_reader.cpp database/wamit_reader.cpp

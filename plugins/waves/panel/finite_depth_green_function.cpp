@@ -1,0 +1,269 @@
+#include "panel/finite_depth_green_function.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <vector>
+
+#include "panel/wave_green_function.hpp"
+
+namespace undertow::waves {
+
+namespace {
+
+using cplx = std::complex<double>;
+constexpr double kPi = std::numbers::pi;
+
+// Sixteen-point Gauss-Legendre on [-1, 1], the positive half.
+constexpr std::array<double, 8> kNodes = {
+    0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
+    0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499};
+constexpr std::array<double, 8> kWeights = {
+    0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
+    0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541};
+
+enum class Kind { finite, rigid_lid, zero_pressure };
+
+// What multiplies e^{μv} J₀(μR) under S's integral, at any complex μ near the
+// positive axis (the header's M).
+struct Remainder {
+    Kind kind = Kind::finite;
+    double k = 0, h = 1, nu = 0, c0 = 0, tail = 0;
+
+    template <class T> T operator()(T mu) const {
+        using std::exp;
+        if (kind == Kind::zero_pressure) return T(1.0) / (exp(2.0 * mu * h) + 1.0);
+        if (kind == Kind::rigid_lid)
+            return T(1.0) / (exp(2.0 * mu * h) - 1.0) - exp(-mu * h) / (2.0 * h * mu);
+        const T e = exp(-2.0 * mu * h);
+        const T n = (mu + nu) / ((mu - nu) - (mu + nu) * e);
+        return n - 1.0 - c0 / (mu - k) - tail * (1.0 - exp(-mu * h)) / mu;
+    }
+};
+
+// Cubic Lagrange weights through nodes -1, 0, 1, 2 at s in [0, 1].
+std::array<double, 4> cubic(double s) {
+    return {-s * (s - 1) * (s - 2) / 6, (s + 1) * (s - 1) * (s - 2) / 2, -(s + 1) * s * (s - 2) / 2,
+            (s + 1) * s * (s - 1) / 6};
+}
+
+// S, ∂S/∂R and ∂S/∂v on a uniform grid in R from 0 and in v over one class of
+// images, one node of padding below and two above on each axis.
+struct Table {
+    double dr = 1, v_low = 0, dv = 1; // v_low at padded index 1
+    int nr = 0, nv = 0;               // padded counts
+    std::vector<std::array<double, 3>> node;
+
+    void at(double r, double v, double &s, double &s_r, double &s_v) const {
+        const double tr = std::clamp(r / dr, 0.0, nr - 3.0 - 1e-9);
+        const double tv = std::clamp((v - v_low) / dv, 0.0, nv - 3.0 - 1e-9);
+        const int i = static_cast<int>(tr), m = static_cast<int>(tv);
+        const auto wr = cubic(tr - i), wv = cubic(tv - m);
+        s = s_r = s_v = 0;
+        for (int b = 0; b < 4; ++b) {
+            const std::array<double, 3> *row = node.data() + static_cast<size_t>(m + b) * nr + i;
+            double a0 = 0, a1 = 0, a2 = 0;
+            for (int a = 0; a < 4; ++a)
+                a0 += wr[a] * row[a][0], a1 += wr[a] * row[a][1], a2 += wr[a] * row[a][2];
+            s += wv[b] * a0, s_r += wv[b] * a1, s_v += wv[b] * a2;
+        }
+    }
+};
+
+// The quadrature of S's integral in μ: nodes and weights times M(μ).
+struct Quadrature {
+    std::vector<double> mu, weight;
+};
+
+Quadrature quadrature(const Remainder &m, double reach, double v_top) {
+    Quadrature q;
+    const double mu_max = 40 / -v_top; // e^{μv} below e^{-40} beyond
+    // M's singularities nearest the axis: ±i k₁ at least π/2h away, and at
+    // finite k the pole at -k; the Bessel functions turn every 2π/R.
+    const double oscillation = 10 / std::max(reach, 1e-9);
+    const double near = m.kind == Kind::finite ? m.k : 0.0;
+    // Where M is a difference of near-equal large terms, by Cauchy's formula
+    // on the circle |μ - k| = 0.4k instead.
+    constexpr int kCircle = 64;
+    std::array<cplx, kCircle> on_circle{}, offset{};
+    if (m.kind == Kind::finite)
+        for (int j = 0; j < kCircle; ++j) {
+            offset[static_cast<size_t>(j)] = 0.4 * m.k * std::polar(1.0, 2 * kPi * j / kCircle);
+            on_circle[static_cast<size_t>(j)] = m(m.k + offset[static_cast<size_t>(j)]);
+        }
+    auto value = [&](double mu) {
+        if (m.kind == Kind::finite && std::fabs(mu - m.k) < 0.2 * m.k) {
+            cplx s = 0;
+            for (size_t j = 0; j < kCircle; ++j)
+                s += on_circle[j] * offset[j] / (m.k + offset[j] - mu);
+            return s.real() / kCircle;
+        }
+        return m(mu);
+    };
+    auto panel = [&](double a, double b) {
+        const double c = 0.5 * (a + b), hw = 0.5 * (b - a);
+        for (size_t i = 0; i < kNodes.size(); ++i)
+            for (double sign : {-1.0, 1.0}) {
+                const double mu = c + sign * hw * kNodes[i];
+                q.mu.push_back(mu);
+                q.weight.push_back(hw * kWeights[i] * value(mu));
+            }
+    };
+    // Panels no wider than the distance to the nearest singularity, the
+    // oscillation's scale and a tenth of the decay's length.
+    std::vector<double> edges = {0.0};
+    if (near > 0 && near < mu_max) edges = {0.0, 0.8 * near, 1.2 * near};
+    double a = 0;
+    for (size_t e = 1; e <= edges.size(); ++e) {
+        const double end = e < edges.size() ? edges[e] : mu_max;
+        while (a < end) {
+            // ±i k_n are at least max(μ, π/2h) from μ, -k is μ + k away.
+            double reach_of_poles = std::max(kPi / (2 * m.h), a);
+            if (near > 0) reach_of_poles = std::min(reach_of_poles, a + near);
+            const double w = std::min({reach_of_poles, oscillation, 4 / -v_top});
+            const double b = std::min(end, a + w);
+            panel(a, b);
+            a = b;
+        }
+    }
+    return q;
+}
+
+Table tabulate(const Remainder &m, double reach, double v_low, double v_high, double step) {
+    Table t;
+    t.dr = step, t.dv = step;
+    t.nr = static_cast<int>(std::ceil(reach / step)) + 4;
+    t.nv = static_cast<int>(std::ceil((v_high - v_low) / step)) + 4;
+    t.v_low = v_low;
+    const Quadrature q = quadrature(m, reach + 3 * step, v_low + (t.nv - 2) * step);
+    const size_t n = q.mu.size();
+    // J₀ and μJ₁ at every R node (from node 1: node 0 is the mirror of 2).
+    std::vector<double> j0(n * static_cast<size_t>(t.nr)), j1(j0.size());
+    for (int i = 1; i < t.nr; ++i) {
+        const double r = (i - 1) * step;
+        for (size_t a = 0; a < n; ++a) {
+            j0[static_cast<size_t>(i) * n + a] = std::cyl_bessel_j(0.0, q.mu[a] * r);
+            j1[static_cast<size_t>(i) * n + a] = q.mu[a] * std::cyl_bessel_j(1.0, q.mu[a] * r);
+        }
+    }
+    t.node.assign(static_cast<size_t>(t.nr) * t.nv, {});
+    std::vector<double> e(n), me(n);
+    for (int b = 0; b < t.nv; ++b) {
+        const double v = v_low + (b - 1) * step;
+        for (size_t a = 0; a < n; ++a)
+            e[a] = q.weight[a] * std::exp(q.mu[a] * v), me[a] = q.mu[a] * e[a];
+        for (int i = 1; i < t.nr; ++i) {
+            const double *c0 = &j0[static_cast<size_t>(i) * n],
+                         *c1 = &j1[static_cast<size_t>(i) * n];
+            double s = 0, s_r = 0, s_v = 0;
+            for (size_t a = 0; a < n; ++a)
+                s += e[a] * c0[a], s_r -= e[a] * c1[a], s_v += me[a] * c0[a];
+            t.node[static_cast<size_t>(b) * t.nr + i] = {s, s_r, s_v};
+        }
+        // S and ∂S/∂v are even in R, ∂S/∂R odd.
+        const auto &two = t.node[static_cast<size_t>(b) * t.nr + 2];
+        t.node[static_cast<size_t>(b) * t.nr] = {two[0], -two[1], two[2]};
+    }
+    return t;
+}
+
+} // namespace
+
+struct FiniteDepthGreenFunction::Impl {
+    Remainder m;
+    // S for the image z + ζ, for z - ζ - 2h and ζ - z - 2h, and for
+    // -(z + ζ + 4h).
+    std::array<Table, 3> tables;
+};
+
+FiniteDepthGreenFunction::FiniteDepthGreenFunction(double k, double depth, double reach,
+                                                   double z_low, double z_high)
+    : impl_(std::make_unique<Impl>()) {
+    Remainder &m = impl_->m;
+    m.h = depth, m.k = k;
+    if (std::isinf(k)) {
+        m.kind = Kind::zero_pressure;
+    } else if (!(k > 0)) {
+        m.kind = Kind::rigid_lid, m.k = 0;
+    } else {
+        const double x = k * depth, e2 = std::exp(-2 * x);
+        const double sech2 = 4 * e2 / ((1 + e2) * (1 + e2));
+        const double one_minus_tanh = 2 * e2 / (1 + e2);
+        m.nu = k * std::tanh(x);
+        const double denominator = 2 * m.nu + 2 * depth * k * k * sech2;
+        m.c0 = (k + m.nu) * (k + m.nu) / denominator;
+        // 2ν - c₀ without the cancellation of two near-equal terms in deep water.
+        m.tail =
+            ((3 * m.nu + k) * -k * one_minus_tanh + 4 * m.nu * depth * k * k * sech2) / denominator;
+    }
+    const double height = z_high - z_low;
+    const std::array<std::array<double, 2>, 3> ranges = {
+        {{2 * z_low, 2 * z_high},
+         {-2 * depth - height, -2 * depth + height},
+         {-2 * z_high - 4 * depth, -2 * z_low - 4 * depth}}};
+    for (size_t c = 0; c < 3; ++c) {
+        const double top = ranges[c][1];
+        // S turns on the scale of the image's distance and of the depth; the
+        // table's padding stays below the surface.
+        const double step =
+            std::min(std::max(std::min(-top, depth) / 16, std::max(reach, height) / 400), -top / 4);
+        impl_->tables[c] = tabulate(m, reach, ranges[c][0], top, step);
+    }
+}
+
+FiniteDepthGreenFunction::~FiniteDepthGreenFunction() = default;
+FiniteDepthGreenFunction::FiniteDepthGreenFunction(FiniteDepthGreenFunction &&) noexcept = default;
+
+double FiniteDepthGreenFunction::wave_number() const { return impl_->m.k; }
+
+FiniteDepthValue FiniteDepthGreenFunction::operator()(double r, double z, double zeta,
+                                                      bool waves) const {
+    const Remainder &m = impl_->m;
+    const double h = m.h;
+    FiniteDepthValue out;
+    const std::array<double, 4> v = {z + zeta, -(z + zeta + 4 * h), z - zeta - 2 * h,
+                                     zeta - z - 2 * h};
+    constexpr std::array<double, 4> dv_dz = {1, -1, 1, -1};
+    constexpr std::array<size_t, 4> table = {0, 2, 1, 1};
+    for (size_t i = 0; i < 4; ++i) {
+        const double vi = v[i], sz = dv_dz[i];
+        const double rho = std::sqrt(r * r + vi * vi);
+        // The image itself, the first one's face by face elsewhere.
+        if (i > 0) {
+            const double sign = m.kind == Kind::zero_pressure ? -1.0 : 1.0;
+            const double rho3 = rho * rho * rho;
+            out.real += sign / rho;
+            out.real_r -= sign * r / rho3;
+            out.real_z -= sz * sign * vi / rho3;
+        }
+        const double a = h - vi, rho_h = std::sqrt(r * r + a * a);
+        if (m.kind == Kind::finite) {
+            const double k = m.k;
+            const WaveTerm w = waves ? deep_water_wave_term(k * r, -k * vi)
+                                     : deep_water_principal_value(k * r, -k * vi);
+            out.real += m.c0 * w.l;
+            out.real_r += m.c0 * k * w.l_x;
+            out.real_z -= sz * m.c0 * k * w.l_p;
+            out.imag -= kPi * m.c0 * w.j0;
+            out.imag_r -= kPi * m.c0 * k * w.j0_x;
+            out.imag_z += sz * kPi * m.c0 * k * w.j0_p;
+            // (2ν - c₀) ln[(h - v + ρ_h) / (ρ - v)].
+            out.real += m.tail * std::log((a + rho_h) / (rho - vi));
+            out.real_r += m.tail * (r / (rho_h * (a + rho_h)) - r / (rho * (rho - vi)));
+            out.real_z += sz * m.tail * (1 / rho - 1 / rho_h);
+        } else if (m.kind == Kind::rigid_lid) {
+            const double c = 1 / (2 * h);
+            out.real += c * std::log(2 * h / (a + rho_h));
+            out.real_r -= c * r / (rho_h * (a + rho_h));
+            out.real_z += sz * c / rho_h;
+        }
+        double s, s_r, s_v;
+        impl_->tables[table[i]].at(r, vi, s, s_r, s_v);
+        out.real += s, out.real_r += s_r, out.real_z += sz * s_v;
+    }
+    return out;
+}
+
+} // namespace undertow::waves
