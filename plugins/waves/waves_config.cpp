@@ -103,11 +103,6 @@ WavesSetup read_waves_config(const Config &c) {
     s.options.free_surface_3d = free_surface == "on"    ? StripOptions::FreeSurface3d::on
                                 : free_surface == "off" ? StripOptions::FreeSurface3d::off
                                                         : StripOptions::FreeSurface3d::automatic;
-    if (free_surface == "on" && std::isfinite(s.water.depth))
-        throw Error(ENV_ERROR, c.path_of("free_surface_3d") +
-                                   ": \"on\" needs deep water (the finite-depth free-surface "
-                                   "Green function is not implemented); remove water.depth_m or "
-                                   "use \"auto\"");
     s.options.free_surface_panels =
         static_cast<size_t>(c.integer("free_surface_panels", 1200, 100, 4000));
     s.second_order = c.boolean("second_order", false);

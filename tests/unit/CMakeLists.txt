@@ -48,6 +48,8 @@ target_link_libraries(potential_flow_3d_test PRIVATE undertow_waves_model undert
 
 undertow_add_gtest(free_surface_flow_test free_surface_flow_test.cpp)
 target_link_libraries(free_surface_flow_test PRIVATE undertow_waves_internals undertow_mesh_bodies)
+undertow_add_gtest(finite_depth_flow_test finite_depth_flow_test.cpp)
+target_link_libraries(finite_depth_flow_test PRIVATE undertow_waves_internals undertow_mesh_bodies)
 
 undertow_add_gtest(bem_reference_test bem_reference_test.cpp)
 target_link_libraries(bem_reference_test PRIVATE undertow_waves_internals nlohmann_json::nlohmann_json)

@@ -84,9 +84,10 @@ phase) when the elevation at the body origin is A cos(w_e t)).
                     damping from a 3-D source-panel solution on the mesh;
                     Froude-Krylov moments from the whole mesh) or none
                     (strip theory alone)
-  --free-surface F  the free surface in the 3-D solution, deep water: auto
-                    (default: where the body's top is less than two of its
-                    cross-section sizes down), on, or off (unbounded fluid)
+  --free-surface F  the free surface (and in finite depth the floor) in the
+                    3-D solution: auto (default: where the body's top or
+                    bottom is less than two of its cross-section sizes from
+                    the surface or the floor), on, or off (unbounded fluid)
   --compare         also print the loads with the other --corrections setting
   --radiation       also print the added mass A(w) and damping B(w) (6 x 6, at
                     each frequency, zero speed unless --speed) and A(inf)
@@ -413,9 +414,6 @@ int run(const Args &a) {
         s.options.deep_free_surface = a.coefficients == "deep_free_surface";
     if (!a.corrections.empty()) s.options.corrections_3d = a.corrections == "3d";
     if (!a.free_surface.empty()) {
-        if (a.free_surface == "on" && std::isfinite(s.water.depth))
-            usage_error("--free-surface on needs deep water (the finite-depth free-surface Green "
-                        "function is not implemented)");
         s.options.free_surface_3d = a.free_surface == "on" ? StripOptions::FreeSurface3d::on
                                     : a.free_surface == "off"
                                         ? StripOptions::FreeSurface3d::off

@@ -13,6 +13,7 @@
 #include "panel/panel_patches.hpp"
 #include "panel/panel_refinement.hpp"
 #include "strip/far_field_damping.hpp"
+#include "undertow/waves/linear_wave.hpp"
 
 namespace undertow::waves {
 
@@ -90,7 +91,7 @@ FreeSurfaceFlow::FreeSurfaceFlow(const TriangleMesh &given, const std::vector<bo
     for (int q = 0; q <= kIntervals; ++q) {
         const double t = static_cast<double>(q) / kIntervals;
         const double k = q == kIntervals ? INFINITY : t / (m.top_depth * (1 - t));
-        nodes_.push_back(solve_wave_number(k, std::sqrt(water.gravity * k), neighbour));
+        nodes_.push_back(solve_wave_number(k, frequency(k), neighbour));
         ++report_.wave_numbers;
         report_.iterations += nodes_.back().iterations;
         report_.residual = std::max(report_.residual, nodes_.back().residual);
@@ -117,7 +118,7 @@ void FreeSurfaceFlow::prepare() const {
     std::vector<Patch> grouped = group_patches(mesh, pf.faces, pf.panels);
     const size_t n = grouped.size();
     if (n == 0) return;
-    m.system.emplace(mesh, std::move(grouped), submergence_);
+    m.system.emplace(mesh, std::move(grouped), submergence_, water_.depth);
     const std::vector<Patch> &patches = m.system->patches();
     const Eigen::MatrixXd &rankine_k = m.system->rankine_normal_velocity();
     m.rhs.resize(static_cast<Eigen::Index>(n), 6);
@@ -187,7 +188,7 @@ FreeSurfaceFlow::Solution FreeSurfaceFlow::solve_wave_number(double k, double om
 FreeSurfaceFlow::Solution FreeSurfaceFlow::solve(double omega) const {
     std::call_once(impl_->prepared, [&] { prepare(); });
     if (!impl_->system) return {};
-    const double k = omega * omega / water_.gravity;
+    const double k = omega > 0 ? wave_number(omega, water_.depth, water_.gravity) : 0.0;
     Neighbour none; // no first guess: the direct check stands alone
     return solve_wave_number(k, omega, none);
 }
@@ -210,19 +211,28 @@ Matrix6d FreeSurfaceFlow::added_mass(double omega) const {
 }
 
 double FreeSurfaceFlow::q_of(double omega) const {
-    const double kl = omega * omega / water_.gravity * impl_->top_depth;
+    if (!(omega > 0)) return 0.0;
+    const double kl = std::isfinite(omega)
+                          ? wave_number(omega, water_.depth, water_.gravity) * impl_->top_depth
+                          : INFINITY;
     return std::isfinite(kl) ? kl / (1 + kl) : 1.0;
+}
+
+double FreeSurfaceFlow::frequency(double k) const {
+    const double h = water_.depth;
+    return std::sqrt(water_.gravity * k * (std::isfinite(h) ? std::tanh(k * h) : 1.0));
 }
 
 Matrix6d FreeSurfaceFlow::damping(double omega) const {
     if (nodes_.empty() || !(omega > 0)) return Matrix6d::Zero();
-    // A submerged body radiates as a dipole at low frequency, B ~ ω k³ (q^3.5
-    // with ω = √(gk), kℓ = q/(1 - q)), and its waves fade as e^{-2kd} with d
-    // the depth of its middle: B over both is a slowly varying function that
-    // cubic interpolation follows, where B itself, from zero at q = 0 and
-    // falling steeply at large q, it does not (10 % off at ω 1 and 1.3 % at
-    // ω 7.7 for the sphere 0.3 m under). The two limits have no damping to
-    // scale: their values are extrapolated.
+    // A submerged body radiates as a dipole at low frequency, B ~ k |X|²/c_g
+    // with X ~ k (in deep water ω k³, q^3.5 with ω = √(gk), kℓ = q/(1 - q);
+    // in shallow k³), and its waves fade as e^{-2kd} with d the depth of its
+    // middle (cosh² k(h - d)/cosh² kh in finite depth): B over both is a
+    // slowly varying function that cubic interpolation follows, where B
+    // itself, from zero at q = 0 and falling steeply at large q, it does not
+    // (10 % off at ω 1 and 1.3 % at ω 7.7 for the sphere 0.3 m under). The
+    // two limits have no damping to scale: their values are extrapolated.
     const int last = kIntervals;
     auto scaled = [&](int i) {
         if (i == 0)
@@ -239,8 +249,16 @@ Matrix6d FreeSurfaceFlow::damping(double omega) const {
 
 double FreeSurfaceFlow::damping_scale(double q) const {
     if (!(q < 1)) return 0.0;
-    const double k = q / (impl_->top_depth * (1 - q));
-    return std::pow(q, 3.5) * std::exp(-2 * k * impl_->middle_depth);
+    const double k = q / (impl_->top_depth * (1 - q)), d = impl_->middle_depth;
+    const double h = water_.depth;
+    if (!std::isfinite(h)) return std::pow(q, 3.5) * std::exp(-2 * k * d);
+    // cosh k(h - d)/cosh kh, and the deep group velocity over the depth's.
+    const double fade =
+        std::exp(-k * d) * (1 + std::exp(-2 * k * (h - d))) / (1 + std::exp(-2 * k * h));
+    const double kh = k * h;
+    const double slower =
+        1 / (std::sqrt(std::tanh(kh)) * (1 + (kh < 300 ? 2 * kh / std::sinh(2 * kh) : 0.0)));
+    return std::pow(q, 3.5) * fade * fade * slower;
 }
 
 Matrix6d FreeSurfaceFlow::scaled_damping(int node) const {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>
+
 #include "panel/gmres.hpp"
 #include "panel/patch_influence.hpp"
 #include "panel/two_halves.hpp"
@@ -15,8 +17,8 @@ using cplx = std::complex<double>;
 } // namespace
 
 FreeSurfacePatches::FreeSurfacePatches(const TriangleMesh &mesh, std::vector<Patch> patches,
-                                       double submergence)
-    : patches_(std::move(patches)), submergence_(submergence) {
+                                       double submergence, double depth)
+    : patches_(std::move(patches)), submergence_(submergence), depth_(depth) {
     for (const Patch &p : patches_) {
         px_.push_back(p.collocation.x()), py_.push_back(p.collocation.y());
         pz_.push_back(p.collocation.z());
@@ -25,11 +27,20 @@ FreeSurfacePatches::FreeSurfacePatches(const TriangleMesh &mesh, std::vector<Pat
         cz_.push_back(p.centroid.z()), area_.push_back(p.area);
     }
     if (patches_.empty()) return;
+    Eigen::AlignedBox3d box;
+    for (const Patch &p : patches_) box.extend(p.collocation), box.extend(p.centroid);
+    reach_ = (box.max() - box.min()).head<2>().norm();
+    z_low_ = box.min().z() - submergence_, z_high_ = box.max().z() - submergence_;
     PatchInfluence own = rankine_patch_influence(mesh, patches_, std::nullopt, true);
     PatchInfluence image = rankine_patch_influence(mesh, patches_, submergence_, true);
     rankine_k_ = std::move(own.normal_velocity), rankine_s_ = std::move(own.potential);
     // In place: at 3000 patches each of these is 72 MB.
     image.normal_velocity += rankine_k_, image.potential += rankine_s_;
+    if (std::isfinite(depth_)) {
+        PatchInfluence floor = rankine_patch_influence(mesh, patches_, submergence_ - depth_, true);
+        floor_k_ = std::move(floor.normal_velocity), floor_s_ = std::move(floor.potential);
+        image.normal_velocity += floor_k_, image.potential += floor_s_;
+    }
     with_image_k_ = std::make_shared<const Eigen::MatrixXd>(std::move(image.normal_velocity));
     with_image_s_ = std::make_shared<const Eigen::MatrixXd>(std::move(image.potential));
 }
@@ -63,15 +74,24 @@ FreeSurfacePatches::Influence FreeSurfacePatches::unbounded_influence() const {
 }
 
 // The wave part of the Green function between a point and patch j's
-// centroid at wave number k (finite, positive): its potential per unit
-// strength, and its gradient in the point per unit f (the patch's strength
-// factor), radial along the horizontal from the source and vertical.
-FreeSurfacePatches::WavePart FreeSurfacePatches::wave_part(double k, double x, double y, double z,
-                                                           size_t j, bool waves) const {
+// centroid at wave number k (finite, positive in deep water): its potential
+// per unit strength, and its gradient in the point per unit f (the patch's
+// strength factor), radial along the horizontal from the source and vertical.
+FreeSurfacePatches::WavePart
+FreeSurfacePatches::wave_part(double k, double x, double y, double z, size_t j, bool waves,
+                              const FiniteDepthGreenFunction *finite) const {
     constexpr double pi = std::numbers::pi;
     WavePart out;
     out.dx = x - cx_[j], out.dy = y - cy_[j];
     out.r = std::sqrt(out.dx * out.dx + out.dy * out.dy); // a body's size: no overflow
+    if (finite) {
+        const FiniteDepthValue g = (*finite)(out.r, z - submergence_, cz_[j] - submergence_, waves);
+        out.f = -area_[j] / (4 * pi);
+        out.potential = out.f * cplx(g.real, g.imag);
+        out.radial = cplx(g.real_r, g.imag_r);
+        out.vertical = cplx(g.real_z, g.imag_z);
+        return out;
+    }
     const double p = k * (2 * submergence_ - z - cz_[j]);
     const WaveTerm w =
         waves ? deep_water_wave_term(k * out.r, p) : deep_water_principal_value(k * out.r, p);
@@ -100,13 +120,21 @@ std::shared_ptr<Eigen::MatrixXd> reuse(std::shared_ptr<const Eigen::MatrixXd> &&
 
 } // namespace
 
+std::optional<FiniteDepthGreenFunction> FreeSurfacePatches::finite_depth_at(double k) const {
+    if (!std::isfinite(depth_) || patches_.empty()) return std::nullopt;
+    return FiniteDepthGreenFunction(k, depth_, reach_, z_low_, z_high_);
+}
+
 FreeSurfacePatches::Influence FreeSurfacePatches::influence(double k, double tolerance,
                                                             Influence recycled) const {
     const Eigen::Index n = static_cast<Eigen::Index>(patches_.size());
     Influence out;
+    const std::optional<FiniteDepthGreenFunction> finite = finite_depth_at(k);
+    const FiniteDepthGreenFunction *fd = finite ? &*finite : nullptr;
     // k → ∞: φ = 0 on the surface, the image of the opposite sign; k → 0 and
-    // every finite k: the image of the same sign, and the wave part.
-    if (std::isinf(k)) {
+    // every finite k: the image of the same sign, and the wave part. In deep
+    // water the limits have no wave part; in finite depth every k has.
+    if (std::isinf(k) && !fd) {
         std::shared_ptr<Eigen::MatrixXd> real_k =
             reuse(std::move(recycled.real_normal_), with_image_k_, n);
         std::shared_ptr<Eigen::MatrixXd> real_s =
@@ -118,32 +146,45 @@ FreeSurfacePatches::Influence FreeSurfacePatches::influence(double k, double tol
     }
 
     out.real_normal_ = with_image_k_, out.real_potential_ = with_image_s_;
-    if (!(k > 0) || n == 0) return out;
+    if (!(k > 0 || fd) || n == 0) return out;
     auto normal = [&](Eigen::Index i, Eigen::Index j) {
         const size_t u = static_cast<size_t>(i);
-        const WavePart w = wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j));
+        const WavePart w = wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), true, fd);
         const double along = w.r > 0 ? (nx_[u] * w.dx + ny_[u] * w.dy) / w.r : 0.0;
         return w.f * (w.radial * along + w.vertical * nz_[u]);
     };
     auto potential = [&](Eigen::Index i, Eigen::Index j) {
         const size_t u = static_cast<size_t>(i);
-        return wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j)).potential;
+        return wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), true, fd).potential;
     };
     // The real parts whole, column by column on two threads, each entry
-    // written once.
+    // written once. In finite depth at k → ∞ the Rankine part is the source
+    // and its floor image less its surface image.
     std::shared_ptr<Eigen::MatrixXd> real_k =
         reuse(std::move(recycled.real_normal_), with_image_k_, n);
     std::shared_ptr<Eigen::MatrixXd> real_s =
         reuse(std::move(recycled.real_potential_), with_image_s_, n);
+    const bool opposite = std::isinf(k);
     in_two_halves(n / 2, n, [&](Eigen::Index j0, Eigen::Index j1) {
         for (Eigen::Index j = j0; j < j1; ++j) {
             double *kcol = real_k->col(j).data(), *scol = real_s->col(j).data();
             const double *kbase = with_image_k_->col(j).data(),
                          *sbase = with_image_s_->col(j).data();
+            const double *kown = rankine_k_.col(j).data(), *sown = rankine_s_.col(j).data();
+            const double *kfloor = opposite ? floor_k_.col(j).data() : nullptr,
+                         *sfloor = opposite ? floor_s_.col(j).data() : nullptr;
             for (Eigen::Index i = 0; i < n; ++i) {
                 const size_t u = static_cast<size_t>(i);
                 const WavePart w =
-                    wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), false);
+                    wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), false, fd);
+                if (opposite) {
+                    const double kb = 2 * (kown[i] + kfloor[i]) - kbase[i],
+                                 sb = 2 * (sown[i] + sfloor[i]) - sbase[i];
+                    const double along = w.r > 0 ? (nx_[u] * w.dx + ny_[u] * w.dy) / w.r : 0.0;
+                    scol[i] = sb + w.potential.real();
+                    kcol[i] = kb + (w.f * (w.radial * along + w.vertical * nz_[u])).real();
+                    continue;
+                }
                 const double along = w.r > 0 ? (nx_[u] * w.dx + ny_[u] * w.dy) / w.r : 0.0;
                 scol[i] = sbase[i] + w.potential.real();
                 kcol[i] = kbase[i] + (w.f * (w.radial * along + w.vertical * nz_[u])).real();
@@ -151,6 +192,8 @@ FreeSurfacePatches::Influence FreeSurfacePatches::influence(double k, double tol
         }
     });
     out.real_normal_ = std::move(real_k), out.real_potential_ = std::move(real_s);
+    // The limits radiate no waves.
+    if (!(k > 0 && std::isfinite(k))) return out;
     // The imaginary parts from their rows and columns, the two on their own
     // threads: each is built the same way on either, whatever the count.
     auto imaginary = [&](auto entry) {

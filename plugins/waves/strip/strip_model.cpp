@@ -98,12 +98,16 @@ StripModel::StripModel(const SlicedBody &body, const TriangleMesh &mesh, std::ve
 }
 
 bool StripModel::free_surface_applies(double submergence) const {
-    if (!flow_ || mesh_.faces.empty() || std::isfinite(water_.depth) ||
+    if (!flow_ || mesh_.faces.empty() ||
         options_.free_surface_3d == StripOptions::FreeSurface3d::off)
         return false;
     const double top = submergence - z_max_;
     if (!(top > 0)) return false; // the body breaches: strip theory's warnings say so
-    return options_.free_surface_3d == StripOptions::FreeSurface3d::on || top < 2 * cross_size_;
+    // The floor as near as the surface matters as much (its image is a wall's).
+    const double clearance = water_.depth - (submergence - z_min_);
+    if (!(clearance > 0)) return false; // the body is in the floor: the same
+    return options_.free_surface_3d == StripOptions::FreeSurface3d::on ||
+           std::min(top, clearance) < 2 * cross_size_;
 }
 
 std::shared_ptr<const FreeSurfaceFlow> StripModel::free_surface(double submergence) const {

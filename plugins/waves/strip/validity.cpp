@@ -155,11 +155,8 @@ std::vector<std::string> condition_warnings(const StripModel &m, const ValidityL
                  : applies ? " section radii; the time-domain table is for the nominal "
                              "submergence of " +
                                  fmt(at) + " m, and its free surface for that depth"
-                 : std::isfinite(m.water().depth)
-                     ? " section radii; the 3-D potentials in use have no free surface (the "
-                       "free-surface solution is deep water only)"
-                     : " section radii; the 3-D potentials in use have no free surface "
-                       "(free_surface_3d is off)"));
+                           : " section radii; the 3-D potentials in use have no free surface "
+                             "(free_surface_3d is off)"));
     }
     const double h = m.water().depth;
     if (std::isfinite(h)) {
@@ -170,7 +167,11 @@ std::vector<std::string> condition_warnings(const StripModel &m, const ValidityL
                         " m under the sea floor at depth " + fmt(h) + " m");
         else if (bottom < l.clearance_radii * r)
             w.push_back("near the bottom: " + fmt(bottom) + " m of water under the body, under " +
-                        fmt(l.clearance_radii) + " section radii");
+                        fmt(l.clearance_radii) + " section radii" +
+                        (m.free_surface_applies(submergence)
+                             ? "; the 3-D potentials hold the floor, the strips' forward-speed "
+                               "terms and fin lift do not"
+                             : ""));
     }
     // The 3-D diffraction holds for any k r; only the strips' assumes it small.
     if (!m.flow() && k_max * r > l.kr_max)

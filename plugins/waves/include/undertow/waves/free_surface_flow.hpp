@@ -96,6 +96,8 @@ class FreeSurfaceFlow {
     Solution solve_wave_number(double k, double omega, Neighbour &neighbour) const;
     // The interpolation's variable, and its nodes and weights at ω.
     double q_of(double omega) const;
+    // ω of wave number k in the water's depth.
+    double frequency(double k) const;
     std::array<std::pair<int, double>, 4> stencil(double omega) const;
     // B's low-frequency power and high-frequency decay, and B over them at
     // a node inside (0, 1).
