@@ -148,13 +148,13 @@ const PotentialFlow3d &sphere_unbounded() {
     return unbounded;
 }
 
-void BM_FreeSurfaceSolveSphere(benchmark::State &st) {
+void free_surface_solve(benchmark::State &st, const Water &water) {
     const PotentialFlow3d &unbounded = sphere_unbounded();
     setenv("UNDERTOW_FLOW_CACHE", "off", 1); // solved, not read back
     FreeSurfaceReport r;
     for (auto _ : st) {
-        const FreeSurfaceFlow flow(sphere_mesh(), {}, Water{}, 0.8,
-                                   static_cast<size_t>(st.range(0)), unbounded);
+        const FreeSurfaceFlow flow(sphere_mesh(), {}, water, 0.8, static_cast<size_t>(st.range(0)),
+                                   unbounded);
         r = flow.report();
         benchmark::DoNotOptimize(flow.added_mass(2.0));
     }
@@ -165,10 +165,22 @@ void BM_FreeSurfaceSolveSphere(benchmark::State &st) {
     // patches' setup left out (under `taskset -c 0`, one core's).
     st.counters["ms_per_wave_number"] = 1e3 * r.wave_number_seconds / r.wave_numbers;
 }
+void BM_FreeSurfaceSolveSphere(benchmark::State &st) { free_surface_solve(st, Water{}); }
 BENCHMARK(BM_FreeSurfaceSolveSphere)
     ->Arg(600)
     ->Arg(1200)
     ->Arg(3000)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+// The same sphere in 2 m of water, its bottom 0.7 m above the floor: four
+// images and a table lookup each per pair instead of one wave term.
+void BM_FreeSurfaceSolveSphereFiniteDepth(benchmark::State &st) {
+    Water water;
+    water.depth = 2.0;
+    free_surface_solve(st, water);
+}
+BENCHMARK(BM_FreeSurfaceSolveSphereFiniteDepth)
+    ->Arg(1200)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 

@@ -173,12 +173,11 @@ INSTANTIATE_TEST_SUITE_P(Bem, BemCase, ::testing::Values("spheroid_d1", "spheroi
 // added mass within 3 % and the damping within 10 % wherever B > 10⁻³ A ω.
 // A moment or a rotational added mass the body's size makes negligible (a
 // sphere's, from its facets) is not compared.
-class NearSurfaceBemCase : public ::testing::TestWithParam<const char *> {};
+namespace {
 
-TEST_P(NearSurfaceBemCase, MeetsTheFreeSurfaceGoals) {
+void expect_near_surface_goals(const std::string &name, const VehicleBody &v) {
     const nlohmann::json ref = reference("reference_near_surface.json");
-    const nlohmann::json &c = ref["cases"][GetParam()];
-    VehicleBody v = body_of(c);
+    const nlohmann::json &c = ref["cases"][name];
     const double sub = c["submergence_m"].get<double>();
     const double size = std::cbrt(c["volume_m3"].get<double>());
     std::array<double, 6> largest{};
@@ -191,8 +190,8 @@ TEST_P(NearSurfaceBemCase, MeetsTheFreeSurfaceGoals) {
         const TransferTerms t = v.model->transfer({w, beta, 0.0, sub});
         for (int j = 0; j < 6; ++j) {
             const cplx bem = z(p["total"][j]), ours = t.total[j];
-            const std::string where = std::string(GetParam()) + " mode " + std::to_string(j) +
-                                      " omega " + std::to_string(w) + " heading " +
+            const std::string where = name + " mode " + std::to_string(j) + " omega " +
+                                      std::to_string(w) + " heading " +
                                       std::to_string(p["heading_deg"].get<double>());
             const double negligible = j < 3 ? 1e-3 * largest[j] : 1e-3 * force * size;
             if (std::abs(bem) < std::max(negligible, 1e-3 * largest[j])) continue;
@@ -214,7 +213,7 @@ TEST_P(NearSurfaceBemCase, MeetsTheFreeSurfaceGoals) {
         if (ratios[j].empty()) continue;
         std::nth_element(ratios[j].begin(), ratios[j].begin() + ratios[j].size() / 2,
                          ratios[j].end());
-        EXPECT_NEAR(ratios[j][ratios[j].size() / 2], 1.0, 0.02) << GetParam() << " mode " << j;
+        EXPECT_NEAR(ratios[j][ratios[j].size() / 2], 1.0, 0.02) << name << " mode " << j;
     }
     double a_translation = 0;
     for (const auto &r : c["radiation"])
@@ -227,17 +226,52 @@ TEST_P(NearSurfaceBemCase, MeetsTheFreeSurfaceGoals) {
             const double a = r["added_mass"][j][j].get<double>();
             if (j >= 3 && a < 1e-4 * a_translation * size * size) continue;
             EXPECT_NEAR(ours.added_mass(j, j) / a, 1.0, 0.03)
-                << GetParam() << " A" << j + 1 << j + 1 << " omega " << w;
+                << name << " A" << j + 1 << j + 1 << " omega " << w;
             const double b = r["damping"][j][j].get<double>();
             if (!(b > 1e-3 * a * w)) continue;
             EXPECT_NEAR(ours.damping(j, j) / b, 1.0, 0.10)
-                << GetParam() << " B" << j + 1 << j + 1 << " omega " << w;
+                << name << " B" << j + 1 << j + 1 << " omega " << w;
         }
     }
 }
 
+} // namespace
+
+class NearSurfaceBemCase : public ::testing::TestWithParam<const char *> {};
+
+TEST_P(NearSurfaceBemCase, MeetsTheFreeSurfaceGoals) {
+    const nlohmann::json ref = reference("reference_near_surface.json");
+    expect_near_surface_goals(GetParam(), body_of(ref["cases"][GetParam()]));
+}
+
 INSTANTIATE_TEST_SUITE_P(Bem, NearSurfaceBemCase,
                          ::testing::Values("sphere_d0.8", "remus_d1_h2.5", "rov_box_d3"));
+
+// The hull 1 m down in 2.5 m of water with the surface and the floor in its
+// potentials (\"free_surface_3d\": \"on\"; \"auto\" leaves this case, 0.9 m
+// from the surface and 1.4 m from the floor, to the unbounded ones): the same
+// goals, and A(ω) follows the BEM's frequency dependence, its ratio to it
+// within 0.1 % of one value over every ω where the unbounded fluid's spreads
+// over 1 % (A33, 0.997-1.007) and 3 % (A11, 0.977-1.006).
+TEST(NearSurfaceBem, HullInFiniteDepthMeetsThemWithTheFloorInItsPotentials) {
+    StripOptions options;
+    options.free_surface_3d = StripOptions::FreeSurface3d::on;
+    const nlohmann::json ref = reference("reference_near_surface.json");
+    const nlohmann::json &c = ref["cases"]["remus_d1_h2.5"];
+    const VehicleBody v = body_of(c, options);
+    ASSERT_TRUE(v.model->free_surface(c["submergence_m"].get<double>()));
+    expect_near_surface_goals("remus_d1_h2.5", v);
+    const double sub = c["submergence_m"].get<double>();
+    for (int j : {0, 2}) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (const auto &r : c["radiation"]) {
+            const Radiation ours = v.model->radiation({r["omega"].get<double>(), 0.0, 0.0, sub});
+            const double ratio = ours.added_mass(j, j) / r["added_mass"][j][j].get<double>();
+            lo = std::min(lo, ratio), hi = std::max(hi, ratio);
+        }
+        EXPECT_LT(hi - lo, 1e-3) << "A" << j + 1 << j + 1;
+    }
+}
 
 // The goals can be missed: without the free surface in its potentials, the
 // sphere 0.3 m under keeps one added mass at every frequency (270 kg where

@@ -1,6 +1,7 @@
-// The 3-D radiation problem of a submerged body with the free surface in deep
-// water: constant-strength source patches with the free-surface Green
-// function (panel/wave_green_function.hpp), solved for the six rigid-body
+// The 3-D radiation problem of a submerged body with the free surface, in
+// deep water or over a flat floor: constant-strength source patches with the
+// free-surface Green function (panel/wave_green_function.hpp, and
+// panel/finite_depth_green_function.hpp in finite depth), solved for the six rigid-body
 // modes at a set of wave numbers and interpolated between them. It gives the
 // frequency-dependent added mass and damping, and by Haskind's relation the
 // diffraction load, which an unbounded-fluid solution cannot: near the
@@ -14,10 +15,10 @@
 // no irregular frequencies (the interior problem is never a free-surface
 // one), so none are removed.
 //
-// Wave numbers: nodes uniform in q = kℓ/(1 + kℓ), ℓ the depth of the body's
-// top, from q = 0 (k → 0: the surface a rigid wall, the image source of the
-// same sign) to q = 1 (k → ∞: the surface at constant pressure, the image of
-// the opposite sign), each limit solved as such; cubic Lagrange in q between.
+// Wave numbers (the depth's: k tanh kh = ω²/g): nodes uniform in q = kℓ/(1 +
+// kℓ), ℓ the depth of the body's top, from q = 0 (k → 0: the surface a rigid wall, the image source
+// of the same sign) to q = 1 (k → ∞: the surface at constant pressure, the image of the opposite
+// sign), each limit solved as such; cubic Lagrange in q between.
 #pragma once
 
 #include <array>
