@@ -64,7 +64,7 @@ const std::vector<Point> kPoints = {{0.2, -0.3, -0.5},  {0.7, -1.2, -0.4}, {1.5,
 
 } // namespace
 
-// Within 5·10⁻⁷ of |G| (the table's cubic interpolation: 1.7·10⁻⁷ at worst
+// Within 3·10⁻⁷ of |G| (the tables' cubic interpolation: 1.5·10⁻⁷ at worst
 // here, most points 10⁻⁸), from a long wave to one a ninth of the depth.
 TEST(FiniteDepthGreenFunction, IsJohnsEigenfunctionSeriesAtEveryWaveNumber) {
     const double h = 3.0;
@@ -75,7 +75,7 @@ TEST(FiniteDepthGreenFunction, IsJohnsEigenfunctionSeriesAtEveryWaveNumber) {
             const FiniteDepthValue v = g(p.r, p.z, p.zeta);
             const cplx ours = cplx(v.real + rankine(p.r, p.z, p.zeta, h, 1), v.imag);
             const cplx john = john_series(k, h, p.r, p.z, p.zeta);
-            EXPECT_NEAR(std::abs(ours - john) / std::abs(john), 0, 5e-7)
+            EXPECT_NEAR(std::abs(ours - john) / std::abs(john), 0, 3e-7)
                 << "kh " << kh << " at R " << p.r << " z " << p.z << " zeta " << p.zeta << ": "
                 << ours << " against " << john;
             // Its derivatives against the series' central differences.

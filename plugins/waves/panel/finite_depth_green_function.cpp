@@ -44,32 +44,39 @@ struct Remainder {
 };
 
 // Cubic Lagrange weights through nodes -1, 0, 1, 2 at s in [0, 1].
-std::array<double, 4> cubic(double s) {
+inline std::array<double, 4> cubic(double s) {
     return {-s * (s - 1) * (s - 2) / 6, (s + 1) * (s - 1) * (s - 2) / 2, -(s + 1) * s * (s - 2) / 2,
             (s + 1) * s * (s - 1) / 6};
 }
 
-// S, ∂S/∂R and ∂S/∂v on a uniform grid in R from 0 and in v over one class of
-// images, one node of padding below and two above on each axis.
+// One image's part of -4π G's real part and its derivatives in R and in v.
+using Part = std::array<double, 3>;
+
+// A part on a uniform grid in R from 0 and in v over one class of images, one
+// node of padding below and two above on each axis.
 struct Table {
     double dr = 1, v_low = 0, dv = 1; // v_low at padded index 1
     int nr = 0, nv = 0;               // padded counts
-    std::vector<std::array<double, 3>> node;
+    std::vector<Part> node;
 
-    void at(double r, double v, double &s, double &s_r, double &s_v) const {
-        const double tr = std::clamp(r / dr, 0.0, nr - 3.0 - 1e-9);
-        const double tv = std::clamp((v - v_low) / dv, 0.0, nv - 3.0 - 1e-9);
+    Part at(double r, double v) const {
+        // Multiplications by the inverse steps: a division each was a sixth
+        // of a lookup.
+        const double tr = std::clamp(r * inverse_dr, 0.0, last_r);
+        const double tv = std::clamp((v - v_low) * inverse_dv, 0.0, last_v);
         const int i = static_cast<int>(tr), m = static_cast<int>(tv);
         const auto wr = cubic(tr - i), wv = cubic(tv - m);
-        s = s_r = s_v = 0;
+        double s0 = 0, s1 = 0, s2 = 0;
         for (int b = 0; b < 4; ++b) {
-            const std::array<double, 3> *row = node.data() + static_cast<size_t>(m + b) * nr + i;
+            const Part *row = node.data() + static_cast<size_t>(m + b) * nr + i;
             double a0 = 0, a1 = 0, a2 = 0;
             for (int a = 0; a < 4; ++a)
                 a0 += wr[a] * row[a][0], a1 += wr[a] * row[a][1], a2 += wr[a] * row[a][2];
-            s += wv[b] * a0, s_r += wv[b] * a1, s_v += wv[b] * a2;
+            s0 += wv[b] * a0, s1 += wv[b] * a1, s2 += wv[b] * a2;
         }
+        return {s0, s1, s2};
     }
+    double inverse_dr = 1, inverse_dv = 1, last_r = 0, last_v = 0;
 };
 
 // The quadrature of S's integral in μ: nodes and weights times M(μ).
@@ -131,13 +138,62 @@ Quadrature quadrature(const Remainder &m, double reach, double v_top) {
     return q;
 }
 
-Table tabulate(const Remainder &m, double reach, double v_low, double v_high, double step) {
+// One image's closed forms at (R, v), real part: the image itself when
+// `with_image` (the first is integrated face by face elsewhere), the
+// deep-water principal value at k scaled by c₀ and the tail's logarithm
+// (finite k), or the rigid lid's renormalised logarithm.
+Part closed_forms(const Remainder &m, double r, double v, bool with_image) {
+    Part out{};
+    const double rho = std::sqrt(r * r + v * v), h = m.h;
+    if (with_image) {
+        const double sign = m.kind == Kind::zero_pressure ? -1.0 : 1.0;
+        const double rho3 = rho * rho * rho;
+        out[0] += sign / rho, out[1] -= sign * r / rho3, out[2] -= sign * v / rho3;
+    }
+    const double a = h - v, rho_h = std::sqrt(r * r + a * a);
+    if (m.kind == Kind::finite) {
+        const double k = m.k;
+        const WaveTerm w = deep_water_principal_value(k * r, -k * v);
+        out[0] += m.c0 * w.l, out[1] += m.c0 * k * w.l_x, out[2] -= m.c0 * k * w.l_p;
+        // (2ν - c₀) ln[(h - v + ρ_h) / (ρ - v)].
+        out[0] += m.tail * std::log((a + rho_h) / (rho - v));
+        out[1] += m.tail * (r / (rho_h * (a + rho_h)) - r / (rho * (rho - v)));
+        out[2] += m.tail * (1 / rho - 1 / rho_h);
+    } else if (m.kind == Kind::rigid_lid) {
+        const double c = 1 / (2 * h);
+        out[0] += c * std::log(2 * h / (a + rho_h));
+        out[1] -= c * r / (rho_h * (a + rho_h));
+        out[2] += c / rho_h;
+    }
+    return out;
+}
+
+// An image in a table over w: at v = offset + slope w, with its closed forms
+// or its remainder S alone.
+struct Image {
+    double offset, slope;
+    bool closed;
+};
+
+// The images' summed S, and the closed forms of those marked, on the grid in
+// (R, w), the w-derivative through each image's slope. Two images that
+// depend on the same w (z + ζ, and z - ζ) share one table: one lookup each
+// is all a pair then costs for the four.
+Table tabulate(const Remainder &m, double reach, double w_low, double w_high, double step,
+               const std::vector<Image> &images) {
     Table t;
     t.dr = step, t.dv = step;
     t.nr = static_cast<int>(std::ceil(reach / step)) + 4;
-    t.nv = static_cast<int>(std::ceil((v_high - v_low) / step)) + 4;
-    t.v_low = v_low;
-    const Quadrature q = quadrature(m, reach + 3 * step, v_low + (t.nv - 2) * step);
+    t.nv = static_cast<int>(std::ceil((w_high - w_low) / step)) + 4;
+    t.v_low = w_low;
+    t.inverse_dr = t.inverse_dv = 1 / step;
+    t.last_r = t.nr - 3.0 - 1e-9, t.last_v = t.nv - 3.0 - 1e-9;
+    // The quadrature reaches as far in μ as the image nearest the surface needs.
+    double v_top = -INFINITY;
+    for (const Image &im : images)
+        for (double w : {w_low - step, w_low + (t.nv - 2) * step})
+            v_top = std::max(v_top, im.offset + im.slope * w);
+    const Quadrature q = quadrature(m, reach + 3 * step, v_top);
     const size_t n = q.mu.size();
     // J₀ and μJ₁ at every R node (from node 1: node 0 is the mirror of 2).
     std::vector<double> j0(n * static_cast<size_t>(t.nr)), j1(j0.size());
@@ -151,19 +207,27 @@ Table tabulate(const Remainder &m, double reach, double v_low, double v_high, do
     t.node.assign(static_cast<size_t>(t.nr) * t.nv, {});
     std::vector<double> e(n), me(n);
     for (int b = 0; b < t.nv; ++b) {
-        const double v = v_low + (b - 1) * step;
-        for (size_t a = 0; a < n; ++a)
-            e[a] = q.weight[a] * std::exp(q.mu[a] * v), me[a] = q.mu[a] * e[a];
-        for (int i = 1; i < t.nr; ++i) {
-            const double *c0 = &j0[static_cast<size_t>(i) * n],
-                         *c1 = &j1[static_cast<size_t>(i) * n];
-            double s = 0, s_r = 0, s_v = 0;
+        const double w = w_low + (b - 1) * step;
+        for (const Image &im : images) {
+            const double v = im.offset + im.slope * w;
             for (size_t a = 0; a < n; ++a)
-                s += e[a] * c0[a], s_r -= e[a] * c1[a], s_v += me[a] * c0[a];
-            t.node[static_cast<size_t>(b) * t.nr + i] = {s, s_r, s_v};
+                e[a] = q.weight[a] * std::exp(q.mu[a] * v), me[a] = q.mu[a] * e[a];
+            for (int i = 1; i < t.nr; ++i) {
+                const double *c0 = &j0[static_cast<size_t>(i) * n],
+                             *c1 = &j1[static_cast<size_t>(i) * n];
+                double s = 0, s_r = 0, s_v = 0;
+                for (size_t a = 0; a < n; ++a)
+                    s += e[a] * c0[a], s_r -= e[a] * c1[a], s_v += me[a] * c0[a];
+                if (im.closed) {
+                    const Part c = closed_forms(m, (i - 1) * step, v, true);
+                    s += c[0], s_r += c[1], s_v += c[2];
+                }
+                Part &node = t.node[static_cast<size_t>(b) * t.nr + i];
+                node[0] += s, node[1] += s_r, node[2] += im.slope * s_v;
+            }
         }
-        // S and ∂S/∂v are even in R, ∂S/∂R odd.
-        const auto &two = t.node[static_cast<size_t>(b) * t.nr + 2];
+        // The values and w-derivatives are even in R, the R-derivatives odd.
+        const Part &two = t.node[static_cast<size_t>(b) * t.nr + 2];
         t.node[static_cast<size_t>(b) * t.nr] = {two[0], -two[1], two[2]};
     }
     return t;
@@ -173,9 +237,9 @@ Table tabulate(const Remainder &m, double reach, double v_low, double v_high, do
 
 struct FiniteDepthGreenFunction::Impl {
     Remainder m;
-    // S for the image z + ζ, for z - ζ - 2h and ζ - z - 2h, and for
-    // -(z + ζ + 4h).
-    std::array<Table, 3> tables;
+    // Over s = z + ζ: S of the image z + ζ and the image -(z + ζ + 4h)
+    // whole. Over d = |z - ζ|: the images z - ζ - 2h and ζ - z - 2h whole.
+    Table sum, difference;
 };
 
 FiniteDepthGreenFunction::FiniteDepthGreenFunction(double k, double depth, double reach,
@@ -198,19 +262,22 @@ FiniteDepthGreenFunction::FiniteDepthGreenFunction(double k, double depth, doubl
         m.tail =
             ((3 * m.nu + k) * -k * one_minus_tanh + 4 * m.nu * depth * k * k * sech2) / denominator;
     }
-    const double height = z_high - z_low;
-    const std::array<std::array<double, 2>, 3> ranges = {
-        {{2 * z_low, 2 * z_high},
-         {-2 * depth - height, -2 * depth + height},
-         {-2 * z_high - 4 * depth, -2 * z_low - 4 * depth}}};
-    for (size_t c = 0; c < 3; ++c) {
-        const double top = ranges[c][1];
-        // S turns on the scale of the image's distance and of the depth; the
-        // table's padding stays below the surface.
-        const double step =
-            std::min(std::max(std::min(-top, depth) / 16, std::max(reach, height) / 400), -top / 4);
-        impl_->tables[c] = tabulate(m, reach, ranges[c][0], top, step);
-    }
+    const double height = z_high - z_low, h = depth;
+    // S turns on the scale of the image's distance and of the depth, a
+    // sixteenth of it a step; a whole image's 1/ρ needs a thirty-second, and
+    // its waves a twenty-fourth of 2π/k while they are not below e^{-30} of
+    // it. The tables' padding stays below the surface.
+    auto step_for = [&](double near_top, double far_distance) {
+        double scale = std::min({-near_top, h}) / 16;
+        scale = std::min(scale, std::min(far_distance, h) / 32);
+        if (m.kind == Kind::finite && m.k * far_distance < 30)
+            scale = std::min(scale, 2 * kPi / m.k / 24);
+        return std::min(std::max(scale, std::max(reach, height) / 400), -near_top / 4);
+    };
+    impl_->sum = tabulate(m, reach, 2 * z_low, 2 * z_high, step_for(2 * z_high, 4 * h + 2 * z_low),
+                          {{0, 1, false}, {-4 * h, -1, true}});
+    impl_->difference = tabulate(m, reach, 0, height, step_for(-2 * h + height, 2 * h - height),
+                                 {{-2 * h, 1, true}, {-2 * h, -1, true}});
 }
 
 FiniteDepthGreenFunction::~FiniteDepthGreenFunction() = default;
@@ -221,48 +288,42 @@ double FiniteDepthGreenFunction::wave_number() const { return impl_->m.k; }
 FiniteDepthValue FiniteDepthGreenFunction::operator()(double r, double z, double zeta,
                                                       bool waves) const {
     const Remainder &m = impl_->m;
-    const double h = m.h;
+    // The image z + ζ near the surface: its closed forms evaluated, its
+    // remainder with the image -(z + ζ + 4h) looked up; the images z - ζ - 2h
+    // and ζ - z - 2h looked up, even in z - ζ.
+    const Part near = closed_forms(m, r, z + zeta, false);
+    const Part sum = impl_->sum.at(r, z + zeta);
+    const Part difference = impl_->difference.at(r, std::fabs(z - zeta));
+    const double turn = z >= zeta ? 1.0 : -1.0;
     FiniteDepthValue out;
+    out.real = near[0] + sum[0] + difference[0];
+    out.real_r = near[1] + sum[1] + difference[1];
+    out.real_z = near[2] + sum[2] + turn * difference[2];
+    if (waves) {
+        const FiniteDepthValue w = this->waves(r, z, zeta);
+        out.imag = w.imag, out.imag_r = w.imag_r, out.imag_z = w.imag_z;
+    }
+    return out;
+}
+
+FiniteDepthValue FiniteDepthGreenFunction::waves(double r, double z, double zeta) const {
+    const Remainder &m = impl_->m;
+    FiniteDepthValue out;
+    if (m.kind != Kind::finite) return out;
+    // -iπ c₀ J₀(kR) Σ e^{kvᵢ} over the four images: every exponent is at
+    // most 0; ∂vᵢ/∂z alternates +1, -1.
+    const double k = m.k, h = m.h;
     const std::array<double, 4> v = {z + zeta, -(z + zeta + 4 * h), z - zeta - 2 * h,
                                      zeta - z - 2 * h};
-    constexpr std::array<double, 4> dv_dz = {1, -1, 1, -1};
-    constexpr std::array<size_t, 4> table = {0, 2, 1, 1};
+    double e = 0, e_z = 0;
     for (size_t i = 0; i < 4; ++i) {
-        const double vi = v[i], sz = dv_dz[i];
-        const double rho = std::sqrt(r * r + vi * vi);
-        // The image itself, the first one's face by face elsewhere.
-        if (i > 0) {
-            const double sign = m.kind == Kind::zero_pressure ? -1.0 : 1.0;
-            const double rho3 = rho * rho * rho;
-            out.real += sign / rho;
-            out.real_r -= sign * r / rho3;
-            out.real_z -= sz * sign * vi / rho3;
-        }
-        const double a = h - vi, rho_h = std::sqrt(r * r + a * a);
-        if (m.kind == Kind::finite) {
-            const double k = m.k;
-            const WaveTerm w = waves ? deep_water_wave_term(k * r, -k * vi)
-                                     : deep_water_principal_value(k * r, -k * vi);
-            out.real += m.c0 * w.l;
-            out.real_r += m.c0 * k * w.l_x;
-            out.real_z -= sz * m.c0 * k * w.l_p;
-            out.imag -= kPi * m.c0 * w.j0;
-            out.imag_r -= kPi * m.c0 * k * w.j0_x;
-            out.imag_z += sz * kPi * m.c0 * k * w.j0_p;
-            // (2ν - c₀) ln[(h - v + ρ_h) / (ρ - v)].
-            out.real += m.tail * std::log((a + rho_h) / (rho - vi));
-            out.real_r += m.tail * (r / (rho_h * (a + rho_h)) - r / (rho * (rho - vi)));
-            out.real_z += sz * m.tail * (1 / rho - 1 / rho_h);
-        } else if (m.kind == Kind::rigid_lid) {
-            const double c = 1 / (2 * h);
-            out.real += c * std::log(2 * h / (a + rho_h));
-            out.real_r -= c * r / (rho_h * (a + rho_h));
-            out.real_z += sz * c / rho_h;
-        }
-        double s, s_r, s_v;
-        impl_->tables[table[i]].at(r, vi, s, s_r, s_v);
-        out.real += s, out.real_r += s_r, out.real_z += sz * s_v;
+        const double x = std::exp(k * v[i]);
+        e += x, e_z += (i % 2 == 0 ? k : -k) * x;
     }
+    const BesselJ01 j = bessel_j0_j1(k * r);
+    out.imag = -kPi * m.c0 * j.j0 * e;
+    out.imag_r = kPi * m.c0 * k * j.j1 * e;
+    out.imag_z = -kPi * m.c0 * j.j0 * e_z;
     return out;
 }
 

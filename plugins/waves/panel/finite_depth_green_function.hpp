@@ -60,6 +60,9 @@ class FiniteDepthGreenFunction {
     // its image in the surface (the same sign at finite k, the opposite at ∞).
     // With `waves` false the real part alone.
     FiniteDepthValue operator()(double r, double z, double zeta, bool waves = true) const;
+    // The imaginary part alone (the outgoing waves, in closed form), the real
+    // part left zero.
+    FiniteDepthValue waves(double r, double z, double zeta) const;
 
     double wave_number() const;
 

@@ -78,14 +78,17 @@ FreeSurfacePatches::Influence FreeSurfacePatches::unbounded_influence() const {
 // per unit strength, and its gradient in the point per unit f (the patch's
 // strength factor), radial along the horizontal from the source and vertical.
 FreeSurfacePatches::WavePart
-FreeSurfacePatches::wave_part(double k, double x, double y, double z, size_t j, bool waves,
+FreeSurfacePatches::wave_part(double k, double x, double y, double z, size_t j, Parts parts,
                               const FiniteDepthGreenFunction *finite) const {
     constexpr double pi = std::numbers::pi;
     WavePart out;
     out.dx = x - cx_[j], out.dy = y - cy_[j];
     out.r = std::sqrt(out.dx * out.dx + out.dy * out.dy); // a body's size: no overflow
     if (finite) {
-        const FiniteDepthValue g = (*finite)(out.r, z - submergence_, cz_[j] - submergence_, waves);
+        const double zp = z - submergence_, zs = cz_[j] - submergence_;
+        const FiniteDepthValue g = parts == Parts::imaginary
+                                       ? finite->waves(out.r, zp, zs)
+                                       : (*finite)(out.r, zp, zs, parts == Parts::both);
         out.f = -area_[j] / (4 * pi);
         out.potential = out.f * cplx(g.real, g.imag);
         out.radial = cplx(g.real_r, g.imag_r);
@@ -93,8 +96,8 @@ FreeSurfacePatches::wave_part(double k, double x, double y, double z, size_t j, 
         return out;
     }
     const double p = k * (2 * submergence_ - z - cz_[j]);
-    const WaveTerm w =
-        waves ? deep_water_wave_term(k * out.r, p) : deep_water_principal_value(k * out.r, p);
+    const WaveTerm w = parts != Parts::real ? deep_water_wave_term(k * out.r, p)
+                                            : deep_water_principal_value(k * out.r, p);
     // -(1/4π) 2k × area: the wave part of the patch as one source.
     out.f = -k * area_[j] / (2 * pi);
     out.potential = out.f * cplx(w.l, -pi * w.j0);
@@ -149,13 +152,15 @@ FreeSurfacePatches::Influence FreeSurfacePatches::influence(double k, double tol
     if (!(k > 0 || fd) || n == 0) return out;
     auto normal = [&](Eigen::Index i, Eigen::Index j) {
         const size_t u = static_cast<size_t>(i);
-        const WavePart w = wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), true, fd);
+        const WavePart w =
+            wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), Parts::imaginary, fd);
         const double along = w.r > 0 ? (nx_[u] * w.dx + ny_[u] * w.dy) / w.r : 0.0;
         return w.f * (w.radial * along + w.vertical * nz_[u]);
     };
     auto potential = [&](Eigen::Index i, Eigen::Index j) {
         const size_t u = static_cast<size_t>(i);
-        return wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), true, fd).potential;
+        return wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), Parts::imaginary, fd)
+            .potential;
     };
     // The real parts whole, column by column on two threads, each entry
     // written once. In finite depth at k → ∞ the Rankine part is the source
@@ -176,7 +181,7 @@ FreeSurfacePatches::Influence FreeSurfacePatches::influence(double k, double tol
             for (Eigen::Index i = 0; i < n; ++i) {
                 const size_t u = static_cast<size_t>(i);
                 const WavePart w =
-                    wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), false, fd);
+                    wave_part(k, px_[u], py_[u], pz_[u], static_cast<size_t>(j), Parts::real, fd);
                 if (opposite) {
                     const double kb = 2 * (kown[i] + kfloor[i]) - kbase[i],
                                  sb = 2 * (sown[i] + sfloor[i]) - sbase[i];

@@ -83,12 +83,14 @@ class FreeSurfacePatches {
         double dx = 0, dy = 0, r = 0, f = 0;
         std::complex<double> potential, radial, vertical;
     };
-    // At the point (x, y, z) of patch j's source; with `waves` false the
-    // real part alone (the outgoing waves' imaginary part left zero). In
-    // finite depth `finite` is the Green function at k (k may then be 0 or
-    // ∞), and the part is everything but the source, its surface image and
-    // its floor image.
-    WavePart wave_part(double k, double x, double y, double z, size_t j, bool waves = true,
+    // At the point (x, y, z) of patch j's source: the real part (the
+    // principal value; the outgoing waves' imaginary part left zero), both
+    // parts, or (in finite depth; deep water gives both) the imaginary part
+    // alone. In finite depth `finite` is the Green function at k (k may then
+    // be 0 or ∞), and the part is everything but the source, its surface image
+    // and its floor image.
+    enum class Parts { real, both, imaginary };
+    WavePart wave_part(double k, double x, double y, double z, size_t j, Parts parts = Parts::both,
                        const FiniteDepthGreenFunction *finite = nullptr) const;
     std::optional<FiniteDepthGreenFunction> finite_depth_at(double k) const;
 

@@ -286,6 +286,13 @@ template <bool Waves> WaveTerm wave_term(double x, double p) {
 
 WaveTerm deep_water_wave_term(double x, double p) { return wave_term<true>(x, p); }
 
+BesselJ01 bessel_j0_j1(double x) {
+    if (!(x < kTableX)) return {std::cyl_bessel_j(0.0, x), std::cyl_bessel_j(1.0, x)};
+    std::array<double, 3> v, dv;
+    tables().one(x, v, dv);
+    return {v[1], v[2]};
+}
+
 WaveTerm deep_water_principal_value(double x, double p) { return wave_term<false>(x, p); }
 
 double deep_water_wave_term_by_quadrature(double x, double p) {

@@ -40,6 +40,12 @@ WaveTerm deep_water_wave_term(double x, double p);
 // derivatives zero. The same bits in L as deep_water_wave_term's.
 WaveTerm deep_water_principal_value(double x, double p);
 
+// J₀(X) and J₁(X), X ≥ 0, from the same table (X < 50; beyond, the library's).
+struct BesselJ01 {
+    double j0, j1;
+};
+BesselJ01 bessel_j0_j1(double x);
+
 // The same by direct numerical quadrature of the defining integral, slow: the
 // independent check of the tabulation (tests).
 double deep_water_wave_term_by_quadrature(double x, double p);
