@@ -44,6 +44,20 @@ Lamb lamb(double a, double b) {
             e2 * e2 * d / ((2 - e2) * (2 * e2 - (2 - e2) * d))};
 }
 
+// Lamb (1932, §114) for an ellipsoid of semi-axes a, b, c moving along the
+// axis of semi-axis s: k = α/(2 - α), α = abc ∫₀^∞ dλ / ((s² + λ) Δ),
+// Δ = √((a² + λ)(b² + λ)(c² + λ)); the integral in ln λ (smooth there).
+double ellipsoid_coefficient(double a, double b, double c, double s) {
+    double sum = 0;
+    const double dx = 1e-3;
+    for (double x = -50; x < 50; x += dx) {
+        const double l = std::exp(x);
+        sum += l / ((s * s + l) * std::sqrt((a * a + l) * (b * b + l) * (c * c + l))) * dx;
+    }
+    const double alpha = a * b * c * sum;
+    return alpha / (2 - alpha);
+}
+
 } // namespace
 
 TEST(PotentialFlow3d, SphereAddedMassIsHalfTheDisplacedMass) {
@@ -197,4 +211,31 @@ TEST(FlowCache, TheReaderTakesBackWhatWasWrittenAndNothingAltered) {
     }
     EXPECT_EQ(read_flow_cache_file(file, mesh, skip, 1000.0, 300), nullptr);
     std::filesystem::remove_all(dir);
+}
+
+// A plate-like ellipsoid, 1 × 0.6 m and 5 cm thick (a fin's proportions):
+// moving in its plane the panels hold Lamb's added mass within 3 %; moving
+// normal to it, where constant sources on both sides of a body thinner than
+// its panels are a nearly singular system (the two sides' equations agree
+// but for the body's thickness and edges), they do not: 0.46 of Lamb's at
+// 3000 panels and 0.20 at 1500 (0.90 and 0.84 at 10 cm thick, 0.012 and
+// 0.003 at 2.5 cm). The answer must not be silent: the two resolutions
+// differ far beyond the 2 % that warns (docs/waves.md, "Convergence").
+TEST(PotentialFlow3d, APlateLikeEllipsoidIsRightInItsPlaneAndWarnsNormalToIt) {
+    const double a = 0.5, b = 0.3, c = 0.025; // x, z and the thin y
+    meshes::Soup soup = meshes::sphere(1.0, 96, 64);
+    for (auto &t : soup.tris)
+        for (auto &p : t) p[0] *= a, p[1] *= c, p[2] *= b;
+    const PotentialFlow3d flow(mesh_of(soup), {}, kRho, 3000);
+    const double mass = kRho * 4.0 / 3.0 * std::numbers::pi * a * b * c;
+    const Matrix6d &m = flow.added_mass();
+    EXPECT_NEAR(m(0, 0) / (mass * ellipsoid_coefficient(a, b, c, a)), 1.0, 0.03);
+    EXPECT_NEAR(m(2, 2) / (mass * ellipsoid_coefficient(a, b, c, b)), 1.0, 0.03);
+    const double normal = m(1, 1) / (mass * ellipsoid_coefficient(a, b, c, c));
+    EXPECT_LT(normal, 0.6) << "the thin direction resolved: this test's premise is gone";
+    const FlowConvergence conv = flow.convergence();
+    ASSERT_TRUE(conv.solved);
+    EXPECT_GT(conv.largest_change, 0.5);
+    // Sway, roll or yaw: each moves the plate normal to itself.
+    EXPECT_TRUE(conv.mode == 1 || conv.mode == 3 || conv.mode == 5) << conv.mode;
 }

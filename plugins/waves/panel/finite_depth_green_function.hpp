@@ -20,11 +20,15 @@
 //     wave_green_function.hpp, at k and scaled by c₀ instead of 2ν),
 //   (2ν - c₀) ∫ (1 - e^{-μh}) / μ e^{μv} J₀ dμ = (2ν - c₀) ln[(h - v + ρ_h) / (ρ - v)],
 //
-// and S(R, v) = ∫ M(μ) e^{μv} J₀(μR) dμ on a table in (R, v) per wave number,
-// by Gauss-Legendre quadrature in μ, M near its removed pole by Cauchy's
+// and S(R, v) = ∫ M(μ) e^{μv} J₀(μR) dμ tabulated per wave number, by
+// Gauss-Legendre quadrature in μ, M near its removed pole by Cauchy's
 // integral on a circle around it (where N - c₀/(μ - k) is a difference of two
-// near-equal large numbers). In deep water c₀ = 2ν, the tail vanishes and the
-// images beyond the first move away: this is the deep-water function again.
+// near-equal large numbers). The three images beyond the first are at least
+// the depth less the body's height away and smooth over it: they go whole
+// into the tables, one over z + ζ and one over |z - ζ|. The outgoing waves
+// are -iπ c₀ J₀(kR) Σ e^{kvᵢ} in closed form. In deep water c₀ = 2ν, the tail
+// vanishes and the images beyond the first move away: this is the deep-water
+// function again.
 //
 // The limits: k → ∞ (the surface at constant pressure), N → -1/(1 + e^{-2μh}):
 // every image of the opposite sign, plus S of e^{-2μh}/(1 + e^{-2μh}). k → 0
