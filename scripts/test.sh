@@ -52,8 +52,9 @@ cp -p build/flow-cache/flow-*.bin build-asan/flow-cache/ 2>/dev/null || true
 # baseline TwoEffectsGiveTwoCausesEachPaying walks too), five of the
 # radiation state-space tests, each a fit of its own (BadArguments walks the
 # fit, the step and the kernel), the submerged circle's damping oracle (the
-# FreeSurface tests walk its section solve) and the three near-surface BEM
-# cases (the FreeSurfaceFlow tests walk the free-surface solve), and the
+# FreeSurface tests walk its section solve) and the near-surface BEM cases
+# (the FreeSurfaceFlow and FiniteDepthFlow tests walk the free-surface
+# solve, in deep water and in finite depth), and the
 # NOAA station split by a user or turned by a compass (heldout_join_test
 # walks the join, the NOAA test the diagnosis), and the NOAA station fitted
 # robustly (the spikes test walks the reweighting): under ASan each takes half a minute to four minutes and
@@ -61,7 +62,7 @@ cp -p build/flow-cache/flow-*.bin build-asan/flow-cache/ 2>/dev/null || true
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" \
-  -E 'abi_gate|RadiationStateSpace.(Recovers|ReplacesTheConvolution|WithinOnePercent|NeverGives|ManyVehicles)|Diffraction.SubmergedCircleDamping|NearSurfaceBemCase|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)|DiagnoseReal.(ASplitTheUser|ATurnedRecord)|cli_diagnose_waves_judged_on_a_heldout_file|cli_diagnose_robust_tide_on_the_noaa_station'
+  -E 'abi_gate|RadiationStateSpace.(Recovers|ReplacesTheConvolution|WithinOnePercent|NeverGives|ManyVehicles)|Diffraction.SubmergedCircleDamping|NearSurfaceBemCase|NearSurfaceBem.HullInFiniteDepth|DiagnoseWavesHidden.*(radiation_damping|fin_lift|time_delay|amplitude_scale|heading_offset|doppler_current)|DiagnoseWaves.(SameDataSameAnswer|TheSeedsStory)|DiagnoseReal.(ASplitTheUser|ATurnedRecord)|cli_diagnose_waves_judged_on_a_heldout_file|cli_diagnose_robust_tide_on_the_noaa_station'
 
 stage "fuzz targets (${fuzz_seconds} s each, on the asan build)"
 bash tests/fuzz/run_fuzzers.sh "$fuzz_seconds" build-asan

@@ -33,82 +33,86 @@ waves::VehicleBody body_for(const nlohmann::json &c, const std::string &bem_dir,
     s.mesh = mesh.rfind("builtin:", 0) == 0 ? mesh : bem_dir + "/" + mesh;
     s.water.density = c["rho"].get<double>();
     s.water.gravity = c["g"].get<double>();
+    if (c.contains("water_depth_m") && c["water_depth_m"].is_number())
+        s.water.depth = c["water_depth_m"].get<double>();
     s.options.corrections_3d = corrected;
     return waves::build_vehicle(s);
 }
 
-// The sphere 0.3 m under (reference_near_surface.json): its added mass and
-// damping in heave and surge against ω, the free-surface solution and the
-// unbounded one against the BEM.
-nlohmann::json near_surface_figure(const std::string &bem_dir, const std::string &out_dir,
+// One near-surface case's figure: the added mass and damping of the modes
+// drawn against ω, the free-surface solution and the unbounded one against
+// the BEM.
+struct NearSurfacePlot {
+    const char *name, *file, *added_title, *damping_title;
+    std::vector<int> modes; // 0 surge, 2 heave
+    double a_low, a_high, b_high;
+};
+
+nlohmann::json near_surface_figure(const nlohmann::json &ref, const NearSurfacePlot &plot,
+                                   const std::string &bem_dir, const std::string &out_dir,
                                    bool progress) {
-    const nlohmann::json ref = nlohmann::json::parse(
-        read_regular_file(bem_dir + "/reference_near_surface.json", "BEM reference"));
-    const char *name = "sphere_d0.8";
-    const nlohmann::json &c = ref["cases"][name];
+    const nlohmann::json &c = ref["cases"][plot.name];
     if (progress)
-        std::cerr << "undertow-figures: " << name << ": with and without the free surface\n";
+        std::cerr << "undertow-figures: " << plot.name << ": with and without the free surface\n";
     const waves::VehicleBody fs = body_for(c, bem_dir, true, "on"),
                              unbounded = body_for(c, bem_dir, true, "off");
     const double sub = c["submergence_m"].get<double>();
-    std::vector<double> w, a33, a11, b33, b11, a33u, a11u, b33u, b11u;
+    const size_t n_modes = plot.modes.size();
+    std::vector<double> w;
+    std::vector<std::vector<double>> a(n_modes), b(n_modes), au(n_modes), bu(n_modes);
     for (double om = 0.3; om <= 7.0 + 1e-9; om += 0.05) {
         const waves::WaveCondition cond{om, 0.0, 0.0, sub};
         const waves::Radiation r = fs.model->radiation(cond), u = unbounded.model->radiation(cond);
         w.push_back(om);
-        a33.push_back(r.added_mass(2, 2)), a11.push_back(r.added_mass(0, 0));
-        b33.push_back(r.damping(2, 2)), b11.push_back(r.damping(0, 0));
-        a33u.push_back(u.added_mass(2, 2)), a11u.push_back(u.added_mass(0, 0));
-        b33u.push_back(u.damping(2, 2)), b11u.push_back(u.damping(0, 0));
+        for (size_t m = 0; m < n_modes; ++m) {
+            const int j = plot.modes[m];
+            a[m].push_back(r.added_mass(j, j)), b[m].push_back(r.damping(j, j));
+            au[m].push_back(u.added_mass(j, j)), bu[m].push_back(u.damping(j, j));
+        }
     }
-    std::vector<double> wb, a33b, a11b, b33b, b11b;
+    std::vector<double> wb;
+    std::vector<std::vector<double>> ab(n_modes), bb(n_modes);
     double worst_a = 0;
     for (const auto &r : c["radiation"]) {
         const double om = r["omega"].get<double>();
         wb.push_back(om);
-        a33b.push_back(r["added_mass"][2][2].get<double>());
-        a11b.push_back(r["added_mass"][0][0].get<double>());
-        b33b.push_back(r["damping"][2][2].get<double>());
-        b11b.push_back(r["damping"][0][0].get<double>());
         const waves::Radiation ours = fs.model->radiation({om, 0.0, 0.0, sub});
-        worst_a = std::max({worst_a, std::fabs(ours.added_mass(2, 2) / a33b.back() - 1),
-                            std::fabs(ours.added_mass(0, 0) / a11b.back() - 1)});
+        for (size_t m = 0; m < n_modes; ++m) {
+            const int j = plot.modes[m];
+            ab[m].push_back(r["added_mass"][j][j].get<double>());
+            bb[m].push_back(r["damping"][j][j].get<double>());
+            worst_a = std::max(worst_a, std::fabs(ours.added_mass(j, j) / ab[m].back() - 1));
+        }
     }
     Canvas canvas(1600, 760);
     canvas.clear(kWhite);
-    Axes added(canvas, 110, 110, 760, 650, 0, 7, 150, 350);
-    Axes damping(canvas, 900, 110, 1550, 650, 0, 7, 0, 500);
+    Axes added(canvas, 110, 110, 760, 650, 0, 7, plot.a_low, plot.a_high);
+    Axes damping(canvas, 900, 110, 1550, 650, 0, 7, 0, plot.b_high);
     added.x_ticks_at(wb);
     damping.x_ticks_at(wb);
-    const Color heave = kBlue, surge = kOrange;
-    // Heave and surge: with the free surface, without it, and the BEM's.
-    auto draw = [&](Axes &ax, const std::vector<double> *ours, const std::vector<double> *theirs) {
-        ax.line(w, ours[0], heave, 2.5f);
-        ax.line(w, ours[1], surge, 2.5f);
-        ax.line(w, ours[2], kGrey, 1.5f);
-        ax.line(w, ours[3], kGrey, 1.5f);
-        ax.crosses(wb, theirs[0], heave, 7.0);
-        ax.crosses(wb, theirs[1], surge, 7.0);
-    };
-    const std::vector<double> a_ours[4] = {a33, a11, a33u, a11u}, a_bem[2] = {a33b, a11b};
-    const std::vector<double> b_ours[4] = {b33, b11, b33u, b11u}, b_bem[2] = {b33b, b11b};
-    draw(added, a_ours, a_bem);
-    draw(damping, b_ours, b_bem);
-    added.frame("wave frequency omega [rad/s]", "added mass [kg]",
-                "sphere r 0.5 m, top 0.3 m under: added mass");
-    damping.frame("wave frequency omega [rad/s]", "wave damping [kg/s]",
-                  "the same sphere: wave damping");
-    added.legend({{"heave A33, B33", heave, Mark::Line},
-                  {"surge A11, B11", surge, Mark::Line},
-                  {"BEM (Capytaine)", kBlack, Mark::Cross},
-                  {"no free surface (unbounded potentials)", kGrey, Mark::Line}});
+    const Color colours[2] = {kBlue, kOrange};
+    std::vector<LegendEntry> legend;
+    for (size_t m = 0; m < n_modes; ++m) {
+        const int j = plot.modes[m];
+        added.line(w, a[m], colours[m], 2.5f), added.line(w, au[m], kGrey, 1.5f);
+        added.crosses(wb, ab[m], colours[m], 7.0);
+        damping.line(w, b[m], colours[m], 2.5f), damping.line(w, bu[m], kGrey, 1.5f);
+        damping.crosses(wb, bb[m], colours[m], 7.0);
+        const std::string id = std::to_string(j + 1) + std::to_string(j + 1);
+        legend.push_back({std::string(kModes[j]) + " A" + id + ", B" + id, colours[m], Mark::Line});
+    }
+    legend.push_back({"BEM (Capytaine)", kBlack, Mark::Cross});
+    legend.push_back({"no free surface (unbounded potentials)", kGrey, Mark::Line});
+    added.frame("wave frequency omega [rad/s]", "added mass [kg]", plot.added_title);
+    damping.frame("wave frequency omega [rad/s]", "wave damping [kg/s]", plot.damping_title);
+    added.legend(legend);
     canvas.text(110, 735,
-                "lines: Undertow's 3-D solution with the free surface (free_surface_3d on); grey: "
-                "the same without it; crosses: the BEM at its six frequencies.",
+                "lines: Undertow's 3-D solution with the free surface, and in finite depth the "
+                "floor (free_surface_3d on); grey: the same without them; crosses: the BEM.",
                 14, kGrey);
-    const std::string file = out_dir + "/waves_free_surface_sphere.png";
+    const std::string file = out_dir + "/" + plot.file;
     canvas.save_png(file);
-    return {{"file", file}, {"case", name}, {"worst_added_mass_error_at_bem_points", worst_a}};
+    return {{"file", file}, {"case", plot.name}, {"worst_added_mass_error_at_bem_points", worst_a}};
 }
 
 } // namespace
@@ -193,7 +197,30 @@ nlohmann::json bem_figures(const std::string &bem_dir, const std::string &out_di
         canvas.save_png(file);
         out.push_back({{"file", file}, {"case", name}, {"worst_ratio_error_large_loads", worst}});
     }
-    out.push_back(near_surface_figure(bem_dir, out_dir, progress));
+    const nlohmann::json near = nlohmann::json::parse(
+        read_regular_file(bem_dir + "/reference_near_surface.json", "BEM reference"));
+    out.push_back(near_surface_figure(near,
+                                      {"sphere_d0.8",
+                                       "waves_free_surface_sphere.png",
+                                       "sphere r 0.5 m, top 0.3 m under: added mass",
+                                       "the same sphere: wave damping",
+                                       {2, 0},
+                                       150,
+                                       350,
+                                       500},
+                                      bem_dir, out_dir, progress));
+    // In finite depth the floor is in the solution too: heave alone, whose
+    // added mass moves by a percent over ω.
+    out.push_back(near_surface_figure(near,
+                                      {"remus_d1_h2.5",
+                                       "waves_finite_depth_remus.png",
+                                       "REMUS hull 1 m down in 2.5 m of water: heave added mass",
+                                       "the same hull: heave wave damping",
+                                       {2},
+                                       29.5,
+                                       30.3,
+                                       1.3},
+                                      bem_dir, out_dir, progress));
     return out;
 }
 

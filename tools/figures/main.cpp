@@ -37,6 +37,9 @@ Draws the wave loads against the 3-D BEM (reference.json in --bem-dir):
   waves_free_surface_sphere.png   the sphere 0.3 m under: A and B in heave and
                                   surge against omega, with the free surface,
                                   without it, and the BEM
+  waves_finite_depth_remus.png    the REMUS hull 1 m down in 2.5 m of water:
+                                  A33 and B33 with the surface and the floor,
+                                  without them, and the BEM
 Draws the mean second-order wave load (second-order):
   waves_mean_load.png             REMUS 100 mean heave and pitch against omega
                                   at 1, 2, 3 m; the sphere of the near-surface
