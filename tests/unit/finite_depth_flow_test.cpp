@@ -5,30 +5,19 @@
 // load carries away at the depth's group velocity (Newman 1962); and the
 // interpolation between the solved wave numbers against direct solves.
 #include <cmath>
-#include <complex>
-#include <numbers>
-#include <vector>
 
 #include <gtest/gtest.h>
 
-#include "bodies.hpp"
-#include "mesh/builtin_meshes.hpp"
-#include "strip/far_field_damping.hpp"
+#include "free_surface_checks.hpp"
 #include "undertow/waves/free_surface_flow.hpp"
-#include "undertow/waves/mesh_loader.hpp"
-#include "undertow/waves/vehicle_body.hpp"
 
 using namespace undertow::waves;
-namespace meshes = undertow::meshes;
 
 namespace {
 
-using cplx = std::complex<double>;
-constexpr double kRho = 1025.0, kG = 9.81, kPi = std::numbers::pi;
+constexpr double kRho = 1025.0, kG = 9.81;
 
-TriangleMesh sphere_mesh(double r, int around = 48, int along = 32) {
-    return mesh_from_soup(meshes::sphere(r, around, along));
-}
+using checks::sphere_mesh;
 
 Water water_of_depth(double h) {
     Water w{kRho, kG};
@@ -93,58 +82,16 @@ TEST(FiniteDepthFlow, SphereBetweenSurfaceAndFloorLimitsAreTheImageLattice) {
     EXPECT_GT(zero(2, 2) / a0(2, 2), 1.002);
 }
 
-// As in deep water (free_surface_flow_test), the radiation potentials' own
-// imaginary part against Newman's relation with the depth's group velocity
-// and the exciting loads of every heading in the finite-depth incident wave:
-// the water 2 m deep, the sphere 0.8 m down, kh from 0.86 to 7.3.
+// As in deep water (free_surface_flow_test): the radiation potentials' own
+// damping against Newman's relation with the depth's group velocity and the
+// exciting loads of every heading in the finite-depth incident wave (the
+// water 2 m deep, the sphere 0.8 m down, kh from 0.86 to 7.3), and the
+// interpolation against direct solves with the sphere's bottom 0.7 m above
+// the floor.
 TEST(FiniteDepthFlow, DampingIsTheEnergyItsExcitingLoadCarries) {
-    StripOptions options;
-    options.free_surface_3d = StripOptions::FreeSurface3d::on;
-    options.flow_panels = 1500;
-    options.free_surface_panels = 900;
-    const Water water = water_of_depth(2.0);
-    VehicleBody v =
-        build_vehicle(sphere_mesh(0.5, 96, 64), "sphere", 20, FinOptions{}, water, options);
-    const double sub = 0.8;
-    const auto fs = v.model->free_surface(sub);
-    ASSERT_TRUE(fs);
-    for (double w : {2.0, 3.0, 4.5, 6.0}) {
-        std::vector<std::array<cplx, 6>> x;
-        for (int i = 0; i < 16; ++i) {
-            const TransferTerms t = v.model->transfer({w, 2 * kPi * i / 16, 0.0, sub});
-            std::array<cplx, 6> xb{};
-            for (int j = 0; j < 6; ++j) xb[j] = t.froude_krylov_3d[j] + t.diffraction[j];
-            x.push_back(xb);
-        }
-        const Matrix6d newman = newman_damping(x, water, w);
-        const Matrix6d b = fs->damping(w);
-        for (int j : {0, 1, 2})
-            EXPECT_NEAR(b(j, j) / newman(j, j), 1.0, 0.02) << "mode " << j << " omega " << w;
-    }
+    checks::expect_damping_is_the_energy_its_exciting_load_carries(water_of_depth(2.0));
 }
 
-// Against direct solves between the nodes, the sphere's bottom 0.7 m above
-// the floor: A, B and the diffraction change within 0.5 %.
 TEST(FiniteDepthFlow, InterpolatesBetweenItsWaveNumbersToHalfAPercent) {
-    const TriangleMesh mesh = sphere_mesh(0.5);
-    const PotentialFlow3d unbounded(mesh, {}, kRho, 1000);
-    const Water water = water_of_depth(2.0);
-    const FreeSurfaceFlow flow(mesh, {}, water, 0.8, 400, unbounded);
-    double b_max = 0;
-    for (double w = 0.5; w <= 8; w += 0.25) b_max = std::max(b_max, flow.damping(w)(2, 2));
-    for (double w : {0.37, 0.81, 1.55, 2.2, 3.1, 3.9, 5.3, 7.7}) {
-        const FreeSurfaceFlow::Solution s = flow.solve(w);
-        for (int j : {0, 2}) {
-            EXPECT_NEAR(flow.added_mass(w)(j, j) / s.added_mass(j, j), 1.0, 0.005) << w;
-            EXPECT_NEAR(flow.damping(w)(j, j), s.damping(j, j), 0.005 * b_max) << w;
-            if (s.damping(j, j) > 1e-3 * s.added_mass(j, j) * w) {
-                EXPECT_NEAR(flow.damping(w)(j, j) / s.damping(j, j), 1.0, 0.005) << w;
-            }
-        }
-        const auto direct = panel_exciting_load(s.panels, water, w, 0.0, 0.8, false);
-        const auto interpolated = flow.diffraction_change(w, 0.0);
-        const auto with_fk = panel_exciting_load(s.panels, water, w, 0.0, 0.8, true);
-        const double fk = std::abs(with_fk[2] - direct[2]);
-        EXPECT_LT(std::abs(interpolated[2] - direct[2]), 0.005 * fk) << w;
-    }
+    checks::expect_interpolation_within_half_a_percent(water_of_depth(2.0));
 }
