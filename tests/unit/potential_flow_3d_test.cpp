@@ -215,12 +215,12 @@ TEST(FlowCache, TheReaderTakesBackWhatWasWrittenAndNothingAltered) {
 
 // A plate-like ellipsoid, 1 × 0.6 m and 5 cm thick (a fin's proportions):
 // moving in its plane the panels hold Lamb's added mass within 3 %; moving
-// normal to it, where constant sources on both sides of a body thinner than
-// its panels are a nearly singular system (the two sides' equations agree
-// but for the body's thickness and edges), they do not: 0.46 of Lamb's at
-// 3000 panels and 0.20 at 1500 (0.90 and 0.84 at 10 cm thick, 0.012 and
-// 0.003 at 2.5 cm). The answer must not be silent: the two resolutions
-// differ far beyond the 2 % that warns (docs/waves.md, "Convergence").
+// normal to it, where the flow is set by small differences between the two
+// sides' equations (at zero thickness they coincide), they do not: 0.46 of
+// Lamb's at 3000 panels and 0.20 at 1500 (0.90 and 0.84 at 10 cm thick,
+// 0.012 and 0.003 at 2.5 cm; docs/waves.md, "Thin bodies", for what was
+// tried). The answer must not be silent: the two resolutions differ far
+// beyond the 2 % that warns (docs/waves.md, "Convergence").
 TEST(PotentialFlow3d, APlateLikeEllipsoidIsRightInItsPlaneAndWarnsNormalToIt) {
     const double a = 0.5, b = 0.3, c = 0.025; // x, z and the thin y
     meshes::Soup soup = meshes::sphere(1.0, 96, 64);
