@@ -267,14 +267,21 @@ FiniteDepthGreenFunction::FiniteDepthGreenFunction(double k, double depth, doubl
     // sixteenth of it a step; a whole image's 1/ρ needs a thirty-second, and
     // its waves a twenty-fourth of 2π/k while they are not below e^{-30} of
     // it. The tables' padding stays below the surface.
+    // No step below a hundredth of the body's size, and the first table no
+    // nearer the surface than four of those: a body whose top touches the
+    // surface would otherwise ask for a table without end. S is continuous
+    // up to the surface (its integrand is O(1/μ²)): nearer, its edge value.
+    const double smallest = std::max(reach, height) / 100;
     auto step_for = [&](double near_top, double far_distance) {
         double scale = std::min({-near_top, h}) / 16;
         scale = std::min(scale, std::min(far_distance, h) / 32);
         if (m.kind == Kind::finite && m.k * far_distance < 30)
             scale = std::min(scale, 2 * kPi / m.k / 24);
-        return std::min(std::max(scale, std::max(reach, height) / 400), -near_top / 4);
+        return std::min(std::max(scale, smallest), -near_top / 4);
     };
-    impl_->sum = tabulate(m, reach, 2 * z_low, 2 * z_high, step_for(2 * z_high, 4 * h + 2 * z_low),
+    const double sum_high = std::min(2 * z_high, -4 * smallest);
+    const double sum_low = std::min(2 * z_low, sum_high);
+    impl_->sum = tabulate(m, reach, sum_low, sum_high, step_for(sum_high, 4 * h + 2 * z_low),
                           {{0, 1, false}, {-4 * h, -1, true}});
     impl_->difference = tabulate(m, reach, 0, height, step_for(-2 * h + height, 2 * h - height),
                                  {{-2 * h, 1, true}, {-2 * h, -1, true}});
