@@ -29,9 +29,8 @@ struct Models {
                          "500], \"taper_m\": 50}}]}"},
             // The free-surface solution (near the surface or the floor) costs
             // seconds at each new submergence, under the sanitizers more than
-            // the fuzzer's budget for one input: it stays off here, as it was
-            // in finite depth before it could be solved there; its own inputs
-            // are the tests' and fuzz_flow_cache's.
+            // the fuzzer's budget for one input: it stays off here; its own
+            // inputs are the tests' and fuzz_flow_cache's.
             {"waves", "{\"strips\": 12, \"sea\": {\"spectrum\": \"jonswap\", \"frequencies\": 6, "
                       "\"directions\": 2}, \"water\": {\"depth_m\": 40}, "
                       "\"free_surface_3d\": \"off\"}"},
